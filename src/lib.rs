@@ -1,0 +1,93 @@
+//! povrs renders POV-Ray scene files the way POV-Ray 3.7 does.
+//!
+//! The pipeline has one module per stage:
+//! [`sdl`] (scene text → syntax tree) → [`scene`] (resolved camera, lights, objects,
+//! materials) → [`accel`] (obvhs BVH) → [`render`] (rays, lighting, anti-aliasing) →
+//! [`image_out`] (gamma, quantisation, PNG).
+//!
+//! ```no_run
+//! let options = povrs::RenderOptions { width: 320, height: 240, ..Default::default() };
+//! let image = povrs::render_file("scenes/lecture/phong-5.pov".as_ref(), &options)?;
+//! image.save("phong-5.png").unwrap();
+//! # Ok::<(), povrs::Error>(())
+//! ```
+
+pub mod accel;
+pub mod cli;
+pub mod compare;
+mod error;
+pub mod image_out;
+pub mod lecture;
+pub mod options;
+pub mod render;
+pub mod scene;
+pub mod sdl;
+
+use std::path::Path;
+
+pub use error::Error;
+pub use options::{AntialiasOptions, RenderOptions};
+use sdl::diagnostic::Warning;
+
+/// A parsed and resolved scene, ready to render, with the warnings met on the way.
+#[derive(Debug, Clone)]
+pub struct LoadedScene {
+    /// The scene.
+    pub scene: scene::Scene,
+    /// Warnings from parsing and resolving (POV-Ray prints the same kinds).
+    pub warnings: Vec<Warning>,
+}
+
+/// Parses and resolves scene text. `name` is used in messages.
+pub fn load_source(name: &str, text: &str, options: &RenderOptions) -> Result<LoadedScene, Error> {
+    let file = sdl::SourceFile::new(name, text);
+    let ctx = sdl::ParseContext {
+        image_width: options.width as f64,
+        image_height: options.height as f64,
+    };
+    let ast = sdl::parse_scene(&file, ctx).map_err(Error::Syntax)?;
+    let built = scene::build_scene(&file, &ast).map_err(Error::Syntax)?;
+    Ok(LoadedScene {
+        scene: built.scene,
+        warnings: built.warnings,
+    })
+}
+
+/// Reads, parses and resolves a scene file.
+pub fn load_file(path: &Path, options: &RenderOptions) -> Result<LoadedScene, Error> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+    let text = match String::from_utf8(bytes) {
+        Ok(t) => t,
+        // POV-Ray files are often Latin-1: read each byte as its code point.
+        Err(e) => e.into_bytes().iter().map(|&b| b as char).collect(),
+    };
+    load_source(&path.display().to_string(), &text, options)
+}
+
+/// Renders a loaded scene to an 8-bit RGB image.
+pub fn render_scene(
+    scene: &scene::Scene,
+    options: &RenderOptions,
+) -> Result<image::RgbImage, Error> {
+    options.validate()?;
+    let fb = render::render(scene, options);
+    Ok(image_out::encode(&fb, scene.settings.gamma))
+}
+
+/// Renders scene text to an image.
+pub fn render_source(
+    name: &str,
+    text: &str,
+    options: &RenderOptions,
+) -> Result<image::RgbImage, Error> {
+    options.validate()?;
+    let loaded = load_source(name, text, options)?;
+    render_scene(&loaded.scene, options)
+}
+
+/// Reads and renders a scene file to an image.
+pub fn render_file(path: &Path, options: &RenderOptions) -> Result<image::RgbImage, Error> {
+    options.validate()?;
+    let loaded = load_file(path, options)?;
+    render_scene(&loaded.scene, options)
+}

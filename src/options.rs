@@ -1,0 +1,93 @@
+//! Render options (size, anti-aliasing, threads, search paths), with POV-Ray's defaults.
+
+use std::path::PathBuf;
+
+/// Anti-aliasing method 1 settings (`+A<threshold> +R<depth> +J<amount> +AG<gamma>`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AntialiasOptions {
+    /// Colour difference that triggers supersampling (`+A0.3`).
+    pub threshold: f64,
+    /// Sub-samples per axis (`+R3`, clamped to 1..=9).
+    pub depth: u32,
+    /// Jitter amount (`+J1.0`), `None` for `-J`.
+    pub jitter: Option<f64>,
+    /// Gamma applied before comparing colours (`+AG2.5`).
+    pub gamma: f64,
+}
+
+impl Default for AntialiasOptions {
+    /// POV-Ray 3.7's defaults: threshold 0.3, depth 3, jitter 1, gamma 2.5.
+    fn default() -> Self {
+        AntialiasOptions {
+            threshold: 0.3,
+            depth: 3,
+            jitter: Some(1.0),
+            gamma: 2.5,
+        }
+    }
+}
+
+/// Everything about a render that is not in the scene file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RenderOptions {
+    /// Image width in pixels (`+W`).
+    pub width: u32,
+    /// Image height in pixels (`+H`).
+    pub height: u32,
+    /// Anti-aliasing, `None` for `-A`.
+    pub antialias: Option<AntialiasOptions>,
+    /// Worker threads (`+WT`); `None` uses every core.
+    pub threads: Option<usize>,
+    /// Extra folders searched for included and image files (`+L`).
+    pub library_paths: Vec<PathBuf>,
+}
+
+impl Default for RenderOptions {
+    /// 800×600 without anti-aliasing, as POV-Ray with Debian's stock `povray.ini`.
+    fn default() -> Self {
+        RenderOptions {
+            width: 800,
+            height: 600,
+            antialias: None,
+            threads: None,
+            library_paths: Vec::new(),
+        }
+    }
+}
+
+/// Largest accepted image, in pixels (about 16k × 16k).
+pub const MAX_PIXELS: u64 = 1 << 28;
+
+impl RenderOptions {
+    /// Checks that the options describe a renderable image.
+    pub fn validate(&self) -> Result<(), crate::Error> {
+        if self.width == 0 || self.height == 0 {
+            return Err(crate::Error::Options(format!(
+                "image size {}x{} is empty: width and height must be at least 1",
+                self.width, self.height
+            )));
+        }
+        let pixels = self.width as u64 * self.height as u64;
+        if pixels > MAX_PIXELS {
+            return Err(crate::Error::Options(format!(
+                "image size {}x{} is {pixels} pixels, more than the limit of {MAX_PIXELS}",
+                self.width, self.height
+            )));
+        }
+        if let Some(aa) = &self.antialias {
+            if !(aa.threshold >= 0.0) {
+                return Err(crate::Error::Options(format!(
+                    "anti-aliasing threshold must be 0 or more, found {}",
+                    aa.threshold
+                )));
+            }
+            if !(1..=9).contains(&aa.depth) {
+                return Err(crate::Error::Options(format!(
+                    "anti-aliasing depth must be 1 to 9, found {}",
+                    aa.depth
+                )));
+            }
+        }
+        Ok(())
+    }
+}

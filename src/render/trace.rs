@@ -1,0 +1,171 @@
+//! Tracing one ray: nearest hit through the BVH, POV-Ray's lighting at the hit (ambient,
+//! diffuse, phong, specular, hard shadows, fade) and straight-through transparency.
+
+use glam::{DVec3, Vec3};
+
+use super::shading::{
+    diffuse_intensity, highlight_colour, opacity, phong_intensity, specular_intensity,
+};
+use crate::accel::Aggregate;
+use crate::scene::Scene;
+use crate::scene::colour::greyscale;
+use crate::scene::geometry::{MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
+
+/// Traces rays through one scene.
+pub struct Tracer<'s> {
+    scene: &'s Scene,
+    aggregate: Aggregate,
+}
+
+impl<'s> Tracer<'s> {
+    /// Builds the acceleration structure for `scene`.
+    pub fn new(scene: &'s Scene) -> Self {
+        Tracer {
+            scene,
+            aggregate: Aggregate::build(&scene.objects),
+        }
+    }
+
+    /// The scene being traced.
+    pub fn scene(&self) -> &Scene {
+        self.scene
+    }
+
+    /// Colour seen along a primary ray.
+    pub fn trace_primary(&self, ray: &Ray) -> Vec3 {
+        self.trace(ray, 1.0)
+    }
+
+    /// Colour seen along `ray`, whose contribution to the pixel is `weight`.
+    fn trace(&self, ray: &Ray, weight: f64) -> Vec3 {
+        let objects = &self.scene.objects;
+        match self
+            .aggregate
+            .closest(objects, ray, MIN_ISECT_DEPTH, f64::INFINITY, |_| true)
+        {
+            None => self.scene.background.rgb,
+            Some((index, t)) => self.shade(ray, index, t, weight),
+        }
+    }
+
+    /// Surface colour at the hit of `ray` with object `index` at distance `t`
+    /// (POV-Ray `ComputeLightedTexture` for one layer).
+    fn shade(&self, ray: &Ray, index: usize, t: f64, weight: f64) -> Vec3 {
+        let scene = self.scene;
+        let object = &scene.objects[index];
+        let p = ray.at(t);
+        let eye = ray.direction;
+        // The normal always faces the incoming ray, so both sides are lit alike.
+        let mut n = object.shape.normal(p);
+        if n.dot(eye) > 0.0 {
+            n = -n;
+        }
+        let pigment = object.texture.pigment.colour_at(p);
+        let finish = &object.texture.finish;
+        let c = pigment.rgb;
+        let pre_37 = scene.settings.gamma.pre_37();
+        let att = opacity(c, pigment.filter, pigment.transmit, pre_37);
+
+        // Ambient and emission: C·ambient·ambient_light·att + C·emission·att.
+        let mut s =
+            c * finish.ambient * scene.settings.ambient_light * att + c * finish.emission * att;
+
+        for light in &scene.lights {
+            let to_light = light.location - p;
+            let dist = to_light.length();
+            let l = to_light / dist;
+            let mut lc = light.colour * light.fade(dist) as f32;
+            if lc.max_element() < 1e-10 {
+                continue;
+            }
+            let cos_nl = n.dot(l);
+            // Lights behind the surface (as seen from the ray's side) contribute nothing.
+            if cos_nl < 1e-10 {
+                continue;
+            }
+            if !light.shadowless {
+                lc = self.shadow_filter(p, l, dist, lc);
+                if lc.max_element() <= 0.0 {
+                    continue;
+                }
+            }
+            if finish.diffuse > 0.0 {
+                let i = diffuse_intensity(cos_nl, finish.brilliance, finish.diffuse, att as f64);
+                s += (i as f32) * c * lc;
+            }
+            if light.shadowless {
+                continue;
+            }
+            if finish.phong > 0.0 {
+                let i = phong_intensity(eye, n, l, finish.phong, finish.phong_size);
+                if i > 0.0 {
+                    s += (i as f32) * highlight_colour(lc, c, finish.metallic, cos_nl);
+                }
+            }
+            if finish.specular > 0.0 {
+                let i = specular_intensity(eye, n, l, finish.specular, finish.specular_exponent);
+                if i > 0.0 {
+                    s += (i as f32) * highlight_colour(lc, c, finish.metallic, cos_nl);
+                }
+            }
+        }
+
+        // Transparency with no interior (ior 1): the ray continues straight on, filtered
+        // by Fc = C·f + t, without using up a trace level.
+        if !pigment.is_opaque() {
+            let fc = c * pigment.filter + Vec3::splat(pigment.transmit);
+            let trans = greyscale(fc).abs().min(1.0) as f64;
+            let bailout = scene.settings.adc_bailout;
+            if trans > bailout {
+                let w = weight * fc.abs().max_element() as f64;
+                let behind = if w < bailout {
+                    Vec3::ZERO
+                } else {
+                    self.trace(&Ray::new(p, eye), w)
+                };
+                s += fc * behind;
+            }
+        }
+        s
+    }
+
+    /// Light colour reaching `p` from a light at distance `dist` along unit `l`: zero when
+    /// an opaque object is in between, filtered by `C·f + t` for every transparent surface
+    /// crossed. Blockers count when `1e-3 < t < dist − 1e-3` (POV-Ray's shadow tolerance).
+    fn shadow_filter(&self, p: DVec3, l: DVec3, dist: f64, mut lc: Vec3) -> Vec3 {
+        let objects = &self.scene.objects;
+        let ray = Ray::new(p, l);
+        let t_min = SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH);
+        let casts = |i: usize| !objects[i].no_shadow;
+        let opaque = |i: usize| casts(i) && objects[i].texture.pigment.is_opaque();
+        if self
+            .aggregate
+            .any(objects, &ray, t_min, dist - SHADOW_TOLERANCE, opaque)
+        {
+            return Vec3::ZERO;
+        }
+        let transparent = |i: usize| casts(i) && !objects[i].texture.pigment.is_opaque();
+        let mut origin = p;
+        let mut remaining = dist;
+        loop {
+            let seg = Ray::new(origin, l);
+            let Some((i, t)) = self.aggregate.closest(
+                objects,
+                &seg,
+                t_min,
+                remaining - SHADOW_TOLERANCE,
+                transparent,
+            ) else {
+                return lc;
+            };
+            let hit = seg.at(t);
+            let c = objects[i].texture.pigment.colour_at(hit);
+            lc *= c.rgb * c.filter + Vec3::splat(c.transmit);
+            if lc.max_element() <= 0.0 {
+                return Vec3::ZERO;
+            }
+            origin = hit;
+            remaining -= t;
+        }
+    }
+}

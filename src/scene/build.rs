@@ -1,0 +1,253 @@
+//! Syntax tree → [`Scene`]: applies defaults, composes transforms, chooses the gamma mode.
+
+use glam::Vec3;
+
+use super::camera::{Camera, CameraWarning};
+use super::colour::Colour;
+use super::light::LightSource;
+use super::settings::{GammaMode, GlobalSettings, WorkingGamma};
+use super::shape::{Shape, Sphere, TransformKind};
+use super::texture::{Finish, Pigment, Texture};
+use super::transform::Transform;
+use super::{Object, Scene};
+use crate::sdl::ast::*;
+use crate::sdl::diagnostic::{SourceFile, SyntaxError, Warning};
+use crate::sdl::token::Span;
+
+/// The result of building: the scene and the warnings POV-Ray would print.
+#[derive(Debug, Clone)]
+pub struct Built {
+    /// The resolved scene.
+    pub scene: Scene,
+    /// Non-fatal messages, parse warnings included.
+    pub warnings: Vec<Warning>,
+}
+
+/// Resolves a parsed file into a scene.
+pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<SyntaxError>> {
+    let mut warnings: Vec<Warning> = ast
+        .warnings
+        .iter()
+        .map(|w| warning(file, w.span, &w.value))
+        .collect();
+    let mut camera = Camera::default();
+    let mut lights = Vec::new();
+    let mut objects = Vec::new();
+    let mut background = ColourValue::default();
+    let mut assumed_gamma: Option<f64> = None;
+    let mut settings = GlobalSettings::default();
+
+    for item in &ast.items {
+        match &item.value {
+            Item::Camera(items) => {
+                let (c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
+                camera = c;
+                for w in ws {
+                    match w {
+                        CameraWarning::SkyParallelToView => warnings.push(warning(
+                            file,
+                            item.span,
+                            "camera looks along its sky vector; the right vector was kept",
+                        )),
+                    }
+                }
+            }
+            Item::LightSource(l) => lights.push(build_light(l)),
+            Item::Object(o) => objects.push(build_object(file, o)?),
+            Item::Background(c) => background = *c,
+            Item::GlobalSettings(list) => {
+                for s in list {
+                    match s.value {
+                        GlobalSetting::AssumedGamma(g) => assumed_gamma = Some(g),
+                        GlobalSetting::AmbientLight(c) => {
+                            settings.ambient_light =
+                                Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)
+                        }
+                        GlobalSetting::MaxTraceLevel(n) => {
+                            settings.max_trace_level = (n as i64).clamp(1, 256) as u32
+                        }
+                        GlobalSetting::AdcBailout(b) => settings.adc_bailout = b,
+                    }
+                }
+            }
+        }
+    }
+
+    // Gamma mode (POV-Ray 3.7): without `#version` the effective version is 3.62.
+    let version = ast.version.unwrap_or(3.62);
+    let working = |g: f64| {
+        if g < 0.0 {
+            WorkingGamma::Srgb
+        } else {
+            WorkingGamma::Power(g)
+        }
+    };
+    settings.gamma = match (version >= 3.7, assumed_gamma) {
+        (true, g) => {
+            if g.is_none() {
+                warnings.push(Warning {
+                    location: file.name.clone(),
+                    message: "assumed_gamma is not set in this 3.7 scene; using 1.0".into(),
+                });
+            }
+            GammaMode::Assumed37(working(g.unwrap_or(1.0)))
+        }
+        (false, Some(g)) => GammaMode::Assumed36(working(g)),
+        (false, None) => {
+            warnings.push(Warning {
+                location: file.name.clone(),
+                message: "no assumed_gamma and no `#version 3.7`: gamma correction is off, as \
+                          POV-Ray does for scenes older than 3.7"
+                    .into(),
+            });
+            GammaMode::Legacy
+        }
+    };
+
+    // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
+    // earlier modes drop filter and transmit.
+    let mut bg = Colour::from_channels(background.0);
+    if !settings.gamma.pre_37() {
+        bg.rgb *= 1.0 - bg.transmit;
+    }
+    bg.filter = 0.0;
+    bg.transmit = 0.0;
+
+    Ok(Built {
+        scene: Scene {
+            camera,
+            lights,
+            objects,
+            background: bg,
+            settings,
+        },
+        warnings,
+    })
+}
+
+fn warning(file: &SourceFile, span: Span, message: &str) -> Warning {
+    let (line, col) = file.line_col(span.start);
+    Warning {
+        location: format!("{}:{}:{}", file.name, line, col),
+        message: message.to_string(),
+    }
+}
+
+fn build_light(l: &LightSourceNode) -> LightSource {
+    let t = compose(&l.transforms);
+    let c = l.colour.0;
+    LightSource {
+        location: t.point(l.location),
+        colour: Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32),
+        fade_distance: l.fade_distance.unwrap_or(0.0),
+        fade_power: l.fade_power.unwrap_or(0.0),
+        shadowless: l.shadowless,
+    }
+}
+
+fn compose(ops: &[TransformOp]) -> Transform {
+    ops.iter().fold(Transform::IDENTITY, |acc, op| {
+        acc.then(&Transform::from_op(op))
+    })
+}
+
+fn transform_kind(op: &TransformOp) -> TransformKind {
+    match *op {
+        TransformOp::Translate(_) => TransformKind::Translate,
+        TransformOp::Rotate(_) => TransformKind::Rotate,
+        TransformOp::Scale(s) if s.x == s.y && s.y == s.z => TransformKind::UniformScale(s.x),
+        TransformOp::Scale(_) => TransformKind::Other,
+    }
+}
+
+fn build_object(file: &SourceFile, o: &ObjectNode) -> Result<Object, Box<SyntaxError>> {
+    let mut shape = match o.shape {
+        ShapeNode::Sphere { center, radius } => Sphere::new(center, radius),
+    };
+    let mut texture = Texture::default();
+    let mut has_texture = false;
+    let mut no_shadow = false;
+    for m in &o.modifiers {
+        match &m.value {
+            ObjectModifier::Texture(t) => {
+                if has_texture {
+                    return Err(Box::new(SyntaxError::new(
+                        file,
+                        m.span,
+                        "layered textures (a second `texture` in one object) are not supported yet",
+                        "second texture",
+                    )));
+                }
+                texture = build_texture(t, Texture::default());
+                has_texture = true;
+            }
+            ObjectModifier::Pigment(p) => {
+                texture.pigment = build_pigment(p, texture.pigment);
+                has_texture = true;
+            }
+            ObjectModifier::Finish(f) => {
+                texture.finish = build_finish(f, texture.finish);
+                has_texture = true;
+            }
+            ObjectModifier::Transform(op) => {
+                let t = Transform::from_op(op);
+                shape.transform(&t, transform_kind(op));
+                // Object transforms also move a texture that is already attached.
+                if has_texture {
+                    texture.transform = texture.transform.then(&t);
+                }
+            }
+            ObjectModifier::NoShadow => no_shadow = true,
+        }
+    }
+    Ok(Object {
+        shape: Shape::Sphere(shape),
+        texture,
+        no_shadow,
+    })
+}
+
+fn build_texture(t: &TextureNode, mut tex: Texture) -> Texture {
+    for item in &t.items {
+        match &item.value {
+            TextureItem::Pigment(p) => tex.pigment = build_pigment(p, tex.pigment),
+            TextureItem::Finish(f) => tex.finish = build_finish(f, tex.finish),
+            TextureItem::Transform(op) => {
+                tex.transform = tex.transform.then(&Transform::from_op(op))
+            }
+        }
+    }
+    tex
+}
+
+fn build_pigment(p: &PigmentNode, mut pig: Pigment) -> Pigment {
+    for item in &p.items {
+        match &item.value {
+            PigmentItem::Colour(c) => pig = Pigment::Solid(Colour::from_channels(c.0)),
+            // A solid colour looks the same however it is moved.
+            PigmentItem::Transform(_) => {}
+        }
+    }
+    pig
+}
+
+fn rgb32(c: [f64; 3]) -> Vec3 {
+    Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)
+}
+
+fn build_finish(f: &FinishNode, mut fin: Finish) -> Finish {
+    for item in &f.items {
+        match item.value {
+            FinishItem::Ambient(c) => fin.ambient = rgb32(c),
+            FinishItem::Emission(c) => fin.emission = rgb32(c),
+            FinishItem::Diffuse(v) => fin.diffuse = v as f32,
+            FinishItem::Brilliance(v) => fin.brilliance = v as f32,
+            FinishItem::Phong(v) => fin.phong = v as f32,
+            FinishItem::PhongSize(v) => fin.phong_size = v as f32,
+            FinishItem::Specular(v) => fin.specular = v as f32,
+            FinishItem::Roughness(v) => fin.specular_exponent = (1.0 / v) as f32,
+            FinishItem::Metallic(v) => fin.metallic = v as f32,
+        }
+    }
+    fin
+}

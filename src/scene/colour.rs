@@ -1,0 +1,44 @@
+//! Colours as POV-Ray keeps them: single-precision red, green, blue, filter and transmit.
+
+use glam::Vec3;
+
+/// A five-channel colour (`rgbft`), stored in `f32` as POV-Ray does.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Colour {
+    /// Red, green, blue in working space (not clamped).
+    pub rgb: Vec3,
+    /// Filtering transparency (tints what is behind by the colour).
+    pub filter: f32,
+    /// Non-filtering transparency.
+    pub transmit: f32,
+}
+
+impl Colour {
+    /// An opaque colour.
+    pub fn rgb(r: f32, g: f32, b: f32) -> Self {
+        Colour {
+            rgb: Vec3::new(r, g, b),
+            filter: 0.0,
+            transmit: 0.0,
+        }
+    }
+
+    /// Converts parsed (double) channels to POV-Ray's single precision.
+    pub fn from_channels(c: [f64; 5]) -> Self {
+        Colour {
+            rgb: Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32),
+            filter: c[3] as f32,
+            transmit: c[4] as f32,
+        }
+    }
+
+    /// True when the colour lets no light through (no filter, no transmit).
+    pub fn is_opaque(&self) -> bool {
+        self.filter == 0.0 && self.transmit == 0.0
+    }
+}
+
+/// POV-Ray's grey weighting `0.297 R + 0.589 G + 0.114 B`, used for transparency amounts.
+pub fn greyscale(c: Vec3) -> f32 {
+    0.297 * c.x + 0.589 * c.y + 0.114 * c.z
+}

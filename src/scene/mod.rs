@@ -1,0 +1,46 @@
+//! The scene stage: resolved camera, lights, objects and materials, with every transform
+//! applied and every default filled in. Built from the syntax tree by [`build::build_scene`].
+
+pub mod build;
+pub mod camera;
+pub mod colour;
+pub mod geometry;
+pub mod light;
+pub mod settings;
+pub mod shape;
+pub mod texture;
+pub mod transform;
+
+pub use build::build_scene;
+pub use camera::Camera;
+pub use colour::Colour;
+pub use light::LightSource;
+pub use settings::{GammaMode, GlobalSettings};
+pub use shape::Shape;
+pub use texture::{Finish, Pigment, Texture};
+
+/// A renderable object: geometry plus appearance.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Object {
+    /// Geometry in world space.
+    pub shape: Shape,
+    /// Appearance.
+    pub texture: Texture,
+    /// `no_shadow`: the object casts no shadow.
+    pub no_shadow: bool,
+}
+
+/// Everything needed to render an image.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    /// The camera.
+    pub camera: Camera,
+    /// Light sources in scene order.
+    pub lights: Vec<LightSource>,
+    /// Objects in scene order.
+    pub objects: Vec<Object>,
+    /// Colour of rays that hit nothing, as POV-Ray stores it for this gamma mode.
+    pub background: Colour,
+    /// Scene-wide settings.
+    pub settings: GlobalSettings,
+}

@@ -1,0 +1,224 @@
+//! The syntax tree the parser produces: one node per scene statement, with every expression
+//! already evaluated (POV-Ray evaluates `#declare` and expressions while it parses) and every
+//! node carrying the span it came from, so that the scene builder can point at it.
+
+use glam::DVec3;
+
+use super::token::Span;
+
+/// A value with the source span it was read from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spanned<T> {
+    /// The value.
+    pub value: T,
+    /// Where it was written.
+    pub span: Span,
+}
+
+impl<T> Spanned<T> {
+    /// Pairs a value with its span.
+    pub fn new(value: T, span: Span) -> Self {
+        Spanned { value, span }
+    }
+}
+
+/// A five-channel POV-Ray colour as written: red, green, blue, filter, transmit.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ColourValue(pub [f64; 5]);
+
+impl ColourValue {
+    /// An opaque colour from red, green and blue.
+    pub fn rgb(r: f64, g: f64, b: f64) -> Self {
+        ColourValue([r, g, b, 0.0, 0.0])
+    }
+}
+
+/// A parsed scene file.
+#[derive(Debug, Clone, Default)]
+pub struct SceneFile {
+    /// Top-level statements in source order.
+    pub items: Vec<Spanned<Item>>,
+    /// The last `#version` value, if any (POV-Ray's language version).
+    pub version: Option<f64>,
+    /// Non-fatal messages produced while parsing (POV-Ray's warnings).
+    pub warnings: Vec<Spanned<String>>,
+}
+
+/// A top-level statement.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Item {
+    /// `camera { ... }`
+    Camera(Vec<Spanned<CameraItem>>),
+    /// `light_source { ... }`
+    LightSource(LightSourceNode),
+    /// A finite or infinite object (`sphere { ... }`, ...).
+    Object(ObjectNode),
+    /// `global_settings { ... }`
+    GlobalSettings(Vec<Spanned<GlobalSetting>>),
+    /// `background { colour }`
+    Background(ColourValue),
+}
+
+/// One statement inside `camera { }`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CameraItem {
+    /// `perspective` (the only projection supported so far).
+    Perspective,
+    /// `location <v>`
+    Location(DVec3),
+    /// `look_at <v>`
+    LookAt(DVec3),
+    /// `direction <v>`
+    Direction(DVec3),
+    /// `up <v>`
+    Up(DVec3),
+    /// `right <v>`
+    Right(DVec3),
+    /// `sky <v>`
+    Sky(DVec3),
+    /// `angle F` (horizontal field of view in degrees)
+    Angle(f64),
+    /// `scale`, `rotate`, `translate` applied to the finished camera.
+    Transform(TransformOp),
+}
+
+/// An elementary transformation, in POV-Ray's terms.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TransformOp {
+    /// `scale <v>` (a float is uniform).
+    Scale(DVec3),
+    /// `rotate <degrees about x, y, z>`, applied x then y then z.
+    Rotate(DVec3),
+    /// `translate <v>`
+    Translate(DVec3),
+}
+
+/// `light_source { <location> colour [modifiers] }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct LightSourceNode {
+    /// Position of the point light.
+    pub location: DVec3,
+    /// Light colour (filter and transmit are ignored by POV-Ray).
+    pub colour: ColourValue,
+    /// `fade_distance F`
+    pub fade_distance: Option<f64>,
+    /// `fade_power F`
+    pub fade_power: Option<f64>,
+    /// `shadowless`
+    pub shadowless: bool,
+    /// Transforms applied to the light, in order.
+    pub transforms: Vec<TransformOp>,
+}
+
+/// The geometric primitive of an object.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ShapeNode {
+    /// `sphere { <center>, radius }`
+    Sphere {
+        /// Centre.
+        center: DVec3,
+        /// Radius.
+        radius: f64,
+    },
+}
+
+/// An object statement: a shape and its modifiers in source order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ObjectNode {
+    /// The primitive.
+    pub shape: ShapeNode,
+    /// Modifiers (textures, transforms, flags) in the order written.
+    pub modifiers: Vec<Spanned<ObjectModifier>>,
+}
+
+/// Something written inside an object after its shape parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ObjectModifier {
+    /// `texture { ... }`
+    Texture(TextureNode),
+    /// `pigment { ... }` directly in the object.
+    Pigment(PigmentNode),
+    /// `finish { ... }` directly in the object.
+    Finish(FinishNode),
+    /// `scale`, `rotate`, `translate`.
+    Transform(TransformOp),
+    /// `no_shadow`: the object casts no shadow.
+    NoShadow,
+}
+
+/// `texture { pigment finish transforms }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TextureNode {
+    /// Contents in source order.
+    pub items: Vec<Spanned<TextureItem>>,
+}
+
+/// One statement inside `texture { }`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TextureItem {
+    /// `pigment { ... }`
+    Pigment(PigmentNode),
+    /// `finish { ... }`
+    Finish(FinishNode),
+    /// A transform of the texture.
+    Transform(TransformOp),
+}
+
+/// `pigment { ... }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct PigmentNode {
+    /// Contents in source order.
+    pub items: Vec<Spanned<PigmentItem>>,
+}
+
+/// One statement inside `pigment { }`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PigmentItem {
+    /// A solid colour.
+    Colour(ColourValue),
+    /// A transform of the pigment.
+    Transform(TransformOp),
+}
+
+/// `finish { ... }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct FinishNode {
+    /// Contents in source order.
+    pub items: Vec<Spanned<FinishItem>>,
+}
+
+/// One statement inside `finish { }`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FinishItem {
+    /// `ambient C` (a float is grey).
+    Ambient([f64; 3]),
+    /// `emission C`
+    Emission([f64; 3]),
+    /// `diffuse F`
+    Diffuse(f64),
+    /// `brilliance F`
+    Brilliance(f64),
+    /// `phong F`
+    Phong(f64),
+    /// `phong_size F`
+    PhongSize(f64),
+    /// `specular F`
+    Specular(f64),
+    /// `roughness F`
+    Roughness(f64),
+    /// `metallic [F]` (alone: 1)
+    Metallic(f64),
+}
+
+/// One statement inside `global_settings { }`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GlobalSetting {
+    /// `assumed_gamma F`; `srgb` is stored as a negative value.
+    AssumedGamma(f64),
+    /// `ambient_light C`
+    AmbientLight([f64; 3]),
+    /// `max_trace_level N`
+    MaxTraceLevel(f64),
+    /// `adc_bailout F`
+    AdcBailout(f64),
+}

@@ -1,0 +1,140 @@
+//! Located error messages for scene files, rendered by miette with the offending line
+//! underlined.
+
+use std::fmt;
+use std::sync::Arc;
+
+use miette::{NamedSource, SourceSpan};
+
+use super::token::Span;
+
+/// One source text with its display name, shared by every diagnostic about it.
+#[derive(Debug, Clone)]
+pub struct SourceFile {
+    /// Name shown in messages (usually the path as given by the user).
+    pub name: String,
+    /// The whole text.
+    pub text: Arc<String>,
+}
+
+impl SourceFile {
+    /// Wraps a text and its name.
+    pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
+        SourceFile {
+            name: name.into(),
+            text: Arc::new(text.into()),
+        }
+    }
+
+    /// 1-based line and column (in characters) of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let before = &self.text[..offset];
+        let line = before.matches('\n').count() + 1;
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        let col = before[line_start..].chars().count() + 1;
+        (line, col)
+    }
+}
+
+/// An error in a scene file: where it is, what was found and what was expected.
+#[derive(Debug, miette::Diagnostic)]
+#[diagnostic(code(povrs::syntax))]
+pub struct SyntaxError {
+    /// What is wrong, in one sentence (found … / expected …).
+    pub message: String,
+    /// Display name of the file.
+    pub file: String,
+    /// 1-based line of the start of the offending text.
+    pub line: usize,
+    /// 1-based column of the start of the offending text.
+    pub column: usize,
+    /// The file, for the snippet.
+    #[source_code]
+    pub src: NamedSource<Arc<String>>,
+    /// The offending text.
+    #[label("{label}")]
+    pub span: SourceSpan,
+    /// Short text under the underline.
+    pub label: String,
+    /// Optional hint.
+    #[help]
+    pub help: Option<String>,
+}
+
+impl SyntaxError {
+    /// Builds an error about `span` of `file`.
+    pub fn new(
+        file: &SourceFile,
+        span: Span,
+        message: impl Into<String>,
+        label: impl Into<String>,
+    ) -> Self {
+        let (line, column) = file.line_col(span.start);
+        let len = span.end.saturating_sub(span.start);
+        SyntaxError {
+            message: message.into(),
+            file: file.name.clone(),
+            line,
+            column,
+            src: NamedSource::new(file.name.clone(), file.text.clone()),
+            span: SourceSpan::new(span.start.into(), len),
+            label: label.into(),
+            help: None,
+        }
+    }
+
+    /// Adds a hint.
+    pub fn with_help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
+    }
+}
+
+impl fmt::Display for SyntaxError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}:{}:{}: {}",
+            self.file, self.line, self.column, self.message
+        )
+    }
+}
+
+impl std::error::Error for SyntaxError {}
+
+/// A non-fatal message about a place in a file, formatted like POV-Ray's warnings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Warning {
+    /// `file:line:column` of the place.
+    pub location: String,
+    /// The warning text.
+    pub message: String,
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: warning: {}", self.location, self.message)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_and_column_are_one_based() {
+        let f = SourceFile::new("a.pov", "ab\ncdé f\n");
+        assert_eq!(f.line_col(0), (1, 1));
+        assert_eq!(f.line_col(3), (2, 1));
+        // 'f' is after a two-byte character: column counts characters.
+        assert_eq!(f.line_col(8), (2, 5));
+    }
+
+    #[test]
+    fn display_names_file_line_column() {
+        let f = SourceFile::new("s.pov", "sphere {\n  foo\n}");
+        let e = SyntaxError::new(&f, Span::new(11, 14), "unknown keyword `foo`", "here");
+        assert_eq!(e.to_string(), "s.pov:2:3: unknown keyword `foo`");
+    }
+}

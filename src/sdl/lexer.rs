@@ -1,0 +1,278 @@
+//! Tokeniser for POV-Ray's scene description language, built from nom combinators.
+//!
+//! The lexer is pulled one token at a time by the parser, so a large file is never turned
+//! into a token vector, and a later `#include` can push a second lexer on a stack.
+
+use nom::{
+    IResult, Parser,
+    branch::alt,
+    bytes::complete::{tag, take_until, take_while, take_while1},
+    character::complete::{char, digit0, digit1, one_of},
+    combinator::{opt, recognize},
+    sequence::pair,
+};
+
+use super::token::{Span, Token, TokenKind};
+
+/// Why the lexer could not produce a token.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LexError {
+    /// Where the problem starts.
+    pub span: Span,
+    /// What went wrong, for the user.
+    pub message: String,
+}
+
+/// A pull tokeniser over one source text.
+#[derive(Debug, Clone)]
+pub struct Lexer<'a> {
+    src: &'a str,
+    pos: usize,
+}
+
+/// A number: digits with an optional fraction, or a bare fraction, then an optional exponent.
+fn number(i: &str) -> IResult<&str, &str> {
+    recognize((
+        alt((
+            recognize((digit1, opt((char('.'), digit0)))),
+            recognize((char('.'), digit1)),
+        )),
+        opt((one_of("eE"), opt(one_of("+-")), digit1)),
+    ))
+    .parse(i)
+}
+
+/// An identifier or keyword: a letter or underscore, then letters, digits and underscores.
+fn identifier(i: &str) -> IResult<&str, &str> {
+    recognize(pair(
+        take_while1(|c: char| c.is_ascii_alphabetic() || c == '_'),
+        take_while(|c: char| c.is_ascii_alphanumeric() || c == '_'),
+    ))
+    .parse(i)
+}
+
+/// A `//` comment up to (not including) the end of the line.
+fn line_comment(i: &str) -> IResult<&str, &str> {
+    recognize(pair(tag("//"), take_while(|c| c != '\n'))).parse(i)
+}
+
+/// A string literal body between double quotes (backslash escapes kept verbatim).
+fn string_body(i: &str) -> IResult<&str, &str> {
+    let mut end = 0;
+    let bytes = i.as_bytes();
+    while end < bytes.len() {
+        match bytes[end] {
+            b'"' => return Ok((&i[end..], &i[..end])),
+            b'\\' if end + 1 < bytes.len() => end += 2,
+            b'\n' => break,
+            _ => end += 1,
+        }
+    }
+    Err(nom::Err::Error(nom::error::Error::new(
+        i,
+        nom::error::ErrorKind::Char,
+    )))
+}
+
+impl<'a> Lexer<'a> {
+    /// Starts tokenising `src` at its beginning.
+    pub fn new(src: &'a str) -> Self {
+        Lexer { src, pos: 0 }
+    }
+
+    /// The whole source text this lexer reads.
+    pub fn source(&self) -> &'a str {
+        self.src
+    }
+
+    /// Skips white space and comments; `/* */` comments nest, as in POV-Ray.
+    fn skip_trivia(&mut self) -> Result<(), LexError> {
+        loop {
+            let rest = &self.src[self.pos..];
+            let trimmed = rest.trim_start();
+            self.pos += rest.len() - trimmed.len();
+            let rest = &self.src[self.pos..];
+            if let Ok((after, _)) = line_comment(rest) {
+                self.pos = self.src.len() - after.len();
+                continue;
+            }
+            if rest.starts_with("/*") {
+                self.skip_block_comment()?;
+                continue;
+            }
+            return Ok(());
+        }
+    }
+
+    fn skip_block_comment(&mut self) -> Result<(), LexError> {
+        let start = self.pos;
+        let mut depth = 0usize;
+        loop {
+            let rest = &self.src[self.pos..];
+            if rest.starts_with("/*") {
+                depth += 1;
+                self.pos += 2;
+                continue;
+            }
+            if rest.starts_with("*/") {
+                depth -= 1;
+                self.pos += 2;
+                if depth == 0 {
+                    return Ok(());
+                }
+                continue;
+            }
+            // Jump to the next comment delimiter.
+            let next_open: IResult<&str, &str> = take_until("/*").parse(rest);
+            let next_close: IResult<&str, &str> = take_until("*/").parse(rest);
+            let skip = match (next_open, next_close) {
+                (Ok((_, a)), Ok((_, b))) => a.len().min(b.len()),
+                (Err(_), Ok((_, b))) => b.len(),
+                (Ok((_, a)), Err(_)) => a.len(),
+                (Err(_), Err(_)) => {
+                    return Err(LexError {
+                        span: Span::new(start, start + 2),
+                        message: "unterminated block comment: `/*` has no matching `*/`".into(),
+                    });
+                }
+            };
+            self.pos += skip;
+        }
+    }
+
+    /// Produces the next token, or `TokenKind::Eof` at the end of the text.
+    pub fn next_token(&mut self) -> Result<Token<'a>, LexError> {
+        self.skip_trivia()?;
+        let start = self.pos;
+        let rest = &self.src[start..];
+        let Some(c) = rest.chars().next() else {
+            return Ok(Token {
+                kind: TokenKind::Eof,
+                span: Span::new(start, start),
+            });
+        };
+        let (len, kind) = if c.is_ascii_digit() || (c == '.' && number(rest).is_ok()) {
+            let (_, text) = number(rest).expect("checked");
+            let value: f64 = text.parse().map_err(|_| LexError {
+                span: Span::new(start, start + text.len()),
+                message: format!("`{text}` is not a valid number"),
+            })?;
+            (text.len(), TokenKind::Number(value))
+        } else if c.is_ascii_alphabetic() || c == '_' {
+            let (_, text) = identifier(rest).expect("checked");
+            (text.len(), TokenKind::Ident(text))
+        } else if c == '#' {
+            let after = &rest[1..];
+            let ws = after.len() - after.trim_start_matches([' ', '\t']).len();
+            match identifier(&after[ws..]) {
+                Ok((_, word)) => (1 + ws + word.len(), TokenKind::Directive(word)),
+                Err(_) => {
+                    return Err(LexError {
+                        span: Span::new(start, start + 1),
+                        message: "expected a directive name such as `declare` after `#`".into(),
+                    });
+                }
+            }
+        } else if c == '"' {
+            match string_body(&rest[1..]) {
+                Ok((_, body)) => (body.len() + 2, TokenKind::Str(body)),
+                Err(_) => {
+                    return Err(LexError {
+                        span: Span::new(start, start + 1),
+                        message: "unterminated string: `\"` has no closing quote on this line"
+                            .into(),
+                    });
+                }
+            }
+        } else if "{}()<>,;+-*/=!?:.&|[]".contains(c) {
+            (1, TokenKind::Punct(c))
+        } else {
+            return Err(LexError {
+                span: Span::new(start, start + c.len_utf8()),
+                message: format!("unexpected character `{}`", c.escape_default()),
+            });
+        };
+        self.pos = start + len;
+        Ok(Token {
+            kind,
+            span: Span::new(start, start + len),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn kinds(src: &str) -> Vec<TokenKind<'_>> {
+        let mut lx = Lexer::new(src);
+        let mut out = Vec::new();
+        loop {
+            let t = lx.next_token().unwrap();
+            if t.kind == TokenKind::Eof {
+                return out;
+            }
+            out.push(t.kind);
+        }
+    }
+
+    #[test]
+    fn numbers_identifiers_punctuation() {
+        assert_eq!(
+            kinds("sphere{<1,.5,2.>,1e-3}"),
+            vec![
+                TokenKind::Ident("sphere"),
+                TokenKind::Punct('{'),
+                TokenKind::Punct('<'),
+                TokenKind::Number(1.0),
+                TokenKind::Punct(','),
+                TokenKind::Number(0.5),
+                TokenKind::Punct(','),
+                TokenKind::Number(2.0),
+                TokenKind::Punct('>'),
+                TokenKind::Punct(','),
+                TokenKind::Number(1e-3),
+                TokenKind::Punct('}'),
+            ]
+        );
+    }
+
+    #[test]
+    fn comments_nest_and_directives() {
+        assert_eq!(
+            kinds("// a\n/* b /* c */ d */ # declare X_1=2;"),
+            vec![
+                TokenKind::Directive("declare"),
+                TokenKind::Ident("X_1"),
+                TokenKind::Punct('='),
+                TokenKind::Number(2.0),
+                TokenKind::Punct(';'),
+            ]
+        );
+    }
+
+    #[test]
+    fn spans_are_byte_offsets() {
+        let mut lx = Lexer::new("  rgb 1");
+        let t = lx.next_token().unwrap();
+        assert_eq!((t.span.start, t.span.end), (2, 5));
+        let t = lx.next_token().unwrap();
+        assert_eq!((t.span.start, t.span.end), (6, 7));
+    }
+
+    #[test]
+    fn unterminated_comment_is_an_error() {
+        let mut lx = Lexer::new("x /* never closed");
+        lx.next_token().unwrap();
+        let e = lx.next_token().unwrap_err();
+        assert_eq!(e.span.start, 2);
+        assert!(e.message.contains("unterminated"));
+    }
+
+    #[test]
+    fn strings_and_bad_characters() {
+        assert_eq!(kinds("\"map.gif\""), vec![TokenKind::Str("map.gif")]);
+        let mut lx = Lexer::new("  @");
+        assert_eq!(lx.next_token().unwrap_err().span.start, 2);
+    }
+}
