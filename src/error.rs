@@ -36,7 +36,7 @@ impl Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::Syntax(e) => e.fmt(f),
+            Error::Syntax(e) => f.write_str(&e.headline()),
             Error::Io { path, source } => write!(f, "{}: {}", path.display(), source),
             Error::Options(m) => f.write_str(m),
             Error::Encode(m) => write!(f, "cannot encode the image: {m}"),

@@ -12,6 +12,8 @@
 //! # Ok::<(), povrs::Error>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod accel;
 pub mod cli;
 pub mod compare;

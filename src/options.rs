@@ -75,7 +75,7 @@ impl RenderOptions {
             )));
         }
         if let Some(aa) = &self.antialias {
-            if !(aa.threshold >= 0.0) {
+            if aa.threshold.is_nan() || aa.threshold < 0.0 {
                 return Err(crate::Error::Options(format!(
                     "anti-aliasing threshold must be 0 or more, found {}",
                     aa.threshold

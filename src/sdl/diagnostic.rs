@@ -39,7 +39,6 @@ impl SourceFile {
 
 /// An error in a scene file: where it is, what was found and what was expected.
 #[derive(Debug, miette::Diagnostic)]
-#[diagnostic(code(povrs::syntax))]
 pub struct SyntaxError {
     /// What is wrong, in one sentence (found … / expected …).
     pub message: String,
@@ -91,13 +90,21 @@ impl SyntaxError {
     }
 }
 
-impl fmt::Display for SyntaxError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
+impl SyntaxError {
+    /// The one-line form `file:line:column: message`.
+    pub fn headline(&self) -> String {
+        format!(
             "{}:{}:{}: {}",
             self.file, self.line, self.column, self.message
         )
+    }
+}
+
+/// Displays the message alone; the location is in [`SyntaxError::headline`] and in the
+/// snippet miette draws.
+impl fmt::Display for SyntaxError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
     }
 }
 
@@ -135,6 +142,7 @@ mod tests {
     fn display_names_file_line_column() {
         let f = SourceFile::new("s.pov", "sphere {\n  foo\n}");
         let e = SyntaxError::new(&f, Span::new(11, 14), "unknown keyword `foo`", "here");
-        assert_eq!(e.to_string(), "s.pov:2:3: unknown keyword `foo`");
+        assert_eq!(e.headline(), "s.pov:2:3: unknown keyword `foo`");
+        assert_eq!(e.to_string(), "unknown keyword `foo`");
     }
 }

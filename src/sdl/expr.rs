@@ -107,7 +107,7 @@ impl Value {
     }
 
     /// Unary minus.
-    pub fn neg(self) -> Value {
+    pub fn negated(self) -> Value {
         Value {
             v: self.v.map(|x| -x),
             ..self

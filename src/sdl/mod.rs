@@ -15,3 +15,6 @@ pub mod token;
 
 pub use diagnostic::{SourceFile, SyntaxError};
 pub use parser::{ParseContext, parse_scene};
+
+#[cfg(test)]
+mod tests;

@@ -107,13 +107,12 @@ impl<'a> Parser<'_, 'a> {
                         "`{word}` is a POV-Ray keyword that povrs does not support yet (expected {what})"
                     ),
                     "not supported yet",
-                )
-                .into();
+                );
         }
         self.error(
             t.span,
             format!("expected {what}, found {}", t.kind.describe()),
-            format!("expected {what}"),
+            format!("unexpected {}", t.kind.describe()),
         )
     }
 
@@ -300,7 +299,7 @@ impl<'a> Parser<'_, 'a> {
         match self.peek()?.kind {
             TokenKind::Punct('-') => {
                 self.next()?;
-                Ok(self.parse_unary()?.neg())
+                Ok(self.parse_unary()?.negated())
             }
             TokenKind::Punct('+') => {
                 self.next()?;
@@ -705,7 +704,7 @@ impl<'a> Parser<'_, 'a> {
                     self.next()?;
                     let start = self.peek()?.span;
                     let a = self.parse_float()?;
-                    if a < 0.0 || a >= 180.0 {
+                    if !(0.0..180.0).contains(&a) {
                         return Err(self.error(
                             start.to(self.last_span),
                             format!("camera angle must be at least 0 and less than 180 degrees, found {a}"),
