@@ -33,7 +33,11 @@ fn pixels(path: &Path) -> Vec<u8> {
 fn lecture_renders_the_series_matching_pov_ray() {
     let dir = scratch("lecture");
     let out = povrs(&["lecture", "--out", "series"], &dir);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stdout = String::from_utf8_lossy(&out.stdout);
     for name in [
         "phong-5",
@@ -46,7 +50,11 @@ fn lecture_renders_the_series_matching_pov_ray() {
         let png = dir.join("series").join(format!("{name}.png"));
         assert!(stdout.contains(&format!("{name}.png")), "{stdout}");
         let reference = repo().join("reference").join(format!("{name}-aa.png"));
-        assert_eq!(pixels(&png), pixels(&reference), "{name} differs from POV-Ray");
+        assert_eq!(
+            pixels(&png),
+            pixels(&reference),
+            "{name} differs from POV-Ray"
+        );
     }
 }
 
@@ -56,10 +64,25 @@ fn pov_ray_switches_work_as_a_drop_in() {
     let scene = repo().join("scenes/lecture/phong-10.pov");
     let input = format!("+I{}", scene.display());
     let out = povrs(
-        &[&input, "+Oout.png", "+W320", "+H240", "-A", "-D", "-V", "+FN", "+WT2", "+Zbogus"],
+        &[
+            &input,
+            "+Oout.png",
+            "+W320",
+            "+H240",
+            "-A",
+            "-D",
+            "-V",
+            "+FN",
+            "+WT2",
+            "+Zbogus",
+        ],
         &dir,
     );
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("unknown switch `+Zbogus`"), "{stderr}");
     assert_eq!(
@@ -73,7 +96,11 @@ fn default_output_is_beside_the_scene() {
     let dir = scratch("beside");
     fs::copy(repo().join("scenes/lecture/phong-5.pov"), dir.join("s.pov")).unwrap();
     let out = povrs(&["render", "s.pov", "-W", "32", "-H", "24", "-q"], &dir);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(dir.join("s.png").is_file());
     let img = image::open(dir.join("s.png")).unwrap();
     assert_eq!((img.width(), img.height()), (32, 24));
@@ -82,7 +109,11 @@ fn default_output_is_beside_the_scene() {
 #[test]
 fn syntax_error_exits_non_zero_with_location_and_writes_nothing() {
     let dir = scratch("syntax");
-    fs::write(dir.join("bad.pov"), "sphere { 0, 1\n  pigment { rgb 1 }\n  shiny\n}\n").unwrap();
+    fs::write(
+        dir.join("bad.pov"),
+        "sphere { 0, 1\n  pigment { rgb 1 }\n  shiny\n}\n",
+    )
+    .unwrap();
     let out = povrs(&["render", "bad.pov", "-o", "bad.png"], &dir);
     assert!(!out.status.success());
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -103,7 +134,19 @@ fn bad_options_and_paths_fail_cleanly() {
     let out = povrs(&["render", scene, "-W", "0", "-o", "x.png"], &dir);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("width and height"));
-    let out = povrs(&["render", scene, "-W", "8", "-H", "8", "-o", "no/such/dir/x.png"], &dir);
+    let out = povrs(
+        &[
+            "render",
+            scene,
+            "-W",
+            "8",
+            "-H",
+            "8",
+            "-o",
+            "no/such/dir/x.png",
+        ],
+        &dir,
+    );
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("no/such/dir/x.png"));
     let out = povrs(&["render", "missing.pov"], &dir);
@@ -125,12 +168,27 @@ fn output_is_byte_identical_for_any_thread_count() {
         let name = format!("t{threads}.png");
         let out = povrs(
             &[
-                "render", scene, "-W", "160", "-H", "120", "--antialias", "0.3", "--threads",
-                threads, "-o", &name, "-q",
+                "render",
+                scene,
+                "-W",
+                "160",
+                "-H",
+                "120",
+                "--antialias",
+                "0.3",
+                "--threads",
+                threads,
+                "-o",
+                &name,
+                "-q",
             ],
             &dir,
         );
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         files.push(fs::read(dir.join(&name)).unwrap());
     }
     assert_eq!(files[0], files[1]);
