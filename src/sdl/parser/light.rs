@@ -1,0 +1,50 @@
+//! `light_source { }`.
+
+use super::*;
+
+impl<'a> Parser<'_, 'a> {
+    pub(super) fn parse_light(&mut self) -> PResult<LightSourceNode> {
+        self.expect_punct('{', "after `light_source`")?;
+        let location = self.parse_vector()?;
+        self.eat_punct(',')?;
+        let mut light = LightSourceNode {
+            location,
+            colour: ColourValue::rgb(1.0, 1.0, 1.0),
+            fade_distance: None,
+            fade_power: None,
+            shadowless: false,
+            transforms: Vec::new(),
+        };
+        loop {
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected(
+                    "light_source",
+                    "a light modifier (color, fade_distance, fade_power, shadowless, transforms)",
+                )?;
+                return Ok(light);
+            };
+            match word {
+                w if COLOUR_WORDS.contains(&w) => light.colour = self.parse_colour()?,
+                "fade_distance" => {
+                    self.next()?;
+                    light.fade_distance = Some(self.parse_float()?);
+                }
+                "fade_power" => {
+                    self.next()?;
+                    light.fade_power = Some(self.parse_float()?);
+                }
+                "shadowless" => {
+                    self.next()?;
+                    light.shadowless = true;
+                }
+                w => match self.parse_transform(w)? {
+                    Some(op) => light.transforms.push(op),
+                    None => {
+                        let t = self.peek()?;
+                        return Err(self.expected(t, "a light modifier (color, fade_distance, fade_power, shadowless, scale, rotate, translate) or `}`"));
+                    }
+                },
+            }
+        }
+    }
+}

@@ -1,0 +1,348 @@
+//! The evaluating parser: pulls tokens from the lexer, evaluates expressions and `#declare`
+//! as it goes (as POV-Ray does) and builds the syntax tree.
+
+mod camera;
+mod colour;
+mod expr;
+mod light;
+mod object;
+mod settings;
+mod texture;
+
+use std::collections::HashMap;
+
+use super::ast::*;
+use super::diagnostic::{SourceFile, SyntaxError};
+use super::expr::{BinOp, Value};
+use super::keywords::{is_unsupported_directive, is_unsupported_keyword};
+use super::lexer::Lexer;
+use super::token::{Span, Token, TokenKind};
+
+/// What the scene text can ask of its surroundings while parsing.
+#[derive(Debug, Clone, Copy)]
+pub struct ParseContext {
+    /// Value of the `image_width` keyword (the `+W` size).
+    pub image_width: f64,
+    /// Value of the `image_height` keyword (the `+H` size).
+    pub image_height: f64,
+}
+
+impl Default for ParseContext {
+    fn default() -> Self {
+        ParseContext {
+            image_width: 800.0,
+            image_height: 600.0,
+        }
+    }
+}
+
+type PResult<T> = Result<T, Box<SyntaxError>>;
+
+/// Parses a whole scene file into its syntax tree.
+pub fn parse_scene(file: &SourceFile, ctx: ParseContext) -> Result<SceneFile, Box<SyntaxError>> {
+    let text = file.text.clone();
+    let mut p = Parser {
+        file,
+        lexer: Lexer::new(&text),
+        peeked: None,
+        last_span: Span::default(),
+        symbols: HashMap::new(),
+        ctx,
+        scene: SceneFile::default(),
+    };
+    p.parse_file()?;
+    Ok(p.scene)
+}
+
+/// Parser state over one file.
+struct Parser<'f, 'a> {
+    file: &'f SourceFile,
+    lexer: Lexer<'a>,
+    peeked: Option<Token<'a>>,
+    last_span: Span,
+    symbols: HashMap<String, Value>,
+    ctx: ParseContext,
+    scene: SceneFile,
+}
+
+/// Words that start or modify a colour.
+const COLOUR_WORDS: &[&str] = &[
+    "color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "red", "green", "blue", "filter", "transmit",
+];
+
+impl<'a> Parser<'_, 'a> {
+    // ----- token plumbing -------------------------------------------------------------
+
+    pub(super) fn peek(&mut self) -> PResult<Token<'a>> {
+        if let Some(t) = self.peeked {
+            return Ok(t);
+        }
+        let t = self
+            .lexer
+            .next_token()
+            .map_err(|e| Box::new(SyntaxError::new(self.file, e.span, e.message, "here")))?;
+        self.peeked = Some(t);
+        Ok(t)
+    }
+
+    pub(super) fn next(&mut self) -> PResult<Token<'a>> {
+        let t = self.peek()?;
+        self.peeked = None;
+        self.last_span = t.span;
+        Ok(t)
+    }
+
+    pub(super) fn error(
+        &self,
+        span: Span,
+        message: impl Into<String>,
+        label: impl Into<String>,
+    ) -> Box<SyntaxError> {
+        Box::new(SyntaxError::new(self.file, span, message, label))
+    }
+
+    /// "expected X, found Y" at token `t`, naming unsupported POV-Ray keywords as such.
+    pub(super) fn expected(&self, t: Token<'a>, what: &str) -> Box<SyntaxError> {
+        if let TokenKind::Ident(word) = t.kind
+            && is_unsupported_keyword(word)
+        {
+            return self
+                .error(
+                    t.span,
+                    format!(
+                        "`{word}` is a POV-Ray keyword that povrs does not support yet (expected {what})"
+                    ),
+                    "not supported yet",
+                );
+        }
+        self.error(
+            t.span,
+            format!("expected {what}, found {}", t.kind.describe()),
+            format!("unexpected {}", t.kind.describe()),
+        )
+    }
+
+    pub(super) fn expect_punct(&mut self, c: char, context: &str) -> PResult<Span> {
+        let t = self.next()?;
+        if t.kind == TokenKind::Punct(c) {
+            Ok(t.span)
+        } else {
+            Err(self.expected(t, &format!("`{c}` {context}")))
+        }
+    }
+
+    pub(super) fn eat_punct(&mut self, c: char) -> PResult<bool> {
+        if self.peek()?.kind == TokenKind::Punct(c) {
+            self.next()?;
+            Ok(true)
+        } else {
+            Ok(false)
+        }
+    }
+
+    pub(super) fn peek_ident(&mut self) -> PResult<Option<&'a str>> {
+        Ok(match self.peek()?.kind {
+            TokenKind::Ident(s) => Some(s),
+            _ => None,
+        })
+    }
+
+    // ----- top level -------------------------------------------------------------------
+
+    fn parse_file(&mut self) -> PResult<()> {
+        loop {
+            let t = self.next()?;
+            let start = t.span;
+            let item = match t.kind {
+                TokenKind::Eof => return Ok(()),
+                TokenKind::Directive(d) => {
+                    self.parse_directive(d, t)?;
+                    continue;
+                }
+                TokenKind::Ident("camera") => Item::Camera(self.parse_camera()?),
+                TokenKind::Ident("light_source") => Item::LightSource(self.parse_light()?),
+                TokenKind::Ident("sphere") => Item::Object(self.parse_sphere()?),
+                TokenKind::Ident("global_settings") => {
+                    Item::GlobalSettings(self.parse_global_settings()?)
+                }
+                TokenKind::Ident("background") => {
+                    self.expect_punct('{', "after `background`")?;
+                    let c = self.parse_colour()?;
+                    self.expect_punct('}', "to close `background`")?;
+                    Item::Background(c)
+                }
+                TokenKind::Ident(word) if self.symbols.contains_key(word) => {
+                    return Err(self.error(
+                        t.span,
+                        format!(
+                            "`{word}` is {} identifier and cannot stand alone as a scene statement",
+                            self.symbols[word].kind_name()
+                        ),
+                        "not an object",
+                    ));
+                }
+                _ => {
+                    return Err(self.expected(
+                        t,
+                        "a scene statement (camera, light_source, sphere, background, global_settings, #declare, #version)",
+                    ));
+                }
+            };
+            let span = start.to(self.last_span);
+            self.scene.items.push(Spanned::new(item, span));
+        }
+    }
+
+    fn parse_directive(&mut self, name: &str, t: Token<'a>) -> PResult<()> {
+        match name {
+            "version" => {
+                let v = self.parse_float()?;
+                self.expect_punct(';', "after the `#version` number")?;
+                self.scene.version = Some(v);
+                Ok(())
+            }
+            "declare" | "local" => {
+                let id = self.next()?;
+                let TokenKind::Ident(word) = id.kind else {
+                    return Err(self.expected(id, &format!("an identifier after `#{name}`")));
+                };
+                if is_unsupported_keyword(word) || is_reserved(word) {
+                    return Err(self.error(
+                        id.span,
+                        format!("`{word}` is a reserved word and cannot be declared"),
+                        "reserved word",
+                    ));
+                }
+                self.expect_punct('=', &format!("after `#{name} {word}`"))?;
+                let value = self.parse_declared_value()?;
+                self.expect_punct(';', "after the declared value")?;
+                self.symbols.insert(word.to_string(), value);
+                Ok(())
+            }
+            _ if is_unsupported_directive(name) => Err(self.error(
+                t.span,
+                format!("`#{name}` is a POV-Ray directive that povrs does not support yet"),
+                "not supported yet",
+            )),
+            _ => Err(self.error(
+                t.span,
+                format!(
+                    "unknown directive `#{name}` (expected `#declare`, `#local` or `#version`)"
+                ),
+                "unknown directive",
+            )),
+        }
+    }
+
+    /// Right-hand side of `#declare`: a colour, float or vector.
+    fn parse_declared_value(&mut self) -> PResult<Value> {
+        let t = self.peek()?;
+        if let TokenKind::Ident(w) = t.kind
+            && COLOUR_WORDS.contains(&w)
+        {
+            return Ok(Value::from_colour(self.parse_colour()?));
+        }
+        if let TokenKind::Ident(w) = t.kind
+            && matches!(
+                w,
+                "pigment" | "finish" | "texture" | "sphere" | "camera" | "light_source"
+            )
+        {
+            return Err(self.error(
+                t.span,
+                format!(
+                    "declaring a `{w}` is not supported yet (only floats, vectors and colours)"
+                ),
+                "not supported yet",
+            ));
+        }
+        self.parse_expr()
+    }
+
+    pub(super) fn warn(&mut self, span: Span, message: impl Into<String>) {
+        self.scene.warnings.push(Spanned::new(message.into(), span));
+    }
+
+    /// Reads `}` or reports what was expected inside `block`.
+    pub(super) fn close_or_expected(&mut self, block: &str, expected: &str) -> PResult<bool> {
+        let t = self.peek()?;
+        if t.kind == TokenKind::Punct('}') {
+            self.next()?;
+            return Ok(true);
+        }
+        if t.kind == TokenKind::Eof {
+            return Err(self.error(
+                t.span,
+                format!("unexpected end of file inside `{block}`: missing `}}`"),
+                "missing `}`",
+            ));
+        }
+        Err(self.expected(t, &format!("{expected} or `}}` in `{block}`")))
+    }
+}
+
+/// Words povrs itself gives a meaning to; they cannot be `#declare`d.
+fn is_reserved(word: &str) -> bool {
+    matches!(
+        word,
+        "camera"
+            | "light_source"
+            | "sphere"
+            | "global_settings"
+            | "background"
+            | "perspective"
+            | "location"
+            | "look_at"
+            | "direction"
+            | "up"
+            | "right"
+            | "sky"
+            | "angle"
+            | "fade_distance"
+            | "fade_power"
+            | "shadowless"
+            | "texture"
+            | "pigment"
+            | "finish"
+            | "ambient"
+            | "emission"
+            | "diffuse"
+            | "brilliance"
+            | "phong"
+            | "phong_size"
+            | "specular"
+            | "roughness"
+            | "metallic"
+            | "scale"
+            | "rotate"
+            | "translate"
+            | "no_shadow"
+            | "assumed_gamma"
+            | "ambient_light"
+            | "max_trace_level"
+            | "adc_bailout"
+            | "x"
+            | "y"
+            | "z"
+            | "t"
+            | "u"
+            | "v"
+            | "pi"
+            | "image_width"
+            | "image_height"
+            | "color"
+            | "colour"
+            | "rgb"
+            | "rgbf"
+            | "rgbt"
+            | "rgbft"
+            | "red"
+            | "green"
+            | "blue"
+            | "filter"
+            | "transmit"
+            | "version"
+            | "declare"
+            | "local"
+    )
+}

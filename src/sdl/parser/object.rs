@@ -1,0 +1,87 @@
+//! Objects (`sphere { }`), their modifiers and transforms.
+
+use super::*;
+
+impl<'a> Parser<'_, 'a> {
+    pub(super) fn parse_sphere(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `sphere`")?;
+        let center = self.parse_vector()?;
+        self.eat_punct(',')?;
+        let r_start = self.peek()?.span;
+        let radius = self.parse_float()?;
+        let r_span = r_start.to(self.last_span);
+        let modifiers = self.parse_object_modifiers("sphere")?;
+        if radius == 0.0 {
+            self.warn(r_span, "sphere with radius 0 is invisible");
+        }
+        Ok(ObjectNode {
+            shape: ShapeNode::Sphere { center, radius },
+            modifiers,
+        })
+    }
+
+    pub(super) fn parse_object_modifiers(
+        &mut self,
+        block: &str,
+    ) -> PResult<Vec<Spanned<ObjectModifier>>> {
+        let mut mods = Vec::new();
+        loop {
+            let t = self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected(block, "an object modifier (texture, pigment, finish, scale, rotate, translate, no_shadow)")?;
+                return Ok(mods);
+            };
+            let m = match word {
+                "texture" => {
+                    self.next()?;
+                    ObjectModifier::Texture(self.parse_texture()?)
+                }
+                "pigment" => {
+                    self.next()?;
+                    ObjectModifier::Pigment(self.parse_pigment()?)
+                }
+                "finish" => {
+                    self.next()?;
+                    ObjectModifier::Finish(self.parse_finish()?)
+                }
+                "no_shadow" => {
+                    self.next()?;
+                    ObjectModifier::NoShadow
+                }
+                w => match self.parse_transform(w)? {
+                    Some(op) => ObjectModifier::Transform(op),
+                    None => {
+                        return Err(self.expected(t, &format!("an object modifier (texture, pigment, finish, scale, rotate, translate, no_shadow) or `}}` in `{block}`")));
+                    }
+                },
+            };
+            mods.push(Spanned::new(m, t.span.to(self.last_span)));
+        }
+    }
+
+    pub(super) fn parse_transform(&mut self, word: &str) -> PResult<Option<TransformOp>> {
+        Ok(match word {
+            "scale" => {
+                self.next()?;
+                let start = self.peek()?.span;
+                let mut s = self.parse_vector()?;
+                for c in [&mut s.x, &mut s.y, &mut s.z] {
+                    if *c == 0.0 {
+                        *c = 1.0;
+                        self.warn(start.to(self.last_span), "scale by 0.0 changed to 1.0");
+                    }
+                }
+                Some(TransformOp::Scale(s))
+            }
+            "rotate" => {
+                self.next()?;
+                Some(TransformOp::Rotate(self.parse_vector()?))
+            }
+            "translate" => {
+                self.next()?;
+                Some(TransformOp::Translate(self.parse_vector()?))
+            }
+            _ => None,
+        })
+    }
+}

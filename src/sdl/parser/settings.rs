@@ -1,0 +1,50 @@
+//! `global_settings { }`.
+
+use super::*;
+
+impl<'a> Parser<'_, 'a> {
+    pub(super) fn parse_global_settings(&mut self) -> PResult<Vec<Spanned<GlobalSetting>>> {
+        self.expect_punct('{', "after `global_settings`")?;
+        let mut out = Vec::new();
+        loop {
+            let t = self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected(
+                    "global_settings",
+                    "a global setting (assumed_gamma, ambient_light, max_trace_level, adc_bailout)",
+                )?;
+                return Ok(out);
+            };
+            let s = match word {
+                "assumed_gamma" => {
+                    self.next()?;
+                    if self.peek_ident()? == Some("srgb") {
+                        self.next()?;
+                        GlobalSetting::AssumedGamma(-1.0)
+                    } else {
+                        let start = self.peek()?.span;
+                        let g = self.parse_float()?;
+                        if g <= 0.0 {
+                            return Err(self.error(start.to(self.last_span), format!("assumed_gamma must be positive, found {g}"), "must be > 0"));
+                        }
+                        GlobalSetting::AssumedGamma(g)
+                    }
+                }
+                "ambient_light" => {
+                    self.next()?;
+                    GlobalSetting::AmbientLight(self.parse_rgb_or_float()?)
+                }
+                "max_trace_level" => {
+                    self.next()?;
+                    GlobalSetting::MaxTraceLevel(self.parse_float()?)
+                }
+                "adc_bailout" => {
+                    self.next()?;
+                    GlobalSetting::AdcBailout(self.parse_float()?)
+                }
+                _ => return Err(self.expected(t, "a global setting (assumed_gamma, ambient_light, max_trace_level, adc_bailout) or `}`")),
+            };
+            out.push(Spanned::new(s, t.span.to(self.last_span)));
+        }
+    }
+}

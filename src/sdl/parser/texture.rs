@@ -1,0 +1,147 @@
+//! `texture`, `pigment` and `finish` blocks.
+
+use super::*;
+
+impl<'a> Parser<'_, 'a> {
+    pub(super) fn parse_texture(&mut self) -> PResult<TextureNode> {
+        self.expect_punct('{', "after `texture`")?;
+        let mut tex = TextureNode::default();
+        loop {
+            let t = self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected("texture", "a texture item (pigment, finish, transforms)")?;
+                return Ok(tex);
+            };
+            let item = match word {
+                "pigment" => {
+                    self.next()?;
+                    TextureItem::Pigment(self.parse_pigment()?)
+                }
+                "finish" => {
+                    self.next()?;
+                    TextureItem::Finish(self.parse_finish()?)
+                }
+                w => match self.parse_transform(w)? {
+                    Some(op) => TextureItem::Transform(op),
+                    None => {
+                        return Err(self.expected(
+                            t,
+                            "a texture item (pigment, finish, scale, rotate, translate) or `}`",
+                        ));
+                    }
+                },
+            };
+            tex.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+
+    pub(super) fn parse_pigment(&mut self) -> PResult<PigmentNode> {
+        self.expect_punct('{', "after `pigment`")?;
+        let mut pig = PigmentNode::default();
+        loop {
+            let t = self.peek()?;
+            let item = match t.kind {
+                TokenKind::Punct('}') => {
+                    self.next()?;
+                    return Ok(pig);
+                }
+                TokenKind::Ident(w)
+                    if COLOUR_WORDS.contains(&w) || self.symbols.contains_key(w) =>
+                {
+                    PigmentItem::Colour(self.parse_colour()?)
+                }
+                TokenKind::Punct('<') | TokenKind::Number(_) => {
+                    PigmentItem::Colour(self.parse_colour()?)
+                }
+                TokenKind::Ident(w) => match self.parse_transform(w)? {
+                    Some(op) => PigmentItem::Transform(op),
+                    None => {
+                        return Err(self.expected(
+                            t,
+                            "a pigment item (color ..., scale, rotate, translate) or `}`",
+                        ));
+                    }
+                },
+                TokenKind::Eof => {
+                    return Err(self.error(
+                        t.span,
+                        "unexpected end of file inside `pigment`: missing `}`",
+                        "missing `}`",
+                    ));
+                }
+                _ => {
+                    return Err(self.expected(
+                        t,
+                        "a pigment item (color ..., scale, rotate, translate) or `}`",
+                    ));
+                }
+            };
+            pig.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+
+    pub(super) fn parse_finish(&mut self) -> PResult<FinishNode> {
+        self.expect_punct('{', "after `finish`")?;
+        let mut fin = FinishNode::default();
+        loop {
+            let t = self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected("finish", "a finish item (ambient, diffuse, brilliance, phong, phong_size, specular, roughness, metallic)")?;
+                return Ok(fin);
+            };
+            let item = match word {
+                "ambient" => {
+                    self.next()?;
+                    FinishItem::Ambient(self.parse_rgb_or_float()?)
+                }
+                "emission" => {
+                    self.next()?;
+                    FinishItem::Emission(self.parse_rgb_or_float()?)
+                }
+                "diffuse" | "brilliance" | "phong" | "phong_size" | "specular" | "roughness" => {
+                    self.next()?;
+                    let v_start = self.peek()?.span;
+                    let v = self.parse_float()?;
+                    match word {
+                        "diffuse" => FinishItem::Diffuse(v),
+                        "brilliance" => FinishItem::Brilliance(v),
+                        "phong" => FinishItem::Phong(v),
+                        "phong_size" => FinishItem::PhongSize(v),
+                        "specular" => FinishItem::Specular(v),
+                        _ => {
+                            if v <= 0.0 {
+                                return Err(self.error(
+                                    v_start.to(self.last_span),
+                                    format!("roughness must be greater than 0, found {v}"),
+                                    "must be > 0",
+                                ));
+                            }
+                            FinishItem::Roughness(v)
+                        }
+                    }
+                }
+                "metallic" => {
+                    self.next()?;
+                    // `metallic` alone means 1; a following number sets the amount.
+                    let amount = match self.peek()?.kind {
+                        TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => {
+                            self.parse_float()?
+                        }
+                        TokenKind::Ident(w) if self.symbols.get(w).is_some_and(|v| v.n == 1) => {
+                            self.parse_float()?
+                        }
+                        _ => 1.0,
+                    };
+                    FinishItem::Metallic(amount)
+                }
+                _ => {
+                    return Err(self.expected(t, "a finish item (ambient, emission, diffuse, brilliance, phong, phong_size, specular, roughness, metallic) or `}`"));
+                }
+            };
+            fin.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+}
