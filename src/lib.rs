@@ -48,7 +48,7 @@ pub fn load_source(name: &str, text: &str, options: &RenderOptions) -> Result<Lo
         image_height: options.height as f64,
     };
     let ast = sdl::parse_scene(&file, ctx).map_err(Error::Syntax)?;
-    let built = scene::build_scene(&file, &ast).map_err(Error::Syntax)?;
+    let built = scene::build_scene(&file, ast).map_err(Error::Syntax)?;
     Ok(LoadedScene {
         scene: built.scene,
         warnings: built.warnings,

@@ -14,8 +14,8 @@ use obvhs::{
     ray::{Ray as BvhRay, RayHit},
 };
 
-use crate::scene::Object;
 use crate::scene::geometry::Ray;
+use crate::scene::{Object, Shape};
 
 /// One primitive's bounds, as obvhs wants them.
 struct PrimitiveBounds(Aabb);
@@ -47,16 +47,52 @@ fn prune_distance(t: f64) -> f32 {
     (t * (1.0 + 1e-4) + 1e-4) as f32
 }
 
-/// A BVH over the scene's objects.
+/// The nearest hit of a ray.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hit {
+    /// Index of the object in the scene.
+    pub object: usize,
+    /// World-space distance along the ray.
+    pub t: f64,
+    /// Part of the object hit (the triangle of a mesh, else 0).
+    pub sub: u32,
+}
+
+/// A two-level BVH: one over the scene's objects, and one per mesh over its triangles in
+/// mesh space (so a transformed mesh moves the ray once, as POV-Ray does).
 pub struct Aggregate {
-    bvh: Option<Bvh2>,
+    top: Option<Bvh2>,
+    meshes: Vec<Option<Bvh2>>,
+}
+
+fn build(prims: &[PrimitiveBounds]) -> Bvh2 {
+    build_bvh2(
+        prims,
+        BvhBuildParams::medium_build(),
+        &mut Duration::default(),
+    )
 }
 
 impl Aggregate {
-    /// Builds the BVH over `objects` (nothing to build for an empty scene).
+    /// Builds the BVHs over `objects` (nothing to build for an empty scene).
     pub fn build(objects: &[Object]) -> Aggregate {
+        let meshes = objects
+            .iter()
+            .map(|o| match &o.shape {
+                Shape::Mesh(m) => {
+                    let prims: Vec<PrimitiveBounds> = (0..m.triangles.len())
+                        .map(|i| {
+                            let (lo, hi) = m.triangle_bounds(i);
+                            PrimitiveBounds(Aabb::new(lo.into(), hi.into()))
+                        })
+                        .collect();
+                    Some(build(&prims))
+                }
+                _ => None,
+            })
+            .collect();
         if objects.is_empty() {
-            return Aggregate { bvh: None };
+            return Aggregate { top: None, meshes };
         }
         let prims: Vec<PrimitiveBounds> = objects
             .iter()
@@ -65,20 +101,49 @@ impl Aggregate {
                 PrimitiveBounds(f32_bounds(min, max))
             })
             .collect();
-        let bvh = build_bvh2(
-            &prims,
-            BvhBuildParams::medium_build(),
-            &mut Duration::default(),
-        );
-        Aggregate { bvh: Some(bvh) }
+        Aggregate {
+            top: Some(build(&prims)),
+            meshes,
+        }
     }
 
     fn bvh_ray(ray: &Ray) -> BvhRay {
         BvhRay::new_inf(ray.origin.as_vec3a(), ray.direction.as_vec3a())
     }
 
-    /// Nearest hit with distance in `(t_min, t_max)` among objects accepted by `filter`:
-    /// `(object index, distance)`.
+    /// Nearest hit of object `index` with world distance in `(t_min, limit)`.
+    #[inline]
+    fn intersect_object(
+        &self,
+        objects: &[Object],
+        index: usize,
+        ray: &Ray,
+        t_min: f64,
+        limit: f64,
+    ) -> Option<(f64, u32)> {
+        match (&objects[index].shape, &self.meshes[index]) {
+            (Shape::Mesh(m), Some(blas)) => {
+                let (local, len) = m.local_ray(ray);
+                let mut best: Option<(f64, u32)> = None;
+                let mut hit = RayHit::none();
+                blas.ray_traverse(Self::bvh_ray(&local), &mut hit, |_, id| {
+                    let tri = blas.primitive_indices[id] as usize;
+                    if let Some(d) = m.intersect_triangle(tri, &local) {
+                        let w = d / len;
+                        if w > t_min && w < limit && best.is_none_or(|(b, _)| w < b) {
+                            best = Some((w, tri as u32));
+                            return prune_distance(d);
+                        }
+                    }
+                    f32::INFINITY
+                });
+                best
+            }
+            (shape, _) => shape.intersect(ray, t_min).filter(|(t, _)| *t < limit),
+        }
+    }
+
+    /// Nearest hit with distance in `(t_min, t_max)` among objects accepted by `filter`.
     pub fn closest(
         &self,
         objects: &[Object],
@@ -86,21 +151,26 @@ impl Aggregate {
         t_min: f64,
         t_max: f64,
         filter: impl Fn(usize) -> bool,
-    ) -> Option<(usize, f64)> {
-        let bvh = self.bvh.as_ref()?;
-        let mut best: Option<(usize, f64)> = None;
+    ) -> Option<Hit> {
+        let top = self.top.as_ref()?;
+        let mut best: Option<Hit> = None;
         let mut hit = RayHit::none();
-        bvh.ray_traverse(Self::bvh_ray(ray), &mut hit, |_, id| {
-            let index = bvh.primitive_indices[id] as usize;
+        top.ray_traverse(Self::bvh_ray(ray), &mut hit, |_, id| {
+            let index = top.primitive_indices[id] as usize;
             if !filter(index) {
                 return f32::INFINITY;
             }
-            match objects[index].shape.intersect(ray, t_min) {
-                Some(t) if t < t_max && best.is_none_or(|(_, b)| t < b) => {
-                    best = Some((index, t));
+            let limit = best.map_or(t_max, |h| h.t);
+            match self.intersect_object(objects, index, ray, t_min, limit) {
+                Some((t, sub)) => {
+                    best = Some(Hit {
+                        object: index,
+                        t,
+                        sub,
+                    });
                     prune_distance(t)
                 }
-                _ => f32::INFINITY,
+                None => f32::INFINITY,
             }
         });
         best
@@ -116,19 +186,38 @@ impl Aggregate {
         t_max: f64,
         filter: impl Fn(usize) -> bool,
     ) -> bool {
-        let Some(bvh) = self.bvh.as_ref() else {
+        let Some(top) = self.top.as_ref() else {
             return false;
         };
-        !bvh.ray_traverse_miss(Self::bvh_ray(ray), |_, id| {
-            let index = bvh.primitive_indices[id] as usize;
+        !top.ray_traverse_miss(Self::bvh_ray(ray), |_, id| {
+            let index = top.primitive_indices[id] as usize;
             if !filter(index) {
                 return f32::INFINITY;
             }
-            match objects[index].shape.intersect(ray, t_min) {
-                Some(t) if t < t_max => 0.0,
-                _ => f32::INFINITY,
-            }
+            let blocked = match (&objects[index].shape, &self.meshes[index]) {
+                (Shape::Mesh(m), Some(blas)) => {
+                    let (local, len) = m.local_ray(ray);
+                    !blas.ray_traverse_miss(Self::bvh_ray(&local), |_, id| {
+                        let tri = blas.primitive_indices[id] as usize;
+                        match m.intersect_triangle(tri, &local) {
+                            Some(d) if d / len > t_min && d / len < t_max => 0.0,
+                            _ => f32::INFINITY,
+                        }
+                    })
+                }
+                (shape, _) => shape.intersect(ray, t_min).is_some_and(|(t, _)| t < t_max),
+            };
+            if blocked { 0.0 } else { f32::INFINITY }
         })
+    }
+
+    /// Approximate heap size of the BVHs in bytes.
+    pub fn heap_bytes(&self) -> usize {
+        let one = |b: &Bvh2| {
+            b.nodes.capacity() * std::mem::size_of_val(&b.nodes[0])
+                + b.primitive_indices.capacity() * 4
+        };
+        self.top.as_ref().map_or(0, one) + self.meshes.iter().flatten().map(one).sum::<usize>()
     }
 }
 
@@ -142,6 +231,7 @@ mod tests {
         Object {
             shape: Shape::Sphere(Sphere::new(DVec3::new(x, 0.0, 0.0), r)),
             texture: Texture::default(),
+            texture_list: Vec::new(),
             no_shadow: false,
         }
     }
@@ -157,9 +247,11 @@ mod tests {
             let brute = objects
                 .iter()
                 .enumerate()
-                .filter_map(|(i, o)| o.shape.intersect(&ray, 1e-4).map(|t| (i, t)))
+                .filter_map(|(i, o)| o.shape.intersect(&ray, 1e-4).map(|(t, _)| (i, t)))
                 .min_by(|a, b| a.1.total_cmp(&b.1));
-            let got = agg.closest(&objects, &ray, 1e-4, f64::INFINITY, |_| true);
+            let got = agg
+                .closest(&objects, &ray, 1e-4, f64::INFINITY, |_| true)
+                .map(|h| (h.object, h.t));
             assert_eq!(got, brute, "ray {k}");
         }
     }

@@ -6,7 +6,7 @@ use glam::{DVec3, Vec3};
 use super::shading::{
     diffuse_intensity, highlight_colour, opacity, phong_intensity, specular_intensity,
 };
-use crate::accel::Aggregate;
+use crate::accel::{Aggregate, Hit};
 use crate::scene::Scene;
 use crate::scene::colour::greyscale;
 use crate::scene::geometry::{MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
@@ -44,24 +44,25 @@ impl<'s> Tracer<'s> {
             .closest(objects, ray, MIN_ISECT_DEPTH, f64::INFINITY, |_| true)
         {
             None => self.scene.background.rgb,
-            Some((index, t)) => self.shade(ray, index, t, weight),
+            Some(hit) => self.shade(ray, &hit, weight),
         }
     }
 
     /// Surface colour at the hit of `ray` with object `index` at distance `t`
     /// (POV-Ray `ComputeLightedTexture` for one layer).
-    fn shade(&self, ray: &Ray, index: usize, t: f64, weight: f64) -> Vec3 {
+    fn shade(&self, ray: &Ray, hit: &Hit, weight: f64) -> Vec3 {
         let scene = self.scene;
-        let object = &scene.objects[index];
-        let p = ray.at(t);
+        let object = &scene.objects[hit.object];
+        let p = ray.at(hit.t);
         let eye = ray.direction;
         // The normal always faces the incoming ray, so both sides are lit alike.
-        let mut n = object.shape.normal(p);
+        let mut n = object.shape.normal(p, hit.sub);
         if n.dot(eye) > 0.0 {
             n = -n;
         }
-        let pigment = object.texture.pigment.colour_at(p);
-        let finish = &object.texture.finish;
+        let texture = object.texture_for(hit.sub);
+        let pigment = texture.pigment.colour_at(p);
+        let finish = &texture.finish;
         let c = pigment.rgb;
         let pre_37 = scene.settings.gamma.pre_37();
         let att = opacity(c, pigment.filter, pigment.transmit, pre_37);
@@ -137,19 +138,19 @@ impl<'s> Tracer<'s> {
         let ray = Ray::new(p, l);
         let t_min = SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH);
         let casts = |i: usize| !objects[i].no_shadow;
-        let opaque = |i: usize| casts(i) && objects[i].texture.pigment.is_opaque();
+        let opaque = |i: usize| casts(i) && objects[i].is_opaque();
         if self
             .aggregate
             .any(objects, &ray, t_min, dist - SHADOW_TOLERANCE, opaque)
         {
             return Vec3::ZERO;
         }
-        let transparent = |i: usize| casts(i) && !objects[i].texture.pigment.is_opaque();
+        let transparent = |i: usize| casts(i) && !objects[i].is_opaque();
         let mut origin = p;
         let mut remaining = dist;
         loop {
             let seg = Ray::new(origin, l);
-            let Some((i, t)) = self.aggregate.closest(
+            let Some(Hit { object: i, t, sub }) = self.aggregate.closest(
                 objects,
                 &seg,
                 t_min,
@@ -159,7 +160,7 @@ impl<'s> Tracer<'s> {
                 return lc;
             };
             let hit = seg.at(t);
-            let c = objects[i].texture.pigment.colour_at(hit);
+            let c = objects[i].texture_for(sub).pigment.colour_at(hit);
             lc *= c.rgb * c.filter + Vec3::splat(c.transmit);
             if lc.max_element() <= 0.0 {
                 return Vec3::ZERO;

@@ -1,14 +1,16 @@
 //! Syntax tree → [`Scene`]: applies defaults, composes transforms, chooses the gamma mode.
 
-use glam::Vec3;
+use glam::{DVec3, Vec3};
 
 use super::camera::{Camera, CameraWarning};
 use super::colour::Colour;
 use super::light::LightSource;
+use super::mesh::Mesh;
 use super::settings::{GammaMode, GlobalSettings, WorkingGamma};
 use super::shape::{Shape, Sphere, TransformKind};
 use super::texture::{Finish, Pigment, Texture};
 use super::transform::Transform;
+use super::triangle::{Degenerate, Triangle};
 use super::{Object, Scene};
 use crate::sdl::ast::*;
 use crate::sdl::diagnostic::{SourceFile, SyntaxError, Warning};
@@ -24,7 +26,7 @@ pub struct Built {
 }
 
 /// Resolves a parsed file into a scene.
-pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<SyntaxError>> {
+pub fn build_scene(file: &SourceFile, ast: SceneFile) -> Result<Built, Box<SyntaxError>> {
     let mut warnings: Vec<Warning> = ast
         .warnings
         .iter()
@@ -37,8 +39,8 @@ pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<Synt
     let mut assumed_gamma: Option<f64> = None;
     let mut settings = GlobalSettings::default();
 
-    for item in &ast.items {
-        match &item.value {
+    for item in ast.items {
+        match item.value {
             Item::Camera(items) => {
                 let (c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
                 camera = c;
@@ -52,11 +54,15 @@ pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<Synt
                     }
                 }
             }
-            Item::LightSource(l) => lights.push(build_light(l)),
-            Item::Object(o) => objects.push(build_object(file, o)?),
-            Item::Background(c) => background = *c,
+            Item::LightSource(l) => lights.push(build_light(&l)),
+            Item::Object(o) => {
+                if let Some(obj) = build_object(file, o, item.span, &mut warnings)? {
+                    objects.push(obj);
+                }
+            }
+            Item::Background(c) => background = c,
             Item::GlobalSettings(list) => {
-                for s in list {
+                for s in &list {
                     match s.value {
                         GlobalSetting::AssumedGamma(g) => assumed_gamma = Some(g),
                         GlobalSetting::AmbientLight(c) => {
@@ -160,9 +166,91 @@ fn transform_kind(op: &TransformOp) -> TransformKind {
     }
 }
 
-fn build_object(file: &SourceFile, o: &ObjectNode) -> Result<Object, Box<SyntaxError>> {
+/// The geometry of an object while its modifiers are applied.
+enum PendingShape {
+    Sphere(Sphere),
+    Triangle {
+        points: [DVec3; 3],
+        normals: Option<[DVec3; 3]>,
+    },
+    Mesh(Box<Mesh>),
+}
+
+fn build_object(
+    file: &SourceFile,
+    o: ObjectNode,
+    span: Span,
+    warnings: &mut Vec<Warning>,
+) -> Result<Option<Object>, Box<SyntaxError>> {
+    let mut texture_list = Vec::new();
     let mut shape = match o.shape {
-        ShapeNode::Sphere { center, radius } => Sphere::new(center, radius),
+        ShapeNode::Sphere { center, radius } => PendingShape::Sphere(Sphere::new(center, radius)),
+        ShapeNode::Triangle { points } => PendingShape::Triangle {
+            points,
+            normals: None,
+        },
+        ShapeNode::SmoothTriangle { points, normals } => {
+            // Vertex normals are normalised when parsed; a zero one makes the triangle
+            // degenerate.
+            if normals.iter().any(|n| n.length() == 0.0) {
+                warnings.push(warning(
+                    file,
+                    span,
+                    "smooth_triangle with a zero normal is skipped",
+                ));
+                return Ok(None);
+            }
+            PendingShape::Triangle {
+                points,
+                normals: Some(normals.map(|n| n.normalize())),
+            }
+        }
+        ShapeNode::Mesh(m) => {
+            let (mesh, report) = Mesh::from_triangles(&m.triangles, m.inside_vector);
+            if report.degenerate > 0 {
+                warnings.push(warning(
+                    file,
+                    span,
+                    &format!(
+                        "{} degenerate triangle(s) in mesh skipped",
+                        report.degenerate
+                    ),
+                ));
+            }
+            if mesh.triangles.is_empty() {
+                return Err(Box::new(SyntaxError::new(
+                    file,
+                    span,
+                    "this mesh has no triangle with a non-zero area",
+                    "empty mesh",
+                )));
+            }
+            PendingShape::Mesh(Box::new(mesh))
+        }
+        ShapeNode::Mesh2(m) => {
+            texture_list = m
+                .textures
+                .iter()
+                .map(|t| build_texture(t, Texture::default()))
+                .collect();
+            let (mesh, report) = Mesh::from_mesh2(*m);
+            if report.degenerate > 0 {
+                warnings.push(warning(
+                    file,
+                    span,
+                    &format!("{} degenerate face(s) in mesh2 skipped", report.degenerate),
+                ));
+            }
+            if mesh.triangles.is_empty() {
+                return Err(Box::new(SyntaxError::new(
+                    file,
+                    span,
+                    "this mesh2 has no face with a non-zero area",
+                    "empty mesh",
+                )));
+            }
+            PendingShape::Mesh(Box::new(mesh))
+        }
     };
     let mut texture = Texture::default();
     let mut has_texture = false;
@@ -191,20 +279,58 @@ fn build_object(file: &SourceFile, o: &ObjectNode) -> Result<Object, Box<SyntaxE
             }
             ObjectModifier::Transform(op) => {
                 let t = Transform::from_op(op);
-                shape.transform(&t, transform_kind(op));
-                // Object transforms also move a texture that is already attached.
+                match &mut shape {
+                    PendingShape::Sphere(s) => s.transform(&t, transform_kind(op)),
+                    PendingShape::Triangle { points, normals } => {
+                        let scale = match op {
+                            TransformOp::Scale(s) => Some(*s),
+                            _ => None,
+                        };
+                        Triangle::transform_vertices(points, normals, &t, scale);
+                    }
+                    PendingShape::Mesh(mesh) => mesh.transform(&t),
+                }
+                // Object transforms also move the textures already attached.
                 if has_texture {
                     texture.transform = texture.transform.then(&t);
+                }
+                for tex in &mut texture_list {
+                    tex.transform = tex.transform.then(&t);
                 }
             }
             ObjectModifier::NoShadow => no_shadow = true,
         }
     }
-    Ok(Object {
-        shape: Shape::Sphere(shape),
+    let shape = match shape {
+        PendingShape::Sphere(s) => Shape::Sphere(s),
+        PendingShape::Mesh(m) => Shape::Mesh(m),
+        PendingShape::Triangle { points, normals } => match Triangle::new(points, normals) {
+            Ok(t) => Shape::Triangle(t),
+            Err(Degenerate::ZeroArea) => {
+                warnings.push(warning(
+                    file,
+                    span,
+                    "degenerate triangle (zero area) skipped",
+                ));
+                return Ok(None);
+            }
+            // POV-Ray never hits such a smooth_triangle; it is kept out silently there too.
+            Err(Degenerate::NormalsDisagree) => {
+                warnings.push(warning(
+                    file,
+                    span,
+                    "smooth_triangle whose normals point to both sides of it is invisible (as in POV-Ray)",
+                ));
+                return Ok(None);
+            }
+        },
+    };
+    Ok(Some(Object {
+        shape,
         texture,
+        texture_list,
         no_shadow,
-    })
+    }))
 }
 
 fn build_texture(t: &TextureNode, mut tex: Texture) -> Texture {

@@ -6,10 +6,12 @@ pub mod camera;
 pub mod colour;
 pub mod geometry;
 pub mod light;
+pub mod mesh;
 pub mod settings;
 pub mod shape;
 pub mod texture;
 pub mod transform;
+pub mod triangle;
 
 pub use build::build_scene;
 pub use camera::Camera;
@@ -26,8 +28,29 @@ pub struct Object {
     pub shape: Shape,
     /// Appearance.
     pub texture: Texture,
+    /// A mesh's own textures (`texture_list`), selected per triangle.
+    pub texture_list: Vec<Texture>,
     /// `no_shadow`: the object casts no shadow.
     pub no_shadow: bool,
+}
+
+impl Object {
+    /// The texture of part `sub` (a mesh triangle may have its own).
+    #[inline]
+    pub fn texture_for(&self, sub: u32) -> &Texture {
+        if let Shape::Mesh(m) = &self.shape
+            && let Some(t) = m.triangles.get(sub as usize)
+            && t.texture >= 0
+        {
+            return &self.texture_list[t.texture as usize];
+        }
+        &self.texture
+    }
+
+    /// True when no texture of the object lets light through.
+    pub fn is_opaque(&self) -> bool {
+        self.texture.pigment.is_opaque() && self.texture_list.iter().all(|t| t.pigment.is_opaque())
+    }
 }
 
 /// Everything needed to render an image.

@@ -3,7 +3,9 @@
 use glam::DVec3;
 
 use super::geometry::{DEPTH_TOLERANCE, EPSILON, MAX_DISTANCE, Ray};
+use super::mesh::Mesh;
 use super::transform::Transform;
+use super::triangle::Triangle;
 
 /// A sphere; once transformed by a non-uniform scale it becomes an ellipsoid, kept as the
 /// original sphere plus a transform.
@@ -18,10 +20,14 @@ pub struct Sphere {
 }
 
 /// The primitives povrs can render.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
     /// `sphere { }`
     Sphere(Sphere),
+    /// `triangle { }` or `smooth_triangle { }`
+    Triangle(Triangle),
+    /// `mesh { }` or `mesh2 { }`
+    Mesh(Box<Mesh>),
 }
 
 impl Sphere {
@@ -150,17 +156,33 @@ fn nearest_root_any(
 }
 
 impl Shape {
-    /// Nearest intersection distance beyond `t_min`.
-    pub fn intersect(&self, ray: &Ray, t_min: f64) -> Option<f64> {
+    /// Nearest intersection beyond `t_min`: distance and, for a mesh, the triangle index.
+    /// Meshes are tested triangle by triangle here; rendering goes through the BVH in
+    /// [`crate::accel`] instead.
+    pub fn intersect(&self, ray: &Ray, t_min: f64) -> Option<(f64, u32)> {
         match self {
-            Shape::Sphere(s) => s.intersect(ray, t_min),
+            Shape::Sphere(s) => s.intersect(ray, t_min).map(|t| (t, 0)),
+            Shape::Triangle(t) => t.intersect(ray, t_min).map(|d| (d, 0)),
+            Shape::Mesh(m) => {
+                let (local, len) = m.local_ray(ray);
+                (0..m.triangles.len())
+                    .filter_map(|i| {
+                        m.intersect_triangle(i, &local)
+                            .map(|t| (t / len, i as u32))
+                            .filter(|(t, _)| *t > t_min)
+                    })
+                    .min_by(|a, b| a.0.total_cmp(&b.0))
+            }
         }
     }
 
-    /// Outward unit normal at a surface point.
-    pub fn normal(&self, p: DVec3) -> DVec3 {
+    /// Unit normal at surface point `p` of part `sub` (the triangle of a mesh), before it
+    /// is turned to face the ray.
+    pub fn normal(&self, p: DVec3, sub: u32) -> DVec3 {
         match self {
             Shape::Sphere(s) => s.normal(p),
+            Shape::Triangle(t) => t.normal_at(p),
+            Shape::Mesh(m) => m.normal_at(sub as usize, p),
         }
     }
 
@@ -168,6 +190,8 @@ impl Shape {
     pub fn bounds(&self) -> (DVec3, DVec3) {
         match self {
             Shape::Sphere(s) => s.bounds(),
+            Shape::Triangle(t) => t.bounds(),
+            Shape::Mesh(m) => m.bounds(),
         }
     }
 }
@@ -182,6 +206,7 @@ mod tests {
         let s = Sphere::new(DVec3::ZERO, 1.0);
         let r = Ray::new(DVec3::new(0.0, 0.0, -3.0), DVec3::Z);
         assert_eq!(s.intersect(&r, 1e-4), Some(2.0));
+        assert_eq!(Shape::Sphere(s).intersect(&r, 1e-4), Some((2.0, 0)));
         let r = Ray::new(DVec3::ZERO, DVec3::Z);
         assert_eq!(s.intersect(&r, 1e-4), Some(1.0));
         let r = Ray::new(DVec3::new(0.0, 2.0, -3.0), DVec3::Z);

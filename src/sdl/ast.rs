@@ -120,6 +120,68 @@ pub enum ShapeNode {
         /// Radius.
         radius: f64,
     },
+    /// `triangle { <a>, <b>, <c> }`
+    Triangle {
+        /// Corners.
+        points: [DVec3; 3],
+    },
+    /// `smooth_triangle { <a>, <na>, <b>, <nb>, <c>, <nc> }`
+    SmoothTriangle {
+        /// Corners.
+        points: [DVec3; 3],
+        /// Vertex normals (as written).
+        normals: [DVec3; 3],
+    },
+    /// `mesh { triangle { } smooth_triangle { } ... }`
+    Mesh(MeshNode),
+    /// `mesh2 { vertex_vectors { } ... face_indices { } ... }`
+    Mesh2(Box<Mesh2Node>),
+}
+
+/// One `triangle` or `smooth_triangle` inside a `mesh`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshTriangleNode {
+    /// Corners.
+    pub points: [DVec3; 3],
+    /// Vertex normals for a `smooth_triangle`.
+    pub normals: Option<[DVec3; 3]>,
+    /// `uv_vectors <a>, <b>, <c>`
+    pub uvs: Option<[glam::DVec2; 3]>,
+    /// Where it was written (for warnings about it).
+    pub span: super::token::Span,
+}
+
+/// `mesh { ... }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MeshNode {
+    /// The triangles in source order.
+    pub triangles: Vec<MeshTriangleNode>,
+    /// `inside_vector <v>`
+    pub inside_vector: Option<DVec3>,
+}
+
+/// `mesh2 { ... }`: indexed vertex data. Vertices, normals and uv vectors are stored in
+/// single precision as POV-Ray does.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Mesh2Node {
+    /// `vertex_vectors`
+    pub vertices: Vec<glam::Vec3>,
+    /// `normal_vectors` (normalised; a zero normal became `<1,0,0>`).
+    pub normals: Vec<glam::Vec3>,
+    /// `uv_vectors`
+    pub uvs: Vec<glam::Vec2>,
+    /// `texture_list`
+    pub textures: Vec<TextureNode>,
+    /// `face_indices`: vertex indices per face.
+    pub faces: Vec<[u32; 3]>,
+    /// Optional texture index per face (`-1` = none); empty when no face has one.
+    pub face_textures: Vec<i32>,
+    /// `normal_indices` (may cover only the first faces).
+    pub normal_indices: Option<Vec<[u32; 3]>>,
+    /// `uv_indices`
+    pub uv_indices: Option<Vec<[u32; 3]>>,
+    /// `inside_vector <v>`
+    pub inside_vector: Option<DVec3>,
 }
 
 /// An object statement: a shape and its modifiers in source order.

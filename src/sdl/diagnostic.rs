@@ -4,7 +4,7 @@
 use std::fmt;
 use std::sync::Arc;
 
-use miette::{NamedSource, SourceSpan};
+use miette::{LabeledSpan, NamedSource, SourceSpan};
 
 use super::token::Span;
 
@@ -56,6 +56,9 @@ pub struct SyntaxError {
     pub span: SourceSpan,
     /// Short text under the underline.
     pub label: String,
+    /// Other places worth pointing at (where a count was declared, ...).
+    #[label(collection)]
+    pub related: Vec<LabeledSpan>,
     /// Optional hint.
     #[help]
     pub help: Option<String>,
@@ -79,8 +82,19 @@ impl SyntaxError {
             src: NamedSource::new(file.name.clone(), file.text.clone()),
             span: SourceSpan::new(span.start.into(), len),
             label: label.into(),
+            related: Vec::new(),
             help: None,
         }
+    }
+
+    /// Points at a second place, with a short note.
+    pub fn with_related(mut self: Box<Self>, span: Span, note: &str) -> Box<Self> {
+        self.related.push(LabeledSpan::new(
+            Some(note.to_string()),
+            span.start,
+            span.end.saturating_sub(span.start),
+        ));
+        self
     }
 
     /// Adds a hint.

@@ -44,13 +44,17 @@ fn pigment_colour(colour: &str) -> [f64; 5] {
 fn declared_float(expr: &str) -> f64 {
     // Use the value as a sphere radius to read it back.
     let o = sphere(&format!("#declare V = {expr};\nsphere {{ 0, V }}"));
-    let ShapeNode::Sphere { radius, .. } = o.shape;
+    let ShapeNode::Sphere { radius, .. } = o.shape else {
+        panic!("not a sphere")
+    };
     radius
 }
 
 fn vector(expr: &str) -> DVec3 {
     let o = sphere(&format!("sphere {{ {expr}, 1 }}"));
-    let ShapeNode::Sphere { center, .. } = o.shape;
+    let ShapeNode::Sphere { center, .. } = o.shape else {
+        panic!("not a sphere")
+    };
     center
 }
 

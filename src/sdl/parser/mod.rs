@@ -5,6 +5,7 @@ mod camera;
 mod colour;
 mod expr;
 mod light;
+mod mesh;
 mod object;
 mod settings;
 mod texture;
@@ -162,6 +163,10 @@ impl<'a> Parser<'_, 'a> {
                 TokenKind::Ident("camera") => Item::Camera(self.parse_camera()?),
                 TokenKind::Ident("light_source") => Item::LightSource(self.parse_light()?),
                 TokenKind::Ident("sphere") => Item::Object(self.parse_sphere()?),
+                TokenKind::Ident("triangle") => Item::Object(self.parse_triangle()?),
+                TokenKind::Ident("smooth_triangle") => Item::Object(self.parse_smooth_triangle()?),
+                TokenKind::Ident("mesh") => Item::Object(self.parse_mesh()?),
+                TokenKind::Ident("mesh2") => Item::Object(self.parse_mesh2()?),
                 TokenKind::Ident("global_settings") => {
                     Item::GlobalSettings(self.parse_global_settings()?)
                 }
@@ -184,7 +189,7 @@ impl<'a> Parser<'_, 'a> {
                 _ => {
                     return Err(self.expected(
                         t,
-                        "a scene statement (camera, light_source, sphere, background, global_settings, #declare, #version)",
+                        "a scene statement (camera, light_source, sphere, triangle, smooth_triangle, mesh, mesh2, background, global_settings, #declare, #version)",
                     ));
                 }
             };

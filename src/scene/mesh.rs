@@ -1,0 +1,486 @@
+//! Triangle meshes (`mesh`, `mesh2`) stored as POV-Ray stores them: single-precision
+//! vertices and normals shared between triangles, per-triangle plane constants, and an
+//! optional transform applied by moving the ray into mesh space.
+
+use std::collections::HashMap;
+
+use glam::{DVec2, DVec3, Vec2, Vec3};
+
+use super::geometry::Ray;
+use super::transform::Transform;
+use super::triangle::{dominant_axis, face_normal, interpolate_normal, needs_swap};
+
+/// One triangle of a mesh (56 bytes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshTriangle {
+    /// Plane constant: `n·P + distance = 0` with `n = normals[normal]`.
+    pub distance: f64,
+    /// Interpolation constant (see [`super::triangle::smooth_setup`]); used when `smooth`.
+    pub perp: Vec3,
+    /// Vertex indices (after POV-Ray's swap of the first two).
+    pub vertices: [u32; 3],
+    /// Normal indices of a smooth triangle (same order as `vertices`).
+    pub normals: [u32; 3],
+    /// Index of the face normal in the mesh's normal list.
+    pub normal: u32,
+    /// Index into the mesh's texture list, or −1 for the object's texture.
+    pub texture: i32,
+    /// Axis dropped by the edge test.
+    pub axis: u8,
+    /// Axis used by the normal interpolation.
+    pub v_axis: u8,
+    /// Whether the normal is interpolated.
+    pub smooth: bool,
+}
+
+/// A mesh in its own coordinate system.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Mesh {
+    /// Vertex positions (single precision, as POV-Ray).
+    pub vertices: Vec<Vec3>,
+    /// Vertex normals of smooth triangles followed by the face normals.
+    pub normals: Vec<Vec3>,
+    /// uv vectors (at least one, `<0,0>`, when the file gives none).
+    pub uvs: Vec<Vec2>,
+    /// uv indices per triangle (empty when every triangle uses uv 0).
+    pub uv_indices: Vec<[u32; 3]>,
+    /// Triangles.
+    pub triangles: Vec<MeshTriangle>,
+    /// Mesh space → world; `None` when the mesh was not transformed.
+    pub transform: Option<Transform>,
+    /// Normalised `inside_vector`, when the mesh is solid.
+    pub inside_vector: Option<DVec3>,
+}
+
+/// What was dropped while building a mesh, for warnings.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct MeshReport {
+    /// Zero-area triangles skipped.
+    pub degenerate: usize,
+}
+
+/// Builds up a mesh's shared vertex list, merging equal vertices as POV-Ray does.
+#[derive(Default)]
+struct VertexPool {
+    index: HashMap<[u32; 3], u32>,
+}
+
+fn key(v: Vec3) -> [u32; 3] {
+    // +0.0 and −0.0 are the same vertex.
+    [v.x + 0.0, v.y + 0.0, v.z + 0.0].map(f32::to_bits)
+}
+
+impl VertexPool {
+    fn add(&mut self, list: &mut Vec<Vec3>, v: Vec3) -> u32 {
+        *self.index.entry(key(v)).or_insert_with(|| {
+            list.push(v);
+            (list.len() - 1) as u32
+        })
+    }
+}
+
+impl Mesh {
+    /// Appends a triangle given by vertex indices; `p` are the corner positions used for the
+    /// plane (double input for `mesh`, the stored floats for `mesh2`). Returns false for a
+    /// zero-area triangle, which is skipped.
+    fn push_triangle(
+        &mut self,
+        mut vertices: [u32; 3],
+        mut normals: Option<[u32; 3]>,
+        mut uv: Option<[u32; 3]>,
+        texture: i32,
+        p: [DVec3; 3],
+    ) -> bool {
+        let [mut p1, mut p2, p3] = p;
+        // POV-Ray's mesh normal: (P3 − P1) × (P2 − P1), the same as (P1 − P2) × (P3 − P2).
+        let Some(n) = face_normal(p1, p2, p3) else {
+            return false;
+        };
+        let distance = -n.dot(p1);
+        let axis = dominant_axis(n);
+        if needs_swap(p1, p2, p3, axis) {
+            vertices.swap(0, 1);
+            if let Some(ns) = normals.as_mut() {
+                ns.swap(0, 1);
+            }
+            if let Some(u) = uv.as_mut() {
+                u.swap(0, 1);
+            }
+            std::mem::swap(&mut p1, &mut p2);
+        }
+        let (perp, v_axis) = stored_perp(p1, p2, p3);
+        self.normals.push(n.as_vec3());
+        if let Some(u) = uv {
+            if self.uv_indices.is_empty() {
+                self.uv_indices = vec![[0; 3]; self.triangles.len()];
+            }
+            self.uv_indices.push(u);
+        } else if !self.uv_indices.is_empty() {
+            self.uv_indices.push([0; 3]);
+        }
+        self.triangles.push(MeshTriangle {
+            distance,
+            perp,
+            vertices,
+            normals: normals.unwrap_or([0; 3]),
+            normal: (self.normals.len() - 1) as u32,
+            texture,
+            axis: axis as u8,
+            v_axis: v_axis as u8,
+            smooth: normals.is_some(),
+        });
+        true
+    }
+
+    /// Builds a `mesh { }` from its triangles (double-precision corners as parsed).
+    pub fn from_triangles(
+        triangles: &[crate::sdl::ast::MeshTriangleNode],
+        inside_vector: Option<DVec3>,
+    ) -> (Mesh, MeshReport) {
+        let mut mesh = Mesh::default();
+        let mut pool = VertexPool::default();
+        let mut report = MeshReport::default();
+        let mut uv_pool: HashMap<[u32; 2], u32> = HashMap::new();
+        mesh.uvs.push(Vec2::ZERO);
+        uv_pool.insert([0, 0], 0);
+        for t in triangles {
+            let p = t.points;
+            if face_normal(p[0], p[1], p[2]).is_none() {
+                report.degenerate += 1;
+                continue;
+            }
+            let v = p.map(|q| pool.add(&mut mesh.vertices, q.as_vec3()));
+            let normals = t.normals.and_then(|ns| {
+                // Zero normals become <1,0,0>; almost equal normals make a flat triangle.
+                let ns = ns.map(|n| {
+                    if n.abs().max_element() < 1e-10 {
+                        DVec3::X
+                    } else {
+                        n.normalize()
+                    }
+                });
+                let d1 = (ns[0] - ns[1]).length_squared();
+                let d2 = (ns[0] - ns[2]).length_squared();
+                (d1 > 1e-10 || d2 > 1e-10).then(|| {
+                    ns.map(|n| {
+                        mesh.normals.push(n.as_vec3());
+                        (mesh.normals.len() - 1) as u32
+                    })
+                })
+            });
+            let uv = t.uvs.map(|uvs| {
+                uvs.map(|u: DVec2| {
+                    let f = u.as_vec2();
+                    let k = [f.x + 0.0, f.y + 0.0].map(f32::to_bits);
+                    *uv_pool.entry(k).or_insert_with(|| {
+                        mesh.uvs.push(f);
+                        (mesh.uvs.len() - 1) as u32
+                    })
+                })
+            });
+            mesh.push_triangle(v, normals, uv, -1, p);
+        }
+        mesh.inside_vector = inside_vector
+            .filter(|v| v.abs().max_element() >= 1e-10)
+            .map(|v| v.normalize());
+        (mesh, report)
+    }
+
+    /// Builds a `mesh2 { }`; indices were range-checked by the parser.
+    pub fn from_mesh2(node: crate::sdl::ast::Mesh2Node) -> (Mesh, MeshReport) {
+        let crate::sdl::ast::Mesh2Node {
+            vertices,
+            normals,
+            uvs,
+            faces,
+            face_textures,
+            normal_indices,
+            uv_indices,
+            inside_vector,
+            ..
+        } = node;
+        let mut report = MeshReport::default();
+        let n_smooth_normals = normals.len();
+        let mut mesh = Mesh {
+            vertices,
+            normals,
+            uvs: if uvs.is_empty() {
+                vec![Vec2::ZERO]
+            } else {
+                uvs
+            },
+            ..Mesh::default()
+        };
+        mesh.normals.reserve(faces.len());
+        mesh.triangles.reserve(faces.len());
+        // Normal indices: as given, else the face indices when there is one normal per
+        // vertex.
+        let normal_idx: Option<Vec<[u32; 3]>> = match normal_indices {
+            Some(list) => Some(list),
+            None if n_smooth_normals > 0 && n_smooth_normals == mesh.vertices.len() => {
+                Some(faces.clone())
+            }
+            None => None,
+        };
+        let uv_idx: Option<Vec<[u32; 3]>> = match uv_indices {
+            Some(list) => Some(list),
+            None if mesh.uvs.len() == mesh.vertices.len() && mesh.uvs.len() > 1 => {
+                Some(faces.clone())
+            }
+            None => None,
+        };
+        for (i, f) in faces.iter().enumerate() {
+            let p = f.map(|k| mesh.vertices[k as usize].as_dvec3());
+            let normals = normal_idx
+                .as_ref()
+                .and_then(|list| list.get(i))
+                .copied()
+                .filter(|ns| {
+                    let n = ns.map(|k| mesh.normals[k as usize]);
+                    let d1 = (n[0] - n[1]).as_dvec3().length_squared();
+                    let d2 = (n[0] - n[2]).as_dvec3().length_squared();
+                    d1.abs() > 1e-10 || d2.abs() > 1e-10
+                });
+            let uv = uv_idx.as_ref().map(|list| list[i]);
+            let texture = face_textures.get(i).copied().unwrap_or(-1);
+            if !mesh.push_triangle(*f, normals, uv, texture, p) {
+                report.degenerate += 1;
+            }
+        }
+        mesh.inside_vector = inside_vector
+            .filter(|v| v.abs().max_element() >= 1e-10)
+            .map(|v| v.normalize());
+        (mesh, report)
+    }
+
+    /// Composes a transform after the mesh's current one.
+    pub fn transform(&mut self, t: &Transform) {
+        self.transform = Some(match &self.transform {
+            None => *t,
+            Some(old) => old.then(t),
+        });
+    }
+
+    /// `ray` in mesh space with a unit direction, and the factor `len` such that a
+    /// mesh-space distance `d` is `d / len` in world units.
+    #[inline]
+    pub fn local_ray(&self, ray: &Ray) -> (Ray, f64) {
+        match &self.transform {
+            None => (*ray, 1.0),
+            Some(t) => {
+                let d = t.inverse_vector(ray.direction);
+                let len = d.length();
+                (Ray::new(t.inverse_point(ray.origin), d / len), len)
+            }
+        }
+    }
+
+    /// Corners of triangle `i` in mesh space.
+    #[inline]
+    pub fn corners(&self, i: usize) -> [DVec3; 3] {
+        self.triangles[i]
+            .vertices
+            .map(|k| self.vertices[k as usize].as_dvec3())
+    }
+
+    /// Distance along a mesh-space `ray` to triangle `i`, if hit
+    /// (POV-Ray `intersect_mesh_triangle`, with the stored single-precision face normal).
+    #[inline]
+    pub fn intersect_triangle(&self, i: usize, ray: &Ray) -> Option<f64> {
+        let tri = &self.triangles[i];
+        let n = self.normals[tri.normal as usize].as_dvec3();
+        super::triangle::intersect(self.corners(i), n, tri.distance, tri.axis as usize, ray)
+    }
+
+    /// Unit world-space normal of triangle `i` at world point `p`.
+    pub fn normal_at(&self, i: usize, p: DVec3) -> DVec3 {
+        let tri = &self.triangles[i];
+        if tri.smooth {
+            let q = match &self.transform {
+                Some(t) => t.inverse_point(p),
+                None => p,
+            };
+            let ns = tri.normals.map(|k| self.normals[k as usize].as_dvec3());
+            let n = interpolate_normal(
+                self.corners(i),
+                ns,
+                tri.perp.as_dvec3(),
+                tri.v_axis as usize,
+                q,
+            );
+            match &self.transform {
+                Some(t) => t.normal(n).normalize(),
+                None => n.normalize(),
+            }
+        } else {
+            let n = self.normals[tri.normal as usize].as_dvec3();
+            match &self.transform {
+                Some(t) => t.normal(n).normalize(),
+                None => n,
+            }
+        }
+    }
+
+    /// Barycentric weights of mesh-space point `q` in triangle `i` (corner order).
+    pub fn barycentric(&self, i: usize, q: DVec3) -> [f64; 3] {
+        let [a, b, c] = self.corners(i);
+        let n = (b - a).cross(c - a);
+        let area = n.length_squared();
+        if area == 0.0 {
+            return [1.0, 0.0, 0.0];
+        }
+        let wa = (b - q).cross(c - q).dot(n) / area;
+        let wb = (c - q).cross(a - q).dot(n) / area;
+        [wa, wb, 1.0 - wa - wb]
+    }
+
+    /// Mesh-space bounds of triangle `i`.
+    pub fn triangle_bounds(&self, i: usize) -> (Vec3, Vec3) {
+        let [a, b, c] = self.triangles[i]
+            .vertices
+            .map(|k| self.vertices[k as usize]);
+        (a.min(b).min(c), a.max(b).max(c))
+    }
+
+    /// World bounds of the whole mesh.
+    pub fn bounds(&self) -> (DVec3, DVec3) {
+        let mut min = Vec3::splat(f32::INFINITY);
+        let mut max = Vec3::splat(f32::NEG_INFINITY);
+        for t in &self.triangles {
+            for &k in &t.vertices {
+                let v = self.vertices[k as usize];
+                min = min.min(v);
+                max = max.max(v);
+            }
+        }
+        let (min, max) = (min.as_dvec3(), max.as_dvec3());
+        match &self.transform {
+            None => (min, max),
+            Some(tr) => {
+                let mut lo = DVec3::splat(f64::INFINITY);
+                let mut hi = DVec3::splat(f64::NEG_INFINITY);
+                for i in 0..8 {
+                    let c = DVec3::new(
+                        if i & 1 == 0 { min.x } else { max.x },
+                        if i & 2 == 0 { min.y } else { max.y },
+                        if i & 4 == 0 { min.z } else { max.z },
+                    );
+                    let w = tr.point(c);
+                    lo = lo.min(w);
+                    hi = hi.max(w);
+                }
+                (lo, hi)
+            }
+        }
+    }
+
+    /// Per-vertex normals as the lecture defines them for Gouraud shading: the normalised
+    /// sum of the unit normals of the faces around each vertex (mesh space).
+    pub fn vertex_normals_from_faces(&self) -> Vec<DVec3> {
+        let mut sums = vec![DVec3::ZERO; self.vertices.len()];
+        for t in &self.triangles {
+            let n = self.normals[t.normal as usize].as_dvec3();
+            for &k in &t.vertices {
+                sums[k as usize] += n;
+            }
+        }
+        sums.into_iter().map(|s| s.normalize_or_zero()).collect()
+    }
+
+    /// Approximate heap size in bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.vertices.capacity() * 12
+            + self.normals.capacity() * 12
+            + self.uvs.capacity() * 8
+            + self.uv_indices.capacity() * 12
+            + self.triangles.capacity() * std::mem::size_of::<MeshTriangle>()
+    }
+}
+
+/// `perp` as POV-Ray stores it for meshes: the unit vector in single precision, divided
+/// by the double-precision denominator.
+fn stored_perp(p1: DVec3, p2: DVec3, p3: DVec3) -> (Vec3, usize) {
+    let v_axis = dominant_axis(p3 - p2);
+    let along = (p2 - p3).normalize();
+    let to_p1 = p1 - p3;
+    let proj = to_p1.dot(along);
+    let unit = (along * proj - to_p1).normalize().as_vec3();
+    let denominator = -to_p1.dot(unit.as_dvec3());
+    ((unit.as_dvec3() / denominator).as_vec3(), v_axis)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sdl::ast::MeshTriangleNode;
+
+    fn tri(points: [DVec3; 3], normals: Option<[DVec3; 3]>) -> MeshTriangleNode {
+        MeshTriangleNode {
+            points,
+            normals,
+            uvs: None,
+            span: Default::default(),
+        }
+    }
+
+    #[test]
+    fn shared_vertices_are_merged_and_degenerates_dropped() {
+        let (a, b, c, d) = (DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::new(1.0, 1.0, 0.0));
+        let (m, r) = Mesh::from_triangles(
+            &[
+                tri([a, b, c], None),
+                tri([b, d, c], None),
+                tri([a, b, b * 2.0], None),
+            ],
+            None,
+        );
+        assert_eq!(m.vertices.len(), 4);
+        assert_eq!(m.triangles.len(), 2);
+        assert_eq!(r.degenerate, 1);
+    }
+
+    #[test]
+    fn mesh_hits_match_a_standalone_triangle() {
+        let p = [
+            DVec3::new(0.0, 0.0, 1.0),
+            DVec3::new(2.0, 0.0, 1.5),
+            DVec3::new(0.0, 2.0, 1.0),
+        ];
+        let (m, _) = Mesh::from_triangles(&[tri(p, None)], None);
+        let single = crate::scene::triangle::Triangle::new(p, None).unwrap();
+        for k in 0..20 {
+            let o = DVec3::new(k as f64 * 0.1 - 0.3, 0.5, -2.0);
+            let r = Ray::new(o, DVec3::Z);
+            let a = m.intersect_triangle(0, &r);
+            let b = single.intersect(&r, 0.0);
+            assert_eq!(a.is_some(), b.is_some(), "ray {k}");
+            if let (Some(a), Some(b)) = (a, b) {
+                assert!((a - b).abs() < 1e-6);
+            }
+        }
+    }
+
+    #[test]
+    fn equal_normals_make_a_flat_triangle() {
+        let p = [DVec3::ZERO, DVec3::X, DVec3::Y];
+        let (m, _) = Mesh::from_triangles(&[tri(p, Some([DVec3::Z; 3]))], None);
+        assert!(!m.triangles[0].smooth);
+        let ns = [DVec3::Z, DVec3::new(1.0, 0.0, 1.0), DVec3::Z];
+        let (m, _) = Mesh::from_triangles(&[tri(p, Some(ns))], None);
+        assert!(m.triangles[0].smooth);
+    }
+
+    #[test]
+    fn barycentric_weights() {
+        let p = [DVec3::ZERO, DVec3::X, DVec3::Y];
+        let (m, _) = Mesh::from_triangles(&[tri(p, None)], None);
+        let corners = m.corners(0);
+        for (i, c) in corners.iter().enumerate() {
+            let w = m.barycentric(0, *c);
+            assert!((w[i] - 1.0).abs() < 1e-12);
+        }
+        let w = m.barycentric(0, DVec3::new(0.25, 0.25, 0.0));
+        assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        assert!(w.iter().all(|&x| (0.0..=1.0).contains(&x)));
+    }
+}
