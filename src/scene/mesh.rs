@@ -10,11 +10,12 @@ use super::geometry::Ray;
 use super::transform::Transform;
 use super::triangle::{dominant_axis, face_normal, interpolate_normal, needs_swap};
 
-/// One triangle of a mesh (56 bytes).
+/// One triangle of a mesh (48 bytes).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshTriangle {
-    /// Plane constant: `n·P + distance = 0` with `n = normals[normal]`.
-    pub distance: f64,
+    /// Plane constant: `n·P + distance = 0` with `n = normals[normal]`; single precision
+    /// as POV-Ray stores it.
+    pub distance: f32,
     /// Interpolation constant (see [`super::triangle::smooth_setup`]); used when `smooth`.
     pub perp: Vec3,
     /// Vertex indices (after POV-Ray's swap of the first two).
@@ -96,7 +97,7 @@ impl Mesh {
         let Some(n) = face_normal(p1, p2, p3) else {
             return false;
         };
-        let distance = -n.dot(p1);
+        let distance = -(n.dot(p1) as f32);
         let axis = dominant_axis(n);
         if needs_swap(p1, p2, p3, axis) {
             vertices.swap(0, 1);
@@ -289,7 +290,13 @@ impl Mesh {
     pub fn intersect_triangle(&self, i: usize, ray: &Ray) -> Option<f64> {
         let tri = &self.triangles[i];
         let n = self.normals[tri.normal as usize].as_dvec3();
-        super::triangle::intersect(self.corners(i), n, tri.distance, tri.axis as usize, ray)
+        super::triangle::intersect(
+            self.corners(i),
+            n,
+            tri.distance as f64,
+            tri.axis as usize,
+            ray,
+        )
     }
 
     /// Unit world-space normal of triangle `i` at world point `p`.
@@ -482,5 +489,13 @@ mod tests {
         let w = m.barycentric(0, DVec3::new(0.25, 0.25, 0.0));
         assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
         assert!(w.iter().all(|&x| (0.0..=1.0).contains(&x)));
+    }
+}
+
+#[cfg(test)]
+mod size {
+    #[test]
+    fn mesh_triangle_is_48_bytes() {
+        assert_eq!(std::mem::size_of::<super::MeshTriangle>(), 48);
     }
 }
