@@ -10,7 +10,7 @@ use super::geometry::Ray;
 use super::transform::Transform;
 use super::triangle::{dominant_axis, face_normal, interpolate_normal, needs_swap};
 
-/// One triangle of a mesh (48 bytes).
+/// One triangle of a mesh (52 bytes).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshTriangle {
     /// Plane constant: `n·P + distance = 0` with `n = normals[normal]`; single precision
@@ -495,7 +495,7 @@ mod tests {
 #[cfg(test)]
 mod size {
     #[test]
-    fn mesh_triangle_is_48_bytes() {
-        assert_eq!(std::mem::size_of::<super::MeshTriangle>(), 48);
+    fn mesh_triangle_is_52_bytes() {
+        assert_eq!(std::mem::size_of::<super::MeshTriangle>(), 52);
     }
 }
