@@ -28,7 +28,7 @@ pub mod sdl;
 use std::path::Path;
 
 pub use error::Error;
-pub use options::{AntialiasOptions, RenderOptions};
+pub use options::{AntialiasOptions, RenderOptions, Shading};
 use sdl::diagnostic::Warning;
 
 /// A parsed and resolved scene, ready to render, with the warnings met on the way.

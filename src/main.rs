@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use clap::{Args, Parser, Subcommand};
 use povrs::cli::pov_switches;
-use povrs::{AntialiasOptions, Error, RenderOptions};
+use povrs::{AntialiasOptions, Error, RenderOptions, Shading};
 
 /// Renders POV-Ray scene files as POV-Ray 3.7 does.
 ///
@@ -61,9 +61,20 @@ struct RenderArgs {
     /// Extra folder for included and image files (POV-Ray +L); repeatable.
     #[arg(short = 'L', long = "library-path")]
     library_paths: Vec<PathBuf>,
+    /// Mesh shading: `pov` (as POV-Ray) or `gouraud` (vertex colours interpolated, a
+    /// povrs extension).
+    #[arg(long, value_enum, default_value_t = ShadingArg::Pov)]
+    shading: ShadingArg,
     /// Print nothing but errors.
     #[arg(short, long)]
     quiet: bool,
+}
+
+/// `--shading` values.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+enum ShadingArg {
+    Pov,
+    Gouraud,
 }
 
 fn main() -> ExitCode {
@@ -108,6 +119,10 @@ fn run_subcommand(cli: Cli) -> Result<(), Error> {
                 }),
                 threads: a.threads,
                 library_paths: a.library_paths,
+                shading: match a.shading {
+                    ShadingArg::Pov => Shading::Pov,
+                    ShadingArg::Gouraud => Shading::Gouraud,
+                },
             };
             let output = a.output.unwrap_or_else(|| a.scene.with_extension("png"));
             render_to_file(&a.scene, Some(&output), &options, a.quiet)
@@ -174,9 +189,12 @@ fn run_lecture(out: &Path, threads: Option<usize>) -> Result<(), Error> {
         ..povrs::lecture::options()
     };
     for s in povrs::lecture::SCENES {
-        let name = format!("scenes/lecture/{}.pov", s.name);
         let start = Instant::now();
-        let image = povrs::render_source(&name, s.source, &options)?;
+        let options = RenderOptions {
+            shading: s.shading,
+            ..options.clone()
+        };
+        let image = povrs::render_source(s.path, s.source, &options)?;
         let path = out.join(format!("{}.png", s.name));
         let bytes =
             povrs::image_out::png_bytes(&image).map_err(|e| Error::Encode(e.to_string()))?;

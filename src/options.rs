@@ -27,6 +27,16 @@ impl Default for AntialiasOptions {
     }
 }
 
+/// How meshes are shaded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Shading {
+    /// As POV-Ray: face normals for flat triangles, interpolated normals for smooth ones.
+    #[default]
+    Pov,
+    /// Gouraud (a povrs extension): vertices lit once, colours interpolated.
+    Gouraud,
+}
+
 /// Everything about a render that is not in the scene file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RenderOptions {
@@ -40,6 +50,8 @@ pub struct RenderOptions {
     pub threads: Option<usize>,
     /// Extra folders searched for included and image files (`+L`).
     pub library_paths: Vec<PathBuf>,
+    /// Mesh shading mode (`--shading`).
+    pub shading: Shading,
 }
 
 impl Default for RenderOptions {
@@ -51,6 +63,7 @@ impl Default for RenderOptions {
             antialias: None,
             threads: None,
             library_paths: Vec::new(),
+            shading: Shading::Pov,
         }
     }
 }

@@ -56,6 +56,38 @@ fn lecture_renders_the_series_matching_pov_ray() {
             "{name} differs from POV-Ray"
         );
     }
+    // The bunny series: flat and Phong shading against POV-Ray, Gouraud (no POV-Ray
+    // equivalent) between the two.
+    let load = |name: &str| {
+        image::open(dir.join("series").join(name))
+            .unwrap()
+            .to_rgb8()
+    };
+    let reference = |id: &str| {
+        image::open(repo().join("reference").join(id))
+            .unwrap()
+            .to_rgb8()
+    };
+    for (ours, theirs) in [
+        ("bunny-flat.png", "bunny-flat-aa.png"),
+        ("bunny-phong.png", "bunny-smooth-aa.png"),
+    ] {
+        assert!(stdout.contains(ours), "{stdout}");
+        let m = povrs::compare::compare(&load(ours), &reference(theirs)).unwrap();
+        assert!(m.psnr >= 40.0 && m.within2 >= 99.9, "{ours}: {m:?}");
+    }
+    let gouraud = load("bunny-gouraud.png");
+    let phong = povrs::compare::compare(&gouraud, &load("bunny-phong.png")).unwrap();
+    let flat = povrs::compare::compare(&gouraud, &load("bunny-flat.png")).unwrap();
+    // Same silhouette and lighting, different interpolation: close but not equal.
+    assert!(
+        phong.psnr > 25.0 && phong.psnr < 45.0,
+        "gouraud vs phong {phong:?}"
+    );
+    assert!(
+        flat.psnr > 20.0 && flat.psnr < 45.0,
+        "gouraud vs flat {flat:?}"
+    );
 }
 
 #[test]

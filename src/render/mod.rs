@@ -2,6 +2,7 @@
 //! blocks rendered in parallel by rayon. Blocks are independent, so the image is the same
 //! for any number of threads.
 
+pub mod gouraud;
 pub mod jitter;
 pub mod sampling;
 pub mod shading;
@@ -10,7 +11,7 @@ pub mod trace;
 use glam::Vec3;
 use rayon::prelude::*;
 
-use crate::options::RenderOptions;
+use crate::options::{RenderOptions, Shading};
 use crate::scene::Scene;
 use sampling::{Difference, blocks, render_block_aa, render_block_plain};
 use trace::Tracer;
@@ -31,7 +32,10 @@ pub struct Framebuffer {
 
 /// Renders `scene` at the size and sampling of `options`.
 pub fn render(scene: &Scene, options: &RenderOptions) -> Framebuffer {
-    let tracer = Tracer::new(scene);
+    let tracer = match options.shading {
+        Shading::Pov => Tracer::new(scene),
+        Shading::Gouraud => Tracer::new(scene).with_gouraud(),
+    };
     let (w, h) = (options.width, options.height);
     let (wf, hf) = (w as f64, h as f64);
     let sample = |sx: f64, sy: f64| tracer.trace_primary(&scene.camera.ray(sx, sy, wf, hf));

@@ -3,6 +3,7 @@
 
 use glam::{DVec3, Vec3};
 
+use super::gouraud::GouraudTable;
 use super::shading::{
     diffuse_intensity, highlight_colour, opacity, phong_intensity, specular_intensity,
 };
@@ -10,11 +11,13 @@ use crate::accel::{Aggregate, Hit};
 use crate::scene::Scene;
 use crate::scene::colour::greyscale;
 use crate::scene::geometry::{MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
+use crate::scene::texture::Texture;
 
 /// Traces rays through one scene.
 pub struct Tracer<'s> {
     scene: &'s Scene,
     aggregate: Aggregate,
+    gouraud: Option<GouraudTable>,
 }
 
 impl<'s> Tracer<'s> {
@@ -23,7 +26,15 @@ impl<'s> Tracer<'s> {
         Tracer {
             scene,
             aggregate: Aggregate::build(&scene.objects),
+            gouraud: None,
         }
+    }
+
+    /// Switches meshes to Gouraud shading: each vertex is lit once, and hits interpolate
+    /// the vertex colours (a povrs extension; POV-Ray has no Gouraud mode).
+    pub fn with_gouraud(mut self) -> Self {
+        self.gouraud = Some(GouraudTable::build(&self));
+        self
     }
 
     /// The scene being traced.
@@ -61,6 +72,24 @@ impl<'s> Tracer<'s> {
             n = -n;
         }
         let texture = object.texture_for(hit.sub);
+        if let Some(colours) = self.gouraud.as_ref().and_then(|g| g.colours(hit.object)) {
+            return colours.at(&object.shape, hit.sub, p);
+        }
+        self.illuminate(p, n, eye, texture, weight)
+    }
+
+    /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
+    /// facing the viewer), seen along unit direction `eye`: ambient, emission, every
+    /// light's diffuse and highlights, and what shows through a transparent pigment.
+    pub fn illuminate(
+        &self,
+        p: DVec3,
+        n: DVec3,
+        eye: DVec3,
+        texture: &Texture,
+        weight: f64,
+    ) -> Vec3 {
+        let scene = self.scene;
         let pigment = texture.pigment.colour_at(p);
         let finish = &texture.finish;
         let c = pigment.rgb;
