@@ -21,6 +21,7 @@ mod error;
 pub mod image_out;
 pub mod lecture;
 pub mod options;
+pub mod procedural;
 pub mod render;
 pub mod scene;
 pub mod sdl;

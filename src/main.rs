@@ -31,6 +31,15 @@ enum Command {
         #[arg(long)]
         threads: Option<usize>,
     },
+    /// Write a procedural test scene: a displaced sphere as a mesh2 with vertex normals.
+    Generate {
+        /// About how many triangles.
+        #[arg(long, default_value_t = 1_000_000)]
+        triangles: usize,
+        /// Output scene file.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
 }
 
 #[derive(Args, Debug)]
@@ -128,6 +137,13 @@ fn run_subcommand(cli: Cli) -> Result<(), Error> {
             render_to_file(&a.scene, Some(&output), &options, a.quiet)
         }
         Command::Lecture { out, threads } => run_lecture(&out, threads),
+        Command::Generate { triangles, output } => {
+            let text = povrs::procedural::displaced_sphere_scene(triangles);
+            povrs::image_out::write_atomic(&output, text.as_bytes())
+                .map_err(|e| Error::io(&output, e))?;
+            println!("{}: {} bytes", output.display(), text.len());
+            Ok(())
+        }
     }
 }
 

@@ -215,34 +215,28 @@ impl Mesh {
         mesh.normals.reserve(faces.len());
         mesh.triangles.reserve(faces.len());
         // Normal indices: as given, else the face indices when there is one normal per
-        // vertex.
-        let normal_idx: Option<Vec<[u32; 3]>> = match normal_indices {
-            Some(list) => Some(list),
-            None if n_smooth_normals > 0 && n_smooth_normals == mesh.vertices.len() => {
-                Some(faces.clone())
-            }
-            None => None,
-        };
-        let uv_idx: Option<Vec<[u32; 3]>> = match uv_indices {
-            Some(list) => Some(list),
-            None if mesh.uvs.len() == mesh.vertices.len() && mesh.uvs.len() > 1 => {
-                Some(faces.clone())
-            }
-            None => None,
-        };
+        // vertex; uv indices likewise.
+        let normals_follow_faces =
+            n_smooth_normals > 0 && n_smooth_normals == mesh.vertices.len();
+        let uvs_follow_faces = mesh.uvs.len() == mesh.vertices.len() && mesh.uvs.len() > 1;
         for (i, f) in faces.iter().enumerate() {
             let p = f.map(|k| mesh.vertices[k as usize].as_dvec3());
-            let normals = normal_idx
-                .as_ref()
-                .and_then(|list| list.get(i))
-                .copied()
-                .filter(|ns| {
-                    let n = ns.map(|k| mesh.normals[k as usize]);
-                    let d1 = (n[0] - n[1]).as_dvec3().length_squared();
-                    let d2 = (n[0] - n[2]).as_dvec3().length_squared();
-                    d1.abs() > 1e-10 || d2.abs() > 1e-10
-                });
-            let uv = uv_idx.as_ref().map(|list| list[i]);
+            let given = match &normal_indices {
+                Some(list) => list.get(i).copied(),
+                None if normals_follow_faces => Some(*f),
+                None => None,
+            };
+            let normals = given.filter(|ns| {
+                let n = ns.map(|k| mesh.normals[k as usize]);
+                let d1 = (n[0] - n[1]).as_dvec3().length_squared();
+                let d2 = (n[0] - n[2]).as_dvec3().length_squared();
+                d1.abs() > 1e-10 || d2.abs() > 1e-10
+            });
+            let uv = match &uv_indices {
+                Some(list) => Some(list[i]),
+                None if uvs_follow_faces => Some(*f),
+                None => None,
+            };
             let texture = face_textures.get(i).copied().unwrap_or(-1);
             if !mesh.push_triangle(*f, normals, uv, texture, p) {
                 report.degenerate += 1;

@@ -85,12 +85,94 @@ impl<'a> Lexer<'a> {
         self.src
     }
 
+    /// Moves the read position to byte `pos` (the start of a token read before).
+    pub(crate) fn set_pos(&mut self, pos: usize) {
+        self.pos = pos;
+    }
+
+    /// Fast path for the bulk data of meshes: reads `<a, b, c>` made of three plain
+    /// numeric literals (optionally signed) at the current position, if that is what is
+    /// there and no operator follows; otherwise leaves the position unchanged and returns
+    /// `None`, and the caller parses the text as a general expression.
+    pub fn try_number_vector3(&mut self) -> Option<([f64; 3], Span)> {
+        self.try_data_vector(false)
+    }
+
+    /// [`Lexer::try_number_vector3`], optionally preceded by one `,` (the separator of the
+    /// previous item in a mesh data list).
+    pub fn try_data_vector(&mut self, leading_comma: bool) -> Option<([f64; 3], Span)> {
+        let b = self.src.as_bytes();
+        let skip_ws = |mut i: usize| {
+            while i < b.len() && matches!(b[i], b' ' | b'\t' | b'\n' | b'\r') {
+                i += 1;
+            }
+            i
+        };
+        let mut i = skip_ws(self.pos);
+        if leading_comma && b.get(i) == Some(&b',') {
+            i = skip_ws(i + 1);
+        }
+        let start = i;
+        if b.get(i) != Some(&b'<') {
+            return None;
+        }
+        i += 1;
+        let mut out = [0.0; 3];
+        for (k, slot) in out.iter_mut().enumerate() {
+            i = skip_ws(i);
+            let negative = match b.get(i) {
+                Some(b'-') => {
+                    i += 1;
+                    true
+                }
+                Some(b'+') => {
+                    i += 1;
+                    false
+                }
+                _ => false,
+            };
+            if !matches!(b.get(i), Some(b'0'..=b'9' | b'.')) {
+                return None;
+            }
+            let (x, len) = fast_float2::parse_partial::<f64, _>(&b[i..]).ok()?;
+            i += len;
+            // A number glued to a letter (an identifier, `1x`) is not plain data.
+            if matches!(b.get(i), Some(c) if c.is_ascii_alphabetic() || *c == b'_') {
+                return None;
+            }
+            *slot = if negative { -x } else { x };
+            i = skip_ws(i);
+            let want = if k < 2 { b',' } else { b'>' };
+            if b.get(i) != Some(&want) {
+                return None;
+            }
+            i += 1;
+        }
+        let after = skip_ws(i);
+        if matches!(b.get(after), Some(b'*' | b'/' | b'+' | b'-' | b'.')) {
+            return None;
+        }
+        self.pos = i;
+        Some((out, Span::new(start, i)))
+    }
+
     /// Skips white space and comments; `/* */` comments nest, as in POV-Ray.
     fn skip_trivia(&mut self) -> Result<(), LexError> {
+        let bytes = self.src.as_bytes();
         loop {
-            let rest = &self.src[self.pos..];
-            let trimmed = rest.trim_start();
-            self.pos += rest.len() - trimmed.len();
+            while self.pos < bytes.len() && bytes[self.pos].is_ascii_whitespace() {
+                self.pos += 1;
+            }
+            if bytes.get(self.pos) != Some(&b'/') {
+                // Other (Unicode) white space is rare: the general path handles it.
+                let rest = &self.src[self.pos..];
+                let trimmed = rest.trim_start();
+                if trimmed.len() == rest.len() {
+                    return Ok(());
+                }
+                self.pos += rest.len() - trimmed.len();
+                continue;
+            }
             let rest = &self.src[self.pos..];
             if let Ok((after, _)) = line_comment(rest) {
                 self.pos = self.src.len() - after.len();
@@ -153,7 +235,7 @@ impl<'a> Lexer<'a> {
         };
         let (len, kind) = if c.is_ascii_digit() || (c == '.' && number(rest).is_ok()) {
             let (_, text) = number(rest).expect("checked");
-            let value: f64 = text.parse().map_err(|_| LexError {
+            let value: f64 = fast_float2::parse(text).map_err(|_| LexError {
                 span: Span::new(start, start + text.len()),
                 message: format!("`{text}` is not a valid number"),
             })?;
@@ -258,6 +340,23 @@ mod tests {
         assert_eq!((t.span.start, t.span.end), (2, 5));
         let t = lx.next_token().unwrap();
         assert_eq!((t.span.start, t.span.end), (6, 7));
+    }
+
+    #[test]
+    fn fast_vector_path() {
+        let mut lx = Lexer::new(" < 1, -2.5e1 ,.5> , <3,4,5>*2 <a,1,2>");
+        let (v, span) = lx.try_number_vector3().unwrap();
+        assert_eq!(v, [1.0, -25.0, 0.5]);
+        assert_eq!((span.start, span.end), (1, 17));
+        assert_eq!(lx.next_token().unwrap().kind, TokenKind::Punct(','));
+        // Followed by an operator: not taken, position unchanged.
+        assert_eq!(lx.try_number_vector3(), None);
+        assert_eq!(lx.next_token().unwrap().kind, TokenKind::Punct('<'));
+        // Identifiers inside: not taken.
+        let mut lx = Lexer::new("<a,1,2>");
+        assert_eq!(lx.try_number_vector3(), None);
+        let mut lx = Lexer::new("<1,2>");
+        assert_eq!(lx.try_number_vector3(), None);
     }
 
     #[test]

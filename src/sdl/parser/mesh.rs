@@ -125,6 +125,26 @@ impl<'a> Parser<'_, 'a> {
         Ok(DVec2::new(v.v[0], v.v[1]))
     }
 
+    /// Item `index` of a counted mesh data list through the lexer's fast path (a plain
+    /// `<n, n, n>`, with the separating comma before it), or `None` to use the general
+    /// parser.
+    fn fast_data_item(&mut self, index: usize) -> Option<DVec3> {
+        let saved = (self.lexer.clone(), self.peeked);
+        if let Some(t) = self.peeked.take() {
+            self.lexer.set_pos(t.span.start);
+        }
+        match self.lexer.try_data_vector(index > 0) {
+            Some((v, span)) => {
+                self.last_span = span;
+                Some(DVec3::from_array(v))
+            }
+            None => {
+                (self.lexer, self.peeked) = saved;
+                None
+            }
+        }
+    }
+
     /// Reads the count at the start of a `mesh2` section, as POV-Ray: truncated to an
     /// integer; must not be negative.
     fn parse_count(&mut self, section: &str) -> PResult<(usize, Span)> {
@@ -186,11 +206,27 @@ impl<'a> Parser<'_, 'a> {
         read(self)
     }
 
-    /// Three indices `<a, b, c>` truncated to integers and checked against `limit`.
-    fn parse_index_triple(&mut self, what: &str, limit: usize) -> PResult<[u32; 3]> {
-        let start = self.peek()?.span;
-        let v = self.parse_vector()?;
-        let span = start.to(self.last_span);
+    /// Item `index` of a counted data list: a vector and its span.
+    fn data_item(
+        &mut self,
+        section: &str,
+        count: usize,
+        index: usize,
+        count_span: Span,
+    ) -> PResult<(DVec3, Span)> {
+        if let Some(v) = self.fast_data_item(index) {
+            return Ok((v, self.last_span));
+        }
+        self.section_item(section, count, index, count_span, |p| {
+            let start = p.peek()?.span;
+            let v = p.parse_vector()?;
+            Ok((v, start.to(p.last_span)))
+        })
+    }
+
+    /// Three indices (a vector's components) truncated to integers and checked against
+    /// `limit`.
+    fn check_index_triple(&self, v: DVec3, span: Span, what: &str, limit: usize) -> PResult<[u32; 3]> {
         let mut out = [0u32; 3];
         for (slot, x) in out.iter_mut().zip([v.x, v.y, v.z]) {
             let i = x.trunc();
@@ -232,8 +268,7 @@ impl<'a> Parser<'_, 'a> {
                     }
                     m.vertices = Vec::with_capacity(n);
                     for i in 0..n {
-                        let v =
-                            self.section_item("vertex_vectors", n, i, cs, |p| p.parse_vector())?;
+                        let (v, _) = self.data_item("vertex_vectors", n, i, cs)?;
                         m.vertices.push(v.as_vec3());
                     }
                     self.eat_punct(',')?;
@@ -247,14 +282,12 @@ impl<'a> Parser<'_, 'a> {
                     m.normals = Vec::with_capacity(n);
                     let mut warned = false;
                     for i in 0..n {
-                        let start = self.peek()?.span;
-                        let mut v =
-                            self.section_item("normal_vectors", n, i, cs, |p| p.parse_vector())?;
+                        let (mut v, span) = self.data_item("normal_vectors", n, i, cs)?;
                         if v.abs().max_element() < 1e-10 {
                             v = DVec3::X;
                             if !warned {
                                 self.warn(
-                                    start.to(self.last_span),
+                                    span,
                                     "a mesh2 normal cannot be zero; changed to <1,0,0>",
                                 );
                                 warned = true;
@@ -315,9 +348,8 @@ impl<'a> Parser<'_, 'a> {
         let nt = m.textures.len();
         m.faces = Vec::with_capacity(n);
         for i in 0..n {
-            let f = self.section_item("face_indices", n, i, cs, |p| {
-                p.parse_index_triple("vertex", nv)
-            })?;
+            let (v, span) = self.data_item("face_indices", n, i, cs)?;
+            let f = self.check_index_triple(v, span, "vertex", nv)?;
             m.faces.push(f);
             // An optional texture index follows the vector.
             self.eat_punct(',')?;
@@ -373,9 +405,8 @@ impl<'a> Parser<'_, 'a> {
                     let nn = m.normals.len();
                     let mut list = Vec::with_capacity(k);
                     for i in 0..k {
-                        list.push(self.section_item("normal_indices", k, i, cs, |p| {
-                            p.parse_index_triple("normal", nn)
-                        })?);
+                        let (v, span) = self.data_item("normal_indices", k, i, cs)?;
+                        list.push(self.check_index_triple(v, span, "normal", nn)?);
                     }
                     self.eat_punct(',')?;
                     self.close_section("normal_indices", k, cs)?;
@@ -405,9 +436,8 @@ impl<'a> Parser<'_, 'a> {
                     let nuv = m.uvs.len().max(1);
                     let mut list = Vec::with_capacity(k);
                     for i in 0..k {
-                        list.push(self.section_item("uv_indices", k, i, cs, |p| {
-                            p.parse_index_triple("uv", nuv)
-                        })?);
+                        let (v, span) = self.data_item("uv_indices", k, i, cs)?;
+                        list.push(self.check_index_triple(v, span, "uv", nuv)?);
                     }
                     self.eat_punct(',')?;
                     self.close_section("uv_indices", k, cs)?;
