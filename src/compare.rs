@@ -29,6 +29,49 @@ pub struct Metrics {
     pub max_at: (u32, u32),
 }
 
+impl Metrics {
+    /// True when the two images are equal sample for sample.
+    pub fn identical(&self) -> bool {
+        self.max_diff == 0
+    }
+}
+
+/// PSNR as shown in tables: `inf` for identical images, else two decimals.
+pub fn format_psnr(psnr: f64) -> String {
+    if psnr.is_infinite() {
+        "inf".to_string()
+    } else {
+        format!("{psnr:.2}")
+    }
+}
+
+/// Lowest accepted figures; a `None` bound always holds.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Thresholds {
+    /// Lowest accepted PSNR in dB.
+    pub min_psnr: Option<f64>,
+    /// Lowest accepted percentage of pixels within 2 levels.
+    pub min_within2: Option<f64>,
+}
+
+impl Thresholds {
+    /// The bounds that `m` misses, described one per string; empty when all hold.
+    pub fn failures(&self, m: &Metrics) -> Vec<String> {
+        let mut out = Vec::new();
+        if let Some(min) = self.min_psnr
+            && m.psnr < min
+        {
+            out.push(format!("PSNR {} dB is below {min} dB", format_psnr(m.psnr)));
+        }
+        if let Some(min) = self.min_within2
+            && m.within2 < min
+        {
+            out.push(format!("within2 {:.3} % is below {min} %", m.within2));
+        }
+        out
+    }
+}
+
 /// Largest absolute difference between corresponding channels of two pixels.
 fn largest_channel_diff(p: &Rgb<u8>, q: &Rgb<u8>) -> u8 {
     p.0.iter()
@@ -213,6 +256,29 @@ mod tests {
         assert_eq!(m.within2, 100.0);
         assert_eq!(m.max_diff, 2);
         assert_eq!(m.max_at, (0, 3));
+    }
+
+    #[test]
+    fn thresholds_name_what_fails() {
+        let a = flat(4, 4, [100, 100, 100]);
+        let mut b = a.clone();
+        b.put_pixel(2, 1, Rgb([110, 101, 100]));
+        let m = compare(&a, &b).unwrap();
+        assert!(Thresholds::default().failures(&m).is_empty());
+        let t = Thresholds {
+            min_psnr: Some(40.0),
+            min_within2: Some(99.0),
+        };
+        let f = t.failures(&m);
+        assert_eq!(f.len(), 1, "{f:?}");
+        assert!(f[0].contains("within2"), "{f:?}");
+        let t = Thresholds {
+            min_psnr: Some(50.0),
+            min_within2: None,
+        };
+        assert!(t.failures(&m)[0].contains("44.90"));
+        assert_eq!(format_psnr(f64::INFINITY), "inf");
+        assert!(compare(&a, &a).unwrap().identical());
     }
 
     #[test]

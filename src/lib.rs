@@ -20,6 +20,7 @@ pub mod compare;
 mod error;
 pub mod image_out;
 pub mod lecture;
+pub mod manifest;
 pub mod options;
 pub mod render;
 pub mod scene;
@@ -74,6 +75,19 @@ pub fn render_scene(
     options.validate()?;
     let fb = render::render(scene, options);
     Ok(image_out::encode(&fb, scene.settings.gamma))
+}
+
+/// Renders a loaded scene like [`render_scene`], also returning the render statistics.
+/// `progress` is called after each finished block with its pixel count (see
+/// [`render::render_with`]); it has no effect on the image.
+pub fn render_scene_with(
+    scene: &scene::Scene,
+    options: &RenderOptions,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<(image::RgbImage, render::stats::RenderStats), Error> {
+    options.validate()?;
+    let (fb, stats) = render::render_with(scene, options, progress);
+    Ok((image_out::encode(&fb, scene.settings.gamma), stats))
 }
 
 /// Renders scene text to an image.

@@ -194,3 +194,158 @@ fn output_is_byte_identical_for_any_thread_count() {
     assert_eq!(files[0], files[1]);
     assert_eq!(files[0], files[2]);
 }
+
+#[test]
+fn compare_reports_figures_and_gates_on_thresholds() {
+    let dir = scratch("compare");
+    let a = repo().join("reference/transparency.png");
+    let b = repo().join("reference/transparency-aa.png");
+    let (a, b) = (a.to_str().unwrap(), b.to_str().unwrap());
+
+    // Identical images: exit 0, infinite PSNR.
+    let out = povrs(&["compare", a, a, "--min-psnr", "60"], &dir);
+    assert_eq!(out.status.code(), Some(0));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("inf (identical)"), "{stdout}");
+    assert!(stdout.contains("thresholds    pass"), "{stdout}");
+
+    // Without and with anti-aliasing differ: thresholds decide the exit status.
+    let out = povrs(&["compare", a, b, "--diff", "heat.png"], &dir);
+    assert_eq!(out.status.code(), Some(0), "no thresholds, no failure");
+    assert!(dir.join("heat.png").is_file());
+    let out = povrs(&["compare", a, b, "--min-psnr", "60"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("FAIL"));
+    let out = povrs(&["compare", a, b, "--min-within2", "99.99"], &dir);
+    assert_eq!(out.status.code(), Some(1));
+
+    // JSON: one object with every figure.
+    let out = povrs(&["compare", a, b, "--json", "--min-psnr", "30"], &dir);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["pass"], true);
+    assert_eq!(v["width"], 320);
+    assert_eq!(v["identical"], false);
+    assert!(v["psnr"].as_f64().unwrap() > 30.0);
+    for key in ["mean_abs", "within1", "within2", "max_diff"] {
+        assert!(v[key].is_number(), "{key}: {v}");
+    }
+    assert_eq!(v["max_at"].as_array().unwrap().len(), 2);
+    let out = povrs(&["compare", a, a, "--json"], &dir);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["psnr"].is_null() && v["identical"] == true, "{v}");
+
+    // Errors: exit 2.
+    let out = povrs(&["compare", a, "missing.png"], &dir);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing.png"));
+    let small = repo().join("reference/default-camera.png");
+    let out = povrs(&["compare", a, small.to_str().unwrap()], &dir);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("sizes differ"));
+}
+
+#[test]
+fn check_passes_on_the_manifest_and_fails_below_thresholds() {
+    let dir = scratch("check");
+    let root = repo();
+    let out = povrs(
+        &[
+            "check",
+            "--root",
+            root.to_str().unwrap(),
+            "phong-5",
+            "shadows.pov",
+        ],
+        &dir,
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stdout}");
+    for id in ["phong-5 ", "shadows ", "shadows-aa "] {
+        assert!(stdout.contains(id), "{id} missing: {stdout}");
+    }
+    assert!(stdout.contains("3 of 3 entries pass"), "{stdout}");
+
+    // A project whose only entry asks for more than povrs gives: exit 1.
+    fs::create_dir_all(dir.join("p/scenes")).unwrap();
+    fs::create_dir_all(dir.join("p/reference")).unwrap();
+    fs::copy(
+        root.join("scenes/transparency.pov"),
+        dir.join("p/scenes/transparency.pov"),
+    )
+    .unwrap();
+    fs::copy(
+        root.join("reference/transparency.png"),
+        dir.join("p/reference/transparency.png"),
+    )
+    .unwrap();
+    fs::write(
+        dir.join("p/reference/manifest.txt"),
+        "transparency transparency.pov 320 240 off 200 -\n",
+    )
+    .unwrap();
+    let out = povrs(&["check", "--root", "p"], &dir);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(1), "{stdout}");
+    assert!(
+        stdout.contains("FAIL") && stdout.contains("below the minimum"),
+        "{stdout}"
+    );
+
+    // An unknown entry is an error: exit 2.
+    let out = povrs(&["check", "--root", "p", "nonesuch"], &dir);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("nonesuch"));
+}
+
+#[test]
+fn verbose_prints_statistics_and_quiet_prints_nothing() {
+    let dir = scratch("verbose");
+    let scene = repo().join("scenes/transparency.pov");
+    let scene = scene.to_str().unwrap();
+    let out = povrs(
+        &[
+            "render",
+            scene,
+            "-W",
+            "64",
+            "-H",
+            "48",
+            "--antialias",
+            "0.3",
+            "-o",
+            "v.png",
+            "-v",
+        ],
+        &dir,
+    );
+    assert!(out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    for want in [
+        "Render Statistics",
+        "Image Resolution 64 x 48",
+        "Smpls/Pxl:",
+        "Shadow Ray Tests:",
+        "Transmitted Rays:",
+        "Parse Time:",
+        "BVH Build Time:",
+        "Trace Time:",
+        "rays/s",
+        "Primitives:",
+    ] {
+        assert!(stderr.contains(want), "{want:?} missing:\n{stderr}");
+    }
+    // POV-Ray's +V does the same; -V prints nothing; the image is the same either way.
+    let input = format!("+I{scene}");
+    let out = povrs(&[&input, "+Opv.png", "+W64", "+H48", "+A0.3", "+V"], &dir);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("Render Statistics"));
+    let out = povrs(&[&input, "+Oq.png", "+W64", "+H48", "+A0.3", "-V"], &dir);
+    assert!(out.status.success());
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(pixels(&dir.join("v.png")), pixels(&dir.join("q.png")));
+    assert_eq!(pixels(&dir.join("pv.png")), pixels(&dir.join("q.png")));
+}

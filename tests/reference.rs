@@ -15,110 +15,27 @@ use std::fs;
 use std::path::PathBuf;
 use std::time::Instant;
 
-use povrs::compare::{Metrics, compare, heatmap};
-use povrs::{AntialiasOptions, RenderOptions};
-
-/// One line of `reference/manifest.txt`.
-#[derive(Debug, Clone)]
-struct Entry {
-    id: String,
-    /// Relative to `scenes/`.
-    scene: String,
-    width: u32,
-    height: u32,
-    /// `None` for `off`, otherwise the anti-aliasing threshold.
-    aa: Option<f64>,
-    aa_text: String,
-    min_psnr: f64,
-    /// `None` for `-`.
-    min_within2: Option<f64>,
-}
+use povrs::compare::{compare, format_psnr, heatmap};
+use povrs::manifest::{self, Entry};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
 fn scene_path(entry: &Entry) -> PathBuf {
-    root().join("scenes").join(&entry.scene)
+    entry.scene_path(&root())
 }
 
 fn reference_path(entry: &Entry) -> PathBuf {
-    root().join("reference").join(format!("{}.png", entry.id))
+    entry.reference_path(&root())
 }
 
 fn fidelity_dir() -> PathBuf {
     root().join("target").join("fidelity")
 }
 
-/// Parses the manifest text; `Err` names the offending line.
-fn parse_manifest(text: &str) -> Result<Vec<Entry>, String> {
-    let mut entries = Vec::new();
-    let mut seen = HashSet::new();
-    for (index, raw) in text.lines().enumerate() {
-        let line_no = index + 1;
-        let line = raw.split('#').next().unwrap_or("");
-        let cols: Vec<&str> = line.split_whitespace().collect();
-        if cols.is_empty() {
-            continue;
-        }
-        if cols.len() != 7 {
-            return Err(format!(
-                "manifest line {line_no}: expected 7 columns \
-                 (id scene width height aa min_psnr min_within2), found {}",
-                cols.len()
-            ));
-        }
-        let number = |what: &str, s: &str| -> Result<f64, String> {
-            s.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| format!("manifest line {line_no}: bad {what} '{s}'"))
-        };
-        let size = |what: &str, s: &str| -> Result<u32, String> {
-            s.parse::<u32>()
-                .ok()
-                .filter(|&v| v > 0)
-                .ok_or_else(|| format!("manifest line {line_no}: bad {what} '{s}'"))
-        };
-        let id = cols[0].to_string();
-        if !seen.insert(id.clone()) {
-            return Err(format!("manifest line {line_no}: duplicate id '{id}'"));
-        }
-        let aa = match cols[4] {
-            "off" => None,
-            s => {
-                let t = number("aa threshold", s)?;
-                if !(0.0..=1.0).contains(&t) {
-                    return Err(format!(
-                        "manifest line {line_no}: aa threshold {t} outside 0..1"
-                    ));
-                }
-                Some(t)
-            }
-        };
-        let min_within2 = match cols[6] {
-            "-" => None,
-            s => Some(number("min_within2", s)?),
-        };
-        entries.push(Entry {
-            id,
-            scene: cols[1].to_string(),
-            width: size("width", cols[2])?,
-            height: size("height", cols[3])?,
-            aa,
-            aa_text: cols[4].to_string(),
-            min_psnr: number("min_psnr", cols[5])?,
-            min_within2,
-        });
-    }
-    Ok(entries)
-}
-
 fn load_manifest() -> Vec<Entry> {
-    let path = root().join("reference").join("manifest.txt");
-    let text =
-        fs::read_to_string(&path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
-    parse_manifest(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    manifest::load(&root()).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn load_reference(entry: &Entry) -> Result<image::RgbImage, String> {
@@ -162,21 +79,6 @@ fn manifest_scenes_and_references_exist() {
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
-#[test]
-fn manifest_parser_rejects_bad_lines() {
-    let good = "# comment\n\nid a.pov 4 3 off 45 99.9 # trailing\nid2 b.pov 4 3 0.3 40 -\n";
-    let entries = parse_manifest(good).unwrap();
-    assert_eq!(entries.len(), 2);
-    assert_eq!(entries[0].aa, None);
-    assert_eq!(entries[0].min_within2, Some(99.9));
-    assert_eq!(entries[1].aa, Some(0.3));
-    assert_eq!(entries[1].min_within2, None);
-    assert!(parse_manifest("id a.pov 4 3 off 45\n").is_err());
-    assert!(parse_manifest("id a.pov 4 x off 45 -\n").is_err());
-    assert!(parse_manifest("id a.pov 4 3 on 45 -\n").is_err());
-    assert!(parse_manifest("id a.pov 4 3 off 45 -\nid b.pov 4 3 off 45 -\n").is_err());
-}
-
 /// Outcome of one manifest entry.
 struct Outcome {
     line: String,
@@ -192,15 +94,7 @@ fn header() -> String {
 }
 
 fn run_entry(entry: &Entry) -> Outcome {
-    let options = RenderOptions {
-        width: entry.width,
-        height: entry.height,
-        antialias: entry.aa.map(|threshold| AntialiasOptions {
-            threshold,
-            ..Default::default()
-        }),
-        ..Default::default()
-    };
+    let options = entry.render_options();
     let size = format!("{}x{}", entry.width, entry.height);
     let prefix = format!("{:<20} {:>9} {:>4}", entry.id, size, entry.aa_text);
 
@@ -232,8 +126,8 @@ fn run_entry(entry: &Entry) -> Outcome {
     let mut notes = Vec::new();
     let (line, passed) = match compare(&reference, &image) {
         Ok(m) => {
-            let passed = meets_thresholds(entry, &m);
-            let within2_ok = entry.min_within2.is_none_or(|min| m.within2 >= min);
+            let passed = entry.accepts(&m);
+            let within2_ok = entry.within2_ok(&m);
             if !passed {
                 notes.push(format!(
                     "{}: PSNR {:.2} dB (min {}), within2 {:.3}% (min {}), \
@@ -277,18 +171,6 @@ fn run_entry(entry: &Entry) -> Outcome {
         line,
         passed,
         notes,
-    }
-}
-
-fn meets_thresholds(entry: &Entry, m: &Metrics) -> bool {
-    m.psnr >= entry.min_psnr && entry.min_within2.is_none_or(|min| m.within2 >= min)
-}
-
-fn format_psnr(psnr: f64) -> String {
-    if psnr.is_infinite() {
-        "inf".to_string()
-    } else {
-        format!("{psnr:.2}")
     }
 }
 

@@ -1,3 +1,10 @@
-//! Command-line helpers shared by the `povrs` binary: POV-Ray's own `+X`/`-X` switches.
+//! The `povrs` command's subcommands, one module each, and POV-Ray's own `+X`/`-X`
+//! switches. `src/main.rs` only parses the command line and dispatches here.
 
+pub mod check;
+pub mod compare;
+pub mod contact_sheet;
 pub mod pov_switches;
+pub mod progress;
+pub mod render;
+pub mod report;

@@ -15,8 +15,9 @@ pub struct PovInvocation {
     pub output: Option<PathBuf>,
     /// Whether to write a file at all (`-F` turns it off).
     pub write_file: bool,
-    /// `+V` / `-V`.
-    pub verbose: bool,
+    /// `Some(true)` for `+V` (print statistics), `Some(false)` for `-V` (print nothing
+    /// but errors), `None` when neither is given.
+    pub verbose: Option<bool>,
     /// Render options.
     pub options: RenderOptions,
     /// Switches that were accepted but have no effect in povrs, or were not understood.
@@ -51,7 +52,7 @@ pub fn parse(args: &[String]) -> Result<PovInvocation, String> {
         input: None,
         output: None,
         write_file: true,
-        verbose: true,
+        verbose: None,
         options: RenderOptions::default(),
         warnings: Vec::new(),
     };
@@ -119,7 +120,7 @@ pub fn parse(args: &[String]) -> Result<PovInvocation, String> {
                 inv.options.threads = Some(n.max(1));
             }
             "L" => inv.options.library_paths.push(PathBuf::from(value)),
-            "V" => inv.verbose = on,
+            "V" => inv.verbose = Some(on),
             "F" => {
                 inv.write_file = on;
                 let v = value.to_ascii_uppercase();
@@ -173,7 +174,7 @@ mod tests {
         assert_eq!((aa.threshold, aa.depth, aa.jitter), (0.3, 3, Some(1.0)));
         assert_eq!(inv.options.threads, Some(2));
         assert_eq!(inv.options.library_paths, vec![PathBuf::from("inc")]);
-        assert!(!inv.verbose);
+        assert_eq!(inv.verbose, Some(false));
         assert!(inv.warnings.is_empty(), "{:?}", inv.warnings);
     }
 
@@ -182,6 +183,8 @@ mod tests {
         let inv = parse(&args("scene.pov")).unwrap();
         assert_eq!((inv.options.width, inv.options.height), (800, 600));
         assert_eq!(inv.options.antialias, None);
+        assert_eq!(inv.verbose, None);
+        assert_eq!(parse(&args("+V scene.pov")).unwrap().verbose, Some(true));
         // +A then -A: off; -J turns jitter off; lower case works.
         let inv = parse(&args("+a0.2 -j +r2 scene.pov")).unwrap();
         let aa = inv.options.antialias.unwrap();

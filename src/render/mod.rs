@@ -5,7 +5,10 @@
 pub mod jitter;
 pub mod sampling;
 pub mod shading;
+pub mod stats;
 pub mod trace;
+
+use std::time::Instant;
 
 use glam::Vec3;
 use rayon::prelude::*;
@@ -13,6 +16,7 @@ use rayon::prelude::*;
 use crate::options::RenderOptions;
 use crate::scene::Scene;
 use sampling::{Difference, blocks, render_block_aa, render_block_plain};
+use stats::{RayCounts, RenderStats};
 use trace::Tracer;
 
 /// POV-Ray's default render block size (`+BS32`); anti-aliasing method 1 depends on it.
@@ -31,20 +35,43 @@ pub struct Framebuffer {
 
 /// Renders `scene` at the size and sampling of `options`.
 pub fn render(scene: &Scene, options: &RenderOptions) -> Framebuffer {
+    render_with(scene, options, &|_| {}).0
+}
+
+/// Renders like [`render`] and also returns the [`RenderStats`]. `progress` is called from
+/// the worker threads after each block with the number of pixels it finished; it has no
+/// effect on the image.
+pub fn render_with(
+    scene: &Scene,
+    options: &RenderOptions,
+    progress: &(dyn Fn(u64) + Sync),
+) -> (Framebuffer, RenderStats) {
+    let build_start = Instant::now();
     let tracer = Tracer::new(scene);
+    let bvh_build = build_start.elapsed();
+    let trace_start = Instant::now();
     let (w, h) = (options.width, options.height);
     let (wf, hf) = (w as f64, h as f64);
-    let sample = |sx: f64, sy: f64| tracer.trace_primary(&scene.camera.ray(sx, sy, wf, hf));
+    let sample = |sx: f64, sy: f64| {
+        stats::count_primary();
+        tracer.trace_primary(&scene.camera.ray(sx, sy, wf, hf))
+    };
     let diff = options
         .antialias
         .as_ref()
         .map(|aa| Difference::new(aa, scene.settings.gamma));
     let work = blocks(w, h, BLOCK_SIZE);
-    let run = || -> Vec<Vec<Vec3>> {
+    let run = || -> Vec<(Vec<Vec3>, RayCounts)> {
         work.par_iter()
-            .map(|b| match (&options.antialias, &diff) {
-                (Some(aa), Some(d)) => render_block_aa(*b, aa, d, &sample),
-                _ => render_block_plain(*b, &sample),
+            .map(|b| {
+                let before = stats::thread_counts();
+                let px = match (&options.antialias, &diff) {
+                    (Some(aa), Some(d)) => render_block_aa(*b, aa, d, &sample),
+                    _ => render_block_plain(*b, &sample),
+                };
+                let counts = stats::thread_counts() - before;
+                progress(u64::from(b.width * b.height));
+                (px, counts)
             })
             .collect()
     };
@@ -56,15 +83,25 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Framebuffer {
         None => run(),
     };
     let mut pixels = vec![Vec3::ZERO; (w * h) as usize];
-    for (b, px) in work.iter().zip(results) {
+    let mut rays = RayCounts::default();
+    for (b, (px, counts)) in work.iter().zip(results) {
+        rays += counts;
         for (row, chunk) in px.chunks(b.width as usize).enumerate() {
             let start = ((b.top as usize + row) * w as usize) + b.left as usize;
             pixels[start..start + chunk.len()].copy_from_slice(chunk);
         }
     }
-    Framebuffer {
+    let stats = RenderStats {
+        rays,
+        pixels: u64::from(w) * u64::from(h),
+        primitives: scene.objects.len(),
+        bvh_build,
+        trace: trace_start.elapsed(),
+    };
+    let fb = Framebuffer {
         width: w,
         height: h,
         pixels,
-    }
+    };
+    (fb, stats)
 }

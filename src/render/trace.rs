@@ -84,6 +84,7 @@ impl<'s> Tracer<'s> {
                 continue;
             }
             if !light.shadowless {
+                super::stats::count_shadow();
                 lc = self.shadow_filter(p, l, dist, lc);
                 if lc.max_element() <= 0.0 {
                     continue;
@@ -121,6 +122,7 @@ impl<'s> Tracer<'s> {
                 let behind = if w < bailout {
                     Vec3::ZERO
                 } else {
+                    super::stats::count_transmitted();
                     self.trace(&Ray::new(p, eye), w)
                 };
                 s += fc * behind;

@@ -1,0 +1,194 @@
+//! `povrs render`, `povrs lecture` and POV-Ray style command lines (`povrs +Iscene.pov ...`).
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use clap::Args;
+
+use super::pov_switches;
+use super::progress::{Progress, Timings, statistics};
+use crate::{AntialiasOptions, Error, RenderOptions};
+
+/// Arguments of `povrs render`.
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// Scene file (.pov).
+    pub scene: PathBuf,
+    /// Output PNG (default: beside the scene, with .png).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Image width in pixels.
+    #[arg(short = 'W', long, default_value_t = 800)]
+    pub width: u32,
+    /// Image height in pixels.
+    #[arg(short = 'H', long, default_value_t = 600)]
+    pub height: u32,
+    /// Anti-aliasing threshold (POV-Ray +A); off when not given.
+    #[arg(long, value_name = "THRESHOLD")]
+    pub antialias: Option<f64>,
+    /// Anti-aliasing depth (POV-Ray +R).
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=9))]
+    pub depth: u32,
+    /// Anti-aliasing jitter amount (POV-Ray +J); 0 turns jitter off.
+    #[arg(long, default_value_t = 1.0)]
+    pub jitter: f64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Extra folder for included and image files (POV-Ray +L); repeatable.
+    #[arg(short = 'L', long = "library-path")]
+    pub library_paths: Vec<PathBuf>,
+    /// Print nothing but errors (POV-Ray -V).
+    #[arg(short, long, conflicts_with = "verbose")]
+    pub quiet: bool,
+    /// Print render statistics: times, rays, samples per pixel (POV-Ray +V).
+    #[arg(short, long)]
+    pub verbose: bool,
+}
+
+/// Arguments of `povrs lecture`.
+#[derive(Args, Debug)]
+pub struct LectureArgs {
+    /// Output folder.
+    #[arg(long, default_value = "lecture-out")]
+    pub out: PathBuf,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// How much a render prints on standard error.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verbosity {
+    /// Errors only.
+    Quiet,
+    /// A line naming the file written (and a progress bar for long renders).
+    Normal,
+    /// Also the render statistics.
+    Verbose,
+}
+
+/// Runs `povrs render`.
+pub fn run(a: RenderArgs) -> Result<(), Error> {
+    let options = RenderOptions {
+        width: a.width,
+        height: a.height,
+        antialias: a.antialias.map(|threshold| AntialiasOptions {
+            threshold,
+            depth: a.depth,
+            jitter: (a.jitter > 0.0).then_some(a.jitter.min(1.0)),
+            ..Default::default()
+        }),
+        threads: a.threads,
+        library_paths: a.library_paths,
+    };
+    let output = a.output.unwrap_or_else(|| a.scene.with_extension("png"));
+    let verbosity = if a.quiet {
+        Verbosity::Quiet
+    } else if a.verbose {
+        Verbosity::Verbose
+    } else {
+        Verbosity::Normal
+    };
+    render_to_file(&a.scene, Some(&output), &options, verbosity)
+}
+
+/// Runs a POV-Ray style command line (`+Iscene.pov +W640 ...`, without the program name).
+pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
+    let inv = pov_switches::parse(args).map_err(Error::Options)?;
+    for w in &inv.warnings {
+        eprintln!("povrs: warning: {w}");
+    }
+    let Some(input) = inv.input.clone() else {
+        return Err(Error::Options(
+            "no scene file given (use +Iscene.pov or name the file)".into(),
+        ));
+    };
+    let output = inv.write_file.then(|| {
+        inv.output
+            .clone()
+            .unwrap_or_else(|| input.with_extension("png"))
+    });
+    let verbosity = match inv.verbose {
+        Some(false) => Verbosity::Quiet,
+        Some(true) => Verbosity::Verbose,
+        None => Verbosity::Normal,
+    };
+    render_to_file(&input, output.as_deref(), &inv.options, verbosity)
+}
+
+/// Renders `scene` and writes the PNG to `output` (nothing when `None`), with a progress
+/// bar on a terminal for renders longer than a second and statistics when verbose.
+pub fn render_to_file(
+    scene: &Path,
+    output: Option<&Path>,
+    options: &RenderOptions,
+    verbosity: Verbosity,
+) -> Result<(), Error> {
+    options.validate()?;
+    let start = Instant::now();
+    let loaded = crate::load_file(scene, options)?;
+    for w in &loaded.warnings {
+        eprintln!("povrs: {w}");
+    }
+    let parse = start.elapsed();
+    let pixels = u64::from(options.width) * u64::from(options.height);
+    let progress = Progress::new(pixels, verbosity != Verbosity::Quiet);
+    let rendered = crate::render_scene_with(&loaded.scene, options, &|n| progress.advance(n));
+    progress.finish();
+    let (image, stats) = rendered?;
+    let total = start.elapsed();
+    if let Some(out) = output {
+        let bytes =
+            crate::image_out::png_bytes(&image).map_err(|e| Error::Encode(e.to_string()))?;
+        crate::image_out::write_atomic(out, &bytes).map_err(|e| Error::io(out, e))?;
+        if verbosity != Verbosity::Quiet {
+            eprintln!(
+                "povrs: wrote {} ({}x{}, parse {:.3}s, render {:.3}s)",
+                out.display(),
+                options.width,
+                options.height,
+                parse.as_secs_f64(),
+                (total - parse).as_secs_f64()
+            );
+        }
+    }
+    if verbosity == Verbosity::Verbose {
+        let timings = Timings {
+            parse,
+            render: stats,
+            threads: options.threads.unwrap_or_else(rayon::current_num_threads),
+        };
+        eprintln!("{}", statistics(options.width, options.height, &timings));
+    }
+    Ok(())
+}
+
+/// Runs `povrs lecture`: the lecture's series into a folder, one line per image.
+pub fn run_lecture(a: LectureArgs) -> Result<(), Error> {
+    let out = &a.out;
+    std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
+    let options = RenderOptions {
+        threads: a.threads,
+        ..crate::lecture::options()
+    };
+    for s in crate::lecture::SCENES {
+        let name = format!("scenes/lecture/{}.pov", s.name);
+        let start = Instant::now();
+        let image = crate::render_source(&name, s.source, &options)?;
+        let path = out.join(format!("{}.png", s.name));
+        let bytes =
+            crate::image_out::png_bytes(&image).map_err(|e| Error::Encode(e.to_string()))?;
+        crate::image_out::write_atomic(&path, &bytes).map_err(|e| Error::io(&path, e))?;
+        println!(
+            "{}  {:<38} {}x{} +A{} in {:.2}s",
+            path.display(),
+            s.caption,
+            options.width,
+            options.height,
+            options.antialias.map_or(0.0, |a| a.threshold),
+            start.elapsed().as_secs_f64()
+        );
+    }
+    Ok(())
+}
