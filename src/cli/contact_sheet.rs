@@ -25,10 +25,14 @@ pub struct ContactSheetArgs {
 }
 
 /// Pixels between tiles and around the sheet.
-pub const GAP: u32 = 4;
+pub const GAP: u32 = 6;
 
-/// Lays out `rows` of equally sized tiles on a white sheet with [`GAP`] pixels between
-/// and around them.
+/// Colour of the sheet between the tiles: mid grey, so white backgrounds still show
+/// their edges.
+pub const GUTTER: Rgb<u8> = Rgb([128, 128, 128]);
+
+/// Lays out `rows` of equally sized tiles on a [`GUTTER`]-coloured sheet with [`GAP`]
+/// pixels between and around them.
 pub fn compose(rows: &[Vec<RgbImage>]) -> RgbImage {
     let (tw, th) = rows
         .iter()
@@ -37,11 +41,7 @@ pub fn compose(rows: &[Vec<RgbImage>]) -> RgbImage {
         .map_or((0, 0), |t| t.dimensions());
     let cols = rows.iter().map(Vec::len).max().unwrap_or(0) as u32;
     let n = rows.len() as u32;
-    let mut sheet = RgbImage::from_pixel(
-        GAP + cols * (tw + GAP),
-        GAP + n * (th + GAP),
-        Rgb([255, 255, 255]),
-    );
+    let mut sheet = RgbImage::from_pixel(GAP + cols * (tw + GAP), GAP + n * (th + GAP), GUTTER);
     for (j, row) in rows.iter().enumerate() {
         for (i, tile) in row.iter().enumerate() {
             let x = GAP + i as u32 * (tw + GAP);
@@ -111,6 +111,6 @@ mod tests {
         assert_eq!(sheet.get_pixel(GAP, GAP).0, [255, 0, 0]);
         assert_eq!(sheet.get_pixel(2 * GAP + 3, GAP).0, [0, 0, 255]);
         assert_eq!(sheet.get_pixel(GAP, 2 * GAP + 2).0, [0, 0, 255]);
-        assert_eq!(sheet.get_pixel(0, 0).0, [255, 255, 255]);
+        assert_eq!(sheet.get_pixel(0, 0).0, GUTTER.0);
     }
 }
