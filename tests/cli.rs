@@ -349,3 +349,29 @@ fn verbose_prints_statistics_and_quiet_prints_nothing() {
     assert_eq!(pixels(&dir.join("v.png")), pixels(&dir.join("q.png")));
     assert_eq!(pixels(&dir.join("pv.png")), pixels(&dir.join("q.png")));
 }
+
+#[test]
+fn contact_sheet_in_docs_is_what_the_command_makes() {
+    let dir = scratch("contact-sheet");
+    let root = repo();
+    let out = povrs(
+        &[
+            "contact-sheet",
+            "--root",
+            root.to_str().unwrap(),
+            "--out",
+            "sheet.png",
+        ],
+        &dir,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        pixels(&dir.join("sheet.png")),
+        pixels(&root.join("docs/lecture-contact-sheet.png")),
+        "docs/lecture-contact-sheet.png is stale: regenerate it with `povrs contact-sheet`"
+    );
+}
