@@ -27,13 +27,56 @@ pub struct ContactSheetArgs {
 /// Pixels between tiles and around the sheet.
 pub const GAP: u32 = 6;
 
-/// Colour of the sheet between the tiles: mid grey, so white backgrounds still show
-/// their edges.
-pub const GUTTER: Rgb<u8> = Rgb([128, 128, 128]);
+/// Colour of the sheet around the tiles: dark grey, so white backgrounds still show their
+/// edges.
+pub const GUTTER: Rgb<u8> = Rgb([64, 64, 64]);
+
+/// Colour of the labels.
+pub const INK: Rgb<u8> = Rgb([255, 255, 255]);
+
+/// Each pixel of the 8×8 label font becomes `SCALE × SCALE` pixels.
+pub const SCALE: u32 = 2;
+
+/// Height of the label band above the tiles.
+const BAND: u32 = 8 * SCALE + 2 * GAP;
+
+/// Width of `text` drawn by [`draw_text`], in pixels.
+pub fn text_width(text: &str) -> u32 {
+    8 * SCALE * text.chars().count() as u32
+}
+
+/// Draws ASCII `text` with its top-left corner at `(x, y)` in the 8×8 public-domain font of
+/// `font8x8`, scaled by [`SCALE`]; other characters draw as blanks, pixels outside the
+/// image are skipped.
+pub fn draw_text(image: &mut RgbImage, x: u32, y: u32, text: &str, colour: Rgb<u8>) {
+    for (k, c) in text.chars().enumerate() {
+        let glyph = font8x8::legacy::BASIC_LEGACY
+            .get(c as usize)
+            .copied()
+            .unwrap_or([0; 8]);
+        let left = x + 8 * SCALE * k as u32;
+        for (row, bits) in glyph.iter().enumerate() {
+            for col in 0..8 {
+                if bits & (1 << col) == 0 {
+                    continue;
+                }
+                for dy in 0..SCALE {
+                    for dx in 0..SCALE {
+                        let (px, py) = (left + col * SCALE + dx, y + row as u32 * SCALE + dy);
+                        if px < image.width() && py < image.height() {
+                            image.put_pixel(px, py, colour);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
 
 /// Lays out `rows` of equally sized tiles on a [`GUTTER`]-coloured sheet with [`GAP`]
-/// pixels between and around them.
-pub fn compose(rows: &[Vec<RgbImage>]) -> RgbImage {
+/// pixels between and around them, `columns` labels centred above the columns and
+/// `row_labels` to the left of the rows.
+pub fn compose(rows: &[Vec<RgbImage>], row_labels: &[&str], columns: &[&str]) -> RgbImage {
     let (tw, th) = rows
         .iter()
         .flatten()
@@ -41,15 +84,37 @@ pub fn compose(rows: &[Vec<RgbImage>]) -> RgbImage {
         .map_or((0, 0), |t| t.dimensions());
     let cols = rows.iter().map(Vec::len).max().unwrap_or(0) as u32;
     let n = rows.len() as u32;
-    let mut sheet = RgbImage::from_pixel(GAP + cols * (tw + GAP), GAP + n * (th + GAP), GUTTER);
+    let label_w = row_labels.iter().map(|l| text_width(l)).max().unwrap_or(0);
+    let left = if label_w > 0 { label_w + 2 * GAP } else { GAP };
+    let top = if columns.is_empty() { GAP } else { BAND };
+    let mut sheet = RgbImage::from_pixel(left + cols * (tw + GAP), top + n * (th + GAP), GUTTER);
+    for (i, label) in columns.iter().enumerate().take(cols as usize) {
+        let x0 = left + i as u32 * (tw + GAP);
+        let x = x0 + tw.saturating_sub(text_width(label)) / 2;
+        draw_text(&mut sheet, x, GAP, label, INK);
+    }
     for (j, row) in rows.iter().enumerate() {
+        let y = top + j as u32 * (th + GAP);
+        if let Some(label) = row_labels.get(j) {
+            let ty = y + th.saturating_sub(8 * SCALE) / 2;
+            draw_text(&mut sheet, GAP, ty, label, INK);
+        }
         for (i, tile) in row.iter().enumerate() {
-            let x = GAP + i as u32 * (tw + GAP);
-            let y = GAP + j as u32 * (th + GAP);
+            let x = left + i as u32 * (tw + GAP);
             imageops::replace(&mut sheet, tile, i64::from(x), i64::from(y));
         }
     }
     sheet
+}
+
+/// The column label of a lecture scene: the last setting of its caption
+/// (`finish { phong 1 phong_size 5 }` → `phong_size 5`).
+fn column_label(caption: &str) -> String {
+    let words: Vec<&str> = caption
+        .split_whitespace()
+        .filter(|w| !matches!(*w, "finish" | "{" | "}"))
+        .collect();
+    words[words.len().saturating_sub(2)..].join(" ")
 }
 
 /// Runs `povrs contact-sheet`: one column per lecture scene, rows POV-Ray, povrs, heat map.
@@ -75,7 +140,12 @@ pub fn run(a: ContactSheetArgs) -> Result<(), Error> {
         rows[0].push(reference);
         rows[1].push(povrs);
     }
-    let sheet = compose(&rows);
+    let labels: Vec<String> = crate::lecture::SCENES
+        .iter()
+        .map(|s| column_label(s.caption))
+        .collect();
+    let labels: Vec<&str> = labels.iter().map(String::as_str).collect();
+    let sheet = compose(&rows, &["POV-Ray", "povrs", "heat map"], &labels);
     if let Some(parent) = a.out.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|e| Error::io(parent, e))?;
     }
@@ -103,7 +173,11 @@ mod tests {
     fn tiles_are_placed_on_a_grid() {
         let red = RgbImage::from_pixel(3, 2, Rgb([255, 0, 0]));
         let blue = RgbImage::from_pixel(3, 2, Rgb([0, 0, 255]));
-        let sheet = compose(&[vec![red.clone(), blue.clone()], vec![blue, red]]);
+        let sheet = compose(
+            &[vec![red.clone(), blue.clone()], vec![blue, red]],
+            &[],
+            &[],
+        );
         assert_eq!(
             sheet.dimensions(),
             (GAP + 2 * (3 + GAP), GAP + 2 * (2 + GAP))
@@ -112,5 +186,24 @@ mod tests {
         assert_eq!(sheet.get_pixel(2 * GAP + 3, GAP).0, [0, 0, 255]);
         assert_eq!(sheet.get_pixel(GAP, 2 * GAP + 2).0, [0, 0, 255]);
         assert_eq!(sheet.get_pixel(0, 0).0, GUTTER.0);
+    }
+
+    #[test]
+    fn labels_are_drawn_in_the_margins() {
+        let tile = RgbImage::from_pixel(40, 20, Rgb([0, 0, 0]));
+        let sheet = compose(&[vec![tile]], &["ab"], &["x"]);
+        let left = text_width("ab") + 2 * GAP;
+        assert_eq!(sheet.dimensions(), (left + 40 + GAP, BAND + 20 + GAP));
+        let inked = |x0: u32, x1: u32, y0: u32, y1: u32| {
+            (x0..x1).any(|x| (y0..y1).any(|y| sheet.get_pixel(x, y).0 == INK.0))
+        };
+        assert!(inked(left, left + 40, 0, BAND), "column label");
+        assert!(inked(0, left, BAND, BAND + 20), "row label");
+        assert!(!inked(left, left + 40, BAND, BAND + 20), "tiles stay clean");
+        assert_eq!(
+            column_label("finish { phong 1 phong_size 5 }"),
+            "phong_size 5"
+        );
+        assert_eq!(text_width("abc"), 24 * SCALE);
     }
 }
