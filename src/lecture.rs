@@ -16,54 +16,89 @@ pub struct LectureScene {
     pub source: &'static str,
     /// Mesh shading used for this image.
     pub shading: Shading,
+    /// Manifest id of POV-Ray's render of the same image, when POV-Ray can make it
+    /// (Gouraud shading has no POV-Ray equivalent).
+    pub reference: Option<&'static str>,
+    /// A short column label (`phong_size 5`, `flat`).
+    pub label: &'static str,
 }
 
 macro_rules! lecture_scene {
-    ($name:literal, $caption:literal) => {
-        lecture_scene!(
-            $name,
-            concat!("lecture/", $name, ".pov"),
-            $caption,
-            Shading::Pov
-        )
-    };
-    ($name:literal, $file:expr, $caption:literal, $shading:expr) => {
+    ($name:literal, $file:expr, $label:literal, $caption:literal, $shading:expr, $reference:expr) => {
         LectureScene {
             name: $name,
             caption: $caption,
             path: concat!("scenes/", $file),
             source: include_str!(concat!("../scenes/", $file)),
             shading: $shading,
+            reference: $reference,
+            label: $label,
         }
+    };
+    ($name:literal, $label:literal, $caption:literal) => {
+        lecture_scene!(
+            $name,
+            concat!("lecture/", $name, ".pov"),
+            $label,
+            $caption,
+            Shading::Pov,
+            Some(concat!($name, "-aa"))
+        )
     };
 }
 
 /// The series in the lecture's order: Phong highlights, microfacet specular, then flat,
 /// Gouraud and Phong shading of a triangle model (the Stanford bunny).
 pub const SCENES: &[LectureScene] = &[
-    lecture_scene!("phong-5", "finish { phong 1 phong_size 5 }"),
-    lecture_scene!("phong-10", "finish { phong 1 phong_size 10 }"),
-    lecture_scene!("phong-50", "finish { phong 1 phong_size 50 }"),
-    lecture_scene!("specular-0.1", "finish { specular 1 roughness 0.1 }"),
-    lecture_scene!("specular-0.5", "finish { specular 1 roughness 0.5 }"),
-    lecture_scene!("specular-1.0", "finish { specular 1 roughness 1.0 }"),
+    lecture_scene!("phong-5", "phong_size 5", "finish { phong 1 phong_size 5 }"),
+    lecture_scene!(
+        "phong-10",
+        "phong_size 10",
+        "finish { phong 1 phong_size 10 }"
+    ),
+    lecture_scene!(
+        "phong-50",
+        "phong_size 50",
+        "finish { phong 1 phong_size 50 }"
+    ),
+    lecture_scene!(
+        "specular-0.1",
+        "roughness 0.1",
+        "finish { specular 1 roughness 0.1 }"
+    ),
+    lecture_scene!(
+        "specular-0.5",
+        "roughness 0.5",
+        "finish { specular 1 roughness 0.5 }"
+    ),
+    lecture_scene!(
+        "specular-1.0",
+        "roughness 1.0",
+        "finish { specular 1 roughness 1.0 }"
+    ),
     lecture_scene!(
         "bunny-flat",
         "bunny/bunny-flat.pov",
+        "bunny flat",
         "flat shading (face normals)",
-        Shading::Pov
+        Shading::Pov,
+        Some("bunny-flat-aa")
     ),
     lecture_scene!(
         "bunny-gouraud",
         "bunny/bunny-smooth.pov",
+        "bunny Gouraud",
         "Gouraud shading (vertex colours, povrs)",
-        Shading::Gouraud
+        Shading::Gouraud,
+        None
     ),
     lecture_scene!(
         "bunny-phong",
         "bunny/bunny-smooth.pov",
+        "bunny Phong",
         "Phong shading (interpolated normals)",
-        Shading::Pov
+        Shading::Pov,
+        Some("bunny-smooth-aa")
     ),
 ];
 

@@ -35,7 +35,12 @@ pub fn displaced_sphere_scene(triangles: usize) -> String {
     let mut faces = Vec::with_capacity(2 * rings * segments);
     for i in 0..rings {
         for j in 0..segments {
-            let (a, b, c, d) = (index(i, j), index(i, j + 1), index(i + 1, j), index(i + 1, j + 1));
+            let (a, b, c, d) = (
+                index(i, j),
+                index(i, j + 1),
+                index(i + 1, j),
+                index(i + 1, j + 1),
+            );
             if i != 0 {
                 faces.push([a, b, d]);
             }

@@ -216,8 +216,7 @@ impl Mesh {
         mesh.triangles.reserve(faces.len());
         // Normal indices: as given, else the face indices when there is one normal per
         // vertex; uv indices likewise.
-        let normals_follow_faces =
-            n_smooth_normals > 0 && n_smooth_normals == mesh.vertices.len();
+        let normals_follow_faces = n_smooth_normals > 0 && n_smooth_normals == mesh.vertices.len();
         let uvs_follow_faces = mesh.uvs.len() == mesh.vertices.len() && mesh.uvs.len() > 1;
         for (i, f) in faces.iter().enumerate() {
             let p = f.map(|k| mesh.vertices[k as usize].as_dvec3());

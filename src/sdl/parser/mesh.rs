@@ -226,7 +226,13 @@ impl<'a> Parser<'_, 'a> {
 
     /// Three indices (a vector's components) truncated to integers and checked against
     /// `limit`.
-    fn check_index_triple(&self, v: DVec3, span: Span, what: &str, limit: usize) -> PResult<[u32; 3]> {
+    fn check_index_triple(
+        &self,
+        v: DVec3,
+        span: Span,
+        what: &str,
+        limit: usize,
+    ) -> PResult<[u32; 3]> {
         let mut out = [0u32; 3];
         for (slot, x) in out.iter_mut().zip([v.x, v.y, v.z]) {
             let i = x.trunc();
