@@ -329,3 +329,128 @@ fn errors_name_line_column_and_expectation() {
     let (_, _, m) = error("}");
     assert!(m.contains("a scene statement"), "{m}");
 }
+
+// ----- meshes ----------------------------------------------------------------------------
+
+#[test]
+fn triangles_and_smooth_triangles() {
+    let s = parse(
+        "triangle { <0,0,0>, <1,0,0>, <0,1,0> pigment { rgb 1 } }\n\
+         smooth_triangle { <0,0,0>, z, <1,0,0> z, <0,1,0>, <0,1,1> translate x }",
+    );
+    let Item::Object(t) = &s.items[0].value else {
+        panic!()
+    };
+    assert_eq!(
+        t.shape,
+        ShapeNode::Triangle {
+            points: [DVec3::ZERO, DVec3::X, DVec3::Y]
+        }
+    );
+    let Item::Object(st) = &s.items[1].value else {
+        panic!()
+    };
+    let ShapeNode::SmoothTriangle { normals, .. } = &st.shape else {
+        panic!()
+    };
+    assert_eq!(normals[2], DVec3::new(0.0, 1.0, 1.0));
+    assert_eq!(st.modifiers.len(), 1);
+}
+
+#[test]
+fn mesh_with_triangles_uv_and_inside_vector() {
+    let o = sphere(
+        "mesh { triangle { 0, x, y uv_vectors <0,0>, <1,0>, <0,1> }\n\
+           smooth_triangle { 0, z, x, z, y, z }\n\
+           inside_vector <0, 0, 1> pigment { rgb 1 } scale 2 }",
+    );
+    let ShapeNode::Mesh(m) = &o.shape else {
+        panic!()
+    };
+    assert_eq!(m.triangles.len(), 2);
+    assert!(m.triangles[0].uvs.is_some() && m.triangles[0].normals.is_none());
+    assert!(m.triangles[1].normals.is_some());
+    assert_eq!(m.inside_vector, Some(DVec3::Z));
+    assert_eq!(o.modifiers.len(), 2);
+}
+
+#[test]
+fn mesh2_sections_and_defaults() {
+    let o = sphere(
+        "mesh2 {\n\
+           vertex_vectors { 4, <0,0,0>, <1,0,0>, <1,1,0>, <0,1,0> }\n\
+           normal_vectors { 4, z, z, <0,0,2>, z }\n\
+           uv_vectors { 4, <0,0>, <1,0>, <1,1>, <0,1> }\n\
+           texture_list { 2, texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }\n\
+           face_indices { 2, <0,1,2>, 1, <0,2,3> }\n\
+           normal_indices { 1, <0,1,2> }\n\
+           uv_indices { 2, <0,1,2>, <0,2,3> }\n\
+           inside_vector y\n\
+         }",
+    );
+    let ShapeNode::Mesh2(m) = &o.shape else {
+        panic!()
+    };
+    assert_eq!(m.vertices.len(), 4);
+    // Normals are normalised as read.
+    assert_eq!(m.normals[2], glam::Vec3::Z);
+    assert_eq!(m.faces, vec![[0, 1, 2], [0, 2, 3]]);
+    assert_eq!(m.face_textures, vec![1, -1]);
+    assert_eq!(m.normal_indices.as_ref().unwrap().len(), 1);
+    assert_eq!(m.uv_indices.as_ref().unwrap().len(), 2);
+    assert_eq!(m.textures.len(), 2);
+    // Expressions work in the data lists too (the general path).
+    let o = sphere("mesh2 { vertex_vectors { 3, 0, x*2, <0, 1+1, 0> } face_indices { 1, <0, 1, 1+1> } }");
+    let ShapeNode::Mesh2(m) = &o.shape else {
+        panic!()
+    };
+    assert_eq!(m.vertices[1], glam::Vec3::new(2.0, 0.0, 0.0));
+    assert_eq!(m.faces[0], [0, 1, 2]);
+}
+
+#[test]
+fn mesh2_errors_are_located() {
+    // Index out of range.
+    let (l, c, m) = error("mesh2 {\n vertex_vectors { 3, 0, x, y }\n face_indices { 1, <0, 1, 3> }\n}");
+    assert_eq!((l, c), (3, 20));
+    assert!(m.contains("vertex index 3 is out of range"), "{m}");
+    // Fewer items than the count.
+    let (l, _, m) = error("mesh2 {\n vertex_vectors { 4, 0, x, y }\n face_indices { 1, <0,1,2> } }");
+    assert_eq!(l, 2);
+    assert!(m.contains("declares 4 item(s) but only 3"), "{m}");
+    // More items than the count.
+    let (_, _, m) = error("mesh2 { vertex_vectors { 2, 0, x, y } face_indices { 1, <0,1,2> } }");
+    assert!(m.contains("declares 2 item(s) but more follow"), "{m}");
+    // Missing sections.
+    let (_, _, m) = error("mesh2 { face_indices { 1, <0,1,2> } }");
+    assert!(m.contains("vertex_vectors"), "{m}");
+    let (_, _, m) = error("mesh2 { vertex_vectors { 3, 0, x, y } }");
+    assert!(m.contains("face_indices"), "{m}");
+    // Normals that are neither per vertex nor indexed.
+    let (_, _, m) = error(
+        "mesh2 { vertex_vectors { 3, 0, x, y } normal_vectors { 2, z, z } face_indices { 1, <0,1,2> } }",
+    );
+    assert!(m.contains("no `normal_indices`"), "{m}");
+    // uv_indices count must match the faces.
+    let (_, _, m) = error(
+        "mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 2, 0, 1 } face_indices { 1, <0,1,2> } uv_indices { 2, <0,0,0>, <0,0,0> } }",
+    );
+    assert!(m.contains("one entry per face"), "{m}");
+    // Texture index out of range.
+    let (_, _, m) = error("mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0,1,2>, 0 } }");
+    assert!(m.contains("texture index 0 is out of range"), "{m}");
+    // A mesh with no triangles.
+    let (_, _, m) = error("mesh { pigment { rgb 1 } }");
+    assert!(m.contains("at least one triangle"), "{m}");
+}
+
+#[test]
+fn degenerate_triangles_warn_and_are_skipped() {
+    let f = SourceFile::new("t.pov", "mesh { triangle { 0, x, y } triangle { 0, x, x*2 } }\ntriangle { 0, y, y*3 }");
+    let ast = parse_scene(&f, ParseContext::default()).unwrap();
+    let built = crate::scene::build_scene(&f, ast).unwrap();
+    assert_eq!(built.scene.objects.len(), 1);
+    let messages: Vec<String> = built.warnings.iter().map(|w| w.to_string()).collect();
+    assert!(messages.iter().any(|m| m.contains("1 degenerate triangle(s) in mesh skipped")), "{messages:?}");
+    assert!(messages.iter().any(|m| m.starts_with("t.pov:2:1") && m.contains("degenerate triangle")), "{messages:?}");
+}
