@@ -44,6 +44,11 @@ pub struct LoadedScene {
 
 /// Parses and resolves scene text. `name` is used in messages.
 pub fn load_source(name: &str, text: &str, options: &RenderOptions) -> Result<LoadedScene, Error> {
+    load_text(name, text.to_string(), options)
+}
+
+/// [`load_source`] taking the text by value, so that a large file is not copied.
+fn load_text(name: &str, text: String, options: &RenderOptions) -> Result<LoadedScene, Error> {
     let file = sdl::SourceFile::new(name, text);
     let ctx = sdl::ParseContext {
         image_width: options.width as f64,
@@ -65,7 +70,7 @@ pub fn load_file(path: &Path, options: &RenderOptions) -> Result<LoadedScene, Er
         // POV-Ray files are often Latin-1: read each byte as its code point.
         Err(e) => e.into_bytes().iter().map(|&b| b as char).collect(),
     };
-    load_source(&path.display().to_string(), &text, options)
+    load_text(&path.display().to_string(), text, options)
 }
 
 /// Renders a loaded scene to an 8-bit RGB image.

@@ -65,12 +65,17 @@ pub struct Aggregate {
     meshes: Vec<Option<Bvh2>>,
 }
 
+/// Primitive count above which the quicker build preset is used: its BVH traces a little
+/// slower, but building a million-triangle mesh takes a fraction of the time.
+const LARGE_BUILD: usize = 200_000;
+
 fn build(prims: &[PrimitiveBounds]) -> Bvh2 {
-    build_bvh2(
-        prims,
-        BvhBuildParams::medium_build(),
-        &mut Duration::default(),
-    )
+    let params = if prims.len() > LARGE_BUILD {
+        BvhBuildParams::fast_build()
+    } else {
+        BvhBuildParams::medium_build()
+    };
+    build_bvh2(prims, params, &mut Duration::default())
 }
 
 impl Aggregate {
