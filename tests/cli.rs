@@ -407,3 +407,27 @@ fn contact_sheet_in_docs_is_what_the_command_makes() {
         "docs/lecture-contact-sheet.png is stale: regenerate it with `povrs contact-sheet`"
     );
 }
+
+#[test]
+fn large_mesh_output_is_byte_identical_for_any_thread_count() {
+    // Above the size where the BVH is built with the quicker preset, in parallel.
+    let dir = scratch("threads-mesh");
+    let out = povrs(&["generate", "--triangles", "250000", "-o", "m.pov"], &dir);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let mut files = Vec::new();
+    for threads in ["1", "2"] {
+        let name = format!("t{threads}.png");
+        let out = Command::new(env!("CARGO_BIN_EXE_povrs"))
+            .args([
+                "render", "m.pov", "-W", "120", "-H", "90", "--antialias", "0.3", "--threads",
+                threads, "-o", &name, "-q",
+            ])
+            .env("RAYON_NUM_THREADS", threads)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        files.push(fs::read(dir.join(&name)).unwrap());
+    }
+    assert_eq!(files[0], files[1]);
+}
