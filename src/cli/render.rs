@@ -71,17 +71,24 @@ impl From<ShadingArg> for Shading {
 /// Arguments of `povrs generate`.
 #[derive(Args, Debug)]
 pub struct GenerateArgs {
-    /// About how many triangles.
-    #[arg(long, default_value_t = 1_000_000)]
+    /// About how many triangles (a displaced sphere as a mesh2).
+    #[arg(long, default_value_t = 1_000_000, conflicts_with = "spheres")]
     pub triangles: usize,
+    /// Instead: this many spheres on a floor under three lights.
+    #[arg(long)]
+    pub spheres: Option<usize>,
     /// Output scene file.
     #[arg(short, long)]
     pub output: PathBuf,
 }
 
-/// Runs `povrs generate`: writes a procedural displaced-sphere `mesh2` scene.
+/// Runs `povrs generate`: writes a procedural test scene (a displaced-sphere `mesh2`, or a
+/// field of spheres).
 pub fn run_generate(a: GenerateArgs) -> Result<(), Error> {
-    let text = crate::procedural::displaced_sphere_scene(a.triangles);
+    let text = match a.spheres {
+        Some(n) => crate::procedural::sphere_field_scene(n),
+        None => crate::procedural::displaced_sphere_scene(a.triangles),
+    };
     crate::image_out::write_atomic(&a.output, text.as_bytes())
         .map_err(|e| Error::io(&a.output, e))?;
     println!("{}: {} bytes", a.output.display(), text.len());
