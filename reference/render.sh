@@ -176,7 +176,9 @@ for id in "${ids[@]}"; do
         aa_opts=("+A$aa" +R3)
     fi
     raw="$work/$id.png"
-    opts=("+I$scene" "+O$raw" "+W$w" "+H$h" -D -V -GA +WT1 +FN8 "${aa_opts[@]}")
+    # POV-Ray looks for image files in the current folder and the library paths, not
+    # beside the scene: add the scene's folder as a library path.
+    opts=("+I$scene" "+O$raw" "+W$w" "+H$h" "+L$(dirname "$scene")" -D -V -GA +WT1 +FN8 "${aa_opts[@]}")
     printf '%-20s %-28s %4sx%-4s aa %-4s ... ' "$id" "${scene_of[$id]}" "$w" "$h" "$aa"
     if ! povray "${opts[@]}" >"$work/$id.log" 2>&1 || [[ ! -s "$raw" ]]; then
         echo "FAILED"

@@ -1,4 +1,4 @@
-//! The lecture's sphere series, embedded in the binary so `povrs lecture` works from any
+//! The lecture's sphere series (highlights, bump mapping, an image-mapped globe), embedded in the binary so `povrs lecture` works from any
 //! folder. The files themselves live under `scenes/lecture/`.
 
 use crate::options::{AntialiasOptions, RenderOptions};
@@ -32,7 +32,21 @@ pub const SCENES: &[LectureScene] = &[
     lecture_scene!("specular-0.1", "finish { specular 1 roughness 0.1 }"),
     lecture_scene!("specular-0.5", "finish { specular 1 roughness 0.5 }"),
     lecture_scene!("specular-1.0", "finish { specular 1 roughness 1.0 }"),
+    lecture_scene!("bumps-0.3", "normal { bumps 0.3 scale 0.2 }"),
+    lecture_scene!("bumps-0.5", "normal { bumps 0.5 scale 0.1 }"),
+    lecture_scene!("bumps-1", "normal { bumps 1 scale 0.05 }"),
+    lecture_scene!(
+        "planisphere",
+        "pigment { image_map { gif \"planisphere.gif\" map_type 1 } }"
+    ),
 ];
+
+/// Files the lecture scenes read, compiled into the binary so that `povrs lecture` works
+/// from any folder: (file name, contents).
+pub const EMBEDDED_FILES: &[(&str, &[u8])] = &[(
+    "planisphere.gif",
+    include_bytes!("../scenes/lecture/planisphere.gif"),
+)];
 
 /// How the series is rendered: 320×240 with POV-Ray's default anti-aliasing (`+A0.3 +R3`),
 /// the same options as the `*-aa` references.

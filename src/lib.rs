@@ -40,22 +40,40 @@ pub struct LoadedScene {
     pub warnings: Vec<Warning>,
 }
 
-/// Parses and resolves scene text. `name` is used in messages.
+/// Parses and resolves scene text. `name` is used in messages. Image files are looked for
+/// in the current folder, then in `options.library_paths`, then among the files embedded
+/// with the lecture scenes ([`lecture::EMBEDDED_FILES`]).
 pub fn load_source(name: &str, text: &str, options: &RenderOptions) -> Result<LoadedScene, Error> {
+    let files = scene::build::FileResolver {
+        base_dir: None,
+        library_paths: &options.library_paths,
+        embedded: lecture::EMBEDDED_FILES,
+    };
+    load_source_with(name, text, options, &files)
+}
+
+/// Parses and resolves scene text, reading the files it names through `files`.
+pub fn load_source_with(
+    name: &str,
+    text: &str,
+    options: &RenderOptions,
+    files: &scene::build::FileResolver,
+) -> Result<LoadedScene, Error> {
     let file = sdl::SourceFile::new(name, text);
     let ctx = sdl::ParseContext {
         image_width: options.width as f64,
         image_height: options.height as f64,
     };
     let ast = sdl::parse_scene(&file, ctx).map_err(Error::Syntax)?;
-    let built = scene::build_scene(&file, &ast).map_err(Error::Syntax)?;
+    let built = scene::build::build_scene_with(&file, &ast, files).map_err(Error::Syntax)?;
     Ok(LoadedScene {
         scene: built.scene,
         warnings: built.warnings,
     })
 }
 
-/// Reads, parses and resolves a scene file.
+/// Reads, parses and resolves a scene file. Image files are looked for in the scene's
+/// folder, the current folder, then `options.library_paths`.
 pub fn load_file(path: &Path, options: &RenderOptions) -> Result<LoadedScene, Error> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
     let text = match String::from_utf8(bytes) {
@@ -63,7 +81,12 @@ pub fn load_file(path: &Path, options: &RenderOptions) -> Result<LoadedScene, Er
         // POV-Ray files are often Latin-1: read each byte as its code point.
         Err(e) => e.into_bytes().iter().map(|&b| b as char).collect(),
     };
-    load_source(&path.display().to_string(), &text, options)
+    let files = scene::build::FileResolver {
+        base_dir: path.parent(),
+        library_paths: &options.library_paths,
+        embedded: &[],
+    };
+    load_source_with(&path.display().to_string(), &text, options, &files)
 }
 
 /// Renders a loaded scene to an 8-bit RGB image.

@@ -60,6 +60,8 @@ impl<'s> Tracer<'s> {
         if n.dot(eye) > 0.0 {
             n = -n;
         }
+        // Bump mapping perturbs the normal after it has been turned to face the ray.
+        let n = object.texture.shading_normal(n, p);
         let pigment = object.texture.pigment.colour_at(p);
         let finish = &object.texture.finish;
         let c = pigment.rgb;

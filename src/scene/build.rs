@@ -1,13 +1,20 @@
 //! Syntax tree → [`Scene`]: applies defaults, composes transforms, chooses the gamma mode.
 
-use glam::Vec3;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use glam::{DVec3, Vec3};
 
 use super::camera::{Camera, CameraWarning};
 use super::colour::Colour;
+use super::image_map::{ImageOptions, Interpolation, MapType, decode_image};
 use super::light::LightSource;
+use super::noise::{NoiseGenerator, Turbulence};
+use super::normal::{Normal, NormalKind};
+use super::pattern::{ColourMap, MapEntry, Pattern, PatternKind, Wave};
 use super::settings::{GammaMode, GlobalSettings, WorkingGamma};
 use super::shape::{Shape, Sphere, TransformKind};
-use super::texture::{Finish, Pigment, Texture};
+use super::texture::{Finish, PatternPigment, Pigment, PigmentColours, Texture};
 use super::transform::Transform;
 use super::{Object, Scene};
 use crate::sdl::ast::*;
@@ -23,8 +30,65 @@ pub struct Built {
     pub warnings: Vec<Warning>,
 }
 
-/// Resolves a parsed file into a scene.
+/// Where the files a scene names (image maps) are looked for: the scene's folder, the
+/// current folder, the library paths, then a table of embedded files (matched by file
+/// name), in that order. Absolute names are only read as they are.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FileResolver<'a> {
+    /// Folder of the scene file, if it came from a file.
+    pub base_dir: Option<&'a Path>,
+    /// `+L` / `-L` folders.
+    pub library_paths: &'a [PathBuf],
+    /// Files compiled into the binary: (file name, contents).
+    pub embedded: &'a [(&'a str, &'a [u8])],
+}
+
+impl FileResolver<'_> {
+    /// The contents of the file `name`, or why it could not be read.
+    pub fn read(&self, name: &str) -> Result<Vec<u8>, String> {
+        let path = Path::new(name);
+        let mut candidates: Vec<PathBuf> = Vec::new();
+        if path.is_absolute() {
+            candidates.push(path.to_path_buf());
+        } else {
+            if let Some(b) = self.base_dir {
+                candidates.push(b.join(path));
+            }
+            candidates.push(path.to_path_buf());
+            candidates.extend(self.library_paths.iter().map(|l| l.join(path)));
+        }
+        let mut first_error = None;
+        for c in &candidates {
+            match std::fs::read(c) {
+                Ok(b) => return Ok(b),
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+                Err(e) => {
+                    first_error.get_or_insert_with(|| format!("{}: {e}", c.display()));
+                }
+            }
+        }
+        let base = path.file_name().and_then(|f| f.to_str()).unwrap_or(name);
+        if let Some((_, bytes)) = self.embedded.iter().find(|(n, _)| *n == base || *n == name) {
+            return Ok(bytes.to_vec());
+        }
+        Err(first_error.unwrap_or_else(|| {
+            let places: Vec<String> = candidates.iter().map(|c| c.display().to_string()).collect();
+            format!("file not found (looked for {})", places.join(", "))
+        }))
+    }
+}
+
+/// Resolves a parsed file into a scene; image files are looked for in the current folder.
 pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<SyntaxError>> {
+    build_scene_with(file, ast, &FileResolver::default())
+}
+
+/// Resolves a parsed file into a scene, reading image files through `files`.
+pub fn build_scene_with(
+    file: &SourceFile,
+    ast: &SceneFile,
+    files: &FileResolver,
+) -> Result<Built, Box<SyntaxError>> {
     let mut warnings: Vec<Warning> = ast
         .warnings
         .iter()
@@ -36,6 +100,23 @@ pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<Synt
     let mut background = ColourValue::default();
     let mut assumed_gamma: Option<f64> = None;
     let mut settings = GlobalSettings::default();
+    let mut noise_generator = NoiseGenerator::default();
+    // Image maps are decoded for the gamma mode, which global_settings may set anywhere.
+    for item in &ast.items {
+        if let Item::GlobalSettings(list) = &item.value {
+            for s in list {
+                if let GlobalSetting::AssumedGamma(g) = s.value {
+                    assumed_gamma = Some(g);
+                }
+            }
+        }
+    }
+    let gamma_mode = gamma_mode(ast.version, assumed_gamma, &mut warnings, file);
+    let ctx = BuildContext {
+        file,
+        files,
+        gamma: gamma_mode,
+    };
 
     for item in &ast.items {
         match &item.value {
@@ -53,12 +134,12 @@ pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<Synt
                 }
             }
             Item::LightSource(l) => lights.push(build_light(l)),
-            Item::Object(o) => objects.push(build_object(file, o)?),
+            Item::Object(o) => objects.push(build_object(&ctx, o)?),
             Item::Background(c) => background = *c,
             Item::GlobalSettings(list) => {
                 for s in list {
                     match s.value {
-                        GlobalSetting::AssumedGamma(g) => assumed_gamma = Some(g),
+                        GlobalSetting::AssumedGamma(_) => {}
                         GlobalSetting::AmbientLight(c) => {
                             settings.ambient_light =
                                 Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)
@@ -67,42 +148,21 @@ pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<Synt
                             settings.max_trace_level = (n as i64).clamp(1, 256) as u32
                         }
                         GlobalSetting::AdcBailout(b) => settings.adc_bailout = b,
+                        GlobalSetting::NoiseGenerator(n) => {
+                            noise_generator =
+                                NoiseGenerator::from_number(n as i64).unwrap_or_default()
+                        }
                     }
                 }
             }
         }
     }
 
-    // Gamma mode (POV-Ray 3.7): without `#version` the effective version is 3.62.
-    let version = ast.version.unwrap_or(3.62);
-    let working = |g: f64| {
-        if g < 0.0 {
-            WorkingGamma::Srgb
-        } else {
-            WorkingGamma::Power(g)
-        }
-    };
-    settings.gamma = match (version >= 3.7, assumed_gamma) {
-        (true, g) => {
-            if g.is_none() {
-                warnings.push(Warning {
-                    location: file.name.clone(),
-                    message: "assumed_gamma is not set in this 3.7 scene; using 1.0".into(),
-                });
-            }
-            GammaMode::Assumed37(working(g.unwrap_or(1.0)))
-        }
-        (false, Some(g)) => GammaMode::Assumed36(working(g)),
-        (false, None) => {
-            warnings.push(Warning {
-                location: file.name.clone(),
-                message: "no assumed_gamma and no `#version 3.7`: gamma correction is off, as \
-                          POV-Ray does for scenes older than 3.7"
-                    .into(),
-            });
-            GammaMode::Legacy
-        }
-    };
+    settings.gamma = gamma_mode;
+    // Patterns without their own noise_generator use the scene's.
+    for o in &mut objects {
+        resolve_noise(&mut o.texture, noise_generator);
+    }
 
     // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
     // earlier modes drop filter and transmit.
@@ -123,6 +183,60 @@ pub fn build_scene(file: &SourceFile, ast: &SceneFile) -> Result<Built, Box<Synt
         },
         warnings,
     })
+}
+
+/// The gamma mode (POV-Ray 3.7): without `#version` the effective version is 3.62.
+fn gamma_mode(
+    version: Option<f64>,
+    assumed_gamma: Option<f64>,
+    warnings: &mut Vec<Warning>,
+    file: &SourceFile,
+) -> GammaMode {
+    let version = version.unwrap_or(3.62);
+    let working = |g: f64| {
+        if g < 0.0 {
+            WorkingGamma::Srgb
+        } else {
+            WorkingGamma::Power(g)
+        }
+    };
+    match (version >= 3.7, assumed_gamma) {
+        (true, g) => {
+            if g.is_none() {
+                warnings.push(Warning {
+                    location: file.name.clone(),
+                    message: "assumed_gamma is not set in this 3.7 scene; using 1.0".into(),
+                });
+            }
+            GammaMode::Assumed37(working(g.unwrap_or(1.0)))
+        }
+        (false, Some(g)) => GammaMode::Assumed36(working(g)),
+        (false, None) => {
+            warnings.push(Warning {
+                location: file.name.clone(),
+                message: "no assumed_gamma and no `#version 3.7`: gamma correction is off, as \
+                          POV-Ray does for scenes older than 3.7"
+                    .into(),
+            });
+            GammaMode::Legacy
+        }
+    }
+}
+
+fn resolve_noise(t: &mut Texture, scene: NoiseGenerator) {
+    if let Pigment::Pattern(pp) = &mut t.pigment {
+        pp.pattern.noise_generator.get_or_insert(scene);
+    }
+    if let Some(n) = &mut t.normal {
+        n.noise_generator.get_or_insert(scene);
+    }
+}
+
+/// What building an object needs besides its node.
+struct BuildContext<'a> {
+    file: &'a SourceFile,
+    files: &'a FileResolver<'a>,
+    gamma: GammaMode,
 }
 
 fn warning(file: &SourceFile, span: Span, message: &str) -> Warning {
@@ -160,7 +274,8 @@ fn transform_kind(op: &TransformOp) -> TransformKind {
     }
 }
 
-fn build_object(file: &SourceFile, o: &ObjectNode) -> Result<Object, Box<SyntaxError>> {
+fn build_object(ctx: &BuildContext, o: &ObjectNode) -> Result<Object, Box<SyntaxError>> {
+    let file = ctx.file;
     let mut shape = match o.shape {
         ShapeNode::Sphere { center, radius } => Sphere::new(center, radius),
     };
@@ -178,11 +293,15 @@ fn build_object(file: &SourceFile, o: &ObjectNode) -> Result<Object, Box<SyntaxE
                         "second texture",
                     )));
                 }
-                texture = build_texture(t, Texture::default());
+                texture = build_texture(ctx, t, Texture::default())?;
                 has_texture = true;
             }
             ObjectModifier::Pigment(p) => {
-                texture.pigment = build_pigment(p, texture.pigment);
+                texture.pigment = build_pigment(ctx, p, texture.pigment)?;
+                has_texture = true;
+            }
+            ObjectModifier::Normal(n) => {
+                texture.normal = Some(build_normal(n, texture.normal));
                 has_texture = true;
             }
             ObjectModifier::Finish(f) => {
@@ -200,6 +319,7 @@ fn build_object(file: &SourceFile, o: &ObjectNode) -> Result<Object, Box<SyntaxE
             ObjectModifier::NoShadow => no_shadow = true,
         }
     }
+    texture.finalize();
     Ok(Object {
         shape: Shape::Sphere(shape),
         texture,
@@ -207,28 +327,278 @@ fn build_object(file: &SourceFile, o: &ObjectNode) -> Result<Object, Box<SyntaxE
     })
 }
 
-fn build_texture(t: &TextureNode, mut tex: Texture) -> Texture {
+fn build_texture(
+    ctx: &BuildContext,
+    t: &TextureNode,
+    mut tex: Texture,
+) -> Result<Texture, Box<SyntaxError>> {
     for item in &t.items {
         match &item.value {
-            TextureItem::Pigment(p) => tex.pigment = build_pigment(p, tex.pigment),
+            TextureItem::Pigment(p) => tex.pigment = build_pigment(ctx, p, tex.pigment)?,
+            TextureItem::Normal(n) => tex.normal = Some(build_normal(n, tex.normal)),
             TextureItem::Finish(f) => tex.finish = build_finish(f, tex.finish),
             TextureItem::Transform(op) => {
                 tex.transform = tex.transform.then(&Transform::from_op(op))
             }
         }
     }
-    tex
+    Ok(tex)
 }
 
-fn build_pigment(p: &PigmentNode, mut pig: Pigment) -> Pigment {
-    for item in &p.items {
-        match &item.value {
-            PigmentItem::Colour(c) => pig = Pigment::Solid(Colour::from_channels(c.0)),
-            // A solid colour looks the same however it is moved.
-            PigmentItem::Transform(_) => {}
+/// Pattern modifiers shared by pigments and normals.
+#[derive(Default)]
+struct Modifiers {
+    turbulence: Option<Turbulence>,
+    frequency: Option<f64>,
+    phase: Option<f64>,
+    wave: Option<Wave>,
+    noise_generator: Option<NoiseGenerator>,
+    brick_size: Option<DVec3>,
+    mortar: Option<f64>,
+    agate_turb: Option<f64>,
+}
+
+impl Modifiers {
+    fn apply(&mut self, m: &PatternModifier) {
+        let turb = || Turbulence::default();
+        match *m {
+            PatternModifier::Turbulence(v) => self.turbulence.get_or_insert_with(turb).amount = v,
+            PatternModifier::Octaves(v) => {
+                self.turbulence.get_or_insert_with(turb).octaves = (v as i64).clamp(1, 10) as u32
+            }
+            PatternModifier::Omega(v) => self.turbulence.get_or_insert_with(turb).omega = v,
+            PatternModifier::Lambda(v) => self.turbulence.get_or_insert_with(turb).lambda = v,
+            PatternModifier::Frequency(v) => self.frequency = Some(v),
+            PatternModifier::Phase(v) => self.phase = Some(v),
+            PatternModifier::NoiseGenerator(n) => {
+                self.noise_generator = NoiseGenerator::from_number(n as i64)
+            }
+            PatternModifier::Wave(w) => {
+                self.wave = Some(match w {
+                    WaveNode::Ramp => Wave::Ramp,
+                    WaveNode::Triangle => Wave::Triangle,
+                    WaveNode::Sine => Wave::Sine,
+                    WaveNode::Scallop => Wave::Scallop,
+                    WaveNode::Cubic => Wave::Cubic,
+                })
+            }
+            PatternModifier::BrickSize(v) => self.brick_size = Some(v),
+            PatternModifier::Mortar(v) => self.mortar = Some(v),
+            PatternModifier::AgateTurb(v) => self.agate_turb = Some(v),
         }
     }
-    pig
+
+    fn pattern(&self, mut kind: PatternKind) -> Pattern {
+        match &mut kind {
+            PatternKind::Brick { size, mortar } => {
+                *size = self.brick_size.unwrap_or(*size);
+                *mortar = self.mortar.unwrap_or(*mortar);
+            }
+            PatternKind::Agate { turb } => *turb = self.agate_turb.unwrap_or(*turb),
+            _ => {}
+        }
+        let mut p = Pattern::new(kind);
+        p.turbulence = self.turbulence;
+        p.frequency = self.frequency.unwrap_or(1.0);
+        p.phase = self.phase.unwrap_or(0.0);
+        if let Some(w) = self.wave {
+            p.wave = w;
+        }
+        p.noise_generator = self.noise_generator;
+        p
+    }
+}
+
+fn syntax(ctx: &BuildContext, span: Span, message: String, label: &str) -> Box<SyntaxError> {
+    Box::new(SyntaxError::new(ctx.file, span, message, label))
+}
+
+fn build_pigment(
+    ctx: &BuildContext,
+    p: &PigmentNode,
+    pig: Pigment,
+) -> Result<Pigment, Box<SyntaxError>> {
+    let mut solid = match &pig {
+        Pigment::Solid(c) => Some(*c),
+        Pigment::Pattern(_) => None,
+    };
+    let mut pattern: Option<(&PatternNode, Span)> = None;
+    let mut map: Option<(&Vec<(f64, ColourValue)>, Span)> = None;
+    let mut mods = Modifiers::default();
+    let mut own = Transform::IDENTITY;
+    for item in &p.items {
+        match &item.value {
+            PigmentItem::Colour(c) => {
+                solid = Some(Colour::from_channels(c.0));
+                pattern = None;
+            }
+            PigmentItem::Pattern(n) => pattern = Some((n, item.span)),
+            PigmentItem::ColourMap(m) => map = Some((m, item.span)),
+            PigmentItem::Modifier(m) => mods.apply(m),
+            PigmentItem::Transform(op) => own = own.then(&Transform::from_op(op)),
+        }
+    }
+    let Some((node, span)) = pattern else {
+        if let Some((_, span)) = map {
+            return Err(syntax(
+                ctx,
+                span,
+                "a color_map needs a pattern such as gradient, bozo or marble".into(),
+                "no pattern",
+            ));
+        }
+        // A solid colour looks the same however it is moved or warped.
+        return Ok(match solid {
+            Some(c) => Pigment::Solid(c),
+            None => pig,
+        });
+    };
+    let list = |given: &Vec<ColourValue>, defaults: &[[f32; 3]]| -> Vec<Colour> {
+        defaults
+            .iter()
+            .enumerate()
+            .map(|(i, d)| match given.get(i) {
+                Some(c) => Colour::from_channels(c.0),
+                None => Colour::rgb(d[0], d[1], d[2]),
+            })
+            .collect()
+    };
+    let (kind, colours) = match node {
+        PatternNode::Checker(c) => (
+            PatternKind::Checker,
+            PigmentColours::List(list(c, &[[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]])),
+        ),
+        PatternNode::Hexagon(c) => (
+            PatternKind::Hexagon,
+            PigmentColours::List(list(
+                c,
+                &[[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]],
+            )),
+        ),
+        PatternNode::Brick(c) => (
+            PatternKind::Brick {
+                size: DVec3::new(8.0, 3.0, 4.5),
+                mortar: 0.5,
+            },
+            PigmentColours::List(list(c, &[[0.5, 0.5, 0.5], [0.6, 0.15, 0.15]])),
+        ),
+        PatternNode::ImageMap(im) => {
+            let bytes = ctx.files.read(&im.file).map_err(|e| {
+                syntax(
+                    ctx,
+                    im.file_span,
+                    format!("cannot read image file \"{}\": {e}", im.file),
+                    "image file",
+                )
+            })?;
+            let options = ImageOptions {
+                map_type: match im.map_type.map(|v| v as i64) {
+                    Some(1) => MapType::Spherical,
+                    Some(2) => MapType::Cylindrical,
+                    Some(5) => MapType::Torus,
+                    _ => MapType::Planar,
+                },
+                interpolation: match im.interpolate.map(|v| v as i64) {
+                    Some(2) => Interpolation::Bilinear,
+                    Some(4) => Interpolation::NormalisedDistance,
+                    _ => Interpolation::Nearest,
+                },
+                once: im.once,
+                filter_all: im.filter_all.map(|v| v as f32),
+                transmit_all: im.transmit_all.map(|v| v as f32),
+            };
+            let img = decode_image(&bytes, &im.format, ctx.gamma, options).map_err(|e| {
+                syntax(
+                    ctx,
+                    im.file_span,
+                    format!(
+                        "cannot decode image file \"{}\" as {}: {e}",
+                        im.file, im.format
+                    ),
+                    "image file",
+                )
+            })?;
+            (PatternKind::Image, PigmentColours::Image(Arc::new(img)))
+        }
+        other => {
+            let kind = match other {
+                PatternNode::Bozo => PatternKind::Bozo,
+                PatternNode::Spotted => PatternKind::Spotted,
+                PatternNode::Granite => PatternKind::Granite,
+                PatternNode::Marble => PatternKind::Marble,
+                PatternNode::Agate => PatternKind::Agate { turb: 1.0 },
+                PatternNode::Gradient(v) => PatternKind::Gradient(*v),
+                _ => unreachable!("block patterns and image maps are handled above"),
+            };
+            let m = match map {
+                Some((entries, _)) => ColourMap(
+                    entries
+                        .iter()
+                        .map(|(v, c)| MapEntry {
+                            value: *v as f32,
+                            colour: Colour::from_channels(c.0),
+                        })
+                        .collect(),
+                ),
+                None => ColourMap::default_for(kind),
+            };
+            (kind, PigmentColours::Map(m))
+        }
+    };
+    if let (Some((_, mspan)), PigmentColours::List(_) | PigmentColours::Image(_)) = (map, &colours)
+    {
+        return Err(syntax(
+            ctx,
+            mspan,
+            "a color_map cannot be used with checker, hexagon, brick or image_map".into(),
+            "not allowed here",
+        ));
+    }
+    let _ = span;
+    Ok(Pigment::Pattern(Box::new(PatternPigment {
+        pattern: mods.pattern(kind),
+        colours,
+        transform: own,
+    })))
+}
+
+fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
+    let mut normal = prev.unwrap_or_else(|| Normal::new(NormalKind::Bumps));
+    let mut mods = Modifiers::default();
+    let mut own = Transform::IDENTITY;
+    for item in &n.items {
+        match &item.value {
+            NormalItem::Pattern(k, amount) => {
+                normal.kind = match k {
+                    NormalPatternNode::Bumps => NormalKind::Bumps,
+                    NormalPatternNode::Dents => NormalKind::Dents,
+                    NormalPatternNode::Wrinkles => NormalKind::Wrinkles,
+                    NormalPatternNode::Ripples => NormalKind::Ripples,
+                    NormalPatternNode::Waves => NormalKind::Waves,
+                };
+                if let Some(a) = amount {
+                    normal.amount = *a;
+                }
+            }
+            NormalItem::BumpSize(a) => normal.amount = *a,
+            NormalItem::Modifier(m) => mods.apply(m),
+            NormalItem::Transform(op) => own = own.then(&Transform::from_op(op)),
+        }
+    }
+    if mods.turbulence.is_some() {
+        normal.turbulence = mods.turbulence;
+    }
+    if let Some(f) = mods.frequency {
+        normal.frequency = f;
+    }
+    if let Some(p) = mods.phase {
+        normal.phase = p;
+    }
+    if mods.noise_generator.is_some() {
+        normal.noise_generator = mods.noise_generator;
+    }
+    normal.transform = normal.transform.then(&own);
+    normal
 }
 
 fn rgb32(c: [f64; 3]) -> Vec3 {

@@ -1,16 +1,62 @@
 //! Surface appearance: `Pigment` (colour at a point), `Finish` (how light is reflected) and
 //! the `Texture` that combines them, with POV-Ray 3.7's defaults.
 
-use glam::Vec3;
+use std::sync::Arc;
+
+use glam::{DVec3, Vec3};
 
 use super::colour::Colour;
+use super::image_map::ImageMap;
+use super::normal::Normal;
+use super::pattern::{ColourMap, Pattern};
 use super::transform::Transform;
 
 /// Colour of a surface as a function of position.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Pigment {
     /// One colour everywhere (`pigment { color C }`).
     Solid(Colour),
+    /// A pattern and the colours it selects.
+    Pattern(Box<PatternPigment>),
+}
+
+/// Where a pattern pigment takes its colours from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PigmentColours {
+    /// A colour map indexed by the pattern value.
+    Map(ColourMap),
+    /// The colours of a block pattern (checker, hexagon, brick), indexed by the raw value.
+    List(Vec<Colour>),
+    /// An image.
+    Image(Arc<ImageMap>),
+}
+
+/// `pigment { PATTERN ... }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PatternPigment {
+    /// The pattern and its modifiers.
+    pub pattern: Pattern,
+    /// Its colours.
+    pub colours: PigmentColours,
+    /// Pattern space → world: the pigment's own transforms, then the texture's and the
+    /// object's (composed by [`Texture::finalize`]).
+    pub transform: Transform,
+}
+
+impl PatternPigment {
+    /// The colour at world point `p`: pattern point `T = P·M⁻¹`, turbulence, then the
+    /// image, the block colour `list[raw value]`, or `map(value)`.
+    pub fn colour_at(&self, p: DVec3) -> Colour {
+        let t = self.pattern.warp(self.transform.inverse_point(p));
+        match &self.colours {
+            PigmentColours::Image(img) => img.colour_at(t),
+            PigmentColours::List(list) => {
+                let i = (self.pattern.raw(t) as usize).min(list.len() - 1);
+                list[i]
+            }
+            PigmentColours::Map(map) => map.lookup(self.pattern.value(t)),
+        }
+    }
 }
 
 impl Default for Pigment {
@@ -22,9 +68,10 @@ impl Default for Pigment {
 
 impl Pigment {
     /// The pigment colour at a world point.
-    pub fn colour_at(&self, _p: glam::DVec3) -> Colour {
+    pub fn colour_at(&self, p: DVec3) -> Colour {
         match self {
             Pigment::Solid(c) => *c,
+            Pigment::Pattern(pp) => pp.colour_at(p),
         }
     }
 
@@ -32,6 +79,11 @@ impl Pigment {
     pub fn is_opaque(&self) -> bool {
         match self {
             Pigment::Solid(c) => c.is_opaque(),
+            Pigment::Pattern(pp) => match &pp.colours {
+                PigmentColours::Map(m) => m.is_opaque(),
+                PigmentColours::List(l) => l.iter().all(|c| c.is_opaque()),
+                PigmentColours::Image(i) => i.is_opaque(),
+            },
         }
     }
 }
@@ -76,14 +128,39 @@ impl Default for Finish {
     }
 }
 
-/// A pigment and a finish, with the transform the texture has accumulated (its own
-/// transforms followed by those of the object).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// A pigment, a normal perturbation and a finish, with the transform the texture has
+/// accumulated (its own transforms followed by those of the object).
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Texture {
     /// Surface colour.
     pub pigment: Pigment,
+    /// Bump mapping (`normal { }`), if any.
+    pub normal: Option<Normal>,
     /// Surface reflection.
     pub finish: Finish,
     /// Texture space → world.
     pub transform: Transform,
+}
+
+impl Texture {
+    /// Composes the pattern transforms with the texture's: after this, the pigment's and the
+    /// normal's transforms map their pattern space straight to world space.
+    pub fn finalize(&mut self) {
+        if let Pigment::Pattern(pp) = &mut self.pigment {
+            pp.transform = pp.transform.then(&self.transform);
+        }
+        if let Some(n) = &mut self.normal {
+            n.transform = n.transform.then(&self.transform);
+        }
+    }
+
+    /// The shading normal at world point `p` for the unit normal `n` (already facing the
+    /// ray): `n` itself, or `n` perturbed by the texture's normal pattern (POV-Ray's
+    /// `Perturb_Normal`).
+    pub fn shading_normal(&self, n: DVec3, p: DVec3) -> DVec3 {
+        match &self.normal {
+            Some(normal) => normal.perturb(n, p),
+            None => n,
+        }
+    }
 }

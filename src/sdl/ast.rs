@@ -140,6 +140,8 @@ pub enum ObjectModifier {
     Pigment(PigmentNode),
     /// `finish { ... }` directly in the object.
     Finish(FinishNode),
+    /// `normal { ... }` directly in the object.
+    Normal(NormalNode),
     /// `scale`, `rotate`, `translate`.
     Transform(TransformOp),
     /// `no_shadow`: the object casts no shadow.
@@ -160,6 +162,8 @@ pub enum TextureItem {
     Pigment(PigmentNode),
     /// `finish { ... }`
     Finish(FinishNode),
+    /// `normal { ... }`
+    Normal(NormalNode),
     /// A transform of the texture.
     Transform(TransformOp),
 }
@@ -176,6 +180,12 @@ pub struct PigmentNode {
 pub enum PigmentItem {
     /// A solid colour.
     Colour(ColourValue),
+    /// A pattern (`checker`, `bozo`, `image_map { }`, ...).
+    Pattern(PatternNode),
+    /// `color_map { [v colour] ... }` (also `colour_map`).
+    ColourMap(Vec<(f64, ColourValue)>),
+    /// A pattern modifier (`turbulence`, `frequency`, ...).
+    Modifier(PatternModifier),
     /// A transform of the pigment.
     Transform(TransformOp),
 }
@@ -221,4 +231,129 @@ pub enum GlobalSetting {
     MaxTraceLevel(f64),
     /// `adc_bailout F`
     AdcBailout(f64),
+    /// `noise_generator N` (1, 2 or 3)
+    NoiseGenerator(f64),
+}
+
+/// A pigment pattern as written.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PatternNode {
+    /// `checker [C1 [, C2]]`
+    Checker(Vec<ColourValue>),
+    /// `hexagon [C1 [, C2 [, C3]]]`
+    Hexagon(Vec<ColourValue>),
+    /// `brick [C1 [, C2]]` (mortar, brick)
+    Brick(Vec<ColourValue>),
+    /// `bozo`
+    Bozo,
+    /// `spotted`
+    Spotted,
+    /// `granite`
+    Granite,
+    /// `marble`
+    Marble,
+    /// `agate`
+    Agate,
+    /// `gradient <v>`
+    Gradient(DVec3),
+    /// `image_map { ... }`
+    ImageMap(ImageMapNode),
+}
+
+/// `image_map { TYPE "file" [map_type N] [interpolate N] [once] [filter all F] [transmit all T] }`
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImageMapNode {
+    /// File type keyword: `gif`, `png`, `jpeg`, `tga`, `ppm`, `sys`.
+    pub format: String,
+    /// File name as written.
+    pub file: String,
+    /// Where the file name was written.
+    pub file_span: Span,
+    /// `map_type N` (0, 1, 2 or 5).
+    pub map_type: Option<f64>,
+    /// `interpolate N` (2 or 4).
+    pub interpolate: Option<f64>,
+    /// `once`
+    pub once: bool,
+    /// `filter all F`
+    pub filter_all: Option<f64>,
+    /// `transmit all T`
+    pub transmit_all: Option<f64>,
+}
+
+/// A modifier of a pattern (pigment or normal).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PatternModifier {
+    /// `turbulence V` (a float is uniform)
+    Turbulence(DVec3),
+    /// `octaves N`
+    Octaves(f64),
+    /// `omega F`
+    Omega(f64),
+    /// `lambda F`
+    Lambda(f64),
+    /// `frequency F`
+    Frequency(f64),
+    /// `phase F`
+    Phase(f64),
+    /// `noise_generator N`
+    NoiseGenerator(f64),
+    /// `ramp_wave`, `triangle_wave`, `sine_wave`, `scallop_wave`, `cubic_wave`
+    Wave(WaveNode),
+    /// `brick_size V`
+    BrickSize(DVec3),
+    /// `mortar F`
+    Mortar(f64),
+    /// `agate_turb F`
+    AgateTurb(f64),
+}
+
+/// A wave form keyword.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WaveNode {
+    /// `ramp_wave`
+    Ramp,
+    /// `triangle_wave`
+    Triangle,
+    /// `sine_wave`
+    Sine,
+    /// `scallop_wave`
+    Scallop,
+    /// `cubic_wave`
+    Cubic,
+}
+
+/// `normal { ... }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct NormalNode {
+    /// Contents in source order.
+    pub items: Vec<Spanned<NormalItem>>,
+}
+
+/// A normal pattern keyword.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NormalPatternNode {
+    /// `bumps`
+    Bumps,
+    /// `dents`
+    Dents,
+    /// `wrinkles`
+    Wrinkles,
+    /// `ripples`
+    Ripples,
+    /// `waves`
+    Waves,
+}
+
+/// One statement inside `normal { }`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum NormalItem {
+    /// A pattern with its optional amount (`bumps 0.3`).
+    Pattern(NormalPatternNode, Option<f64>),
+    /// `bump_size F`
+    BumpSize(f64),
+    /// A pattern modifier.
+    Modifier(PatternModifier),
+    /// A transform of the normal.
+    Transform(TransformOp),
 }

@@ -285,8 +285,8 @@ fn errors_name_line_column_and_expectation() {
         m.contains("`plane` is a POV-Ray keyword that povrs does not support yet"),
         "{m}"
     );
-    let (_, _, m) = error("sphere { 0, 1 pigment { checker } }");
-    assert!(m.contains("`checker`"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { wood } }");
+    assert!(m.contains("`wood`"), "{m}");
     let (_, _, m) = error("#include \"colors.inc\"");
     assert!(m.contains("`#include`"), "{m}");
 

@@ -6,6 +6,7 @@ mod colour;
 mod expr;
 mod light;
 mod object;
+mod pattern;
 mod settings;
 mod texture;
 
@@ -344,5 +345,50 @@ fn is_reserved(word: &str) -> bool {
             | "version"
             | "declare"
             | "local"
+            | "agate"
+            | "agate_turb"
+            | "all"
+            | "bozo"
+            | "brick"
+            | "brick_size"
+            | "bump_size"
+            | "bumps"
+            | "checker"
+            | "color_map"
+            | "colour_map"
+            | "cubic_wave"
+            | "dents"
+            | "frequency"
+            | "gif"
+            | "gradient"
+            | "granite"
+            | "hexagon"
+            | "image_map"
+            | "interpolate"
+            | "jpeg"
+            | "lambda"
+            | "map_type"
+            | "marble"
+            | "mortar"
+            | "noise_generator"
+            | "normal"
+            | "octaves"
+            | "omega"
+            | "once"
+            | "pgm"
+            | "phase"
+            | "png"
+            | "ppm"
+            | "ramp_wave"
+            | "ripples"
+            | "scallop_wave"
+            | "sine_wave"
+            | "spotted"
+            | "sys"
+            | "tga"
+            | "triangle_wave"
+            | "turbulence"
+            | "waves"
+            | "wrinkles"
     )
 }

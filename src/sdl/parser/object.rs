@@ -28,7 +28,7 @@ impl<'a> Parser<'_, 'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected(block, "an object modifier (texture, pigment, finish, scale, rotate, translate, no_shadow)")?;
+                self.close_or_expected(block, "an object modifier (texture, pigment, normal, finish, scale, rotate, translate, no_shadow)")?;
                 return Ok(mods);
             };
             let m = match word {
@@ -44,6 +44,10 @@ impl<'a> Parser<'_, 'a> {
                     self.next()?;
                     ObjectModifier::Finish(self.parse_finish()?)
                 }
+                "normal" => {
+                    self.next()?;
+                    ObjectModifier::Normal(self.parse_normal()?)
+                }
                 "no_shadow" => {
                     self.next()?;
                     ObjectModifier::NoShadow
@@ -51,7 +55,7 @@ impl<'a> Parser<'_, 'a> {
                 w => match self.parse_transform(w)? {
                     Some(op) => ObjectModifier::Transform(op),
                     None => {
-                        return Err(self.expected(t, &format!("an object modifier (texture, pigment, finish, scale, rotate, translate, no_shadow) or `}}` in `{block}`")));
+                        return Err(self.expected(t, &format!("an object modifier (texture, pigment, normal, finish, scale, rotate, translate, no_shadow) or `}}` in `{block}`")));
                     }
                 },
             };

@@ -11,7 +11,7 @@ impl<'a> Parser<'_, 'a> {
             let Some(word) = self.peek_ident()? else {
                 self.close_or_expected(
                     "global_settings",
-                    "a global setting (assumed_gamma, ambient_light, max_trace_level, adc_bailout)",
+                    "a global setting (assumed_gamma, ambient_light, max_trace_level, adc_bailout, noise_generator)",
                 )?;
                 return Ok(out);
             };
@@ -42,7 +42,16 @@ impl<'a> Parser<'_, 'a> {
                     self.next()?;
                     GlobalSetting::AdcBailout(self.parse_float()?)
                 }
-                _ => return Err(self.expected(t, "a global setting (assumed_gamma, ambient_light, max_trace_level, adc_bailout) or `}`")),
+                "noise_generator" => {
+                    self.next()?;
+                    let start = self.peek()?.span;
+                    let v = self.parse_float()?.trunc();
+                    if !(1.0..=3.0).contains(&v) {
+                        return Err(self.error(start.to(self.last_span), format!("noise_generator must be 1, 2 or 3, found {v}"), "1, 2 or 3"));
+                    }
+                    GlobalSetting::NoiseGenerator(v)
+                }
+                _ => return Err(self.expected(t, "a global setting (assumed_gamma, ambient_light, max_trace_level, adc_bailout, noise_generator) or `}`")),
             };
             out.push(Spanned::new(s, t.span.to(self.last_span)));
         }

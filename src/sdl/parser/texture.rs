@@ -2,6 +2,8 @@
 
 use super::*;
 
+const PIGMENT_EXPECTED: &str = "a pigment item (color ..., checker, hexagon, brick, bozo, spotted, granite, marble, agate, gradient, image_map, color_map, turbulence, frequency, phase, scale, rotate, translate) or `}`";
+
 impl<'a> Parser<'_, 'a> {
     pub(super) fn parse_texture(&mut self) -> PResult<TextureNode> {
         self.expect_punct('{', "after `texture`")?;
@@ -9,7 +11,10 @@ impl<'a> Parser<'_, 'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("texture", "a texture item (pigment, finish, transforms)")?;
+                self.close_or_expected(
+                    "texture",
+                    "a texture item (pigment, normal, finish, transforms)",
+                )?;
                 return Ok(tex);
             };
             let item = match word {
@@ -21,12 +26,16 @@ impl<'a> Parser<'_, 'a> {
                     self.next()?;
                     TextureItem::Finish(self.parse_finish()?)
                 }
+                "normal" => {
+                    self.next()?;
+                    TextureItem::Normal(self.parse_normal()?)
+                }
                 w => match self.parse_transform(w)? {
                     Some(op) => TextureItem::Transform(op),
                     None => {
                         return Err(self.expected(
                             t,
-                            "a texture item (pigment, finish, scale, rotate, translate) or `}`",
+                            "a texture item (pigment, normal, finish, scale, rotate, translate) or `}`",
                         ));
                     }
                 },
@@ -54,15 +63,21 @@ impl<'a> Parser<'_, 'a> {
                 TokenKind::Punct('<') | TokenKind::Number(_) => {
                     PigmentItem::Colour(self.parse_colour()?)
                 }
-                TokenKind::Ident(w) => match self.parse_transform(w)? {
-                    Some(op) => PigmentItem::Transform(op),
-                    None => {
-                        return Err(self.expected(
-                            t,
-                            "a pigment item (color ..., scale, rotate, translate) or `}`",
-                        ));
+                TokenKind::Ident("color_map" | "colour_map") => {
+                    self.next()?;
+                    PigmentItem::ColourMap(self.parse_colour_map()?)
+                }
+                TokenKind::Ident(w) => {
+                    if let Some(pat) = self.parse_pigment_pattern(w)? {
+                        PigmentItem::Pattern(pat)
+                    } else if let Some(m) = self.parse_pattern_modifier(w)? {
+                        PigmentItem::Modifier(m)
+                    } else if let Some(op) = self.parse_transform(w)? {
+                        PigmentItem::Transform(op)
+                    } else {
+                        return Err(self.expected(t, PIGMENT_EXPECTED));
                     }
-                },
+                }
                 TokenKind::Eof => {
                     return Err(self.error(
                         t.span,
@@ -71,10 +86,7 @@ impl<'a> Parser<'_, 'a> {
                     ));
                 }
                 _ => {
-                    return Err(self.expected(
-                        t,
-                        "a pigment item (color ..., scale, rotate, translate) or `}`",
-                    ));
+                    return Err(self.expected(t, PIGMENT_EXPECTED));
                 }
             };
             pig.items

@@ -1,0 +1,440 @@
+//! `image_map`: an image wrapped onto space with POV-Ray 3.7's map types (planar,
+//! spherical, cylindrical, torus), its texel wrapping, nearest, bilinear and
+//! normalised-distance interpolation, `once`, and its decoding of file values to working
+//! colours.
+
+use std::f64::consts::PI;
+
+use glam::DVec3;
+
+use super::colour::Colour;
+use super::settings::{GammaMode, WorkingGamma, srgb_decode, srgb_encode};
+
+/// How the pattern point is mapped to the image (`map_type`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MapType {
+    /// 0: the unit square of the x-y plane, projected along z, repeated.
+    #[default]
+    Planar,
+    /// 1: around the origin; u around y from +x towards +z, v from the −y to the +y pole.
+    Spherical,
+    /// 2: around the y axis; u as spherical, v = y over [0, 1].
+    Cylindrical,
+    /// 5: around a torus of major radius 1 about y.
+    Torus,
+}
+
+/// Texel interpolation (`interpolate`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Interpolation {
+    /// None: the nearest texel.
+    #[default]
+    Nearest,
+    /// 2: bilinear.
+    Bilinear,
+    /// 4: weights inversely proportional to the squared distance to the four texels.
+    NormalisedDistance,
+}
+
+/// How file values become working colours.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FileGamma {
+    /// Values are used as they are.
+    None,
+    /// The file is sRGB encoded.
+    Srgb,
+    /// The file is encoded with this gamma (PNG `gAMA`): linear = v^(1/γ).
+    Power(f64),
+}
+
+/// Which decoding applies to an image file in a scene's gamma mode (POV-Ray 3.7):
+/// legacy scenes never decode; in 3.7 mode PNG, GIF, JPEG and TGA are sRGB unless a PNG
+/// `gAMA` chunk says otherwise; with `assumed_gamma` before 3.7 only PNG gamma chunks
+/// decode. PPM/PGM is never decoded.
+pub fn file_gamma(
+    mode: GammaMode,
+    format: &str,
+    png_srgb: bool,
+    png_gama: Option<f64>,
+) -> FileGamma {
+    if format == "ppm" || format == "pgm" {
+        return FileGamma::None;
+    }
+    let chunk = if png_srgb {
+        Some(FileGamma::Srgb)
+    } else {
+        png_gama.map(FileGamma::Power)
+    };
+    match mode {
+        GammaMode::Legacy => FileGamma::None,
+        GammaMode::Assumed36(_) => chunk.unwrap_or(FileGamma::None),
+        GammaMode::Assumed37(_) => chunk.unwrap_or(FileGamma::Srgb),
+    }
+}
+
+/// File value (0..1) → working value: decode to linear light, then encode with the
+/// working gamma.
+pub fn decode_texel(v: f32, file: FileGamma, mode: GammaMode) -> f32 {
+    let linear = match file {
+        FileGamma::None => return v,
+        FileGamma::Srgb => srgb_decode(v),
+        FileGamma::Power(g) => v.max(0.0).powf((1.0 / g) as f32),
+    };
+    match mode {
+        GammaMode::Legacy => linear,
+        GammaMode::Assumed36(w) | GammaMode::Assumed37(w) => match w {
+            WorkingGamma::Power(g) if (g - 1.0).abs() <= 0.01 => linear,
+            WorkingGamma::Power(g) => linear.max(0.0).powf((1.0 / g) as f32),
+            WorkingGamma::Srgb => srgb_encode(linear),
+        },
+    }
+}
+
+/// A decoded image and how it is mapped.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImageMap {
+    /// Width in texels.
+    pub width: usize,
+    /// Height in texels.
+    pub height: usize,
+    /// Texels in working space, top row first.
+    pub texels: Vec<Colour>,
+    /// `map_type`.
+    pub map_type: MapType,
+    /// `interpolate`.
+    pub interpolation: Interpolation,
+    /// `once`: no repetition; outside the image the surface is fully transparent.
+    pub once: bool,
+    /// True when no texel lets light through and `once` cannot leave holes (computed once:
+    /// shadow rays ask for every object they meet).
+    pub opaque: bool,
+}
+
+/// Angle around y from +x towards +z as a fraction of a turn (0 at the poles and for z = 0,
+/// x > 0; 0.5 for z = 0, x ≤ 0).
+fn around_y(x: f64, z: f64) -> f64 {
+    let r = (x * x + z * z).sqrt();
+    let theta = if r == 0.0 {
+        0.0
+    } else if z == 0.0 {
+        if x > 0.0 { 0.0 } else { PI }
+    } else {
+        let t = (x / r).clamp(-1.0, 1.0).acos();
+        if z < 0.0 { 2.0 * PI - t } else { t }
+    };
+    theta / (2.0 * PI)
+}
+
+/// `fmod(a, m)` made non-negative (exactly `m` becomes 0).
+fn wrap(a: f64, m: f64) -> f64 {
+    let mut r = a % m;
+    if r < 0.0 {
+        r += m;
+    }
+    if r >= m { 0.0 } else { r }
+}
+
+impl ImageMap {
+    /// Continuous texel coordinates `(U, V)` of pattern point `p` (V = 0 at the bottom), or
+    /// `None` where `once` leaves the surface uncoloured.
+    ///
+    /// planar `U = fmod(x·w, w)`, `V = fmod(y·h, h)`; spherical `U = θ/2π·w`,
+    /// `V = (0.5 + asin(ŷ)/π)·h`; cylindrical `U` as spherical, `V = fmod(y·h, h)`;
+    /// torus `U` as spherical, `V = ψ/2π·h` with `ρ = √(x²+z²) − 1`,
+    /// `ψ = acos(−ρ/√(ρ²+y²))`, `2π − ψ` for `y > 0`.
+    pub fn uv(&self, p: DVec3) -> Option<(f64, f64)> {
+        let (w, h) = (self.width as f64, self.height as f64);
+        let outside = |c: f64| !(0.0..=1.0).contains(&c);
+        match self.map_type {
+            MapType::Planar => {
+                if self.once && (outside(p.x) || outside(p.y)) {
+                    return None;
+                }
+                Some(((p.x * w) % w, (p.y * h) % h))
+            }
+            MapType::Spherical => {
+                let len = p.length();
+                if len == 0.0 {
+                    return Some((0.0, 0.5 * h));
+                }
+                let phi = 0.5 + (p.y / len).clamp(-1.0, 1.0).asin() / PI;
+                Some((around_y(p.x, p.z) * w, phi * h))
+            }
+            MapType::Cylindrical => {
+                if self.once && outside(p.y) {
+                    return None;
+                }
+                Some((around_y(p.x, p.z) * w, (p.y * h) % h))
+            }
+            MapType::Torus => {
+                let rho = (p.x * p.x + p.z * p.z).sqrt() - 1.0;
+                let len = (rho * rho + p.y * p.y).sqrt();
+                let mut psi = if len == 0.0 {
+                    0.0
+                } else {
+                    (-rho / len).clamp(-1.0, 1.0).acos()
+                };
+                if p.y > 0.0 {
+                    psi = 2.0 * PI - psi;
+                }
+                Some((around_y(p.x, p.z) * w, psi / (2.0 * PI) * h))
+            }
+        }
+    }
+
+    fn texel(&self, col: i64, row: i64) -> Colour {
+        let (w, h) = (self.width as i64, self.height as i64);
+        let (c, r) = if self.once {
+            (col.clamp(0, w - 1), row.clamp(0, h - 1))
+        } else {
+            (col.rem_euclid(w), row.rem_euclid(h))
+        };
+        self.texels[(r * w + c) as usize]
+    }
+
+    /// The colour at pattern point `p`. Texel space: `X = wrap(U + 1e-10, w)`,
+    /// `Y = wrap(−(V + 1e-10), h)` (rows run downwards); nearest takes texel `(⌊X⌋, ⌊Y⌋)`;
+    /// the interpolations use the four texels around `(X + 0.5, Y + 0.5)`. Where `once`
+    /// leaves no image the colour is white with transmit 1.
+    pub fn colour_at(&self, p: DVec3) -> Colour {
+        const NONE: Colour = Colour {
+            rgb: glam::Vec3::ONE,
+            filter: 0.0,
+            transmit: 1.0,
+        };
+        let Some((u, v)) = self.uv(p) else {
+            return NONE;
+        };
+        let (w, h) = (self.width as f64, self.height as f64);
+        let (u, v) = (u + 1e-10, v + 1e-10);
+        if self.once && (u >= w || v >= h || u < 0.0 || v < 0.0) {
+            return NONE;
+        }
+        let x = wrap(u, w);
+        let y = wrap(-v, h);
+        if self.interpolation == Interpolation::Nearest {
+            return self.texel(x as i64, y as i64);
+        }
+        let (x, y) = (x + 0.5, y + 0.5);
+        let (ix, iy) = (x as i64, y as i64);
+        let (p, q) = (x - ix as f64, y - iy as f64);
+        let weights = match self.interpolation {
+            Interpolation::Bilinear => [p * q, (1.0 - p) * q, p * (1.0 - q), (1.0 - p) * (1.0 - q)],
+            _ => {
+                let inv = |a: f64, b: f64| {
+                    let d = a * a + b * b;
+                    if d == 0.0 { 1e20 } else { 1.0 / d }
+                };
+                let ws = [
+                    inv(1.0 - p, 1.0 - q),
+                    inv(p, 1.0 - q),
+                    inv(1.0 - p, q),
+                    inv(p, q),
+                ];
+                let s = ws[0] + ws[1] + ws[2] + ws[3];
+                [ws[0] / s, ws[1] / s, ws[2] / s, ws[3] / s]
+            }
+        };
+        let corners = [(ix, iy), (ix - 1, iy), (ix, iy - 1), (ix - 1, iy - 1)];
+        let mut acc = [0.0f64; 5];
+        for (k, &(c, r)) in corners.iter().enumerate() {
+            let t = self.texel(c, r);
+            let ch = [
+                t.rgb.x as f64,
+                t.rgb.y as f64,
+                t.rgb.z as f64,
+                t.filter as f64,
+                t.transmit as f64,
+            ];
+            for i in 0..5 {
+                acc[i] += ch[i] * weights[k];
+            }
+        }
+        Colour::from_channels(acc)
+    }
+
+    /// True when no texel lets light through and `once` cannot leave holes.
+    pub fn is_opaque(&self) -> bool {
+        self.opaque
+    }
+}
+
+/// Looks for `sRGB` and `gAMA` chunks before the image data of a PNG file: `(has sRGB,
+/// gamma)`.
+fn png_gamma_chunks(bytes: &[u8]) -> (bool, Option<f64>) {
+    let mut pos = 8;
+    let (mut srgb, mut gama) = (false, None);
+    while pos + 8 <= bytes.len() {
+        let len = u32::from_be_bytes([bytes[pos], bytes[pos + 1], bytes[pos + 2], bytes[pos + 3]])
+            as usize;
+        let kind = &bytes[pos + 4..pos + 8];
+        let data = bytes.get(pos + 8..pos + 8 + len).unwrap_or(&[]);
+        match kind {
+            b"IDAT" | b"IEND" => break,
+            b"sRGB" => srgb = true,
+            b"gAMA" if data.len() == 4 => {
+                let g = u32::from_be_bytes([data[0], data[1], data[2], data[3]]);
+                if g > 0 {
+                    gama = Some(g as f64 / 100_000.0);
+                }
+            }
+            _ => {}
+        }
+        pos += 12 + len;
+    }
+    (srgb, gama)
+}
+
+/// Options of an `image_map` that shape the texels.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ImageOptions {
+    /// `map_type`.
+    pub map_type: MapType,
+    /// `interpolate`.
+    pub interpolation: Interpolation,
+    /// `once`.
+    pub once: bool,
+    /// `filter all F`.
+    pub filter_all: Option<f32>,
+    /// `transmit all T`.
+    pub transmit_all: Option<f32>,
+}
+
+/// Decodes an image file (`format` as the `image_map` keyword: gif, png, jpeg, tga, ppm,
+/// pgm, sys) into working-space texels: `v/255` (or `v/65535` for 16-bit files), decoded
+/// as [`file_gamma`] says, alpha becoming `transmit = 1 − alpha`; `filter all` and
+/// `transmit all` then set those channels of every texel.
+pub fn decode_image(
+    bytes: &[u8],
+    format: &str,
+    mode: GammaMode,
+    options: ImageOptions,
+) -> Result<ImageMap, String> {
+    use image::ImageFormat;
+    let fmt = match format {
+        "gif" => ImageFormat::Gif,
+        "png" => ImageFormat::Png,
+        "jpeg" => ImageFormat::Jpeg,
+        "tga" => ImageFormat::Tga,
+        "ppm" | "pgm" => ImageFormat::Pnm,
+        _ => image::guess_format(bytes).map_err(|e| e.to_string())?,
+    };
+    let img = image::load_from_memory_with_format(bytes, fmt).map_err(|e| e.to_string())?;
+    let (png_srgb, png_gama) = if fmt == ImageFormat::Png {
+        png_gamma_chunks(bytes)
+    } else {
+        (false, None)
+    };
+    let kind = match fmt {
+        ImageFormat::Pnm => "ppm",
+        ImageFormat::Png => "png",
+        _ => "other",
+    };
+    let fg = file_gamma(mode, kind, png_srgb, png_gama);
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    if w == 0 || h == 0 {
+        return Err("the image is empty".into());
+    }
+    let sixteen = img.color().bytes_per_pixel() / img.color().channel_count() > 1;
+    let raw: Vec<[f32; 4]> = if sixteen {
+        img.to_rgba16()
+            .pixels()
+            .map(|p| p.0.map(|v| v as f32 / 65535.0))
+            .collect()
+    } else {
+        img.to_rgba8()
+            .pixels()
+            .map(|p| p.0.map(|v| v as f32 / 255.0))
+            .collect()
+    };
+    let texels = raw
+        .iter()
+        .map(|p| {
+            let d = |v: f32| decode_texel(v, fg, mode);
+            Colour {
+                rgb: glam::Vec3::new(d(p[0]), d(p[1]), d(p[2])),
+                filter: options.filter_all.unwrap_or(0.0),
+                transmit: options.transmit_all.unwrap_or(1.0 - p[3]),
+            }
+        })
+        .collect::<Vec<Colour>>();
+    Ok(ImageMap {
+        width: w,
+        height: h,
+        opaque: !options.once && texels.iter().all(|t| t.is_opaque()),
+        texels,
+        map_type: options.map_type,
+        interpolation: options.interpolation,
+        once: options.once,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn map(map_type: MapType) -> ImageMap {
+        ImageMap {
+            width: 4,
+            height: 2,
+            texels: (0..8).map(|i| Colour::rgb(i as f32, 0.0, 0.0)).collect(),
+            map_type,
+            interpolation: Interpolation::Nearest,
+            once: false,
+            opaque: true,
+        }
+    }
+
+    fn close(a: (f64, f64), b: (f64, f64)) -> bool {
+        (a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9
+    }
+
+    #[test]
+    fn planar_uv_and_texels() {
+        let m = map(MapType::Planar);
+        assert!(close(m.uv(DVec3::new(0.3, 0.6, 5.0)).unwrap(), (1.2, 1.2)));
+        // y = 0.75 is the top row, y = 0.25 the bottom row.
+        assert_eq!(m.colour_at(DVec3::new(0.1, 0.75, 0.0)).rgb.x, 0.0);
+        assert_eq!(m.colour_at(DVec3::new(0.9, 0.25, 0.0)).rgb.x, 7.0);
+        // Repeats.
+        assert_eq!(m.colour_at(DVec3::new(1.1, 1.75, 0.0)).rgb.x, 0.0);
+        let mut once = map(MapType::Planar);
+        once.once = true;
+        assert_eq!(once.colour_at(DVec3::new(1.1, 0.5, 0.0)).transmit, 1.0);
+    }
+
+    #[test]
+    fn spherical_uv() {
+        let m = map(MapType::Spherical);
+        // Facing the default camera (−z): u = 0.75, equator.
+        assert!(close(m.uv(DVec3::new(0.0, 0.0, -1.0)).unwrap(), (3.0, 1.0)));
+        assert!(close(m.uv(DVec3::new(1.0, 0.0, 0.0)).unwrap(), (0.0, 1.0)));
+        assert!(close(m.uv(DVec3::new(0.0, 0.0, 1.0)).unwrap(), (1.0, 1.0)));
+        assert!(close(m.uv(DVec3::new(-1.0, 0.0, 0.0)).unwrap(), (2.0, 1.0)));
+        assert!(close(m.uv(DVec3::new(0.0, 1.0, 0.0)).unwrap(), (0.0, 2.0)));
+    }
+
+    #[test]
+    fn cylindrical_and_torus_uv() {
+        let c = map(MapType::Cylindrical);
+        assert!(close(
+            c.uv(DVec3::new(0.0, 0.25, -2.0)).unwrap(),
+            (3.0, 0.5)
+        ));
+        let t = map(MapType::Torus);
+        // Inner equator v = 0, outer 0.5, bottom 0.25, top 0.75.
+        assert!(close(t.uv(DVec3::new(0.5, 0.0, 0.0)).unwrap(), (0.0, 0.0)));
+        assert!(close(t.uv(DVec3::new(1.5, 0.0, 0.0)).unwrap(), (0.0, 1.0)));
+        assert!(close(t.uv(DVec3::new(1.0, -0.5, 0.0)).unwrap(), (0.0, 0.5)));
+        assert!(close(t.uv(DVec3::new(1.0, 0.5, 0.0)).unwrap(), (0.0, 1.5)));
+    }
+
+    #[test]
+    fn bilinear_blends_neighbours() {
+        let mut m = map(MapType::Planar);
+        m.interpolation = Interpolation::Bilinear;
+        // Between the centres of texels 0 and 1 of the top row.
+        let c = m.colour_at(DVec3::new(0.25, 0.75, 0.0));
+        assert!((c.rgb.x - 0.5).abs() < 1e-6);
+    }
+}

@@ -1,0 +1,344 @@
+//! Patterns: pigment patterns and their colour lists, `color_map`, `image_map`, pattern
+//! modifiers (turbulence, frequency, ...) and `normal { }` blocks.
+
+use super::*;
+
+/// Words that start a pigment pattern.
+pub(super) const PIGMENT_PATTERNS: &[&str] = &[
+    "checker",
+    "hexagon",
+    "brick",
+    "bozo",
+    "spotted",
+    "granite",
+    "marble",
+    "agate",
+    "gradient",
+    "image_map",
+];
+
+/// Image file type keywords of `image_map`.
+const IMAGE_FORMATS: &[&str] = &["gif", "png", "jpeg", "tga", "ppm", "pgm", "sys"];
+
+impl<'a> Parser<'_, 'a> {
+    /// True when the next token can start a colour (a colour keyword, a declared name, a
+    /// vector).
+    fn starts_colour(&mut self) -> PResult<bool> {
+        Ok(match self.peek()?.kind {
+            TokenKind::Ident(w) => COLOUR_WORDS.contains(&w) || self.symbols.contains_key(w),
+            TokenKind::Punct('<') => true,
+            _ => false,
+        })
+    }
+
+    /// Up to `max` colours separated by optional commas (the colour list of a block pattern).
+    fn parse_colour_list(&mut self, max: usize) -> PResult<Vec<ColourValue>> {
+        let mut out = Vec::new();
+        while out.len() < max {
+            if !out.is_empty() && self.peek()?.kind == TokenKind::Punct(',') {
+                self.next()?;
+                if !self.starts_colour()? {
+                    let t = self.peek()?;
+                    return Err(self.expected(t, "a colour after `,`"));
+                }
+            }
+            if !self.starts_colour()? {
+                break;
+            }
+            out.push(self.parse_colour()?);
+        }
+        Ok(out)
+    }
+
+    /// A pigment pattern starting with keyword `word`, or `None` if `word` is not one.
+    pub(super) fn parse_pigment_pattern(&mut self, word: &str) -> PResult<Option<PatternNode>> {
+        if !PIGMENT_PATTERNS.contains(&word) {
+            return Ok(None);
+        }
+        self.next()?;
+        Ok(Some(match word {
+            "checker" => PatternNode::Checker(self.parse_colour_list(2)?),
+            "hexagon" => PatternNode::Hexagon(self.parse_colour_list(3)?),
+            "brick" => PatternNode::Brick(self.parse_colour_list(2)?),
+            "bozo" => PatternNode::Bozo,
+            "spotted" => PatternNode::Spotted,
+            "granite" => PatternNode::Granite,
+            "marble" => PatternNode::Marble,
+            "agate" => PatternNode::Agate,
+            "gradient" => {
+                let start = self.peek()?.span;
+                let v = self.parse_vector()?;
+                if v == glam::DVec3::ZERO {
+                    return Err(self.error(
+                        start.to(self.last_span),
+                        "the gradient vector must not be zero",
+                        "zero vector",
+                    ));
+                }
+                PatternNode::Gradient(v)
+            }
+            _ => PatternNode::ImageMap(self.parse_image_map()?),
+        }))
+    }
+
+    /// A pattern modifier starting with keyword `word`, or `None` if `word` is not one.
+    pub(super) fn parse_pattern_modifier(
+        &mut self,
+        word: &str,
+    ) -> PResult<Option<PatternModifier>> {
+        let wave = match word {
+            "ramp_wave" => Some(WaveNode::Ramp),
+            "triangle_wave" => Some(WaveNode::Triangle),
+            "sine_wave" => Some(WaveNode::Sine),
+            "scallop_wave" => Some(WaveNode::Scallop),
+            "cubic_wave" => Some(WaveNode::Cubic),
+            _ => None,
+        };
+        if let Some(w) = wave {
+            self.next()?;
+            return Ok(Some(PatternModifier::Wave(w)));
+        }
+        let m = match word {
+            "turbulence" => {
+                self.next()?;
+                PatternModifier::Turbulence(self.parse_vector()?)
+            }
+            "brick_size" => {
+                self.next()?;
+                PatternModifier::BrickSize(self.parse_vector()?)
+            }
+            "octaves" | "omega" | "lambda" | "frequency" | "phase" | "noise_generator"
+            | "mortar" | "agate_turb" => {
+                self.next()?;
+                let start = self.peek()?.span;
+                let v = self.parse_float()?;
+                let span = start.to(self.last_span);
+                match word {
+                    "octaves" => {
+                        if !(1.0..=10.0).contains(&v.floor()) {
+                            self.warn(span, "octaves is clamped to 1..10");
+                        }
+                        PatternModifier::Octaves(v)
+                    }
+                    "omega" => PatternModifier::Omega(v),
+                    "lambda" => PatternModifier::Lambda(v),
+                    "frequency" => PatternModifier::Frequency(v),
+                    "phase" => PatternModifier::Phase(v),
+                    "mortar" => PatternModifier::Mortar(v),
+                    "agate_turb" => PatternModifier::AgateTurb(v),
+                    _ => {
+                        if !(1.0..=3.0).contains(&v.trunc()) {
+                            return Err(self.error(
+                                span,
+                                format!("noise_generator must be 1, 2 or 3, found {v}"),
+                                "1, 2 or 3",
+                            ));
+                        }
+                        PatternModifier::NoiseGenerator(v.trunc())
+                    }
+                }
+            }
+            _ => return Ok(None),
+        };
+        Ok(Some(m))
+    }
+
+    /// `color_map { [v colour] ... }` after the keyword.
+    pub(super) fn parse_colour_map(&mut self) -> PResult<Vec<(f64, ColourValue)>> {
+        self.expect_punct('{', "after `color_map`")?;
+        let mut out: Vec<(f64, ColourValue)> = Vec::new();
+        loop {
+            let t = self.peek()?;
+            match t.kind {
+                TokenKind::Punct('}') => {
+                    self.next()?;
+                    if out.is_empty() {
+                        return Err(self.error(
+                            t.span,
+                            "a color_map needs at least one entry",
+                            "empty map",
+                        ));
+                    }
+                    return Ok(out);
+                }
+                TokenKind::Punct('[') => {
+                    self.next()?;
+                    let v_start = self.peek()?.span;
+                    let v = self.parse_float()?;
+                    let v_span = v_start.to(self.last_span);
+                    self.eat_punct(',')?;
+                    if let TokenKind::Number(_) = self.peek()?.kind {
+                        let t = self.peek()?;
+                        return Err(self.error(
+                            t.span,
+                            "the two-value colour map entry `[v1, v2 color C1 color C2]` is not supported yet; write one entry per value",
+                            "second value",
+                        ));
+                    }
+                    let c = self.parse_colour()?;
+                    self.expect_punct(']', "to close the colour map entry")?;
+                    if let Some(&(prev, _)) = out.last()
+                        && v < prev
+                    {
+                        self.warn(v_span, "colour map entries should be in ascending order");
+                    }
+                    out.push((v, c));
+                }
+                _ => {
+                    return Err(self.expected(t, "a colour map entry `[value colour]` or `}`"));
+                }
+            }
+        }
+    }
+
+    /// `image_map { ... }` after the keyword.
+    fn parse_image_map(&mut self) -> PResult<ImageMapNode> {
+        self.expect_punct('{', "after `image_map`")?;
+        let t = self.peek()?;
+        let format = match t.kind {
+            TokenKind::Ident(w) if IMAGE_FORMATS.contains(&w) => {
+                self.next()?;
+                Some(w.to_string())
+            }
+            TokenKind::Str(_) => None,
+            _ => {
+                return Err(self.expected(
+                    t,
+                    "an image file type (gif, png, jpeg, tga, ppm, sys) and a file name",
+                ));
+            }
+        };
+        let f = self.next()?;
+        let TokenKind::Str(file) = f.kind else {
+            return Err(self.expected(f, "the image file name as a string"));
+        };
+        let format = format.unwrap_or_else(|| {
+            let ext = file.rsplit('.').next().unwrap_or("").to_ascii_lowercase();
+            match ext.as_str() {
+                "jpg" => "jpeg".to_string(),
+                e => e.to_string(),
+            }
+        });
+        let mut node = ImageMapNode {
+            format,
+            file: file.to_string(),
+            file_span: f.span,
+            map_type: None,
+            interpolate: None,
+            once: false,
+            filter_all: None,
+            transmit_all: None,
+        };
+        loop {
+            let t = self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected(
+                    "image_map",
+                    "an image_map item (map_type, interpolate, once, filter all, transmit all)",
+                )?;
+                return Ok(node);
+            };
+            match word {
+                "map_type" | "interpolate" => {
+                    self.next()?;
+                    let start = self.peek()?.span;
+                    let v = self.parse_float()?.trunc();
+                    let span = start.to(self.last_span);
+                    if word == "map_type" {
+                        if ![0.0, 1.0, 2.0, 5.0].contains(&v) {
+                            return Err(self.error(
+                                span,
+                                format!("map_type {v} is not supported (0 planar, 1 spherical, 2 cylindrical, 5 torus)"),
+                                "0, 1, 2 or 5",
+                            ));
+                        }
+                        node.map_type = Some(v);
+                    } else {
+                        if ![0.0, 2.0, 4.0].contains(&v) {
+                            return Err(self.error(
+                                span,
+                                format!("interpolate {v} is not supported (2 bilinear, 4 normalised distance)"),
+                                "2 or 4",
+                            ));
+                        }
+                        node.interpolate = Some(v);
+                    }
+                }
+                "once" => {
+                    self.next()?;
+                    node.once = true;
+                }
+                "filter" | "transmit" => {
+                    self.next()?;
+                    let a = self.peek()?;
+                    if self.peek_ident()? != Some("all") {
+                        return Err(self.error(
+                            a.span,
+                            format!("only `{word} all F` is supported in image_map (not per palette index)"),
+                            "expected `all`",
+                        ));
+                    }
+                    self.next()?;
+                    let v = self.parse_float()?;
+                    if word == "filter" {
+                        node.filter_all = Some(v);
+                    } else {
+                        node.transmit_all = Some(v);
+                    }
+                }
+                _ => {
+                    return Err(self.expected(
+                        t,
+                        "an image_map item (map_type, interpolate, once, filter all, transmit all) or `}`",
+                    ));
+                }
+            }
+        }
+    }
+
+    /// `normal { ... }` after the keyword.
+    pub(super) fn parse_normal(&mut self) -> PResult<NormalNode> {
+        self.expect_punct('{', "after `normal`")?;
+        let mut node = NormalNode::default();
+        const EXPECTED: &str = "a normal item (bumps, dents, wrinkles, ripples, waves, bump_size, turbulence, frequency, phase, scale, rotate, translate)";
+        loop {
+            let t = self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected("normal", EXPECTED)?;
+                return Ok(node);
+            };
+            let kind = match word {
+                "bumps" => Some(NormalPatternNode::Bumps),
+                "dents" => Some(NormalPatternNode::Dents),
+                "wrinkles" => Some(NormalPatternNode::Wrinkles),
+                "ripples" => Some(NormalPatternNode::Ripples),
+                "waves" => Some(NormalPatternNode::Waves),
+                _ => None,
+            };
+            let item = if let Some(k) = kind {
+                self.next()?;
+                let amount = match self.peek()?.kind {
+                    TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => {
+                        Some(self.parse_float()?)
+                    }
+                    TokenKind::Ident(w) if self.symbols.get(w).is_some_and(|v| v.n == 1) => {
+                        Some(self.parse_float()?)
+                    }
+                    _ => None,
+                };
+                NormalItem::Pattern(k, amount)
+            } else if word == "bump_size" {
+                self.next()?;
+                NormalItem::BumpSize(self.parse_float()?)
+            } else if let Some(m) = self.parse_pattern_modifier(word)? {
+                NormalItem::Modifier(m)
+            } else if let Some(op) = self.parse_transform(word)? {
+                NormalItem::Transform(op)
+            } else {
+                return Err(self.expected(t, &format!("{EXPECTED} or `}}`")));
+            };
+            node.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+}
