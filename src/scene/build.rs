@@ -527,7 +527,8 @@ fn build_pigment(
                 PatternNode::Granite => PatternKind::Granite,
                 PatternNode::Marble => PatternKind::Marble,
                 PatternNode::Agate => PatternKind::Agate { turb: 1.0 },
-                PatternNode::Gradient(v) => PatternKind::Gradient(*v),
+                // POV-Ray normalises the gradient vector.
+                PatternNode::Gradient(v) => PatternKind::Gradient(v.normalize()),
                 _ => unreachable!("block patterns and image maps are handled above"),
             };
             let m = match map {

@@ -20,7 +20,7 @@ pub enum NormalKind {
     Wrinkles,
     /// `ripples`: concentric sine waves around ten fixed centres.
     Ripples,
-    /// `waves`: like ripples with a different frequency per centre.
+    /// `waves`: like ripples with a frequency `f_i` per centre and amplitude `A/f_i`.
     Waves,
 }
 
@@ -113,7 +113,13 @@ impl Normal {
                     } else {
                         len * self.frequency * freq + self.phase
                     };
-                    let s = cycloidal(index) * a;
+                    // Waves: the amplitude of each centre is inversely proportional to its
+                    // frequency.
+                    let s = if self.kind == NormalKind::Waves {
+                        cycloidal(index) * a / freq
+                    } else {
+                        cycloidal(index) * a
+                    };
                     r += (s / (len * count)) * d;
                 }
                 r
@@ -123,8 +129,8 @@ impl Normal {
 }
 
 /// The ten wave centres of ripples and waves, `normalize(DNoise(<i, 0, 0>))`, and the
-/// per-centre frequencies of waves, `r/32768 + 0.01` with `r` drawn from POV-Ray's 15-bit
-/// LCG (seed −560851967).
+/// per-centre frequencies of waves, `r/32767 + 0.01` with `r` drawn from POV-Ray's 15-bit
+/// LCG (seed −560851967); checked against POV-Ray renders.
 pub fn wave_sources() -> &'static [(DVec3, f64); 10] {
     static WAVES: OnceLock<[(DVec3, f64); 10]> = OnceLock::new();
     WAVES.get_or_init(|| {
@@ -133,7 +139,7 @@ pub fn wave_sources() -> &'static [(DVec3, f64); 10] {
             let src = dnoise(DVec3::new(i as f64, 0.0, 0.0)).normalize();
             s = s.wrapping_mul(1_812_433_253).wrapping_add(12_345);
             let r = (s >> 16) & 0x7FFF;
-            (src, r as f64 / 32768.0 + 0.01)
+            (src, r as f64 / 32767.0 + 0.01)
         })
     })
 }

@@ -237,9 +237,9 @@ fn frac_trunc(v: f64) -> f64 {
 
 /// Brick: 0 in the mortar, 1 in a brick. Courses of height `size.y`; odd courses have
 /// their vertical joints offset by half a brick in x and z. The point is first shifted by
-/// `mortar + 1e-3` on every axis.
+/// `mortar + 1e-10` on every axis (the tolerance measured on POV-Ray renders).
 pub fn brick(p: DVec3, size: DVec3, mortar: f64) -> f64 {
-    let shift = 1e-3 + mortar;
+    let shift = 1e-10 + mortar;
     let (x, y, z) = (p.x + shift, p.y + shift, p.z + shift);
     let (mw, mh, md) = (mortar / size.x, mortar / size.y, mortar / size.z);
     if frac_trunc(y / size.y) <= mh {

@@ -1,0 +1,7 @@
+// agate: the default colour map (agate always has turbulence).
+
+background { rgb <1, 1, 1> }
+camera { location <0,0,-3> look_at <0,0,0> }
+light_source { <1000,1000,-1000> rgb <1,1,1> }
+light_source { <0,0,-1000> rgb 0.5 }
+sphere { <0,0,0>, 1 pigment { agate scale 0.5 } }
