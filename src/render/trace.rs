@@ -133,11 +133,14 @@ impl<'s> Tracer<'s> {
 
     /// Light colour reaching `p` from a light at distance `dist` along unit `l`: zero when
     /// an opaque object is in between, filtered by `C·f + t` for every transparent surface
-    /// crossed. Blockers count when `1e-3 < t < dist − 1e-3` (POV-Ray's shadow tolerance).
+    /// crossed. Opaque blockers count when `1e-4 ≤ t < dist − 1e-3`, transparent ones when
+    /// `1e-3 < t < dist − 1e-3`. (Measured: with bump mapping a point whose geometric
+    /// normal faces slightly away from the light is lit through its perturbed normal, and
+    /// POV-Ray shadows it by its own sphere at t ≈ 7e-4, below the 1e-3 tolerance.)
     fn shadow_filter(&self, p: DVec3, l: DVec3, dist: f64, mut lc: Vec3) -> Vec3 {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
-        let t_min = SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH);
+        let t_min = MIN_ISECT_DEPTH;
         let casts = |i: usize| !objects[i].no_shadow;
         let opaque = |i: usize| casts(i) && objects[i].texture.pigment.is_opaque();
         if self
@@ -154,7 +157,7 @@ impl<'s> Tracer<'s> {
             let Some((i, t)) = self.aggregate.closest(
                 objects,
                 &seg,
-                t_min,
+                SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH),
                 remaining - SHADOW_TOLERANCE,
                 transparent,
             ) else {

@@ -528,7 +528,7 @@ fn build_pigment(
                 PatternNode::Marble => PatternKind::Marble,
                 PatternNode::Agate => PatternKind::Agate { turb: 1.0 },
                 // POV-Ray normalises the gradient vector.
-                PatternNode::Gradient(v) => PatternKind::Gradient(v.normalize()),
+                PatternNode::Gradient(v) => PatternKind::Gradient(*v / v.length()),
                 _ => unreachable!("block patterns and image maps are handled above"),
             };
             let m = match map {

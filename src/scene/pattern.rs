@@ -63,7 +63,7 @@ pub enum Wave {
 
 /// `cycloidal(v) = sin(2πv)`.
 pub fn cycloidal(v: f64) -> f64 {
-    (v * 2.0 * PI).sin()
+    (v * (2.0 * PI)).sin()
 }
 
 /// A pattern with its modifiers.
