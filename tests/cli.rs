@@ -46,6 +46,10 @@ fn lecture_renders_the_series_matching_pov_ray() {
         "specular-0.1",
         "specular-0.5",
         "specular-1.0",
+        "bumps-0.3",
+        "bumps-0.5",
+        "bumps-1",
+        "planisphere",
     ] {
         let png = dir.join("series").join(format!("{name}.png"));
         assert!(stdout.contains(&format!("{name}.png")), "{stdout}");

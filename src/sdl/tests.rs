@@ -325,3 +325,193 @@ fn errors_name_line_column_and_expectation() {
     let (_, _, m) = error("}");
     assert!(m.contains("a scene statement"), "{m}");
 }
+
+// ----- textures: patterns, colour maps, image maps, normals --------------------------------
+
+/// The items of `pigment { ... }` in `sphere { 0, 1 pigment { <body> } }`.
+fn pigment_items(body: &str) -> Vec<PigmentItem> {
+    let o = sphere(&format!("sphere {{ 0, 1 pigment {{ {body} }} }}"));
+    match &o.modifiers[0].value {
+        ObjectModifier::Pigment(p) => p.items.iter().map(|i| i.value.clone()).collect(),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn texture_block_patterns_and_colour_lists() {
+    assert_eq!(
+        pigment_items("checker"),
+        vec![PigmentItem::Pattern(PatternNode::Checker(vec![]))]
+    );
+    let items = pigment_items("checker rgb <1,0,0>, color red 0 green 1 blue 0 scale 2");
+    assert_eq!(
+        items[0],
+        PigmentItem::Pattern(PatternNode::Checker(vec![
+            ColourValue::rgb(1.0, 0.0, 0.0),
+            ColourValue::rgb(0.0, 1.0, 0.0)
+        ]))
+    );
+    assert_eq!(
+        items[1],
+        PigmentItem::Transform(TransformOp::Scale(DVec3::splat(2.0)))
+    );
+    let items = pigment_items("hexagon color rgb 1 color rgb 0.5, rgb 0");
+    let PigmentItem::Pattern(PatternNode::Hexagon(c)) = &items[0] else {
+        panic!("{items:?}")
+    };
+    assert_eq!(c.len(), 3);
+    let items = pigment_items("brick rgb 1, rgb 0 brick_size <1,2,3> mortar 0.1");
+    assert_eq!(
+        items[1],
+        PigmentItem::Modifier(PatternModifier::BrickSize(DVec3::new(1.0, 2.0, 3.0)))
+    );
+    assert_eq!(
+        items[2],
+        PigmentItem::Modifier(PatternModifier::Mortar(0.1))
+    );
+}
+
+#[test]
+fn texture_colour_maps_and_modifiers() {
+    let items = pigment_items(
+        "gradient y color_map { [0 color rgb 0] [0.5, rgb <1,0,0>] [1 colour red 1 green 1 blue 1] } \
+         turbulence 0.5 octaves 3 omega 0.4 lambda 2.5 frequency 2 phase 0.1 noise_generator 3 sine_wave",
+    );
+    assert_eq!(
+        items[0],
+        PigmentItem::Pattern(PatternNode::Gradient(DVec3::Y))
+    );
+    let PigmentItem::ColourMap(m) = &items[1] else {
+        panic!("{items:?}")
+    };
+    assert_eq!(m.len(), 3);
+    assert_eq!(m[1], (0.5, ColourValue::rgb(1.0, 0.0, 0.0)));
+    assert_eq!(
+        &items[2..],
+        &[
+            PigmentItem::Modifier(PatternModifier::Turbulence(DVec3::splat(0.5))),
+            PigmentItem::Modifier(PatternModifier::Octaves(3.0)),
+            PigmentItem::Modifier(PatternModifier::Omega(0.4)),
+            PigmentItem::Modifier(PatternModifier::Lambda(2.5)),
+            PigmentItem::Modifier(PatternModifier::Frequency(2.0)),
+            PigmentItem::Modifier(PatternModifier::Phase(0.1)),
+            PigmentItem::Modifier(PatternModifier::NoiseGenerator(3.0)),
+            PigmentItem::Modifier(PatternModifier::Wave(WaveNode::Sine)),
+        ]
+    );
+    for p in ["bozo", "spotted", "granite", "marble", "agate"] {
+        assert!(
+            matches!(pigment_items(p)[0], PigmentItem::Pattern(_)),
+            "{p}"
+        );
+    }
+    let s = parse("global_settings { noise_generator 1 }");
+    let Item::GlobalSettings(g) = &s.items[0].value else {
+        panic!()
+    };
+    assert_eq!(g[0].value, GlobalSetting::NoiseGenerator(1.0));
+}
+
+#[test]
+fn texture_image_maps() {
+    let items = pigment_items(
+        "image_map { gif \"planisphere.gif\" map_type 1 interpolate 2 once filter all 0.2 transmit all 0.3 }",
+    );
+    let PigmentItem::Pattern(PatternNode::ImageMap(im)) = &items[0] else {
+        panic!("{items:?}")
+    };
+    assert_eq!(im.format, "gif");
+    assert_eq!(im.file, "planisphere.gif");
+    assert_eq!(
+        (
+            im.map_type,
+            im.interpolate,
+            im.once,
+            im.filter_all,
+            im.transmit_all
+        ),
+        (Some(1.0), Some(2.0), true, Some(0.2), Some(0.3))
+    );
+    // Without a type keyword the extension decides.
+    let items = pigment_items("image_map { \"a.jpg\" }");
+    let PigmentItem::Pattern(PatternNode::ImageMap(im)) = &items[0] else {
+        panic!()
+    };
+    assert_eq!(im.format, "jpeg");
+}
+
+#[test]
+fn texture_normals() {
+    let o = sphere(
+        "sphere { 0, 1 texture { pigment { rgb 1 } normal { bumps 0.3 scale 0.2 } } normal { ripples frequency 3 phase 0.5 turbulence 0.2 } }",
+    );
+    let ObjectModifier::Texture(t) = &o.modifiers[0].value else {
+        panic!()
+    };
+    let TextureItem::Normal(n) = &t.items[1].value else {
+        panic!("{t:?}")
+    };
+    assert_eq!(
+        n.items[0].value,
+        NormalItem::Pattern(NormalPatternNode::Bumps, Some(0.3))
+    );
+    assert_eq!(
+        n.items[1].value,
+        NormalItem::Transform(TransformOp::Scale(DVec3::splat(0.2)))
+    );
+    let ObjectModifier::Normal(n) = &o.modifiers[1].value else {
+        panic!()
+    };
+    assert_eq!(
+        n.items[0].value,
+        NormalItem::Pattern(NormalPatternNode::Ripples, None)
+    );
+    assert_eq!(n.items.len(), 4);
+    for k in ["bumps", "dents", "wrinkles", "ripples", "waves"] {
+        sphere(&format!("sphere {{ 0, 1 normal {{ {k} }} }}"));
+    }
+}
+
+#[test]
+fn texture_errors_are_located() {
+    // An unsupported pattern or normal is named.
+    let (_, c, m) = error("sphere { 0, 1 pigment { leopard } }");
+    assert_eq!(c, 25);
+    assert!(m.contains("`leopard` is a POV-Ray keyword"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 normal { quilted } }");
+    assert!(m.contains("`quilted`"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" map_type 3 } } }");
+    assert!(m.contains("map_type 3"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" filter 3, 0.5 } } }");
+    assert!(m.contains("filter all"), "{m}");
+    let (_, _, m) = error("global_settings { noise_generator 4 }");
+    assert!(m.contains("1, 2 or 3"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { bozo color_map { } } }");
+    assert!(m.contains("at least one entry"), "{m}");
+    let (_, _, m) = error("#declare bozo = 1;");
+    assert!(m.contains("reserved word"), "{m}");
+}
+
+#[test]
+fn texture_missing_image_is_a_located_error_naming_the_file() {
+    let src = "sphere { 0, 1 pigment { image_map { png \"no-such-file.png\" } } }";
+    let f = SourceFile::new("t.pov", src);
+    let ast = parse_scene(&f, ParseContext::default()).unwrap();
+    let e = crate::scene::build_scene(&f, &ast).unwrap_err();
+    assert_eq!((e.line, e.column), (1, 41));
+    assert!(e.message.contains("no-such-file.png"), "{}", e.message);
+    // A file that is not an image of that type.
+    let dir = std::env::temp_dir().join(format!("povrs-img-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("bad.gif"), b"not a gif").unwrap();
+    let src = "sphere { 0, 1 pigment { image_map { gif \"bad.gif\" } } }";
+    let f = SourceFile::new("t.pov", src);
+    let ast = parse_scene(&f, ParseContext::default()).unwrap();
+    let files = crate::scene::build::FileResolver {
+        base_dir: Some(&dir),
+        ..Default::default()
+    };
+    let e = crate::scene::build::build_scene_with(&f, &ast, &files).unwrap_err();
+    assert!(e.message.contains("bad.gif"), "{}", e.message);
+    std::fs::remove_dir_all(&dir).ok();
+}
