@@ -39,7 +39,7 @@ pub enum PatternKind {
         /// `agate_turb` (default 1).
         turb: f64,
     },
-    /// `gradient <v>`: `P·v`.
+    /// `gradient <v>`: `P·v̂` (v normalised), wrapped to [0, 1) when above 1.
     Gradient(DVec3),
     /// An `image_map` (the colour comes from the image, not from a value).
     Image,
@@ -154,13 +154,11 @@ impl Pattern {
                 if v < 0.0 { 0.0 } else { v.min(1.0).powf(0.77) }
             }
             PatternKind::Gradient(g) => {
-                let mut v = 0.0;
-                for i in 0..3 {
-                    if g[i] != 0.0 {
-                        v += p[i] * g[i];
-                    }
-                }
-                v
+                // Values above 1 wrap with period 1 before frequency and phase (measured:
+                // just above x = 1 POV-Ray gives x − 1, not x − 1.00001); negative values
+                // are left to the frequency step.
+                let v = p.x * g.x + p.y * g.y + p.z * g.z;
+                if v > 1.0 { v % 1.0 } else { v }
             }
             PatternKind::Image => 0.0,
         }
