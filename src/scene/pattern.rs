@@ -34,7 +34,7 @@ pub enum PatternKind {
     Granite,
     /// `marble`: x plus scalar turbulence, triangle wave by default.
     Marble,
-    /// `agate`: a sine of z and scalar turbulence.
+    /// `agate`: a sine of z and scalar turbulence (on top of the turbulence warp).
     Agate {
         /// `agate_turb` (default 1).
         turb: f64,
@@ -120,11 +120,11 @@ impl Pattern {
         self.noise_generator.unwrap_or_default()
     }
 
-    /// Applies the turbulence warp, except for the patterns that use turbulence themselves
-    /// (marble, agate).
+    /// Applies the turbulence warp, except for marble, which uses its turbulence itself
+    /// (agate gets both the warp and its own turbulence, as POV-Ray renders it).
     pub fn warp(&self, p: DVec3) -> DVec3 {
         match (&self.turbulence, self.kind) {
-            (_, PatternKind::Marble | PatternKind::Agate { .. }) => p,
+            (_, PatternKind::Marble) => p,
             (Some(t), _) => t.warp(p),
             (None, _) => p,
         }

@@ -51,8 +51,27 @@ impl PatternPigment {
         match &self.colours {
             PigmentColours::Image(img) => img.colour_at(t),
             PigmentColours::List(list) => {
-                let i = (self.pattern.raw(t) as usize).min(list.len() - 1);
-                list[i]
+                let pat = &self.pattern;
+                let raw = pat.raw(t);
+                if pat.frequency == 1.0 {
+                    return list[(raw as usize).min(list.len() - 1)];
+                }
+                // With a frequency other than 1 the value becomes `fmod(v·f + φ, 1.00001)`
+                // and the list acts as a colour map with entries at 0, 1, 2; at frequency 1
+                // phase is ignored (measured: `checker frequency 2` blends 0.99998 of the way
+                // to the second colour, `checker phase 0.3` renders as `checker`).
+                let v = pat.value(t);
+                let i = (v.floor().max(0.0) as usize).min(list.len() - 1);
+                if i + 1 >= list.len() {
+                    return list[i];
+                }
+                let f = (v - i as f64) as f32;
+                let (a, b) = (list[i], list[i + 1]);
+                Colour {
+                    rgb: a.rgb + f * (b.rgb - a.rgb),
+                    filter: a.filter + f * (b.filter - a.filter),
+                    transmit: a.transmit + f * (b.transmit - a.transmit),
+                }
             }
             PigmentColours::Map(map) => map.lookup(self.pattern.value(t)),
         }
