@@ -582,6 +582,7 @@ fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
                 }
             }
             NormalItem::BumpSize(a) => normal.amount = *a,
+            NormalItem::NoBumpScale => normal.no_bump_scale = true,
             NormalItem::Modifier(m) => mods.apply(m),
             NormalItem::Transform(op) => own = own.then(&Transform::from_op(op)),
         }

@@ -39,6 +39,9 @@ pub struct Normal {
     pub phase: f64,
     /// `noise_generator` of the pattern (dents), else the scene's.
     pub noise_generator: Option<NoiseGenerator>,
+    /// `no_bump_scale`: the normal is not renormalised in pattern space, so the bumps keep
+    /// their size whatever the scale.
+    pub no_bump_scale: bool,
     /// Pattern space → world: the normal's transforms, then the texture's and the object's.
     pub transform: Transform,
 }
@@ -53,6 +56,7 @@ impl Normal {
             frequency: 1.0,
             phase: 0.0,
             noise_generator: None,
+            no_bump_scale: false,
             transform: Transform::IDENTITY,
         }
     }
@@ -64,19 +68,27 @@ impl Normal {
     /// 2. `T = P·M⁻¹`, then turbulence;
     /// 3. `n += perturbation(T)`;
     /// 4. `n = normalize(n)`, mapped back with `M⁻¹` (`n_i = Σ_j n_j·M⁻¹[i][j]`), normalised.
+    ///
+    /// With `no_bump_scale` the normalisations of steps 1 and 4 are skipped; the result is
+    /// normalised once at the end.
     pub fn perturb(&self, n0: DVec3, p: DVec3) -> DVec3 {
         let m = &self.transform;
-        let n = m
-            .matrix
-            .transpose()
-            .transform_vector3(n0.normalize())
-            .normalize();
+        let into = m.matrix.transpose().transform_vector3(n0.normalize());
+        let n = if self.no_bump_scale {
+            into
+        } else {
+            into.normalize()
+        };
         let mut t = m.inverse_point(p);
         if let Some(turb) = &self.turbulence {
             t = turb.warp(t);
         }
         let n = n + self.offset(t);
-        m.normal(n.normalize()).normalize()
+        if self.no_bump_scale {
+            m.normal(n).normalize()
+        } else {
+            m.normal(n.normalize()).normalize()
+        }
     }
 
     /// What the pattern adds to the pattern-space normal at pattern point `t`.

@@ -352,6 +352,8 @@ pub enum NormalItem {
     Pattern(NormalPatternNode, Option<f64>),
     /// `bump_size F`
     BumpSize(f64),
+    /// `no_bump_scale`: the bump amount is not scaled with the normal's transforms.
+    NoBumpScale,
     /// A pattern modifier.
     Modifier(PatternModifier),
     /// A transform of the normal.

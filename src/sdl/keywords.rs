@@ -156,7 +156,6 @@ const UNSUPPORTED: &[&str] = &[
     "natural_spline",
     "nearest_count",
     "no",
-    "no_bump_scale",
     "no_image",
     "no_radiosity",
     "no_reflection",

@@ -390,5 +390,6 @@ fn is_reserved(word: &str) -> bool {
             | "turbulence"
             | "waves"
             | "wrinkles"
+            | "no_bump_scale"
     )
 }

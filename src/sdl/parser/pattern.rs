@@ -300,7 +300,7 @@ impl<'a> Parser<'_, 'a> {
     pub(super) fn parse_normal(&mut self) -> PResult<NormalNode> {
         self.expect_punct('{', "after `normal`")?;
         let mut node = NormalNode::default();
-        const EXPECTED: &str = "a normal item (bumps, dents, wrinkles, ripples, waves, bump_size, turbulence, frequency, phase, scale, rotate, translate)";
+        const EXPECTED: &str = "a normal item (bumps, dents, wrinkles, ripples, waves, bump_size, no_bump_scale, turbulence, frequency, phase, scale, rotate, translate)";
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
@@ -327,6 +327,9 @@ impl<'a> Parser<'_, 'a> {
                     _ => None,
                 };
                 NormalItem::Pattern(k, amount)
+            } else if word == "no_bump_scale" {
+                self.next()?;
+                NormalItem::NoBumpScale
             } else if word == "bump_size" {
                 self.next()?;
                 NormalItem::BumpSize(self.parse_float()?)
