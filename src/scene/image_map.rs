@@ -437,4 +437,43 @@ mod tests {
         let c = m.colour_at(DVec3::new(0.25, 0.75, 0.0));
         assert!((c.rgb.x - 0.5).abs() < 1e-6);
     }
+
+    #[test]
+    fn file_decoding_per_gamma_mode() {
+        let a37 = GammaMode::Assumed37(WorkingGamma::Power(1.0));
+        let a36 = GammaMode::Assumed36(WorkingGamma::Power(1.0));
+        assert_eq!(
+            file_gamma(GammaMode::Legacy, "png", true, None),
+            FileGamma::None
+        );
+        assert_eq!(file_gamma(a37, "other", false, None), FileGamma::Srgb);
+        assert_eq!(
+            file_gamma(a37, "png", false, Some(0.45455)),
+            FileGamma::Power(0.45455)
+        );
+        assert_eq!(file_gamma(a37, "ppm", false, None), FileGamma::None);
+        assert_eq!(file_gamma(a36, "other", false, None), FileGamma::None);
+        assert_eq!(file_gamma(a36, "png", true, Some(0.45455)), FileGamma::Srgb);
+        // 0.5 in an sRGB file is 0.214 linear.
+        let v = decode_texel(0.5, FileGamma::Srgb, a37);
+        assert!((v - 0.214_041_14).abs() < 1e-6);
+    }
+
+    #[test]
+    fn decodes_a_ppm_with_filter_and_transmit_all() {
+        let mut bytes = b"P6\n2 1\n255\n".to_vec();
+        bytes.extend_from_slice(&[255, 0, 51, 0, 128, 255]);
+        let options = ImageOptions {
+            filter_all: Some(0.25),
+            transmit_all: Some(0.5),
+            ..Default::default()
+        };
+        let m = decode_image(&bytes, "ppm", GammaMode::Legacy, options).unwrap();
+        assert_eq!((m.width, m.height), (2, 1));
+        assert_eq!(m.texels[0].rgb, glam::Vec3::new(1.0, 0.0, 0.2));
+        assert_eq!(m.texels[1].rgb.y, 128.0 / 255.0);
+        assert_eq!((m.texels[0].filter, m.texels[0].transmit), (0.25, 0.5));
+        assert!(!m.is_opaque());
+        assert!(decode_image(b"junk", "gif", GammaMode::Legacy, options).is_err());
+    }
 }
