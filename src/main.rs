@@ -22,7 +22,7 @@ struct Cli {
 enum Command {
     /// Render one scene file to PNG.
     Render(RenderArgs),
-    /// Render the lecture's sphere series (phong and specular) into a folder.
+    /// Render the lecture's sphere series (phong, specular, bumps, planisphere) into a folder.
     Lecture {
         /// Output folder.
         #[arg(long, default_value = "lecture-out")]
