@@ -422,7 +422,7 @@ fn build_pigment(
         Pigment::Solid(c) => Some(*c),
         Pigment::Pattern(_) => None,
     };
-    let mut pattern: Option<(&PatternNode, Span)> = None;
+    let mut pattern: Option<&PatternNode> = None;
     let mut map: Option<(&Vec<(f64, ColourValue)>, Span)> = None;
     let mut mods = Modifiers::default();
     let mut own = Transform::IDENTITY;
@@ -432,13 +432,13 @@ fn build_pigment(
                 solid = Some(Colour::from_channels(c.0));
                 pattern = None;
             }
-            PigmentItem::Pattern(n) => pattern = Some((n, item.span)),
+            PigmentItem::Pattern(n) => pattern = Some(n),
             PigmentItem::ColourMap(m) => map = Some((m, item.span)),
             PigmentItem::Modifier(m) => mods.apply(m),
             PigmentItem::Transform(op) => own = own.then(&Transform::from_op(op)),
         }
     }
-    let Some((node, span)) = pattern else {
+    let Some(node) = pattern else {
         if let Some((_, span)) = map {
             return Err(syntax(
                 ctx,
@@ -555,7 +555,6 @@ fn build_pigment(
             "not allowed here",
         ));
     }
-    let _ = span;
     Ok(Pigment::Pattern(Box::new(PatternPigment {
         pattern: mods.pattern(kind),
         colours,

@@ -384,6 +384,18 @@ mod tests {
     }
 
     #[test]
+    fn brick_cells() {
+        let (size, mortar) = (DVec3::new(8.0, 3.0, 4.5), 0.5);
+        // Inside a brick, in the horizontal mortar, in a vertical joint of the first
+        // course and of the second course (offset by half a brick).
+        assert_eq!(brick(DVec3::new(2.0, 1.5, 1.0), size, mortar), 1.0);
+        assert_eq!(brick(DVec3::new(2.0, -0.3, 1.0), size, mortar), 0.0);
+        assert_eq!(brick(DVec3::new(-0.2, 1.5, 1.0), size, mortar), 0.0);
+        assert_eq!(brick(DVec3::new(3.8, 4.5, 1.0), size, mortar), 0.0);
+        assert_eq!(brick(DVec3::new(-0.2, 4.5, 1.0), size, mortar), 1.0);
+    }
+
+    #[test]
     fn hexagon_cells() {
         assert_eq!(hexagon(DVec3::ZERO), 0.0);
         assert_eq!(hexagon(DVec3::new(0.0, 0.0, 1.732)), 1.0);
