@@ -297,7 +297,8 @@ fn build_object(ctx: &BuildContext, o: &ObjectNode) -> Result<Object, Box<Syntax
                 has_texture = true;
             }
             ObjectModifier::Pigment(p) => {
-                texture.pigment = build_pigment(ctx, p, texture.pigment)?;
+                texture.pigment =
+                    build_pigment(ctx, p, texture.pigment, &mut texture.pigment_transform)?;
                 has_texture = true;
             }
             ObjectModifier::Normal(n) => {
@@ -313,7 +314,7 @@ fn build_object(ctx: &BuildContext, o: &ObjectNode) -> Result<Object, Box<Syntax
                 shape.transform(&t, transform_kind(op));
                 // Object transforms also move a texture that is already attached.
                 if has_texture {
-                    texture.transform = texture.transform.then(&t);
+                    texture.apply_transform(&t);
                 }
             }
             ObjectModifier::NoShadow => no_shadow = true,
@@ -334,12 +335,12 @@ fn build_texture(
 ) -> Result<Texture, Box<SyntaxError>> {
     for item in &t.items {
         match &item.value {
-            TextureItem::Pigment(p) => tex.pigment = build_pigment(ctx, p, tex.pigment)?,
+            TextureItem::Pigment(p) => {
+                tex.pigment = build_pigment(ctx, p, tex.pigment, &mut tex.pigment_transform)?
+            }
             TextureItem::Normal(n) => tex.normal = Some(build_normal(n, tex.normal)),
             TextureItem::Finish(f) => tex.finish = build_finish(f, tex.finish),
-            TextureItem::Transform(op) => {
-                tex.transform = tex.transform.then(&Transform::from_op(op))
-            }
+            TextureItem::Transform(op) => tex.apply_transform(&Transform::from_op(op)),
         }
     }
     Ok(tex)
@@ -413,10 +414,14 @@ fn syntax(ctx: &BuildContext, span: Span, message: String, label: &str) -> Box<S
     Box::new(SyntaxError::new(ctx.file, span, message, label))
 }
 
+/// Builds `pigment { }` over the current pigment `pig`, whose accumulated transform is
+/// `transform`: POV-Ray changes the pigment in place, so the block's transforms come after
+/// the ones already applied.
 fn build_pigment(
     ctx: &BuildContext,
     p: &PigmentNode,
     pig: Pigment,
+    transform: &mut Transform,
 ) -> Result<Pigment, Box<SyntaxError>> {
     let mut solid = match &pig {
         Pigment::Solid(c) => Some(*c),
@@ -438,6 +443,7 @@ fn build_pigment(
             PigmentItem::Transform(op) => own = own.then(&Transform::from_op(op)),
         }
     }
+    *transform = transform.then(&own);
     let Some(node) = pattern else {
         if let Some((_, span)) = map {
             return Err(syntax(
@@ -558,7 +564,7 @@ fn build_pigment(
     Ok(Pigment::Pattern(Box::new(PatternPigment {
         pattern: mods.pattern(kind),
         colours,
-        transform: own,
+        transform: *transform,
     })))
 }
 

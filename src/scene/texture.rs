@@ -38,8 +38,8 @@ pub struct PatternPigment {
     pub pattern: Pattern,
     /// Its colours.
     pub colours: PigmentColours,
-    /// Pattern space → world: the pigment's own transforms, then the texture's and the
-    /// object's (composed by [`Texture::finalize`]).
+    /// Pattern space → world: every transform applied to the pigment, in order (set by
+    /// [`Texture::finalize`]).
     pub transform: Transform,
 }
 
@@ -157,19 +157,32 @@ pub struct Texture {
     pub normal: Option<Normal>,
     /// Surface reflection.
     pub finish: Finish,
-    /// Texture space → world.
+    /// Texture space → world: the transforms written in the texture and those of the object
+    /// after it.
     pub transform: Transform,
+    /// Pattern space → world of the pigment: every transform applied to the texture's
+    /// pigment so far. POV-Ray keeps it when a later `pigment { }` changes the pigment in
+    /// place, so a pattern written after a transform still follows it.
+    pub pigment_transform: Transform,
 }
 
 impl Texture {
-    /// Composes the pattern transforms with the texture's: after this, the pigment's and the
-    /// normal's transforms map their pattern space straight to world space.
+    /// Applies a transform to the texture as POV-Ray does: to its pigment and to its normal
+    /// as they are now (a normal added later starts untransformed, a pigment changed later
+    /// in place keeps the transform).
+    pub fn apply_transform(&mut self, t: &Transform) {
+        self.transform = self.transform.then(t);
+        self.pigment_transform = self.pigment_transform.then(t);
+        if let Some(n) = &mut self.normal {
+            n.transform = n.transform.then(t);
+        }
+    }
+
+    /// Gives the pattern pigment its accumulated transform, so that it maps pattern space
+    /// straight to world space.
     pub fn finalize(&mut self) {
         if let Pigment::Pattern(pp) = &mut self.pigment {
-            pp.transform = pp.transform.then(&self.transform);
-        }
-        if let Some(n) = &mut self.normal {
-            n.transform = n.transform.then(&self.transform);
+            pp.transform = self.pigment_transform;
         }
     }
 
