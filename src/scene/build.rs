@@ -581,6 +581,13 @@ fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
                     NormalPatternNode::Wrinkles => NormalKind::Wrinkles,
                     NormalPatternNode::Ripples => NormalKind::Ripples,
                     NormalPatternNode::Waves => NormalKind::Waves,
+                    NormalPatternNode::Value(v) => NormalKind::Pattern(match v {
+                        PatternNode::Bozo => PatternKind::Bozo,
+                        PatternNode::Spotted => PatternKind::Spotted,
+                        PatternNode::Granite => PatternKind::Granite,
+                        PatternNode::Marble => PatternKind::Marble,
+                        _ => PatternKind::Agate { turb: 1.0 },
+                    }),
                 };
                 if let Some(a) = amount {
                     normal.amount = *a;

@@ -6,11 +6,11 @@ use std::sync::OnceLock;
 use glam::DVec3;
 
 use super::noise::{NoiseGenerator, Turbulence, dnoise, noise};
-use super::pattern::cycloidal;
+use super::pattern::{Pattern, PatternKind, cycloidal};
 use super::transform::Transform;
 
 /// The perturbation function.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum NormalKind {
     /// `bumps`: `n += A·DNoise(T)`.
     Bumps,
@@ -20,6 +20,9 @@ pub enum NormalKind {
     Wrinkles,
     /// `ripples`: concentric sine waves around ten fixed centres.
     Ripples,
+    /// A value pattern (`bozo`, `spotted`, `granite`, `marble`, `agate`) used as a height
+    /// field: its slope, sampled at four points around the pattern point.
+    Pattern(PatternKind),
     /// `waves`: like ripples with a frequency `f_i` per centre and amplitude `A/f_i`.
     Waves,
 }
@@ -80,7 +83,10 @@ impl Normal {
             into.normalize()
         };
         let mut t = m.inverse_point(p);
-        if let Some(turb) = &self.turbulence {
+        if let NormalKind::Pattern(kind) = self.kind {
+            // Marble uses its turbulence itself.
+            t = self.value_pattern(kind).warp(t);
+        } else if let Some(turb) = &self.turbulence {
             t = turb.warp(t);
         }
         let n = n + self.offset(t);
@@ -89,6 +95,16 @@ impl Normal {
         } else {
             m.normal(n.normalize()).normalize()
         }
+    }
+
+    /// The value pattern of a generic normal, with this normal's modifiers.
+    fn value_pattern(&self, kind: PatternKind) -> Pattern {
+        let mut pattern = Pattern::new(kind);
+        pattern.turbulence = self.turbulence;
+        pattern.frequency = self.frequency;
+        pattern.phase = self.phase;
+        pattern.noise_generator = self.noise_generator;
+        pattern
     }
 
     /// What the pattern adds to the pattern-space normal at pattern point `t`.
@@ -109,6 +125,25 @@ impl Normal {
                     scale *= 2.0;
                 }
                 a * r
+            }
+            NormalKind::Pattern(kind) => {
+                // Generic normal pattern: the slope of the pattern value sampled 0.02 away
+                // along the four directions d_k of a regular tetrahedron,
+                // Σ_k −5·A·value(T + 0.02·d_k)·d_k.
+                const PYRAMID: [DVec3; 4] = [
+                    DVec3::new(0.942809041, -0.333333333, 0.0),
+                    DVec3::new(-0.471404521, -0.333333333, 0.816496581),
+                    DVec3::new(-0.471404521, -0.333333333, -0.816496581),
+                    DVec3::new(0.0, 1.0, 0.0),
+                ];
+                const DELTA: f64 = 0.02;
+                let pattern = self.value_pattern(kind);
+                let amount = a * -5.0;
+                let mut r = DVec3::ZERO;
+                for d in PYRAMID {
+                    r += (pattern.value(t + DELTA * d) * amount) * d;
+                }
+                r
             }
             NormalKind::Ripples | NormalKind::Waves => {
                 let waves = wave_sources();

@@ -331,7 +331,7 @@ pub struct NormalNode {
 }
 
 /// A normal pattern keyword.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum NormalPatternNode {
     /// `bumps`
     Bumps,
@@ -343,10 +343,13 @@ pub enum NormalPatternNode {
     Ripples,
     /// `waves`
     Waves,
+    /// A value pattern used as a height field: `bozo`, `spotted`, `granite`, `marble`,
+    /// `agate`.
+    Value(PatternNode),
 }
 
 /// One statement inside `normal { }`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum NormalItem {
     /// A pattern with its optional amount (`bumps 0.3`).
     Pattern(NormalPatternNode, Option<f64>),

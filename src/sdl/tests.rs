@@ -467,7 +467,18 @@ fn texture_normals() {
         NormalItem::Pattern(NormalPatternNode::Ripples, None)
     );
     assert_eq!(n.items.len(), 4);
-    for k in ["bumps", "dents", "wrinkles", "ripples", "waves"] {
+    let o = sphere("sphere { 0, 1 normal { granite 0.4 no_bump_scale } }");
+    let ObjectModifier::Normal(n) = &o.modifiers[0].value else {
+        panic!()
+    };
+    assert_eq!(
+        n.items[0].value,
+        NormalItem::Pattern(NormalPatternNode::Value(PatternNode::Granite), Some(0.4))
+    );
+    assert_eq!(n.items[1].value, NormalItem::NoBumpScale);
+    for k in [
+        "bumps", "dents", "wrinkles", "ripples", "waves", "bozo", "spotted", "marble", "agate",
+    ] {
         sphere(&format!("sphere {{ 0, 1 normal {{ {k} }} }}"));
     }
 }

@@ -300,7 +300,7 @@ impl<'a> Parser<'_, 'a> {
     pub(super) fn parse_normal(&mut self) -> PResult<NormalNode> {
         self.expect_punct('{', "after `normal`")?;
         let mut node = NormalNode::default();
-        const EXPECTED: &str = "a normal item (bumps, dents, wrinkles, ripples, waves, bump_size, no_bump_scale, turbulence, frequency, phase, scale, rotate, translate)";
+        const EXPECTED: &str = "a normal item (bumps, dents, wrinkles, ripples, waves, bozo, spotted, granite, marble, agate, bump_size, no_bump_scale, turbulence, frequency, phase, scale, rotate, translate)";
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
@@ -313,6 +313,11 @@ impl<'a> Parser<'_, 'a> {
                 "wrinkles" => Some(NormalPatternNode::Wrinkles),
                 "ripples" => Some(NormalPatternNode::Ripples),
                 "waves" => Some(NormalPatternNode::Waves),
+                "bozo" => Some(NormalPatternNode::Value(PatternNode::Bozo)),
+                "spotted" => Some(NormalPatternNode::Value(PatternNode::Spotted)),
+                "granite" => Some(NormalPatternNode::Value(PatternNode::Granite)),
+                "marble" => Some(NormalPatternNode::Value(PatternNode::Marble)),
+                "agate" => Some(NormalPatternNode::Value(PatternNode::Agate)),
                 _ => None,
             };
             let item = if let Some(k) = kind {
