@@ -30,8 +30,14 @@ fn traversal(c: &mut Criterion) {
     let mut g = c.benchmark_group("traversal");
     g.sample_size(20).measurement_time(Duration::from_secs(6));
     for (name, scene) in [
-        ("mesh 1M closest", load(&procedural::displaced_sphere_scene(1_000_000))),
-        ("spheres 1000 closest", load(&procedural::sphere_field_scene(1000))),
+        (
+            "mesh 1M closest",
+            load(&procedural::displaced_sphere_scene(1_000_000)),
+        ),
+        (
+            "spheres 1000 closest",
+            load(&procedural::sphere_field_scene(1000)),
+        ),
     ] {
         let agg = Aggregate::build(&scene.objects);
         let rays = camera_rays(&scene, 160, 120);

@@ -1,4 +1,4 @@
-//! The lecture's sphere series, embedded in the binary so `povrs lecture` works from any
+//! The lecture's sphere series (highlights, bump mapping, an image-mapped globe), embedded in the binary so `povrs lecture` works from any
 //! folder. The files themselves live under `scenes/lecture/`.
 
 use crate::options::{AntialiasOptions, RenderOptions, Shading};
@@ -47,9 +47,34 @@ macro_rules! lecture_scene {
     };
 }
 
-/// The series in the lecture's order: Phong highlights, microfacet specular, then flat,
-/// Gouraud and Phong shading of a triangle model (the Stanford bunny).
+/// The series in the lecture's order: flat, Gouraud and Phong shading of a triangle model
+/// (the Stanford bunny), the Phong highlight, microfacet specular, bump mapping, and a
+/// photographic texture (the planisphere).
 pub const SCENES: &[LectureScene] = &[
+    lecture_scene!(
+        "bunny-flat",
+        "bunny/bunny-flat.pov",
+        "bunny flat",
+        "flat shading (face normals)",
+        Shading::Pov,
+        Some("bunny-flat-aa")
+    ),
+    lecture_scene!(
+        "bunny-gouraud",
+        "bunny/bunny-smooth.pov",
+        "bunny Gouraud",
+        "Gouraud shading (vertex colours, povrs)",
+        Shading::Gouraud,
+        None
+    ),
+    lecture_scene!(
+        "bunny-phong",
+        "bunny/bunny-smooth.pov",
+        "bunny Phong",
+        "Phong shading (interpolated normals)",
+        Shading::Pov,
+        Some("bunny-smooth-aa")
+    ),
     lecture_scene!("phong-5", "phong_size 5", "finish { phong 1 phong_size 5 }"),
     lecture_scene!(
         "phong-10",
@@ -77,30 +102,33 @@ pub const SCENES: &[LectureScene] = &[
         "finish { specular 1 roughness 1.0 }"
     ),
     lecture_scene!(
-        "bunny-flat",
-        "bunny/bunny-flat.pov",
-        "bunny flat",
-        "flat shading (face normals)",
-        Shading::Pov,
-        Some("bunny-flat-aa")
+        "bumps-0.3",
+        "bumps 0.3 scale 0.2",
+        "normal { bumps 0.3 scale 0.2 }"
     ),
     lecture_scene!(
-        "bunny-gouraud",
-        "bunny/bunny-smooth.pov",
-        "bunny Gouraud",
-        "Gouraud shading (vertex colours, povrs)",
-        Shading::Gouraud,
-        None
+        "bumps-0.5",
+        "bumps 0.5 scale 0.1",
+        "normal { bumps 0.5 scale 0.1 }"
     ),
     lecture_scene!(
-        "bunny-phong",
-        "bunny/bunny-smooth.pov",
-        "bunny Phong",
-        "Phong shading (interpolated normals)",
-        Shading::Pov,
-        Some("bunny-smooth-aa")
+        "bumps-1",
+        "bumps 1 scale 0.05",
+        "normal { bumps 1 scale 0.05 }"
+    ),
+    lecture_scene!(
+        "planisphere",
+        "planisphere",
+        "pigment { image_map { gif \"planisphere.gif\" map_type 1 } }"
     ),
 ];
+
+/// Files the lecture scenes read, compiled into the binary so that `povrs lecture` works
+/// from any folder: (file name, contents).
+pub const EMBEDDED_FILES: &[(&str, &[u8])] = &[(
+    "planisphere.gif",
+    include_bytes!("../scenes/lecture/planisphere.gif"),
+)];
 
 /// How the series is rendered: 320×240 with POV-Ray's default anti-aliasing (`+A0.3 +R3`),
 /// the same options as the `*-aa` references.

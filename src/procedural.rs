@@ -123,7 +123,11 @@ pub fn displaced_sphere_scene(triangles: usize) -> String {
         m.faces.len()
     );
     s.push_str(SCENE_HEADER);
-    let _ = writeln!(s, "mesh2 {{\n  vertex_vectors {{\n    {},", m.vertices.len());
+    let _ = writeln!(
+        s,
+        "mesh2 {{\n  vertex_vectors {{\n    {},",
+        m.vertices.len()
+    );
     for v in &m.vertices {
         let _ = writeln!(s, "    <{:.6},{:.6},{:.6}>,", v[0], v[1], v[2]);
     }
@@ -147,7 +151,8 @@ pub fn displaced_sphere_scene(triangles: usize) -> String {
 pub fn sphere_field_scene(count: usize) -> String {
     let side = (count as f64).sqrt().ceil() as usize;
     let hash = |i: usize, k: u64| {
-        let mut x = (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ k.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        let mut x =
+            (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ k.wrapping_mul(0xBF58_476D_1CE4_E5B9);
         x ^= x >> 31;
         x = x.wrapping_mul(0x94D0_49BB_1331_11EB);
         x ^= x >> 29;

@@ -46,6 +46,10 @@ fn lecture_renders_the_series_matching_pov_ray() {
         "specular-0.1",
         "specular-0.5",
         "specular-1.0",
+        "bumps-0.3",
+        "bumps-0.5",
+        "bumps-1",
+        "planisphere",
     ] {
         let png = dir.join("series").join(format!("{name}.png"));
         assert!(stdout.contains(&format!("{name}.png")), "{stdout}");
@@ -401,9 +405,9 @@ fn contact_sheet_in_docs_is_what_the_command_makes() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    assert_eq!(
-        pixels(&dir.join("sheet.png")),
-        pixels(&root.join("docs/lecture-contact-sheet.png")),
+    // Compared without printing the pixels (a stale sheet would flood the log).
+    assert!(
+        pixels(&dir.join("sheet.png")) == pixels(&root.join("docs/lecture-contact-sheet.png")),
         "docs/lecture-contact-sheet.png is stale: regenerate it with `povrs contact-sheet`"
     );
 }
@@ -413,20 +417,39 @@ fn large_mesh_output_is_byte_identical_for_any_thread_count() {
     // Above the size where the BVH is built with the quicker preset, in parallel.
     let dir = scratch("threads-mesh");
     let out = povrs(&["generate", "--triangles", "250000", "-o", "m.pov"], &dir);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let mut files = Vec::new();
     for threads in ["1", "2"] {
         let name = format!("t{threads}.png");
         let out = Command::new(env!("CARGO_BIN_EXE_povrs"))
             .args([
-                "render", "m.pov", "-W", "120", "-H", "90", "--antialias", "0.3", "--threads",
-                threads, "-o", &name, "-q",
+                "render",
+                "m.pov",
+                "-W",
+                "120",
+                "-H",
+                "90",
+                "--antialias",
+                "0.3",
+                "--threads",
+                threads,
+                "-o",
+                &name,
+                "-q",
             ])
             .env("RAYON_NUM_THREADS", threads)
             .current_dir(&dir)
             .output()
             .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         files.push(fs::read(dir.join(&name)).unwrap());
     }
     assert_eq!(files[0], files[1]);

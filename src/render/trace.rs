@@ -72,6 +72,8 @@ impl<'s> Tracer<'s> {
             n = -n;
         }
         let texture = object.texture_for(hit.sub);
+        // Bump mapping perturbs the normal after it has been turned to face the ray.
+        let n = texture.shading_normal(n, p);
         if let Some(colours) = self.gouraud.as_ref().and_then(|g| g.colours(hit.object)) {
             return colours.at(&object.shape, hit.sub, p);
         }
@@ -79,8 +81,9 @@ impl<'s> Tracer<'s> {
     }
 
     /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
-    /// facing the viewer), seen along unit direction `eye`: ambient, emission, every
-    /// light's diffuse and highlights, and what shows through a transparent pigment.
+    /// facing the viewer and perturbed), seen along unit direction `eye`: ambient,
+    /// emission, every light's diffuse and highlights, and what shows through a
+    /// transparent pigment.
     pub fn illuminate(
         &self,
         p: DVec3,
@@ -163,11 +166,14 @@ impl<'s> Tracer<'s> {
 
     /// Light colour reaching `p` from a light at distance `dist` along unit `l`: zero when
     /// an opaque object is in between, filtered by `C·f + t` for every transparent surface
-    /// crossed. Blockers count when `1e-3 < t < dist − 1e-3` (POV-Ray's shadow tolerance).
+    /// crossed. Opaque blockers count when `1e-4 ≤ t < dist − 1e-3`, transparent ones when
+    /// `1e-3 < t < dist − 1e-3`. (Measured: with bump mapping a point whose geometric
+    /// normal faces slightly away from the light is lit through its perturbed normal, and
+    /// POV-Ray shadows it by its own sphere at t ≈ 7e-4, below the 1e-3 tolerance.)
     fn shadow_filter(&self, p: DVec3, l: DVec3, dist: f64, mut lc: Vec3) -> Vec3 {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
-        let t_min = SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH);
+        let t_min = MIN_ISECT_DEPTH;
         let casts = |i: usize| !objects[i].no_shadow;
         let opaque = |i: usize| casts(i) && objects[i].is_opaque();
         if self
@@ -184,7 +190,7 @@ impl<'s> Tracer<'s> {
             let Some(Hit { object: i, t, sub }) = self.aggregate.closest(
                 objects,
                 &seg,
-                t_min,
+                SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH),
                 remaining - SHADOW_TOLERANCE,
                 transparent,
             ) else {
