@@ -98,8 +98,23 @@ impl GouraudTable {
                         if n.dot(eye) > 0.0 {
                             n = -n;
                         }
-                        let texture = object.texture_for(first_triangle[i]);
-                        tracer.illuminate(p, n, eye, texture, 1.0)
+                        let t = first_triangle[i] as usize;
+                        let texture = object.texture_for(t as u32);
+                        // A uv-mapped texture is evaluated at the vertex's own uv vector.
+                        let q = if texture.uv_mapping {
+                            let k = m.triangles[t]
+                                .vertices
+                                .iter()
+                                .position(|&v| v as usize == i);
+                            let uv = match (m.uv_indices.get(t), k) {
+                                (Some(idx), Some(k)) => m.uvs[idx[k] as usize],
+                                _ => m.uvs[0],
+                            };
+                            uv.as_dvec2().extend(0.0)
+                        } else {
+                            p
+                        };
+                        tracer.illuminate(p, q, n, eye, texture, 1.0)
                     })
                     .collect();
                 Some(VertexColours { colours })
@@ -185,7 +200,7 @@ mod tests {
         if n.dot(eye) > 0.0 {
             n = -n;
         }
-        let direct = tracer.illuminate(p, n, eye, &scene.objects[0].texture, 1.0);
+        let direct = tracer.illuminate(p, p, n, eye, &scene.objects[0].texture, 1.0);
         assert_eq!(table.colours(0).unwrap().vertex(0), direct);
     }
 }

@@ -72,28 +72,32 @@ impl<'s> Tracer<'s> {
             n = -n;
         }
         let texture = object.texture_for(hit.sub);
+        let q = object.pattern_point(texture, hit.sub, p);
         // Bump mapping perturbs the normal after it has been turned to face the ray.
-        let n = texture.shading_normal(n, p);
+        let n = texture.shading_normal(n, q);
         if let Some(colours) = self.gouraud.as_ref().and_then(|g| g.colours(hit.object)) {
             return colours.at(&object.shape, hit.sub, p);
         }
-        self.illuminate(p, n, eye, texture, weight)
+        self.illuminate(p, q, n, eye, texture, weight)
     }
 
     /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
     /// facing the viewer and perturbed), seen along unit direction `eye`: ambient,
     /// emission, every light's diffuse and highlights, and what shows through a
     /// transparent pigment.
+    /// `q` is where the patterns are evaluated: `p`, or `(u, v, 0)` with `uv_mapping`.
+    #[allow(clippy::too_many_arguments)]
     pub fn illuminate(
         &self,
         p: DVec3,
+        q: DVec3,
         n: DVec3,
         eye: DVec3,
         texture: &Texture,
         weight: f64,
     ) -> Vec3 {
         let scene = self.scene;
-        let pigment = texture.pigment.colour_at(p);
+        let pigment = texture.pigment.colour_at(q);
         let finish = &texture.finish;
         let c = pigment.rgb;
         let pre_37 = scene.settings.gamma.pre_37();
@@ -197,7 +201,10 @@ impl<'s> Tracer<'s> {
                 return lc;
             };
             let hit = seg.at(t);
-            let c = objects[i].texture_for(sub).pigment.colour_at(hit);
+            let tex = objects[i].texture_for(sub);
+            let c = tex
+                .pigment
+                .colour_at(objects[i].pattern_point(tex, sub, hit));
             lc *= c.rgb * c.filter + Vec3::splat(c.transmit);
             if lc.max_element() <= 0.0 {
                 return Vec3::ZERO;

@@ -390,6 +390,7 @@ fn build_object(
                 has_texture = true;
             }
             ObjectModifier::Pigment(p) => {
+                texture.uv_mapping |= uses_uv_mapping(p);
                 texture.pigment =
                     build_pigment(ctx, p, texture.pigment, &mut texture.pigment_transform)?;
                 has_texture = true;
@@ -415,11 +416,12 @@ fn build_object(
                     }
                     PendingShape::Mesh(mesh) => mesh.transform(&t),
                 }
-                // Object transforms also move the textures already attached.
-                if has_texture {
+                // Object transforms also move the textures already attached, except those
+                // mapped by the surface's (u, v), which move with it by construction.
+                if has_texture && !texture.uv_mapping {
                     texture.apply_transform(&t);
                 }
-                for tex in &mut texture_list {
+                for tex in texture_list.iter_mut().filter(|t| !t.uv_mapping) {
                     tex.apply_transform(&t);
                 }
             }
@@ -450,6 +452,16 @@ fn build_object(
             }
         },
     };
+    if !matches!(shape, Shape::Mesh(_))
+        && (texture.uv_mapping || texture_list.iter().any(|t| t.uv_mapping))
+    {
+        return Err(Box::new(SyntaxError::new(
+            file,
+            span,
+            "`uv_mapping` is supported on meshes (their uv_vectors) only so far",
+            "uv_mapping on a shape without uv coordinates",
+        )));
+    }
     texture.finalize();
     Ok(Some(Object {
         shape,
@@ -457,6 +469,11 @@ fn build_object(
         texture_list,
         no_shadow,
     }))
+}
+
+/// True when a pigment block says `uv_mapping`.
+fn uses_uv_mapping(p: &PigmentNode) -> bool {
+    p.items.iter().any(|i| i.value == PigmentItem::UvMapping)
 }
 
 fn build_texture(
@@ -467,11 +484,13 @@ fn build_texture(
     for item in &t.items {
         match &item.value {
             TextureItem::Pigment(p) => {
+                tex.uv_mapping |= uses_uv_mapping(p);
                 tex.pigment = build_pigment(ctx, p, tex.pigment, &mut tex.pigment_transform)?
             }
             TextureItem::Normal(n) => tex.normal = Some(build_normal(n, tex.normal)),
             TextureItem::Finish(f) => tex.finish = build_finish(f, tex.finish),
             TextureItem::Transform(op) => tex.apply_transform(&Transform::from_op(op)),
+            TextureItem::UvMapping => tex.uv_mapping = true,
         }
     }
     Ok(tex)
@@ -571,6 +590,8 @@ fn build_pigment(
             PigmentItem::Pattern(n) => pattern = Some(n),
             PigmentItem::ColourMap(m) => map = Some((m, item.span)),
             PigmentItem::Modifier(m) => mods.apply(m),
+            // Recorded on the texture by the callers (`uses_uv_mapping`).
+            PigmentItem::UvMapping => {}
             PigmentItem::Transform(op) => own = own.then(&Transform::from_op(op)),
         }
     }

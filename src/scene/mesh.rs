@@ -334,6 +334,19 @@ impl Mesh {
         [wa, wb, 1.0 - wa - wb]
     }
 
+    /// The surface coordinates `(u, v)` at world point `p` of triangle `i`: the
+    /// barycentric blend of its three uv vectors (`<0,0>` when the mesh has none).
+    pub fn uv_at(&self, i: usize, p: DVec3) -> glam::DVec2 {
+        let Some(idx) = self.uv_indices.get(i) else {
+            return self.uvs[0].as_dvec2();
+        };
+        let q = self.transform.as_ref().map_or(p, |t| t.inverse_point(p));
+        let w = self.barycentric(i, q);
+        (0..3).fold(glam::DVec2::ZERO, |acc, k| {
+            acc + self.uvs[idx[k] as usize].as_dvec2() * w[k]
+        })
+    }
+
     /// Mesh-space bounds of triangle `i`.
     pub fn triangle_bounds(&self, i: usize) -> (Vec3, Vec3) {
         let [a, b, c] = self.triangles[i]

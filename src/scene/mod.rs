@@ -51,6 +51,16 @@ impl Object {
         &self.texture
     }
 
+    /// The point at which `texture` evaluates its patterns for world point `p` of part
+    /// `sub`: `p` itself, or `(u, v, 0)` for a `uv_mapping` texture on a mesh.
+    #[inline]
+    pub fn pattern_point(&self, texture: &Texture, sub: u32, p: glam::DVec3) -> glam::DVec3 {
+        match (&self.shape, texture.uv_mapping) {
+            (Shape::Mesh(m), true) => m.uv_at(sub as usize, p).extend(0.0),
+            _ => p,
+        }
+    }
+
     /// True when no texture of the object lets light through.
     pub fn is_opaque(&self) -> bool {
         self.texture.pigment.is_opaque() && self.texture_list.iter().all(|t| t.pigment.is_opaque())

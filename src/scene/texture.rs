@@ -164,6 +164,9 @@ pub struct Texture {
     /// pigment so far. POV-Ray keeps it when a later `pigment { }` changes the pigment in
     /// place, so a pattern written after a transform still follows it.
     pub pigment_transform: Transform,
+    /// `uv_mapping`: patterns are evaluated at the surface's `(u, v, 0)`; object
+    /// transforms do not move such a texture.
+    pub uv_mapping: bool,
 }
 
 impl Texture {

@@ -226,6 +226,8 @@ pub enum TextureItem {
     Finish(FinishNode),
     /// `normal { ... }`
     Normal(NormalNode),
+    /// `uv_mapping`: patterns use the surface's (u, v) instead of the point in space.
+    UvMapping,
     /// A transform of the texture.
     Transform(TransformOp),
 }
@@ -248,6 +250,8 @@ pub enum PigmentItem {
     ColourMap(Vec<(f64, ColourValue)>),
     /// A pattern modifier (`turbulence`, `frequency`, ...).
     Modifier(PatternModifier),
+    /// `uv_mapping`: the pattern uses the surface's (u, v) instead of the point in space.
+    UvMapping,
     /// A transform of the pigment.
     Transform(TransformOp),
 }

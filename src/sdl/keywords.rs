@@ -259,7 +259,6 @@ const UNSUPPORTED: &[&str] = &[
     "u_steps",
     "ultra_wide_angle",
     "union",
-    "uv_mapping",
     "v_steps",
     "variance",
     "vaxis_rotate",

@@ -672,3 +672,27 @@ fn texture_missing_image_is_a_located_error_naming_the_file() {
     assert!(e.message.contains("bad.gif"), "{}", e.message);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn uv_mapping_in_texture_and_pigment() {
+    let o = sphere(
+        "mesh2 { vertex_vectors { 3, 0, x, y } uv_vectors { 3, 0, <1,0>, <0,1> } face_indices { 1, <0,1,2> } texture { uv_mapping pigment { rgb 1 } } pigment { uv_mapping checker } }",
+    );
+    let ObjectModifier::Texture(t) = &o.modifiers[0].value else {
+        panic!()
+    };
+    assert_eq!(t.items[0].value, TextureItem::UvMapping);
+    let ObjectModifier::Pigment(p) = &o.modifiers[1].value else {
+        panic!()
+    };
+    assert_eq!(p.items[0].value, PigmentItem::UvMapping);
+    // On a shape without uv coordinates it is a located error.
+    let f = SourceFile::new(
+        "t.pov",
+        "sphere { 0, 1\n texture { uv_mapping pigment { checker } } }",
+    );
+    let ast = parse_scene(&f, ParseContext::default()).unwrap();
+    let e = crate::scene::build_scene(&f, ast).unwrap_err();
+    assert!(e.message.contains("uv_mapping"), "{}", e.message);
+    assert_eq!(e.line, 1);
+}

@@ -30,6 +30,10 @@ impl<'a> Parser<'_, 'a> {
                     self.next()?;
                     TextureItem::Normal(self.parse_normal()?)
                 }
+                "uv_mapping" => {
+                    self.next()?;
+                    TextureItem::UvMapping
+                }
                 w => match self.parse_transform(w)? {
                     Some(op) => TextureItem::Transform(op),
                     None => {
@@ -66,6 +70,10 @@ impl<'a> Parser<'_, 'a> {
                 TokenKind::Ident("color_map" | "colour_map") => {
                     self.next()?;
                     PigmentItem::ColourMap(self.parse_colour_map()?)
+                }
+                TokenKind::Ident("uv_mapping") => {
+                    self.next()?;
+                    PigmentItem::UvMapping
                 }
                 TokenKind::Ident(w) => {
                     if let Some(pat) = self.parse_pigment_pattern(w)? {
