@@ -44,13 +44,20 @@ pub struct LoadedScene {
 
 /// Parses and resolves scene text. `name` is used in messages.
 pub fn load_source(name: &str, text: &str, options: &RenderOptions) -> Result<LoadedScene, Error> {
-    let file = sdl::SourceFile::new(name, text);
+    load_source_file(&sdl::SourceFile::new(name, text), options)
+}
+
+/// Parses and resolves a source file already read.
+pub fn load_source_file(
+    file: &sdl::SourceFile,
+    options: &RenderOptions,
+) -> Result<LoadedScene, Error> {
     let ctx = sdl::ParseContext {
         image_width: options.width as f64,
         image_height: options.height as f64,
     };
-    let ast = sdl::parse_scene(&file, ctx).map_err(Error::Syntax)?;
-    let built = scene::build_scene(&file, ast).map_err(Error::Syntax)?;
+    let ast = sdl::parse_scene(file, ctx).map_err(Error::Syntax)?;
+    let built = scene::build_scene(file, ast).map_err(Error::Syntax)?;
     Ok(LoadedScene {
         scene: built.scene,
         warnings: built.warnings,
@@ -59,13 +66,34 @@ pub fn load_source(name: &str, text: &str, options: &RenderOptions) -> Result<Lo
 
 /// Reads, parses and resolves a scene file.
 pub fn load_file(path: &Path, options: &RenderOptions) -> Result<LoadedScene, Error> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let text = match String::from_utf8(bytes) {
-        Ok(t) => t,
-        // POV-Ray files are often Latin-1: read each byte as its code point.
-        Err(e) => e.into_bytes().iter().map(|&b| b as char).collect(),
-    };
-    load_source(&path.display().to_string(), &text, options)
+    let bytes = read_limited(path, options.max_file_bytes)?;
+    let file = sdl::SourceFile::from_bytes(path.display().to_string(), bytes);
+    load_source_file(&file, options)
+}
+
+/// Reads a whole file, refusing one larger than `limit` bytes before reading it.
+fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, Error> {
+    use std::io::Read;
+    let f = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let len = f.metadata().map_err(|e| Error::io(path, e))?.len();
+    if len > limit {
+        return Err(Error::Options(format!(
+            "{}: the file is {len} bytes, more than the limit of {limit} (--max-file-size)",
+            path.display()
+        )));
+    }
+    let mut bytes = Vec::with_capacity(len as usize);
+    // `take` also bounds files that grow while being read (or report no size).
+    f.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| Error::io(path, e))?;
+    if bytes.len() as u64 > limit {
+        return Err(Error::Options(format!(
+            "{}: the file is more than the limit of {limit} bytes (--max-file-size)",
+            path.display()
+        )));
+    }
+    Ok(bytes)
 }
 
 /// Renders a loaded scene to an 8-bit RGB image.

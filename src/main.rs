@@ -81,11 +81,6 @@ fn verdict(result: Result<bool, Error>) -> ExitCode {
 fn report(e: &Error) {
     eprintln!("povrs: error: {e}");
     if let Error::Syntax(d) = e {
-        let handler = miette::GraphicalReportHandler::new()
-            .with_theme(miette::GraphicalTheme::unicode_nocolor());
-        let mut out = String::new();
-        if handler.render_report(&mut out, d.as_ref()).is_ok() {
-            eprintln!("{out}");
-        }
+        eprintln!("{}", povrs::sdl::diagnostic::render_diagnostic(d.as_ref()));
     }
 }

@@ -52,6 +52,10 @@ pub struct RenderOptions {
     pub library_paths: Vec<PathBuf>,
     /// Mesh shading mode (`--shading`).
     pub shading: Shading,
+    /// Largest image accepted, in pixels (`--max-pixels`).
+    pub max_pixels: u64,
+    /// Largest scene file read into memory, in bytes (`--max-file-size`).
+    pub max_file_bytes: u64,
 }
 
 impl Default for RenderOptions {
@@ -64,12 +68,17 @@ impl Default for RenderOptions {
             threads: None,
             library_paths: Vec::new(),
             shading: Shading::Pov,
+            max_pixels: MAX_PIXELS,
+            max_file_bytes: MAX_FILE_BYTES,
         }
     }
 }
 
-/// Largest accepted image, in pixels (about 16k × 16k).
+/// Default largest image, in pixels (16384 × 16384); `--max-pixels` changes it.
 pub const MAX_PIXELS: u64 = 1 << 28;
+
+/// Default largest scene file, in bytes (1 GiB); `--max-file-size` changes it.
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
 
 impl RenderOptions {
     /// Checks that the options describe a renderable image.
@@ -81,10 +90,10 @@ impl RenderOptions {
             )));
         }
         let pixels = self.width as u64 * self.height as u64;
-        if pixels > MAX_PIXELS {
+        if pixels > self.max_pixels {
             return Err(crate::Error::Options(format!(
-                "image size {}x{} is {pixels} pixels, more than the limit of {MAX_PIXELS}",
-                self.width, self.height
+                "image size {}x{} is {pixels} pixels, more than the limit of {} (--max-pixels)",
+                self.width, self.height, self.max_pixels
             )));
         }
         if let Some(aa) = &self.antialias {

@@ -42,6 +42,12 @@ pub struct RenderArgs {
     /// povrs extension).
     #[arg(long, value_enum, default_value_t = ShadingArg::Pov)]
     pub shading: ShadingArg,
+    /// Refuse images with more pixels than this.
+    #[arg(long, value_name = "PIXELS", default_value_t = crate::options::MAX_PIXELS)]
+    pub max_pixels: u64,
+    /// Refuse scene files larger than this many bytes.
+    #[arg(long, value_name = "BYTES", default_value_t = crate::options::MAX_FILE_BYTES)]
+    pub max_file_size: u64,
     /// Print nothing but errors (POV-Ray -V).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
@@ -124,6 +130,8 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         threads: a.threads,
         library_paths: a.library_paths,
         shading: a.shading.into(),
+        max_pixels: a.max_pixels,
+        max_file_bytes: a.max_file_size,
     };
     let output = a.output.unwrap_or_else(|| a.scene.with_extension("png"));
     let verbosity = if a.quiet {
@@ -173,6 +181,7 @@ pub fn render_to_file(
     let loaded = crate::load_file(scene, options)?;
     for w in &loaded.warnings {
         eprintln!("povrs: {w}");
+        eprintln!("{}", w.snippet());
     }
     let parse = start.elapsed();
     let pixels = u64::from(options.width) * u64::from(options.height);

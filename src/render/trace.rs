@@ -20,6 +20,14 @@ pub struct Tracer<'s> {
     gouraud: Option<GouraudTable>,
 }
 
+/// Hard cap on nested rays (transmitted rays included) in one trace.
+pub const MAX_RAY_DEPTH: u32 = 256;
+
+thread_local! {
+    /// Nesting depth of [`Tracer::trace`] on this thread.
+    static RAY_DEPTH: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+}
+
 impl<'s> Tracer<'s> {
     /// Builds the acceleration structure for `scene`.
     pub fn new(scene: &'s Scene) -> Self {
@@ -48,7 +56,23 @@ impl<'s> Tracer<'s> {
     }
 
     /// Colour seen along `ray`, whose contribution to the pixel is `weight`.
+    ///
+    /// Rays through transparent surfaces without an interior do not use up
+    /// `max_trace_level`, but they still nest calls: past [`MAX_RAY_DEPTH`] nested rays the
+    /// ray is black (POV-Ray's colour for a ray cut off by the trace level), so no scene
+    /// can exhaust the stack.
     fn trace(&self, ray: &Ray, weight: f64) -> Vec3 {
+        let depth = RAY_DEPTH.get();
+        if depth >= MAX_RAY_DEPTH {
+            return Vec3::ZERO;
+        }
+        RAY_DEPTH.set(depth + 1);
+        let c = self.trace_at_depth(ray, weight);
+        RAY_DEPTH.set(depth);
+        c
+    }
+
+    fn trace_at_depth(&self, ray: &Ray, weight: f64) -> Vec3 {
         let objects = &self.scene.objects;
         match self
             .aggregate

@@ -42,6 +42,7 @@ pub fn build_scene(file: &SourceFile, ast: SceneFile) -> Result<Built, Box<Synta
     for item in ast.items {
         match item.value {
             Item::Camera(items) => {
+                check_look_at(file, &items)?;
                 let (c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
                 camera = c;
                 for w in ws {
@@ -91,21 +92,24 @@ pub fn build_scene(file: &SourceFile, ast: SceneFile) -> Result<Built, Box<Synta
     settings.gamma = match (version >= 3.7, assumed_gamma) {
         (true, g) => {
             if g.is_none() {
-                warnings.push(Warning {
-                    location: file.name.clone(),
-                    message: "assumed_gamma is not set in this 3.7 scene; using 1.0".into(),
-                });
+                warnings.push(Warning::new(
+                    file,
+                    ast.version_span,
+                    "assumed_gamma is not set in this 3.7 scene; using 1.0",
+                    "3.7 scene without assumed_gamma",
+                ));
             }
             GammaMode::Assumed37(working(g.unwrap_or(1.0)))
         }
         (false, Some(g)) => GammaMode::Assumed36(working(g)),
         (false, None) => {
-            warnings.push(Warning {
-                location: file.name.clone(),
-                message: "no assumed_gamma and no `#version 3.7`: gamma correction is off, as \
-                          POV-Ray does for scenes older than 3.7"
-                    .into(),
-            });
+            warnings.push(Warning::new(
+                file,
+                Span::new(0, 0),
+                "no assumed_gamma and no `#version 3.7`: gamma correction is off, as \
+                 POV-Ray does for scenes older than 3.7",
+                "no #version or assumed_gamma in this file",
+            ));
             GammaMode::Legacy
         }
     };
@@ -131,12 +135,34 @@ pub fn build_scene(file: &SourceFile, ast: SceneFile) -> Result<Built, Box<Synta
     })
 }
 
-fn warning(file: &SourceFile, span: Span, message: &str) -> Warning {
-    let (line, col) = file.line_col(span.start);
-    Warning {
-        location: format!("{}:{}:{}", file.name, line, col),
-        message: message.to_string(),
+/// POV-Ray refuses a camera whose `look_at` point is its location (there is no view
+/// direction); the location that counts is the last one given.
+fn check_look_at(file: &SourceFile, items: &[Spanned<CameraItem>]) -> Result<(), Box<SyntaxError>> {
+    let mut location = Camera::default().location;
+    let mut look_at = None;
+    for item in items {
+        match item.value {
+            CameraItem::Location(v) => location = v,
+            CameraItem::LookAt(v) => look_at = Some((v, item.span)),
+            _ => {}
+        }
     }
+    match look_at {
+        Some((target, span)) if target == location => Err(Box::new(
+            SyntaxError::new(
+                file,
+                span,
+                "camera location and look_at point must be different",
+                "same point as the camera location",
+            )
+            .with_help("POV-Ray stops with the same parse error"),
+        )),
+        _ => Ok(()),
+    }
+}
+
+fn warning(file: &SourceFile, span: Span, message: &str) -> Warning {
+    Warning::new(file, span, message, "here")
 }
 
 fn build_light(l: &LightSourceNode) -> LightSource {

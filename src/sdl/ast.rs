@@ -40,6 +40,8 @@ pub struct SceneFile {
     pub items: Vec<Spanned<Item>>,
     /// The last `#version` value, if any (POV-Ray's language version).
     pub version: Option<f64>,
+    /// Where `#version` was written (the start of the file when it was not).
+    pub version_span: Span,
     /// Non-fatal messages produced while parsing (POV-Ray's warnings).
     pub warnings: Vec<Spanned<String>>,
 }

@@ -15,6 +15,8 @@ pub struct SourceFile {
     pub name: String,
     /// The whole text.
     pub text: Arc<String>,
+    /// Whether the file was not UTF-8 and was read as Latin-1 (one character per byte).
+    pub latin1: bool,
 }
 
 impl SourceFile {
@@ -23,6 +25,24 @@ impl SourceFile {
         SourceFile {
             name: name.into(),
             text: Arc::new(text.into()),
+            latin1: false,
+        }
+    }
+
+    /// Decodes a file's bytes: UTF-8 when they are valid UTF-8, otherwise Latin-1 (each
+    /// byte is the character of the same code), as POV-Ray files often are. Either way
+    /// only comments and strings may hold characters outside ASCII; the lexer reports
+    /// them elsewhere, as a byte when the file was read as Latin-1.
+    pub fn from_bytes(name: impl Into<String>, bytes: Vec<u8>) -> Self {
+        match String::from_utf8(bytes) {
+            Ok(text) => SourceFile::new(name, text),
+            Err(e) => {
+                let text: String = e.into_bytes().iter().map(|&b| b as char).collect();
+                SourceFile {
+                    latin1: true,
+                    ..SourceFile::new(name, text)
+                }
+            }
         }
     }
 
@@ -124,19 +144,96 @@ impl fmt::Display for SyntaxError {
 
 impl std::error::Error for SyntaxError {}
 
-/// A non-fatal message about a place in a file, formatted like POV-Ray's warnings.
-#[derive(Debug, Clone, PartialEq)]
+/// A non-fatal message about a place in a file: one line `file:line:column: warning: …`
+/// as POV-Ray's warnings, and a miette diagnostic of severity warning with the same
+/// snippet as errors ([`Warning::snippet`]).
+#[derive(Debug, Clone)]
 pub struct Warning {
     /// `file:line:column` of the place.
     pub location: String,
     /// The warning text.
     pub message: String,
+    /// The file, for the snippet.
+    pub src: Option<NamedSource<Arc<String>>>,
+    /// The place the warning is about, and the text under the underline.
+    pub span: Option<(SourceSpan, String)>,
+}
+
+impl Warning {
+    /// A warning about `span` of `file`, with `label` under the underline.
+    pub fn new(file: &SourceFile, span: Span, message: impl Into<String>, label: &str) -> Self {
+        let (line, col) = file.line_col(span.start);
+        Warning {
+            location: format!("{}:{}:{}", file.name, line, col),
+            message: message.into(),
+            src: Some(NamedSource::new(file.name.clone(), file.text.clone())),
+            span: Some((
+                SourceSpan::new(span.start.into(), span.end.saturating_sub(span.start)),
+                label.to_string(),
+            )),
+        }
+    }
+}
+
+impl PartialEq for Warning {
+    fn eq(&self, other: &Self) -> bool {
+        self.location == other.location && self.message == other.message
+    }
 }
 
 impl fmt::Display for Warning {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}: warning: {}", self.location, self.message)
     }
+}
+
+impl Warning {
+    /// The miette drawing of this warning: `⚠ message` and the snippet.
+    pub fn snippet(&self) -> String {
+        render_diagnostic(&WarningReport(self))
+    }
+}
+
+/// A warning as miette shows it: the message alone (the location is in the snippet).
+#[derive(Debug)]
+struct WarningReport<'w>(&'w Warning);
+
+impl fmt::Display for WarningReport<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0.message)
+    }
+}
+
+impl std::error::Error for WarningReport<'_> {}
+
+impl miette::Diagnostic for WarningReport<'_> {
+    fn severity(&self) -> Option<miette::Severity> {
+        Some(miette::Severity::Warning)
+    }
+
+    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+        self.0.src.as_ref().map(|s| s as &dyn miette::SourceCode)
+    }
+
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
+        let (span, label) = self.0.span.as_ref()?;
+        Some(Box::new(std::iter::once(LabeledSpan::new_with_span(
+            Some(label.clone()),
+            *span,
+        ))))
+    }
+}
+
+/// Draws a diagnostic (error or warning) as miette does: the message, then the offending
+/// line with the place underlined and labelled, without colours.
+pub fn render_diagnostic(d: &dyn miette::Diagnostic) -> String {
+    let handler =
+        miette::GraphicalReportHandler::new().with_theme(miette::GraphicalTheme::unicode_nocolor());
+    let mut out = String::new();
+    if handler.render_report(&mut out, d).is_err() {
+        out.clear();
+    }
+    out
 }
 
 #[cfg(test)]

@@ -14,6 +14,9 @@ use nom::{
 
 use super::token::{Span, Token, TokenKind};
 
+/// Where POV-Ray accepts characters outside ASCII, for messages.
+pub const NON_ASCII_RULE: &str = "outside comments and strings only ASCII is allowed";
+
 /// Why the lexer could not produce a token.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LexError {
@@ -163,15 +166,14 @@ impl<'a> Lexer<'a> {
             while self.pos < bytes.len() && bytes[self.pos].is_ascii_whitespace() {
                 self.pos += 1;
             }
-            if bytes.get(self.pos) != Some(&b'/') {
-                // Other (Unicode) white space is rare: the general path handles it.
-                let rest = &self.src[self.pos..];
-                let trimmed = rest.trim_start();
-                if trimmed.len() == rest.len() {
-                    return Ok(());
-                }
-                self.pos += rest.len() - trimmed.len();
+            // Vertical tab and form feed count as white space too (C's isspace); other
+            // Unicode white space does not, as in POV-Ray.
+            if matches!(bytes.get(self.pos), Some(b'\x0b' | b'\x0c')) {
+                self.pos += 1;
                 continue;
+            }
+            if bytes.get(self.pos) != Some(&b'/') {
+                return Ok(());
             }
             let rest = &self.src[self.pos..];
             if let Ok((after, _)) = line_comment(rest) {
@@ -239,6 +241,14 @@ impl<'a> Lexer<'a> {
                 span: Span::new(start, start + text.len()),
                 message: format!("`{text}` is not a valid number"),
             })?;
+            if !value.is_finite() {
+                return Err(LexError {
+                    span: Span::new(start, start + text.len()),
+                    message: format!(
+                        "number `{text}` is out of range (the largest is about 1.8e308)"
+                    ),
+                });
+            }
             (text.len(), TokenKind::Number(value))
         } else if c.is_ascii_alphabetic() || c == '_' {
             let (_, text) = identifier(rest).expect("checked");
@@ -268,6 +278,14 @@ impl<'a> Lexer<'a> {
             }
         } else if "{}()<>,;+-*/=!?:.&|[]".contains(c) {
             (1, TokenKind::Punct(c))
+        } else if !c.is_ascii() {
+            return Err(LexError {
+                span: Span::new(start, start + c.len_utf8()),
+                message: format!(
+                    "character `{c}` (U+{:04X}) is not valid here: {NON_ASCII_RULE}",
+                    c as u32
+                ),
+            });
         } else {
             return Err(LexError {
                 span: Span::new(start, start + c.len_utf8()),

@@ -6,6 +6,31 @@ use super::*;
 
 impl<'a> Parser<'_, 'a> {
     pub(super) fn parse_expr(&mut self) -> PResult<Value> {
+        let start = self.peek()?.span;
+        let v = self.parse_sum()?;
+        self.check_finite(v, start)
+    }
+
+    /// Refuses infinite and NaN results (`1e308*10`, `sqrt(-1)`), pointing at the
+    /// expression that produced them.
+    fn check_finite(&self, v: Value, start: Span) -> PResult<Value> {
+        let comps = &v.v[..v.n.max(1)];
+        if let Some(bad) = comps.iter().find(|c| !c.is_finite()) {
+            let what = if bad.is_nan() {
+                "not a number (NaN)"
+            } else {
+                "infinite"
+            };
+            return Err(self.error(
+                start.to(self.last_span),
+                format!("the value of this expression is {what}"),
+                format!("evaluates to {bad}"),
+            ));
+        }
+        Ok(v)
+    }
+
+    fn parse_sum(&mut self) -> PResult<Value> {
         let mut lhs = self.parse_term()?;
         loop {
             let op = match self.peek()?.kind {
@@ -45,7 +70,25 @@ impl<'a> Parser<'_, 'a> {
         }
     }
 
+    /// One unary expression; every nested expression passes here, so this is where
+    /// the nesting depth is limited ([`MAX_NESTING`]): deep input is an error, never a
+    /// stack overflow.
     pub(super) fn parse_unary(&mut self) -> PResult<Value> {
+        let start = self.peek()?.span;
+        if self.depth >= MAX_NESTING {
+            return Err(self.error(
+                start,
+                format!("expressions are nested more than {MAX_NESTING} deep"),
+                "too deeply nested",
+            ));
+        }
+        self.depth += 1;
+        let v = self.parse_unary_inner();
+        self.depth -= 1;
+        self.check_finite(v?, start)
+    }
+
+    fn parse_unary_inner(&mut self) -> PResult<Value> {
         match self.peek()?.kind {
             TokenKind::Punct('-') => {
                 self.next()?;

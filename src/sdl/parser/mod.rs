@@ -39,6 +39,10 @@ impl Default for ParseContext {
 
 type PResult<T> = Result<T, Box<SyntaxError>>;
 
+/// Deepest nesting of expressions (parentheses, vectors, unary signs, function calls)
+/// the parser accepts.
+pub const MAX_NESTING: usize = 256;
+
 /// Parses a whole scene file into its syntax tree.
 pub fn parse_scene(file: &SourceFile, ctx: ParseContext) -> Result<SceneFile, Box<SyntaxError>> {
     let text = file.text.clone();
@@ -50,6 +54,7 @@ pub fn parse_scene(file: &SourceFile, ctx: ParseContext) -> Result<SceneFile, Bo
         symbols: HashMap::new(),
         ctx,
         scene: SceneFile::default(),
+        depth: 0,
     };
     p.parse_file()?;
     Ok(p.scene)
@@ -64,6 +69,8 @@ struct Parser<'f, 'a> {
     symbols: HashMap<String, Value>,
     ctx: ParseContext,
     scene: SceneFile,
+    /// Current expression nesting depth.
+    depth: usize,
 }
 
 /// Words that start or modify a colour.
@@ -78,12 +85,30 @@ impl<'a> Parser<'_, 'a> {
         if let Some(t) = self.peeked {
             return Ok(t);
         }
-        let t = self
-            .lexer
-            .next_token()
-            .map_err(|e| Box::new(SyntaxError::new(self.file, e.span, e.message, "here")))?;
+        let t = self.lexer.next_token().map_err(|e| self.lex_error(e))?;
         self.peeked = Some(t);
         Ok(t)
+    }
+
+    fn lex_error(&self, e: super::lexer::LexError) -> Box<SyntaxError> {
+        let text = &self.file.text[e.span.start..e.span.end];
+        let mut chars = text.chars();
+        if let (Some(c), None) = (chars.next(), chars.next())
+            && !c.is_ascii()
+        {
+            // Say what the user's editor shows: a byte of a non-UTF-8 file, or a character.
+            let message = if self.file.latin1 && (c as u32) < 0x100 {
+                format!(
+                    "byte 0x{:02X} is not valid here: {} (the file is not UTF-8; it is read as Latin-1, where this byte is `{c}`)",
+                    c as u32,
+                    super::lexer::NON_ASCII_RULE
+                )
+            } else {
+                e.message
+            };
+            return self.error(e.span, message, "not ASCII");
+        }
+        self.error(e.span, e.message, "here")
     }
 
     pub(super) fn next(&mut self) -> PResult<Token<'a>> {
@@ -204,6 +229,7 @@ impl<'a> Parser<'_, 'a> {
                 let v = self.parse_float()?;
                 self.expect_punct(';', "after the `#version` number")?;
                 self.scene.version = Some(v);
+                self.scene.version_span = t.span.to(self.last_span);
                 Ok(())
             }
             "declare" | "local" => {
