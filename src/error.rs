@@ -36,7 +36,14 @@ impl Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::Syntax(e) => f.write_str(&e.headline()),
+            Error::Syntax(e) => {
+                f.write_str(&e.headline())?;
+                match e.others.len() {
+                    0 => Ok(()),
+                    1 => f.write_str(" (and 1 more error)"),
+                    n => write!(f, " (and {n} more errors)"),
+                }
+            }
             Error::Io { path, source } => write!(f, "{}: {}", path.display(), source),
             Error::Options(m) => f.write_str(m),
             Error::Encode(m) => write!(f, "cannot encode the image: {m}"),

@@ -3,7 +3,8 @@
 
 use std::fs;
 use std::io::{BufWriter, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 use image::RgbImage;
 
@@ -56,6 +57,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "out".into());
     let tmp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+    let _pending = Pending::register(&tmp);
     let result = (|| {
         let mut f = BufWriter::new(fs::File::create(&tmp)?);
         f.write_all(bytes)?;
@@ -66,6 +68,64 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         let _ = fs::remove_file(&tmp);
     }
     result
+}
+
+/// Temporary files being written, removed by the interrupt handler.
+static PENDING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Registration of one temporary file in [`PENDING`] for as long as it lives.
+struct Pending(PathBuf);
+
+impl Pending {
+    fn register(path: &Path) -> Pending {
+        if let Ok(mut p) = PENDING.lock() {
+            p.push(path.to_path_buf());
+        }
+        Pending(path.to_path_buf())
+    }
+}
+
+impl Drop for Pending {
+    fn drop(&mut self) {
+        if let Ok(mut p) = PENDING.lock() {
+            p.retain(|q| q != &self.0);
+        }
+    }
+}
+
+/// Removes every temporary file [`write_atomic`] is writing now.
+pub fn remove_pending_files() {
+    let paths = match PENDING.lock() {
+        Ok(p) => p.clone(),
+        Err(poisoned) => poisoned.into_inner().clone(),
+    };
+    for p in paths {
+        let _ = fs::remove_file(p);
+    }
+}
+
+/// On Unix, makes SIGINT (Ctrl-C), SIGTERM and SIGHUP end the process with status
+/// 128 + signal number (130, 143, 129) after removing the temporary files being written,
+/// so an interrupted command leaves no partial output. A second call does nothing.
+pub fn exit_cleanly_on_signals() {
+    #[cfg(unix)]
+    {
+        use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+        static INSTALLED: std::sync::Once = std::sync::Once::new();
+        INSTALLED.call_once(|| {
+            let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP])
+            else {
+                return;
+            };
+            std::thread::spawn(move || {
+                if let Some(sig) = signals.forever().next() {
+                    remove_pending_files();
+                    eprintln!("povrs: interrupted (signal {sig}); no output written");
+                    std::process::exit(128 + sig);
+                }
+            });
+        });
+    }
 }
 
 #[cfg(test)]
@@ -80,8 +140,25 @@ mod tests {
         assert_eq!(quantise(0.25 / 255.0 * 2.0), 1);
     }
 
+    /// Serialises the tests that write through [`write_atomic`]: the cleanup test removes
+    /// every pending file of the process.
+    static WRITES: Mutex<()> = Mutex::new(());
+
+    #[test]
+    fn interrupt_cleanup_removes_files_being_written() {
+        let _guard = WRITES.lock().unwrap_or_else(|p| p.into_inner());
+        let tmp = std::env::temp_dir().join(format!(".povrs-pending-{}.tmp", std::process::id()));
+        fs::write(&tmp, b"partial").unwrap();
+        let pending = Pending::register(&tmp);
+        remove_pending_files();
+        assert!(!tmp.exists());
+        drop(pending);
+        assert!(!PENDING.lock().unwrap().contains(&tmp));
+    }
+
     #[test]
     fn atomic_write_leaves_only_the_final_file() {
+        let _guard = WRITES.lock().unwrap_or_else(|p| p.into_inner());
         let dir = std::env::temp_dir().join(format!("povrs-out-{}", std::process::id()));
         fs::create_dir_all(&dir).unwrap();
         let path = dir.join("a.png");

@@ -37,6 +37,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    povrs::image_out::exit_cleanly_on_signals();
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args
         .first()

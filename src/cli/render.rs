@@ -193,7 +193,9 @@ pub fn render_to_file(
     if let Some(out) = output {
         let bytes =
             crate::image_out::png_bytes(&image).map_err(|e| Error::Encode(e.to_string()))?;
-        crate::image_out::write_atomic(out, &bytes).map_err(|e| Error::io(out, e))?;
+        crate::image_out::write_atomic(out, &bytes).map_err(|e| {
+            Error::Options(format!("cannot write the image to {}: {e}", out.display()))
+        })?;
         if verbosity != Verbosity::Quiet {
             eprintln!(
                 "povrs: wrote {} ({}x{}, parse {:.3}s, render {:.3}s)",

@@ -80,6 +80,17 @@ pub fn build_scene(file: &SourceFile, ast: SceneFile) -> Result<Built, Box<Synta
         }
     }
 
+    if objects.is_empty() {
+        // POV-Ray: "Parse Warning: No objects in scene."
+        let end = file.text.len();
+        warnings.push(Warning::new(
+            file,
+            Span::new(end, end),
+            "no objects in scene",
+            "the file ends without an object",
+        ));
+    }
+
     // Gamma mode (POV-Ray 3.7): without `#version` the effective version is 3.62.
     let version = ast.version.unwrap_or(3.62);
     let working = |g: f64| {

@@ -82,6 +82,10 @@ pub struct SyntaxError {
     /// Optional hint.
     #[help]
     pub help: Option<String>,
+    /// Further independent errors found after this one (the parser recovers at
+    /// statement boundaries); shown after it.
+    #[related]
+    pub others: Vec<SyntaxError>,
 }
 
 impl SyntaxError {
@@ -104,6 +108,7 @@ impl SyntaxError {
             label: label.into(),
             related: Vec::new(),
             help: None,
+            others: Vec::new(),
         }
     }
 

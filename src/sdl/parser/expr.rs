@@ -161,6 +161,9 @@ impl<'a> Parser<'_, 'a> {
 
     pub(super) fn parse_identifier_value(&mut self, word: &str, t: Token<'a>) -> PResult<Value> {
         if let Some(v) = self.symbols.get(word) {
+            if let Some(&at) = self.declared_at.get(word) {
+                self.used_symbol = Some((t_word(t), at));
+            }
             return Ok(*v);
         }
         Ok(match word {
@@ -296,29 +299,53 @@ impl<'a> Parser<'_, 'a> {
         }))
     }
 
+    /// Points a wrong-kind error at the declaration of the name the expression used,
+    /// when it used one.
+    fn point_at_declaration(&self, e: Box<SyntaxError>, v: &Value) -> Box<SyntaxError> {
+        match self.used_symbol {
+            Some((name, at)) => e.with_related(
+                at,
+                &format!("`{name}` is declared here as {}", v.kind_name()),
+            ),
+            None => e,
+        }
+    }
+
     pub(super) fn parse_float(&mut self) -> PResult<f64> {
         let start = self.peek()?.span;
+        self.used_symbol = None;
         let v = self.parse_expr()?;
         if v.n != 1 {
-            return Err(self.error(
+            let e = self.error(
                 start.to(self.last_span),
                 format!("expected a float, found {}", v.kind_name()),
                 "expected a float",
-            ));
+            );
+            return Err(self.point_at_declaration(e, &v));
         }
         Ok(v.v[0])
     }
 
     pub(super) fn parse_vector(&mut self) -> PResult<DVec3> {
         let start = self.peek()?.span;
+        self.used_symbol = None;
         let v = self.parse_expr()?;
         if v.n > 3 {
-            return Err(self.error(
+            let e = self.error(
                 start.to(self.last_span),
                 format!("expected a vector, found {}", v.kind_name()),
                 "expected a 3-D vector",
-            ));
+            );
+            return Err(self.point_at_declaration(e, &v));
         }
         Ok(v.as_vector())
+    }
+}
+
+/// The word of an identifier token.
+fn t_word(t: Token<'_>) -> &str {
+    match t.kind {
+        TokenKind::Ident(w) => w,
+        _ => "",
     }
 }

@@ -39,6 +39,22 @@ impl Default for ParseContext {
 
 type PResult<T> = Result<T, Box<SyntaxError>>;
 
+/// Most errors reported for one file.
+pub const MAX_ERRORS: usize = 20;
+
+/// Words that begin a top-level statement: where recovery after an error resumes.
+const STATEMENT_WORDS: &[&str] = &[
+    "camera",
+    "light_source",
+    "sphere",
+    "triangle",
+    "smooth_triangle",
+    "mesh",
+    "mesh2",
+    "global_settings",
+    "background",
+];
+
 /// Deepest nesting of expressions (parentheses, vectors, unary signs, function calls)
 /// the parser accepts.
 pub const MAX_NESTING: usize = 256;
@@ -52,6 +68,8 @@ pub fn parse_scene(file: &SourceFile, ctx: ParseContext) -> Result<SceneFile, Bo
         peeked: None,
         last_span: Span::default(),
         symbols: HashMap::new(),
+        declared_at: HashMap::new(),
+        used_symbol: None,
         ctx,
         scene: SceneFile::default(),
         depth: 0,
@@ -67,6 +85,10 @@ struct Parser<'f, 'a> {
     peeked: Option<Token<'a>>,
     last_span: Span,
     symbols: HashMap<String, Value>,
+    /// Where each name was last declared (its whole `#declare` statement).
+    declared_at: HashMap<String, Span>,
+    /// The last declared name read in an expression, and its declaration.
+    used_symbol: Option<(&'a str, Span)>,
     ctx: ParseContext,
     scene: SceneFile,
     /// Current expression nesting depth.
@@ -98,8 +120,13 @@ impl<'a> Parser<'_, 'a> {
         {
             // Say what the user's editor shows: a byte of a non-UTF-8 file, or a character.
             let message = if self.file.latin1 && (c as u32) < 0x100 {
+                let shown = if (c as u32) >= 0xA0 {
+                    format!(", where this byte is `{c}`")
+                } else {
+                    String::new()
+                };
                 format!(
-                    "byte 0x{:02X} is not valid here: {} (the file is not UTF-8; it is read as Latin-1, where this byte is `{c}`)",
+                    "byte 0x{:02X} is not valid here: {} (the file is not UTF-8 and is read as Latin-1{shown})",
                     c as u32,
                     super::lexer::NON_ASCII_RULE
                 )
@@ -175,15 +202,89 @@ impl<'a> Parser<'_, 'a> {
 
     // ----- top level -------------------------------------------------------------------
 
+    /// Reads statements to the end of the file. After an error in a statement the
+    /// parser skips to the end of that statement (its matching `}`, tracked by brace
+    /// depth) and goes on, so that independent errors are reported together, up to
+    /// [`MAX_ERRORS`]. It does not recover after an error in a directive (a `#declare`
+    /// that failed would make every later use of its name a false error) nor when the
+    /// statement's end cannot be found.
     fn parse_file(&mut self) -> PResult<()> {
+        let mut errors: Vec<Box<SyntaxError>> = Vec::new();
         loop {
+            let start = match self.peek() {
+                Ok(t) => t,
+                Err(e) => {
+                    errors.push(e);
+                    break;
+                }
+            };
+            match self.parse_statement() {
+                Ok(true) => {}
+                Ok(false) => break,
+                Err(e) => {
+                    errors.push(e);
+                    let directive = matches!(start.kind, TokenKind::Directive(_));
+                    if directive || errors.len() >= MAX_ERRORS || !self.skip_statement(start) {
+                        break;
+                    }
+                }
+            }
+        }
+        let mut errors = errors.into_iter();
+        match errors.next() {
+            None => Ok(()),
+            Some(mut first) => {
+                first.others = errors.map(|e| *e).collect();
+                Err(first)
+            }
+        }
+    }
+
+    /// Moves past the statement that starts with token `start`: its balanced `{ … }`
+    /// block if one follows, otherwise up to the next word that begins a statement.
+    /// False when the end of the file (or text the lexer refuses) comes first.
+    fn skip_statement(&mut self, start: Token<'a>) -> bool {
+        self.peeked = None;
+        self.depth = 0;
+        self.lexer.set_pos(start.span.end);
+        let mut depth = 0usize;
+        loop {
+            let before = self.lexer.clone();
+            let Ok(t) = self.lexer.next_token() else {
+                return false;
+            };
+            match t.kind {
+                TokenKind::Eof => return false,
+                TokenKind::Punct('{') => depth += 1,
+                TokenKind::Punct('}') if depth > 0 => {
+                    depth -= 1;
+                    if depth == 0 {
+                        return true;
+                    }
+                }
+                TokenKind::Ident(w) if depth == 0 && STATEMENT_WORDS.contains(&w) => {
+                    self.lexer = before;
+                    return true;
+                }
+                TokenKind::Directive(_) if depth == 0 => {
+                    self.lexer = before;
+                    return true;
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// One top-level statement; false at the end of the file.
+    fn parse_statement(&mut self) -> PResult<bool> {
+        {
             let t = self.next()?;
             let start = t.span;
             let item = match t.kind {
-                TokenKind::Eof => return Ok(()),
+                TokenKind::Eof => return Ok(false),
                 TokenKind::Directive(d) => {
                     self.parse_directive(d, t)?;
-                    continue;
+                    return Ok(true);
                 }
                 TokenKind::Ident("camera") => Item::Camera(self.parse_camera()?),
                 TokenKind::Ident("light_source") => Item::LightSource(self.parse_light()?),
@@ -220,6 +321,7 @@ impl<'a> Parser<'_, 'a> {
             };
             let span = start.to(self.last_span);
             self.scene.items.push(Spanned::new(item, span));
+            Ok(true)
         }
     }
 
@@ -248,6 +350,8 @@ impl<'a> Parser<'_, 'a> {
                 let value = self.parse_declared_value()?;
                 self.expect_punct(';', "after the declared value")?;
                 self.symbols.insert(word.to_string(), value);
+                self.declared_at
+                    .insert(word.to_string(), t.span.to(self.last_span));
                 Ok(())
             }
             _ if is_unsupported_directive(name) => Err(self.error(

@@ -1,0 +1,290 @@
+//! Every bad input under `tests/bad-input/` gives the message the README's "Bad input →
+//! what povrs says" table shows, so that table cannot go stale. `BLESS=1 cargo test
+//! --test bad_input` rewrites the table from what povrs says now.
+
+use std::fs;
+use std::path::PathBuf;
+use std::process::Command;
+
+/// One row: what is wrong, the input file (under `tests/bad-input/`), extra arguments,
+/// and whether povrs must fail (`true`) or render with a warning (`false`).
+struct Case {
+    what: &'static str,
+    file: &'static str,
+    args: &'static [&'static str],
+    fails: bool,
+}
+
+const CASES: &[Case] = &[
+    Case {
+        what: "unclosed brace",
+        file: "unclosed-brace.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "unknown keyword",
+        file: "unknown-keyword.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "POV-Ray keyword povrs does not support",
+        file: "unsupported-keyword.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "wrong argument kind (vector where float), from a `#declare`",
+        file: "vector-for-float.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "missing comma",
+        file: "missing-comma.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "number overflow (`1e999`)",
+        file: "number-overflow.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "NaN from an expression (`sqrt(-1)`)",
+        file: "nan.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "infinity from an expression (`1e308 * 10`)",
+        file: "infinity.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "several independent errors",
+        file: "several-errors.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "nesting deeper than 256",
+        file: "deep-nesting.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "empty file (renders the background, as POV-Ray)",
+        file: "empty.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "binary garbage",
+        file: "binary-garbage.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "non-UTF-8 (Latin-1) bytes in comments and strings: accepted",
+        file: "latin1-in-comment.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "non-UTF-8 byte elsewhere",
+        file: "latin1-outside.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "mesh index out of range",
+        file: "mesh-index-out-of-range.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "count mismatch",
+        file: "count-mismatch.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "zero-radius sphere (rendered, as POV-Ray)",
+        file: "zero-radius.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "`look_at` = `location` (POV-Ray: the same parse error)",
+        file: "look-at-location.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "zero-length `direction` (POV-Ray renders it silently; so does povrs, identically)",
+        file: "zero-direction.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "no `#version`, no `assumed_gamma` (POV-Ray's warning)",
+        file: "no-version.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "`#version 3.7` without `assumed_gamma` (POV-Ray's warning)",
+        file: "no-assumed-gamma.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "zero width or height (`-W 0`)",
+        file: "good.pov",
+        args: &["-W", "0"],
+        fails: true,
+    },
+    Case {
+        what: "huge width and height (`-W 100000 -H 100000`)",
+        file: "good.pov",
+        args: &["-W", "100000", "-H", "100000"],
+        fails: true,
+    },
+    Case {
+        what: "scene file larger than `--max-file-size`",
+        file: "good.pov",
+        args: &["--max-file-size", "16"],
+        fails: true,
+    },
+    Case {
+        what: "unwritable output path",
+        file: "good.pov",
+        args: &["-o", "no/such/dir/out.png"],
+        fails: true,
+    },
+    Case {
+        what: "missing scene file",
+        file: "missing.pov",
+        args: &[],
+        fails: true,
+    },
+];
+
+/// Rows for inputs that need image_map, which this branch does not read yet: the
+/// messages those rows will show once it does.
+const PENDING: &[(&str, &str)] = &[
+    (
+        "missing image file (with image_map support)",
+        "`` error: scene.pov:3:30: cannot read image \"missing.png\": No such file or directory (searched: ., +L folders) ``",
+    ),
+    (
+        "corrupt image (with image_map support)",
+        "`` error: scene.pov:3:30: cannot decode image \"bad.png\": <the decoder's reason> ``",
+    ),
+];
+
+const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";
+const END: &str = "<!-- end of bad-input table -->";
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The first line povrs prints on standard error for `case`.
+fn first_line(case: &Case) -> String {
+    let dir = root().join("tests/bad-input");
+    let out_dir = root().join("target/bad-input-out");
+    fs::create_dir_all(&out_dir).unwrap();
+    let out_png = out_dir.join(case.file.replace(".pov", ".png"));
+    let mut args = vec!["render", case.file, "-q"];
+    if !case.args.contains(&"-W") {
+        args.extend(["-W", "8", "-H", "8"]);
+    }
+    if !case.args.contains(&"-o") {
+        args.extend(["-o", out_png.to_str().unwrap()]);
+    }
+    args.extend(case.args);
+    let out = Command::new(env!("CARGO_BIN_EXE_povrs"))
+        .args(&args)
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(!out.status.success(), case.fails, "{}: {stderr}", case.file);
+    if case.fails {
+        assert!(
+            !out_png.exists(),
+            "{}: a failed render writes nothing",
+            case.file
+        );
+        assert!(
+            stderr.lines().count() > 1 || !located(&stderr),
+            "{}: a located error shows the snippet: {stderr}",
+            case.file
+        );
+    }
+    let _ = fs::remove_file(&out_png);
+    let line = stderr.lines().next().unwrap_or("").to_string();
+    line.strip_prefix("povrs: ").unwrap_or(&line).to_string()
+}
+
+/// Whether a message names a line: `….pov:LINE:`.
+fn located(message: &str) -> bool {
+    message
+        .match_indices(".pov:")
+        .any(|(i, m)| message[i + m.len()..].starts_with(|c: char| c.is_ascii_digit()))
+}
+
+fn table() -> String {
+    let mut t = String::from(
+        "| bad input | file | what povrs says (first line; the snippet follows) |\n|---|---|---|\n",
+    );
+    for case in CASES {
+        let msg = first_line(case);
+        let file = if case.file == "missing.pov" {
+            "(none)".to_string()
+        } else {
+            let args = if case.args.is_empty() {
+                String::new()
+            } else {
+                format!(" `{}`", case.args.join(" "))
+            };
+            format!("[`{}`](tests/bad-input/{}){args}", case.file, case.file)
+        };
+        let msg = if msg.is_empty() {
+            "(nothing: renders)".to_string()
+        } else {
+            format!("`` {} ``", msg.replace('|', "\\|"))
+        };
+        t += &format!("| {} | {file} | {msg} |\n", case.what);
+    }
+    for (what, msg) in PENDING {
+        t += &format!("| {what} | — | {msg} |\n");
+    }
+    t
+}
+
+#[test]
+fn readme_table_matches_what_povrs_says() {
+    let readme_path = root().join("README.md");
+    let readme = fs::read_to_string(&readme_path).unwrap();
+    let table = table();
+    let (Some(b), Some(e)) = (readme.find(BEGIN), readme.find(END)) else {
+        panic!("README.md has no bad-input table markers");
+    };
+    let current = &readme[b + BEGIN.len()..e];
+    let wanted = format!("\n{table}");
+    if std::env::var_os("BLESS").is_some() {
+        let new = format!("{}{wanted}{}", &readme[..b + BEGIN.len()], &readme[e..]);
+        fs::write(&readme_path, new).unwrap();
+        return;
+    }
+    assert_eq!(
+        current, wanted,
+        "README's bad-input table is stale: run `BLESS=1 cargo test --release --test bad_input`"
+    );
+}
