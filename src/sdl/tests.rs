@@ -329,3 +329,48 @@ fn errors_name_line_column_and_expectation() {
     let (_, _, m) = error("}");
     assert!(m.contains("a scene statement"), "{m}");
 }
+
+#[test]
+fn independent_errors_are_reported_together_without_cascades() {
+    let f = SourceFile::new(
+        "m.pov",
+        "sphere { 0, 1 shiny }\nsphere { <0, 1, 0>, 1 pigment { checker } }\nfoo 3;\nsphere { 0, 1 }\n",
+    );
+    let e = parse_scene(&f, ParseContext::default()).unwrap_err();
+    assert_eq!(e.headline().split(':').nth(1), Some("1"));
+    let lines: Vec<usize> = e.others.iter().map(|o| o.line).collect();
+    assert_eq!(lines, vec![2, 3], "one error per bad statement: {e:?}");
+    // After a failed directive the parser stops: its name would make later errors false.
+    let f = SourceFile::new("d.pov", "#declare R = 1/0;\nsphere { 0, R }\n");
+    let e = parse_scene(&f, ParseContext::default()).unwrap_err();
+    assert!(e.others.is_empty());
+}
+
+#[test]
+fn an_unclosed_brace_points_at_the_brace() {
+    let f = SourceFile::new("u.pov", "sphere { 0, 1\n  pigment { rgb 1 }\n");
+    let e = parse_scene(&f, ParseContext::default()).unwrap_err();
+    assert!(e.message.contains("missing `}`"));
+    assert_eq!(e.related.len(), 1);
+    assert_eq!(e.related[0].offset(), 7);
+}
+
+#[test]
+fn non_ascii_is_accepted_only_in_comments_and_strings() {
+    let latin1 = b"// caf\xe9\n/* \xe9 */ sphere { 0, 1 }\n".to_vec();
+    let f = SourceFile::from_bytes("l.pov", latin1);
+    assert!(f.latin1);
+    assert!(parse_scene(&f, ParseContext::default()).is_ok());
+    let f = SourceFile::from_bytes("l.pov", b"sphere { 0, 1 } \xe9".to_vec());
+    let e = parse_scene(&f, ParseContext::default()).unwrap_err();
+    assert!(
+        e.headline()
+            .starts_with("l.pov:1:17: byte 0xE9 is not valid here"),
+        "{}",
+        e.headline()
+    );
+    let f = SourceFile::from_bytes("u.pov", "sphere { 0, 1 } é".as_bytes().to_vec());
+    assert!(!f.latin1);
+    let e = parse_scene(&f, ParseContext::default()).unwrap_err();
+    assert!(e.message.contains("U+00E9"), "{}", e.message);
+}

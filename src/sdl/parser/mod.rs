@@ -221,7 +221,12 @@ impl<'a> Parser<'_, 'a> {
             match self.parse_statement() {
                 Ok(true) => {}
                 Ok(false) => break,
-                Err(e) => {
+                Err(mut e) => {
+                    if e.message.starts_with("unexpected end of file")
+                        && let Some(open) = self.unclosed_brace(start)
+                    {
+                        e = e.with_related(open, "this `{` is never closed");
+                    }
                     errors.push(e);
                     let directive = matches!(start.kind, TokenKind::Directive(_));
                     if directive || errors.len() >= MAX_ERRORS || !self.skip_statement(start) {
@@ -236,6 +241,25 @@ impl<'a> Parser<'_, 'a> {
             Some(mut first) => {
                 first.others = errors.map(|e| *e).collect();
                 Err(first)
+            }
+        }
+    }
+
+    /// The innermost `{` left open at the end of the file by the statement that starts
+    /// with token `start`.
+    fn unclosed_brace(&self, start: Token<'a>) -> Option<Span> {
+        let mut lexer = Lexer::new(self.lexer.source());
+        lexer.set_pos(start.span.start);
+        let mut open = Vec::new();
+        loop {
+            let t = lexer.next_token().ok()?;
+            match t.kind {
+                TokenKind::Eof => return open.pop(),
+                TokenKind::Punct('{') => open.push(t.span),
+                TokenKind::Punct('}') => {
+                    open.pop();
+                }
+                _ => {}
             }
         }
     }
