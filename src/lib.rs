@@ -61,23 +61,36 @@ pub fn load_source_with(
     options: &RenderOptions,
     files: &scene::build::FileResolver,
 ) -> Result<LoadedScene, Error> {
-    load_text(name, text.to_string(), options, files)
+    load_source_file_with(&sdl::SourceFile::new(name, text), options, files)
 }
 
-/// [`load_source_with`] taking the text by value, so that a large file is not copied.
-fn load_text(
-    name: &str,
-    text: String,
+/// Parses and resolves a source file already read; image files are looked for as by
+/// [`load_source`].
+pub fn load_source_file(
+    file: &sdl::SourceFile,
+    options: &RenderOptions,
+) -> Result<LoadedScene, Error> {
+    let files = scene::build::FileResolver {
+        base_dir: None,
+        library_paths: &options.library_paths,
+        embedded: lecture::EMBEDDED_FILES,
+    };
+    load_source_file_with(file, options, &files)
+}
+
+/// Parses and resolves a source file already read, reading the files it names through
+/// `files`.
+pub fn load_source_file_with(
+    file: &sdl::SourceFile,
     options: &RenderOptions,
     files: &scene::build::FileResolver,
 ) -> Result<LoadedScene, Error> {
-    let file = sdl::SourceFile::new(name, text);
     let ctx = sdl::ParseContext {
         image_width: options.width as f64,
         image_height: options.height as f64,
     };
-    let ast = sdl::parse_scene(&file, ctx).map_err(Error::Syntax)?;
-    let built = scene::build::build_scene_with(&file, ast, files).map_err(Error::Syntax)?;
+    let ast = sdl::parse_scene(file, ctx).map_err(Error::Syntax)?;
+    let built = scene::build::build_scene_with(file, ast, files).map_err(Error::Syntax)?;
     Ok(LoadedScene {
         scene: built.scene,
         warnings: built.warnings,
@@ -87,18 +100,39 @@ fn load_text(
 /// Reads, parses and resolves a scene file. Image files are looked for in the scene's
 /// folder, the current folder, then `options.library_paths`.
 pub fn load_file(path: &Path, options: &RenderOptions) -> Result<LoadedScene, Error> {
-    let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-    let text = match String::from_utf8(bytes) {
-        Ok(t) => t,
-        // POV-Ray files are often Latin-1: read each byte as its code point.
-        Err(e) => e.into_bytes().iter().map(|&b| b as char).collect(),
-    };
+    let bytes = read_limited(path, options.max_file_bytes)?;
+    let file = sdl::SourceFile::from_bytes(path.display().to_string(), bytes);
     let files = scene::build::FileResolver {
         base_dir: path.parent(),
         library_paths: &options.library_paths,
         embedded: &[],
     };
-    load_text(&path.display().to_string(), text, options, &files)
+    load_source_file_with(&file, options, &files)
+}
+
+/// Reads a whole file, refusing one larger than `limit` bytes before reading it.
+fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, Error> {
+    use std::io::Read;
+    let f = std::fs::File::open(path).map_err(|e| Error::io(path, e))?;
+    let len = f.metadata().map_err(|e| Error::io(path, e))?.len();
+    if len > limit {
+        return Err(Error::Options(format!(
+            "{}: the file is {len} bytes, more than the limit of {limit} (--max-file-size)",
+            path.display()
+        )));
+    }
+    let mut bytes = Vec::with_capacity(len as usize);
+    // `take` also bounds files that grow while being read (or report no size).
+    f.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| Error::io(path, e))?;
+    if bytes.len() as u64 > limit {
+        return Err(Error::Options(format!(
+            "{}: the file is more than the limit of {limit} bytes (--max-file-size)",
+            path.display()
+        )));
+    }
+    Ok(bytes)
 }
 
 /// Renders a loaded scene to an 8-bit RGB image.

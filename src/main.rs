@@ -37,6 +37,7 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    povrs::image_out::exit_cleanly_on_signals();
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args
         .first()
@@ -81,11 +82,6 @@ fn verdict(result: Result<bool, Error>) -> ExitCode {
 fn report(e: &Error) {
     eprintln!("povrs: error: {e}");
     if let Error::Syntax(d) = e {
-        let handler = miette::GraphicalReportHandler::new()
-            .with_theme(miette::GraphicalTheme::unicode_nocolor());
-        let mut out = String::new();
-        if handler.render_report(&mut out, d.as_ref()).is_ok() {
-            eprintln!("{out}");
-        }
+        eprintln!("{}", povrs::sdl::diagnostic::render_diagnostic(d.as_ref()));
     }
 }

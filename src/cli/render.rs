@@ -42,6 +42,12 @@ pub struct RenderArgs {
     /// povrs extension).
     #[arg(long, value_enum, default_value_t = ShadingArg::Pov)]
     pub shading: ShadingArg,
+    /// Refuse images with more pixels than this.
+    #[arg(long, value_name = "PIXELS", default_value_t = crate::options::MAX_PIXELS)]
+    pub max_pixels: u64,
+    /// Refuse scene files larger than this many bytes.
+    #[arg(long, value_name = "BYTES", default_value_t = crate::options::MAX_FILE_BYTES)]
+    pub max_file_size: u64,
     /// Print nothing but errors (POV-Ray -V).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
@@ -131,6 +137,8 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         threads: a.threads,
         library_paths: a.library_paths,
         shading: a.shading.into(),
+        max_pixels: a.max_pixels,
+        max_file_bytes: a.max_file_size,
     };
     let output = a.output.unwrap_or_else(|| a.scene.with_extension("png"));
     let verbosity = if a.quiet {
@@ -180,6 +188,7 @@ pub fn render_to_file(
     let loaded = crate::load_file(scene, options)?;
     for w in &loaded.warnings {
         eprintln!("povrs: {w}");
+        eprintln!("{}", w.snippet());
     }
     let parse = start.elapsed();
     let pixels = u64::from(options.width) * u64::from(options.height);
@@ -191,7 +200,9 @@ pub fn render_to_file(
     if let Some(out) = output {
         let bytes =
             crate::image_out::png_bytes(&image).map_err(|e| Error::Encode(e.to_string()))?;
-        crate::image_out::write_atomic(out, &bytes).map_err(|e| Error::io(out, e))?;
+        crate::image_out::write_atomic(out, &bytes).map_err(|e| {
+            Error::Options(format!("cannot write the image to {}: {e}", out.display()))
+        })?;
         if verbosity != Verbosity::Quiet {
             eprintln!(
                 "povrs: wrote {} ({}x{}, parse {:.3}s, render {:.3}s)",

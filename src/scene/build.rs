@@ -59,6 +59,9 @@ impl FileResolver<'_> {
             candidates.push(path.to_path_buf());
             candidates.extend(self.library_paths.iter().map(|l| l.join(path)));
         }
+        // The scene's own folder may be the current one: look there once.
+        let mut seen = std::collections::HashSet::new();
+        candidates.retain(|c| seen.insert(c.clone()));
         let mut first_error = None;
         for c in &candidates {
             match std::fs::read(c) {
@@ -113,7 +116,13 @@ pub fn build_scene_with(
             }
         }
     }
-    let gamma_mode = gamma_mode(ast.version, assumed_gamma, &mut warnings, file);
+    let gamma_mode = gamma_mode(
+        ast.version,
+        ast.version_span,
+        assumed_gamma,
+        &mut warnings,
+        file,
+    );
     let ctx = BuildContext {
         file,
         files,
@@ -123,6 +132,7 @@ pub fn build_scene_with(
     for item in ast.items {
         match item.value {
             Item::Camera(items) => {
+                check_look_at(file, &items)?;
                 let (c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
                 camera = c;
                 for w in ws {
@@ -164,6 +174,17 @@ pub fn build_scene_with(
         }
     }
 
+    if objects.is_empty() {
+        // POV-Ray: "Parse Warning: No objects in scene."
+        let end = file.text.len();
+        warnings.push(Warning::new(
+            file,
+            Span::new(end, end),
+            "no objects in scene",
+            "the file ends without an object",
+        ));
+    }
+
     settings.gamma = gamma_mode;
     // Patterns without their own noise_generator use the scene's.
     for o in &mut objects {
@@ -194,6 +215,7 @@ pub fn build_scene_with(
 /// The gamma mode (POV-Ray 3.7): without `#version` the effective version is 3.62.
 fn gamma_mode(
     version: Option<f64>,
+    version_span: Span,
     assumed_gamma: Option<f64>,
     warnings: &mut Vec<Warning>,
     file: &SourceFile,
@@ -209,21 +231,24 @@ fn gamma_mode(
     match (version >= 3.7, assumed_gamma) {
         (true, g) => {
             if g.is_none() {
-                warnings.push(Warning {
-                    location: file.name.clone(),
-                    message: "assumed_gamma is not set in this 3.7 scene; using 1.0".into(),
-                });
+                warnings.push(Warning::new(
+                    file,
+                    version_span,
+                    "assumed_gamma is not set in this 3.7 scene; using 1.0",
+                    "3.7 scene without assumed_gamma",
+                ));
             }
             GammaMode::Assumed37(working(g.unwrap_or(1.0)))
         }
         (false, Some(g)) => GammaMode::Assumed36(working(g)),
         (false, None) => {
-            warnings.push(Warning {
-                location: file.name.clone(),
-                message: "no assumed_gamma and no `#version 3.7`: gamma correction is off, as \
-                          POV-Ray does for scenes older than 3.7"
-                    .into(),
-            });
+            warnings.push(Warning::new(
+                file,
+                Span::new(0, 0),
+                "no assumed_gamma and no `#version 3.7`: gamma correction is off, as \
+                 POV-Ray does for scenes older than 3.7",
+                "no #version or assumed_gamma in this file",
+            ));
             GammaMode::Legacy
         }
     }
@@ -245,12 +270,34 @@ struct BuildContext<'a> {
     gamma: GammaMode,
 }
 
-fn warning(file: &SourceFile, span: Span, message: &str) -> Warning {
-    let (line, col) = file.line_col(span.start);
-    Warning {
-        location: format!("{}:{}:{}", file.name, line, col),
-        message: message.to_string(),
+/// POV-Ray refuses a camera whose `look_at` point is its location (there is no view
+/// direction); the location that counts is the last one given.
+fn check_look_at(file: &SourceFile, items: &[Spanned<CameraItem>]) -> Result<(), Box<SyntaxError>> {
+    let mut location = Camera::default().location;
+    let mut look_at = None;
+    for item in items {
+        match item.value {
+            CameraItem::Location(v) => location = v,
+            CameraItem::LookAt(v) => look_at = Some((v, item.span)),
+            _ => {}
+        }
     }
+    match look_at {
+        Some((target, span)) if target == location => Err(Box::new(
+            SyntaxError::new(
+                file,
+                span,
+                "camera location and look_at point must be different",
+                "same point as the camera location",
+            )
+            .with_help("POV-Ray stops with the same parse error"),
+        )),
+        _ => Ok(()),
+    }
+}
+
+fn warning(file: &SourceFile, span: Span, message: &str) -> Warning {
+    Warning::new(file, span, message, "here")
 }
 
 fn build_light(l: &LightSourceNode) -> LightSource {
