@@ -35,6 +35,8 @@ pub fn png_bytes(img: &RgbImage) -> Result<Vec<u8>, png::EncodingError> {
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, img.width(), img.height());
+        // Quick compression: large renders spent a tenth of their time in deflate.
+        enc.set_compression(png::Compression::Fast);
         enc.set_color(png::ColorType::Rgb);
         enc.set_depth(png::BitDepth::Eight);
         enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);

@@ -18,6 +18,12 @@ pub struct Tracer<'s> {
     scene: &'s Scene,
     aggregate: Aggregate,
     gouraud: Option<GouraudTable>,
+    /// Per object: whether it blocks light completely (casts a shadow, opaque textures).
+    opaque_blocker: Vec<bool>,
+    /// Per object: whether it filters light (casts a shadow, some transparency).
+    transparent_blocker: Vec<bool>,
+    /// Whether any object filters light: otherwise shadow rays need one query only.
+    any_transparent: bool,
 }
 
 /// Hard cap on nested rays (transmitted rays included) in one trace.
@@ -31,10 +37,24 @@ thread_local! {
 impl<'s> Tracer<'s> {
     /// Builds the acceleration structure for `scene`.
     pub fn new(scene: &'s Scene) -> Self {
+        let opaque_blocker: Vec<bool> = scene
+            .objects
+            .iter()
+            .map(|o| !o.no_shadow && o.is_opaque())
+            .collect();
+        let transparent_blocker: Vec<bool> = scene
+            .objects
+            .iter()
+            .map(|o| !o.no_shadow && !o.is_opaque())
+            .collect();
+        let any_transparent = transparent_blocker.iter().any(|&t| t);
         Tracer {
             scene,
             aggregate: Aggregate::build(&scene.objects),
             gouraud: None,
+            opaque_blocker,
+            transparent_blocker,
+            any_transparent,
         }
     }
 
@@ -202,15 +222,17 @@ impl<'s> Tracer<'s> {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
         let t_min = MIN_ISECT_DEPTH;
-        let casts = |i: usize| !objects[i].no_shadow;
-        let opaque = |i: usize| casts(i) && objects[i].is_opaque();
+        let opaque = |i: usize| self.opaque_blocker[i];
         if self
             .aggregate
             .any(objects, &ray, t_min, dist - SHADOW_TOLERANCE, opaque)
         {
             return Vec3::ZERO;
         }
-        let transparent = |i: usize| casts(i) && !objects[i].is_opaque();
+        if !self.any_transparent {
+            return lc;
+        }
+        let transparent = |i: usize| self.transparent_blocker[i];
         let mut origin = p;
         let mut remaining = dist;
         loop {
