@@ -68,12 +68,18 @@ pub struct Aggregate {
 /// Primitive count above which the quicker build preset is used: its BVH traces a little
 /// slower, but building a million-triangle mesh takes a fraction of the time.
 const LARGE_BUILD: usize = 200_000;
+/// Leaf size of the medium preset for scenes and meshes up to [`LARGE_BUILD`]: smaller
+/// leaves than its default 8 cost fewer exact (double-precision) primitive tests per ray.
+const LEAF: u32 = 2;
 
 fn build(prims: &[PrimitiveBounds]) -> Bvh2 {
     let params = if prims.len() > LARGE_BUILD {
         BvhBuildParams::fast_build()
     } else {
-        BvhBuildParams::medium_build()
+        BvhBuildParams {
+            max_prims_per_leaf: LEAF,
+            ..BvhBuildParams::medium_build()
+        }
     };
     build_bvh2(prims, params, &mut Duration::default())
 }
