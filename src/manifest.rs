@@ -56,12 +56,16 @@ impl Entry {
     }
 
     /// POV-Ray switches for this entry, exactly as `reference/render.sh` passes them
-    /// (after `+I<scene> +O<output>`): size, no display, no text streams, one thread,
-    /// 8-bit PNG, and `-A` or `+A<threshold> +R3`.
+    /// (after `+I<scene> +O<output>`, run from the project folder): size, the scene's
+    /// folder as a library path (POV-Ray looks for image maps there only through it), no
+    /// display, no text streams, one thread, 8-bit PNG, and `-A` or `+A<threshold> +R3`.
     pub fn povray_switches(&self) -> Vec<String> {
+        let folder = std::path::Path::new("scenes").join(&self.scene);
+        let folder = folder.parent().unwrap_or(std::path::Path::new("scenes"));
         let mut s = vec![
             format!("+W{}", self.width),
             format!("+H{}", self.height),
+            format!("+L{}", folder.display()),
             "-D".into(),
             "-V".into(),
             "-GA".into(),
@@ -224,11 +228,11 @@ mod tests {
         let e = parse("x a.pov 320 240 0.3 40 -\ny a.pov 8 6 off 45 99.9\n").unwrap();
         assert_eq!(
             e[0].povray_switches().join(" "),
-            "+W320 +H240 -D -V -GA +WT1 +FN8 +A0.3 +R3"
+            "+W320 +H240 +Lscenes -D -V -GA +WT1 +FN8 +A0.3 +R3"
         );
         assert_eq!(
             e[1].povray_switches().join(" "),
-            "+W8 +H6 -D -V -GA +WT1 +FN8 -A"
+            "+W8 +H6 +Lscenes -D -V -GA +WT1 +FN8 -A"
         );
         assert_eq!(e[0].render_options().antialias.unwrap().threshold, 0.3);
         assert!(e[1].render_options().antialias.is_none());
