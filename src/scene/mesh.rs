@@ -369,21 +369,7 @@ impl Mesh {
         let (min, max) = (min.as_dvec3(), max.as_dvec3());
         match &self.transform {
             None => (min, max),
-            Some(tr) => {
-                let mut lo = DVec3::splat(f64::INFINITY);
-                let mut hi = DVec3::splat(f64::NEG_INFINITY);
-                for i in 0..8 {
-                    let c = DVec3::new(
-                        if i & 1 == 0 { min.x } else { max.x },
-                        if i & 2 == 0 { min.y } else { max.y },
-                        if i & 4 == 0 { min.z } else { max.z },
-                    );
-                    let w = tr.point(c);
-                    lo = lo.min(w);
-                    hi = hi.max(w);
-                }
-                (lo, hi)
-            }
+            Some(tr) => tr.bounds(min, max),
         }
     }
 

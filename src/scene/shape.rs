@@ -93,23 +93,7 @@ impl Sphere {
         let r = DVec3::splat(self.radius);
         match &self.transform {
             None => (self.center - r, self.center + r),
-            Some(tr) => {
-                // Transform the 8 corners of the object-space box.
-                let (lo, hi) = (self.center - r, self.center + r);
-                let mut min = DVec3::splat(f64::INFINITY);
-                let mut max = DVec3::splat(f64::NEG_INFINITY);
-                for i in 0..8 {
-                    let c = DVec3::new(
-                        if i & 1 == 0 { lo.x } else { hi.x },
-                        if i & 2 == 0 { lo.y } else { hi.y },
-                        if i & 4 == 0 { lo.z } else { hi.z },
-                    );
-                    let w = tr.point(c);
-                    min = min.min(w);
-                    max = max.max(w);
-                }
-                (min, max)
-            }
+            Some(tr) => tr.bounds(self.center - r, self.center + r),
         }
     }
 }

@@ -87,6 +87,24 @@ impl Transform {
         self.inverse.transform_vector3(v)
     }
 
+    /// World bounds of the object-space box `min..max` under this transform: the box
+    /// around its eight transformed corners.
+    pub fn bounds(&self, min: DVec3, max: DVec3) -> (DVec3, DVec3) {
+        let mut lo = DVec3::splat(f64::INFINITY);
+        let mut hi = DVec3::splat(f64::NEG_INFINITY);
+        for i in 0..8 {
+            let c = DVec3::new(
+                if i & 1 == 0 { min.x } else { max.x },
+                if i & 2 == 0 { min.y } else { max.y },
+                if i & 4 == 0 { min.z } else { max.z },
+            );
+            let w = self.point(c);
+            lo = lo.min(w);
+            hi = hi.max(w);
+        }
+        (lo, hi)
+    }
+
     /// Maps an object-space normal to world space with the inverse transpose
     /// (`n'_i = Σ_j n_j · Minv[i][j]` in POV-Ray's row form); not normalised.
     pub fn normal(&self, n: DVec3) -> DVec3 {
