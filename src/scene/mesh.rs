@@ -399,11 +399,8 @@ impl Mesh {
 /// `perp` as POV-Ray stores it for meshes: the unit vector in single precision, divided
 /// by the double-precision denominator.
 fn stored_perp(p1: DVec3, p2: DVec3, p3: DVec3) -> (Vec3, usize) {
-    let v_axis = dominant_axis(p3 - p2);
-    let along = (p2 - p3).normalize();
-    let to_p1 = p1 - p3;
-    let proj = to_p1.dot(along);
-    let unit = (along * proj - to_p1).normalize().as_vec3();
+    let (unit, to_p1, v_axis) = super::triangle::perp_direction(p1, p2, p3);
+    let unit = unit.as_vec3();
     let denominator = -to_p1.dot(unit.as_dvec3());
     ((unit.as_dvec3() / denominator).as_vec3(), v_axis)
 }

@@ -86,13 +86,20 @@ pub fn intersect(
 /// fraction `u` of the way from P1 to the opposite edge) and the axis used to locate the
 /// point along P2→P3.
 pub fn smooth_setup(p1: DVec3, p2: DVec3, p3: DVec3) -> (DVec3, usize) {
+    let (perp, to_p1, v_axis) = perp_direction(p1, p2, p3);
+    let denominator = to_p1.dot(perp);
+    (perp / -denominator, v_axis)
+}
+
+/// The unit vector from edge P2–P3 towards P1, perpendicular to that edge, with `P1 − P3`
+/// and the axis along which P2→P3 varies most: the parts of [`smooth_setup`] shared with
+/// meshes (which store the unit vector in single precision before dividing).
+pub fn perp_direction(p1: DVec3, p2: DVec3, p3: DVec3) -> (DVec3, DVec3, usize) {
     let v_axis = dominant_axis(p3 - p2);
     let along = (p2 - p3).normalize();
     let to_p1 = p1 - p3;
     let proj = to_p1.dot(along);
-    let perp = (along * proj - to_p1).normalize();
-    let denominator = to_p1.dot(perp);
-    (perp / -denominator, v_axis)
+    ((along * proj - to_p1).normalize(), to_p1, v_axis)
 }
 
 /// POV-Ray's interpolated normal at point `pi`: `u = (PI − P1)·perp`; if `u < ε` the normal
