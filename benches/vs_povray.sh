@@ -3,7 +3,11 @@
 # and thread count, several runs each, and prints median wall times, the ratio
 # povrs / POV-Ray, povrs's rays per second and the peak memory of both.
 #
-#   benches/vs_povray.sh [--runs N] [--threads N] [--quick]
+#   benches/vs_povray.sh [--runs N] [--threads N] [--quick] [--scaling]
+#
+# The PSNR column compares the last two images, so a speed-up that changed the picture
+# shows. --scaling also times povrs with one thread and prints the speed-up, and whether
+# the two images are byte-identical.
 #
 # Needs `povray` on PATH (Debian: apt-get install -y povray povray-includes) and GNU time
 # (/usr/bin/time). Builds povrs in release mode first. --quick uses smaller images and
@@ -13,12 +17,14 @@ set -euo pipefail
 runs=3
 threads=2
 quick=false
+scaling=false
 while (($#)); do
     case $1 in
         --runs) runs=$2; shift 2 ;;
         --threads) threads=$2; shift 2 ;;
         --quick) quick=true; runs=1; shift ;;
-        *) echo "usage: $0 [--runs N] [--threads N] [--quick]" >&2; exit 2 ;;
+        --scaling) scaling=true; shift ;;
+        *) echo "usage: $0 [--runs N] [--threads N] [--quick] [--scaling]" >&2; exit 2 ;;
     esac
 done
 
@@ -49,35 +55,60 @@ cases=(
     "bunny-smooth|scenes/bunny/bunny-smooth.pov|$big_w|$big_h|off"
     "mesh2-1M|mesh-1m.pov|$mesh_w|$mesh_h|0.3"
     "spheres-1000|spheres-1000.pov|$big_w|$big_h|off"
+    "bumped-earth|scenes/maps/bumped-earth.pov|$big_w|$big_h|0.3"
 )
-# The bumped, image-mapped scene joins when textures are supported.
-if [[ -f scenes/lecture/planisphere.pov ]]; then
-    cases+=("planisphere|scenes/lecture/planisphere.pov|$big_w|$big_h|0.3")
-fi
 
 median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 
-printf '%-22s %11s %4s %10s %10s %7s %12s %10s %10s\n' \
-    scene size aa "POV-Ray s" "povrs s" ratio "povrs rays/s" "POV MB" "povrs MB"
+# povrs's wall time (s) and peak memory (KiB) for one render of case "$@" at $1 threads;
+# also leaves its image in $work/povrs-$1.png and the rays/s figure in $rays.
+povrs_run() {
+    local n=$1 scene=$2 w=$3 h=$4; shift 4
+    local out
+    out=$( cd "$work" && /usr/bin/time -f 'TIME %e %M' "$povrs" render "$scene" -o "$work/povrs-$n.png" \
+        -W "$w" -H "$h" "$@" --threads "$n" -v 2>&1 ) || { echo "povrs failed on $scene:" >&2; echo "$out" >&2; exit 1; }
+    rays=$(grep -Eo 'Rays/second: *[0-9.]+ *[kMG]?rays/s' <<<"$out" | head -1 | sed 's/Rays\/second: *//' || true)
+    grep '^TIME' <<<"$out" | awk '{print $2, $3}'
+}
+
+printf '%-16s %10s %4s %10s %10s %7s %14s %8s %8s %9s\n' \
+    scene size aa "POV-Ray s" "povrs s" ratio "povrs rays/s" "POV MB" "povrs MB" "PSNR dB"
+scaling_rows=()
 for c in "${cases[@]}"; do
     IFS='|' read -r name scene w h aa <<<"$c"
     if [[ $aa == off ]]; then pov_aa=(-A); rs_aa=(); else pov_aa=("+A$aa" +R3); rs_aa=(--antialias "$aa"); fi
-    pov_times=(); rs_times=(); pov_mem=0; rs_mem=0; rays=0
+    pov_times=(); rs_times=(); one_times=(); pov_mem=0; rs_mem=0; rays=0
     for ((i = 0; i < runs; i++)); do
-        out=$( cd "$work" && /usr/bin/time -f '%e %M' povray "+I$scene" "+O$work/pov.png" "+W$w" "+H$h" \
-            "${pov_aa[@]}" -D -V -GA "+WT$threads" 2>&1 >/dev/null | tail -1 )
-        pov_times+=("${out% *}"); pov_mem=$(( ${out#* } > pov_mem ? ${out#* } : pov_mem ))
-        out=$( cd "$work" && /usr/bin/time -f 'TIME %e %M' "$povrs" render "$scene" -o "$work/povrs.png" \
-            -W "$w" -H "$h" "${rs_aa[@]}" --threads "$threads" -v 2>&1 )
-        t=$(grep '^TIME' <<<"$out")
-        rs_times+=("$(awk '{print $2}' <<<"$t")")
-        m=$(awk '{print $3}' <<<"$t"); rs_mem=$(( m > rs_mem ? m : rs_mem ))
-        rays=$(grep -Eo 'Rays/second: *[0-9.]+ *[kMG]?rays/s' <<<"$out" | head -1 | sed 's/Rays\/second: *//' || true)
+        # +L: POV-Ray looks for image files beside the scene only when told to.
+        rm -f "$work/pov.png"
+        out=$( cd "$work" && /usr/bin/time -f 'TIME %e %M' povray "+I$scene" "+L$(dirname "$scene")" \
+            "+O$work/pov.png" "+W$w" "+H$h" "${pov_aa[@]}" -D -V -GA "+WT$threads" 2>&1 >/dev/null ) || true
+        [[ -s $work/pov.png ]] || { echo "POV-Ray failed on $scene:" >&2; echo "$out" >&2; exit 1; }
+        read -r t m < <(grep '^TIME' <<<"$out" | awk '{print $2, $3}')
+        pov_times+=("$t"); pov_mem=$(( m > pov_mem ? m : pov_mem ))
+        read -r t m < <(povrs_run "$threads" "$scene" "$w" "$h" "${rs_aa[@]}")
+        rs_times+=("$t"); rs_mem=$(( m > rs_mem ? m : rs_mem ))
+        if $scaling; then
+            read -r t m < <(povrs_run 1 "$scene" "$w" "$h" "${rs_aa[@]}")
+            one_times+=("$t")
+        fi
     done
     pt=$(printf '%s\n' "${pov_times[@]}" | median)
     rt=$(printf '%s\n' "${rs_times[@]}" | median)
     ratio=$(awk -v a="$rt" -v b="$pt" 'BEGIN { printf "%.3f", (b > 0) ? a / b : 0 }')
-    printf '%-22s %11s %4s %10.2f %10.2f %7s %12s %10d %10d\n' \
-        "$name" "${w}x$h" "$aa" "$pt" "$rt" "$ratio" "${rays:--}" $((pov_mem / 1024)) $((rs_mem / 1024))
+    psnr=$("$povrs" compare "$work/pov.png" "$work/povrs-$threads.png" | awk '/^PSNR/ { print $2 }')
+    printf '%-16s %10s %4s %10.2f %10.2f %7s %14s %8d %8d %9s\n' \
+        "$name" "${w}x$h" "$aa" "$pt" "$rt" "$ratio" "${rays:--}" $((pov_mem / 1024)) $((rs_mem / 1024)) "$psnr"
+    if $scaling; then
+        ot=$(printf '%s\n' "${one_times[@]}" | median)
+        same=identical; cmp -s "$work/povrs-1.png" "$work/povrs-$threads.png" || same=DIFFERENT
+        scaling_rows+=("$(printf '%-16s %10.2f %10.2f %8.2fx   %s' "$name" "$ot" "$rt" \
+            "$(awk -v a="$ot" -v b="$rt" 'BEGIN { print (b > 0) ? a / b : 0 }')" "$same")")
+    fi
 done
 echo "medians of $runs run(s), $threads thread(s) each, $(nproc) cores, $(date -u +%Y-%m-%d)"
+if $scaling; then
+    echo
+    printf '%-16s %10s %10s %9s   %s\n' scene "1 thread s" "$threads threads s" speed-up "images"
+    printf '%s\n' "${scaling_rows[@]}"
+fi

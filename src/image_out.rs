@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use image::RgbImage;
+use rayon::prelude::*;
 
 use crate::render::Framebuffer;
 use crate::scene::GammaMode;
@@ -17,17 +18,90 @@ pub fn quantise(x: f32) -> u8 {
 }
 
 /// Converts working-space colours to 8-bit RGB as POV-Ray's PNG output: `Q(E(c))` per
-/// channel, with `E` the gamma mode's output encoding.
+/// channel, with `E` the gamma mode's output encoding. Rows are converted in parallel
+/// (on the current rayon pool) through a [`LevelTable`], which gives the same bytes as
+/// evaluating `Q(E(c))` directly.
 pub fn encode(fb: &Framebuffer, gamma: GammaMode) -> RgbImage {
+    let table = LevelTable::new(gamma);
     let mut img = RgbImage::new(fb.width, fb.height);
-    for (px, c) in img.pixels_mut().zip(&fb.pixels) {
-        px.0 = [
-            quantise(gamma.encode_output(c.x)),
-            quantise(gamma.encode_output(c.y)),
-            quantise(gamma.encode_output(c.z)),
-        ];
-    }
+    let row = (fb.width as usize * 3).max(1);
+    img.par_chunks_mut(row)
+        .zip(fb.pixels.par_chunks(fb.width.max(1) as usize))
+        .for_each(|(out, colours)| {
+            for (px, c) in out.chunks_exact_mut(3).zip(colours) {
+                px.copy_from_slice(&[table.level(c.x), table.level(c.y), table.level(c.z)]);
+            }
+        });
     img
+}
+
+/// The output level of a working-space channel under one gamma mode, `Q(E(x))`, looked up
+/// instead of computed: the two `powf` calls of `E` cost more than the rest of a large,
+/// simple render.
+///
+/// `Q∘E` is non-decreasing, so it is described exactly by the least value reaching each
+/// level 1…255 (found by bisection over the ordered bit patterns of positive floats). A
+/// coarse table indexed by the top bits of `x` gives the level at the start of `x`'s
+/// bucket; the thresholds inside the bucket finish the count.
+pub struct LevelTable {
+    /// `thresholds[k]`: least `x` with `Q(E(x)) ≥ k + 1`.
+    thresholds: [f32; 255],
+    /// Level of the smallest float of each bucket of `2^BUCKET_SHIFT` bit patterns.
+    coarse: Vec<u8>,
+}
+
+/// Low bits of a float's pattern ignored by the coarse table: 16 bits leave the exponent
+/// and 7 mantissa bits, so a bucket spans less than 1 % of its values.
+const BUCKET_SHIFT: u32 = 16;
+
+impl LevelTable {
+    /// The table of `gamma`'s output encoding.
+    pub fn new(gamma: GammaMode) -> LevelTable {
+        let direct = |x: f32| quantise(gamma.encode_output(x));
+        let inf = f32::INFINITY.to_bits();
+        let mut thresholds = [f32::INFINITY; 255];
+        for (k, t) in thresholds.iter_mut().enumerate() {
+            let level = k as u8 + 1;
+            // Least pattern in [0, inf] reaching `level` (inf when none does).
+            let (mut lo, mut hi) = (0u32, inf);
+            if direct(f32::from_bits(hi)) < level {
+                continue;
+            }
+            while lo < hi {
+                let mid = lo + (hi - lo) / 2;
+                if direct(f32::from_bits(mid)) >= level {
+                    hi = mid;
+                } else {
+                    lo = mid + 1;
+                }
+            }
+            *t = f32::from_bits(lo);
+        }
+        let buckets = (inf >> BUCKET_SHIFT) as usize + 1;
+        let mut coarse = Vec::with_capacity(buckets);
+        let mut level = 0u8;
+        for b in 0..buckets {
+            let x = f32::from_bits((b as u32) << BUCKET_SHIFT);
+            while level < 255 && x >= thresholds[level as usize] {
+                level += 1;
+            }
+            coarse.push(level);
+        }
+        LevelTable { thresholds, coarse }
+    }
+
+    /// `Q(E(x))`: 0 for negative values and NaN, 255 from the last threshold on.
+    #[inline]
+    pub fn level(&self, x: f32) -> u8 {
+        if !(x >= self.thresholds[0]) {
+            return 0;
+        }
+        let mut level = self.coarse[(x.to_bits() >> BUCKET_SHIFT) as usize];
+        while level < 255 && x >= self.thresholds[level as usize] {
+            level += 1;
+        }
+        level
+    }
 }
 
 /// Encodes `img` as PNG with the `sRGB` and `gAMA 0.45455` chunks POV-Ray writes.
@@ -133,6 +207,56 @@ pub fn exit_cleanly_on_signals() {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Every gamma mode's table agrees with the direct formula on a dense sample of
+    /// floats and on every pattern within 2048 of each level threshold.
+    #[test]
+    fn level_table_matches_the_formula() {
+        use crate::scene::settings::WorkingGamma;
+        let modes = [
+            GammaMode::Legacy,
+            GammaMode::Assumed37(WorkingGamma::Power(1.0)),
+            GammaMode::Assumed37(WorkingGamma::Power(2.2)),
+            GammaMode::Assumed37(WorkingGamma::Srgb),
+            GammaMode::Assumed36(WorkingGamma::Power(1.8)),
+            GammaMode::Assumed37(WorkingGamma::Power(0.45)),
+        ];
+        for gamma in modes {
+            let table = LevelTable::new(gamma);
+            let check = |x: f32| {
+                let want = quantise(gamma.encode_output(x));
+                assert_eq!(
+                    table.level(x),
+                    want,
+                    "{gamma:?} at {x:e} ({:#x})",
+                    x.to_bits()
+                );
+            };
+            for x in [
+                f32::NAN,
+                -1.0,
+                -0.0,
+                0.0,
+                f32::MIN_POSITIVE,
+                1.0,
+                2.0,
+                f32::INFINITY,
+            ] {
+                check(x);
+            }
+            let inf = f32::INFINITY.to_bits();
+            for bits in (0..inf).step_by(4099) {
+                check(f32::from_bits(bits));
+                check(-f32::from_bits(bits));
+            }
+            for t in table.thresholds.iter().filter(|t| t.is_finite()) {
+                let b = t.to_bits();
+                for bits in b.saturating_sub(2048)..(b + 2048).min(inf) {
+                    check(f32::from_bits(bits));
+                }
+            }
+        }
+    }
 
     #[test]
     fn quantise_rounds_and_clips() {

@@ -140,9 +140,7 @@ pub fn render_scene(
     scene: &scene::Scene,
     options: &RenderOptions,
 ) -> Result<image::RgbImage, Error> {
-    options.validate()?;
-    let fb = render::render(scene, options);
-    Ok(image_out::encode(&fb, scene.settings.gamma))
+    Ok(render_scene_with(scene, options, &|_| {})?.0)
 }
 
 /// Renders a loaded scene like [`render_scene`], also returning the render statistics.
@@ -154,8 +152,10 @@ pub fn render_scene_with(
     progress: &(dyn Fn(u64) + Sync),
 ) -> Result<(image::RgbImage, render::stats::RenderStats), Error> {
     options.validate()?;
-    let (fb, stats) = render::render_with(scene, options, progress);
-    Ok((image_out::encode(&fb, scene.settings.gamma), stats))
+    Ok(render::in_pool(options, || {
+        let (fb, stats) = render::render_with(scene, options, progress);
+        (image_out::encode(&fb, scene.settings.gamma), stats)
+    }))
 }
 
 /// Renders scene text to an image.

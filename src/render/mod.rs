@@ -47,6 +47,29 @@ pub fn render_with(
     options: &RenderOptions,
     progress: &(dyn Fn(u64) + Sync),
 ) -> (Framebuffer, RenderStats) {
+    in_pool(options, || render_in_current_pool(scene, options, progress))
+}
+
+/// Runs `f` on a rayon pool of `options.threads` threads (the global pool when `None`, or
+/// when the current pool already has that size), so that the BVH build, the blocks and the
+/// image conversion all keep to the requested thread count.
+pub fn in_pool<R: Send>(options: &RenderOptions, f: impl FnOnce() -> R + Send) -> R {
+    match options.threads {
+        Some(n) if rayon::current_thread_index().is_none() || rayon::current_num_threads() != n => {
+            match rayon::ThreadPoolBuilder::new().num_threads(n).build() {
+                Ok(pool) => pool.install(f),
+                Err(_) => f(),
+            }
+        }
+        _ => f(),
+    }
+}
+
+fn render_in_current_pool(
+    scene: &Scene,
+    options: &RenderOptions,
+    progress: &(dyn Fn(u64) + Sync),
+) -> (Framebuffer, RenderStats) {
     let build_start = Instant::now();
     let tracer = match options.shading {
         Shading::Pov => Tracer::new(scene),
@@ -79,13 +102,7 @@ pub fn render_with(
             })
             .collect()
     };
-    let results = match options.threads {
-        Some(n) => match rayon::ThreadPoolBuilder::new().num_threads(n).build() {
-            Ok(pool) => pool.install(run),
-            Err(_) => run(),
-        },
-        None => run(),
-    };
+    let results = run();
     let mut pixels = vec![Vec3::ZERO; (w * h) as usize];
     let mut rays = RayCounts::default();
     for (b, (px, counts)) in work.iter().zip(results) {
