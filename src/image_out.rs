@@ -93,7 +93,11 @@ impl LevelTable {
     /// `Q(E(x))`: 0 for negative values and NaN, 255 from the last threshold on.
     #[inline]
     pub fn level(&self, x: f32) -> u8 {
-        if !(x >= self.thresholds[0]) {
+        // Below the first threshold, or NaN.
+        if matches!(
+            x.partial_cmp(&self.thresholds[0]),
+            None | Some(std::cmp::Ordering::Less)
+        ) {
             return 0;
         }
         let mut level = self.coarse[(x.to_bits() >> BUCKET_SHIFT) as usize];
