@@ -61,17 +61,17 @@ cases=(
 median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 
 # povrs's wall time (s) and peak memory (KiB) for one render of case "$@" at $1 threads;
-# also leaves its image in $work/povrs-$1.png and the rays/s figure in $rays.
+# also leaves its image in $work/povrs-$1.png and its rays/s figure in $work/rays.
 povrs_run() {
     local n=$1 scene=$2 w=$3 h=$4; shift 4
     local out
     out=$( cd "$work" && /usr/bin/time -f 'TIME %e %M' "$povrs" render "$scene" -o "$work/povrs-$n.png" \
         -W "$w" -H "$h" "$@" --threads "$n" -v 2>&1 ) || { echo "povrs failed on $scene:" >&2; echo "$out" >&2; exit 1; }
-    rays=$(grep -Eo 'Rays/second: *[0-9.]+ *[kMG]?rays/s' <<<"$out" | head -1 | sed 's/Rays\/second: *//' || true)
+    grep -Eo 'Rays/second: *[0-9.]+ *[kMG]?rays/s' <<<"$out" | head -1 | sed 's/Rays\/second: *//' >"$work/rays" || true
     grep '^TIME' <<<"$out" | awk '{print $2, $3}'
 }
 
-printf '%-16s %10s %4s %10s %10s %7s %14s %8s %8s %9s\n' \
+printf '%-20s %10s %4s %10s %10s %7s %14s %8s %8s %9s\n' \
     scene size aa "POV-Ray s" "povrs s" ratio "povrs rays/s" "POV MB" "povrs MB" "PSNR dB"
 scaling_rows=()
 for c in "${cases[@]}"; do
@@ -87,7 +87,7 @@ for c in "${cases[@]}"; do
         read -r t m < <(grep '^TIME' <<<"$out" | awk '{print $2, $3}')
         pov_times+=("$t"); pov_mem=$(( m > pov_mem ? m : pov_mem ))
         read -r t m < <(povrs_run "$threads" "$scene" "$w" "$h" "${rs_aa[@]}")
-        rs_times+=("$t"); rs_mem=$(( m > rs_mem ? m : rs_mem ))
+        rs_times+=("$t"); rs_mem=$(( m > rs_mem ? m : rs_mem )); rays=$(cat "$work/rays")
         if $scaling; then
             read -r t m < <(povrs_run 1 "$scene" "$w" "$h" "${rs_aa[@]}")
             one_times+=("$t")
@@ -97,18 +97,18 @@ for c in "${cases[@]}"; do
     rt=$(printf '%s\n' "${rs_times[@]}" | median)
     ratio=$(awk -v a="$rt" -v b="$pt" 'BEGIN { printf "%.3f", (b > 0) ? a / b : 0 }')
     psnr=$("$povrs" compare "$work/pov.png" "$work/povrs-$threads.png" | awk '/^PSNR/ { print $2 }')
-    printf '%-16s %10s %4s %10.2f %10.2f %7s %14s %8d %8d %9s\n' \
+    printf '%-20s %10s %4s %10.2f %10.2f %7s %14s %8d %8d %9s\n' \
         "$name" "${w}x$h" "$aa" "$pt" "$rt" "$ratio" "${rays:--}" $((pov_mem / 1024)) $((rs_mem / 1024)) "$psnr"
     if $scaling; then
         ot=$(printf '%s\n' "${one_times[@]}" | median)
         same=identical; cmp -s "$work/povrs-1.png" "$work/povrs-$threads.png" || same=DIFFERENT
-        scaling_rows+=("$(printf '%-16s %10.2f %10.2f %8.2fx   %s' "$name" "$ot" "$rt" \
+        scaling_rows+=("$(printf '%-20s %10.2f %10.2f %8.2fx   %s' "$name" "$ot" "$rt" \
             "$(awk -v a="$ot" -v b="$rt" 'BEGIN { print (b > 0) ? a / b : 0 }')" "$same")")
     fi
 done
 echo "medians of $runs run(s), $threads thread(s) each, $(nproc) cores, $(date -u +%Y-%m-%d)"
 if $scaling; then
     echo
-    printf '%-16s %10s %10s %9s   %s\n' scene "1 thread s" "$threads threads s" speed-up "images"
+    printf '%-20s %10s %10s %9s   %s\n' scene "1 thread s" "$threads threads s" speed-up "images"
     printf '%s\n' "${scaling_rows[@]}"
 fi

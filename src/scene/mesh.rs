@@ -5,6 +5,7 @@
 use std::collections::HashMap;
 
 use glam::{DVec2, DVec3, Vec2, Vec3};
+use rayon::prelude::*;
 
 use super::geometry::Ray;
 use super::transform::Transform;
@@ -86,31 +87,21 @@ impl Mesh {
     /// zero-area triangle, which is skipped.
     fn push_triangle(
         &mut self,
-        mut vertices: [u32; 3],
-        mut normals: Option<[u32; 3]>,
-        mut uv: Option<[u32; 3]>,
+        vertices: [u32; 3],
+        normals: Option<[u32; 3]>,
+        uv: Option<[u32; 3]>,
         texture: i32,
         p: [DVec3; 3],
     ) -> bool {
-        let [mut p1, mut p2, p3] = p;
-        // POV-Ray's mesh normal: (P3 − P1) × (P2 − P1), the same as (P1 − P2) × (P3 − P2).
-        let Some(n) = face_normal(p1, p2, p3) else {
+        let Some(Prepared {
+            mut triangle,
+            face_normal,
+            uv,
+        }) = prepare_triangle(vertices, normals, uv, texture, p)
+        else {
             return false;
         };
-        let distance = -(n.dot(p1) as f32);
-        let axis = dominant_axis(n);
-        if needs_swap(p1, p2, p3, axis) {
-            vertices.swap(0, 1);
-            if let Some(ns) = normals.as_mut() {
-                ns.swap(0, 1);
-            }
-            if let Some(u) = uv.as_mut() {
-                u.swap(0, 1);
-            }
-            std::mem::swap(&mut p1, &mut p2);
-        }
-        let (perp, v_axis) = stored_perp(p1, p2, p3);
-        self.normals.push(n.as_vec3());
+        self.normals.push(face_normal);
         if let Some(u) = uv {
             if self.uv_indices.is_empty() {
                 self.uv_indices = vec![[0; 3]; self.triangles.len()];
@@ -119,17 +110,8 @@ impl Mesh {
         } else if !self.uv_indices.is_empty() {
             self.uv_indices.push([0; 3]);
         }
-        self.triangles.push(MeshTriangle {
-            distance,
-            perp,
-            vertices,
-            normals: normals.unwrap_or([0; 3]),
-            normal: (self.normals.len() - 1) as u32,
-            texture,
-            axis: axis as u8,
-            v_axis: v_axis as u8,
-            smooth: normals.is_some(),
-        });
+        triangle.normal = (self.normals.len() - 1) as u32;
+        self.triangles.push(triangle);
         true
     }
 
@@ -212,13 +194,14 @@ impl Mesh {
             },
             ..Mesh::default()
         };
-        mesh.normals.reserve(faces.len());
-        mesh.triangles.reserve(faces.len());
         // Normal indices: as given, else the face indices when there is one normal per
         // vertex; uv indices likewise.
         let normals_follow_faces = n_smooth_normals > 0 && n_smooth_normals == mesh.vertices.len();
         let uvs_follow_faces = mesh.uvs.len() == mesh.vertices.len() && mesh.uvs.len() > 1;
-        for (i, f) in faces.iter().enumerate() {
+        let has_uv = uv_indices.is_some() || uvs_follow_faces;
+        // Every face is set up independently, in parallel and in order; zero-area faces
+        // are marked and removed afterwards, so the result is the serial one.
+        let prepared = faces.par_iter().enumerate().map(|(i, f)| {
             let p = f.map(|k| mesh.vertices[k as usize].as_dvec3());
             let given = match &normal_indices {
                 Some(list) => list.get(i).copied(),
@@ -237,9 +220,40 @@ impl Mesh {
                 None => None,
             };
             let texture = face_textures.get(i).copied().unwrap_or(-1);
-            if !mesh.push_triangle(*f, normals, uv, texture, p) {
-                report.degenerate += 1;
+            match prepare_triangle(*f, normals, uv, texture, p) {
+                Some(mut t) => {
+                    t.triangle.normal = (n_smooth_normals + i) as u32;
+                    (t.triangle, (t.face_normal, t.uv.unwrap_or([0; 3])))
+                }
+                None => (DEGENERATE, (Vec3::ZERO, [0; 3])),
             }
+        });
+        let (mut triangles, (face_normals, mut uv_list)): (Vec<_>, (Vec<_>, Vec<_>)) =
+            prepared.unzip();
+        let mut face_normals = face_normals;
+        report.degenerate = triangles
+            .iter()
+            .filter(|t| t.axis == DEGENERATE.axis)
+            .count();
+        if report.degenerate > 0 {
+            let mut kept = 0;
+            for i in 0..triangles.len() {
+                if triangles[i].axis != DEGENERATE.axis {
+                    triangles[kept] = triangles[i];
+                    triangles[kept].normal = (n_smooth_normals + kept) as u32;
+                    face_normals[kept] = face_normals[i];
+                    uv_list[kept] = uv_list[i];
+                    kept += 1;
+                }
+            }
+            triangles.truncate(kept);
+            face_normals.truncate(kept);
+            uv_list.truncate(kept);
+        }
+        mesh.normals.extend_from_slice(&face_normals);
+        mesh.triangles = triangles;
+        if has_uv {
+            mesh.uv_indices = uv_list;
         }
         mesh.inside_vector = inside_vector
             .filter(|v| v.abs().max_element() >= 1e-10)
@@ -394,6 +408,74 @@ impl Mesh {
             + self.uv_indices.capacity() * 12
             + self.triangles.capacity() * std::mem::size_of::<MeshTriangle>()
     }
+}
+
+/// One triangle set up for a mesh, before it is appended.
+struct Prepared {
+    /// The triangle (its `normal` index is set by the caller).
+    triangle: MeshTriangle,
+    /// Its unit face normal, stored in the mesh's normal list.
+    face_normal: Vec3,
+    /// Its uv indices, in the triangle's corner order.
+    uv: Option<[u32; 3]>,
+}
+
+/// Marker of a zero-area face while a `mesh2` is built in parallel (no real triangle has
+/// this edge-test axis).
+const DEGENERATE: MeshTriangle = MeshTriangle {
+    distance: 0.0,
+    perp: Vec3::ZERO,
+    vertices: [0; 3],
+    normals: [0; 3],
+    normal: 0,
+    texture: -1,
+    axis: u8::MAX,
+    v_axis: 0,
+    smooth: false,
+};
+
+/// Sets up the triangle with vertex indices `vertices` and corner positions `p`: face
+/// normal and plane constant, POV-Ray's swap of the first two corners when the edge test
+/// needs it (applied to the normal and uv indices too), and the normal interpolation
+/// constants. `None` for a zero-area triangle.
+fn prepare_triangle(
+    mut vertices: [u32; 3],
+    mut normals: Option<[u32; 3]>,
+    mut uv: Option<[u32; 3]>,
+    texture: i32,
+    p: [DVec3; 3],
+) -> Option<Prepared> {
+    let [mut p1, mut p2, p3] = p;
+    // POV-Ray's mesh normal: (P3 − P1) × (P2 − P1), the same as (P1 − P2) × (P3 − P2).
+    let n = face_normal(p1, p2, p3)?;
+    let distance = -(n.dot(p1) as f32);
+    let axis = dominant_axis(n);
+    if needs_swap(p1, p2, p3, axis) {
+        vertices.swap(0, 1);
+        if let Some(ns) = normals.as_mut() {
+            ns.swap(0, 1);
+        }
+        if let Some(u) = uv.as_mut() {
+            u.swap(0, 1);
+        }
+        std::mem::swap(&mut p1, &mut p2);
+    }
+    let (perp, v_axis) = stored_perp(p1, p2, p3);
+    Some(Prepared {
+        triangle: MeshTriangle {
+            distance,
+            perp,
+            vertices,
+            normals: normals.unwrap_or([0; 3]),
+            normal: 0,
+            texture,
+            axis: axis as u8,
+            v_axis: v_axis as u8,
+            smooth: normals.is_some(),
+        },
+        face_normal: n.as_vec3(),
+        uv,
+    })
 }
 
 /// `perp` as POV-Ray stores it for meshes: the unit vector in single precision, divided
