@@ -10,7 +10,8 @@ use glam::{DVec3, Vec3A};
 use obvhs::{
     Boundable, BvhBuildParams,
     aabb::Aabb,
-    bvh2::{Bvh2, builder::build_bvh2},
+    bvh2::{Bvh2, builder::build_bvh2, node::Bvh2Node},
+    faststack::FastStack,
     ray::{Ray as BvhRay, RayHit},
 };
 
@@ -40,6 +41,111 @@ fn f32_bounds(min: DVec3, max: DVec3) -> Aabb {
         Vec3A::new(down(min.x), down(min.y), down(min.z)),
         Vec3A::new(up(max.x), up(max.y), up(max.z)),
     )
+}
+
+/// The node stack of one traversal: [`INLINE_STACK`] entries in place, and the rest on
+/// the heap, for trees deeper than that only. obvhs's own stacks are sized by
+/// `Bvh2::max_depth`, which its builders leave at a default, and drop entries past it.
+struct TraversalStack {
+    inline: [u32; INLINE_STACK],
+    len: usize,
+    spill: Vec<u32>,
+}
+
+/// Stack entries kept in place: more than the depth of a well-built tree of millions of
+/// primitives.
+const INLINE_STACK: usize = 64;
+
+impl TraversalStack {
+    fn new() -> TraversalStack {
+        TraversalStack {
+            inline: [0; INLINE_STACK],
+            len: 0,
+            spill: Vec::new(),
+        }
+    }
+}
+
+impl FastStack<u32> for TraversalStack {
+    #[inline(always)]
+    fn push(&mut self, v: u32) {
+        if self.len < INLINE_STACK {
+            self.inline[self.len] = v;
+            self.len += 1;
+        } else {
+            self.spill.push(v);
+        }
+    }
+    #[inline(always)]
+    fn pop_fast(&mut self) -> u32 {
+        self.pop().unwrap_or_default()
+    }
+    #[inline(always)]
+    fn pop(&mut self) -> Option<u32> {
+        if let Some(v) = self.spill.pop() {
+            return Some(v);
+        }
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        Some(self.inline[self.len])
+    }
+    fn len(&self) -> usize {
+        self.len + self.spill.len()
+    }
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    fn clear(&mut self) {
+        self.len = 0;
+        self.spill.clear();
+    }
+}
+
+/// Calls `test` on every primitive (index into `bvh.primitive_indices`) of the leaves
+/// `ray` reaches, nearest box first; `test` returns a distance to prune beyond, or
+/// infinity. The order of the tests is obvhs's `ray_traverse`.
+#[inline(always)]
+fn traverse_closest(bvh: &Bvh2, ray: BvhRay, mut test: impl FnMut(usize) -> f32) {
+    let mut stack = TraversalStack::new();
+    let mut hit = RayHit::none();
+    bvh.ray_traverse_dynamic(
+        &mut stack,
+        ray,
+        &mut hit,
+        |node: &Bvh2Node, ray: &mut BvhRay, _| {
+            for id in node.first_index..node.first_index + node.prim_count {
+                let t = test(id as usize);
+                if t < ray.tmax {
+                    ray.tmax = t;
+                }
+            }
+            true
+        },
+    );
+}
+
+/// True when `blocks` accepts a primitive of a leaf `ray` reaches; stops at the first.
+#[inline(always)]
+fn traverse_any(bvh: &Bvh2, ray: BvhRay, mut blocks: impl FnMut(usize) -> bool) -> bool {
+    let mut stack = TraversalStack::new();
+    let mut found = false;
+    bvh.ray_traverse_dynamic(
+        &mut stack,
+        ray,
+        &mut RayHit::none(),
+        |node: &Bvh2Node, _: &mut BvhRay, _| {
+            for id in node.first_index..node.first_index + node.prim_count {
+                if blocks(id as usize) {
+                    found = true;
+                    return false;
+                }
+            }
+            true
+        },
+    );
+    found
 }
 
 /// A distance obvhs may prune beyond without losing the hit at `t`.
@@ -136,8 +242,7 @@ impl Aggregate {
             (Shape::Mesh(m), Some(blas)) => {
                 let (local, len) = m.local_ray(ray);
                 let mut best: Option<(f64, u32)> = None;
-                let mut hit = RayHit::none();
-                blas.ray_traverse(Self::bvh_ray(&local), &mut hit, |_, id| {
+                traverse_closest(blas, Self::bvh_ray(&local), |id| {
                     let tri = blas.primitive_indices[id] as usize;
                     if let Some(d) = m.intersect_triangle(tri, &local) {
                         let w = d / len;
@@ -165,8 +270,7 @@ impl Aggregate {
     ) -> Option<Hit> {
         let top = self.top.as_ref()?;
         let mut best: Option<Hit> = None;
-        let mut hit = RayHit::none();
-        top.ray_traverse(Self::bvh_ray(ray), &mut hit, |_, id| {
+        traverse_closest(top, Self::bvh_ray(ray), |id| {
             let index = top.primitive_indices[id] as usize;
             if !filter(index) {
                 return f32::INFINITY;
@@ -188,7 +292,7 @@ impl Aggregate {
     }
 
     /// True when any object accepted by `filter` is hit with distance in `(t_min, t_max)`;
-    /// stops at the first one found.
+    /// stops at the first one found (shadow rays).
     pub fn any(
         &self,
         objects: &[Object],
@@ -200,32 +304,29 @@ impl Aggregate {
         let Some(top) = self.top.as_ref() else {
             return false;
         };
-        !top.ray_traverse_miss(Self::bvh_ray(ray), |_, id| {
+        traverse_any(top, Self::bvh_ray(ray), |id| {
             let index = top.primitive_indices[id] as usize;
             if !filter(index) {
-                return f32::INFINITY;
+                return false;
             }
-            let blocked = match (&objects[index].shape, &self.meshes[index]) {
+            match (&objects[index].shape, &self.meshes[index]) {
                 (Shape::Mesh(m), Some(blas)) => {
                     let (local, len) = m.local_ray(ray);
-                    !blas.ray_traverse_miss(Self::bvh_ray(&local), |_, id| {
+                    traverse_any(blas, Self::bvh_ray(&local), |id| {
                         let tri = blas.primitive_indices[id] as usize;
-                        match m.intersect_triangle(tri, &local) {
-                            Some(d) if d / len > t_min && d / len < t_max => 0.0,
-                            _ => f32::INFINITY,
-                        }
+                        matches!(m.intersect_triangle(tri, &local),
+                            Some(d) if d / len > t_min && d / len < t_max)
                     })
                 }
                 (shape, _) => shape.intersect(ray, t_min).is_some_and(|(t, _)| t < t_max),
-            };
-            if blocked { 0.0 } else { f32::INFINITY }
+            }
         })
     }
 
     /// Approximate heap size of the BVHs in bytes.
     pub fn heap_bytes(&self) -> usize {
         let one = |b: &Bvh2| {
-            b.nodes.capacity() * std::mem::size_of_val(&b.nodes[0])
+            b.nodes.capacity() * std::mem::size_of::<Bvh2Node>()
                 + b.primitive_indices.capacity() * 4
         };
         self.top.as_ref().map_or(0, one) + self.meshes.iter().flatten().map(one).sum::<usize>()
@@ -265,6 +366,20 @@ mod tests {
                 .map(|h| (h.object, h.t));
             assert_eq!(got, brute, "ray {k}");
         }
+    }
+
+    #[test]
+    fn traversal_stack_spills_past_its_inline_entries_in_order() {
+        let mut stack = TraversalStack::new();
+        for v in 0..200u32 {
+            stack.push(v);
+        }
+        assert_eq!(stack.len(), 200);
+        for v in (0..200u32).rev() {
+            assert_eq!(stack.pop(), Some(v));
+        }
+        assert!(stack.is_empty());
+        assert_eq!(stack.pop(), None);
     }
 
     #[test]
