@@ -185,7 +185,8 @@ pub fn render_to_file(
 ) -> Result<(), Error> {
     options.validate()?;
     let start = Instant::now();
-    let loaded = crate::load_file(scene, options)?;
+    // Parsing and the scene build use the requested thread count too.
+    let loaded = crate::render::in_pool(options, || crate::load_file(scene, options))?;
     for w in &loaded.warnings {
         eprintln!("povrs: {w}");
         eprintln!("{}", w.snippet());

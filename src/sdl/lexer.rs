@@ -11,6 +11,7 @@ use nom::{
     combinator::{opt, recognize},
     sequence::pair,
 };
+use rayon::prelude::*;
 
 use super::token::{Span, Token, TokenKind};
 
@@ -104,59 +105,93 @@ impl<'a> Lexer<'a> {
     /// [`Lexer::try_number_vector3`], optionally preceded by one `,` (the separator of the
     /// previous item in a mesh data list).
     pub fn try_data_vector(&mut self, leading_comma: bool) -> Option<([f64; 3], Span)> {
+        let (v, start, end) = plain_vector(self.src.as_bytes(), self.pos, leading_comma)?;
+        self.pos = end;
+        Some((v, Span::new(start, end)))
+    }
+
+    /// The `count` items of a mesh data list at once, when every one is what
+    /// [`Lexer::try_data_vector`] reads and nothing else comes before the list's `}` but
+    /// white space and a trailing comma: the text up to the `}` is split at item
+    /// boundaries and the pieces are read in parallel. Positions the lexer after the last
+    /// item, as `count` calls of [`Lexer::try_data_vector`] would. `None` (the lexer
+    /// unmoved) when the list is short, holds anything else, or has another count: the
+    /// item-by-item path then reads it and reports what is wrong.
+    pub fn try_data_block(&mut self, count: usize) -> Option<Vec<[f64; 3]>> {
+        if count < BLOCK_ITEMS {
+            return None;
+        }
         let b = self.src.as_bytes();
-        let skip_ws = |mut i: usize| {
-            while i < b.len() && matches!(b[i], b' ' | b'\t' | b'\n' | b'\r') {
-                i += 1;
-            }
-            i
+        let start = self.pos;
+        let close = start + b[start..].iter().position(|&c| c == b'}')?;
+        let region = &b[start..close];
+        let plain = |c: &u8| {
+            matches!(
+                c,
+                b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-' | b'<' | b'>' | b','
+            ) || c.is_ascii_whitespace()
         };
-        let mut i = skip_ws(self.pos);
-        if leading_comma && b.get(i) == Some(&b',') {
-            i = skip_ws(i + 1);
-        }
-        let start = i;
-        if b.get(i) != Some(&b'<') {
+        if !region
+            .par_chunks(1 << 16)
+            .all(|chunk| chunk.iter().all(plain))
+        {
             return None;
         }
-        i += 1;
-        let mut out = [0.0; 3];
-        for (k, slot) in out.iter_mut().enumerate() {
-            i = skip_ws(i);
-            let negative = match b.get(i) {
-                Some(b'-') => {
-                    i += 1;
-                    true
-                }
-                Some(b'+') => {
-                    i += 1;
-                    false
-                }
-                _ => false,
-            };
-            if !matches!(b.get(i), Some(b'0'..=b'9' | b'.')) {
-                return None;
+        // Piece boundaries: just after a `>`, so that every piece but the first starts with
+        // the `,` separating it from the previous item.
+        let pieces = 4 * rayon::current_num_threads().max(1);
+        let mut bounds = vec![start];
+        for k in 1..pieces {
+            let nominal = (start + region.len() * k / pieces).max(*bounds.last()?);
+            match b[nominal..close].iter().position(|&c| c == b'>') {
+                Some(off) => bounds.push(nominal + off + 1),
+                None => break,
             }
-            let (x, len) = fast_float2::parse_partial::<f64, _>(&b[i..]).ok()?;
-            i += len;
-            // A number glued to a letter (an identifier, `1x`) is not plain data.
-            if matches!(b.get(i), Some(c) if c.is_ascii_alphabetic() || *c == b'_') {
-                return None;
-            }
-            *slot = if negative { -x } else { x };
-            i = skip_ws(i);
-            let want = if k < 2 { b',' } else { b'>' };
-            if b.get(i) != Some(&want) {
-                return None;
-            }
-            i += 1;
         }
-        let after = skip_ws(i);
-        if matches!(b.get(after), Some(b'*' | b'/' | b'+' | b'-' | b'.')) {
+        bounds.push(close);
+        bounds.dedup();
+        let parsed: Option<Vec<(Vec<[f64; 3]>, usize)>> = bounds
+            .par_windows(2)
+            .enumerate()
+            .map(|(k, w)| {
+                let (mut i, end) = (w[0], w[1]);
+                let mut items = Vec::new();
+                while let Some((v, _, after)) =
+                    plain_vector(&b[..end], i, k > 0 || !items.is_empty())
+                {
+                    items.push(v);
+                    i = after;
+                }
+                Some((items, i))
+            })
+            .collect();
+        let parsed = parsed?;
+        let total: usize = parsed.iter().map(|(items, _)| items.len()).sum();
+        let last_end = parsed.last()?.1;
+        // Every piece must have been read to its end (the last one up to an optional comma).
+        let whole = bounds
+            .windows(2)
+            .zip(&parsed)
+            .enumerate()
+            .all(|(k, (w, (_, at)))| {
+                let rest = &b[*at..w[1]];
+                let rest = rest.trim_ascii();
+                rest.is_empty() || (k == parsed.len() - 1 && rest == b",")
+            });
+        if total != count || !whole {
             return None;
         }
-        self.pos = i;
-        Some((out, Span::new(start, i)))
+        let mut out = Vec::with_capacity(count);
+        for (items, _) in parsed {
+            out.extend_from_slice(&items);
+        }
+        // After the last item's `>`, as the item-by-item path leaves it.
+        let mut end = last_end;
+        while end > start && b[end - 1] != b'>' {
+            end -= 1;
+        }
+        self.pos = end;
+        Some(out)
     }
 
     /// Skips white space and comments; `/* */` comments nest, as in POV-Ray.
@@ -298,6 +333,67 @@ impl<'a> Lexer<'a> {
             span: Span::new(start, start + len),
         })
     }
+}
+
+/// Lists shorter than this are read item by item.
+const BLOCK_ITEMS: usize = 4096;
+
+/// A plain `<n, n, n>` (numbers with optional signs, white space between tokens) at byte
+/// `i`, optionally after one `,`: the vector, where its `<` is and the end of its `>`.
+/// `None` when the text there is anything else, or when an operator follows that would
+/// make the vector part of an expression.
+fn plain_vector(b: &[u8], i: usize, leading_comma: bool) -> Option<([f64; 3], usize, usize)> {
+    let skip_ws = |mut i: usize| {
+        while i < b.len() && matches!(b[i], b' ' | b'\t' | b'\n' | b'\r') {
+            i += 1;
+        }
+        i
+    };
+    let mut i = skip_ws(i);
+    if leading_comma && b.get(i) == Some(&b',') {
+        i = skip_ws(i + 1);
+    }
+    let start = i;
+    if b.get(i) != Some(&b'<') {
+        return None;
+    }
+    i += 1;
+    let mut out = [0.0; 3];
+    for (k, slot) in out.iter_mut().enumerate() {
+        i = skip_ws(i);
+        let negative = match b.get(i) {
+            Some(b'-') => {
+                i += 1;
+                true
+            }
+            Some(b'+') => {
+                i += 1;
+                false
+            }
+            _ => false,
+        };
+        if !matches!(b.get(i), Some(b'0'..=b'9' | b'.')) {
+            return None;
+        }
+        let (x, len) = fast_float2::parse_partial::<f64, _>(&b[i..]).ok()?;
+        i += len;
+        // A number glued to a letter (an identifier, `1x`) is not plain data.
+        if matches!(b.get(i), Some(c) if c.is_ascii_alphabetic() || *c == b'_') {
+            return None;
+        }
+        *slot = if negative { -x } else { x };
+        i = skip_ws(i);
+        let want = if k < 2 { b',' } else { b'>' };
+        if b.get(i) != Some(&want) {
+            return None;
+        }
+        i += 1;
+    }
+    let after = skip_ws(i);
+    if matches!(b.get(after), Some(b'*' | b'/' | b'+' | b'-' | b'.')) {
+        return None;
+    }
+    Some((out, start, i))
 }
 
 #[cfg(test)]

@@ -741,3 +741,82 @@ fn non_ascii_is_accepted_only_in_comments_and_strings() {
     let e = parse_scene(&f, ParseContext::default()).unwrap_err();
     assert!(e.message.contains("U+00E9"), "{}", e.message);
 }
+
+/// A `mesh2` with `n` vertices on a line and `n − 2` faces, items written in varied
+/// forms (signs, exponents, spacing, a trailing comma); `tweak` edits the text.
+fn long_mesh2(n: usize, tweak: impl Fn(&mut String)) -> String {
+    let mut s = format!("mesh2 {{ vertex_vectors {{ {n},\n");
+    for i in 0..n {
+        let sep = if i + 1 < n { "," } else { ",\n" };
+        match i % 4 {
+            0 => s += &format!("<{i}, 0.5, -1>{sep}\n"),
+            1 => s += &format!("< +{}e-1 ,{}.25,  1E2 >{sep}", i * 10, i),
+            2 => s += &format!("<{}.,\t-.5,0>{sep}\n", i),
+            _ => s += &format!("<{i},1,2>{sep} "),
+        }
+    }
+    s += &format!("}} face_indices {{ {},\n", n - 2);
+    for i in 0..n - 2 {
+        s += &format!(
+            "<{}, {}, {}>{}",
+            i,
+            i + 1,
+            i + 2,
+            if i + 3 < n { ",\n" } else { "\n" }
+        );
+    }
+    s += "} }";
+    tweak(&mut s);
+    s
+}
+
+fn mesh2_of(src: &str) -> Mesh2Node {
+    match &parse(src).items[0].value {
+        Item::Object(ObjectNode {
+            shape: ShapeNode::Mesh2(m),
+            ..
+        }) => (**m).clone(),
+        other => panic!("not a mesh2: {other:?}"),
+    }
+}
+
+#[test]
+fn long_mesh2_lists_read_in_parallel_equal_item_by_item_reading() {
+    let n = 10_000;
+    let text = long_mesh2(n, |_| {});
+    let bulk = mesh2_of(&text);
+    // A comment at the very end of each list sends it down the item-by-item path.
+    let serial = mesh2_of(&long_mesh2(n, |s| *s = s.replace("\n}", "\n// end\n}")));
+    assert_eq!(bulk.vertices.len(), n);
+    assert_eq!(bulk.faces.len(), n - 2);
+    assert_eq!(bulk.vertices, serial.vertices);
+    assert_eq!(bulk.faces, serial.faces);
+    assert_eq!(bulk.vertices[1], glam::Vec3::new(1.0, 1.25, 100.0));
+    assert_eq!(bulk.vertices[2], glam::Vec3::new(2.0, -0.5, 0.0));
+}
+
+#[test]
+fn long_mesh2_lists_keep_their_located_errors() {
+    let n = 10_000;
+    // An index out of range deep in the face list.
+    let text = long_mesh2(n, |s| {
+        *s = s.replace("<7000, 7001, 7002>", "<7000, 7001, 10000>")
+    });
+    let line = text.lines().position(|l| l.contains("10000>")).unwrap() + 1;
+    let (l, _, msg) = error(&text);
+    assert_eq!(l, line, "{msg}");
+    assert!(msg.contains("vertex index 10000 is out of range"), "{msg}");
+    // One vertex fewer than the count says.
+    let text = long_mesh2(n, |s| *s = s.replacen("<9999,1,2>,\n ", "", 1));
+    let (_, _, msg) = error(&text);
+    assert!(
+        msg.contains("declares 10000 item(s) but only 9999"),
+        "{msg}"
+    );
+    // An expression inside the list.
+    let text = long_mesh2(n, |s| {
+        *s = s.replace("<400, 0.5, -1>", "<400, 0.5, -1> * 2")
+    });
+    let m = mesh2_of(&text);
+    assert_eq!(m.vertices[400], glam::Vec3::new(800.0, 1.0, -2.0));
+}

@@ -1,6 +1,7 @@
 //! Triangles and meshes: `triangle`, `smooth_triangle`, `mesh { }` and `mesh2 { }`.
 
 use glam::{DVec2, DVec3, Vec2};
+use rayon::prelude::*;
 
 use super::*;
 
@@ -145,6 +146,31 @@ impl<'a> Parser<'_, 'a> {
         }
     }
 
+    /// All `count` items of a long data list at once through the lexer's parallel path
+    /// ([`crate::sdl::lexer::Lexer::try_data_block`]), each turned into a `T` by
+    /// `convert`; `None`, with nothing consumed, when that path does not apply or `convert`
+    /// refuses an item, and the list is then read item by item (which reports the errors).
+    fn bulk_data_items<T: Send>(
+        &mut self,
+        count: usize,
+        convert: impl Fn([f64; 3]) -> Option<T> + Sync,
+    ) -> Option<Vec<T>> {
+        let saved = (self.lexer.clone(), self.peeked);
+        if let Some(t) = self.peeked.take() {
+            self.lexer.set_pos(t.span.start);
+        }
+        let converted = self.lexer.try_data_block(count).and_then(|items| {
+            items
+                .par_iter()
+                .map(|v| convert(*v))
+                .collect::<Option<Vec<T>>>()
+        });
+        if converted.is_none() {
+            (self.lexer, self.peeked) = saved;
+        }
+        converted
+    }
+
     /// Reads the count at the start of a `mesh2` section, as POV-Ray: truncated to an
     /// integer; must not be negative.
     fn parse_count(&mut self, section: &str) -> PResult<(usize, Span)> {
@@ -233,22 +259,20 @@ impl<'a> Parser<'_, 'a> {
         what: &str,
         limit: usize,
     ) -> PResult<[u32; 3]> {
-        let mut out = [0u32; 3];
-        for (slot, x) in out.iter_mut().zip([v.x, v.y, v.z]) {
-            let i = x.trunc();
-            if i.is_nan() || i < 0.0 || i >= limit as f64 {
-                return Err(self.error(
-                    span,
-                    format!(
-                        "{what} index {x} is out of range: there are {limit} (valid: 0 to {})",
-                        limit as i64 - 1
-                    ),
-                    "index out of range",
-                ));
-            }
-            *slot = i as u32;
-        }
-        Ok(out)
+        index_triple(v.to_array(), limit).ok_or_else(|| {
+            let x = [v.x, v.y, v.z]
+                .into_iter()
+                .find(|x| index_triple([*x; 3], limit).is_none())
+                .unwrap_or(v.x);
+            self.error(
+                span,
+                format!(
+                    "{what} index {x} is out of range: there are {limit} (valid: 0 to {})",
+                    limit as i64 - 1
+                ),
+                "index out of range",
+            )
+        })
     }
 
     /// `mesh2 { vertex_vectors { } [normal_vectors { }] [uv_vectors { }] [texture_list { }]
@@ -272,10 +296,16 @@ impl<'a> Parser<'_, 'a> {
                             "no vertices",
                         ));
                     }
-                    m.vertices = Vec::with_capacity(n);
-                    for i in 0..n {
-                        let (v, _) = self.data_item("vertex_vectors", n, i, cs)?;
-                        m.vertices.push(v.as_vec3());
+                    if let Some(vs) =
+                        self.bulk_data_items(n, |v| Some(DVec3::from_array(v).as_vec3()))
+                    {
+                        m.vertices = vs;
+                    } else {
+                        m.vertices = Vec::with_capacity(n);
+                        for i in 0..n {
+                            let (v, _) = self.data_item("vertex_vectors", n, i, cs)?;
+                            m.vertices.push(v.as_vec3());
+                        }
                     }
                     self.eat_punct(',')?;
                     self.close_section("vertex_vectors", n, cs)?;
@@ -285,9 +315,16 @@ impl<'a> Parser<'_, 'a> {
                     self.next()?;
                     self.expect_punct('{', "after `normal_vectors`")?;
                     let (n, cs) = self.parse_count("normal_vectors")?;
-                    m.normals = Vec::with_capacity(n);
+                    // Zero normals (warned about) are left to the item-by-item path.
+                    let nonzero = |v: [f64; 3]| {
+                        let v = DVec3::from_array(v);
+                        (v.abs().max_element() >= 1e-10).then(|| v.normalize().as_vec3())
+                    };
+                    m.normals = self
+                        .bulk_data_items(n, nonzero)
+                        .unwrap_or_else(|| Vec::with_capacity(n));
                     let mut warned = false;
-                    for i in 0..n {
+                    for i in m.normals.len()..n {
                         let (mut v, span) = self.data_item("normal_vectors", n, i, cs)?;
                         if v.abs().max_element() < 1e-10 {
                             v = DVec3::X;
@@ -352,8 +389,14 @@ impl<'a> Parser<'_, 'a> {
         }
         let nv = m.vertices.len();
         let nt = m.textures.len();
-        m.faces = Vec::with_capacity(n);
-        for i in 0..n {
+        if let Some(faces) = self.bulk_data_items(n, |v| index_triple(v, nv)) {
+            m.faces = faces;
+            self.eat_punct(',')?;
+        }
+        for i in m.faces.len()..n {
+            if i == 0 {
+                m.faces.reserve_exact(n);
+            }
             let (v, span) = self.data_item("face_indices", n, i, cs)?;
             let f = self.check_index_triple(v, span, "vertex", nv)?;
             m.faces.push(f);
@@ -410,7 +453,10 @@ impl<'a> Parser<'_, 'a> {
                     }
                     let nn = m.normals.len();
                     let mut list = Vec::with_capacity(k);
-                    for i in 0..k {
+                    if let Some(all) = self.bulk_data_items(k, |v| index_triple(v, nn)) {
+                        list = all;
+                    }
+                    for i in list.len()..k {
                         let (v, span) = self.data_item("normal_indices", k, i, cs)?;
                         list.push(self.check_index_triple(v, span, "normal", nn)?);
                     }
@@ -441,7 +487,10 @@ impl<'a> Parser<'_, 'a> {
                     }
                     let nuv = m.uvs.len().max(1);
                     let mut list = Vec::with_capacity(k);
-                    for i in 0..k {
+                    if let Some(all) = self.bulk_data_items(k, |v| index_triple(v, nuv)) {
+                        list = all;
+                    }
+                    for i in list.len()..k {
                         let (v, span) = self.data_item("uv_indices", k, i, cs)?;
                         list.push(self.check_index_triple(v, span, "uv", nuv)?);
                     }
@@ -498,4 +547,18 @@ impl<'a> Parser<'_, 'a> {
             _ => false,
         })
     }
+}
+
+/// Three indices (a vector's components) truncated to integers, or `None` when one is not
+/// in `0..limit`.
+fn index_triple(v: [f64; 3], limit: usize) -> Option<[u32; 3]> {
+    let mut out = [0u32; 3];
+    for (slot, x) in out.iter_mut().zip(v) {
+        let i = x.trunc();
+        if i.is_nan() || i < 0.0 || i >= limit as f64 {
+            return None;
+        }
+        *slot = i as u32;
+    }
+    Some(out)
 }
