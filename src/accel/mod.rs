@@ -15,6 +15,8 @@ use obvhs::{
     ray::{Ray as BvhRay, RayHit},
 };
 
+mod chunked;
+
 use crate::scene::geometry::Ray;
 use crate::scene::{Object, Shape};
 
@@ -171,8 +173,9 @@ pub struct Aggregate {
     meshes: Vec<Option<Bvh2>>,
 }
 
-/// Primitive count above which the quicker build preset is used: its BVH traces a little
-/// slower, but building a million-triangle mesh takes a fraction of the time.
+/// Primitive count above which the quicker build preset is used (its BVH traces a little
+/// slower, but building a million-triangle mesh takes a fraction of the time) and meshes
+/// are built in runs ([`chunked`]), which bounds the builder's temporary memory.
 const LARGE_BUILD: usize = 200_000;
 /// Leaf size of the medium preset for scenes and meshes up to [`LARGE_BUILD`]: smaller
 /// leaves than its default 8 cost fewer exact (double-precision) primitive tests per ray.
@@ -196,6 +199,9 @@ impl Aggregate {
         let meshes = objects
             .iter()
             .map(|o| match &o.shape {
+                Shape::Mesh(m) if m.triangles.len() > LARGE_BUILD => {
+                    Some(chunked::build_mesh(m, BvhBuildParams::fast_build()))
+                }
                 Shape::Mesh(m) => {
                     let prims: Vec<PrimitiveBounds> = (0..m.triangles.len())
                         .map(|i| {

@@ -196,7 +196,7 @@ mod tests {
         // A single triangle: the vertex normal is the face normal.
         let p = m.vertices[0].as_dvec3();
         let eye = (p - scene.camera.location).normalize();
-        let mut n = m.normals[m.triangles[0].normal as usize].as_dvec3();
+        let mut n = m.triangles[0].normal.as_dvec3();
         if n.dot(eye) > 0.0 {
             n = -n;
         }

@@ -11,11 +11,11 @@ use super::geometry::Ray;
 use super::transform::Transform;
 use super::triangle::{dominant_axis, face_normal, interpolate_normal, needs_swap};
 
-/// One triangle of a mesh (52 bytes).
+/// One triangle of a mesh (60 bytes), with everything its intersection test reads but the
+/// corners, so that the test makes one indirection fewer.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshTriangle {
-    /// Plane constant: `n·P + distance = 0` with `n = normals[normal]`; single precision
-    /// as POV-Ray stores it.
+    /// Plane constant: `normal·P + distance = 0`; single precision as POV-Ray stores it.
     pub distance: f32,
     /// Interpolation constant (see [`super::triangle::smooth_setup`]); used when `smooth`.
     pub perp: Vec3,
@@ -23,8 +23,8 @@ pub struct MeshTriangle {
     pub vertices: [u32; 3],
     /// Normal indices of a smooth triangle (same order as `vertices`).
     pub normals: [u32; 3],
-    /// Index of the face normal in the mesh's normal list.
-    pub normal: u32,
+    /// Unit face normal (single precision, as POV-Ray stores it).
+    pub normal: Vec3,
     /// Index into the mesh's texture list, or −1 for the object's texture.
     pub texture: i32,
     /// Axis dropped by the edge test.
@@ -40,7 +40,7 @@ pub struct MeshTriangle {
 pub struct Mesh {
     /// Vertex positions (single precision, as POV-Ray).
     pub vertices: Vec<Vec3>,
-    /// Vertex normals of smooth triangles followed by the face normals.
+    /// Vertex normals of smooth triangles (face normals are in the triangles).
     pub normals: Vec<Vec3>,
     /// uv vectors (at least one, `<0,0>`, when the file gives none).
     pub uvs: Vec<Vec2>,
@@ -93,15 +93,10 @@ impl Mesh {
         texture: i32,
         p: [DVec3; 3],
     ) -> bool {
-        let Some(Prepared {
-            mut triangle,
-            face_normal,
-            uv,
-        }) = prepare_triangle(vertices, normals, uv, texture, p)
+        let Some(Prepared { triangle, uv }) = prepare_triangle(vertices, normals, uv, texture, p)
         else {
             return false;
         };
-        self.normals.push(face_normal);
         if let Some(u) = uv {
             if self.uv_indices.is_empty() {
                 self.uv_indices = vec![[0; 3]; self.triangles.len()];
@@ -110,7 +105,6 @@ impl Mesh {
         } else if !self.uv_indices.is_empty() {
             self.uv_indices.push([0; 3]);
         }
-        triangle.normal = (self.normals.len() - 1) as u32;
         self.triangles.push(triangle);
         true
     }
@@ -214,23 +208,29 @@ impl Mesh {
                 let d2 = (n[0] - n[2]).as_dvec3().length_squared();
                 d1.abs() > 1e-10 || d2.abs() > 1e-10
             });
-            let uv = match &uv_indices {
-                Some(list) => Some(list[i]),
-                None if uvs_follow_faces => Some(*f),
-                None => None,
-            };
             let texture = face_textures.get(i).copied().unwrap_or(-1);
-            match prepare_triangle(*f, normals, uv, texture, p) {
-                Some(mut t) => {
-                    t.triangle.normal = (n_smooth_normals + i) as u32;
-                    (t.triangle, (t.face_normal, t.uv.unwrap_or([0; 3])))
-                }
-                None => (DEGENERATE, (Vec3::ZERO, [0; 3])),
-            }
+            prepare_triangle(*f, normals, None, texture, p).map_or(DEGENERATE, |t| t.triangle)
         });
-        let (mut triangles, (face_normals, mut uv_list)): (Vec<_>, (Vec<_>, Vec<_>)) =
-            prepared.unzip();
-        let mut face_normals = face_normals;
+        let mut triangles = Vec::new();
+        prepared.collect_into_vec(&mut triangles);
+        // uv indices follow the corner swap: a kept triangle was swapped when its first
+        // vertex is not the face's (the first two indices differ, or it has no area).
+        let mut uv_list: Vec<[u32; 3]> = Vec::new();
+        if has_uv {
+            faces
+                .par_iter()
+                .zip(&triangles)
+                .enumerate()
+                .map(|(i, (f, t))| {
+                    let mut u = uv_indices.as_ref().map_or(*f, |list| list[i]);
+                    if t.vertices[0] != f[0] {
+                        u.swap(0, 1);
+                    }
+                    u
+                })
+                .collect_into_vec(&mut uv_list);
+        }
+        drop(faces);
         report.degenerate = triangles
             .iter()
             .filter(|t| t.axis == DEGENERATE.axis)
@@ -240,17 +240,15 @@ impl Mesh {
             for i in 0..triangles.len() {
                 if triangles[i].axis != DEGENERATE.axis {
                     triangles[kept] = triangles[i];
-                    triangles[kept].normal = (n_smooth_normals + kept) as u32;
-                    face_normals[kept] = face_normals[i];
-                    uv_list[kept] = uv_list[i];
+                    if has_uv {
+                        uv_list[kept] = uv_list[i];
+                    }
                     kept += 1;
                 }
             }
             triangles.truncate(kept);
-            face_normals.truncate(kept);
             uv_list.truncate(kept);
         }
-        mesh.normals.extend_from_slice(&face_normals);
         mesh.triangles = triangles;
         if has_uv {
             mesh.uv_indices = uv_list;
@@ -296,7 +294,7 @@ impl Mesh {
     #[inline]
     pub fn intersect_triangle(&self, i: usize, ray: &Ray) -> Option<f64> {
         let tri = &self.triangles[i];
-        let n = self.normals[tri.normal as usize].as_dvec3();
+        let n = tri.normal.as_dvec3();
         super::triangle::intersect(
             self.corners(i),
             n,
@@ -327,7 +325,7 @@ impl Mesh {
                 None => n.normalize(),
             }
         } else {
-            let n = self.normals[tri.normal as usize].as_dvec3();
+            let n = tri.normal.as_dvec3();
             match &self.transform {
                 Some(t) => t.normal(n).normalize(),
                 None => n,
@@ -392,7 +390,7 @@ impl Mesh {
     pub fn vertex_normals_from_faces(&self) -> Vec<DVec3> {
         let mut sums = vec![DVec3::ZERO; self.vertices.len()];
         for t in &self.triangles {
-            let n = self.normals[t.normal as usize].as_dvec3();
+            let n = t.normal.as_dvec3();
             for &k in &t.vertices {
                 sums[k as usize] += n;
             }
@@ -412,10 +410,8 @@ impl Mesh {
 
 /// One triangle set up for a mesh, before it is appended.
 struct Prepared {
-    /// The triangle (its `normal` index is set by the caller).
+    /// The triangle.
     triangle: MeshTriangle,
-    /// Its unit face normal, stored in the mesh's normal list.
-    face_normal: Vec3,
     /// Its uv indices, in the triangle's corner order.
     uv: Option<[u32; 3]>,
 }
@@ -427,7 +423,7 @@ const DEGENERATE: MeshTriangle = MeshTriangle {
     perp: Vec3::ZERO,
     vertices: [0; 3],
     normals: [0; 3],
-    normal: 0,
+    normal: Vec3::ZERO,
     texture: -1,
     axis: u8::MAX,
     v_axis: 0,
@@ -467,13 +463,12 @@ fn prepare_triangle(
             perp,
             vertices,
             normals: normals.unwrap_or([0; 3]),
-            normal: 0,
+            normal: n.as_vec3(),
             texture,
             axis: axis as u8,
             v_axis: v_axis as u8,
             smooth: normals.is_some(),
         },
-        face_normal: n.as_vec3(),
         uv,
     })
 }
@@ -566,7 +561,7 @@ mod tests {
 #[cfg(test)]
 mod size {
     #[test]
-    fn mesh_triangle_is_52_bytes() {
-        assert_eq!(std::mem::size_of::<super::MeshTriangle>(), 52);
+    fn mesh_triangle_is_60_bytes() {
+        assert_eq!(std::mem::size_of::<super::MeshTriangle>(), 60);
     }
 }

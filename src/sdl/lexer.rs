@@ -110,14 +110,20 @@ impl<'a> Lexer<'a> {
         Some((v, Span::new(start, end)))
     }
 
-    /// The `count` items of a mesh data list at once, when every one is what
-    /// [`Lexer::try_data_vector`] reads and nothing else comes before the list's `}` but
-    /// white space and a trailing comma: the text up to the `}` is split at item
-    /// boundaries and the pieces are read in parallel. Positions the lexer after the last
-    /// item, as `count` calls of [`Lexer::try_data_vector`] would. `None` (the lexer
-    /// unmoved) when the list is short, holds anything else, or has another count: the
-    /// item-by-item path then reads it and reports what is wrong.
-    pub fn try_data_block(&mut self, count: usize) -> Option<Vec<[f64; 3]>> {
+    /// The `count` items of a mesh data list at once, each turned into a `T` by `convert`,
+    /// when every one is what [`Lexer::try_data_vector`] reads and nothing else comes
+    /// before the list's `}` but white space and a trailing comma: the text up to the `}`
+    /// is split at item boundaries, the items of each piece are counted (one `<` each) and
+    /// the pieces are read in parallel straight into their places in the result. Positions
+    /// the lexer after the last item, as `count` calls of [`Lexer::try_data_vector`] would.
+    /// `None` (the lexer unmoved) when the list is short, holds anything else, has another
+    /// count, or `convert` refuses an item: the item-by-item path then reads it and
+    /// reports what is wrong.
+    pub fn try_data_block<T: Copy + Default + Send>(
+        &mut self,
+        count: usize,
+        convert: impl Fn([f64; 3]) -> Option<T> + Sync,
+    ) -> Option<Vec<T>> {
         if count < BLOCK_ITEMS {
             return None;
         }
@@ -150,47 +156,44 @@ impl<'a> Lexer<'a> {
         }
         bounds.push(close);
         bounds.dedup();
-        let parsed: Option<Vec<(Vec<[f64; 3]>, usize)>> = bounds
+        let counts: Vec<usize> = bounds
             .par_windows(2)
-            .enumerate()
-            .map(|(k, w)| {
-                let (mut i, end) = (w[0], w[1]);
-                let mut items = Vec::new();
-                while let Some((v, _, after)) =
-                    plain_vector(&b[..end], i, k > 0 || !items.is_empty())
-                {
-                    items.push(v);
-                    i = after;
-                }
-                Some((items, i))
-            })
+            .map(|w| b[w[0]..w[1]].iter().filter(|&&c| c == b'<').count())
             .collect();
-        let parsed = parsed?;
-        let total: usize = parsed.iter().map(|(items, _)| items.len()).sum();
-        let last_end = parsed.last()?.1;
-        // Every piece must have been read to its end (the last one up to an optional comma).
-        let whole = bounds
-            .windows(2)
-            .zip(&parsed)
-            .enumerate()
-            .all(|(k, (w, (_, at)))| {
-                let rest = &b[*at..w[1]];
-                let rest = rest.trim_ascii();
-                rest.is_empty() || (k == parsed.len() - 1 && rest == b",")
-            });
-        if total != count || !whole {
+        if counts.iter().sum::<usize>() != count {
             return None;
         }
-        let mut out = Vec::with_capacity(count);
-        for (items, _) in parsed {
-            out.extend_from_slice(&items);
+        let mut out = vec![T::default(); count];
+        let mut slices = Vec::with_capacity(counts.len());
+        let mut rest = out.as_mut_slice();
+        for &c in &counts {
+            let (piece, tail) = rest.split_at_mut(c);
+            slices.push(piece);
+            rest = tail;
         }
+        let last = counts.len() - 1;
+        // Each piece: its items, then nothing but white space (and, for the last piece, a
+        // comma); the end of its last item.
+        let ends: Option<Vec<usize>> = slices
+            .into_par_iter()
+            .zip(bounds.par_windows(2))
+            .enumerate()
+            .map(|(k, (slots, w))| {
+                let (mut i, end) = (w[0], w[1]);
+                let mut last_item = i;
+                for (n, slot) in slots.iter_mut().enumerate() {
+                    let (v, _, after) = plain_vector(&b[..end], i, k > 0 || n > 0)?;
+                    *slot = convert(v)?;
+                    i = after;
+                    last_item = after;
+                }
+                let rest = b[i..end].trim_ascii();
+                (rest.is_empty() || (k == last && rest == b",")).then_some(last_item)
+            })
+            .collect();
+        let ends = ends?;
         // After the last item's `>`, as the item-by-item path leaves it.
-        let mut end = last_end;
-        while end > start && b[end - 1] != b'>' {
-            end -= 1;
-        }
-        self.pos = end;
+        self.pos = *ends.iter().rev().find(|&&e| e > start)?;
         Some(out)
     }
 

@@ -1,7 +1,6 @@
 //! Triangles and meshes: `triangle`, `smooth_triangle`, `mesh { }` and `mesh2 { }`.
 
 use glam::{DVec2, DVec3, Vec2};
-use rayon::prelude::*;
 
 use super::*;
 
@@ -150,7 +149,7 @@ impl<'a> Parser<'_, 'a> {
     /// ([`crate::sdl::lexer::Lexer::try_data_block`]), each turned into a `T` by
     /// `convert`; `None`, with nothing consumed, when that path does not apply or `convert`
     /// refuses an item, and the list is then read item by item (which reports the errors).
-    fn bulk_data_items<T: Send>(
+    fn bulk_data_items<T: Copy + Default + Send>(
         &mut self,
         count: usize,
         convert: impl Fn([f64; 3]) -> Option<T> + Sync,
@@ -159,16 +158,11 @@ impl<'a> Parser<'_, 'a> {
         if let Some(t) = self.peeked.take() {
             self.lexer.set_pos(t.span.start);
         }
-        let converted = self.lexer.try_data_block(count).and_then(|items| {
-            items
-                .par_iter()
-                .map(|v| convert(*v))
-                .collect::<Option<Vec<T>>>()
-        });
-        if converted.is_none() {
+        let items = self.lexer.try_data_block(count, convert);
+        if items.is_none() {
             (self.lexer, self.peeked) = saved;
         }
-        converted
+        items
     }
 
     /// Reads the count at the start of a `mesh2` section, as POV-Ray: truncated to an
