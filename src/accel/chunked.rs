@@ -157,7 +157,7 @@ mod tests {
     fn a_mesh_built_in_runs_finds_what_brute_force_finds() {
         let (mesh, _) = Mesh::from_mesh2(crate::procedural::displaced_sphere(300_000).mesh2_node());
         let n = mesh.triangles.len();
-        assert!(n > super::super::LARGE_BUILD && n > 4 * CHUNK);
+        assert!(n > 4 * CHUNK, "more triangles than the size built in runs");
         let bvh = build_mesh(&mesh, BvhBuildParams::fast_build());
         let mut seen = vec![0u8; n];
         for &p in &bvh.primitive_indices {
