@@ -37,6 +37,16 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // The build targets x86-64-v3 (.cargo/config.toml): say so instead of crashing on a
+    // processor without AVX2.
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    if !(std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")) {
+        eprintln!(
+            "povrs: error: this build needs a processor with AVX2 and FMA; rebuild with \
+             RUSTFLAGS=\"-C target-cpu=x86-64\" cargo build --release"
+        );
+        return ExitCode::from(1);
+    }
     povrs::image_out::exit_cleanly_on_signals();
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args

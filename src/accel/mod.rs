@@ -4,6 +4,7 @@
 //! callbacks, which keep the true nearest distance themselves and give obvhs a slightly
 //! enlarged distance, so that rounding in the f32 box tests can never cull a closer hit.
 
+use std::mem::MaybeUninit;
 use std::time::Duration;
 
 use glam::{DVec3, Vec3A};
@@ -49,7 +50,7 @@ fn f32_bounds(min: DVec3, max: DVec3) -> Aabb {
 /// the heap, for trees deeper than that only. obvhs's own stacks are sized by
 /// `Bvh2::max_depth`, which its builders leave at a default, and drop entries past it.
 struct TraversalStack {
-    inline: [u32; INLINE_STACK],
+    inline: [MaybeUninit<u32>; INLINE_STACK],
     len: usize,
     spill: Vec<u32>,
 }
@@ -59,9 +60,11 @@ struct TraversalStack {
 const INLINE_STACK: usize = 64;
 
 impl TraversalStack {
+    /// An empty stack. The entries are left uninitialised: clearing 256 bytes for every
+    /// ray cost a few per cent of the render time.
     fn new() -> TraversalStack {
         TraversalStack {
-            inline: [0; INLINE_STACK],
+            inline: [const { MaybeUninit::uninit() }; INLINE_STACK],
             len: 0,
             spill: Vec::new(),
         }
@@ -72,7 +75,7 @@ impl FastStack<u32> for TraversalStack {
     #[inline(always)]
     fn push(&mut self, v: u32) {
         if self.len < INLINE_STACK {
-            self.inline[self.len] = v;
+            self.inline[self.len].write(v);
             self.len += 1;
         } else {
             self.spill.push(v);
@@ -91,7 +94,9 @@ impl FastStack<u32> for TraversalStack {
             return None;
         }
         self.len -= 1;
-        Some(self.inline[self.len])
+        // SAFETY: entries below `len` were written by `push` (`len` only grows there, by
+        // one after each write, and shrinks here).
+        Some(unsafe { self.inline[self.len].assume_init() })
     }
     fn len(&self) -> usize {
         self.len + self.spill.len()
@@ -234,6 +239,17 @@ impl Aggregate {
         BvhRay::new_inf(ray.origin.as_vec3a(), ray.direction.as_vec3a())
     }
 
+    /// The obvhs ray of mesh `m` for `ray`, whose obvhs ray is `world`: the same one when
+    /// the mesh is not transformed.
+    #[inline]
+    fn mesh_bvh_ray(m: &crate::scene::mesh::Mesh, local: &Ray, world: &BvhRay) -> BvhRay {
+        if m.transform.is_none() {
+            *world
+        } else {
+            Self::bvh_ray(local)
+        }
+    }
+
     /// Nearest hit of object `index` with world distance in `(t_min, limit)`.
     #[inline]
     fn intersect_object(
@@ -241,6 +257,7 @@ impl Aggregate {
         objects: &[Object],
         index: usize,
         ray: &Ray,
+        world: &BvhRay,
         t_min: f64,
         limit: f64,
     ) -> Option<(f64, u32)> {
@@ -248,7 +265,7 @@ impl Aggregate {
             (Shape::Mesh(m), Some(blas)) => {
                 let (local, len) = m.local_ray(ray);
                 let mut best: Option<(f64, u32)> = None;
-                traverse_closest(blas, Self::bvh_ray(&local), |id| {
+                traverse_closest(blas, Self::mesh_bvh_ray(m, &local, world), |id| {
                     let tri = blas.primitive_indices[id] as usize;
                     if let Some(d) = m.intersect_triangle(tri, &local) {
                         let w = d / len;
@@ -276,13 +293,14 @@ impl Aggregate {
     ) -> Option<Hit> {
         let top = self.top.as_ref()?;
         let mut best: Option<Hit> = None;
-        traverse_closest(top, Self::bvh_ray(ray), |id| {
+        let world = Self::bvh_ray(ray);
+        traverse_closest(top, world, |id| {
             let index = top.primitive_indices[id] as usize;
             if !filter(index) {
                 return f32::INFINITY;
             }
             let limit = best.map_or(t_max, |h| h.t);
-            match self.intersect_object(objects, index, ray, t_min, limit) {
+            match self.intersect_object(objects, index, ray, &world, t_min, limit) {
                 Some((t, sub)) => {
                     best = Some(Hit {
                         object: index,
@@ -310,7 +328,8 @@ impl Aggregate {
         let Some(top) = self.top.as_ref() else {
             return false;
         };
-        traverse_any(top, Self::bvh_ray(ray), |id| {
+        let world = Self::bvh_ray(ray);
+        traverse_any(top, world, |id| {
             let index = top.primitive_indices[id] as usize;
             if !filter(index) {
                 return false;
@@ -318,7 +337,7 @@ impl Aggregate {
             match (&objects[index].shape, &self.meshes[index]) {
                 (Shape::Mesh(m), Some(blas)) => {
                     let (local, len) = m.local_ray(ray);
-                    traverse_any(blas, Self::bvh_ray(&local), |id| {
+                    traverse_any(blas, Self::mesh_bvh_ray(m, &local, &world), |id| {
                         let tri = blas.primitive_indices[id] as usize;
                         matches!(m.intersect_triangle(tri, &local),
                             Some(d) if d / len > t_min && d / len < t_max)

@@ -58,14 +58,21 @@ impl Difference {
         }
     }
 
-    fn map(&self, c: Vec3) -> Vec3 {
+    /// `g` of each channel: the form in which colours are compared.
+    pub fn map(&self, c: Vec3) -> Vec3 {
         let g = |x: f32| self.gamma.decode(x).max(0.0).powf(self.inv_gamma);
         Vec3::new(g(c.x), g(c.y), g(c.z))
     }
 
     /// True when `a` and `b` differ enough to supersample.
     pub fn differs(&self, a: Vec3, b: Vec3) -> bool {
-        let d = (self.map(a) - self.map(b)).abs();
+        self.mapped_differ(self.map(a), self.map(b))
+    }
+
+    /// [`Difference::differs`] for colours already passed through [`Difference::map`].
+    #[inline]
+    pub fn mapped_differ(&self, a: Vec3, b: Vec3) -> bool {
+        let d = (a - b).abs();
         d.x + d.y + d.z >= self.threshold
     }
 }
@@ -99,36 +106,45 @@ pub fn render_block_aa(
     let bh = block.height as usize + 1;
     // Buffer index (i, j): column left-1+i, row top-1+j.
     let mut colour = vec![Vec3::ZERO; bw * bh];
+    // `diff.map` of each colour, kept beside it: every colour is compared up to four
+    // times, and mapping costs two or more `powf` per channel.
+    let mut mapped = vec![Vec3::ZERO; bw * bh];
     let mut refined = vec![false; bw * bh];
     let col = |i: usize| block.left as f64 - 1.0 + i as f64;
     let row = |j: usize| block.top as f64 - 1.0 + j as f64;
 
     for i in 1..bw {
         colour[i] = sample(col(i), row(0));
+        mapped[i] = diff.map(colour[i]);
         refined[i] = true;
     }
     let refine = |i: usize, j: usize, c0: Vec3| supersample(col(i), row(j), c0, aa, sample);
     for j in 1..bh {
         colour[j * bw] = sample(col(0), row(j));
+        mapped[j * bw] = diff.map(colour[j * bw]);
         refined[j * bw] = true;
         for i in 1..bw {
             let here = j * bw + i;
             let left = here - 1;
             let up = here - bw;
             colour[here] = sample(col(i), row(j));
+            mapped[here] = diff.map(colour[here]);
             refined[here] = false;
-            let ld = diff.differs(colour[left], colour[here]);
-            let td = diff.differs(colour[up], colour[here]);
+            let ld = diff.mapped_differ(mapped[left], mapped[here]);
+            let td = diff.mapped_differ(mapped[up], mapped[here]);
             if ld && !refined[left] {
                 colour[left] = refine(i - 1, j, colour[left]);
+                mapped[left] = diff.map(colour[left]);
                 refined[left] = true;
             }
             if td && !refined[up] {
                 colour[up] = refine(i, j - 1, colour[up]);
+                mapped[up] = diff.map(colour[up]);
                 refined[up] = true;
             }
             if ld || td {
                 colour[here] = refine(i, j, colour[here]);
+                mapped[here] = diff.map(colour[here]);
                 refined[here] = true;
             }
         }
