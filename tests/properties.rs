@@ -118,3 +118,60 @@ proptest! {
         }
     }
 }
+
+/// One plain data vector written in one of the forms the parallel list reader takes:
+/// signs, exponents, leading or trailing dots, any spacing.
+fn data_vector() -> impl Strategy<Value = String> {
+    let number = (
+        prop_oneof![Just(""), Just("-"), Just("+")],
+        0u32..100_000,
+        0u32..1000,
+        prop_oneof![Just(""), Just("e-3"), Just("E2"), Just("e+1")],
+        0u8..3,
+    )
+        .prop_map(|(sign, int, frac, exp, form)| match form {
+            0 => format!("{sign}{int}{exp}"),
+            1 => format!("{sign}{int}.{frac}{exp}"),
+            _ => format!("{sign}.{frac}{exp}"),
+        });
+    let space = prop_oneof![Just(""), Just(" "), Just("\n"), Just("\t ")];
+    (number.clone(), number.clone(), number, space.clone(), space)
+        .prop_map(|(x, y, z, a, b)| format!("<{a}{x},{b}{y}{a},{z}{b}>"))
+}
+
+/// The `vertex_vectors` of `mesh2 { }` scene text with these items.
+fn mesh2_vertices(items: &[String], after_last: &str) -> Vec<glam::Vec3> {
+    let text = format!(
+        "mesh2 {{ vertex_vectors {{ {}, {}{after_last} }} face_indices {{ 1, <0, 1, 2> }} }}",
+        items.len(),
+        items.join(",\n")
+    );
+    let file = povrs::sdl::SourceFile::new("p.pov", &text);
+    let scene = povrs::sdl::parse_scene(&file, povrs::sdl::ParseContext::default())
+        .unwrap_or_else(|e| panic!("{e}"));
+    match &scene.items[0].value {
+        povrs::sdl::ast::Item::Object(o) => match &o.shape {
+            povrs::sdl::ast::ShapeNode::Mesh2(m) => m.vertices.clone(),
+            other => panic!("not a mesh2: {other:?}"),
+        },
+        other => panic!("not an object: {other:?}"),
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(16))]
+
+    /// Long data lists are read in parallel; the values are those of the item-by-item
+    /// reading (which a comment before the closing brace forces).
+    #[test]
+    fn parallel_list_reading_equals_item_by_item(
+        items in proptest::collection::vec(data_vector(), 4096..6000),
+        trailing_comma in any::<bool>(),
+    ) {
+        let end = if trailing_comma { "," } else { "" };
+        let bulk = mesh2_vertices(&items, end);
+        let serial = mesh2_vertices(&items, &format!("{end} // end\n"));
+        prop_assert_eq!(bulk.len(), items.len());
+        prop_assert_eq!(bulk, serial);
+    }
+}
