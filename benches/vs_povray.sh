@@ -6,8 +6,8 @@
 #   benches/vs_povray.sh [--runs N] [--threads N] [--quick] [--scaling]
 #
 # The PSNR column compares the last two images, so a speed-up that changed the picture
-# shows. --scaling also times povrs with one thread and prints the speed-up, and whether
-# the two images are byte-identical.
+# shows. --scaling also times both with one thread and prints their speed-ups, and whether
+# povrs's two images are byte-identical.
 #
 # Needs `povray` on PATH (Debian: apt-get install -y povray povray-includes) and GNU time
 # (/usr/bin/time). Builds povrs in release mode first. --quick uses smaller images and
@@ -60,6 +60,8 @@ cases=(
 
 median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 
+# Each *_run prints "seconds KiB", or nothing (and the reason on stderr) when the render
+# failed; the caller stops then.
 # povrs's wall time (s) and peak memory (KiB) for one render of case "$@" at $1 threads;
 # also leaves its image in $work/povrs-$1.png and its rays/s figure in $work/rays.
 povrs_run() {
@@ -71,44 +73,61 @@ povrs_run() {
     grep '^TIME' <<<"$out" | awk '{print $2, $3}'
 }
 
+# POV-Ray's wall time (s) and peak memory (KiB) for one render at $1 threads; its image
+# goes to $work/pov.png.
+pov_run() {
+    local n=$1 scene=$2 w=$3 h=$4; shift 4
+    local out
+    rm -f "$work/pov.png"
+    # +L: POV-Ray looks for image files beside the scene only when told to.
+    out=$( cd "$work" && /usr/bin/time -f 'TIME %e %M' povray "+I$scene" "+L$(dirname "$scene")" \
+        "+O$work/pov.png" "+W$w" "+H$h" "$@" -D -V -GA "+WT$n" 2>&1 >/dev/null ) || true
+    [[ -s $work/pov.png ]] || { echo "POV-Ray failed on $scene:" >&2; echo "$out" >&2; exit 1; }
+    grep '^TIME' <<<"$out" | awk '{print $2, $3}'
+}
+
 printf '%-20s %10s %4s %10s %10s %7s %14s %8s %8s %9s\n' \
     scene size aa "POV-Ray s" "povrs s" ratio "povrs rays/s" "POV MB" "povrs MB" "PSNR dB"
 scaling_rows=()
 for c in "${cases[@]}"; do
     IFS='|' read -r name scene w h aa <<<"$c"
     if [[ $aa == off ]]; then pov_aa=(-A); rs_aa=(); else pov_aa=("+A$aa" +R3); rs_aa=(--antialias "$aa"); fi
-    pov_times=(); rs_times=(); one_times=(); pov_mem=0; rs_mem=0; rays=0
+    pov_times=(); rs_times=(); one_times=(); pov_one_times=(); pov_mem=0; rs_mem=0; rays=0
     for ((i = 0; i < runs; i++)); do
-        # +L: POV-Ray looks for image files beside the scene only when told to.
-        rm -f "$work/pov.png"
-        out=$( cd "$work" && /usr/bin/time -f 'TIME %e %M' povray "+I$scene" "+L$(dirname "$scene")" \
-            "+O$work/pov.png" "+W$w" "+H$h" "${pov_aa[@]}" -D -V -GA "+WT$threads" 2>&1 >/dev/null ) || true
-        [[ -s $work/pov.png ]] || { echo "POV-Ray failed on $scene:" >&2; echo "$out" >&2; exit 1; }
-        read -r t m < <(grep '^TIME' <<<"$out" | awk '{print $2, $3}')
+        read -r t m < <(pov_run "$threads" "$scene" "$w" "$h" "${pov_aa[@]}")
+        [[ -n $t ]] || exit 1
         pov_times+=("$t"); pov_mem=$(( m > pov_mem ? m : pov_mem ))
         read -r t m < <(povrs_run "$threads" "$scene" "$w" "$h" "${rs_aa[@]}")
+        [[ -n $t ]] || exit 1
         rs_times+=("$t"); rs_mem=$(( m > rs_mem ? m : rs_mem )); rays=$(cat "$work/rays")
         if $scaling; then
             read -r t m < <(povrs_run 1 "$scene" "$w" "$h" "${rs_aa[@]}")
+            [[ -n $t ]] || exit 1
             one_times+=("$t")
+            read -r t m < <(pov_run 1 "$scene" "$w" "$h" "${pov_aa[@]}")
+            [[ -n $t ]] || exit 1
+            pov_one_times+=("$t")
         fi
     done
     pt=$(printf '%s\n' "${pov_times[@]}" | median)
     rt=$(printf '%s\n' "${rs_times[@]}" | median)
     ratio=$(awk -v a="$rt" -v b="$pt" 'BEGIN { printf "%.3f", (b > 0) ? a / b : 0 }')
     psnr=$("$povrs" compare "$work/pov.png" "$work/povrs-$threads.png" | awk '/^PSNR/ { print $2 }')
+    speedup() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2fx", (b > 0) ? a / b : 0 }'; }
     printf '%-20s %10s %4s %10.2f %10.2f %7s %14s %8d %8d %9s\n' \
         "$name" "${w}x$h" "$aa" "$pt" "$rt" "$ratio" "${rays:--}" $((pov_mem / 1024)) $((rs_mem / 1024)) "$psnr"
     if $scaling; then
         ot=$(printf '%s\n' "${one_times[@]}" | median)
+        pot=$(printf '%s\n' "${pov_one_times[@]}" | median)
         same=identical; cmp -s "$work/povrs-1.png" "$work/povrs-$threads.png" || same=DIFFERENT
-        scaling_rows+=("$(printf '%-20s %10.2f %10.2f %8.2fx   %s' "$name" "$ot" "$rt" \
-            "$(awk -v a="$ot" -v b="$rt" 'BEGIN { print (b > 0) ? a / b : 0 }')" "$same")")
+        scaling_rows+=("$(printf '%-20s %9.2f %9.2f %9s %9.2f %9.2f %9s   %s' "$name" "$ot" "$rt" \
+            "$(speedup "$ot" "$rt")" "$pot" "$pt" "$(speedup "$pot" "$pt")" "$same")")
     fi
 done
 echo "medians of $runs run(s), $threads thread(s) each, $(nproc) cores, $(date -u +%Y-%m-%d)"
 if $scaling; then
     echo
-    printf '%-20s %10s %10s %9s   %s\n' scene "1 thread s" "$threads threads s" speed-up "images"
+    printf '%-20s %9s %9s %9s %9s %9s %9s   %s\n' scene "povrs 1" "povrs $threads" speed-up \
+        "POV 1" "POV $threads" speed-up "povrs images"
     printf '%s\n' "${scaling_rows[@]}"
 fi
