@@ -3,6 +3,8 @@
 
 use glam::{DVec3, Vec3};
 
+use crate::scene::colour::scale;
+
 /// Diffuse intensity factor `|N·L|^brilliance · diffuse · att` (POV-Ray
 /// `ComputeDiffuseColour`; the power is skipped when brilliance is 1).
 pub fn diffuse_intensity(cos_nl: f64, brilliance: f32, diffuse: f32, att: f64) -> f64 {
@@ -52,15 +54,17 @@ pub fn specular_intensity(
 /// Highlight colour: the light colour, tinted towards the surface colour by `metallic`
 /// with POV-Ray's Fresnel-like falloff:
 /// `x = |acos(N·L)|/(π/2)`, `F = clamp(0.014567225/(x − 1.12)² − 0.011612903, 0, 1)`,
-/// `K = Lc · (1 + m·(1 − F)·(C − 1))`.
+/// `K = Lc · (1 + m·(1 − F)·(C − 1))`, the product `m·(1 − F)·(C − 1)` formed per channel
+/// in double precision and rounded to `f32` once.
 pub fn highlight_colour(light: Vec3, surface: Vec3, metallic: f32, cos_nl: f64) -> Vec3 {
     if metallic <= 0.0 {
         return light;
     }
     let x = cos_nl.clamp(-1.0, 1.0).acos().abs() / std::f64::consts::FRAC_PI_2;
     let f = (0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903).clamp(0.0, 1.0);
-    let k = (metallic as f64 * (1.0 - f)) as f32;
-    light * (Vec3::ONE + k * (surface - Vec3::ONE))
+    // `(m·(1 − F))` stays a double; `double · RGBColour` rounds each channel once.
+    let k = metallic as f64 * (1.0 - f);
+    light * (Vec3::ONE + scale(surface - Vec3::ONE, k))
 }
 
 /// Share of a surface's own colour that is opaque: `1 − f − t` in 3.7 mode,

@@ -9,7 +9,7 @@ use super::shading::{
 };
 use crate::accel::{Aggregate, Hit};
 use crate::scene::Scene;
-use crate::scene::colour::greyscale;
+use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::texture::Texture;
 
@@ -155,7 +155,8 @@ impl<'s> Tracer<'s> {
             let to_light = light.location - p;
             let dist = to_light.length();
             let l = to_light / dist;
-            let mut lc = light.colour * light.fade(dist) as f32;
+            // Light colour times its distance attenuation, `float(double(Lc) · fade)`.
+            let mut lc = scale(light.colour, light.fade(dist));
             if lc.max_element() < 1e-10 {
                 continue;
             }
@@ -171,25 +172,32 @@ impl<'s> Tracer<'s> {
                     continue;
                 }
             }
+            // One light's diffuse, phong and specular terms are summed on their own and the
+            // sum is then added to the surface colour (POV-Ray `ComputeOneDiffuseLight`
+            // gathers them in a fresh colour before `colour += tmpCol`). Each term scales
+            // an f32 colour by an f64 intensity, rounding once: `float(double(C) · i)`.
+            let mut from_light = Vec3::ZERO;
             if finish.diffuse > 0.0 {
                 let i = diffuse_intensity(cos_nl, finish.brilliance, finish.diffuse, att as f64);
-                s += (i as f32) * c * lc;
+                // `intensity · C · Lc` = `(intensity · C) · Lc`.
+                from_light += scale(c, i) * lc;
             }
-            if light.shadowless {
-                continue;
-            }
-            if finish.phong > 0.0 {
-                let i = phong_intensity(eye, n, l, finish.phong, finish.phong_size);
-                if i > 0.0 {
-                    s += (i as f32) * highlight_colour(lc, c, finish.metallic, cos_nl);
+            if !light.shadowless {
+                if finish.phong > 0.0 {
+                    let i = phong_intensity(eye, n, l, finish.phong, finish.phong_size);
+                    if i > 0.0 {
+                        from_light += scale(highlight_colour(lc, c, finish.metallic, cos_nl), i);
+                    }
+                }
+                if finish.specular > 0.0 {
+                    let i =
+                        specular_intensity(eye, n, l, finish.specular, finish.specular_exponent);
+                    if i > 0.0 {
+                        from_light += scale(highlight_colour(lc, c, finish.metallic, cos_nl), i);
+                    }
                 }
             }
-            if finish.specular > 0.0 {
-                let i = specular_intensity(eye, n, l, finish.specular, finish.specular_exponent);
-                if i > 0.0 {
-                    s += (i as f32) * highlight_colour(lc, c, finish.metallic, cos_nl);
-                }
-            }
+            s += from_light;
         }
 
         // Transparency with no interior (ior 1): the ray continues straight on, filtered

@@ -38,6 +38,18 @@ impl Colour {
     }
 }
 
+/// A colour scaled by a double-precision factor as POV-Ray's `RGBColour * DBL` does it:
+/// each channel is widened to `f64`, multiplied by `k` and rounded back to `f32` once,
+/// `float(double(c) · k)`. Rounding `k` to `f32` first and multiplying in single precision
+/// differs from this in the last bit now and then.
+pub fn scale(c: Vec3, k: f64) -> Vec3 {
+    Vec3::new(
+        (f64::from(c.x) * k) as f32,
+        (f64::from(c.y) * k) as f32,
+        (f64::from(c.z) * k) as f32,
+    )
+}
+
 /// POV-Ray's grey weighting `0.297 R + 0.589 G + 0.114 B`, used for transparency amounts.
 pub fn greyscale(c: Vec3) -> f32 {
     0.297 * c.x + 0.589 * c.y + 0.114 * c.z
