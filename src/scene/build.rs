@@ -543,6 +543,14 @@ fn build_texture(
     Ok(tex)
 }
 
+/// A parsed number kept in single precision, as POV-Ray 3.7 stores it (`SNGL` fields:
+/// a pattern's `frequency`, `phase`, `agate_turb` and brick `mortar`, turbulence `omega`
+/// and `lambda`, a normal's amount); the value is then used in double-precision
+/// arithmetic like any other.
+fn single(v: f64) -> f64 {
+    v as f32 as f64
+}
+
 /// Pattern modifiers shared by pigments and normals.
 #[derive(Default)]
 struct Modifiers {
@@ -564,10 +572,10 @@ impl Modifiers {
             PatternModifier::Octaves(v) => {
                 self.turbulence.get_or_insert_with(turb).octaves = (v as i64).clamp(1, 10) as u32
             }
-            PatternModifier::Omega(v) => self.turbulence.get_or_insert_with(turb).omega = v,
-            PatternModifier::Lambda(v) => self.turbulence.get_or_insert_with(turb).lambda = v,
-            PatternModifier::Frequency(v) => self.frequency = Some(v),
-            PatternModifier::Phase(v) => self.phase = Some(v),
+            PatternModifier::Omega(v) => self.turbulence.get_or_insert_with(turb).omega = single(v),
+            PatternModifier::Lambda(v) => self.turbulence.get_or_insert_with(turb).lambda = single(v),
+            PatternModifier::Frequency(v) => self.frequency = Some(single(v)),
+            PatternModifier::Phase(v) => self.phase = Some(single(v)),
             PatternModifier::NoiseGenerator(n) => {
                 self.noise_generator = NoiseGenerator::from_number(n as i64)
             }
@@ -581,8 +589,8 @@ impl Modifiers {
                 })
             }
             PatternModifier::BrickSize(v) => self.brick_size = Some(v),
-            PatternModifier::Mortar(v) => self.mortar = Some(v),
-            PatternModifier::AgateTurb(v) => self.agate_turb = Some(v),
+            PatternModifier::Mortar(v) => self.mortar = Some(single(v)),
+            PatternModifier::AgateTurb(v) => self.agate_turb = Some(single(v)),
         }
     }
 
@@ -789,10 +797,10 @@ fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
                     }),
                 };
                 if let Some(a) = amount {
-                    normal.amount = *a;
+                    normal.amount = single(*a);
                 }
             }
-            NormalItem::BumpSize(a) => normal.amount = *a,
+            NormalItem::BumpSize(a) => normal.amount = single(*a),
             NormalItem::NoBumpScale => normal.no_bump_scale = true,
             NormalItem::Modifier(m) => mods.apply(m),
             NormalItem::Transform(op) => own = own.then(&Transform::from_op(op)),
