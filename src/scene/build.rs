@@ -573,7 +573,9 @@ impl Modifiers {
                 self.turbulence.get_or_insert_with(turb).octaves = (v as i64).clamp(1, 10) as u32
             }
             PatternModifier::Omega(v) => self.turbulence.get_or_insert_with(turb).omega = single(v),
-            PatternModifier::Lambda(v) => self.turbulence.get_or_insert_with(turb).lambda = single(v),
+            PatternModifier::Lambda(v) => {
+                self.turbulence.get_or_insert_with(turb).lambda = single(v)
+            }
             PatternModifier::Frequency(v) => self.frequency = Some(single(v)),
             PatternModifier::Phase(v) => self.phase = Some(single(v)),
             PatternModifier::NoiseGenerator(n) => {

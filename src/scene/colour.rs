@@ -54,3 +54,19 @@ pub fn scale(c: Vec3, k: f64) -> Vec3 {
 pub fn greyscale(c: Vec3) -> f32 {
     0.297 * c.x + 0.589 * c.y + 0.114 * c.z
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scale_rounds_once() {
+        // 0.7 · 0.10000000533: rounding the factor to f32 first gives another f32.
+        let c = Vec3::splat(0.7);
+        let k = 0.100_000_005_33;
+        let once = scale(c, k).x;
+        assert_eq!(once, (0.7f32 as f64 * k) as f32);
+        assert_ne!(once, 0.7f32 * k as f32);
+        assert_eq!(scale(c, 2.0), Vec3::splat(1.4));
+    }
+}
