@@ -160,6 +160,44 @@ fn prune_distance(t: f64) -> f32 {
     (t * (1.0 + 1e-4) + 1e-4) as f32
 }
 
+/// The triangle hits of mesh `m` that POV-Ray reports for the mesh-space `ray`, as
+/// (mesh-space distance, triangle) pairs.
+///
+/// POV-Ray (`Mesh::intersect_bbox_tree`, for meshes without `inside_vector`) visits the
+/// triangles' bounding boxes through a priority queue keyed by the distance at which the
+/// ray enters each box ([`crate::scene::mesh::Mesh::pov_box_entry`]), records every
+/// triangle hit, sets `Best` to the distance of the hit just found, and stops at the first
+/// box entered beyond `Best`. Parents are entered no later than their children, so the
+/// triangles are tested in the order of their own box entries whatever the tree. The
+/// caller then picks the nearest recorded hit it accepts: a hit nearer than the caller's
+/// minimum distance (the ray re-entering the mesh next to where it starts) can end the
+/// search before a farther triangle that would be accepted. Every hit along the ray is
+/// gathered here and the search replayed in that order.
+fn pov_mesh_hits(m: &crate::scene::mesh::Mesh, blas: &Bvh2, ray: &Ray) -> Vec<(f64, u32)> {
+    let mut hits: Vec<(f64, f64, u32)> = Vec::new();
+    let bvh_ray = BvhRay::new_inf(ray.origin.as_vec3a(), ray.direction.as_vec3a());
+    traverse_closest(blas, bvh_ray, |id| {
+        let tri = blas.primitive_indices[id] as usize;
+        if let Some(d) = m.intersect_triangle(tri, ray)
+            && let Some(entry) = m.pov_box_entry(tri, ray)
+        {
+            hits.push((entry, d, tri as u32));
+        }
+        f32::INFINITY
+    });
+    hits.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut best = f64::INFINITY;
+    let mut reported = Vec::new();
+    for (entry, d, tri) in hits {
+        if entry > best {
+            break;
+        }
+        reported.push((d, tri));
+        best = d;
+    }
+    reported
+}
+
 /// The nearest hit of a ray.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hit {
@@ -250,6 +288,33 @@ impl Aggregate {
         }
     }
 
+    /// Whether a mesh-space `local` ray (world distance = mesh distance / `len`) hits a
+    /// triangle of `m` at a world distance of `t_min` or less: such a hit, refused by the
+    /// caller, can hide farther triangles from POV-Ray (see [`pov_mesh_hits`]). Meshes with
+    /// an `inside_vector` report every hit.
+    fn mesh_hit_below(
+        m: &crate::scene::mesh::Mesh,
+        blas: &Bvh2,
+        local: &Ray,
+        len: f64,
+        t_min: f64,
+    ) -> bool {
+        if m.inside_vector.is_some() {
+            return false;
+        }
+        let reach = prune_distance(t_min * len);
+        let short = BvhRay::new(
+            local.origin.as_vec3a(),
+            local.direction.as_vec3a(),
+            0.0,
+            reach,
+        );
+        traverse_any(blas, short, |id| {
+            let tri = blas.primitive_indices[id] as usize;
+            matches!(m.intersect_triangle(tri, local), Some(d) if d / len <= t_min)
+        })
+    }
+
     /// Nearest hit of object `index` with world distance in `(t_min, limit)`.
     #[inline]
     fn intersect_object(
@@ -276,6 +341,13 @@ impl Aggregate {
                     }
                     f32::INFINITY
                 });
+                if best.is_some() && Self::mesh_hit_below(m, blas, &local, len, t_min) {
+                    return pov_mesh_hits(m, blas, &local)
+                        .into_iter()
+                        .map(|(d, tri)| (d / len, tri))
+                        .filter(|&(w, _)| w > t_min && w < limit)
+                        .min_by(|a, b| a.0.total_cmp(&b.0));
+                }
                 best
             }
             (shape, _) => shape.intersect(ray, t_min).filter(|(t, _)| *t < limit),
@@ -337,11 +409,17 @@ impl Aggregate {
             match (&objects[index].shape, &self.meshes[index]) {
                 (Shape::Mesh(m), Some(blas)) => {
                     let (local, len) = m.local_ray(ray);
-                    traverse_any(blas, Self::mesh_bvh_ray(m, &local, &world), |id| {
+                    let within = |d: f64| d / len > t_min && d / len < t_max;
+                    let hit = traverse_any(blas, Self::mesh_bvh_ray(m, &local, &world), |id| {
                         let tri = blas.primitive_indices[id] as usize;
-                        matches!(m.intersect_triangle(tri, &local),
-                            Some(d) if d / len > t_min && d / len < t_max)
-                    })
+                        matches!(m.intersect_triangle(tri, &local), Some(d) if within(d))
+                    });
+                    if hit && Self::mesh_hit_below(m, blas, &local, len, t_min) {
+                        return pov_mesh_hits(m, blas, &local)
+                            .into_iter()
+                            .any(|(d, _)| within(d));
+                    }
+                    hit
                 }
                 (shape, _) => shape.intersect(ray, t_min).is_some_and(|(t, _)| t < t_max),
             }
@@ -371,6 +449,74 @@ mod tests {
             texture_list: Vec::new(),
             no_shadow: false,
         }
+    }
+
+    fn mesh_object(triangles: &[[DVec3; 3]], inside_vector: Option<DVec3>) -> Object {
+        let nodes: Vec<crate::sdl::ast::MeshTriangleNode> = triangles
+            .iter()
+            .map(|&points| crate::sdl::ast::MeshTriangleNode {
+                points,
+                normals: None,
+                uvs: None,
+                span: Default::default(),
+            })
+            .collect();
+        let (m, _) = crate::scene::mesh::Mesh::from_triangles(&nodes, inside_vector);
+        Object {
+            shape: Shape::Mesh(Box::new(m)),
+            texture: Texture::default(),
+            texture_list: Vec::new(),
+            no_shadow: false,
+        }
+    }
+
+    /// A triangle across the z axis in the plane `z`.
+    fn across(z: f64) -> [DVec3; 3] {
+        [
+            DVec3::new(-1.0, -1.0, z),
+            DVec3::new(1.0, -1.0, z),
+            DVec3::new(0.0, 1.0, z),
+        ]
+    }
+
+    #[test]
+    fn a_mesh_hit_too_near_hides_triangles_whose_boxes_start_beyond_it() {
+        // The ray re-enters the mesh at 1e-5, below the caller's 1e-4: POV-Ray stops its
+        // search there, and the triangle at distance 1 is never tested.
+        let ray = Ray::new(DVec3::ZERO, DVec3::Z);
+        let objects = vec![mesh_object(&[across(1e-5), across(1.0)], None)];
+        let agg = Aggregate::build(&objects);
+        assert_eq!(
+            agg.closest(&objects, &ray, 1e-4, f64::INFINITY, |_| true),
+            None
+        );
+        assert!(!agg.any(&objects, &ray, 1e-4, 10.0, |_| true));
+        // Without the near hit, the far triangle is found.
+        let ray_past = Ray::new(DVec3::new(0.0, 0.0, 2e-5), DVec3::Z);
+        let hit = agg.closest(&objects, &ray_past, 1e-4, f64::INFINITY, |_| true);
+        assert!(hit.is_some_and(|h| (h.t - (1.0 - 2e-5)).abs() < 1e-6));
+        // With an inside_vector POV-Ray reports every hit.
+        let solid = vec![mesh_object(&[across(1e-5), across(1.0)], Some(DVec3::X))];
+        let agg = Aggregate::build(&solid);
+        let hit = agg.closest(&solid, &ray, 1e-4, f64::INFINITY, |_| true);
+        assert!(hit.is_some_and(|h| (h.t - 1.0).abs() < 1e-6));
+        assert!(agg.any(&solid, &ray, 1e-4, 10.0, |_| true));
+    }
+
+    #[test]
+    fn a_triangle_whose_box_holds_the_origin_is_tested_before_the_near_hit() {
+        // The tilted triangle's box contains the origin (entry < 0), so it is tested first
+        // and its hit at distance 1 is reported before the near hit ends the search.
+        let tilted = [
+            DVec3::new(-1.0, -1.0, -1.0),
+            DVec3::new(1.0, -1.0, -1.0),
+            DVec3::new(0.0, 1.0, 3.0),
+        ];
+        let objects = vec![mesh_object(&[across(1e-5), tilted], None)];
+        let agg = Aggregate::build(&objects);
+        let ray = Ray::new(DVec3::ZERO, DVec3::Z);
+        let hit = agg.closest(&objects, &ray, 1e-4, f64::INFINITY, |_| true);
+        assert!(hit.is_some_and(|h| (h.t - 1.0).abs() < 1e-6), "{hit:?}");
     }
 
     #[test]

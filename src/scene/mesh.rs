@@ -7,7 +7,7 @@ use std::collections::HashMap;
 use glam::{DVec2, DVec3, Vec2, Vec3};
 use rayon::prelude::*;
 
-use super::geometry::Ray;
+use super::geometry::{EPSILON, Ray};
 use super::transform::Transform;
 use super::triangle::{dominant_axis, face_normal, interpolate_normal, needs_swap};
 
@@ -365,6 +365,47 @@ impl Mesh {
             .vertices
             .map(|k| self.vertices[k as usize]);
         (a.min(b).min(c), a.max(b).max(c))
+    }
+
+    /// Where a mesh-space `ray` enters the bounding box POV-Ray keeps for triangle `i`, the
+    /// key of its bounding-box priority queue (POV-Ray `Check_And_Enqueue`); `None` when
+    /// the box is missed or lies behind (`exit < ε`). The box is single precision: the
+    /// lower corner, and the lengths `float(max − min)`. Per axis with a non-zero
+    /// direction, `near = (low − O)/D` and `far = near + len/D` (swapped for a negative
+    /// direction, `far` from `low`), an axis with a zero direction only checks that the
+    /// origin is within the slab; the entry is the largest `near`, which is negative
+    /// when the origin is inside the box.
+    pub fn pov_box_entry(&self, i: usize, ray: &Ray) -> Option<f64> {
+        let (lo, hi) = self.triangle_bounds(i);
+        let mut entry = f64::NEG_INFINITY;
+        let mut exit = f64::INFINITY;
+        for k in 0..3 {
+            let low = f64::from(lo[k]);
+            let len = f64::from((f64::from(hi[k]) - low) as f32);
+            let (o, d) = (ray.origin[k], ray.direction[k]);
+            if d == 0.0 {
+                if o < low || o > len + low {
+                    return None;
+                }
+                continue;
+            }
+            let inv = 1.0 / d;
+            let from_low = (low - o) * inv;
+            let (near, far) = if d > 0.0 {
+                (from_low, from_low + len * inv)
+            } else {
+                (from_low + len * inv, from_low)
+            };
+            if far < EPSILON {
+                return None;
+            }
+            entry = entry.max(near);
+            exit = exit.min(far);
+            if entry > exit {
+                return None;
+            }
+        }
+        Some(entry)
     }
 
     /// World bounds of the whole mesh.
