@@ -5,14 +5,15 @@ use glam::{DVec3, Vec3};
 
 use crate::scene::colour::scale;
 
-/// Diffuse intensity factor `|N·L|^brilliance · diffuse · att` (POV-Ray
-/// `ComputeDiffuseColour`; the power is skipped when brilliance is 1).
+/// Diffuse intensity factor `|N·L|^brilliance · (diffuse · att)` (POV-Ray
+/// `ComputeDiffuseColour`, `intensity *= diffuse * attenuation`, so the two factors are
+/// multiplied first; the power is skipped when brilliance is 1).
 pub fn diffuse_intensity(cos_nl: f64, brilliance: f32, diffuse: f32, att: f64) -> f64 {
     let mut i = cos_nl;
     if brilliance != 1.0 {
         i = i.powf(brilliance as f64);
     }
-    i * diffuse as f64 * att
+    i * (diffuse as f64 * att)
 }
 
 /// Phong highlight intensity `phong · (R·L)^phong_size` with `R = I − 2(I·N)N` the mirror
