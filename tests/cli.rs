@@ -305,19 +305,19 @@ fn check_passes_on_the_manifest_and_fails_below_thresholds() {
     // A project whose only entry asks for more than povrs gives: exit 1.
     fs::create_dir_all(dir.join("p/scenes")).unwrap();
     fs::create_dir_all(dir.join("p/reference")).unwrap();
+    // map-jpeg differs from POV-Ray (another JPEG decoder), so 200 dB is out of reach.
+    for file in ["scenes/maps/jpeg.pov", "scenes/maps/agate.jpg"] {
+        let name = Path::new(file).file_name().unwrap();
+        fs::copy(root.join(file), dir.join("p/scenes").join(name)).unwrap();
+    }
     fs::copy(
-        root.join("scenes/transparency.pov"),
-        dir.join("p/scenes/transparency.pov"),
-    )
-    .unwrap();
-    fs::copy(
-        root.join("reference/transparency.png"),
-        dir.join("p/reference/transparency.png"),
+        root.join("reference/map-jpeg.png"),
+        dir.join("p/reference/map-jpeg.png"),
     )
     .unwrap();
     fs::write(
         dir.join("p/reference/manifest.txt"),
-        "transparency transparency.pov 320 240 off 200 -\n",
+        "map-jpeg jpeg.pov 200 150 off 200 -\n",
     )
     .unwrap();
     let out = povrs(&["check", "--root", "p"], &dir);

@@ -154,7 +154,8 @@ impl<'s> Tracer<'s> {
         for light in &scene.lights {
             let to_light = light.location - p;
             let dist = to_light.length();
-            let l = to_light / dist;
+            // `VInverseScaleEq(L, dist)`: multiplied by the reciprocal, not divided.
+            let l = to_light * (1.0 / dist);
             // Light colour times its distance attenuation, `float(double(Lc) · fade)`.
             let mut lc = scale(light.colour, light.fade(dist));
             if lc.max_element() < 1e-10 {
