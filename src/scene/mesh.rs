@@ -11,14 +11,12 @@ use super::geometry::{EPSILON, Ray};
 use super::transform::Transform;
 use super::triangle::{dominant_axis, face_normal, interpolate_normal, needs_swap};
 
-/// One triangle of a mesh (60 bytes), with everything its intersection test reads but the
+/// One triangle of a mesh (48 bytes), with everything its intersection test reads but the
 /// corners, so that the test makes one indirection fewer.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshTriangle {
     /// Plane constant: `normal·P + distance = 0`; single precision as POV-Ray stores it.
     pub distance: f32,
-    /// Interpolation constant (see [`super::triangle::smooth_setup`]); used when `smooth`.
-    pub perp: Vec3,
     /// Vertex indices (after POV-Ray's swap of the first two).
     pub vertices: [u32; 3],
     /// Normal indices of a smooth triangle (same order as `vertices`).
@@ -29,8 +27,6 @@ pub struct MeshTriangle {
     pub texture: i32,
     /// Axis dropped by the edge test.
     pub axis: u8,
-    /// Axis used by the normal interpolation.
-    pub v_axis: u8,
     /// Whether the normal is interpolated.
     pub smooth: bool,
 }
@@ -48,6 +44,11 @@ pub struct Mesh {
     pub uv_indices: Vec<[u32; 3]>,
     /// Triangles.
     pub triangles: Vec<MeshTriangle>,
+    /// Normal interpolation constants per triangle (see [`super::triangle::smooth_setup`])
+    /// of a `mesh { }`, made from the corners as parsed, in double precision. Empty for a
+    /// `mesh2`, whose constants come from the stored vertices and are computed when a
+    /// smooth triangle is shaded (12 bytes per triangle fewer to keep).
+    pub smooth_setup: Vec<(Vec3, u8)>,
     /// Mesh space → world; `None` when the mesh was not transformed.
     pub transform: Option<Transform>,
     /// Normalised `inside_vector`, when the mesh is solid.
@@ -93,10 +94,16 @@ impl Mesh {
         texture: i32,
         p: [DVec3; 3],
     ) -> bool {
-        let Some(Prepared { triangle, uv }) = prepare_triangle(vertices, normals, uv, texture, p)
+        let Some(Prepared {
+            triangle,
+            uv,
+            corners: [p1, p2, p3],
+        }) = prepare_triangle(vertices, normals, uv, texture, p)
         else {
             return false;
         };
+        let (perp, v_axis) = stored_perp(p1, p2, p3);
+        self.smooth_setup.push((perp, v_axis as u8));
         if let Some(u) = uv {
             if self.uv_indices.is_empty() {
                 self.uv_indices = vec![[0; 3]; self.triangles.len()];
@@ -313,13 +320,12 @@ impl Mesh {
                 None => p,
             };
             let ns = tri.normals.map(|k| self.normals[k as usize].as_dvec3());
-            let n = interpolate_normal(
-                self.corners(i),
-                ns,
-                tri.perp.as_dvec3(),
-                tri.v_axis as usize,
-                q,
-            );
+            let corners = self.corners(i);
+            let (perp, v_axis) = match self.smooth_setup.get(i) {
+                Some(&(perp, v_axis)) => (perp, v_axis as usize),
+                None => stored_perp(corners[0], corners[1], corners[2]),
+            };
+            let n = interpolate_normal(corners, ns, perp.as_dvec3(), v_axis, q);
             match &self.transform {
                 Some(t) => t.normal(n).normalize(),
                 None => n.normalize(),
@@ -446,6 +452,7 @@ impl Mesh {
             + self.uvs.capacity() * 8
             + self.uv_indices.capacity() * 12
             + self.triangles.capacity() * std::mem::size_of::<MeshTriangle>()
+            + self.smooth_setup.capacity() * std::mem::size_of::<(Vec3, u8)>()
     }
 }
 
@@ -455,19 +462,19 @@ struct Prepared {
     triangle: MeshTriangle,
     /// Its uv indices, in the triangle's corner order.
     uv: Option<[u32; 3]>,
+    /// Its corners as given, in the triangle's corner order.
+    corners: [DVec3; 3],
 }
 
 /// Marker of a zero-area face while a `mesh2` is built in parallel (no real triangle has
 /// this edge-test axis).
 const DEGENERATE: MeshTriangle = MeshTriangle {
     distance: 0.0,
-    perp: Vec3::ZERO,
     vertices: [0; 3],
     normals: [0; 3],
     normal: Vec3::ZERO,
     texture: -1,
     axis: u8::MAX,
-    v_axis: 0,
     smooth: false,
 };
 
@@ -497,20 +504,18 @@ fn prepare_triangle(
         }
         std::mem::swap(&mut p1, &mut p2);
     }
-    let (perp, v_axis) = stored_perp(p1, p2, p3);
     Some(Prepared {
         triangle: MeshTriangle {
             distance,
-            perp,
             vertices,
             normals: normals.unwrap_or([0; 3]),
             normal: n.as_vec3(),
             texture,
             axis: axis as u8,
-            v_axis: v_axis as u8,
             smooth: normals.is_some(),
         },
         uv,
+        corners: [p1, p2, p3],
     })
 }
 
@@ -602,7 +607,7 @@ mod tests {
 #[cfg(test)]
 mod size {
     #[test]
-    fn mesh_triangle_is_60_bytes() {
-        assert_eq!(std::mem::size_of::<super::MeshTriangle>(), 60);
+    fn mesh_triangle_is_48_bytes() {
+        assert_eq!(std::mem::size_of::<super::MeshTriangle>(), 48);
     }
 }
