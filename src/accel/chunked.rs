@@ -43,7 +43,8 @@ fn morton(q: UVec3) -> u64 {
     spread(q.x as u64) | spread(q.y as u64) << 1 | spread(q.z as u64) << 2
 }
 
-fn bounds(m: &Mesh, i: usize) -> Aabb {
+/// The box of triangle `i` of `m`, as obvhs wants it.
+pub(super) fn triangle_box(m: &Mesh, i: usize) -> Aabb {
     let (lo, hi) = m.triangle_bounds(i);
     Aabb::new(lo.into(), hi.into())
 }
@@ -77,10 +78,9 @@ pub(super) fn build_mesh(m: &Mesh, params: BvhBuildParams) -> Bvh2 {
     let run_boxes: Vec<PrimitiveBounds> = runs
         .par_iter()
         .map(|run| {
-            PrimitiveBounds(
-                run.iter()
-                    .fold(Aabb::empty(), |acc, &t| acc.union(&bounds(m, t as usize))),
-            )
+            PrimitiveBounds(run.iter().fold(Aabb::empty(), |acc, &t| {
+                acc.union(&triangle_box(m, t as usize))
+            }))
         })
         .collect();
     let top = build_bvh2(
@@ -108,7 +108,7 @@ pub(super) fn build_mesh(m: &Mesh, params: BvhBuildParams) -> Bvh2 {
             .map(|&r| {
                 let prims: Vec<PrimitiveBounds> = runs[r]
                     .iter()
-                    .map(|&t| PrimitiveBounds(bounds(m, t as usize)))
+                    .map(|&t| PrimitiveBounds(triangle_box(m, t as usize)))
                     .collect();
                 build_bvh2(&prims, params, &mut Duration::default())
             })
@@ -174,7 +174,7 @@ mod tests {
             let first = node.first_index as usize;
             if node.is_leaf() {
                 for &p in &bvh.primitive_indices[first..first + node.prim_count as usize] {
-                    assert!(contains(node.aabb(), &bounds(&mesh, p as usize)));
+                    assert!(contains(node.aabb(), &triangle_box(&mesh, p as usize)));
                     leaves += 1;
                 }
             } else {

@@ -247,10 +247,7 @@ impl Aggregate {
                 }
                 Shape::Mesh(m) => {
                     let prims: Vec<PrimitiveBounds> = (0..m.triangles.len())
-                        .map(|i| {
-                            let (lo, hi) = m.triangle_bounds(i);
-                            PrimitiveBounds(Aabb::new(lo.into(), hi.into()))
-                        })
+                        .map(|i| PrimitiveBounds(chunked::triangle_box(m, i)))
                         .collect();
                     Some(build(&prims))
                 }

@@ -269,6 +269,28 @@ impl<'a> Parser<'_, 'a> {
         })
     }
 
+    /// The `count` index triples of section `section` (after its count), each checked
+    /// against `limit` (`what` names the indexed list in errors), and its closing brace.
+    fn index_list(
+        &mut self,
+        section: &str,
+        what: &str,
+        count: usize,
+        limit: usize,
+        count_span: Span,
+    ) -> PResult<Vec<[u32; 3]>> {
+        let mut list = self
+            .bulk_data_items(count, |v| index_triple(v, limit))
+            .unwrap_or_else(|| Vec::with_capacity(count));
+        for i in list.len()..count {
+            let (v, span) = self.data_item(section, count, i, count_span)?;
+            list.push(self.check_index_triple(v, span, what, limit)?);
+        }
+        self.eat_punct(',')?;
+        self.close_section(section, count, count_span)?;
+        Ok(list)
+    }
+
     /// `mesh2 { vertex_vectors { } [normal_vectors { }] [uv_vectors { }] [texture_list { }]
     /// face_indices { } [normal_indices { }] [uv_indices { }] [inside_vector V] [modifiers] }`
     pub(super) fn parse_mesh2(&mut self) -> PResult<ObjectNode> {
@@ -446,17 +468,8 @@ impl<'a> Parser<'_, 'a> {
                         ));
                     }
                     let nn = m.normals.len();
-                    let mut list = Vec::with_capacity(k);
-                    if let Some(all) = self.bulk_data_items(k, |v| index_triple(v, nn)) {
-                        list = all;
-                    }
-                    for i in list.len()..k {
-                        let (v, span) = self.data_item("normal_indices", k, i, cs)?;
-                        list.push(self.check_index_triple(v, span, "normal", nn)?);
-                    }
-                    self.eat_punct(',')?;
-                    self.close_section("normal_indices", k, cs)?;
-                    m.normal_indices = Some(list);
+                    m.normal_indices =
+                        Some(self.index_list("normal_indices", "normal", k, nn, cs)?);
                 }
                 Some("uv_indices") => {
                     if m.uv_indices.is_some() {
@@ -480,17 +493,7 @@ impl<'a> Parser<'_, 'a> {
                         ));
                     }
                     let nuv = m.uvs.len().max(1);
-                    let mut list = Vec::with_capacity(k);
-                    if let Some(all) = self.bulk_data_items(k, |v| index_triple(v, nuv)) {
-                        list = all;
-                    }
-                    for i in list.len()..k {
-                        let (v, span) = self.data_item("uv_indices", k, i, cs)?;
-                        list.push(self.check_index_triple(v, span, "uv", nuv)?);
-                    }
-                    self.eat_punct(',')?;
-                    self.close_section("uv_indices", k, cs)?;
-                    m.uv_indices = Some(list);
+                    m.uv_indices = Some(self.index_list("uv_indices", "uv", k, nuv, cs)?);
                 }
                 _ => break,
             }
