@@ -88,6 +88,13 @@ pub fn load_source_file_with(
     let ctx = sdl::ParseContext {
         image_width: options.width as f64,
         image_height: options.height as f64,
+        scene_dir: files.base_dir.map(Path::to_path_buf),
+        library_paths: options.library_paths.clone(),
+        max_file_bytes: options.max_file_bytes,
+        max_loop_iterations: options.max_loop_iterations,
+        echo_debug: options.echo_debug,
+        system_includes: options.system_includes,
+        ..Default::default()
     };
     let ast = sdl::parse_scene(file, ctx).map_err(Error::Syntax)?;
     let built = scene::build::build_scene_with(file, ast, files).map_err(Error::Syntax)?;

@@ -92,6 +92,9 @@ fn verdict(result: Result<bool, Error>) -> ExitCode {
 fn report(e: &Error) {
     eprintln!("povrs: error: {e}");
     if let Error::Syntax(d) = e {
+        for step in &d.chain {
+            eprintln!("  {step}");
+        }
         eprintln!("{}", povrs::sdl::diagnostic::render_diagnostic(d.as_ref()));
     }
 }

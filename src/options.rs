@@ -56,6 +56,13 @@ pub struct RenderOptions {
     pub max_pixels: u64,
     /// Largest scene file read into memory, in bytes (`--max-file-size`).
     pub max_file_bytes: u64,
+    /// Most runs of one `#while`/`#for` loop (`--max-loop-iterations`).
+    pub max_loop_iterations: u64,
+    /// Whether `#debug` text goes to standard error while the scene is parsed.
+    pub echo_debug: bool,
+    /// Whether include files are also looked for where POV-Ray's `povray.ini` and
+    /// installation put them (after the scene's folder and the library paths).
+    pub system_includes: bool,
 }
 
 impl Default for RenderOptions {
@@ -70,6 +77,9 @@ impl Default for RenderOptions {
             shading: Shading::Pov,
             max_pixels: MAX_PIXELS,
             max_file_bytes: MAX_FILE_BYTES,
+            max_loop_iterations: crate::sdl::parser::DEFAULT_MAX_LOOP_ITERATIONS,
+            echo_debug: false,
+            system_includes: true,
         }
     }
 }

@@ -53,8 +53,14 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
-        what: "NaN from an expression (`sqrt(-1)`)",
+        what: "NaN from an expression (`pow(-1, 0.5)`)",
         file: "nan.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "square root of a negative number (POV-Ray: the same error)",
+        file: "sqrt-negative.pov",
         args: &[],
         fails: true,
     },
@@ -179,6 +185,108 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "missing include file (every folder searched is named)",
+        file: "missing-include.pov",
+        args: &["--no-system-includes"],
+        fails: true,
+    },
+    Case {
+        what: "syntax error inside an included file (the include chain follows)",
+        file: "error-in-include.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "error inside a macro body (the call follows)",
+        file: "error-in-macro.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "macro called with too few arguments",
+        file: "macro-arguments.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`#end` without an opening directive",
+        file: "end-without-if.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`#if` still open at the end of the file",
+        file: "open-if.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "undeclared identifier",
+        file: "undeclared.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "identifier of the wrong kind (a finish where a float goes)",
+        file: "wrong-kind-identifier.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a file that includes itself",
+        file: "include-cycle.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "array index out of range",
+        file: "array-out-of-range.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "array element used before it is set",
+        file: "array-unset.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "runaway macro recursion",
+        file: "runaway-recursion.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`#error`",
+        file: "error-directive.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a `#while` that never ends (limit lowered for the test)",
+        file: "endless-while.pov",
+        args: &["--max-loop-iterations", "1000"],
+        fails: true,
+    },
+    Case {
+        what: "UTF-8 byte order mark on the scene and an include (accepted, as POV-Ray)",
+        file: "bom.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "byte order mark inside a file",
+        file: "bom-inside.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "UTF-16 file (POV-Ray refuses it too)",
+        file: "utf16.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "missing scene file",
         file: "missing.pov",
         args: &[],
@@ -227,8 +335,17 @@ fn first_line(case: &Case) -> String {
         );
     }
     let _ = fs::remove_file(&out_png);
-    let line = stderr.lines().next().unwrap_or("").to_string();
-    line.strip_prefix("povrs: ").unwrap_or(&line).to_string()
+    // The first line, and the include/macro chain printed under it.
+    let mut lines = stderr.lines();
+    let first = lines.next().unwrap_or("").to_string();
+    let mut line = first.strip_prefix("povrs: ").unwrap_or(&first).to_string();
+    let steps =
+        lines.take_while(|l| l.starts_with("  ") && !l.trim_start().starts_with(['×', '⚠']));
+    for step in steps.take(3) {
+        line.push_str(" ← ");
+        line.push_str(step.trim());
+    }
+    line
 }
 
 /// Whether a message names a line: `….pov:LINE:`.

@@ -47,6 +47,7 @@ fn sphere() -> impl Strategy<Value = String> {
                 TransformOp::Scale(v) => format!("scale <{}, {}, {}>", v.x, v.y, v.z),
                 TransformOp::Rotate(v) => format!("rotate <{}, {}, {}>", v.x, v.y, v.z),
                 TransformOp::Translate(v) => format!("translate <{}, {}, {}>", v.x, v.y, v.z),
+                TransformOp::Matrix(_) => unreachable!("op() makes none"),
             };
             format!(
                 "sphere {{ <{}, {}, {}>, {r} pigment {{ rgbft <{}, {}, {}, {f}, {t}> }} \

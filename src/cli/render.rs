@@ -48,6 +48,13 @@ pub struct RenderArgs {
     /// Refuse scene files larger than this many bytes.
     #[arg(long, value_name = "BYTES", default_value_t = crate::options::MAX_FILE_BYTES)]
     pub max_file_size: u64,
+    /// Look for include files only in the scene's folder and the `-L` folders, not in
+    /// the folders POV-Ray's own `povray.ini` and installation name.
+    #[arg(long)]
+    pub no_system_includes: bool,
+    /// Stop with an error when one `#while` or `#for` loop has run this many times.
+    #[arg(long, value_name = "N", default_value_t = crate::sdl::parser::DEFAULT_MAX_LOOP_ITERATIONS)]
+    pub max_loop_iterations: u64,
     /// Print nothing but errors (POV-Ray -V).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
@@ -139,6 +146,9 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         shading: a.shading.into(),
         max_pixels: a.max_pixels,
         max_file_bytes: a.max_file_size,
+        max_loop_iterations: a.max_loop_iterations,
+        echo_debug: !a.quiet,
+        system_includes: !a.no_system_includes,
     };
     let output = a.output.unwrap_or_else(|| a.scene.with_extension("png"));
     let verbosity = if a.quiet {

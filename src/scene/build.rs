@@ -88,12 +88,24 @@ pub fn build_scene(file: &SourceFile, ast: SceneFile) -> Result<Built, Box<Synta
     build_scene_with(file, ast, &FileResolver::default())
 }
 
+/// The source texts a parse read, for locating spans: the parse's own list, or the
+/// scene file alone when the tree was made without one.
+fn sources_of(file: &SourceFile, ast: &mut SceneFile) -> Vec<SourceFile> {
+    let mut sources = std::mem::take(&mut ast.sources);
+    if sources.is_empty() {
+        sources.push(file.clone());
+    }
+    sources
+}
+
 /// Resolves a parsed file into a scene, reading image files through `files`.
 pub fn build_scene_with(
     file: &SourceFile,
-    ast: SceneFile,
+    mut ast: SceneFile,
     files: &FileResolver,
 ) -> Result<Built, Box<SyntaxError>> {
+    let sources = sources_of(file, &mut ast);
+    let file: &[SourceFile] = &sources;
     let mut warnings: Vec<Warning> = ast
         .warnings
         .iter()
@@ -176,7 +188,7 @@ pub fn build_scene_with(
 
     if objects.is_empty() {
         // POV-Ray: "Parse Warning: No objects in scene."
-        let end = file.text.len();
+        let end = file[0].text.len();
         warnings.push(Warning::new(
             file,
             Span::new(end, end),
@@ -218,7 +230,7 @@ fn gamma_mode(
     version_span: Span,
     assumed_gamma: Option<f64>,
     warnings: &mut Vec<Warning>,
-    file: &SourceFile,
+    file: &[SourceFile],
 ) -> GammaMode {
     let version = version.unwrap_or(3.62);
     let working = |g: f64| {
@@ -265,14 +277,17 @@ fn resolve_noise(t: &mut Texture, scene: NoiseGenerator) {
 
 /// What building an object needs besides its node.
 struct BuildContext<'a> {
-    file: &'a SourceFile,
+    file: &'a [SourceFile],
     files: &'a FileResolver<'a>,
     gamma: GammaMode,
 }
 
 /// POV-Ray refuses a camera whose `look_at` point is its location (there is no view
 /// direction); the location that counts is the last one given.
-fn check_look_at(file: &SourceFile, items: &[Spanned<CameraItem>]) -> Result<(), Box<SyntaxError>> {
+fn check_look_at(
+    file: &[SourceFile],
+    items: &[Spanned<CameraItem>],
+) -> Result<(), Box<SyntaxError>> {
     let mut location = Camera::default().location;
     let mut look_at = None;
     for item in items {
@@ -296,7 +311,7 @@ fn check_look_at(file: &SourceFile, items: &[Spanned<CameraItem>]) -> Result<(),
     }
 }
 
-fn warning(file: &SourceFile, span: Span, message: &str) -> Warning {
+fn warning(file: &[SourceFile], span: Span, message: &str) -> Warning {
     Warning::new(file, span, message, "here")
 }
 
@@ -323,7 +338,7 @@ fn transform_kind(op: &TransformOp) -> TransformKind {
         TransformOp::Translate(_) => TransformKind::Translate,
         TransformOp::Rotate(_) => TransformKind::Rotate,
         TransformOp::Scale(s) if s.x == s.y && s.y == s.z => TransformKind::UniformScale(s.x),
-        TransformOp::Scale(_) => TransformKind::Other,
+        TransformOp::Scale(_) | TransformOp::Matrix(_) => TransformKind::Other,
     }
 }
 
@@ -400,7 +415,7 @@ fn build_object(
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?;
-            let (mesh, report) = Mesh::from_mesh2(*m);
+            let (mesh, report) = Mesh::from_mesh2(std::sync::Arc::unwrap_or_clone(m));
             if report.degenerate > 0 {
                 warnings.push(warning(
                     file,

@@ -24,6 +24,15 @@ impl Default for Transform {
     }
 }
 
+/// The glam matrix of POV-Ray's 12 `matrix` values: row `i` of POV-Ray's 4×3 matrix is
+/// column `i` here.
+pub fn matrix_of(m: &[f64; 12]) -> DMat4 {
+    DMat4::from_cols_array(&[
+        m[0], m[1], m[2], 0.0, m[3], m[4], m[5], 0.0, m[6], m[7], m[8], 0.0, m[9], m[10], m[11],
+        1.0,
+    ])
+}
+
 impl Transform {
     /// The transform that changes nothing.
     pub const IDENTITY: Transform = Transform {
@@ -42,6 +51,13 @@ impl Transform {
                 matrix: DMat4::from_translation(t),
                 inverse: DMat4::from_translation(-t),
             },
+            TransformOp::Matrix(m) => {
+                let matrix = matrix_of(&m);
+                Transform {
+                    matrix,
+                    inverse: matrix.inverse(),
+                }
+            }
             TransformOp::Rotate(r) => {
                 // Degrees → radians as POV-Ray: multiply by pi/180. Row-vector rotation
                 // about X: y' = y cos a − z sin a, z' = y sin a + z cos a (likewise Y, Z),
@@ -57,6 +73,14 @@ impl Transform {
                 }
             }
         }
+    }
+
+    /// POV-Ray's 12 matrix values of this transform (`matrix <…>` order).
+    pub fn to_pov_values(&self) -> [f64; 12] {
+        let c = self.matrix.to_cols_array();
+        [
+            c[0], c[1], c[2], c[4], c[5], c[6], c[8], c[9], c[10], c[12], c[13], c[14],
+        ]
     }
 
     /// `self` followed by `next`.

@@ -44,6 +44,11 @@ pub struct SceneFile {
     pub version_span: Span,
     /// Non-fatal messages produced while parsing (POV-Ray's warnings).
     pub warnings: Vec<Spanned<String>>,
+    /// What `#debug` wrote.
+    pub debug: String,
+    /// Every source text read (the scene file first, then include files), indexed by
+    /// the file id of the spans.
+    pub sources: Vec<crate::sdl::diagnostic::SourceFile>,
 }
 
 /// A top-level statement.
@@ -93,6 +98,9 @@ pub enum TransformOp {
     Rotate(DVec3),
     /// `translate <v>`
     Translate(DVec3),
+    /// `matrix <…>` or a whole `transform { }`: POV-Ray's 12 values of an affine
+    /// matrix for row vectors (`p' = p · M`), the translation last. Always invertible.
+    Matrix([f64; 12]),
 }
 
 /// `light_source { <location> colour [modifiers] }`
@@ -135,9 +143,9 @@ pub enum ShapeNode {
         normals: [DVec3; 3],
     },
     /// `mesh { triangle { } smooth_triangle { } ... }`
-    Mesh(MeshNode),
+    Mesh(std::sync::Arc<MeshNode>),
     /// `mesh2 { vertex_vectors { } ... face_indices { } ... }`
-    Mesh2(Box<Mesh2Node>),
+    Mesh2(std::sync::Arc<Mesh2Node>),
 }
 
 /// One `triangle` or `smooth_triangle` inside a `mesh`.

@@ -17,6 +17,9 @@ pub struct SourceFile {
     pub text: Arc<String>,
     /// Whether the file was not UTF-8 and was read as Latin-1 (one character per byte).
     pub latin1: bool,
+    /// The encoding the file's first bytes announce when POV-Ray cannot read it
+    /// (`"UTF-16 little-endian"`, …): the lexer refuses such a file at 1:1, saying so.
+    pub foreign_encoding: Option<&'static str>,
 }
 
 impl SourceFile {
@@ -26,6 +29,7 @@ impl SourceFile {
             name: name.into(),
             text: Arc::new(text.into()),
             latin1: false,
+            foreign_encoding: None,
         }
     }
 
@@ -33,7 +37,27 @@ impl SourceFile {
     /// byte is the character of the same code), as POV-Ray files often are. Either way
     /// only comments and strings may hold characters outside ASCII; the lexer reports
     /// them elsewhere, as a byte when the file was read as Latin-1.
-    pub fn from_bytes(name: impl Into<String>, bytes: Vec<u8>) -> Self {
+    ///
+    /// A UTF-8 byte order mark at the start is dropped, as POV-Ray skips it, so that
+    /// columns count from after it. A UTF-16 or UTF-32 mark is kept and noted in
+    /// [`SourceFile::foreign_encoding`]: POV-Ray refuses such files too.
+    pub fn from_bytes(name: impl Into<String>, mut bytes: Vec<u8>) -> Self {
+        let foreign_encoding = match bytes.as_slice() {
+            [0xFF, 0xFE, 0, 0, ..] => Some("UTF-32 little-endian"),
+            [0, 0, 0xFE, 0xFF, ..] => Some("UTF-32 big-endian"),
+            [0xFF, 0xFE, ..] => Some("UTF-16 little-endian"),
+            [0xFE, 0xFF, ..] => Some("UTF-16 big-endian"),
+            _ => None,
+        };
+        if bytes.starts_with(&[0xEF, 0xBB, 0xBF]) {
+            bytes.drain(..3);
+        }
+        let mut file = SourceFile::decode(name, bytes);
+        file.foreign_encoding = foreign_encoding;
+        file
+    }
+
+    fn decode(name: impl Into<String>, bytes: Vec<u8>) -> Self {
         match String::from_utf8(bytes) {
             Ok(text) => SourceFile::new(name, text),
             Err(e) => {
@@ -54,6 +78,25 @@ impl SourceFile {
         let line_start = before.rfind('\n').map_or(0, |i| i + 1);
         let col = before[line_start..].chars().count() + 1;
         (line, col)
+    }
+}
+
+/// What a span is looked up in to find its text: one file (every span is in it), or the
+/// source texts of a parse indexed by file id.
+pub trait Locate {
+    /// The source text `span` is in.
+    fn file_for(&self, span: Span) -> &SourceFile;
+}
+
+impl Locate for SourceFile {
+    fn file_for(&self, _span: Span) -> &SourceFile {
+        self
+    }
+}
+
+impl Locate for [SourceFile] {
+    fn file_for(&self, span: Span) -> &SourceFile {
+        self.get(span.file as usize).unwrap_or(&self[0])
     }
 }
 
@@ -86,16 +129,25 @@ pub struct SyntaxError {
     /// statement boundaries); shown after it.
     #[related]
     pub others: Vec<SyntaxError>,
+    /// Which source text of the parse the error is in (0: the scene file).
+    pub file_id: u32,
+    /// The include files and macro calls that led to the error, innermost first ("in
+    /// macro `Ball` called at scene.pov:12:3").
+    pub chain: Vec<String>,
+    /// Whether the error happened while a directive was carried out (the parser does
+    /// not try to go on after it).
+    pub in_directive: bool,
 }
 
 impl SyntaxError {
     /// Builds an error about `span` of `file`.
-    pub fn new(
-        file: &SourceFile,
+    pub fn new<L: Locate + ?Sized>(
+        file: &L,
         span: Span,
         message: impl Into<String>,
         label: impl Into<String>,
     ) -> Self {
+        let file = file.file_for(span);
         let (line, column) = file.line_col(span.start);
         let len = span.end.saturating_sub(span.start);
         SyntaxError {
@@ -109,17 +161,41 @@ impl SyntaxError {
             related: Vec::new(),
             help: None,
             others: Vec::new(),
+            file_id: span.file,
+            chain: Vec::new(),
+            in_directive: false,
         }
     }
 
-    /// Points at a second place, with a short note.
+    /// Points at a second place, with a short note. A place in another source text than
+    /// the error's cannot be drawn in the same snippet: use
+    /// [`SyntaxError::with_note_at`] for it.
     pub fn with_related(mut self: Box<Self>, span: Span, note: &str) -> Box<Self> {
+        if span.file != self.file_id {
+            return self;
+        }
         self.related.push(LabeledSpan::new(
             Some(note.to_string()),
             span.start,
             span.end.saturating_sub(span.start),
         ));
         self
+    }
+
+    /// Points at a second place of any source text: drawn in the snippet when it is in
+    /// the error's file, otherwise named in a note (`note: … at file:line:col`).
+    pub fn with_note_at(
+        self: Box<Self>,
+        span: Span,
+        location: impl FnOnce() -> String,
+        note: &str,
+    ) -> Box<Self> {
+        if span.file == self.file_id {
+            return self.with_related(span, note);
+        }
+        let mut e = self;
+        e.chain.insert(0, format!("{note}: {}", location()));
+        e
     }
 
     /// Adds a hint.
@@ -136,6 +212,16 @@ impl SyntaxError {
             "{}:{}:{}: {}",
             self.file, self.line, self.column, self.message
         )
+    }
+
+    /// The headline, then one indented line per step of the include/macro chain.
+    pub fn headline_with_chain(&self) -> String {
+        let mut s = self.headline();
+        for c in &self.chain {
+            s.push_str("\n  ");
+            s.push_str(c);
+        }
+        s
     }
 }
 
@@ -166,7 +252,13 @@ pub struct Warning {
 
 impl Warning {
     /// A warning about `span` of `file`, with `label` under the underline.
-    pub fn new(file: &SourceFile, span: Span, message: impl Into<String>, label: &str) -> Self {
+    pub fn new<L: Locate + ?Sized>(
+        file: &L,
+        span: Span,
+        message: impl Into<String>,
+        label: &str,
+    ) -> Self {
+        let file = file.file_for(span);
         let (line, col) = file.line_col(span.start);
         Warning {
             location: format!("{}:{}:{}", file.name, line, col),

@@ -17,7 +17,6 @@ const UNSUPPORTED: &[&str] = &[
     "arc_angle",
     "area_illumination",
     "area_light",
-    "array",
     "average",
     "background_color",
     "bezier_spline",
@@ -36,14 +35,11 @@ const UNSUPPORTED: &[&str] = &[
     "caustics",
     "cells",
     "charset",
-    "chr",
     "circular",
     "clipped_by",
-    "clock",
     "collect",
     "component",
     "composite",
-    "concat",
     "cone",
     "confidence",
     "conic_sweep",
@@ -66,8 +62,6 @@ const UNSUPPORTED: &[&str] = &[
     "density_map",
     "df3",
     "difference",
-    "dimension_size",
-    "dimensions",
     "disc",
     "dispersion",
     "dispersion_samples",
@@ -85,7 +79,6 @@ const UNSUPPORTED: &[&str] = &[
     "fade_colour",
     "falloff",
     "falloff_angle",
-    "file_exists",
     "fisheye",
     "flatness",
     "flip",
@@ -114,7 +107,6 @@ const UNSUPPORTED: &[&str] = &[
     "internal",
     "intersection",
     "intervals",
-    "inverse",
     "ior",
     "irid",
     "irid_wavelength",
@@ -136,7 +128,6 @@ const UNSUPPORTED: &[&str] = &[
     "mandel",
     "material",
     "material_map",
-    "matrix",
     "max_extent",
     "max_gradient",
     "max_intersections",
@@ -157,7 +148,6 @@ const UNSUPPORTED: &[&str] = &[
     "no_reflection",
     "normal_map",
     "number_of_waves",
-    "object",
     "off",
     "offset",
     "omnimax",
@@ -200,7 +190,6 @@ const UNSUPPORTED: &[&str] = &[
     "radiosity",
     "radius",
     "rainbow",
-    "rand",
     "range",
     "ratio",
     "read",
@@ -214,7 +203,6 @@ const UNSUPPORTED: &[&str] = &[
     "samples",
     "save_file",
     "scattering",
-    "seed",
     "shadow",
     "sheet",
     "sky_sphere",
@@ -236,7 +224,6 @@ const UNSUPPORTED: &[&str] = &[
     "srgbft",
     "srgbt",
     "sturm",
-    "substr",
     "subsurface",
     "superellipsoid",
     "sweep",
@@ -250,7 +237,6 @@ const UNSUPPORTED: &[&str] = &[
     "toroidal",
     "torus",
     "trace",
-    "transform",
     "translucency",
     "triangular",
     "ttf",
@@ -261,9 +247,6 @@ const UNSUPPORTED: &[&str] = &[
     "union",
     "v_steps",
     "variance",
-    "vaxis_rotate",
-    "vrotate",
-    "vstr",
     "vturbulence",
     "warning",
     "warp",
@@ -275,33 +258,7 @@ const UNSUPPORTED: &[&str] = &[
 ];
 
 /// POV-Ray directives (`#word`) not implemented yet.
-const UNSUPPORTED_DIRECTIVES: &[&str] = &[
-    "break",
-    "case",
-    "debug",
-    "default",
-    "else",
-    "elseif",
-    "end",
-    "error",
-    "fclose",
-    "fopen",
-    "for",
-    "if",
-    "ifdef",
-    "ifndef",
-    "include",
-    "macro",
-    "range",
-    "read",
-    "render",
-    "statistics",
-    "switch",
-    "undef",
-    "warning",
-    "while",
-    "write",
-];
+const UNSUPPORTED_DIRECTIVES: &[&str] = &["default", "fclose", "fopen", "read", "write"];
 
 /// True when `word` is a POV-Ray 3.7 keyword that povrs does not implement yet.
 pub fn is_unsupported_keyword(word: &str) -> bool {
@@ -329,7 +286,7 @@ mod tests {
         assert!(is_unsupported_keyword("wood"));
         assert!(is_unsupported_keyword("plane"));
         assert!(!is_unsupported_keyword("sphere"));
-        assert!(is_unsupported_directive("include"));
-        assert!(!is_unsupported_directive("declare"));
+        assert!(is_unsupported_directive("fopen"));
+        assert!(!is_unsupported_directive("include"));
     }
 }

@@ -32,6 +32,7 @@ pub struct LexError {
 pub struct Lexer<'a> {
     src: &'a str,
     pos: usize,
+    file: super::token::FileId,
 }
 
 /// A number: digits with an optional fraction, or a bare fraction, then an optional exponent.
@@ -81,7 +82,26 @@ fn string_body(i: &str) -> IResult<&str, &str> {
 impl<'a> Lexer<'a> {
     /// Starts tokenising `src` at its beginning.
     pub fn new(src: &'a str) -> Self {
-        Lexer { src, pos: 0 }
+        Lexer::in_file(src, 0)
+    }
+
+    /// Starts tokenising `src`, source text number `file` of the parse, at its beginning.
+    pub fn in_file(src: &'a str, file: super::token::FileId) -> Self {
+        Lexer { src, pos: 0, file }
+    }
+
+    /// The source text this lexer reads, as a file id.
+    pub fn file(&self) -> super::token::FileId {
+        self.file
+    }
+
+    /// The read position (a byte offset).
+    pub fn pos(&self) -> usize {
+        self.pos
+    }
+
+    fn span(&self, start: usize, end: usize) -> Span {
+        Span::in_file(self.file, start, end)
     }
 
     /// The whole source text this lexer reads.
@@ -90,7 +110,7 @@ impl<'a> Lexer<'a> {
     }
 
     /// Moves the read position to byte `pos` (the start of a token read before).
-    pub(crate) fn set_pos(&mut self, pos: usize) {
+    pub fn set_pos(&mut self, pos: usize) {
         self.pos = pos;
     }
 
@@ -107,7 +127,7 @@ impl<'a> Lexer<'a> {
     pub fn try_data_vector(&mut self, leading_comma: bool) -> Option<([f64; 3], Span)> {
         let (v, start, end) = plain_vector(self.src.as_bytes(), self.pos, leading_comma)?;
         self.pos = end;
-        Some((v, Span::new(start, end)))
+        Some((v, self.span(start, end)))
     }
 
     /// The `count` items of a mesh data list at once, each turned into a `T` by `convert`,
@@ -253,7 +273,7 @@ impl<'a> Lexer<'a> {
                 (Ok((_, a)), Err(_)) => a.len(),
                 (Err(_), Err(_)) => {
                     return Err(LexError {
-                        span: Span::new(start, start + 2),
+                        span: self.span(start, start + 2),
                         message: "unterminated block comment: `/*` has no matching `*/`".into(),
                     });
                 }
@@ -270,18 +290,18 @@ impl<'a> Lexer<'a> {
         let Some(c) = rest.chars().next() else {
             return Ok(Token {
                 kind: TokenKind::Eof,
-                span: Span::new(start, start),
+                span: self.span(start, start),
             });
         };
         let (len, kind) = if c.is_ascii_digit() || (c == '.' && number(rest).is_ok()) {
             let (_, text) = number(rest).expect("checked");
             let value: f64 = fast_float2::parse(text).map_err(|_| LexError {
-                span: Span::new(start, start + text.len()),
+                span: self.span(start, start + text.len()),
                 message: format!("`{text}` is not a valid number"),
             })?;
             if !value.is_finite() {
                 return Err(LexError {
-                    span: Span::new(start, start + text.len()),
+                    span: self.span(start, start + text.len()),
                     message: format!(
                         "number `{text}` is out of range (the largest is about 1.8e308)"
                     ),
@@ -298,7 +318,7 @@ impl<'a> Lexer<'a> {
                 Ok((_, word)) => (1 + ws + word.len(), TokenKind::Directive(word)),
                 Err(_) => {
                     return Err(LexError {
-                        span: Span::new(start, start + 1),
+                        span: self.span(start, start + 1),
                         message: "expected a directive name such as `declare` after `#`".into(),
                     });
                 }
@@ -308,17 +328,28 @@ impl<'a> Lexer<'a> {
                 Ok((_, body)) => (body.len() + 2, TokenKind::Str(body)),
                 Err(_) => {
                     return Err(LexError {
-                        span: Span::new(start, start + 1),
+                        span: self.span(start, start + 1),
                         message: "unterminated string: `\"` has no closing quote on this line"
                             .into(),
                     });
                 }
             }
+        } else if let Some(op) = ["<=", ">=", "!="]
+            .into_iter()
+            .find(|op| rest.starts_with(op))
+        {
+            (2, TokenKind::Op(op))
         } else if "{}()<>,;+-*/=!?:.&|[]".contains(c) {
             (1, TokenKind::Punct(c))
+        } else if c == '\u{FEFF}' {
+            return Err(LexError {
+                span: self.span(start, start + c.len_utf8()),
+                message: "a byte order mark (U+FEFF) is only allowed at the very start of a file"
+                    .into(),
+            });
         } else if !c.is_ascii() {
             return Err(LexError {
-                span: Span::new(start, start + c.len_utf8()),
+                span: self.span(start, start + c.len_utf8()),
                 message: format!(
                     "character `{c}` (U+{:04X}) is not valid here: {NON_ASCII_RULE}",
                     c as u32
@@ -326,14 +357,14 @@ impl<'a> Lexer<'a> {
             });
         } else {
             return Err(LexError {
-                span: Span::new(start, start + c.len_utf8()),
+                span: self.span(start, start + c.len_utf8()),
                 message: format!("unexpected character `{}`", c.escape_default()),
             });
         };
         self.pos = start + len;
         Ok(Token {
             kind,
-            span: Span::new(start, start + len),
+            span: self.span(start, start + len),
         })
     }
 }

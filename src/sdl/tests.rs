@@ -291,8 +291,10 @@ fn errors_name_line_column_and_expectation() {
     );
     let (_, _, m) = error("sphere { 0, 1 pigment { wood } }");
     assert!(m.contains("`wood`"), "{m}");
-    let (_, _, m) = error("#include \"colors.inc\"");
-    assert!(m.contains("`#include`"), "{m}");
+    let (_, _, m) = error("#include \"no-such-file.inc\"");
+    assert!(m.contains("cannot open include file"), "{m}");
+    let (_, _, m) = error("#fopen F \"x\" read");
+    assert!(m.contains("`#fopen`"), "{m}");
 
     // Wrong kind of value.
     let (l, c, m) = error("sphere { 0, <1,2,3> }");

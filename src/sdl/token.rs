@@ -1,23 +1,46 @@
 //! Tokens of the scene language and the byte spans that locate them in the source.
 
-/// A half-open byte range `start..end` in one source text.
+/// Which source text a span is in: an index into the parse's
+/// [`SourceMap`](super::source::SourceMap); 0 is the scene file itself.
+pub type FileId = u32;
+
+/// A half-open byte range `start..end` in one source text, and which text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Span {
     /// First byte.
     pub start: usize,
     /// One past the last byte.
     pub end: usize,
+    /// The source text (0: the scene file).
+    pub file: FileId,
 }
 
 impl Span {
-    /// A span from `start` to `end` (bytes).
+    /// A span from `start` to `end` (bytes) of the scene file itself.
     pub fn new(start: usize, end: usize) -> Self {
-        Span { start, end }
+        Span {
+            start,
+            end,
+            file: 0,
+        }
     }
 
-    /// The smallest span covering both.
+    /// A span from `start` to `end` (bytes) of source text `file`.
+    pub fn in_file(file: FileId, start: usize, end: usize) -> Self {
+        Span { start, end, file }
+    }
+
+    /// The smallest span covering both; a span of another file than `self` leaves `self`
+    /// as it is (a statement that ends in a macro body is located at its start).
     pub fn to(self, other: Span) -> Span {
-        Span::new(self.start.min(other.start), self.end.max(other.end))
+        if other.file != self.file {
+            return self;
+        }
+        Span::in_file(
+            self.file,
+            self.start.min(other.start),
+            self.end.max(other.end),
+        )
     }
 }
 
@@ -34,6 +57,8 @@ pub enum TokenKind<'a> {
     Str(&'a str),
     /// One punctuation character.
     Punct(char),
+    /// A two-character operator: `<=`, `>=` or `!=`.
+    Op(&'static str),
     /// End of the text.
     Eof,
 }
@@ -56,6 +81,7 @@ impl TokenKind<'_> {
             TokenKind::Directive(s) => format!("`#{s}`"),
             TokenKind::Str(s) => format!("string \"{s}\""),
             TokenKind::Punct(c) => format!("`{c}`"),
+            TokenKind::Op(o) => format!("`{o}`"),
             TokenKind::Eof => "end of file".to_string(),
         }
     }

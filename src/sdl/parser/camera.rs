@@ -2,11 +2,17 @@
 
 use super::*;
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
     pub(super) fn parse_camera(&mut self) -> PResult<Vec<Spanned<CameraItem>>> {
         self.expect_punct('{', "after `camera`")?;
         let mut items = Vec::new();
         let mut first = true;
+        if let Some(Value::Camera(c)) =
+            self.leading_identifier(|v| matches!(v, Value::Camera(_)))?
+        {
+            items = c;
+            first = false;
+        }
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {

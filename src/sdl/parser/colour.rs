@@ -2,7 +2,7 @@
 
 use super::*;
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
     /// A colour in any of POV-Ray's forms: `color`/`colour` (optional), then `rgb`, `rgbf`,
     /// `rgbt`, `rgbft` with a vector or float, or an expression (declared colour, vector,
     /// float), followed by any number of `red`/`green`/`blue`/`filter`/`transmit` F.
@@ -66,7 +66,7 @@ impl<'a> Parser<'_, 'a> {
                     let starts_expr = match t.kind {
                         TokenKind::Number(_) => true,
                         TokenKind::Punct('<' | '(' | '-' | '+') => true,
-                        TokenKind::Ident(w) => self.symbols.contains_key(w) || w == "pi",
+                        TokenKind::Ident(w) => self.is_numeric_symbol(w) || w == "pi",
                         _ => false,
                     };
                     if !starts_expr {

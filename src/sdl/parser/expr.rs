@@ -1,19 +1,122 @@
-//! Expression grammar: floats, vectors, identifiers, built-in functions.
+//! Expression grammar, with POV-Ray's levels (`express.cpp`): a float or vector
+//! expression where the grammar expects one is a sum of terms (`Parse_Float` reads
+//! `Parse_Rel_Factor`); inside parentheses, in declarations and macro arguments the full
+//! expression adds comparisons, `&`, `|` and `? :`.
 
 use glam::DVec3;
 
 use super::*;
 
-impl<'a> Parser<'_, 'a> {
-    pub(super) fn parse_expr(&mut self) -> PResult<Value> {
-        let start = self.peek()?.span;
+impl<'a> Parser<'a> {
+    /// A sum of terms: what POV-Ray reads for a float or vector parameter.
+    pub(super) fn parse_expr(&mut self) -> PResult<Numeric> {
+        let start = self.peek_span()?;
         let v = self.parse_sum()?;
         self.check_finite(v, start)
     }
 
+    /// The start of the next token, or of the operand already read.
+    fn peek_span(&mut self) -> PResult<Span> {
+        if self.primed.is_some() {
+            return Ok(self.last_span);
+        }
+        Ok(self.peek()?.span)
+    }
+
+    /// A full expression: `c ? a : b` over `|`/`&` over comparisons over sums.
+    pub(super) fn parse_full_expr(&mut self) -> PResult<Numeric> {
+        let start = self.peek_span()?;
+        let c = self.parse_logical()?;
+        if self.peek()?.kind != TokenKind::Punct('?') {
+            return self.check_finite(c, start);
+        }
+        let q = self.next()?;
+        if c.n != 1 {
+            return Err(self.error(
+                start.to(q.span),
+                "the condition of `? :` must be a float",
+                "not a float",
+            ));
+        }
+        let a = self.parse_full_expr()?;
+        self.expect_punct(':', "in `? :`")?;
+        let b = self.parse_full_expr()?;
+        Ok(if c.v[0].abs() > 1e-10 { a } else { b })
+    }
+
+    fn parse_logical(&mut self) -> PResult<Numeric> {
+        let mut lhs = self.parse_relation()?;
+        loop {
+            let op = match self.peek()?.kind {
+                TokenKind::Punct('&') => '&',
+                TokenKind::Punct('|') => '|',
+                _ => return Ok(lhs),
+            };
+            self.next()?;
+            let rhs = self.parse_relation()?;
+            lhs = lhs.zip(rhs, |a, b| {
+                let (a, b) = (a.abs() > 1e-10, b.abs() > 1e-10);
+                bool_f(if op == '&' { a && b } else { a || b })
+            });
+        }
+    }
+
+    fn parse_relation(&mut self) -> PResult<Numeric> {
+        if self.primed.is_none() {
+            let t = self.peek()?;
+            if self.starts_string(t) {
+                return self.parse_string_relation();
+            }
+        }
+        let lhs = self.parse_sum()?;
+        let op = match self.peek()?.kind {
+            TokenKind::Punct(c @ ('<' | '>' | '=')) => c.to_string(),
+            TokenKind::Op(o) => o.to_string(),
+            _ => return Ok(lhs),
+        };
+        self.next()?;
+        let rhs = self.parse_sum()?;
+        // POV-Ray: `<=`, `=`, `>=` and `!=` compare with a tolerance (`ftrue` of the
+        // difference, |d| > 1e-10); `<` and `>` exactly.
+        Ok(lhs.zip(rhs, |a, b| {
+            let differ = (a - b).abs() > 1e-10;
+            bool_f(match op.as_str() {
+                "<" => a < b,
+                ">" => a > b,
+                "<=" => a <= b || !differ,
+                ">=" => a >= b || !differ,
+                "=" => !differ,
+                _ => differ,
+            })
+        }))
+    }
+
+    /// `"a" < "b"` and the other comparisons of strings (POV-Ray's
+    /// `Parse_Rel_String_Term`), by code point.
+    fn parse_string_relation(&mut self) -> PResult<Numeric> {
+        let lhs = self.parse_string()?;
+        let t = self.next()?;
+        let op = match t.kind {
+            TokenKind::Punct(c @ ('<' | '>' | '=')) => c.to_string(),
+            TokenKind::Op(o) => o.to_string(),
+            _ => return Err(self.expected(t, "a string comparison operator (<, <=, =, !=, >=, >)")),
+        };
+        let rhs = self.parse_string()?;
+        let ord = lhs.cmp(&rhs);
+        use std::cmp::Ordering::*;
+        Ok(Numeric::float(bool_f(match op.as_str() {
+            "<" => ord == Less,
+            "<=" => ord != Greater,
+            "=" => ord == Equal,
+            "!=" => ord != Equal,
+            ">=" => ord != Less,
+            _ => ord == Greater,
+        })))
+    }
+
     /// Refuses infinite and NaN results (`1e308*10`, `sqrt(-1)`), pointing at the
     /// expression that produced them.
-    fn check_finite(&self, v: Value, start: Span) -> PResult<Value> {
+    fn check_finite(&self, v: Numeric, start: Span) -> PResult<Numeric> {
         let comps = &v.v[..v.n.max(1)];
         if let Some(bad) = comps.iter().find(|c| !c.is_finite()) {
             let what = if bad.is_nan() {
@@ -30,7 +133,7 @@ impl<'a> Parser<'_, 'a> {
         Ok(v)
     }
 
-    fn parse_sum(&mut self) -> PResult<Value> {
+    fn parse_sum(&mut self) -> PResult<Numeric> {
         let mut lhs = self.parse_term()?;
         loop {
             let op = match self.peek()?.kind {
@@ -44,7 +147,7 @@ impl<'a> Parser<'_, 'a> {
         }
     }
 
-    pub(super) fn parse_term(&mut self) -> PResult<Value> {
+    pub(super) fn parse_term(&mut self) -> PResult<Numeric> {
         let mut lhs = self.parse_unary()?;
         loop {
             let (op, span) = match self.peek()? {
@@ -73,8 +176,8 @@ impl<'a> Parser<'_, 'a> {
     /// One unary expression; every nested expression passes here, so this is where
     /// the nesting depth is limited ([`MAX_NESTING`]): deep input is an error, never a
     /// stack overflow.
-    pub(super) fn parse_unary(&mut self) -> PResult<Value> {
-        let start = self.peek()?.span;
+    pub(super) fn parse_unary(&mut self) -> PResult<Numeric> {
+        let start = self.peek_span()?;
         if self.depth >= MAX_NESTING {
             return Err(self.error(
                 start,
@@ -88,7 +191,10 @@ impl<'a> Parser<'_, 'a> {
         self.check_finite(v?, start)
     }
 
-    fn parse_unary_inner(&mut self) -> PResult<Value> {
+    fn parse_unary_inner(&mut self) -> PResult<Numeric> {
+        if self.primed.is_some() {
+            return self.parse_postfix();
+        }
         match self.peek()?.kind {
             TokenKind::Punct('-') => {
                 self.next()?;
@@ -98,16 +204,59 @@ impl<'a> Parser<'_, 'a> {
                 self.next()?;
                 self.parse_unary()
             }
-            _ => self.parse_primary(),
+            TokenKind::Punct('!') => {
+                self.next()?;
+                let v = self.parse_unary()?;
+                Ok(v.map(|a| bool_f(a.abs() <= 1e-10)))
+            }
+            _ => self.parse_postfix(),
         }
     }
 
-    pub(super) fn parse_primary(&mut self) -> PResult<Value> {
+    /// A primary followed by any `.x`, `.red`, … component selections.
+    fn parse_postfix(&mut self) -> PResult<Numeric> {
+        let mut v = match self.primed.take() {
+            Some(v) => v,
+            None => self.parse_primary()?,
+        };
+        while self.peek()?.kind == TokenKind::Punct('.') {
+            let dot = self.next()?;
+            let m = self.next()?;
+            let index = match m.kind {
+                TokenKind::Ident("x" | "u" | "red") => 0,
+                TokenKind::Ident("y" | "v" | "green") => 1,
+                TokenKind::Ident("z" | "blue") => 2,
+                TokenKind::Ident("t" | "filter") => 3,
+                TokenKind::Ident("transmit") => 4,
+                TokenKind::Ident("gray" | "grey") => {
+                    v = Numeric::float(v.v[0] * 0.297 + v.v[1] * 0.589 + v.v[2] * 0.114);
+                    continue;
+                }
+                _ => {
+                    return Err(self.expected(
+                        m,
+                        "a component after `.` (x, y, z, t, u, v, red, green, blue, filter, transmit, gray)",
+                    ));
+                }
+            };
+            if v.n == 1 {
+                return Err(self.error(
+                    dot.span.to(m.span),
+                    "a float has no components",
+                    "not a vector",
+                ));
+            }
+            v = Numeric::float(v.v[index]);
+        }
+        Ok(v)
+    }
+
+    pub(super) fn parse_primary(&mut self) -> PResult<Numeric> {
         let t = self.next()?;
         match t.kind {
-            TokenKind::Number(x) => Ok(Value::float(x)),
+            TokenKind::Number(x) => Ok(Numeric::float(x)),
             TokenKind::Punct('(') => {
-                let v = self.parse_expr()?;
+                let v = self.parse_full_expr()?;
                 self.expect_punct(')', "to close the parenthesis")?;
                 Ok(v)
             }
@@ -132,7 +281,7 @@ impl<'a> Parser<'_, 'a> {
                 }
                 let mut v = [0.0; 5];
                 v[..comps.len()].copy_from_slice(&comps);
-                Ok(Value {
+                Ok(Numeric {
                     n: comps.len(),
                     v,
                     colour: false,
@@ -159,44 +308,70 @@ impl<'a> Parser<'_, 'a> {
         Ok(v.v[0])
     }
 
-    pub(super) fn parse_identifier_value(&mut self, word: &str, t: Token<'a>) -> PResult<Value> {
-        if let Some(v) = self.symbols.get(word) {
-            if let Some(&at) = self.declared_at.get(word) {
-                self.used_symbol = Some((t_word(t), at));
-            }
-            return Ok(*v);
+    pub(super) fn parse_identifier_value(
+        &mut self,
+        word: &'a str,
+        t: Token<'a>,
+    ) -> PResult<Numeric> {
+        if let Some(v) = self.symbol_value(word) {
+            let at = self
+                .symbols
+                .lookup(word)
+                .map(|e| e.borrow().declared_at)
+                .unwrap_or_default();
+            self.used_symbol = Some((word, at));
+            let v = self.index_value(v, word)?;
+            return match v {
+                Value::Num(n) => Ok(n),
+                other => Err(self
+                    .error(
+                        t.span.to(self.last_span),
+                        format!(
+                            "expected a number, vector or colour, found `{word}`, which is {}",
+                            other.kind_name()
+                        ),
+                        format!("{} identifier", other.kind_name()),
+                    )
+                    .with_related(at, &format!("`{word}` is declared here"))),
+            };
         }
         Ok(match word {
-            "x" => Value::vector(DVec3::X),
-            "y" => Value::vector(DVec3::Y),
-            "z" => Value::vector(DVec3::Z),
-            "t" => Value {
+            "x" => Numeric::vector(DVec3::X),
+            "y" => Numeric::vector(DVec3::Y),
+            "z" => Numeric::vector(DVec3::Z),
+            "t" => Numeric {
                 n: 4,
                 v: [0.0, 0.0, 0.0, 1.0, 0.0],
                 colour: false,
             },
-            "u" => Value {
+            "u" => Numeric {
                 n: 2,
                 v: [1.0, 0.0, 0.0, 0.0, 0.0],
                 colour: false,
             },
-            "v" => Value {
+            "v" => Numeric {
                 n: 2,
                 v: [0.0, 1.0, 0.0, 0.0, 0.0],
                 colour: false,
             },
-            "pi" => Value::float(std::f64::consts::PI),
-            "tau" => Value::float(std::f64::consts::TAU),
-            "true" | "yes" | "on" => Value::float(1.0),
-            "false" | "no" | "off" => Value::float(0.0),
-            "image_width" => Value::float(self.ctx.image_width),
-            "image_height" => Value::float(self.ctx.image_height),
+            "pi" => Numeric::float(std::f64::consts::PI),
+            "tau" => Numeric::float(std::f64::consts::TAU),
+            "true" | "yes" | "on" => Numeric::float(1.0),
+            "false" | "no" | "off" => Numeric::float(0.0),
+            "image_width" => Numeric::float(self.ctx.image_width),
+            "image_height" => Numeric::float(self.ctx.image_height),
+            "version" => Numeric::float(self.version),
+            "clock" => Numeric::float(self.ctx.clock),
+            "clock_delta" => Numeric::float(0.0),
+            "clock_on" => Numeric::float(0.0),
+            "frame_number" | "initial_frame" | "final_frame" => Numeric::float(0.0),
+            "initial_clock" => Numeric::float(0.0),
+            "final_clock" => Numeric::float(1.0),
             w if COLOUR_WORDS.contains(&w) => {
                 // A colour inside an expression (`rgb 1 * 0.5` or `(rgb x) + ...`): give the
                 // keyword back and read the whole colour.
-                debug_assert!(self.peeked.is_none());
-                self.peeked = Some(t);
-                return Ok(Value::from_colour(self.parse_colour()?));
+                self.unget(t);
+                return Ok(Numeric::from_colour(self.parse_colour()?));
             }
             w => {
                 if let Some(f) = self.parse_function(w, t)? {
@@ -220,91 +395,13 @@ impl<'a> Parser<'_, 'a> {
         })
     }
 
-    /// Built-in float and vector functions (`sqrt(2)`, `vlength(v)` ...).
-    pub(super) fn parse_function(&mut self, name: &str, t: Token<'a>) -> PResult<Option<Value>> {
-        let arity: &[usize] = match name {
-            "abs" | "sqrt" | "sin" | "cos" | "tan" | "asin" | "acos" | "atan" | "exp" | "log"
-            | "ln" | "floor" | "ceil" | "int" | "radians" | "degrees" | "vlength"
-            | "vnormalize" => &[1],
-            "atan2" | "pow" | "mod" | "vdot" | "vcross" => &[2],
-            "min" | "max" => &[1, usize::MAX],
-            _ => return Ok(None),
-        };
-        self.expect_punct('(', &format!("after `{name}`"))?;
-        let mut args = vec![self.parse_expr()?];
-        while self.eat_punct(',')? {
-            args.push(self.parse_expr()?);
-        }
-        self.expect_punct(')', &format!("to close `{name}(`"))?;
-        let span = t.span.to(self.last_span);
-        let ok = if arity.len() == 1 {
-            args.len() == arity[0]
-        } else {
-            args.len() >= arity[0]
-        };
-        if !ok {
-            return Err(self.error(
-                span,
-                format!(
-                    "`{name}` takes {} argument(s), {} given",
-                    arity[0],
-                    args.len()
-                ),
-                "wrong number of arguments",
-            ));
-        }
-        let vector_args = matches!(name, "vlength" | "vnormalize" | "vdot" | "vcross");
-        for a in &args {
-            if !vector_args && a.n != 1 {
-                return Err(self.error(
-                    span,
-                    format!("`{name}` expects float arguments, found {}", a.kind_name()),
-                    "expected a float",
-                ));
-            }
-        }
-        let f = |i: usize| args[i].v[0];
-        let vecs = |i: usize| args[i].as_vector();
-        Ok(Some(match name {
-            "abs" => Value::float(f(0).abs()),
-            "sqrt" => Value::float(f(0).sqrt()),
-            "sin" => Value::float(f(0).sin()),
-            "cos" => Value::float(f(0).cos()),
-            "tan" => Value::float(f(0).tan()),
-            "asin" => Value::float(f(0).asin()),
-            "acos" => Value::float(f(0).acos()),
-            "atan" => Value::float(f(0).atan()),
-            "exp" => Value::float(f(0).exp()),
-            "log" => Value::float(f(0).log10()),
-            "ln" => Value::float(f(0).ln()),
-            "floor" => Value::float(f(0).floor()),
-            "ceil" => Value::float(f(0).ceil()),
-            "int" => Value::float(f(0).trunc()),
-            "radians" => Value::float(f(0).to_radians()),
-            "degrees" => Value::float(f(0).to_degrees()),
-            "atan2" => Value::float(f(0).atan2(f(1))),
-            "pow" => Value::float(f(0).powf(f(1))),
-            "mod" => Value::float(f(0) % f(1)),
-            "min" => Value::float(args.iter().map(|a| a.v[0]).fold(f64::INFINITY, f64::min)),
-            "max" => Value::float(
-                args.iter()
-                    .map(|a| a.v[0])
-                    .fold(f64::NEG_INFINITY, f64::max),
-            ),
-            "vlength" => Value::float(vecs(0).length()),
-            "vnormalize" => Value::vector(vecs(0).normalize_or_zero()),
-            "vdot" => Value::float(vecs(0).dot(vecs(1))),
-            "vcross" => Value::vector(vecs(0).cross(vecs(1))),
-            _ => unreachable!("arity table covers every name"),
-        }))
-    }
-
     /// Points a wrong-kind error at the declaration of the name the expression used,
     /// when it used one.
-    fn point_at_declaration(&self, e: Box<SyntaxError>, v: &Value) -> Box<SyntaxError> {
+    fn point_at_declaration(&self, e: Box<SyntaxError>, v: &Numeric) -> Box<SyntaxError> {
         match self.used_symbol {
-            Some((name, at)) => e.with_related(
+            Some((name, at)) => e.with_note_at(
                 at,
+                || self.sources.location(at),
                 &format!("`{name}` is declared here as {}", v.kind_name()),
             ),
             None => e,
@@ -342,10 +439,7 @@ impl<'a> Parser<'_, 'a> {
     }
 }
 
-/// The word of an identifier token.
-fn t_word(t: Token<'_>) -> &str {
-    match t.kind {
-        TokenKind::Ident(w) => w,
-        _ => "",
-    }
+/// 1.0 for true, 0.0 for false.
+pub(super) fn bool_f(b: bool) -> f64 {
+    if b { 1.0 } else { 0.0 }
 }

@@ -2,18 +2,23 @@
 
 use super::*;
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
     pub(super) fn parse_light(&mut self) -> PResult<LightSourceNode> {
         self.expect_punct('{', "after `light_source`")?;
-        let location = self.parse_vector()?;
-        self.eat_punct(',')?;
-        let mut light = LightSourceNode {
-            location,
-            colour: ColourValue::rgb(1.0, 1.0, 1.0),
-            fade_distance: None,
-            fade_power: None,
-            shadowless: false,
-            transforms: Vec::new(),
+        let mut light = match self.leading_identifier(|v| matches!(v, Value::Light(_)))? {
+            Some(Value::Light(l)) => l,
+            _ => {
+                let location = self.parse_vector()?;
+                self.eat_punct(',')?;
+                LightSourceNode {
+                    location,
+                    colour: ColourValue::rgb(1.0, 1.0, 1.0),
+                    fade_distance: None,
+                    fade_power: None,
+                    shadowless: false,
+                    transforms: Vec::new(),
+                }
+            }
         };
         loop {
             let Some(word) = self.peek_ident()? else {
@@ -24,7 +29,9 @@ impl<'a> Parser<'_, 'a> {
                 return Ok(light);
             };
             match word {
-                w if COLOUR_WORDS.contains(&w) => light.colour = self.parse_colour()?,
+                w if COLOUR_WORDS.contains(&w) || self.is_numeric_symbol(w) => {
+                    light.colour = self.parse_colour()?
+                }
                 "fade_distance" => {
                     self.next()?;
                     light.fade_distance = Some(self.parse_float()?);

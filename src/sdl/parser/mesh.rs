@@ -4,7 +4,7 @@ use glam::{DVec2, DVec3, Vec2};
 
 use super::*;
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
     /// Reads `n` vectors separated by optional commas.
     fn parse_points<const N: usize>(&mut self) -> PResult<[DVec3; N]> {
         let mut out = [DVec3::ZERO; N];
@@ -106,7 +106,7 @@ impl<'a> Parser<'_, 'a> {
         }
         let modifiers = self.parse_object_modifiers("mesh")?;
         Ok(ObjectNode {
-            shape: ShapeNode::Mesh(mesh),
+            shape: ShapeNode::Mesh(std::sync::Arc::new(mesh)),
             modifiers,
         })
     }
@@ -129,17 +129,23 @@ impl<'a> Parser<'_, 'a> {
     /// `<n, n, n>`, with the separating comma before it), or `None` to use the general
     /// parser.
     fn fast_data_item(&mut self, index: usize) -> Option<DVec3> {
-        let saved = (self.lexer.clone(), self.peeked);
-        if let Some(t) = self.peeked.take() {
-            self.lexer.set_pos(t.span.start);
+        if self
+            .peeked
+            .is_some_and(|t| t.span.file != self.stream.top().lexer.file())
+        {
+            return None;
         }
-        match self.lexer.try_data_vector(index > 0) {
+        let saved = (self.stream.top_mut().lexer.clone(), self.peeked);
+        if let Some(t) = self.peeked.take() {
+            self.stream.top_mut().lexer.set_pos(t.span.start);
+        }
+        match self.stream.top_mut().lexer.try_data_vector(index > 0) {
             Some((v, span)) => {
                 self.last_span = span;
                 Some(DVec3::from_array(v))
             }
             None => {
-                (self.lexer, self.peeked) = saved;
+                (self.stream.top_mut().lexer, self.peeked) = saved;
                 None
             }
         }
@@ -154,13 +160,19 @@ impl<'a> Parser<'_, 'a> {
         count: usize,
         convert: impl Fn([f64; 3]) -> Option<T> + Sync,
     ) -> Option<Vec<T>> {
-        let saved = (self.lexer.clone(), self.peeked);
-        if let Some(t) = self.peeked.take() {
-            self.lexer.set_pos(t.span.start);
+        if self
+            .peeked
+            .is_some_and(|t| t.span.file != self.stream.top().lexer.file())
+        {
+            return None;
         }
-        let items = self.lexer.try_data_block(count, convert);
+        let saved = (self.stream.top_mut().lexer.clone(), self.peeked);
+        if let Some(t) = self.peeked.take() {
+            self.stream.top_mut().lexer.set_pos(t.span.start);
+        }
+        let items = self.stream.top_mut().lexer.try_data_block(count, convert);
         if items.is_none() {
-            (self.lexer, self.peeked) = saved;
+            (self.stream.top_mut().lexer, self.peeked) = saved;
         }
         items
     }
@@ -531,7 +543,7 @@ impl<'a> Parser<'_, 'a> {
         }
         let modifiers = self.parse_object_modifiers("mesh2")?;
         Ok(ObjectNode {
-            shape: ShapeNode::Mesh2(Box::new(m)),
+            shape: ShapeNode::Mesh2(std::sync::Arc::new(m)),
             modifiers,
         })
     }
@@ -540,7 +552,7 @@ impl<'a> Parser<'_, 'a> {
     fn starts_float(&mut self) -> PResult<bool> {
         Ok(match self.peek()?.kind {
             TokenKind::Number(_) | TokenKind::Punct('-' | '+' | '(') => true,
-            TokenKind::Ident(w) => self.symbols.get(w).is_some_and(|v| v.n == 1),
+            TokenKind::Ident(w) => self.is_float_symbol(w),
             _ => false,
         })
     }

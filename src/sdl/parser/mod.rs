@@ -1,32 +1,58 @@
-//! The evaluating parser: pulls tokens from the lexer, evaluates expressions and `#declare`
-//! as it goes (as POV-Ray does) and builds the syntax tree.
+//! The evaluating parser: pulls tokens through the token layer ([`super::stream`]), which
+//! carries out directives, includes, macros and loops between any two tokens (as POV-Ray's
+//! tokenizer does), evaluates expressions and declarations as it goes, and builds the
+//! syntax tree.
 
 mod camera;
 mod colour;
+mod declare;
+mod directive;
 mod expr;
+mod functions;
 mod light;
 mod mesh;
 mod object;
 mod pattern;
 mod settings;
+mod strings;
 mod texture;
 
-use std::collections::HashMap;
+use std::path::PathBuf;
 
 use super::ast::*;
 use super::diagnostic::{SourceFile, SyntaxError};
-use super::expr::{BinOp, Value};
-use super::keywords::{is_unsupported_directive, is_unsupported_keyword};
-use super::lexer::Lexer;
+use super::keywords::is_unsupported_keyword;
+use super::numeric::{BinOp, Numeric};
+use super::source::SourceMap;
+use super::stream::{FrameKind, TokenStream};
+use super::symbols::SymbolTables;
 use super::token::{Span, Token, TokenKind};
+use super::value::Value;
 
 /// What the scene text can ask of its surroundings while parsing.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct ParseContext {
     /// Value of the `image_width` keyword (the `+W` size).
     pub image_width: f64,
     /// Value of the `image_height` keyword (the `+H` size).
     pub image_height: f64,
+    /// Folder of the scene file, searched first for include files.
+    pub scene_dir: Option<PathBuf>,
+    /// The `+L` library folders, searched for include files after the scene's folder.
+    pub library_paths: Vec<PathBuf>,
+    /// Whether to search, after those, the folders POV-Ray itself would: the
+    /// `Library_Path` entries of the `povray.ini` it would read and its standard include
+    /// folder.
+    pub system_includes: bool,
+    /// Most iterations of one `#while` or `#for` loop before the parse stops with an error.
+    pub max_loop_iterations: u64,
+    /// Largest include file read, in bytes.
+    pub max_file_bytes: u64,
+    /// The `clock` value (`+K`).
+    pub clock: f64,
+    /// Whether `#debug` text is written to standard error as it is met (it is always
+    /// kept in [`SceneFile::debug`]).
+    pub echo_debug: bool,
 }
 
 impl Default for ParseContext {
@@ -34,9 +60,19 @@ impl Default for ParseContext {
         ParseContext {
             image_width: 800.0,
             image_height: 600.0,
+            scene_dir: None,
+            library_paths: Vec::new(),
+            system_includes: true,
+            max_loop_iterations: DEFAULT_MAX_LOOP_ITERATIONS,
+            max_file_bytes: 1 << 30,
+            clock: 0.0,
+            echo_debug: false,
         }
     }
 }
+
+/// Default of [`ParseContext::max_loop_iterations`].
+pub const DEFAULT_MAX_LOOP_ITERATIONS: u64 = 10_000_000;
 
 type PResult<T> = Result<T, Box<SyntaxError>>;
 
@@ -52,6 +88,7 @@ const STATEMENT_WORDS: &[&str] = &[
     "smooth_triangle",
     "mesh",
     "mesh2",
+    "object",
     "global_settings",
     "background",
 ];
@@ -60,40 +97,43 @@ const STATEMENT_WORDS: &[&str] = &[
 /// the parser accepts.
 pub const MAX_NESTING: usize = 256;
 
-/// Parses a whole scene file into its syntax tree.
+/// Parses a whole scene file into its syntax tree, reading the files it includes.
 pub fn parse_scene(file: &SourceFile, ctx: ParseContext) -> Result<SceneFile, Box<SyntaxError>> {
-    let text = file.text.clone();
-    let mut p = Parser {
-        file,
-        lexer: Lexer::new(&text),
-        peeked: None,
-        last_span: Span::default(),
-        symbols: HashMap::new(),
-        declared_at: HashMap::new(),
-        used_symbol: None,
-        ctx,
-        scene: SceneFile::default(),
-        depth: 0,
+    let map = SourceMap::new(file.clone());
+    let scene = {
+        let mut p = Parser::new(&map, ctx);
+        p.parse_file()?;
+        p.scene
     };
-    p.parse_file()?;
-    Ok(p.scene)
+    Ok(SceneFile {
+        sources: map.into_files(),
+        ..scene
+    })
 }
 
-/// Parser state over one file.
-struct Parser<'f, 'a> {
-    file: &'f SourceFile,
-    lexer: Lexer<'a>,
+/// Parser state.
+pub(super) struct Parser<'a> {
+    sources: &'a SourceMap,
+    stream: TokenStream<'a>,
     peeked: Option<Token<'a>>,
     last_span: Span,
-    symbols: HashMap<String, Value>,
-    /// Where each name was last declared (its whole `#declare` statement).
-    declared_at: HashMap<String, Span>,
+    symbols: SymbolTables,
     /// The last declared name read in an expression, and its declaration.
     used_symbol: Option<(&'a str, Span)>,
     ctx: ParseContext,
     scene: SceneFile,
     /// Current expression nesting depth.
     depth: usize,
+    /// The language version in effect (`#version`; 3.7 until one is met).
+    version: f64,
+    /// POV-Ray's random streams (`seed`), each its current state.
+    rand_streams: Vec<u32>,
+    /// An operand already read, which the expression parser takes as its first primary
+    /// (an array element met where any value may come).
+    primed: Option<Numeric>,
+    /// Whether directives are carried out when met (POV-Ray's `Ok_To_Declare`); off
+    /// while looking for the optional `;` after a declared value.
+    ok_to_declare: bool,
 }
 
 /// Words that start or modify a colour.
@@ -101,26 +141,156 @@ const COLOUR_WORDS: &[&str] = &[
     "color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "red", "green", "blue", "filter", "transmit",
 ];
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
+    fn new(sources: &'a SourceMap, ctx: ParseContext) -> Self {
+        Parser {
+            sources,
+            stream: TokenStream::new(sources),
+            peeked: None,
+            last_span: Span::default(),
+            symbols: SymbolTables::default(),
+            used_symbol: None,
+            ctx,
+            scene: SceneFile::default(),
+            depth: 0,
+            version: 3.7,
+            rand_streams: Vec::new(),
+            primed: None,
+            ok_to_declare: true,
+        }
+    }
+
     // ----- token plumbing -------------------------------------------------------------
 
+    /// The next token of the grammar: directives met on the way are carried out, macro
+    /// calls entered, include files and macro bodies left at their end.
     pub(super) fn peek(&mut self) -> PResult<Token<'a>> {
         if let Some(t) = self.peeked {
-            return Ok(t);
+            let waiting = match t.kind {
+                TokenKind::Directive(_) => true,
+                TokenKind::Ident(w) => self.macro_named(w).is_some(),
+                _ => false,
+            };
+            if !(waiting && self.ok_to_declare) {
+                return Ok(t);
+            }
         }
-        let t = self.lexer.next_token().map_err(|e| self.lex_error(e))?;
+        let t = self.pull()?;
         self.peeked = Some(t);
         Ok(t)
     }
 
+    /// The token layer's loop: one raw token after another (or the token given back by
+    /// a lookahead) until one for the grammar.
+    fn pull(&mut self) -> PResult<Token<'a>> {
+        loop {
+            let t = match self.peeked.take() {
+                Some(t) => t,
+                None => self.raw()?,
+            };
+            match t.kind {
+                TokenKind::Eof => {
+                    if !self.leave_frame(t)? {
+                        return Ok(t);
+                    }
+                }
+                TokenKind::Directive(d) => {
+                    // The `#end` of a running macro always returns from it; other
+                    // directives wait while declarations are off.
+                    let macro_end = d == "end"
+                        && matches!(self.stream.top().kind, FrameKind::Macro { end, .. } if t.span.start >= end);
+                    if !self.ok_to_declare && !macro_end {
+                        return Ok(t);
+                    }
+                    self.directive(d, t)?;
+                }
+                TokenKind::Ident(w) if self.ok_to_declare => match self.macro_named(w) {
+                    Some(m) => self.invoke_macro(m, t)?,
+                    None => return Ok(t),
+                },
+                _ => return Ok(t),
+            }
+        }
+    }
+
+    /// The macro `name` declares, if it is one.
+    fn macro_named(&self, name: &str) -> Option<std::sync::Arc<crate::sdl::value::MacroDef>> {
+        match &self.symbols.lookup(name)?.borrow().value {
+            Value::Macro(m) => Some(m.clone()),
+            _ => None,
+        }
+    }
+
+    /// Runs `f` with directives not carried out (POV-Ray's `Ok_To_Declare` off): what a
+    /// lookahead meets waits until `f` is done.
+    pub(super) fn without_directives<T>(
+        &mut self,
+        f: impl FnOnce(&mut Self) -> PResult<T>,
+    ) -> PResult<T> {
+        let old = self.ok_to_declare;
+        self.ok_to_declare = false;
+        let r = f(self);
+        self.ok_to_declare = old;
+        r
+    }
+
+    /// One raw token of the innermost frame (no directive carried out).
+    pub(super) fn raw(&mut self) -> PResult<Token<'a>> {
+        let r = self.stream.raw_next();
+        r.map_err(|e| self.lex_error(e))
+    }
+
+    /// At the end of a frame's text: leaves an include file (false at the end of the
+    /// scene file). Every conditional directive opened in the frame must be closed.
+    fn leave_frame(&mut self, eof: Token<'a>) -> PResult<bool> {
+        let base = self.stream.top().cond_base;
+        if self.stream.conds.len() > base {
+            let open = self.stream.conds[base].opened_at;
+            let what = self.sources.file_of(open).text[open.start..open.end].to_string();
+            return Err(self
+                .error(
+                    eof.span,
+                    format!("end of file reached but `#end` expected: `{what}` is still open"),
+                    "missing `#end`",
+                )
+                .with_related(open, "opened here"));
+        }
+        match self.stream.top().kind {
+            FrameKind::Scene => Ok(false),
+            FrameKind::Include { .. } => {
+                self.stream.pop();
+                self.symbols.pop();
+                Ok(true)
+            }
+            FrameKind::Macro { .. } => Err(self.error(
+                eof.span,
+                "end of file inside a macro body",
+                "missing `#end`",
+            )),
+        }
+    }
+
     fn lex_error(&self, e: super::lexer::LexError) -> Box<SyntaxError> {
-        let text = &self.file.text[e.span.start..e.span.end];
+        let file = self.sources.file_of(e.span);
+        if e.span.start == 0
+            && let Some(enc) = file.foreign_encoding
+        {
+            return self.error(
+                e.span,
+                format!(
+                    "this file appears to be {enc} encoded; POV-Ray scene files are ASCII or UTF-8 (save it as UTF-8)"
+                ),
+                "byte order mark",
+            );
+        }
+        let text = &file.text[e.span.start..e.span.end];
         let mut chars = text.chars();
         if let (Some(c), None) = (chars.next(), chars.next())
             && !c.is_ascii()
+            && c != '\u{FEFF}'
         {
             // Say what the user's editor shows: a byte of a non-UTF-8 file, or a character.
-            let message = if self.file.latin1 && (c as u32) < 0x100 {
+            let message = if file.latin1 && (c as u32) < 0x100 {
                 let shown = if (c as u32) >= 0xA0 {
                     format!(", where this byte is `{c}`")
                 } else {
@@ -146,28 +316,54 @@ impl<'a> Parser<'_, 'a> {
         Ok(t)
     }
 
+    /// Gives back a token read with [`Parser::next`], so that the next read returns it.
+    pub(super) fn unget(&mut self, t: Token<'a>) {
+        debug_assert!(self.peeked.is_none());
+        self.peeked = Some(t);
+    }
+
+    /// An error about `span`, with the chain of include files and macro calls that led
+    /// to the current position.
     pub(super) fn error(
         &self,
         span: Span,
         message: impl Into<String>,
         label: impl Into<String>,
     ) -> Box<SyntaxError> {
-        Box::new(SyntaxError::new(self.file, span, message, label))
+        let mut e = SyntaxError::new(self.sources.file_of(span), span, message, label);
+        e.file_id = span.file;
+        e.chain = self.stream.chain();
+        Box::new(e)
     }
 
     /// "expected X, found Y" at token `t`, naming unsupported POV-Ray keywords as such.
     pub(super) fn expected(&self, t: Token<'a>, what: &str) -> Box<SyntaxError> {
         if let TokenKind::Ident(word) = t.kind
             && is_unsupported_keyword(word)
+            && !self.symbols.contains(word)
         {
+            return self.error(
+                t.span,
+                format!(
+                    "`{word}` is a POV-Ray keyword that povrs does not support yet (expected {what})"
+                ),
+                "not supported yet",
+            );
+        }
+        if let TokenKind::Ident(word) = t.kind
+            && let Some(e) = self.symbols.lookup(word)
+        {
+            let e = e.borrow();
             return self
                 .error(
                     t.span,
                     format!(
-                        "`{word}` is a POV-Ray keyword that povrs does not support yet (expected {what})"
+                        "expected {what}, found `{word}`, which is {}",
+                        e.value.kind_name()
                     ),
-                    "not supported yet",
-                );
+                    format!("{} identifier", e.value.kind_name()),
+                )
+                .with_related(e.declared_at, &format!("`{word}` is declared here"));
         }
         self.error(
             t.span,
@@ -201,14 +397,33 @@ impl<'a> Parser<'_, 'a> {
         })
     }
 
+    /// The value of a declared name, if it is one (a copy; objects are shared).
+    pub(super) fn symbol_value(&self, name: &str) -> Option<Value> {
+        self.symbols.lookup(name).map(|e| e.borrow().value.clone())
+    }
+
+    /// Whether `name` is declared as a float, vector or colour.
+    pub(super) fn is_numeric_symbol(&self, name: &str) -> bool {
+        self.symbols
+            .lookup(name)
+            .is_some_and(|e| matches!(e.borrow().value, Value::Num(_)))
+    }
+
+    /// Whether `name` is declared as a float.
+    pub(super) fn is_float_symbol(&self, name: &str) -> bool {
+        self.symbols
+            .lookup(name)
+            .is_some_and(|e| matches!(&e.borrow().value, Value::Num(n) if n.n == 1))
+    }
+
     // ----- top level -------------------------------------------------------------------
 
-    /// Reads statements to the end of the file. After an error in a statement the
-    /// parser skips to the end of that statement (its matching `}`, tracked by brace
-    /// depth) and goes on, so that independent errors are reported together, up to
-    /// [`MAX_ERRORS`]. It does not recover after an error in a directive (a `#declare`
-    /// that failed would make every later use of its name a false error) nor when the
-    /// statement's end cannot be found.
+    /// Reads statements to the end of the file. After an error in a statement of the
+    /// scene file itself the parser skips to the end of that statement (its matching
+    /// `}`, tracked by brace depth) and goes on, so that independent errors are reported
+    /// together, up to [`MAX_ERRORS`]. It does not recover after an error in a directive
+    /// (a `#declare` that failed would make every later use of its name a false error),
+    /// inside an include file or a macro, nor when the statement's end cannot be found.
     fn parse_file(&mut self) -> PResult<()> {
         let mut errors: Vec<Box<SyntaxError>> = Vec::new();
         loop {
@@ -228,9 +443,15 @@ impl<'a> Parser<'_, 'a> {
                     {
                         e = e.with_related(open, "this `{` is never closed");
                     }
+                    let directive = e.in_directive;
                     errors.push(e);
-                    let directive = matches!(start.kind, TokenKind::Directive(_));
-                    if directive || errors.len() >= MAX_ERRORS || !self.skip_statement(start) {
+                    if directive
+                        || self.stream.depth() > 1
+                        || !self.stream.conds.is_empty()
+                        || start.span.file != 0
+                        || errors.len() >= MAX_ERRORS
+                        || !self.skip_statement(start)
+                    {
                         break;
                     }
                 }
@@ -249,7 +470,8 @@ impl<'a> Parser<'_, 'a> {
     /// The innermost `{` left open at the end of the file by the statement that starts
     /// with token `start`.
     fn unclosed_brace(&self, start: Token<'a>) -> Option<Span> {
-        let mut lexer = Lexer::new(self.lexer.source());
+        let file = self.sources.file_of(start.span);
+        let mut lexer = super::lexer::Lexer::in_file(&file.text, start.span.file);
         lexer.set_pos(start.span.start);
         let mut open = Vec::new();
         loop {
@@ -271,11 +493,14 @@ impl<'a> Parser<'_, 'a> {
     fn skip_statement(&mut self, start: Token<'a>) -> bool {
         self.peeked = None;
         self.depth = 0;
-        self.lexer.set_pos(start.span.end);
+        if self.stream.top().lexer.file() != start.span.file {
+            return false;
+        }
+        self.stream.top_mut().lexer.set_pos(start.span.end);
         let mut depth = 0usize;
         loop {
-            let before = self.lexer.clone();
-            let Ok(t) = self.lexer.next_token() else {
+            let before = self.stream.top().lexer.clone();
+            let Ok(t) = self.stream.top_mut().lexer.next_token() else {
                 return false;
             };
             match t.kind {
@@ -288,11 +513,11 @@ impl<'a> Parser<'_, 'a> {
                     }
                 }
                 TokenKind::Ident(w) if depth == 0 && STATEMENT_WORDS.contains(&w) => {
-                    self.lexer = before;
+                    self.stream.top_mut().lexer = before;
                     return true;
                 }
                 TokenKind::Directive(_) if depth == 0 => {
-                    self.lexer = before;
+                    self.stream.top_mut().lexer = before;
                     return true;
                 }
                 _ => {}
@@ -302,121 +527,47 @@ impl<'a> Parser<'_, 'a> {
 
     /// One top-level statement; false at the end of the file.
     fn parse_statement(&mut self) -> PResult<bool> {
-        {
-            let t = self.next()?;
-            let start = t.span;
-            let item = match t.kind {
-                TokenKind::Eof => return Ok(false),
-                TokenKind::Directive(d) => {
-                    self.parse_directive(d, t)?;
-                    return Ok(true);
-                }
-                TokenKind::Ident("camera") => Item::Camera(self.parse_camera()?),
-                TokenKind::Ident("light_source") => Item::LightSource(self.parse_light()?),
-                TokenKind::Ident("sphere") => Item::Object(self.parse_sphere()?),
-                TokenKind::Ident("triangle") => Item::Object(self.parse_triangle()?),
-                TokenKind::Ident("smooth_triangle") => Item::Object(self.parse_smooth_triangle()?),
-                TokenKind::Ident("mesh") => Item::Object(self.parse_mesh()?),
-                TokenKind::Ident("mesh2") => Item::Object(self.parse_mesh2()?),
-                TokenKind::Ident("global_settings") => {
-                    Item::GlobalSettings(self.parse_global_settings()?)
-                }
-                TokenKind::Ident("background") => {
-                    self.expect_punct('{', "after `background`")?;
-                    let c = self.parse_colour()?;
-                    self.expect_punct('}', "to close `background`")?;
-                    Item::Background(c)
-                }
-                TokenKind::Ident(word) if self.symbols.contains_key(word) => {
-                    return Err(self.error(
-                        t.span,
-                        format!(
-                            "`{word}` is {} identifier and cannot stand alone as a scene statement",
-                            self.symbols[word].kind_name()
-                        ),
-                        "not an object",
-                    ));
-                }
-                _ => {
-                    return Err(self.expected(
-                        t,
-                        "a scene statement (camera, light_source, sphere, triangle, smooth_triangle, mesh, mesh2, background, global_settings, #declare, #version)",
-                    ));
-                }
-            };
-            let span = start.to(self.last_span);
-            self.scene.items.push(Spanned::new(item, span));
-            Ok(true)
-        }
-    }
-
-    fn parse_directive(&mut self, name: &str, t: Token<'a>) -> PResult<()> {
-        match name {
-            "version" => {
-                let v = self.parse_float()?;
-                self.expect_punct(';', "after the `#version` number")?;
-                self.scene.version = Some(v);
-                self.scene.version_span = t.span.to(self.last_span);
-                Ok(())
+        let t = self.next()?;
+        let start = t.span;
+        let item = match t.kind {
+            TokenKind::Eof => return Ok(false),
+            TokenKind::Ident("camera") => Item::Camera(self.parse_camera()?),
+            TokenKind::Ident("light_source") => Item::LightSource(self.parse_light()?),
+            TokenKind::Ident(w) if object_word(w) => Item::Object(self.parse_object_after(t)?),
+            TokenKind::Ident("global_settings") => {
+                Item::GlobalSettings(self.parse_global_settings()?)
             }
-            "declare" | "local" => {
-                let id = self.next()?;
-                let TokenKind::Ident(word) = id.kind else {
-                    return Err(self.expected(id, &format!("an identifier after `#{name}`")));
+            TokenKind::Ident("background") => {
+                self.expect_punct('{', "after `background`")?;
+                let c = self.parse_colour()?;
+                self.expect_punct('}', "to close `background`")?;
+                Item::Background(c)
+            }
+            TokenKind::Ident(word) if self.symbols.contains(word) => {
+                let kind = self.symbol_value(word).expect("declared").kind_name();
+                let hint = if kind == "an object" {
+                    format!(" (write `object {{ {word} }}`)")
+                } else {
+                    String::new()
                 };
-                if is_unsupported_keyword(word) || is_reserved(word) {
-                    return Err(self.error(
-                        id.span,
-                        format!("`{word}` is a reserved word and cannot be declared"),
-                        "reserved word",
-                    ));
-                }
-                self.expect_punct('=', &format!("after `#{name} {word}`"))?;
-                let value = self.parse_declared_value()?;
-                self.expect_punct(';', "after the declared value")?;
-                self.symbols.insert(word.to_string(), value);
-                self.declared_at
-                    .insert(word.to_string(), t.span.to(self.last_span));
-                Ok(())
+                return Err(self.error(
+                    t.span,
+                    format!(
+                        "`{word}` is {kind} identifier and cannot stand alone as a scene statement{hint}"
+                    ),
+                    "not a statement",
+                ));
             }
-            _ if is_unsupported_directive(name) => Err(self.error(
-                t.span,
-                format!("`#{name}` is a POV-Ray directive that povrs does not support yet"),
-                "not supported yet",
-            )),
-            _ => Err(self.error(
-                t.span,
-                format!(
-                    "unknown directive `#{name}` (expected `#declare`, `#local` or `#version`)"
-                ),
-                "unknown directive",
-            )),
-        }
-    }
-
-    /// Right-hand side of `#declare`: a colour, float or vector.
-    fn parse_declared_value(&mut self) -> PResult<Value> {
-        let t = self.peek()?;
-        if let TokenKind::Ident(w) = t.kind
-            && COLOUR_WORDS.contains(&w)
-        {
-            return Ok(Value::from_colour(self.parse_colour()?));
-        }
-        if let TokenKind::Ident(w) = t.kind
-            && matches!(
-                w,
-                "pigment" | "finish" | "texture" | "sphere" | "camera" | "light_source"
-            )
-        {
-            return Err(self.error(
-                t.span,
-                format!(
-                    "declaring a `{w}` is not supported yet (only floats, vectors and colours)"
-                ),
-                "not supported yet",
-            ));
-        }
-        self.parse_expr()
+            _ => {
+                return Err(self.expected(
+                    t,
+                    "a scene statement (camera, light_source, an object such as sphere or object { … }, background, global_settings, or a directive)",
+                ));
+            }
+        };
+        let span = start.to(self.last_span);
+        self.scene.items.push(Spanned::new(item, span));
+        Ok(true)
     }
 
     pub(super) fn warn(&mut self, span: Span, message: impl Into<String>) {
@@ -439,6 +590,14 @@ impl<'a> Parser<'_, 'a> {
         }
         Err(self.expected(t, &format!("{expected} or `}}` in `{block}`")))
     }
+}
+
+/// Words that begin an object statement.
+pub(super) fn object_word(w: &str) -> bool {
+    matches!(
+        w,
+        "sphere" | "triangle" | "smooth_triangle" | "mesh" | "mesh2" | "object"
+    )
 }
 
 /// Words povrs itself gives a meaning to; they cannot be `#declare`d.

@@ -2,7 +2,7 @@
 
 use super::*;
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
     pub(super) fn parse_sphere(&mut self) -> PResult<ObjectNode> {
         self.expect_punct('{', "after `sphere`")?;
         let center = self.parse_vector()?;
@@ -85,7 +85,63 @@ impl<'a> Parser<'_, 'a> {
                 self.next()?;
                 Some(TransformOp::Translate(self.parse_vector()?))
             }
+            "transform" => {
+                self.next()?;
+                let ops = if self.peek()?.kind == TokenKind::Punct('{') {
+                    self.parse_transform_block()?
+                } else {
+                    let t = self.next()?;
+                    match t.kind {
+                        TokenKind::Ident(w) => match self.symbol_value(w) {
+                            Some(Value::Transform(ops)) => ops,
+                            _ => {
+                                return Err(self
+                                    .expected(t, "a declared transform or `{` after `transform`"));
+                            }
+                        },
+                        _ => {
+                            return Err(
+                                self.expected(t, "a declared transform or `{` after `transform`")
+                            );
+                        }
+                    }
+                };
+                Some(compose_ops(&ops))
+            }
+            "matrix" => {
+                self.next()?;
+                let at = self.peek()?.span;
+                self.expect_punct('<', "after `matrix`")?;
+                let mut m = [0.0; 12];
+                for (i, slot) in m.iter_mut().enumerate() {
+                    if i > 0 {
+                        self.expect_punct(',', "between the 12 values of `matrix`")?;
+                    }
+                    *slot = self.parse_float()?;
+                }
+                self.expect_punct('>', "after the 12 values of `matrix`")?;
+                // POV-Ray's rows: p' = p · M, with the translation in the fourth row.
+                let matrix = crate::scene::transform::matrix_of(&m);
+                if matrix.determinant().abs() < 1e-12 {
+                    return Err(self.error(
+                        at.to(self.last_span),
+                        "this matrix cannot be inverted (its determinant is 0)",
+                        "singular matrix",
+                    ));
+                }
+                Some(TransformOp::Matrix(m))
+            }
             _ => None,
         })
     }
+}
+
+/// One matrix for a list of transforms applied in order.
+pub(super) fn compose_ops(ops: &[TransformOp]) -> TransformOp {
+    let t = ops
+        .iter()
+        .fold(crate::scene::transform::Transform::IDENTITY, |acc, op| {
+            acc.then(&crate::scene::transform::Transform::from_op(op))
+        });
+    TransformOp::Matrix(t.to_pov_values())
 }

@@ -20,12 +20,12 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
 /// Image file type keywords of `image_map`.
 const IMAGE_FORMATS: &[&str] = &["gif", "png", "jpeg", "tga", "ppm", "pgm", "sys"];
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
     /// True when the next token can start a colour (a colour keyword, a declared name, a
     /// vector).
     fn starts_colour(&mut self) -> PResult<bool> {
         Ok(match self.peek()?.kind {
-            TokenKind::Ident(w) => COLOUR_WORDS.contains(&w) || self.symbols.contains_key(w),
+            TokenKind::Ident(w) => COLOUR_WORDS.contains(&w) || self.is_numeric_symbol(w),
             TokenKind::Punct('<') => true,
             _ => false,
         })
@@ -147,6 +147,11 @@ impl<'a> Parser<'_, 'a> {
     pub(super) fn parse_colour_map(&mut self) -> PResult<Vec<(f64, ColourValue)>> {
         self.expect_punct('{', "after `color_map`")?;
         let mut out: Vec<(f64, ColourValue)> = Vec::new();
+        if let Some(Value::ColourMap(m)) =
+            self.leading_identifier(|v| matches!(v, Value::ColourMap(_)))?
+        {
+            out = m;
+        }
         loop {
             let t = self.peek()?;
             match t.kind {
@@ -300,6 +305,11 @@ impl<'a> Parser<'_, 'a> {
     pub(super) fn parse_normal(&mut self) -> PResult<NormalNode> {
         self.expect_punct('{', "after `normal`")?;
         let mut node = NormalNode::default();
+        if let Some(Value::Normal(n)) =
+            self.leading_identifier(|v| matches!(v, Value::Normal(_)))?
+        {
+            node = n;
+        }
         const EXPECTED: &str = "a normal item (bumps, dents, wrinkles, ripples, waves, bozo, spotted, granite, marble, agate, bump_size, no_bump_scale, turbulence, frequency, phase, scale, rotate, translate)";
         loop {
             let t = self.peek()?;
@@ -326,9 +336,7 @@ impl<'a> Parser<'_, 'a> {
                     TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => {
                         Some(self.parse_float()?)
                     }
-                    TokenKind::Ident(w) if self.symbols.get(w).is_some_and(|v| v.n == 1) => {
-                        Some(self.parse_float()?)
-                    }
+                    TokenKind::Ident(w) if self.is_float_symbol(w) => Some(self.parse_float()?),
                     _ => None,
                 };
                 NormalItem::Pattern(k, amount)

@@ -2,7 +2,7 @@
 
 use super::*;
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
     pub(super) fn parse_global_settings(&mut self) -> PResult<Vec<Spanned<GlobalSetting>>> {
         self.expect_punct('{', "after `global_settings`")?;
         let mut out = Vec::new();

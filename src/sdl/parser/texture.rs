@@ -4,10 +4,15 @@ use super::*;
 
 const PIGMENT_EXPECTED: &str = "a pigment item (color ..., checker, hexagon, brick, bozo, spotted, granite, marble, agate, gradient, image_map, color_map, turbulence, frequency, phase, scale, rotate, translate) or `}`";
 
-impl<'a> Parser<'_, 'a> {
+impl<'a> Parser<'a> {
     pub(super) fn parse_texture(&mut self) -> PResult<TextureNode> {
         self.expect_punct('{', "after `texture`")?;
         let mut tex = TextureNode::default();
+        if let Some(Value::Texture(layers)) =
+            self.leading_identifier(|v| matches!(v, Value::Texture(_)))?
+        {
+            tex = layers.into_iter().last().unwrap_or_default();
+        }
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
@@ -52,6 +57,11 @@ impl<'a> Parser<'_, 'a> {
     pub(super) fn parse_pigment(&mut self) -> PResult<PigmentNode> {
         self.expect_punct('{', "after `pigment`")?;
         let mut pig = PigmentNode::default();
+        if let Some(Value::Pigment(p)) =
+            self.leading_identifier(|v| matches!(v, Value::Pigment(_)))?
+        {
+            pig = p;
+        }
         loop {
             let t = self.peek()?;
             let item = match t.kind {
@@ -59,9 +69,7 @@ impl<'a> Parser<'_, 'a> {
                     self.next()?;
                     return Ok(pig);
                 }
-                TokenKind::Ident(w)
-                    if COLOUR_WORDS.contains(&w) || self.symbols.contains_key(w) =>
-                {
+                TokenKind::Ident(w) if COLOUR_WORDS.contains(&w) || self.is_numeric_symbol(w) => {
                     PigmentItem::Colour(self.parse_colour()?)
                 }
                 TokenKind::Punct('<') | TokenKind::Number(_) => {
@@ -105,6 +113,11 @@ impl<'a> Parser<'_, 'a> {
     pub(super) fn parse_finish(&mut self) -> PResult<FinishNode> {
         self.expect_punct('{', "after `finish`")?;
         let mut fin = FinishNode::default();
+        if let Some(Value::Finish(f)) =
+            self.leading_identifier(|v| matches!(v, Value::Finish(_)))?
+        {
+            fin = f;
+        }
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
@@ -149,9 +162,7 @@ impl<'a> Parser<'_, 'a> {
                         TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => {
                             self.parse_float()?
                         }
-                        TokenKind::Ident(w) if self.symbols.get(w).is_some_and(|v| v.n == 1) => {
-                            self.parse_float()?
-                        }
+                        TokenKind::Ident(w) if self.is_float_symbol(w) => self.parse_float()?,
                         _ => 1.0,
                     };
                     FinishItem::Metallic(amount)

@@ -1,5 +1,5 @@
-//! Values of POV-Ray expressions: a float, a 2- to 5-component vector or a colour, and the
-//! arithmetic between them with POV-Ray's promotion rules.
+//! Numeric values of POV-Ray expressions: a float, a 2- to 5-component vector or a colour,
+//! and the arithmetic between them with POV-Ray's promotion rules.
 
 use glam::DVec3;
 
@@ -11,7 +11,7 @@ use super::ast::ColourValue;
 /// a float to a vector or colour (`sphere { 0, 1 }` has centre `<0,0,0>`; `color 0.5` is
 /// `rgbft <0.5,0.5,0.5,0.5,0.5>`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Value {
+pub struct Numeric {
     /// Number of components written (1 = float, 3 = vector, 5 = full colour).
     pub n: usize,
     /// Components; unused ones are 0 (or the float's value for `n == 1`).
@@ -33,10 +33,10 @@ pub enum BinOp {
     Div,
 }
 
-impl Value {
+impl Numeric {
     /// A float.
     pub fn float(x: f64) -> Self {
-        Value {
+        Numeric {
             n: 1,
             v: [x; 5],
             colour: false,
@@ -45,7 +45,7 @@ impl Value {
 
     /// A 3-component vector.
     pub fn vector(v: DVec3) -> Self {
-        Value {
+        Numeric {
             n: 3,
             v: [v.x, v.y, v.z, 0.0, 0.0],
             colour: false,
@@ -54,7 +54,7 @@ impl Value {
 
     /// A five-channel colour.
     pub fn from_colour(c: ColourValue) -> Self {
-        Value {
+        Numeric {
             n: 5,
             v: c.0,
             colour: true,
@@ -81,7 +81,7 @@ impl Value {
 
     /// Applies `op` component-wise, promoting a float operand to the other's size.
     /// Returns `None` for a division by zero.
-    pub fn binary(self, op: BinOp, rhs: Value) -> Option<Value> {
+    pub fn binary(self, op: BinOp, rhs: Numeric) -> Option<Numeric> {
         let n = self.n.max(rhs.n);
         let mut out = [0.0; 5];
         for (i, slot) in out.iter_mut().enumerate() {
@@ -99,16 +99,39 @@ impl Value {
                 }
             };
         }
-        Some(Value {
+        Some(Numeric {
             n,
             v: out,
             colour: self.colour || rhs.colour,
         })
     }
 
+    /// Applies `f` to each component pair, promoting a float operand to the other's size
+    /// (POV-Ray's `Promote_Express`).
+    pub fn zip(self, rhs: Numeric, f: impl Fn(f64, f64) -> f64) -> Numeric {
+        let n = self.n.max(rhs.n);
+        let mut out = [0.0; 5];
+        for (i, slot) in out.iter_mut().enumerate() {
+            *slot = f(self.v[i], rhs.v[i]);
+        }
+        Numeric {
+            n,
+            v: out,
+            colour: self.colour || rhs.colour,
+        }
+    }
+
+    /// Applies `f` to each component.
+    pub fn map(self, f: impl Fn(f64) -> f64) -> Numeric {
+        Numeric {
+            v: self.v.map(f),
+            ..self
+        }
+    }
+
     /// Unary minus.
-    pub fn negated(self) -> Value {
-        Value {
+    pub fn negated(self) -> Numeric {
+        Numeric {
             v: self.v.map(|x| -x),
             ..self
         }
@@ -136,24 +159,24 @@ mod tests {
 
     #[test]
     fn float_promotes_to_vector() {
-        let v = Value::vector(DVec3::new(1.0, 2.0, 3.0));
-        let r = Value::float(2.0).binary(BinOp::Mul, v).unwrap();
+        let v = Numeric::vector(DVec3::new(1.0, 2.0, 3.0));
+        let r = Numeric::float(2.0).binary(BinOp::Mul, v).unwrap();
         assert_eq!(r.n, 3);
         assert_eq!(r.as_vector(), DVec3::new(2.0, 4.0, 6.0));
-        let r = v.binary(BinOp::Add, Value::float(1.0)).unwrap();
+        let r = v.binary(BinOp::Add, Numeric::float(1.0)).unwrap();
         assert_eq!(r.as_vector(), DVec3::new(2.0, 3.0, 4.0));
     }
 
     #[test]
     fn float_as_colour_fills_five_channels() {
-        assert_eq!(Value::float(0.5).as_colour(), ColourValue([0.5; 5]));
+        assert_eq!(Numeric::float(0.5).as_colour(), ColourValue([0.5; 5]));
     }
 
     #[test]
     fn division_by_zero_is_detected() {
         assert!(
-            Value::float(1.0)
-                .binary(BinOp::Div, Value::float(0.0))
+            Numeric::float(1.0)
+                .binary(BinOp::Div, Numeric::float(0.0))
                 .is_none()
         );
     }

@@ -1,0 +1,452 @@
+//! Values of every kind, as `#declare`, `#local`, macro arguments and array initialisers
+//! read them (POV-Ray's `Parse_RValue`); identifiers with array indices; `object { }`;
+//! include files found and read.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use super::*;
+use crate::sdl::value::ArrayValue;
+
+impl<'a> Parser<'a> {
+    /// A value of any kind: a string, an array, an object, a texture, pigment, normal,
+    /// finish, camera, light source, transform or colour map, a declared identifier of
+    /// any kind, or a float/vector/colour expression.
+    pub(super) fn parse_rvalue(&mut self) -> PResult<Value> {
+        let t = self.peek()?;
+        if self.starts_string(t) {
+            return Ok(Value::Str(self.parse_string()?));
+        }
+        let TokenKind::Ident(w) = t.kind else {
+            return Ok(Value::Num(self.parse_full_expr()?));
+        };
+        if let Some(v) = self.symbol_value(w) {
+            if matches!(v, Value::Num(_)) {
+                return Ok(Value::Num(self.parse_full_expr()?));
+            }
+            self.next()?;
+            let v = self.index_value(v, w)?;
+            if let Value::Num(n) = v {
+                // An array element that is a number starts an expression.
+                self.primed = Some(n);
+                return Ok(Value::Num(self.parse_full_expr()?));
+            }
+            return Ok(v);
+        }
+        Ok(match w {
+            "array" => {
+                self.next()?;
+                Value::Array(Box::new(self.parse_array(t)?))
+            }
+            w if object_word(w) => {
+                self.next()?;
+                Value::Object(Arc::new(self.parse_object_after(t)?))
+            }
+            "texture" => {
+                self.next()?;
+                Value::Texture(vec![self.parse_texture()?])
+            }
+            "pigment" => {
+                self.next()?;
+                Value::Pigment(self.parse_pigment()?)
+            }
+            "normal" => {
+                self.next()?;
+                Value::Normal(self.parse_normal()?)
+            }
+            "finish" => {
+                self.next()?;
+                Value::Finish(self.parse_finish()?)
+            }
+            "camera" => {
+                self.next()?;
+                Value::Camera(self.parse_camera()?)
+            }
+            "light_source" => {
+                self.next()?;
+                Value::Light(self.parse_light()?)
+            }
+            "transform" => {
+                self.next()?;
+                Value::Transform(self.parse_transform_block()?)
+            }
+            "color_map" | "colour_map" => {
+                self.next()?;
+                Value::ColourMap(self.parse_colour_map()?)
+            }
+            w if COLOUR_WORDS.contains(&w) => {
+                Value::Num(Numeric::from_colour(self.parse_colour()?))
+            }
+            w if is_unsupported_keyword(w) && !is_expression_word(w) => {
+                return Err(self.expected(t, "a value"));
+            }
+            _ => Value::Num(self.parse_full_expr()?),
+        })
+    }
+
+    /// `array[d1][d2]… [{ v, v, … }]` after the `array` keyword `t`.
+    fn parse_array(&mut self, t: Token<'a>) -> PResult<ArrayValue> {
+        let mut dims = Vec::new();
+        while self.without_directives(|p| p.peek())?.kind == TokenKind::Punct('[') {
+            self.next()?;
+            let at = self.peek()?.span;
+            let n = self.parse_float()?;
+            self.expect_punct(']', "to close the array size")?;
+            if n < 1.0 || n.trunc() > 1e8 {
+                return Err(self.error(
+                    at.to(self.last_span),
+                    format!("an array dimension must be from 1 to 100000000, found {n}"),
+                    "bad size",
+                ));
+            }
+            dims.push(n as usize);
+        }
+        if dims.is_empty() {
+            return Err(self.error(t.span, "`array` needs its size: `array[N]`", "missing size"));
+        }
+        let total: usize = dims.iter().product();
+        if total > 100_000_000 {
+            return Err(self.error(
+                t.span.to(self.last_span),
+                format!("this array would have {total} elements, more than 100000000"),
+                "too large",
+            ));
+        }
+        let mut a = ArrayValue::new(dims);
+        // What follows the sizes is looked at without carrying out a directive there,
+        // which must wait until this array is declared.
+        if self.without_directives(|p| p.peek())?.kind == TokenKind::Punct('{') {
+            let mut filled = 0;
+            self.parse_initialiser(&mut a, 0, &mut filled)?;
+        }
+        Ok(a)
+    }
+
+    /// `{ … }` for dimension `dim` of `a`, filling elements from `*next` on.
+    fn parse_initialiser(
+        &mut self,
+        a: &mut ArrayValue,
+        dim: usize,
+        next: &mut usize,
+    ) -> PResult<()> {
+        let open = self.expect_punct('{', "to start the array's initialiser")?;
+        let size = a.dims[dim];
+        let mut count = 0;
+        loop {
+            if self.peek()?.kind == TokenKind::Punct('}') {
+                break;
+            }
+            if count == size {
+                let t = self.peek()?;
+                return Err(self.error(
+                    t.span,
+                    format!(
+                        "too many elements in this array initialiser: the dimension has {size}"
+                    ),
+                    "one too many",
+                ));
+            }
+            if dim + 1 < a.dims.len() {
+                self.parse_initialiser(a, dim + 1, next)?;
+            } else {
+                let v = self.parse_rvalue()?;
+                a.items[*next] = Some(v);
+                *next += 1;
+            }
+            count += 1;
+            if !self.eat_punct(',')? {
+                break;
+            }
+        }
+        let close = self.expect_punct('}', "to close the array's initialiser")?;
+        if count < size {
+            return Err(self.error(
+                open.to(close),
+                format!("this array initialiser has {count} element(s), the dimension has {size}"),
+                "too few elements",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Applies the `[i][j]…` that follow an identifier (already read) to its value `v`:
+    /// the element, or `v` itself when no `[` follows.
+    pub(super) fn index_value(&mut self, v: Value, word: &str) -> PResult<Value> {
+        let Value::Array(a) = &v else {
+            return Ok(v);
+        };
+        if self.without_directives(|p| p.peek())?.kind != TokenKind::Punct('[') {
+            return Ok(v);
+        }
+        let mut indices = Vec::new();
+        while self.peek()?.kind == TokenKind::Punct('[') && indices.len() < a.dims.len() {
+            self.next()?;
+            let at = self.peek()?.span;
+            let i = self.parse_float()?;
+            indices.push((i, at.to(self.last_span)));
+            self.expect_punct(']', "to close the array index")?;
+        }
+        let flat = self.array_index(a, &indices, word)?;
+        match &a.items[flat] {
+            Some(e) => Ok(e.clone()),
+            None => {
+                let span = indices[0].1.to(self.last_span);
+                Err(self.error(
+                    span,
+                    format!(
+                        "element {} of array `{word}` is used before it is set",
+                        indices
+                            .iter()
+                            .map(|(i, _)| format!("[{}]", i.trunc()))
+                            .collect::<String>()
+                    ),
+                    "not set",
+                ))
+            }
+        }
+    }
+
+    /// An object statement whose first word `t` was read: a shape, or
+    /// `object { Name | shape  modifiers }`.
+    pub(super) fn parse_object_after(&mut self, t: Token<'a>) -> PResult<ObjectNode> {
+        match t.kind {
+            TokenKind::Ident("sphere") => self.parse_sphere(),
+            TokenKind::Ident("triangle") => self.parse_triangle(),
+            TokenKind::Ident("smooth_triangle") => self.parse_smooth_triangle(),
+            TokenKind::Ident("mesh") => self.parse_mesh(),
+            TokenKind::Ident("mesh2") => self.parse_mesh2(),
+            _ => {
+                self.expect_punct('{', "after `object`")?;
+                let inner = self.next()?;
+                let mut base = match inner.kind {
+                    TokenKind::Ident(w) if object_word(w) => self.parse_object_after(inner)?,
+                    TokenKind::Ident(w) => match self.symbol_value(w) {
+                        Some(v) => match self.index_value(v, w)? {
+                            Value::Object(o) => Arc::unwrap_or_clone(o),
+                            other => {
+                                return Err(self.error(
+                                    inner.span,
+                                    format!(
+                                        "expected an object identifier or shape in `object {{ }}`, found `{w}`, which is {}",
+                                        other.kind_name()
+                                    ),
+                                    "not an object",
+                                ));
+                            }
+                        },
+                        None => {
+                            return Err(self
+                                .expected(inner, "an object identifier or shape in `object { }`"));
+                        }
+                    },
+                    _ => {
+                        return Err(
+                            self.expected(inner, "an object identifier or shape in `object { }`")
+                        );
+                    }
+                };
+                let more = self.parse_object_modifiers("object")?;
+                base.modifiers.extend(more);
+                Ok(base)
+            }
+        }
+    }
+
+    /// `transform { Name | transforms… [inverse] }`.
+    pub(super) fn parse_transform_block(&mut self) -> PResult<Vec<TransformOp>> {
+        self.expect_punct('{', "after `transform`")?;
+        let mut ops = Vec::new();
+        loop {
+            let t = self.peek()?;
+            match t.kind {
+                TokenKind::Punct('}') => {
+                    self.next()?;
+                    return Ok(ops);
+                }
+                TokenKind::Ident("inverse") => {
+                    self.next()?;
+                    let t = crate::scene::transform::Transform::from_op(
+                        &super::object::compose_ops(&ops),
+                    );
+                    let inverse = crate::scene::transform::Transform {
+                        matrix: t.inverse,
+                        inverse: t.matrix,
+                    };
+                    ops = vec![TransformOp::Matrix(inverse.to_pov_values())];
+                }
+                TokenKind::Ident(w) => {
+                    if let Some(Value::Transform(more)) = self.symbol_value(w) {
+                        self.next()?;
+                        ops.extend(more);
+                        continue;
+                    }
+                    match self.parse_transform(w)? {
+                        Some(op) => ops.push(op),
+                        None => {
+                            return Err(self.expected(
+                                t,
+                                "a transform (scale, rotate, translate, a declared transform) or `}` in `transform`",
+                            ));
+                        }
+                    }
+                }
+                _ => {
+                    return Err(self.expected(
+                        t,
+                        "a transform (scale, rotate, translate, a declared transform) or `}` in `transform`",
+                    ));
+                }
+            }
+        }
+    }
+
+    /// Finds an include file as POV-Ray does and reads it into the source map (once:
+    /// a file included again is the same text).
+    pub(super) fn load_include(
+        &mut self,
+        name: &str,
+        at: Span,
+    ) -> PResult<crate::sdl::token::FileId> {
+        let dirs = self.include_dirs();
+        let found = locate(name, &dirs);
+        let Some(path) = found else {
+            let searched: Vec<String> = dirs.iter().map(|d| d.display().to_string()).collect();
+            return Err(self.error(
+                at,
+                format!(
+                    "cannot open include file \"{name}\" (looked in {})",
+                    if searched.is_empty() {
+                        "the current folder".to_string()
+                    } else {
+                        searched.join(", ")
+                    }
+                ),
+                "include file not found",
+            ));
+        };
+        let shown = path
+            .strip_prefix(".")
+            .unwrap_or(&path)
+            .display()
+            .to_string();
+        if let Some(id) = self.sources.find(&shown) {
+            return Ok(id);
+        }
+        let bytes = read_bounded(&path, self.ctx.max_file_bytes).map_err(|e| {
+            self.error(
+                at,
+                format!("cannot read include file \"{shown}\": {e}"),
+                "include file",
+            )
+        })?;
+        Ok(self.sources.add(SourceFile::from_bytes(shown, bytes)))
+    }
+
+    /// The folders searched for include files, in order: the scene's folder, the `+L`
+    /// folders, then (unless turned off) the `Library_Path` entries of the `povray.ini`
+    /// POV-Ray would read and POV-Ray's standard include folders.
+    fn include_dirs(&self) -> Vec<PathBuf> {
+        let mut dirs: Vec<PathBuf> = Vec::new();
+        let mut add = |d: PathBuf| {
+            if !dirs.contains(&d) {
+                dirs.push(d);
+            }
+        };
+        match &self.ctx.scene_dir {
+            Some(d) if !d.as_os_str().is_empty() => add(d.clone()),
+            _ => add(PathBuf::from(".")),
+        }
+        for d in &self.ctx.library_paths {
+            add(d.clone());
+        }
+        if self.ctx.system_includes {
+            for d in crate::sdl::include::system_library_paths() {
+                add(d);
+            }
+        }
+        dirs
+    }
+}
+
+/// The first of `name` and `name.inc` that exists, as given when absolute, else in each
+/// folder of `dirs` in turn.
+fn locate(name: &str, dirs: &[PathBuf]) -> Option<PathBuf> {
+    let candidates = [name.to_string(), format!("{name}.inc")];
+    let p = Path::new(name);
+    if p.is_absolute() {
+        return candidates.iter().map(PathBuf::from).find(|c| c.is_file());
+    }
+    for d in dirs {
+        for c in &candidates {
+            let full = d.join(c);
+            if full.is_file() {
+                return Some(full);
+            }
+        }
+    }
+    None
+}
+
+/// Reads a whole file of at most `limit` bytes.
+fn read_bounded(path: &Path, limit: u64) -> std::io::Result<Vec<u8>> {
+    use std::io::Read;
+    let f = std::fs::File::open(path)?;
+    let mut bytes = Vec::new();
+    f.take(limit + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > limit {
+        return Err(std::io::Error::other(format!(
+            "the file is more than the limit of {limit} bytes"
+        )));
+    }
+    Ok(bytes)
+}
+
+/// POV-Ray keywords that are functions or constants of expressions, not values of their
+/// own kind.
+fn is_expression_word(w: &str) -> bool {
+    super::functions::is_function(w)
+}
+
+impl<'a> Parser<'a> {
+    /// The identifier a block may start with (`texture { T … }`, `pigment { P … }`):
+    /// read and returned when the next token names a value that `want` accepts.
+    pub(super) fn leading_identifier(
+        &mut self,
+        want: fn(&Value) -> bool,
+    ) -> PResult<Option<Value>> {
+        let t = self.peek()?;
+        let TokenKind::Ident(w) = t.kind else {
+            return Ok(None);
+        };
+        let Some(v) = self.symbol_value(w) else {
+            return Ok(None);
+        };
+        let array = matches!(v, Value::Array(_));
+        if !want(&v) && !array {
+            return Ok(None);
+        }
+        if array {
+            // Only an element of the right kind starts the block.
+            let Some(Value::Array(a)) = self.symbol_value(w) else {
+                return Ok(None);
+            };
+            if !a.items.iter().flatten().any(want) {
+                return Ok(None);
+            }
+        }
+        self.next()?;
+        let v = self.index_value(v, w)?;
+        if want(&v) {
+            Ok(Some(v))
+        } else {
+            Err(self.error(
+                t.span.to(self.last_span),
+                format!(
+                    "`{w}` here is {}, which does not belong in this block",
+                    v.kind_name()
+                ),
+                "wrong kind",
+            ))
+        }
+    }
+}

@@ -1,0 +1,382 @@
+//! Built-in float and vector functions of expressions (POV-Ray's `Parse_Num_Factor`),
+//! with POV-Ray's domain rules and its random number streams.
+
+use glam::DVec3;
+
+use super::expr::bool_f;
+use super::*;
+
+/// Every function name this module evaluates.
+const FUNCTIONS: &[&str] = &[
+    "abs",
+    "acos",
+    "acosh",
+    "asc",
+    "asin",
+    "asinh",
+    "atan",
+    "atan2",
+    "atanh",
+    "bitwise_and",
+    "bitwise_or",
+    "bitwise_xor",
+    "ceil",
+    "cos",
+    "cosh",
+    "defined",
+    "degrees",
+    "dimension_size",
+    "dimensions",
+    "div",
+    "exp",
+    "file_exists",
+    "floor",
+    "int",
+    "ln",
+    "log",
+    "max",
+    "min",
+    "mod",
+    "pow",
+    "radians",
+    "rand",
+    "seed",
+    "select",
+    "sin",
+    "sinh",
+    "sqr",
+    "sqrt",
+    "strcmp",
+    "strlen",
+    "tan",
+    "tanh",
+    "val",
+    "vaxis_rotate",
+    "vcross",
+    "vdot",
+    "vlength",
+    "vnormalize",
+    "vrotate",
+];
+
+/// Whether `w` names a built-in function of expressions.
+pub(super) fn is_function(w: &str) -> bool {
+    FUNCTIONS.contains(&w)
+}
+
+/// POV-Ray's `POV_rand`: a linear congruential step of a 32-bit stream, scaled to [0, 1].
+pub fn pov_rand(state: &mut u32) -> f64 {
+    *state = state.wrapping_mul(1_812_433_253).wrapping_add(12345);
+    f64::from(*state) / f64::from(u32::MAX)
+}
+
+impl<'a> Parser<'a> {
+    /// A built-in function call whose name `t` was read, or `None` when `name` is not one.
+    pub(super) fn parse_function(&mut self, name: &str, t: Token<'a>) -> PResult<Option<Numeric>> {
+        if !is_function(name) {
+            return Ok(None);
+        }
+        self.expect_punct('(', &format!("after `{name}`"))?;
+        let v = match name {
+            "strlen" | "asc" | "val" | "file_exists" => {
+                let s = self.parse_string()?;
+                Numeric::float(match name {
+                    "strlen" => s.chars().count() as f64,
+                    "asc" => s.chars().next().map_or(0.0, |c| c as u32 as f64),
+                    "val" => atof(&s),
+                    _ => bool_f(self.file_exists(&s)),
+                })
+            }
+            "strcmp" => {
+                let a = self.parse_string()?;
+                self.eat_punct(',')?;
+                let b = self.parse_string()?;
+                Numeric::float(match a.cmp(&b) {
+                    std::cmp::Ordering::Less => -1.0,
+                    std::cmp::Ordering::Equal => 0.0,
+                    std::cmp::Ordering::Greater => 1.0,
+                })
+            }
+            "defined" => {
+                let id = self.raw()?;
+                let TokenKind::Ident(w) = id.kind else {
+                    return Err(self.expected(id, "an identifier in `defined(…)`"));
+                };
+                Numeric::float(bool_f(self.symbols.contains(w)))
+            }
+            "dimensions" | "dimension_size" => {
+                let id = self.next()?;
+                let a = match id.kind {
+                    TokenKind::Ident(w) => match self.symbol_value(w) {
+                        Some(Value::Array(a)) => a,
+                        _ => return Err(self.expected(id, "an array identifier")),
+                    },
+                    _ => return Err(self.expected(id, "an array identifier")),
+                };
+                if name == "dimensions" {
+                    Numeric::float(a.dims.len() as f64)
+                } else {
+                    self.eat_punct(',')?;
+                    let at = self.peek()?.span;
+                    let d = self.parse_float()? as i64;
+                    if d < 1 || d as usize > a.dims.len() {
+                        return Err(self.error(
+                            at.to(self.last_span),
+                            format!("the array has {} dimension(s), {d} asked", a.dims.len()),
+                            "no such dimension",
+                        ));
+                    }
+                    Numeric::float(a.dims[d as usize - 1] as f64)
+                }
+            }
+            _ => {
+                let mut args = vec![self.parse_full_expr()?];
+                while self.eat_punct(',')? {
+                    args.push(self.parse_full_expr()?);
+                }
+                self.expect_punct(')', &format!("to close `{name}(`"))?;
+                let span = t.span.to(self.last_span);
+                return self.apply(name, &args, span).map(Some);
+            }
+        };
+        self.expect_punct(')', &format!("to close `{name}(`"))?;
+        Ok(Some(v))
+    }
+
+    fn apply(&mut self, name: &str, args: &[Numeric], span: Span) -> PResult<Numeric> {
+        let (min_args, max_args) = match name {
+            "atan2" | "pow" | "mod" | "div" | "vdot" | "vcross" | "vrotate" => (2, 2),
+            "vaxis_rotate" => (3, 3),
+            "min" | "max" => (1, usize::MAX),
+            "bitwise_and" | "bitwise_or" | "bitwise_xor" => (1, usize::MAX),
+            "select" => (3, 4),
+            _ => (1, 1),
+        };
+        if args.len() < min_args || args.len() > max_args {
+            let wanted = if min_args == max_args {
+                format!("{min_args}")
+            } else if max_args == usize::MAX {
+                format!("at least {min_args}")
+            } else {
+                format!("{min_args} or {max_args}")
+            };
+            return Err(self.error(
+                span,
+                format!("`{name}` takes {wanted} argument(s), {} given", args.len()),
+                "wrong number of arguments",
+            ));
+        }
+        let vector_args = matches!(
+            name,
+            "vlength" | "vnormalize" | "vdot" | "vcross" | "vrotate" | "vaxis_rotate"
+        );
+        for (i, a) in args.iter().enumerate() {
+            let vector_here = vector_args && !(name == "vaxis_rotate" && i == 2);
+            if !vector_here && a.n != 1 {
+                return Err(self.error(
+                    span,
+                    format!("`{name}` expects float arguments, found {}", a.kind_name()),
+                    "expected a float",
+                ));
+            }
+        }
+        let f = |i: usize| args[i].v[0];
+        let vecs = |i: usize| args[i].as_vector();
+        let domain = |ok: bool, what: &str| -> PResult<()> {
+            if ok {
+                Ok(())
+            } else {
+                Err(self.error(span, format!("domain error: {what}"), "out of domain"))
+            }
+        };
+        Ok(Numeric::float(match name {
+            "abs" => f(0).abs(),
+            "sqrt" => {
+                domain(f(0) >= 0.0, "sqrt of a negative number")?;
+                f(0).sqrt()
+            }
+            "sqr" => f(0) * f(0),
+            "sin" => f(0).sin(),
+            "cos" => f(0).cos(),
+            "tan" => f(0).tan(),
+            // POV-Ray clamps the arguments of asin and acos to [-1, 1] (with a warning).
+            "asin" => f(0).clamp(-1.0, 1.0).asin(),
+            "acos" => f(0).clamp(-1.0, 1.0).acos(),
+            "atan" => f(0).atan(),
+            "sinh" => f(0).sinh(),
+            "cosh" => f(0).cosh(),
+            "tanh" => f(0).tanh(),
+            "asinh" => f(0).asinh(),
+            "acosh" => f(0).acosh(),
+            "atanh" => f(0).atanh(),
+            "exp" => f(0).exp(),
+            "log" => {
+                domain(f(0) > 0.0, "log of a number that is not positive")?;
+                f(0).log10()
+            }
+            "ln" => {
+                domain(f(0) > 0.0, "ln of a number that is not positive")?;
+                f(0).ln()
+            }
+            "floor" => f(0).floor(),
+            "ceil" => f(0).ceil(),
+            // C's (int) cast.
+            "int" => c_int(f(0)) as f64,
+            "radians" => f(0) * std::f64::consts::PI / 180.0,
+            "degrees" => f(0) * 180.0 / std::f64::consts::PI,
+            "atan2" => f(0).atan2(f(1)),
+            "pow" => f(0).powf(f(1)),
+            "mod" => f(0) % f(1),
+            "div" => {
+                domain(f(1) != 0.0, "division by zero in div")?;
+                c_int(f(0) / f(1)) as f64
+            }
+            "min" => args.iter().map(|a| a.v[0]).fold(f64::INFINITY, f64::min),
+            "max" => args
+                .iter()
+                .map(|a| a.v[0])
+                .fold(f64::NEG_INFINITY, f64::max),
+            "bitwise_and" => args.iter().map(|a| c_int(a.v[0])).fold(-1, |x, y| x & y) as f64,
+            "bitwise_or" => args.iter().map(|a| c_int(a.v[0])).fold(0, |x, y| x | y) as f64,
+            "bitwise_xor" => args.iter().map(|a| c_int(a.v[0])).fold(0, |x, y| x ^ y) as f64,
+            "select" => {
+                if f(0) < 0.0 {
+                    f(1)
+                } else if args.len() == 3 || f(0) == 0.0 {
+                    f(2)
+                } else {
+                    f(3)
+                }
+            }
+            "seed" => {
+                self.rand_streams.push(c_int(f(0)) as u32);
+                (self.rand_streams.len() - 1) as f64
+            }
+            "rand" => {
+                let i = c_int(f(0));
+                if i < 0 || i as usize >= self.rand_streams.len() {
+                    return Err(self.error(
+                        span,
+                        format!("illegal random number generator {i} (make one with `seed(…)`)"),
+                        "no such stream",
+                    ));
+                }
+                pov_rand(&mut self.rand_streams[i as usize])
+            }
+            "vlength" => vecs(0).length(),
+            "vdot" => vecs(0).dot(vecs(1)),
+            "vnormalize" => {
+                let v = vecs(0);
+                let l = v.length();
+                return Ok(Numeric::vector(if l == 0.0 { v } else { v / l }));
+            }
+            "vcross" => return Ok(Numeric::vector(vecs(0).cross(vecs(1)))),
+            "vrotate" => {
+                let t = crate::scene::transform::Transform::from_op(&TransformOp::Rotate(vecs(1)));
+                return Ok(Numeric::vector(t.vector(vecs(0))));
+            }
+            "vaxis_rotate" => return Ok(Numeric::vector(axis_rotate(vecs(0), vecs(1), f(2)))),
+            _ => unreachable!("FUNCTIONS lists every name"),
+        }))
+    }
+
+    /// Whether `file_exists("name")` holds: the file is found as an include file would be
+    /// (without adding `.inc`).
+    fn file_exists(&self, name: &str) -> bool {
+        let p = std::path::Path::new(name);
+        if p.is_absolute() {
+            return p.is_file();
+        }
+        let mut dirs: Vec<std::path::PathBuf> = self.ctx.scene_dir.iter().cloned().collect();
+        dirs.push(".".into());
+        dirs.extend(self.ctx.library_paths.iter().cloned());
+        dirs.iter().any(|d| d.join(name).is_file())
+    }
+}
+
+/// C's conversion of a double to `int`: toward zero, saturating.
+fn c_int(x: f64) -> i32 {
+    x as i32
+}
+
+/// C's `atof`: the longest prefix that reads as a number, 0 when there is none.
+fn atof(s: &str) -> f64 {
+    let s = s.trim_start();
+    let b = s.as_bytes();
+    let mut end = 0;
+    let mut best = 0.0;
+    while end < b.len() {
+        end += 1;
+        if let Ok(v) = s[..end].parse::<f64>() {
+            best = v;
+        } else if !matches!(b[end - 1], b'+' | b'-' | b'.' | b'e' | b'E' | b'0'..=b'9') {
+            break;
+        }
+    }
+    best
+}
+
+/// `vaxis_rotate(V, Axis, Degrees)`: POV-Ray's `Compute_Axis_Rotation_Transform`, the
+/// rotation about the normalised axis by the angle, left-handed as all of POV-Ray's.
+fn axis_rotate(v: DVec3, axis: DVec3, degrees: f64) -> DVec3 {
+    let a = axis.normalize_or_zero();
+    let angle = degrees.to_radians();
+    let (s, c) = angle.sin_cos();
+    let t = 1.0 - c;
+    // The matrix POV-Ray builds (row vectors, p' = p · M).
+    let m = [
+        [
+            a.x * a.x + c * (1.0 - a.x * a.x),
+            a.x * a.y * t + a.z * s,
+            a.x * a.z * t - a.y * s,
+        ],
+        [
+            a.x * a.y * t - a.z * s,
+            a.y * a.y + c * (1.0 - a.y * a.y),
+            a.y * a.z * t + a.x * s,
+        ],
+        [
+            a.x * a.z * t + a.y * s,
+            a.y * a.z * t - a.x * s,
+            a.z * a.z + c * (1.0 - a.z * a.z),
+        ],
+    ];
+    DVec3::new(
+        v.x * m[0][0] + v.y * m[1][0] + v.z * m[2][0],
+        v.x * m[0][1] + v.y * m[1][1] + v.z * m[2][1],
+        v.x * m[0][2] + v.y * m[1][2] + v.z * m[2][2],
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rand_follows_povrays_sequence() {
+        // state' = state * 1812433253 + 12345 (mod 2^32), value = state' / (2^32 - 1).
+        let mut s = 0u32;
+        let a = pov_rand(&mut s);
+        assert_eq!(s, 12345);
+        assert_eq!(a, 12345.0 / 4294967295.0);
+        let b = pov_rand(&mut s);
+        assert_eq!(s, 12345u32.wrapping_mul(1812433253).wrapping_add(12345));
+        assert!((0.0..=1.0).contains(&b));
+    }
+
+    #[test]
+    fn atof_reads_a_prefix() {
+        assert_eq!(atof("3.5abc"), 3.5);
+        assert_eq!(atof("  -2e2"), -200.0);
+        assert_eq!(atof("x"), 0.0);
+    }
+
+    #[test]
+    fn axis_rotation_matches_rotate_about_y() {
+        let r = axis_rotate(DVec3::X, DVec3::Y, 90.0);
+        let t = crate::scene::transform::Transform::from_op(&TransformOp::Rotate(DVec3::new(
+            0.0, 90.0, 0.0,
+        )));
+        assert!((r - t.vector(DVec3::X)).length() < 1e-12);
+    }
+}

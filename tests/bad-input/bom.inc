@@ -1,0 +1,2 @@
+﻿// Saved with a byte order mark.
+#declare Size = 1;
