@@ -360,6 +360,11 @@ fn build_object(
 ) -> Result<Option<Object>, Box<SyntaxError>> {
     let file = ctx.file;
     let mut texture_list = Vec::new();
+    // What textures start from: the `#default` in effect where the object was written.
+    let base = match &o.default_texture {
+        Some(d) => build_texture(ctx, d, Texture::default())?,
+        None => Texture::default(),
+    };
     let mut shape = match o.shape {
         ShapeNode::Sphere { center, radius } => PendingShape::Sphere(Sphere::new(center, radius)),
         ShapeNode::Triangle { points } => PendingShape::Triangle {
@@ -409,7 +414,7 @@ fn build_object(
                 .textures
                 .iter()
                 .map(|t| {
-                    build_texture(ctx, t, Texture::default()).map(|mut tex| {
+                    build_texture(ctx, t, base.clone()).map(|mut tex| {
                         tex.finalize();
                         tex
                     })
@@ -434,7 +439,7 @@ fn build_object(
             PendingShape::Mesh(Box::new(mesh))
         }
     };
-    let mut texture = Texture::default();
+    let mut texture = base.clone();
     let mut has_texture = false;
     let mut no_shadow = false;
     for m in &o.modifiers {
@@ -448,7 +453,7 @@ fn build_object(
                         "second texture",
                     )));
                 }
-                texture = build_texture(ctx, t, Texture::default())?;
+                texture = build_texture(ctx, t, base.clone())?;
                 has_texture = true;
             }
             ObjectModifier::Pigment(p) => {

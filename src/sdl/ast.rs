@@ -201,6 +201,9 @@ pub struct ObjectNode {
     pub shape: ShapeNode,
     /// Modifiers (textures, transforms, flags) in the order written.
     pub modifiers: Vec<Spanned<ObjectModifier>>,
+    /// The `#default` texture in effect where the object was written, if one was set:
+    /// what its textures start from instead of POV-Ray's built-in default.
+    pub default_texture: Option<std::sync::Arc<TextureNode>>,
 }
 
 /// Something written inside an object after its shape parameters.

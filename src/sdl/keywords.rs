@@ -151,7 +151,6 @@ const UNSUPPORTED: &[&str] = &[
     "off",
     "offset",
     "omnimax",
-    "on",
     "onion",
     "open",
     "orient",
@@ -254,11 +253,10 @@ const UNSUPPORTED: &[&str] = &[
     "width",
     "wood",
     "write",
-    "yes",
 ];
 
 /// POV-Ray directives (`#word`) not implemented yet.
-const UNSUPPORTED_DIRECTIVES: &[&str] = &["default", "fclose", "fopen", "read", "write"];
+const UNSUPPORTED_DIRECTIVES: &[&str] = &["append", "fclose", "fopen", "read", "write"];
 
 /// True when `word` is a POV-Ray 3.7 keyword that povrs does not implement yet.
 pub fn is_unsupported_keyword(word: &str) -> bool {

@@ -312,16 +312,13 @@ impl<'a> Lexer<'a> {
             let (_, text) = identifier(rest).expect("checked");
             (text.len(), TokenKind::Ident(text))
         } else if c == '#' {
+            // POV-Ray reads the token after `#` (white space and line breaks between
+            // are allowed); a `#` before anything but a word stands alone.
             let after = &rest[1..];
-            let ws = after.len() - after.trim_start_matches([' ', '\t']).len();
+            let ws = after.len() - after.trim_start().len();
             match identifier(&after[ws..]) {
                 Ok((_, word)) => (1 + ws + word.len(), TokenKind::Directive(word)),
-                Err(_) => {
-                    return Err(LexError {
-                        span: self.span(start, start + 1),
-                        message: "expected a directive name such as `declare` after `#`".into(),
-                    });
-                }
+                Err(_) => (1, TokenKind::Punct('#')),
             }
         } else if c == '"' {
             match string_body(&rest[1..]) {

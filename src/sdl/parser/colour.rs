@@ -17,6 +17,10 @@ impl<'a> Parser<'a> {
             let word = self.peek_ident()?;
             match word {
                 Some(kw @ ("rgb" | "rgbf" | "rgbt" | "rgbft")) => {
+                    // A second `rgb…` starts the next colour (POV-Ray's `Parse_Colour`).
+                    if any {
+                        break;
+                    }
                     let kw_tok = self.next()?;
                     let v_start = self.peek()?.span;
                     let v = self.parse_expr()?;

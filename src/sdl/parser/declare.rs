@@ -209,13 +209,21 @@ impl<'a> Parser<'a> {
     /// An object statement whose first word `t` was read: a shape, or
     /// `object { Name | shape  modifiers }`.
     pub(super) fn parse_object_after(&mut self, t: Token<'a>) -> PResult<ObjectNode> {
-        match t.kind {
-            TokenKind::Ident("sphere") => self.parse_sphere(),
-            TokenKind::Ident("triangle") => self.parse_triangle(),
-            TokenKind::Ident("smooth_triangle") => self.parse_smooth_triangle(),
-            TokenKind::Ident("mesh") => self.parse_mesh(),
-            TokenKind::Ident("mesh2") => self.parse_mesh2(),
-            _ => {
+        let shape = match t.kind {
+            TokenKind::Ident("sphere") => Some(self.parse_sphere()),
+            TokenKind::Ident("triangle") => Some(self.parse_triangle()),
+            TokenKind::Ident("smooth_triangle") => Some(self.parse_smooth_triangle()),
+            TokenKind::Ident("mesh") => Some(self.parse_mesh()),
+            TokenKind::Ident("mesh2") => Some(self.parse_mesh2()),
+            _ => None,
+        };
+        if let Some(o) = shape {
+            let mut o = o?;
+            o.default_texture = self.default_texture.clone();
+            return Ok(o);
+        }
+        {
+            {
                 self.expect_punct('{', "after `object`")?;
                 let inner = self.next()?;
                 let mut base = match inner.kind {

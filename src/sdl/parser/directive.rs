@@ -112,6 +112,7 @@ impl<'a> Parser<'a> {
             "break" => self.break_directive(t),
             "macro" => self.macro_definition(t),
             "include" => self.include(t),
+            "default" => self.default_directive(),
             "declare" | "local" => self.declare(name == "local", t),
             "undef" => {
                 let id = self.raw()?;
@@ -761,6 +762,35 @@ impl<'a> Parser<'a> {
             },
         );
         self.symbols.push();
+        Ok(())
+    }
+
+    /// `#default { texture { } | pigment { } | normal { } | finish { } }`: what the
+    /// textures of the objects that follow start from.
+    fn default_directive(&mut self) -> PResult<()> {
+        self.expect_punct('{', "after `#default`")?;
+        let mut tex = self.default_texture.as_deref().cloned().unwrap_or_default();
+        loop {
+            let t = self.next()?;
+            let item = match t.kind {
+                TokenKind::Punct('}') => break,
+                TokenKind::Ident("texture") => {
+                    tex = self.parse_texture()?;
+                    continue;
+                }
+                TokenKind::Ident("pigment") => TextureItem::Pigment(self.parse_pigment()?),
+                TokenKind::Ident("normal") => TextureItem::Normal(self.parse_normal()?),
+                TokenKind::Ident("finish") => TextureItem::Finish(self.parse_finish()?),
+                _ => {
+                    return Err(
+                        self.expected(t, "texture, pigment, normal, finish or `}` in `#default`")
+                    );
+                }
+            };
+            tex.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+        self.default_texture = Some(std::sync::Arc::new(tex));
         Ok(())
     }
 

@@ -25,6 +25,7 @@ impl<'a> Parser<'a> {
         Ok(ObjectNode {
             shape: ShapeNode::Triangle { points },
             modifiers,
+            default_texture: None,
         })
     }
 
@@ -39,6 +40,7 @@ impl<'a> Parser<'a> {
                 normals: [v[1], v[3], v[5]],
             },
             modifiers,
+            default_texture: None,
         })
     }
 
@@ -108,6 +110,7 @@ impl<'a> Parser<'a> {
         Ok(ObjectNode {
             shape: ShapeNode::Mesh(std::sync::Arc::new(mesh)),
             modifiers,
+            default_texture: None,
         })
     }
 
@@ -545,6 +548,7 @@ impl<'a> Parser<'a> {
         Ok(ObjectNode {
             shape: ShapeNode::Mesh2(std::sync::Arc::new(m)),
             modifiers,
+            default_texture: None,
         })
     }
 

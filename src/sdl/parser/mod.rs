@@ -131,6 +131,8 @@ pub(super) struct Parser<'a> {
     /// An operand already read, which the expression parser takes as its first primary
     /// (an array element met where any value may come).
     primed: Option<Numeric>,
+    /// The texture `#default` set, if any.
+    default_texture: Option<std::sync::Arc<TextureNode>>,
     /// Whether directives are carried out when met (POV-Ray's `Ok_To_Declare`); off
     /// while looking for the optional `;` after a declared value.
     ok_to_declare: bool,
@@ -156,6 +158,7 @@ impl<'a> Parser<'a> {
             version: 3.7,
             rand_streams: Vec::new(),
             primed: None,
+            default_texture: None,
             ok_to_declare: true,
         }
     }
@@ -193,6 +196,16 @@ impl<'a> Parser<'a> {
                     if !self.leave_frame(t)? {
                         return Ok(t);
                     }
+                }
+                // A `#` before a word that is not a directive is ignored, as POV-Ray
+                // does (the word is read as it is).
+                TokenKind::Punct('#') => {}
+                TokenKind::Directive(d) if !is_directive(d) => {
+                    let start = t.span.end - d.len();
+                    self.peeked = Some(Token {
+                        kind: TokenKind::Ident(d),
+                        span: Span::in_file(t.span.file, start, t.span.end),
+                    });
                 }
                 TokenKind::Directive(d) => {
                     // The `#end` of a running macro always returns from it; other
@@ -590,6 +603,42 @@ impl<'a> Parser<'a> {
         }
         Err(self.expected(t, &format!("{expected} or `}}` in `{block}`")))
     }
+}
+
+/// POV-Ray 3.7's directive names.
+pub(super) fn is_directive(w: &str) -> bool {
+    matches!(
+        w,
+        "append"
+            | "break"
+            | "case"
+            | "debug"
+            | "declare"
+            | "default"
+            | "else"
+            | "elseif"
+            | "end"
+            | "error"
+            | "fclose"
+            | "fopen"
+            | "for"
+            | "if"
+            | "ifdef"
+            | "ifndef"
+            | "include"
+            | "local"
+            | "macro"
+            | "range"
+            | "read"
+            | "render"
+            | "statistics"
+            | "switch"
+            | "undef"
+            | "version"
+            | "warning"
+            | "while"
+            | "write"
+    )
 }
 
 /// Words that begin an object statement.

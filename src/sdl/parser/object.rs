@@ -17,6 +17,7 @@ impl<'a> Parser<'a> {
         Ok(ObjectNode {
             shape: ShapeNode::Sphere { center, radius },
             modifiers,
+            default_texture: None,
         })
     }
 

@@ -172,13 +172,27 @@ impl<'a> Parser<'a> {
                     let v = self.parse_float()?;
                     let v_span = v_start.to(self.last_span);
                     self.eat_punct(',')?;
-                    if let TokenKind::Number(_) = self.peek()?.kind {
-                        let t = self.peek()?;
-                        return Err(self.error(
-                            t.span,
-                            "the two-value colour map entry `[v1, v2 color C1 color C2]` is not supported yet; write one entry per value",
-                            "second value",
-                        ));
+                    let t2 = self.peek()?;
+                    let second_value = match t2.kind {
+                        TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => true,
+                        TokenKind::Ident(w) => self.is_float_symbol(w),
+                        _ => false,
+                    };
+                    if second_value {
+                        // POV-Ray's older form `[v1, v2 colour C1 colour C2]`: two entries.
+                        let v2 = self.parse_float()?;
+                        let c1 = self.parse_colour()?;
+                        self.eat_punct(',')?;
+                        let c2 = self.parse_colour()?;
+                        self.expect_punct(']', "to close the colour map entry")?;
+                        if let Some(&(prev, _)) = out.last()
+                            && v < prev
+                        {
+                            self.warn(v_span, "colour map entries should be in ascending order");
+                        }
+                        out.push((v, c1));
+                        out.push((v2, c2));
+                        continue;
                     }
                     let c = self.parse_colour()?;
                     self.expect_punct(']', "to close the colour map entry")?;
