@@ -7,7 +7,14 @@ use povrs::sdl::{ParseContext, SourceFile, parse_scene};
 
 fuzz_target!(|data: &[u8]| {
     let file = SourceFile::from_bytes("fuzz.pov", data.to_vec());
-    if let Err(e) = parse_scene(&file, ParseContext::default()) {
+    if let Err(e) = parse_scene(
+        &file,
+        ParseContext {
+            max_loop_iterations: 100_000,
+            system_includes: false,
+            ..Default::default()
+        },
+    ) {
         // Formatting the message and its location must not panic either.
         let _ = e.headline();
     }

@@ -12,6 +12,9 @@ fuzz_target!(|data: &[u8]| {
         height: 6,
         antialias: Some(AntialiasOptions::default()),
         threads: Some(1),
+        // Keep loops and macro recursion cheap, and read no include files of the system.
+        max_loop_iterations: 100_000,
+        system_includes: false,
         ..Default::default()
     };
     let Ok(loaded) = povrs::load_source_file(&file, &options) else {

@@ -344,9 +344,7 @@ impl<'a> Parser<'a> {
             }
             CondKind::While(bookmark, count) => {
                 let opened = self.stream.conds.last().expect("open").opened_at;
-                if count + 1 >= self.ctx.max_loop_iterations {
-                    return Err(self.loop_limit(opened));
-                }
+                self.count_step(opened)?;
                 if !self.stream.seek(bookmark) {
                     return Err(self.error(
                         t.span,
@@ -373,9 +371,7 @@ impl<'a> Parser<'a> {
                 count,
             } => {
                 let opened = self.stream.conds.last().expect("open").opened_at;
-                if count + 1 >= self.ctx.max_loop_iterations {
-                    return Err(self.loop_limit(opened));
-                }
+                self.count_step(opened)?;
                 let current = match self.symbols.lookup(&var) {
                     Some(e) => match &e.borrow().value {
                         Value::Num(n) if n.n == 1 => Some(n.v[0]),
@@ -424,15 +420,22 @@ impl<'a> Parser<'a> {
         }
     }
 
-    fn loop_limit(&self, opened: Span) -> Box<SyntaxError> {
-        self.error(
-            opened,
+    /// Counts one loop iteration or macro call against the parse's budget
+    /// ([`ParseContext::max_loop_iterations`]), so that a loop that never ends, or
+    /// macros that call each other without end, stop with an error.
+    fn count_step(&mut self, at: Span) -> PResult<()> {
+        self.steps += 1;
+        if self.steps < self.ctx.max_loop_iterations {
+            return Ok(());
+        }
+        Err(self.error(
+            at,
             format!(
-                "this loop ran {} times without ending (raise the limit with --max-loop-iterations if it is meant to)",
+                "loops and macro calls ran {} times in all without the scene ending (raise the limit with --max-loop-iterations if it is meant to)",
                 self.ctx.max_loop_iterations
             ),
             "runaway loop",
-        )
+        ))
     }
 
     /// `#for (Identifier, Start, End [, Step])`.
@@ -616,6 +619,7 @@ impl<'a> Parser<'a> {
     /// the body is read from its file with a new symbol table holding the parameters.
     /// A bare identifier argument is passed by reference, as in POV-Ray.
     pub(super) fn invoke_macro(&mut self, m: Arc<MacroDef>, t: Token<'a>) -> PResult<()> {
+        self.count_step(t.span)?;
         if self.stream.depth() >= crate::sdl::stream::MAX_FRAMES {
             return Err(self.error(
                 t.span,

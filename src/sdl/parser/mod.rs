@@ -44,7 +44,8 @@ pub struct ParseContext {
     /// `Library_Path` entries of the `povray.ini` it would read and its standard include
     /// folder.
     pub system_includes: bool,
-    /// Most iterations of one `#while` or `#for` loop before the parse stops with an error.
+    /// Most loop iterations (`#while`, `#for`) and macro calls, all together, before the
+    /// parse stops with an error.
     pub max_loop_iterations: u64,
     /// Largest include file read, in bytes.
     pub max_file_bytes: u64,
@@ -131,6 +132,8 @@ pub(super) struct Parser<'a> {
     /// An operand already read, which the expression parser takes as its first primary
     /// (an array element met where any value may come).
     primed: Option<Numeric>,
+    /// Loop iterations and macro calls so far.
+    steps: u64,
     /// The texture `#default` set, if any.
     default_texture: Option<std::sync::Arc<TextureNode>>,
     /// Whether directives are carried out when met (POV-Ray's `Ok_To_Declare`); off
@@ -159,6 +162,7 @@ impl<'a> Parser<'a> {
             rand_streams: Vec::new(),
             primed: None,
             default_texture: None,
+            steps: 0,
             ok_to_declare: true,
         }
     }
