@@ -269,7 +269,7 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
-        what: "UTF-8 byte order mark on the scene and an include (accepted, as POV-Ray)",
+        what: "UTF-8 byte order mark on the scene and an include (accepted; POV-Ray 3.7.0.10 accepts it on the scene only)",
         file: "bom.pov",
         args: &[],
         fails: false,
