@@ -16,7 +16,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("camera", "a camera item (location, look_at, direction, up, right, sky, angle, transforms)")?;
+                self.close_or_expected("camera", &expected(Role::CameraItem))?;
                 return Ok(items);
             };
             let item = match word {
@@ -60,7 +60,9 @@ impl<'a> Parser<'a> {
                     Some(op) => CameraItem::Transform(op),
                     None => {
                         let t = self.peek()?;
-                        return Err(self.expected(t, "a camera item (perspective, location, look_at, direction, up, right, sky, angle, scale, rotate, translate) or `}`"));
+                        return Err(
+                            self.expected(t, &format!("{} or `}}`", expected(Role::CameraItem)))
+                        );
                     }
                 },
             };

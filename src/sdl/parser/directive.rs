@@ -445,7 +445,7 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(var) = id.kind else {
             return Err(self.expected(id, "the loop variable's name"));
         };
-        if is_reserved(var) || is_unsupported_keyword(var) {
+        if is_reserved(var) {
             return Err(self.error(
                 id.span,
                 format!("`{var}` is a reserved word and cannot be a loop variable"),
@@ -558,7 +558,7 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(name) = id.kind else {
             return Err(self.expected(id, "the macro's name after `#macro`"));
         };
-        if is_reserved(name) || is_unsupported_keyword(name) {
+        if is_reserved(name) {
             return Err(self.error(
                 id.span,
                 format!("`{name}` is a reserved word and cannot name a macro"),
@@ -817,7 +817,7 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(word) = id.kind else {
             return Err(self.expected(id, &format!("an identifier after `{directive}`")));
         };
-        if is_unsupported_keyword(word) || is_reserved(word) {
+        if is_reserved(word) {
             return Err(self.error(
                 id.span,
                 format!("`{word}` is a reserved word and cannot be declared"),

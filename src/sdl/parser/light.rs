@@ -22,10 +22,7 @@ impl<'a> Parser<'a> {
         };
         loop {
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected(
-                    "light_source",
-                    "a light modifier (color, fade_distance, fade_power, shadowless, transforms)",
-                )?;
+                self.close_or_expected("light_source", &expected(Role::LightItem))?;
                 return Ok(light);
             };
             match word {
@@ -48,7 +45,9 @@ impl<'a> Parser<'a> {
                     Some(op) => light.transforms.push(op),
                     None => {
                         let t = self.peek()?;
-                        return Err(self.expected(t, "a light modifier (color, fade_distance, fade_power, shadowless, scale, rotate, translate) or `}`"));
+                        return Err(
+                            self.expected(t, &format!("{} or `}}`", expected(Role::LightItem)))
+                        );
                     }
                 },
             }

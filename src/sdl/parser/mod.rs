@@ -21,7 +21,7 @@ use std::path::PathBuf;
 
 use super::ast::*;
 use super::diagnostic::{SourceFile, SyntaxError};
-use super::keywords::is_unsupported_keyword;
+use super::keywords::{Role, expected, has_role, is_reserved, is_unsupported_keyword};
 use super::numeric::{BinOp, Numeric};
 use super::source::SourceMap;
 use super::stream::{FrameKind, TokenStream};
@@ -79,20 +79,6 @@ type PResult<T> = Result<T, Box<SyntaxError>>;
 
 /// Most errors reported for one file.
 pub const MAX_ERRORS: usize = 20;
-
-/// Words that begin a top-level statement: where recovery after an error resumes.
-const STATEMENT_WORDS: &[&str] = &[
-    "camera",
-    "light_source",
-    "sphere",
-    "triangle",
-    "smooth_triangle",
-    "mesh",
-    "mesh2",
-    "object",
-    "global_settings",
-    "background",
-];
 
 /// Deepest nesting of expressions (parentheses, vectors, unary signs, function calls)
 /// the parser accepts.
@@ -204,7 +190,7 @@ impl<'a> Parser<'a> {
                 // A `#` before a word that is not a directive is ignored, as POV-Ray
                 // does (the word is read as it is).
                 TokenKind::Punct('#') => {}
-                TokenKind::Directive(d) if !is_directive(d) => {
+                TokenKind::Directive(d) if !super::keywords::is_directive(d) => {
                     let start = t.span.end - d.len();
                     self.peeked = Some(Token {
                         kind: TokenKind::Ident(d),
@@ -529,7 +515,7 @@ impl<'a> Parser<'a> {
                         return true;
                     }
                 }
-                TokenKind::Ident(w) if depth == 0 && STATEMENT_WORDS.contains(&w) => {
+                TokenKind::Ident(w) if depth == 0 && has_role(w, Role::Statement) => {
                     self.stream.top_mut().lexer = before;
                     return true;
                 }
@@ -576,10 +562,7 @@ impl<'a> Parser<'a> {
                 ));
             }
             _ => {
-                return Err(self.expected(
-                    t,
-                    "a scene statement (camera, light_source, an object such as sphere or object { … }, background, global_settings, or a directive)",
-                ));
+                return Err(self.expected(t, &expected(Role::Statement)));
             }
         };
         let span = start.to(self.last_span);
@@ -609,158 +592,10 @@ impl<'a> Parser<'a> {
     }
 }
 
-/// POV-Ray 3.7's directive names.
-pub(super) fn is_directive(w: &str) -> bool {
-    matches!(
-        w,
-        "append"
-            | "break"
-            | "case"
-            | "debug"
-            | "declare"
-            | "default"
-            | "else"
-            | "elseif"
-            | "end"
-            | "error"
-            | "fclose"
-            | "fopen"
-            | "for"
-            | "if"
-            | "ifdef"
-            | "ifndef"
-            | "include"
-            | "local"
-            | "macro"
-            | "range"
-            | "read"
-            | "render"
-            | "statistics"
-            | "switch"
-            | "undef"
-            | "version"
-            | "warning"
-            | "while"
-            | "write"
-    )
-}
-
 /// Words that begin an object statement.
 pub(super) fn object_word(w: &str) -> bool {
     matches!(
         w,
         "sphere" | "triangle" | "smooth_triangle" | "mesh" | "mesh2" | "object"
-    )
-}
-
-/// Words povrs itself gives a meaning to; they cannot be `#declare`d.
-fn is_reserved(word: &str) -> bool {
-    matches!(
-        word,
-        "camera"
-            | "light_source"
-            | "sphere"
-            | "global_settings"
-            | "background"
-            | "perspective"
-            | "location"
-            | "look_at"
-            | "direction"
-            | "up"
-            | "right"
-            | "sky"
-            | "angle"
-            | "fade_distance"
-            | "fade_power"
-            | "shadowless"
-            | "texture"
-            | "pigment"
-            | "finish"
-            | "ambient"
-            | "emission"
-            | "diffuse"
-            | "brilliance"
-            | "phong"
-            | "phong_size"
-            | "specular"
-            | "roughness"
-            | "metallic"
-            | "scale"
-            | "rotate"
-            | "translate"
-            | "no_shadow"
-            | "assumed_gamma"
-            | "ambient_light"
-            | "max_trace_level"
-            | "adc_bailout"
-            | "x"
-            | "y"
-            | "z"
-            | "t"
-            | "u"
-            | "v"
-            | "pi"
-            | "image_width"
-            | "image_height"
-            | "color"
-            | "colour"
-            | "rgb"
-            | "rgbf"
-            | "rgbt"
-            | "rgbft"
-            | "red"
-            | "green"
-            | "blue"
-            | "filter"
-            | "transmit"
-            | "version"
-            | "declare"
-            | "local"
-            | "agate"
-            | "agate_turb"
-            | "all"
-            | "bozo"
-            | "brick"
-            | "brick_size"
-            | "bump_size"
-            | "bumps"
-            | "checker"
-            | "color_map"
-            | "colour_map"
-            | "cubic_wave"
-            | "dents"
-            | "frequency"
-            | "gif"
-            | "gradient"
-            | "granite"
-            | "hexagon"
-            | "image_map"
-            | "interpolate"
-            | "jpeg"
-            | "lambda"
-            | "map_type"
-            | "marble"
-            | "mortar"
-            | "noise_generator"
-            | "normal"
-            | "octaves"
-            | "omega"
-            | "once"
-            | "pgm"
-            | "phase"
-            | "png"
-            | "ppm"
-            | "ramp_wave"
-            | "ripples"
-            | "scallop_wave"
-            | "sine_wave"
-            | "spotted"
-            | "sys"
-            | "tga"
-            | "triangle_wave"
-            | "turbulence"
-            | "waves"
-            | "wrinkles"
-            | "no_bump_scale"
     )
 }

@@ -29,7 +29,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected(block, "an object modifier (texture, pigment, normal, finish, scale, rotate, translate, no_shadow)")?;
+                self.close_or_expected(block, &expected(Role::ObjectModifier))?;
                 return Ok(mods);
             };
             let m = match word {
@@ -56,7 +56,10 @@ impl<'a> Parser<'a> {
                 w => match self.parse_transform(w)? {
                     Some(op) => ObjectModifier::Transform(op),
                     None => {
-                        return Err(self.expected(t, &format!("an object modifier (texture, pigment, normal, finish, scale, rotate, translate, no_shadow) or `}}` in `{block}`")));
+                        return Err(self.expected(
+                            t,
+                            &format!("{} or `}}` in `{block}`", expected(Role::ObjectModifier)),
+                        ));
                     }
                 },
             };

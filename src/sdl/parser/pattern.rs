@@ -324,11 +324,11 @@ impl<'a> Parser<'a> {
         {
             node = n;
         }
-        const EXPECTED: &str = "a normal item (bumps, dents, wrinkles, ripples, waves, bozo, spotted, granite, marble, agate, bump_size, no_bump_scale, turbulence, frequency, phase, scale, rotate, translate)";
+        let normal_expected = expected(Role::NormalItem);
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("normal", EXPECTED)?;
+                self.close_or_expected("normal", &normal_expected)?;
                 return Ok(node);
             };
             let kind = match word {
@@ -365,7 +365,7 @@ impl<'a> Parser<'a> {
             } else if let Some(op) = self.parse_transform(word)? {
                 NormalItem::Transform(op)
             } else {
-                return Err(self.expected(t, &format!("{EXPECTED} or `}}`")));
+                return Err(self.expected(t, &format!("{normal_expected} or `}}`")));
             };
             node.items
                 .push(Spanned::new(item, t.span.to(self.last_span)));

@@ -9,10 +9,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected(
-                    "global_settings",
-                    "a global setting (assumed_gamma, ambient_light, max_trace_level, adc_bailout, noise_generator)",
-                )?;
+                self.close_or_expected("global_settings", &expected(Role::GlobalSetting))?;
                 return Ok(out);
             };
             let s = match word {
@@ -25,7 +22,11 @@ impl<'a> Parser<'a> {
                         let start = self.peek()?.span;
                         let g = self.parse_float()?;
                         if g <= 0.0 {
-                            return Err(self.error(start.to(self.last_span), format!("assumed_gamma must be positive, found {g}"), "must be > 0"));
+                            return Err(self.error(
+                                start.to(self.last_span),
+                                format!("assumed_gamma must be positive, found {g}"),
+                                "must be > 0",
+                            ));
                         }
                         GlobalSetting::AssumedGamma(g)
                     }
@@ -47,11 +48,19 @@ impl<'a> Parser<'a> {
                     let start = self.peek()?.span;
                     let v = self.parse_float()?.trunc();
                     if !(1.0..=3.0).contains(&v) {
-                        return Err(self.error(start.to(self.last_span), format!("noise_generator must be 1, 2 or 3, found {v}"), "1, 2 or 3"));
+                        return Err(self.error(
+                            start.to(self.last_span),
+                            format!("noise_generator must be 1, 2 or 3, found {v}"),
+                            "1, 2 or 3",
+                        ));
                     }
                     GlobalSetting::NoiseGenerator(v)
                 }
-                _ => return Err(self.expected(t, "a global setting (assumed_gamma, ambient_light, max_trace_level, adc_bailout, noise_generator) or `}`")),
+                _ => {
+                    return Err(
+                        self.expected(t, &format!("{} or `}}`", expected(Role::GlobalSetting)))
+                    );
+                }
             };
             out.push(Spanned::new(s, t.span.to(self.last_span)));
         }

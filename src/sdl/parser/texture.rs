@@ -2,8 +2,6 @@
 
 use super::*;
 
-const PIGMENT_EXPECTED: &str = "a pigment item (color ..., checker, hexagon, brick, bozo, spotted, granite, marble, agate, gradient, image_map, color_map, turbulence, frequency, phase, scale, rotate, translate) or `}`";
-
 impl<'a> Parser<'a> {
     pub(super) fn parse_texture(&mut self) -> PResult<TextureNode> {
         self.expect_punct('{', "after `texture`")?;
@@ -16,10 +14,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected(
-                    "texture",
-                    "a texture item (pigment, normal, finish, transforms)",
-                )?;
+                self.close_or_expected("texture", &expected(Role::TextureItem))?;
                 return Ok(tex);
             };
             let item = match word {
@@ -42,10 +37,9 @@ impl<'a> Parser<'a> {
                 w => match self.parse_transform(w)? {
                     Some(op) => TextureItem::Transform(op),
                     None => {
-                        return Err(self.expected(
-                            t,
-                            "a texture item (pigment, normal, finish, scale, rotate, translate) or `}`",
-                        ));
+                        return Err(
+                            self.expected(t, &format!("{} or `}}`", expected(Role::TextureItem)))
+                        );
                     }
                 },
             };
@@ -91,7 +85,9 @@ impl<'a> Parser<'a> {
                     } else if let Some(op) = self.parse_transform(w)? {
                         PigmentItem::Transform(op)
                     } else {
-                        return Err(self.expected(t, PIGMENT_EXPECTED));
+                        return Err(
+                            self.expected(t, &format!("{} or `}}`", expected(Role::PigmentItem)))
+                        );
                     }
                 }
                 TokenKind::Eof => {
@@ -102,7 +98,9 @@ impl<'a> Parser<'a> {
                     ));
                 }
                 _ => {
-                    return Err(self.expected(t, PIGMENT_EXPECTED));
+                    return Err(
+                        self.expected(t, &format!("{} or `}}`", expected(Role::PigmentItem)))
+                    );
                 }
             };
             pig.items
@@ -121,7 +119,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("finish", "a finish item (ambient, diffuse, brilliance, phong, phong_size, specular, roughness, metallic)")?;
+                self.close_or_expected("finish", &expected(Role::FinishItem))?;
                 return Ok(fin);
             };
             let item = match word {
@@ -168,7 +166,9 @@ impl<'a> Parser<'a> {
                     FinishItem::Metallic(amount)
                 }
                 _ => {
-                    return Err(self.expected(t, "a finish item (ambient, emission, diffuse, brilliance, phong, phong_size, specular, roughness, metallic) or `}`"));
+                    return Err(
+                        self.expected(t, &format!("{} or `}}`", expected(Role::FinishItem)))
+                    );
                 }
             };
             fin.items
