@@ -1,11 +1,11 @@
-//! The `povrs` command: `povrs render`, `lecture`, `compare`, `check`, `contact-sheet`, or
+//! The `povrs` command: `povrs render`, `lecture`, `compare`, `check`, `suite`, `contact-sheet`, or
 //! POV-Ray's own switches. Each subcommand lives in a module of `povrs::cli`.
 
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use povrs::Error;
-use povrs::cli::{check, compare, contact_sheet, pov_switches, render};
+use povrs::cli::{check, compare, contact_sheet, pov_switches, render, suite};
 
 /// Renders POV-Ray scene files as POV-Ray 3.7 does.
 ///
@@ -30,6 +30,9 @@ enum Command {
     /// Render the reference manifest's scenes and compare them with POV-Ray's images;
     /// optionally write an HTML report. Exit status 0 when all pass, 1 when not, 2 on error.
     Check(check::CheckArgs),
+    /// Render POV-Ray's example scenes with POV-Ray and povrs and compare them: the
+    /// scoreboard, with what stops povrs. Exit status 1 below the floor, 2 on error.
+    Suite(suite::SuiteArgs),
     /// Compose the lecture series (POV-Ray, povrs, heat map) into one PNG.
     ContactSheet(contact_sheet::ContactSheetArgs),
     /// Write a procedural test scene: a displaced sphere as a mesh2 with vertex normals.
@@ -62,6 +65,7 @@ fn main() -> ExitCode {
         Command::Generate(a) => finish(render::run_generate(a), 1),
         Command::Compare(a) => verdict(compare::run(a)),
         Command::Check(a) => verdict(check::run(a)),
+        Command::Suite(a) => verdict(suite::run(a)),
     }
 }
 

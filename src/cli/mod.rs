@@ -8,3 +8,4 @@ pub mod pov_switches;
 pub mod progress;
 pub mod render;
 pub mod report;
+pub mod suite;

@@ -7,6 +7,10 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use super::check::{CheckRun, EntryResult};
+use super::suite::classify::Status;
+use super::suite::summary;
+use super::suite::table::{Counts, Row};
+use super::suite::{HEIGHT, SceneRun, WIDTH};
 use crate::Error;
 use crate::compare::{format_psnr, heatmap};
 
@@ -68,8 +72,8 @@ fn ratio(r: Option<f64>) -> String {
     r.map_or_else(|| "–".into(), |x| format!("{x:.2}"))
 }
 
-/// Today's date (UTC) as `YYYY-MM-DD HH:MM UTC`.
-fn now_utc() -> String {
+/// The current date and time (UTC) as `YYYY-MM-DD HH:MM UTC`.
+pub fn now_utc() -> String {
     let t = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs() as i64);
@@ -115,15 +119,18 @@ var s=document.getElementById('image-status');\
 if(s){s.textContent=ok+' of '+imgs.length+' images loaded';\
 if(ok<imgs.length)s.className='broken';}});";
 
+/// Writes `image` as the PNG `dir/name`.
+fn save_png(dir: &Path, name: &str, image: &image::RgbImage) -> Result<(), Error> {
+    let path = dir.join(name);
+    let bytes = crate::image_out::png_bytes(image).map_err(|e| Error::Encode(e.to_string()))?;
+    crate::image_out::write_atomic(&path, &bytes).map_err(|e| Error::io(&path, e))
+}
+
 /// Writes `dir/index.html` and `dir/img/*.png` for `run`; returns the page's path.
 pub fn write(dir: &Path, run: &CheckRun) -> Result<PathBuf, Error> {
     let img_dir = dir.join("img");
     std::fs::create_dir_all(&img_dir).map_err(|e| Error::io(&img_dir, e))?;
-    let save = |name: &str, image: &image::RgbImage| -> Result<(), Error> {
-        let path = img_dir.join(name);
-        let bytes = crate::image_out::png_bytes(image).map_err(|e| Error::Encode(e.to_string()))?;
-        crate::image_out::write_atomic(&path, &bytes).map_err(|e| Error::io(&path, e))
-    };
+    let save = |name: &str, image: &image::RgbImage| save_png(&img_dir, name, image);
     for r in &run.results {
         let s = slug(&r.entry.id);
         if let Some(a) = &r.povray_image {
@@ -327,6 +334,232 @@ pub fn page(run: &CheckRun) -> String {
                 e.width,
                 e.height,
             );
+        }
+        h.push_str("</section>\n");
+    }
+    h.push_str("</body>\n</html>\n");
+    h
+}
+
+/// Extra style of the suite's page: the histogram's bars.
+const SUITE_STYLE: &str = "\
+.bar{display:inline-block;height:.9em;background:#b44;vertical-align:middle}\
+td.scenes{white-space:normal;text-align:left;font-size:.85em;max-width:60em}";
+
+/// Orders the counted rows of the suite worst first: timeouts, render errors, parse errors,
+/// unsupported features (each by cause, then name), then the rendered scenes by PSNR,
+/// within 2 and largest difference.
+pub fn suite_worst_first(rows: &[Row]) -> Vec<&Row> {
+    let mut v: Vec<&Row> = rows.iter().filter(|r| r.status.counts()).collect();
+    v.sort_by(|a, b| {
+        let m = |r: &Row| {
+            (
+                r.psnr.unwrap_or(f64::NEG_INFINITY),
+                r.within2.unwrap_or(f64::NEG_INFINITY),
+                255 - u32::from(r.max_diff.unwrap_or(255)),
+            )
+        };
+        let (ma, mb) = (m(a), m(b));
+        a.status
+            .cmp(&b.status)
+            .then_with(|| summary::cause(a).cmp(&summary::cause(b)))
+            .then(ma.0.total_cmp(&mb.0))
+            .then(ma.1.total_cmp(&mb.1))
+            .then(ma.2.cmp(&mb.2))
+            .then_with(|| a.scene.cmp(&b.scene))
+    });
+    v
+}
+
+fn opt_secs(s: Option<f64>) -> String {
+    s.map_or_else(|| "–".into(), |s| format!("{s:.2} s"))
+}
+
+/// Writes the suite's report, `dir/index.html` with the images in `dir/img/`: the counts,
+/// the histogram of what stops povrs, the table of scenes worst first, the scenes left
+/// out, and a section per scene with POV-Ray's image, povrs's and the heat map.
+/// `source` says (in HTML) where POV-Ray's images come from. Returns the page's path.
+pub fn write_suite(
+    dir: &Path,
+    source: &str,
+    runs: &[SceneRun],
+    rows: &[Row],
+) -> Result<PathBuf, Error> {
+    let img_dir = dir.join("img");
+    let _ = std::fs::remove_dir_all(&img_dir);
+    std::fs::create_dir_all(&img_dir).map_err(|e| Error::io(&img_dir, e))?;
+    let mut images: std::collections::HashMap<&str, (bool, bool, bool)> = Default::default();
+    for r in runs {
+        let s = slug(&r.scene.name);
+        let mut has = (false, false, false);
+        if let Some(png) = &r.povray.png {
+            let to = img_dir.join(format!("{s}.pov-ray.png"));
+            std::fs::copy(png, &to).map_err(|e| Error::io(&to, e))?;
+            has.0 = true;
+            if let Some(b) = r.povrs.as_ref().and_then(|p| p.image.as_ref()) {
+                save_png(&img_dir, &format!("{s}.povrs.png"), b)?;
+                has.1 = true;
+                if let Ok(a) = super::compare::read_rgb(png) {
+                    save_png(&img_dir, &format!("{s}.diff.png"), &heatmap(&a, b))?;
+                    has.2 = true;
+                }
+            }
+        }
+        images.insert(r.scene.name.as_str(), has);
+    }
+    let index = dir.join("index.html");
+    let html = suite_page(source, rows, &images);
+    crate::image_out::write_atomic(&index, html.as_bytes()).map_err(|e| Error::io(&index, e))?;
+    Ok(index)
+}
+
+/// The HTML of the suite's report; `images` tells, per scene, whether POV-Ray's image,
+/// povrs's and the heat map were written.
+fn suite_page(
+    source: &str,
+    rows: &[Row],
+    images: &std::collections::HashMap<&str, (bool, bool, bool)>,
+) -> String {
+    let c = Counts::of(rows);
+    let mut h = String::new();
+    let summary_text = summary::text(rows);
+    let mut lines = summary_text.lines();
+    let _ = write!(
+        h,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>povrs suite: {} of {} rendered</title>\n<style>{STYLE}{SUITE_STYLE}</style>\n\
+         <script>{SCRIPT}</script>\n</head>\n<body>\n\
+         <h1>povrs against POV-Ray: the example suite</h1>\n\
+         <p>{}</p>\n<p>{}</p>\n<p>{WIDTH}×{HEIGHT} without anti-aliasing. POV-Ray's images: \
+         {source}. povrs: one thread, its own process per scene. Generated {}.</p>\n\
+         <p id=\"image-status\">images not counted yet</p>\n",
+        c.rendered,
+        c.scenes,
+        escape(lines.next().unwrap_or("")),
+        escape(lines.next().unwrap_or("")),
+        now_utc(),
+    );
+    let bars = summary::histogram(rows);
+    if !bars.is_empty() {
+        h.push_str(
+            "<h2>What stops povrs</h2>\n<table id=\"causes\">\n<thead><tr><th class=\"l\">cause \
+             (first per scene)</th><th>scenes</th><th class=\"l\"></th><th class=\"l\">which</th>\
+             </tr></thead>\n<tbody>\n",
+        );
+        let max = bars[0].scenes.len();
+        for b in &bars {
+            let links: Vec<String> = b
+                .scenes
+                .iter()
+                .map(|s| format!("<a href=\"#{}\">{}</a>", slug(s), escape(s)))
+                .collect();
+            let _ = writeln!(
+                h,
+                "<tr><td class=\"l\">{}</td><td>{}</td><td class=\"l\"><span class=\"bar\" \
+                 style=\"width:{:.1}em\"></span></td><td class=\"scenes\">{}</td></tr>",
+                escape(&b.cause),
+                b.scenes.len(),
+                20.0 * b.scenes.len() as f64 / max as f64,
+                links.join(", ")
+            );
+        }
+        h.push_str("</tbody>\n</table>\n");
+    }
+    h.push_str(
+        "<h2>Scenes, worst first</h2>\n<table id=\"summary\">\n<caption>PSNR over 8-bit R, G, B \
+         samples; within 2: share of pixels whose largest channel difference is at most 2 \
+         levels. Times are wall-clock, each renderer in its own process.</caption>\n<thead><tr>\
+         <th class=\"l\">scene</th><th class=\"l\">status</th><th class=\"l\">reason</th>\
+         <th>PSNR dB</th><th>within 2</th><th>max diff</th><th>POV-Ray</th><th>povrs</th>\
+         </tr></thead>\n<tbody>\n",
+    );
+    let worst = suite_worst_first(rows);
+    for r in &worst {
+        let s = slug(&r.scene);
+        let _ = writeln!(
+            h,
+            "<tr class=\"{}\"><td class=\"l\"><a href=\"#{s}\">{}</a></td><td class=\"l\">{}</td>\
+             <td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            if r.status == Status::Rendered {
+                "ok"
+            } else {
+                "fail"
+            },
+            escape(&r.scene),
+            r.status.as_str(),
+            escape(&r.reason),
+            r.psnr.map_or_else(|| "–".into(), format_psnr),
+            r.within2
+                .map_or_else(|| "–".into(), |w| format!("{w:.3} %")),
+            r.max_diff.map_or_else(|| "–".into(), |m| m.to_string()),
+            opt_secs(r.povray_seconds),
+            opt_secs(r.povrs_seconds),
+        );
+    }
+    h.push_str("</tbody>\n</table>\n");
+    let left_out: Vec<&Row> = rows.iter().filter(|r| !r.status.counts()).collect();
+    if !left_out.is_empty() {
+        h.push_str(
+            "<h2>Left out</h2>\n<table id=\"left-out\">\n<thead><tr><th class=\"l\">scene</th>\
+             <th class=\"l\">why</th><th class=\"l\">detail</th></tr></thead>\n<tbody>\n",
+        );
+        for r in left_out {
+            let _ = writeln!(
+                h,
+                "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td class=\"l\">{}</td></tr>",
+                escape(&r.scene),
+                r.status.as_str(),
+                escape(if r.message.is_empty() {
+                    &r.reason
+                } else {
+                    &r.message
+                }),
+            );
+        }
+        h.push_str("</tbody>\n</table>\n");
+    }
+    h.push_str(
+        "<p>Heat maps: black where the images are equal, dim purple for 1–2 levels, \
+         brighter and redder (then orange) for larger differences, on a logarithmic scale.</p>\n",
+    );
+    for r in &worst {
+        let s = slug(&r.scene);
+        let _ = write!(
+            h,
+            "<section id=\"{s}\">\n<h2>{} — {}</h2>\n<p>",
+            escape(&r.scene),
+            r.status.as_str()
+        );
+        if let (Some(p), Some(w), Some(m)) = (r.psnr, r.within2, r.max_diff) {
+            let _ = write!(
+                h,
+                "PSNR {} dB, within 2 {w:.3} %, max diff {m}. ",
+                format_psnr(p)
+            );
+        }
+        let _ = write!(
+            h,
+            "POV-Ray {}, povrs {}.</p>\n",
+            opt_secs(r.povray_seconds),
+            opt_secs(r.povrs_seconds)
+        );
+        if !r.message.is_empty() {
+            let _ = writeln!(h, "<p class=\"fail-text\">{}</p>", escape(&r.message));
+        }
+        let has = images.get(r.scene.as_str()).copied().unwrap_or_default();
+        for (present, file, caption) in [
+            (has.0, "pov-ray", "POV-Ray"),
+            (has.1, "povrs", "povrs"),
+            (has.2, "diff", "heat map"),
+        ] {
+            if present {
+                let _ = writeln!(
+                    h,
+                    "<figure><img src=\"img/{s}.{file}.png\" width=\"{WIDTH}\" height=\"{HEIGHT}\" \
+                     alt=\"{} {caption}\"><figcaption>{caption}</figcaption></figure>",
+                    escape(&r.scene)
+                );
+            }
         }
         h.push_str("</section>\n");
     }
