@@ -120,3 +120,76 @@ fn report_images_load_in_a_browser() {
         );
     }
 }
+
+#[test]
+fn suite_report_images_load_in_a_browser() {
+    let examples = Path::new(povrs::cli::suite::DEFAULT_EXAMPLES);
+    let chromium = find_chromium();
+    let (Some(chromium), true) = (chromium, examples.is_dir()) else {
+        if std::env::var_os("CI").is_some() {
+            panic!(
+                "chromium or POV-Ray's examples are not installed, and CI is set: install them \
+                 (apt-get install -y chromium povray-examples)"
+            );
+        }
+        eprintln!(
+            "NOTICE: suite_report_images_load_in_a_browser skipped: chromium or {} is not \
+             installed",
+            examples.display()
+        );
+        return;
+    };
+    let work = repo().join("target").join("report-browser-suite");
+    let _ = std::fs::remove_dir_all(&work);
+    let profile = work.join("profile");
+    std::fs::create_dir_all(&profile).unwrap();
+    // POV-Ray's committed renders, so POV-Ray need not be installed; two scenes it renders
+    // and one it fails on.
+    let out = Command::new(env!("CARGO_BIN_EXE_povrs"))
+        .current_dir(repo())
+        .arg("suite")
+        .arg(examples)
+        .args(["--reference", "reference/suite", "--out"])
+        .arg(work.join("out"))
+        .args([
+            "--only",
+            "objects/sor1.pov",
+            "--only",
+            "textures/patterns/agate.pov",
+        ])
+        .args(["--only", "advanced/cliche/cliche.pov", "-q"])
+        .output()
+        .expect("povrs runs");
+    assert!(
+        out.status.success(),
+        "povrs suite failed: {}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let index = work.join("out").join("report").join("index.html");
+    let dom = dump_dom(&chromium, &index, &profile);
+    let total: usize = attribute(&dom, "data-images-total")
+        .unwrap_or_else(|| panic!("the page's image count did not run:\n{dom}"))
+        .parse()
+        .unwrap();
+    let loaded: usize = attribute(&dom, "data-images-loaded")
+        .unwrap()
+        .parse()
+        .unwrap();
+    // POV-Ray's image of the two scenes it renders, and povrs's and the heat map of those
+    // povrs renders.
+    assert!(total >= 2, "{dom}");
+    assert_eq!(loaded, total, "only {loaded} of {total} images loaded");
+    for table in ["summary", "left-out"] {
+        assert!(
+            dom.contains(&format!("<table id=\"{table}\">")),
+            "no {table} table:\n{dom}"
+        );
+    }
+    for id in ["objects_sor1.pov", "textures_patterns_agate.pov"] {
+        assert!(
+            dom.contains(&format!("<section id=\"{id}\">")),
+            "{id} missing"
+        );
+    }
+}

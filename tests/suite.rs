@@ -347,6 +347,13 @@ fn suite_runs_classifies_caches_and_gates() {
     let o = f.suite(&["-q", "--only", "a/black"]);
     assert!(o.status.success(), "{}", text(&o));
     assert_eq!(f.calls(), 9, "{}", text(&o));
+    let o = f.suite(&["-q", "--only", "a/black", "--only", "no/such"]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "an --only that matches nothing is an error"
+    );
+    assert!(text(&o).contains("--only no/such"), "{}", text(&o));
 
     // The floor gates the exit status.
     let floor = f.root.join("floor.txt");
@@ -473,7 +480,7 @@ fn installed_examples_match_the_committed_references() {
             "--only",
             "advanced/cliche/",
             "--only",
-            "textures/pigments/agate.pov",
+            "textures/patterns/agate.pov",
             "--check-reference",
             "--no-report",
         ],
@@ -485,4 +492,5 @@ fn installed_examples_match_the_committed_references() {
         "{}",
         text(&o)
     );
+    assert!(text(&o).contains("povrs suite: 4 scenes"), "{}", text(&o));
 }

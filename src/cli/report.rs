@@ -344,7 +344,8 @@ pub fn page(run: &CheckRun) -> String {
 /// Extra style of the suite's page: the histogram's bars.
 const SUITE_STYLE: &str = "\
 .bar{display:inline-block;height:.9em;background:#b44;vertical-align:middle}\
-td.scenes{white-space:normal;text-align:left;font-size:.85em;max-width:60em}";
+td.scenes{white-space:normal;text-align:left;font-size:.85em;max-width:40em}\
+td.l{white-space:normal;max-width:40em}";
 
 /// Orders the counted rows of the suite worst first: timeouts, render errors, parse errors,
 /// unsupported features (each by cause, then name), then the rendered scenes by PSNR,
@@ -456,10 +457,16 @@ fn suite_page(
             let _ = writeln!(
                 h,
                 "<tr><td class=\"l\">{}</td><td>{}</td><td class=\"l\"><span class=\"bar\" \
-                 style=\"width:{:.1}em\"></span></td><td class=\"scenes\">{}</td></tr>",
+                 style=\"width:{:.1}em\"></span></td><td class=\"scenes\"><details>\
+                 <summary>{}</summary>{}</details></td></tr>",
                 escape(&b.cause),
                 b.scenes.len(),
                 20.0 * b.scenes.len() as f64 / max as f64,
+                if b.scenes.len() == 1 {
+                    "the scene"
+                } else {
+                    "the scenes"
+                },
                 links.join(", ")
             );
         }
@@ -537,9 +544,9 @@ fn suite_page(
                 format_psnr(p)
             );
         }
-        let _ = write!(
+        let _ = writeln!(
             h,
-            "POV-Ray {}, povrs {}.</p>\n",
+            "POV-Ray {}, povrs {}.</p>",
             opt_secs(r.povray_seconds),
             opt_secs(r.povrs_seconds)
         );

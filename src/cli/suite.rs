@@ -355,11 +355,12 @@ fn povray_for(plan: &Plan, scene: &Scene, key: u64, work: &Path) -> PovrayRun {
             };
             let mut notes = Vec::new();
             if r.key != cache::key_text(key) {
-                notes.push(format!(
+                notes.push(
                     "the committed render is stale: the scene, its folder or the include files \
                      differ from those it was made from (refresh it with `povrs suite \
                      --refresh-reference`)"
-                ));
+                        .to_string(),
+                );
             }
             let png = reference_png(dir, &scene.name);
             let status = if r.status == PovrayStatus::Rendered && !png.is_file() {
@@ -812,6 +813,18 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
         .filter(|a| chosen(&a.scene.name))
         .cloned()
         .collect();
+    for o in &args.only {
+        let all = found
+            .scenes
+            .iter()
+            .chain(found.animations.iter().map(|a| &a.scene));
+        if !all.clone().any(|s| s.name.contains(o.as_str())) {
+            return Err(Error::Options(format!(
+                "--only {o}: no scene of {} has that in its name",
+                args.dir.display()
+            )));
+        }
+    }
     if stills.is_empty() {
         return Err(Error::Options(format!(
             "no scenes found in {}{}",

@@ -198,10 +198,10 @@ pub fn readme_block(results: &str, path: &str, rows: &[Row]) -> String {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let _ = write!(
+    let _ = writeln!(
         s,
         "Left out of the count: {}; {} POV-Ray fails on{}{}; {} it runs out of time on{}{}. \
-         POV-Ray took {:.0} s for the suite, summed over the scenes.\n",
+         POV-Ray took {:.0} s for the suite, summed over the scenes.",
         plural(animations.len(), "animation"),
         plural(failed.len(), "scene"),
         if failed.is_empty() { "" } else { " (" },
