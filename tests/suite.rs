@@ -396,6 +396,22 @@ fn suite_runs_classifies_caches_and_gates() {
     for r in &again {
         assert_eq!(r.status, rows[&r.scene].status, "{}", r.scene);
     }
+    // A scene that finished where the committed renders ran out of time is a matter of
+    // the machine: reported, not a failure.
+    let tsv = committed.join("povray.tsv");
+    let committed_list = read(&tsv);
+    assert!(
+        committed_list.contains("c/slow.pov\ttimeout\t"),
+        "{committed_list}"
+    );
+    fs::write(
+        &tsv,
+        committed_list.replace("c/slow.pov\ttimeout\t", "c/slow.pov\trendered\t"),
+    )
+    .unwrap();
+    let o = f.suite(&["-q", "--check-reference"]);
+    assert!(o.status.success(), "{}", text(&o));
+    assert!(text(&o).contains("c/slow.pov: POV-Ray timeout now, rendered in the committed renders (a matter of the time limit"), "{}", text(&o));
     // A committed image that differs from POV-Ray's now fails --check-reference.
     let red = image::RgbImage::from_pixel(suite::WIDTH, suite::HEIGHT, image::Rgb([9, 9, 9]));
     red.save(committed.join("a/black.png")).unwrap();

@@ -679,20 +679,36 @@ fn write_committed(
 
 /// How fresh POV-Ray renders compare with the committed ones: the scenes that differ, with
 /// why.
-fn differences_from_committed(dir: &Path, runs: &[SceneRun]) -> Result<Vec<String>, Error> {
+/// A difference is `(text, timing)`: `timing` when it is only a scene finishing on one
+/// machine and running out of time on another, which the time limit makes machine-bound
+/// (reported, but no failure of `--check-reference`).
+fn differences_from_committed(dir: &Path, runs: &[SceneRun]) -> Result<Vec<(String, bool)>, Error> {
     let (_, refs) = read_committed(dir)?;
     let mut out = Vec::new();
     for r in runs {
         let Some(c) = refs.get(&r.scene.name) else {
-            out.push(format!("{}: not in the committed renders", r.scene.name));
+            out.push((
+                format!("{}: not in the committed renders", r.scene.name),
+                false,
+            ));
             continue;
         };
         if c.status != r.povray.status {
-            out.push(format!(
-                "{}: POV-Ray {} now, {} in the committed renders",
-                r.scene.name,
-                r.povray.status.as_str(),
-                c.status.as_str()
+            let timing =
+                c.status == PovrayStatus::Timeout || r.povray.status == PovrayStatus::Timeout;
+            out.push((
+                format!(
+                    "{}: POV-Ray {} now, {} in the committed renders{}",
+                    r.scene.name,
+                    r.povray.status.as_str(),
+                    c.status.as_str(),
+                    if timing {
+                        " (a matter of the time limit: not counted as a difference)"
+                    } else {
+                        ""
+                    }
+                ),
+                timing,
             ));
         } else if let Some(png) = &r.povray.png {
             let bytes = |p: &Path| {
@@ -702,9 +718,12 @@ fn differences_from_committed(dir: &Path, runs: &[SceneRun]) -> Result<Vec<Strin
             };
             let committed = bytes(&reference_png(dir, &r.scene.name));
             if committed.is_none() || committed != bytes(png) {
-                out.push(format!(
-                    "{}: POV-Ray's image differs from the committed one",
-                    r.scene.name
+                out.push((
+                    format!(
+                        "{}: POV-Ray's image differs from the committed one",
+                        r.scene.name
+                    ),
+                    false,
                 ));
             }
         }
@@ -793,6 +812,12 @@ fn absolute_paths(mut args: SuiteArgs) -> Result<SuiteArgs, Error> {
 /// `--check-reference`) POV-Ray's renders differ from the committed ones.
 pub fn run(args: SuiteArgs) -> Result<bool, Error> {
     let args = absolute_paths(args)?;
+    if !(args.timeout.is_finite() && args.timeout > 0.0 && args.timeout <= 1e6) {
+        return Err(Error::Options(format!(
+            "--timeout {}: give a number of seconds above 0 (at most 1000000)",
+            args.timeout
+        )));
+    }
     if args.readme {
         run_readme(&args.root)?;
         return Ok(true);
@@ -896,7 +921,7 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
         source,
         banner: banner.clone(),
         include: args.include.clone(),
-        timeout: args.timeout.max(0.001),
+        timeout: args.timeout,
         povrs_too: !args.refresh_reference,
         scratch: scratch.0.clone(),
         povrs_exe,
@@ -1033,10 +1058,10 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
                     dir.display(),
                     diffs.len()
                 ));
-                for d in &diffs {
+                for (d, _) in &diffs {
                     text.push_str(&format!("  {d}\n"));
                 }
-                if args.check_reference {
+                if args.check_reference && diffs.iter().any(|(_, timing)| !timing) {
                     ok = false;
                 }
             }
