@@ -44,7 +44,13 @@ impl<'a> Parser<'a> {
             }
             "texture" => {
                 self.next()?;
-                Value::Texture(vec![self.parse_texture()?])
+                let mut layers = vec![self.parse_texture()?];
+                // More `texture { }` right after are layers of the same texture.
+                while self.without_directives(|p| p.peek())?.kind == TokenKind::Ident("texture") {
+                    self.next()?;
+                    layers.push(self.parse_texture()?);
+                }
+                Value::Texture(layers)
             }
             "pigment" => {
                 self.next()?;

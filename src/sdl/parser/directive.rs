@@ -771,7 +771,7 @@ impl<'a> Parser<'a> {
 
     /// `#default { texture { } | pigment { } | normal { } | finish { } }`: what the
     /// textures of the objects that follow start from.
-    fn default_directive(&mut self) -> PResult<()> {
+    pub(super) fn default_directive(&mut self) -> PResult<()> {
         self.expect_punct('{', "after `#default`")?;
         let mut tex = self.default_texture.as_deref().cloned().unwrap_or_default();
         loop {

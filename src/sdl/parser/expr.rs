@@ -68,27 +68,30 @@ impl<'a> Parser<'a> {
                 return self.parse_string_relation();
             }
         }
-        let lhs = self.parse_sum()?;
-        let op = match self.peek()?.kind {
-            TokenKind::Punct(c @ ('<' | '>' | '=')) => c.to_string(),
-            TokenKind::Op(o) => o.to_string(),
-            _ => return Ok(lhs),
-        };
-        self.next()?;
-        let rhs = self.parse_sum()?;
-        // POV-Ray: `<=`, `=`, `>=` and `!=` compare with a tolerance (`ftrue` of the
-        // difference, |d| > 1e-10); `<` and `>` exactly.
-        Ok(lhs.zip(rhs, |a, b| {
-            let differ = (a - b).abs() > 1e-10;
-            bool_f(match op.as_str() {
-                "<" => a < b,
-                ">" => a > b,
-                "<=" => a <= b || !differ,
-                ">=" => a >= b || !differ,
-                "=" => !differ,
-                _ => differ,
-            })
-        }))
+        let mut lhs = self.parse_sum()?;
+        // Comparisons chain left to right, as in POV-Ray (`0 < M < 360` is `(0 < M) < 360`).
+        loop {
+            let op = match self.peek()?.kind {
+                TokenKind::Punct(c @ ('<' | '>' | '=')) => c.to_string(),
+                TokenKind::Op(o) => o.to_string(),
+                _ => return Ok(lhs),
+            };
+            self.next()?;
+            let rhs = self.parse_sum()?;
+            // POV-Ray: `<=`, `=`, `>=` and `!=` compare with a tolerance (`ftrue` of the
+            // difference, |d| > 1e-10); `<` and `>` exactly.
+            lhs = lhs.zip(rhs, |a, b| {
+                let differ = (a - b).abs() > 1e-10;
+                bool_f(match op.as_str() {
+                    "<" => a < b,
+                    ">" => a > b,
+                    "<=" => a <= b || !differ,
+                    ">=" => a >= b || !differ,
+                    "=" => !differ,
+                    _ => differ,
+                })
+            });
+        }
     }
 
     /// `"a" < "b"` and the other comparisons of strings (POV-Ray's

@@ -10,9 +10,17 @@ impl<'a> Parser<'a> {
             _ => {
                 let location = self.parse_vector()?;
                 self.eat_punct(',')?;
+                // POV-Ray reads the colour right after the location; any colour
+                // expression (`1`, `<1, 0.5, 0>`, `White * 2`) is one.
+                let colour = match self.peek()?.kind {
+                    TokenKind::Number(_) | TokenKind::Punct('<' | '(' | '-' | '+') => {
+                        self.parse_colour()?
+                    }
+                    _ => ColourValue::rgb(1.0, 1.0, 1.0),
+                };
                 LightSourceNode {
                     location,
-                    colour: ColourValue::rgb(1.0, 1.0, 1.0),
+                    colour,
                     fade_distance: None,
                     fade_power: None,
                     shadowless: false,

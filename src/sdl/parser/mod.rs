@@ -354,6 +354,20 @@ impl<'a> Parser<'a> {
             );
         }
         if let TokenKind::Ident(word) = t.kind
+            && is_reserved(word)
+            && !self.symbols.contains(word)
+        {
+            // A keyword povrs reads elsewhere, met where POV-Ray also accepts it
+            // (`wrinkles` in a pigment, `hollow` in an object, …) or where it is misplaced.
+            return self.error(
+                t.span,
+                format!(
+                    "`{word}` is a POV-Ray keyword that povrs does not support yet in this place (expected {what})"
+                ),
+                "not supported here yet",
+            );
+        }
+        if let TokenKind::Ident(word) = t.kind
             && let Some(e) = self.symbols.lookup(word)
         {
             let e = e.borrow();
@@ -537,6 +551,11 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("camera") => Item::Camera(self.parse_camera()?),
             TokenKind::Ident("light_source") => Item::LightSource(self.parse_light()?),
             TokenKind::Ident(w) if object_word(w) => Item::Object(self.parse_object_after(t)?),
+            // `default { }` and `declare` without `#`, which POV-Ray still reads.
+            TokenKind::Ident("default") => {
+                self.default_directive()?;
+                return Ok(true);
+            }
             TokenKind::Ident("global_settings") => {
                 Item::GlobalSettings(self.parse_global_settings()?)
             }

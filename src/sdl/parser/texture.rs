@@ -6,10 +6,21 @@ impl<'a> Parser<'a> {
     pub(super) fn parse_texture(&mut self) -> PResult<TextureNode> {
         self.expect_punct('{', "after `texture`")?;
         let mut tex = TextureNode::default();
+        let start = self.peek()?.span;
         if let Some(Value::Texture(layers)) =
             self.leading_identifier(|v| matches!(v, Value::Texture(_)))?
         {
-            tex = layers.into_iter().last().unwrap_or_default();
+            if layers.len() > 1 {
+                return Err(self.error(
+                    start.to(self.last_span),
+                    format!(
+                        "this texture has {} layers: layered `texture` is a POV-Ray feature that povrs does not support yet",
+                        layers.len()
+                    ),
+                    "layered texture",
+                ));
+            }
+            tex = layers.into_iter().next().unwrap_or_default();
         }
         loop {
             let t = self.peek()?;
