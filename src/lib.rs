@@ -26,6 +26,7 @@ pub mod procedural;
 pub mod render;
 pub mod scene;
 pub mod sdl;
+pub mod vm;
 
 use std::path::Path;
 

@@ -287,6 +287,18 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "function called with the wrong number of arguments",
+        file: "function-arguments.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "an internal function povrs does not evaluate yet",
+        file: "unsupported-internal.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "missing scene file",
         file: "missing.pov",
         args: &[],

@@ -692,12 +692,13 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("~", false, &[]),
 ];
 
+/// The table indexed by word, made once.
+static INDEX: std::sync::LazyLock<rustc_hash::FxHashMap<&'static str, &'static Keyword>> =
+    std::sync::LazyLock::new(|| KEYWORDS.iter().map(|k| (k.word, k)).collect());
+
 /// The table entry of `word`.
 pub fn lookup(word: &str) -> Option<&'static Keyword> {
-    KEYWORDS
-        .binary_search_by(|k| k.word.cmp(word))
-        .ok()
-        .map(|i| &KEYWORDS[i])
+    INDEX.get(word).copied()
 }
 
 /// True when `word` is reserved by POV-Ray 3.7 and so cannot be declared.

@@ -5,8 +5,9 @@
 //! a bare identifier refers to the caller's variable, as in POV-Ray.
 
 use std::cell::RefCell;
-use std::collections::HashMap;
 use std::rc::Rc;
+
+use rustc_hash::FxHashMap as HashMap;
 
 use super::token::Span;
 use super::value::Value;
@@ -32,7 +33,7 @@ pub struct SymbolTables {
 impl Default for SymbolTables {
     fn default() -> Self {
         SymbolTables {
-            tables: vec![HashMap::new()],
+            tables: vec![HashMap::default()],
         }
     }
 }
@@ -100,7 +101,7 @@ impl SymbolTables {
 
     /// Opens a table (an include file or a macro call begins).
     pub fn push(&mut self) {
-        self.tables.push(HashMap::new());
+        self.tables.push(HashMap::default());
     }
 
     /// Closes the innermost table; the global one stays.

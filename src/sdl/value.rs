@@ -36,6 +36,8 @@ pub enum Value {
     ColourMap(Vec<(f64, ColourValue)>),
     /// A macro.
     Macro(Arc<MacroDef>),
+    /// A user function (`function { … }`), compiled.
+    Function(Arc<crate::vm::Function>),
 }
 
 /// `array[d1][d2]… [{ … }]`: the sizes of each dimension and the elements in row-major
@@ -83,6 +85,7 @@ impl Value {
             Value::Transform(_) => "a transform",
             Value::ColourMap(_) => "a color_map",
             Value::Macro(_) => "a macro",
+            Value::Function(_) => "a function",
         }
     }
 

@@ -21,7 +21,8 @@ impl<'a> Parser<'a> {
             return Ok(Value::Num(self.parse_full_expr()?));
         };
         if let Some(v) = self.symbol_value(w) {
-            if matches!(v, Value::Num(_)) {
+            // A number, or a function called, starts an expression.
+            if matches!(v, Value::Num(_) | Value::Function(_)) {
                 return Ok(Value::Num(self.parse_full_expr()?));
             }
             self.next()?;
@@ -37,6 +38,10 @@ impl<'a> Parser<'a> {
             "array" => {
                 self.next()?;
                 Value::Array(Box::new(self.parse_array(t)?))
+            }
+            "function" => {
+                self.next()?;
+                self.parse_function_value(t)?
             }
             w if object_word(w) => {
                 self.next()?;
@@ -160,9 +165,8 @@ impl<'a> Parser<'a> {
                 *next += 1;
             }
             count += 1;
-            if !self.eat_punct(',')? {
-                break;
-            }
+            // The commas between elements may be left out, as in POV-Ray.
+            self.eat_punct(',')?;
         }
         let close = self.expect_punct('}', "to close the array's initialiser")?;
         if count < size {

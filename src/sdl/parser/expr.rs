@@ -191,7 +191,11 @@ impl<'a> Parser<'a> {
         self.depth += 1;
         let v = self.parse_unary_inner();
         self.depth -= 1;
-        self.check_finite(v?, start)
+        // Only a function or an operator makes a NaN or an infinity: check what they made.
+        match v {
+            Ok(n) if n.v.iter().all(|c| c.is_finite()) => Ok(n),
+            other => self.check_finite(other?, start),
+        }
     }
 
     fn parse_unary_inner(&mut self) -> PResult<Numeric> {
@@ -217,7 +221,7 @@ impl<'a> Parser<'a> {
     }
 
     /// A primary followed by any `.x`, `.red`, … component selections.
-    fn parse_postfix(&mut self) -> PResult<Numeric> {
+    pub(super) fn parse_postfix(&mut self) -> PResult<Numeric> {
         let mut v = match self.primed.take() {
             Some(v) => v,
             None => self.parse_primary()?,
@@ -316,14 +320,24 @@ impl<'a> Parser<'a> {
         word: &'a str,
         t: Token<'a>,
     ) -> PResult<Numeric> {
-        if let Some(v) = self.symbol_value(word) {
-            let at = self
-                .symbols
-                .lookup(word)
-                .map(|e| e.borrow().declared_at)
-                .unwrap_or_default();
+        let found = self.symbols.lookup(word).map(|e| {
+            let e = e.borrow();
+            // A number is copied out at once; other values go through the array indices.
+            let v = match &e.value {
+                Value::Num(n) => Ok(*n),
+                other => Err(other.clone()),
+            };
+            (v, e.declared_at)
+        });
+        if let Some((Err(Value::Function(f)), _)) = found {
+            return self.call_function(f, word, t);
+        }
+        if let Some((v, at)) = found {
             self.used_symbol = Some((word, at));
-            let v = self.index_value(v, word)?;
+            let v = match v {
+                Ok(n) => return Ok(n),
+                Err(v) => self.index_value(v, word)?,
+            };
             return match v {
                 Value::Num(n) => Ok(n),
                 other => Err(self

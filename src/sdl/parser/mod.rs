@@ -8,6 +8,7 @@ mod colour;
 mod declare;
 mod directive;
 mod expr;
+mod function;
 mod functions;
 mod light;
 mod mesh;
@@ -120,6 +121,9 @@ pub(super) struct Parser<'a> {
     primed: Option<Numeric>,
     /// Loop iterations and macro calls so far.
     steps: u64,
+    /// Whether [`Parser::peeked`] is a directive or macro name read while directives were
+    /// off, still to be carried out.
+    peeked_waits: bool,
     /// The texture `#default` set, if any.
     default_texture: Option<std::sync::Arc<TextureNode>>,
     /// Whether directives are carried out when met (POV-Ray's `Ok_To_Declare`); off
@@ -149,6 +153,7 @@ impl<'a> Parser<'a> {
             primed: None,
             default_texture: None,
             steps: 0,
+            peeked_waits: false,
             ok_to_declare: true,
         }
     }
@@ -157,18 +162,28 @@ impl<'a> Parser<'a> {
 
     /// The next token of the grammar: directives met on the way are carried out, macro
     /// calls entered, include files and macro bodies left at their end.
+    #[inline]
     pub(super) fn peek(&mut self) -> PResult<Token<'a>> {
         if let Some(t) = self.peeked {
-            let waiting = match t.kind {
+            // A token the layer has seen through is the grammar's; one that a lookahead
+            // with directives off gave back (a directive, a macro's name) waits for them.
+            if !(self.peeked_waits && self.ok_to_declare) {
+                return Ok(t);
+            }
+        }
+        self.peek_slow()
+    }
+
+    /// [`Parser::peek`] when the token layer has to run.
+    #[inline(never)]
+    fn peek_slow(&mut self) -> PResult<Token<'a>> {
+        let t = self.pull()?;
+        self.peeked_waits = !self.ok_to_declare
+            && match t.kind {
                 TokenKind::Directive(_) => true,
                 TokenKind::Ident(w) => self.macro_named(w).is_some(),
                 _ => false,
             };
-            if !(waiting && self.ok_to_declare) {
-                return Ok(t);
-            }
-        }
-        let t = self.pull()?;
         self.peeked = Some(t);
         Ok(t)
     }
@@ -312,6 +327,7 @@ impl<'a> Parser<'a> {
         self.error(e.span, e.message, "here")
     }
 
+    #[inline]
     pub(super) fn next(&mut self) -> PResult<Token<'a>> {
         let t = self.peek()?;
         self.peeked = None;
@@ -323,6 +339,7 @@ impl<'a> Parser<'a> {
     pub(super) fn unget(&mut self, t: Token<'a>) {
         debug_assert!(self.peeked.is_none());
         self.peeked = Some(t);
+        self.peeked_waits = false;
     }
 
     /// An error about `span`, with the chain of include files and macro calls that led
