@@ -13,6 +13,7 @@ pub mod normal;
 pub mod pattern;
 pub mod settings;
 pub mod shape;
+pub mod spline;
 pub mod texture;
 pub mod transform;
 pub mod triangle;

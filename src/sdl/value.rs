@@ -38,6 +38,8 @@ pub enum Value {
     Macro(Arc<MacroDef>),
     /// A user function (`function { … }`), compiled.
     Function(Arc<crate::vm::Function>),
+    /// `spline { }`
+    Spline(Arc<crate::scene::spline::Spline>),
 }
 
 /// `array[d1][d2]… [{ … }]`: the sizes of each dimension and the elements in row-major
@@ -86,6 +88,7 @@ impl Value {
             Value::ColourMap(_) => "a color_map",
             Value::Macro(_) => "a macro",
             Value::Function(_) => "a function",
+            Value::Spline(_) => "a spline",
         }
     }
 

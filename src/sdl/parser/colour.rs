@@ -29,7 +29,9 @@ impl<'a> Parser<'a> {
                         "rgbft" => 5,
                         _ => 4,
                     };
-                    if v.n != 1 && v.n != want {
+                    // POV-Ray promotes a shorter vector to the keyword's size, the missing
+                    // components 0 (`rgb <1, 0.5>` is `rgb <1, 0.5, 0>`).
+                    if v.n > want {
                         return Err(self.error(
                             v_start.to(self.last_span),
                             format!(
@@ -39,7 +41,14 @@ impl<'a> Parser<'a> {
                             format!("expected <{want} components>"),
                         ));
                     }
-                    let c = if v.n == 1 { [v.v[0]; 5] } else { v.v };
+                    let c = match v.n {
+                        1 => [v.v[0]; 5],
+                        n => {
+                            let mut c = [0.0; 5];
+                            c[..n].copy_from_slice(&v.v[..n]);
+                            c
+                        }
+                    };
                     let mut out = [c[0], c[1], c[2], 0.0, 0.0];
                     match kw {
                         "rgbf" => out[3] = c[3],

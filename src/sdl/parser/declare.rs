@@ -21,8 +21,10 @@ impl<'a> Parser<'a> {
             return Ok(Value::Num(self.parse_full_expr()?));
         };
         if let Some(v) = self.symbol_value(w) {
-            // A number, or a function called, starts an expression.
-            if matches!(v, Value::Num(_) | Value::Function(_)) {
+            // A number, or a function or spline called, starts an expression.
+            let called =
+                matches!(v, Value::Function(_) | Value::Spline(_)) && self.followed_by_paren(t);
+            if matches!(v, Value::Num(_)) || called {
                 return Ok(Value::Num(self.parse_full_expr()?));
             }
             self.next()?;
@@ -42,6 +44,10 @@ impl<'a> Parser<'a> {
             "function" => {
                 self.next()?;
                 self.parse_function_value(t)?
+            }
+            "spline" => {
+                self.next()?;
+                Value::Spline(Arc::new(self.parse_spline()?))
             }
             w if object_word(w) => {
                 self.next()?;
@@ -466,5 +472,115 @@ impl<'a> Parser<'a> {
                 "wrong kind",
             ))
         }
+    }
+}
+
+impl<'a> Parser<'a> {
+    /// Whether the raw token after `t` (the token just peeked) is `(`.
+    fn followed_by_paren(&self, t: Token<'a>) -> bool {
+        let top = self.stream.top();
+        if top.lexer.file() != t.span.file || top.lexer.pos() != t.span.end {
+            return false;
+        }
+        let mut ahead = top.lexer.clone();
+        matches!(
+            ahead.next_token(),
+            Ok(Token {
+                kind: TokenKind::Punct('('),
+                ..
+            })
+        )
+    }
+
+    /// `spline { [Name] [linear_spline | quadratic_spline | cubic_spline | natural_spline]
+    /// T, V [,] T, V … }` after the keyword (POV-Ray's `Parse_Spline`).
+    pub(super) fn parse_spline(&mut self) -> PResult<crate::scene::spline::Spline> {
+        use crate::scene::spline::{Spline, SplineKind};
+        let open = self.expect_punct('{', "after `spline`")?;
+        let mut sp = match self.leading_identifier(|v| matches!(v, Value::Spline(_)))? {
+            Some(Value::Spline(s)) => Arc::unwrap_or_clone(s),
+            _ => Spline {
+                terms: 2,
+                ..Default::default()
+            },
+        };
+        if let Some(kind) = self.peek_ident()?.and_then(SplineKind::from_keyword) {
+            self.next()?;
+            sp.kind = kind;
+        }
+        loop {
+            let t = self.peek()?;
+            let starts_float = match t.kind {
+                TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => true,
+                TokenKind::Ident(w) => self.is_float_symbol(w) || super::functions::is_function(w),
+                _ => false,
+            };
+            if !starts_float {
+                break;
+            }
+            let par = self.parse_float()?;
+            self.eat_punct(',')?;
+            let at = self.peek()?.span;
+            let v = self.parse_full_expr()?;
+            if v.n > 5 {
+                return Err(self.error(
+                    at.to(self.last_span),
+                    "too many components in a spline point",
+                    "too many",
+                ));
+            }
+            sp.terms = sp.terms.max(v.n);
+            sp.insert(par, v.v);
+            self.eat_punct(',')?;
+        }
+        let close = self.expect_punct('}', "to close `spline`")?;
+        if sp.entries.is_empty() {
+            return Err(self.error(
+                open.to(close),
+                "a spline must have at least one point",
+                "empty spline",
+            ));
+        }
+        Ok(sp)
+    }
+
+    /// `S(t [, kind])`: the value of a spline (POV-Ray's `Parse_Spline_Call`).
+    pub(super) fn call_spline(
+        &mut self,
+        sp: Arc<crate::scene::spline::Spline>,
+        w: &str,
+    ) -> PResult<Numeric> {
+        use crate::scene::spline::SplineKind;
+        self.expect_punct('(', &format!("to evaluate spline `{w}`"))?;
+        let t = self.parse_float()?;
+        let mut kind = sp.kind;
+        if self.eat_punct(',')? {
+            let k = self.next()?;
+            kind = match k.kind {
+                TokenKind::Ident(w) => SplineKind::from_keyword(w),
+                _ => None,
+            }
+            .ok_or_else(|| {
+                self.expected(
+                    k,
+                    "linear_spline, quadratic_spline, natural_spline or cubic_spline",
+                )
+            })?;
+        }
+        self.expect_punct(')', &format!("to close `{w}(`"))?;
+        let v = if kind == sp.kind {
+            sp.eval(t)
+        } else {
+            crate::scene::spline::Spline {
+                kind,
+                ..(*sp).clone()
+            }
+            .eval(t)
+        };
+        Ok(Numeric {
+            n: sp.terms,
+            v,
+            colour: false,
+        })
     }
 }

@@ -332,6 +332,9 @@ impl<'a> Parser<'a> {
         if let Some((Err(Value::Function(f)), _)) = found {
             return self.call_function(f, word, t);
         }
+        if let Some((Err(Value::Spline(sp)), _)) = found {
+            return self.call_spline(sp, word);
+        }
         if let Some((v, at)) = found {
             self.used_symbol = Some((word, at));
             let v = match v {
