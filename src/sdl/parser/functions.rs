@@ -57,6 +57,7 @@ const FUNCTIONS: &[&str] = &[
     "vlength",
     "vnormalize",
     "vrotate",
+    "vturbulence",
 ];
 
 /// Whether `w` names a built-in function of expressions.
@@ -146,6 +147,7 @@ impl<'a> Parser<'a> {
     fn apply(&mut self, name: &str, args: &[Numeric], span: Span) -> PResult<Numeric> {
         let (min_args, max_args) = match name {
             "atan2" | "pow" | "mod" | "div" | "vdot" | "vcross" | "vrotate" => (2, 2),
+            "vturbulence" => (4, 4),
             "vaxis_rotate" => (3, 3),
             "min" | "max" => (1, usize::MAX),
             "bitwise_and" | "bitwise_or" | "bitwise_xor" => (1, usize::MAX),
@@ -168,10 +170,18 @@ impl<'a> Parser<'a> {
         }
         let vector_args = matches!(
             name,
-            "vlength" | "vnormalize" | "vdot" | "vcross" | "vrotate" | "vaxis_rotate"
+            "vlength"
+                | "vnormalize"
+                | "vdot"
+                | "vcross"
+                | "vrotate"
+                | "vaxis_rotate"
+                | "vturbulence"
         );
         for (i, a) in args.iter().enumerate() {
-            let vector_here = vector_args && !(name == "vaxis_rotate" && i == 2);
+            let vector_here = vector_args
+                && !(name == "vaxis_rotate" && i == 2)
+                && !(name == "vturbulence" && i < 3);
             if !vector_here && a.n != 1 {
                 return Err(self.error(
                     span,
@@ -276,6 +286,17 @@ impl<'a> Parser<'a> {
                 return Ok(Numeric::vector(t.vector(vecs(0))));
             }
             "vaxis_rotate" => return Ok(Numeric::vector(axis_rotate(vecs(0), vecs(1), f(2)))),
+            "vturbulence" => {
+                // POV-Ray's DTurbulence; lambda and omega are stored in single precision
+                // and octaves clamped to 1..=10, as its parser does.
+                let t = crate::scene::noise::Turbulence {
+                    amount: DVec3::ONE,
+                    octaves: (c_int(f(2)).clamp(1, 10)) as u32,
+                    omega: f(1) as f32 as f64,
+                    lambda: f(0) as f32 as f64,
+                };
+                return Ok(Numeric::vector(t.dturb(vecs(3))));
+            }
             _ => unreachable!("FUNCTIONS lists every name"),
         }))
     }
