@@ -822,6 +822,12 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
         run_readme(&args.root)?;
         return Ok(true);
     }
+    if args.results.is_some() && !args.only.is_empty() {
+        // The committed results table covers the whole suite; a part of it would replace it.
+        return Err(Error::Options(
+            "--results writes the whole suite's table: it cannot be used with --only".into(),
+        ));
+    }
     let start = Instant::now();
     let found = scenes::find(&args.dir).map_err(Error::Options)?;
     let chosen =
