@@ -40,6 +40,7 @@ povrs="$root/target/release/povrs"
 work=$(mktemp -d /tmp/povrs-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cp -r scenes "$work/"
+cp benches/macro-calls.pov "$work/"
 "$povrs" generate --triangles 1000000 -o "$work/mesh-1m.pov" >/dev/null
 "$povrs" generate --spheres 1000 -o "$work/spheres-1000.pov" >/dev/null
 
@@ -56,6 +57,8 @@ cases=(
     "mesh2-1M|mesh-1m.pov|$mesh_w|$mesh_h|0.3"
     "spheres-1000|spheres-1000.pov|$big_w|$big_h|off"
     "bumped-earth|scenes/maps/bumped-earth.pov|$big_w|$big_h|0.3"
+    # Parsing: 100,000 macro calls in a #while loop, a tiny image.
+    "macro-calls-100k|macro-calls.pov|160|120|off"
 )
 
 median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
