@@ -18,6 +18,7 @@ pub mod accel;
 pub mod cli;
 pub mod compare;
 mod error;
+pub mod file_access;
 pub mod image_out;
 pub mod lecture;
 pub mod manifest;
@@ -51,6 +52,7 @@ pub fn load_source(name: &str, text: &str, options: &RenderOptions) -> Result<Lo
         base_dir: None,
         library_paths: &options.library_paths,
         embedded: lecture::EMBEDDED_FILES,
+        access: None,
     };
     load_source_with(name, text, options, &files)
 }
@@ -75,6 +77,7 @@ pub fn load_source_file(
         base_dir: None,
         library_paths: &options.library_paths,
         embedded: lecture::EMBEDDED_FILES,
+        access: None,
     };
     load_source_file_with(file, options, &files)
 }
@@ -89,6 +92,7 @@ pub fn load_source_file_with(
     let ctx = sdl::ParseContext {
         image_width: options.width as f64,
         image_height: options.height as f64,
+        file_access: readable_access(options, files.base_dir),
         scene_dir: files.base_dir.map(Path::to_path_buf),
         library_paths: options.library_paths.clone(),
         max_file_bytes: options.max_file_bytes,
@@ -97,12 +101,41 @@ pub fn load_source_file_with(
         system_includes: options.system_includes,
         ..Default::default()
     };
+    let access = ctx.file_access.clone();
     let ast = sdl::parse_scene(file, ctx).map_err(Error::Syntax)?;
-    let built = scene::build::build_scene_with(file, ast, files).map_err(Error::Syntax)?;
+    let files = scene::build::FileResolver {
+        access: Some(&access),
+        ..*files
+    };
+    let built = scene::build::build_scene_with(file, ast, &files).map_err(Error::Syntax)?;
     Ok(LoadedScene {
         scene: built.scene,
         warnings: built.warnings,
     })
+}
+
+/// The file rules for one scene: `options.file_access`, with the scene's folder and the
+/// library paths (those given and, when searched, POV-Ray's own) readable as POV-Ray
+/// makes them.
+fn readable_access(options: &RenderOptions, scene_dir: Option<&Path>) -> file_access::FileAccess {
+    let mut access = options.file_access.clone();
+    if let Some(d) = scene_dir {
+        let d = if d.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            d
+        };
+        access.permit(d, false);
+    }
+    for l in &options.library_paths {
+        access.permit(l, false);
+    }
+    if options.system_includes {
+        for l in sdl::include::system_library_paths() {
+            access.permit(&l, false);
+        }
+    }
+    access
 }
 
 /// Reads, parses and resolves a scene file. Image files are looked for in the scene's
@@ -114,6 +147,7 @@ pub fn load_file(path: &Path, options: &RenderOptions) -> Result<LoadedScene, Er
         base_dir: path.parent(),
         library_paths: &options.library_paths,
         embedded: &[],
+        access: None,
     };
     load_source_file_with(&file, options, &files)
 }

@@ -63,6 +63,9 @@ pub struct RenderOptions {
     /// Whether include files are also looked for where POV-Ray's `povray.ini` and
     /// installation put them (after the scene's folder and the library paths).
     pub system_includes: bool,
+    /// Which files a scene may read and write (POV-Ray's `povray.conf` rules; the
+    /// default is Debian's shipped file, the command line reads the installed ones).
+    pub file_access: crate::file_access::FileAccess,
 }
 
 impl Default for RenderOptions {
@@ -80,6 +83,7 @@ impl Default for RenderOptions {
             max_loop_iterations: crate::sdl::parser::DEFAULT_MAX_LOOP_ITERATIONS,
             echo_debug: false,
             system_includes: true,
+            file_access: crate::file_access::FileAccess::default(),
         }
     }
 }

@@ -19,7 +19,7 @@ light_source { <25, 15, -35> color rgb 0.4 }
 sphere {
   <0, 1, 0>, 1
   texture {
-    pigment { image_map { gif "../lecture/planisphere.gif" map_type 1 interpolate 2 } }
+    pigment { image_map { gif "planisphere.gif" map_type 1 interpolate 2 } }
     normal { bumps 0.4 scale 0.05 }
     finish { phong 0.6 phong_size 40 }
   }

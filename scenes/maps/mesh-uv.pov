@@ -16,7 +16,7 @@ mesh2 {
   face_indices { 2, <0,1,2>, <0,2,3> }
   texture {
     uv_mapping
-    pigment { image_map { gif "../lecture/planisphere.gif" interpolate 2 } }
+    pigment { image_map { gif "planisphere.gif" interpolate 2 } }
     finish { ambient 0.3 diffuse 0.7 }
   }
   scale 0.9
@@ -42,7 +42,7 @@ mesh2 {
     <0,2,4>, <4,2,1>, <1,2,5>, <5,2,0>,
     <0,4,3>, <4,1,3>, <1,5,3>, <5,0,3>
   }
-  pigment { image_map { gif "../lecture/planisphere.gif" map_type 1 } }
+  pigment { image_map { gif "planisphere.gif" map_type 1 } }
   finish { phong 0.4 }
   rotate <15, 35, 0>
   translate <2.1, 0, 0>

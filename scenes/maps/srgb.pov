@@ -8,4 +8,4 @@ camera { location <0,0,-3> look_at <0,0,0> }
 light_source { <1000,1000,-1000> rgb <1,1,1> }
 light_source { <0,0,-1000> rgb 0.5 }
 sphere { <-1.1,0,0>, 1 pigment { image_map { png "tiles.png" interpolate 2 } translate <-0.5,-0.5,0> scale 1.5 } finish { ambient 0.3 } }
-sphere { <1.1,0,0>, 1 pigment { image_map { gif "../lecture/planisphere.gif" map_type 1 } } }
+sphere { <1.1,0,0>, 1 pigment { image_map { gif "planisphere.gif" map_type 1 } } }

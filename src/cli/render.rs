@@ -52,6 +52,23 @@ pub struct RenderArgs {
     /// the folders POV-Ray's own `povray.ini` and installation name.
     #[arg(long)]
     pub no_system_includes: bool,
+    /// File I/O security, as `povray.conf`'s `[File I/O Security]`: `none`, `read-only`
+    /// or `restricted` (default: what the installed `povray.conf` says, else Debian's
+    /// shipped rules, `restricted`).
+    #[arg(long, value_name = "LEVEL", value_parser = ["none", "read-only", "restricted"])]
+    pub io_restrictions: Option<String>,
+    /// Take the file rules from this `povray.conf` instead of the installed ones.
+    #[arg(long, value_name = "FILE")]
+    pub povray_conf: Option<PathBuf>,
+    /// Let the scene read files in this folder and below (repeatable).
+    #[arg(long, value_name = "DIR")]
+    pub allow_read: Vec<PathBuf>,
+    /// Let the scene read and write files in this folder and below (repeatable).
+    #[arg(long, value_name = "DIR")]
+    pub allow_write: Vec<PathBuf>,
+    /// Let ini files run shell commands (`[Shellout Security] allowed`).
+    #[arg(long)]
+    pub allow_shellout: bool,
     /// Stop with an error when one `#while` or `#for` loop has run this many times.
     #[arg(long, value_name = "N", default_value_t = crate::sdl::parser::DEFAULT_MAX_LOOP_ITERATIONS)]
     pub max_loop_iterations: u64,
@@ -130,8 +147,41 @@ pub enum Verbosity {
     Verbose,
 }
 
+/// The file rules of `povrs render`: the installed `povray.conf` files (Debian's shipped
+/// rules when there are none) with the command line's changes.
+fn file_access_of(a: &RenderArgs) -> Result<crate::file_access::FileAccess, Error> {
+    use crate::file_access::{FileAccess, IoRestriction};
+    let mut access = match &a.povray_conf {
+        Some(f) => {
+            let text = std::fs::read_to_string(f).map_err(|e| Error::io(f, e))?;
+            let cwd = std::env::current_dir().map_err(|e| Error::io(Path::new("."), e))?;
+            FileAccess::parse(&text, &f.display().to_string(), &cwd)
+        }
+        None => FileAccess::load(),
+    };
+    if let Some(level) = a
+        .io_restrictions
+        .as_deref()
+        .and_then(IoRestriction::from_name)
+    {
+        access.restriction = level;
+        access.origin = format!("--io-restrictions {}", level.name());
+    }
+    for d in &a.allow_read {
+        access.permit(d, false);
+    }
+    for d in &a.allow_write {
+        access.permit(d, true);
+    }
+    if a.allow_shellout {
+        access.shellout = true;
+    }
+    Ok(access)
+}
+
 /// Runs `povrs render`.
 pub fn run(a: RenderArgs) -> Result<(), Error> {
+    let file_access = file_access_of(&a)?;
     let options = RenderOptions {
         width: a.width,
         height: a.height,
@@ -149,6 +199,7 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         max_loop_iterations: a.max_loop_iterations,
         echo_debug: !a.quiet,
         system_includes: !a.no_system_includes,
+        file_access,
     };
     let output = a.output.unwrap_or_else(|| a.scene.with_extension("png"));
     let verbosity = if a.quiet {
@@ -182,7 +233,12 @@ pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
         Some(true) => Verbosity::Verbose,
         None => Verbosity::Normal,
     };
-    render_to_file(&input, output.as_deref(), &inv.options, verbosity)
+    let options = RenderOptions {
+        file_access: crate::file_access::FileAccess::load(),
+        echo_debug: verbosity != Verbosity::Quiet,
+        ..inv.options.clone()
+    };
+    render_to_file(&input, output.as_deref(), &options, verbosity)
 }
 
 /// Renders `scene` and writes the PNG to `output` (nothing when `None`), with a progress
@@ -226,6 +282,7 @@ pub fn render_to_file(
         }
     }
     if verbosity == Verbosity::Verbose {
+        eprintln!("povrs: {}", options.file_access.summary());
         let timings = Timings {
             parse,
             render: stats,

@@ -43,6 +43,8 @@ pub struct FileResolver<'a> {
     pub library_paths: &'a [PathBuf],
     /// Files compiled into the binary: (file name, contents).
     pub embedded: &'a [(&'a str, &'a [u8])],
+    /// The rules a file must pass before it is read (`None`: any file).
+    pub access: Option<&'a crate::file_access::FileAccess>,
 }
 
 impl FileResolver<'_> {
@@ -64,6 +66,13 @@ impl FileResolver<'_> {
         candidates.retain(|c| seen.insert(c.clone()));
         let mut first_error = None;
         for c in &candidates {
+            if let Some(access) = self.access
+                && c.is_file()
+                && let Err(refusal) = access.check(c, crate::file_access::Access::Read)
+            {
+                first_error.get_or_insert_with(|| refusal.to_string());
+                continue;
+            }
             match std::fs::read(c) {
                 Ok(b) => return Ok(b),
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}

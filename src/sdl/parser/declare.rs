@@ -348,6 +348,17 @@ impl<'a> Parser<'a> {
                 "include file not found",
             ));
         };
+        if let Err(refusal) = self
+            .ctx
+            .file_access
+            .check(&path, crate::file_access::Access::Read)
+        {
+            return Err(self.error(
+                at,
+                format!("cannot include \"{name}\": {refusal}"),
+                "not permitted",
+            ));
+        }
         let shown = path
             .strip_prefix(".")
             .unwrap_or(&path)

@@ -304,14 +304,22 @@ impl<'a> Parser<'a> {
     /// Whether `file_exists("name")` holds: the file is found as an include file would be
     /// (without adding `.inc`).
     fn file_exists(&self, name: &str) -> bool {
+        let readable = |p: &std::path::Path| {
+            p.is_file()
+                && self
+                    .ctx
+                    .file_access
+                    .check(p, crate::file_access::Access::Read)
+                    .is_ok()
+        };
         let p = std::path::Path::new(name);
         if p.is_absolute() {
-            return p.is_file();
+            return readable(p);
         }
         let mut dirs: Vec<std::path::PathBuf> = self.ctx.scene_dir.iter().cloned().collect();
         dirs.push(".".into());
         dirs.extend(self.ctx.library_paths.iter().cloned());
-        dirs.iter().any(|d| d.join(name).is_file())
+        dirs.iter().any(|d| readable(&d.join(name)))
     }
 }
 

@@ -55,6 +55,8 @@ pub struct ParseContext {
     /// Whether `#debug` text is written to standard error as it is met (it is always
     /// kept in [`SceneFile::debug`]).
     pub echo_debug: bool,
+    /// Which files the scene may read (include files, `file_exists`).
+    pub file_access: crate::file_access::FileAccess,
 }
 
 impl Default for ParseContext {
@@ -69,6 +71,7 @@ impl Default for ParseContext {
             max_file_bytes: 1 << 30,
             clock: 0.0,
             echo_debug: false,
+            file_access: crate::file_access::FileAccess::default(),
         }
     }
 }

@@ -1,0 +1,162 @@
+//! A scene cannot read files outside the folders POV-Ray's `povray.conf` rules permit:
+//! parent folders, absolute paths, symbolic links and image maps that lead out are
+//! refused with a located error, and the file is never read (its text would stop the
+//! parse with its own message if it were). Scenes that use files legitimately render.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A scratch tree: `scene/` (the scene's folder), `lib/` (given with `-L`), `outside/`
+/// (permitted by nothing), and a `povray.conf` that permits nothing beyond what povrs
+/// adds itself (the scene's folder and the library paths).
+struct Tree {
+    root: PathBuf,
+}
+
+impl Tree {
+    fn new(name: &str) -> Tree {
+        let root =
+            std::env::temp_dir().join(format!("povrs-file-access-{name}-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&root);
+        for d in ["scene", "lib", "outside"] {
+            fs::create_dir_all(root.join(d)).unwrap();
+        }
+        let root = root.canonicalize().unwrap();
+        fs::write(
+            root.join("povray.conf"),
+            "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n[Permitted Paths]\n",
+        )
+        .unwrap();
+        // Reading this file would stop the parse with this message.
+        fs::write(
+            root.join("outside/secret.inc"),
+            "#error \"the secret was read\"\n",
+        )
+        .unwrap();
+        fs::copy(
+            concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/maps/tiles.png"),
+            root.join("outside/map.png"),
+        )
+        .unwrap();
+        fs::write(
+            root.join("lib/colours.inc"),
+            "#declare Lib_Colour = rgb <1, 0.5, 0>;\n",
+        )
+        .unwrap();
+        fs::write(root.join("scene/beside.inc"), "#declare Radius = 1;\n").unwrap();
+        Tree { root }
+    }
+
+    fn scene(&self, name: &str, body: &str) -> PathBuf {
+        let p = self.root.join("scene").join(name);
+        fs::write(
+            &p,
+            format!("#version 3.7;\nglobal_settings {{ assumed_gamma 1 }}\n{body}\n"),
+        )
+        .unwrap();
+        p
+    }
+
+    /// Runs povrs on a scene from the tree's root; (success, standard error, image made).
+    fn render(&self, scene: &Path) -> (bool, String, bool) {
+        let out = self.root.join("out.png");
+        let _ = fs::remove_file(&out);
+        let o = Command::new(env!("CARGO_BIN_EXE_povrs"))
+            .arg("render")
+            .arg(scene)
+            .arg("-o")
+            .arg(&out)
+            .args([
+                "-W",
+                "8",
+                "-H",
+                "6",
+                "-q",
+                "--no-system-includes",
+                "--povray-conf",
+            ])
+            .arg(self.root.join("povray.conf"))
+            .arg("-L")
+            .arg(self.root.join("lib"))
+            .current_dir(&self.root)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&o.stderr).into_owned();
+        (o.status.success(), stderr, out.exists())
+    }
+}
+
+impl Drop for Tree {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.root);
+    }
+}
+
+fn refused(tree: &Tree, scene: &Path, what: &str) {
+    let (ok, stderr, image) = tree.render(scene);
+    assert!(!ok, "{what}: must fail: {stderr}");
+    assert!(!image, "{what}: no image is written");
+    assert!(
+        !stderr.contains("the secret was read"),
+        "{what}: the file was read: {stderr}"
+    );
+    assert!(stderr.contains("is not permitted"), "{what}: {stderr}");
+    assert!(
+        stderr.contains(&format!(
+            "{}:",
+            scene.file_name().unwrap().to_string_lossy()
+        )),
+        "{what}: located: {stderr}"
+    );
+}
+
+#[test]
+fn escapes_are_refused_and_nothing_is_read() {
+    let t = Tree::new("escapes");
+    let s = t.scene(
+        "parent.pov",
+        "#include \"../outside/secret.inc\"\nsphere { 0, 1 }",
+    );
+    refused(&t, &s, "a parent folder");
+    let abs = t.root.join("outside/secret.inc");
+    let s = t.scene(
+        "absolute.pov",
+        &format!("#include \"{}\"\nsphere {{ 0, 1 }}", abs.display()),
+    );
+    refused(&t, &s, "an absolute path");
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink(&abs, t.root.join("scene/link.inc")).unwrap();
+        let s = t.scene("link.pov", "#include \"link.inc\"\nsphere { 0, 1 }");
+        refused(&t, &s, "a symbolic link out of the scene's folder");
+    }
+    let s = t.scene(
+        "image.pov",
+        "sphere { 0, 1 pigment { image_map { png \"../outside/map.png\" } } }",
+    );
+    refused(&t, &s, "an image map outside");
+    let s = t.scene("system.pov", "#include \"/etc/passwd\"\nsphere { 0, 1 }");
+    refused(&t, &s, "a system file");
+}
+
+#[test]
+fn permitted_files_are_read() {
+    let t = Tree::new("legit");
+    let s = t.scene(
+        "legit.pov",
+        "#include \"beside.inc\"\n#include \"colours.inc\"\nsphere { 0, Radius pigment { Lib_Colour } }",
+    );
+    let (ok, stderr, image) = t.render(&s);
+    assert!(ok && image, "{stderr}");
+    // file_exists says no for a file the scene may not read, so the scene cannot probe.
+    let s = t.scene(
+        "probe.pov",
+        &format!(
+            "#if (file_exists(\"{}\")) #error \"probed\" #end\n#if (!file_exists(\"beside.inc\")) #error \"own file missing\" #end\nsphere {{ 0, 1 }}",
+            t.root.join("outside/secret.inc").display()
+        ),
+    );
+    let (ok, stderr, _) = t.render(&s);
+    assert!(ok, "{stderr}");
+}
