@@ -141,6 +141,32 @@ fn escapes_are_refused_and_nothing_is_read() {
 }
 
 #[test]
+fn data_files_are_checked_too() {
+    let t = Tree::new("data");
+    let target = t.root.join("outside/written.txt");
+    let s = t.scene(
+        "write.pov",
+        &format!(
+            "#fopen F \"{}\" write\n#write (F, \"x\")\n#fclose F\nsphere {{ 0, 1 }}",
+            target.display()
+        ),
+    );
+    refused(&t, &s, "#fopen write outside");
+    assert!(!target.exists(), "nothing is created");
+    let s = t.scene(
+        "read.pov",
+        "#fopen F \"../outside/secret.inc\" read\n#read (F, X)\nsphere { 0, 1 }",
+    );
+    refused(&t, &s, "#fopen read outside");
+    // The scene's own folder is readable but not writable.
+    let s = t.scene("own.pov", "#fopen F \"notes.txt\" write\nsphere { 0, 1 }");
+    let own = t.root.join("scene/notes.txt");
+    let (ok, stderr, _) = t.render(&s);
+    assert!(!ok && stderr.contains("is not permitted"), "{stderr}");
+    assert!(!own.exists());
+}
+
+#[test]
 fn permitted_files_are_read() {
     let t = Tree::new("legit");
     let s = t.scene(

@@ -127,7 +127,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("anisotropy", false, &[]),
     kw("aoi", false, &[]),
     kw("aperture", false, &[]),
-    kw("append", false, &[Role::Directive]),
+    kw("append", true, &[Role::Directive]),
     kw("arc_angle", false, &[]),
     kw("area_illumination", false, &[]),
     kw("area_light", false, &[]),
@@ -259,7 +259,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("falloff", false, &[]),
     kw("falloff_angle", false, &[]),
     kw("false", true, &[]),
-    kw("fclose", false, &[Role::Directive]),
+    kw("fclose", true, &[Role::Directive]),
     kw("file", false, &[]),
     kw("file_exists", true, &[]),
     kw("filter", true, &[]),
@@ -274,7 +274,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("fog_alt", false, &[]),
     kw("fog_offset", false, &[]),
     kw("fog_type", false, &[]),
-    kw("fopen", false, &[Role::Directive]),
+    kw("fopen", true, &[Role::Directive]),
     kw("for", true, &[Role::Directive]),
     kw("form", false, &[]),
     kw("frequency", true, &[Role::PigmentItem, Role::NormalItem]),
@@ -477,7 +477,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("rand", true, &[]),
     kw("range", true, &[Role::Directive]),
     kw("ratio", false, &[]),
-    kw("read", false, &[Role::Directive]),
+    kw("read", true, &[Role::Directive]),
     kw("reciprocal", false, &[]),
     kw("recursion_limit", false, &[]),
     kw("red", true, &[]),
@@ -680,7 +680,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("width", false, &[]),
     kw("wood", false, &[]),
     kw("wrinkles", true, &[Role::NormalItem]),
-    kw("write", false, &[Role::Directive]),
+    kw("write", true, &[Role::Directive]),
     kw("x", true, &[]),
     kw("xyz", false, &[]),
     kw("y", true, &[]),
@@ -721,7 +721,8 @@ pub fn is_directive(word: &str) -> bool {
     lookup(word).is_some_and(|k| k.roles.contains(&Role::Directive))
 }
 
-/// True when `#word` is a POV-Ray directive that povrs does not implement yet.
+/// True when `#word` is a POV-Ray directive that povrs does not implement yet (none is
+/// left; kept for the directives of later POV-Ray versions).
 pub fn is_unsupported_directive(word: &str) -> bool {
     lookup(word).is_some_and(|k| !k.supported && k.roles.contains(&Role::Directive))
 }
@@ -761,7 +762,6 @@ mod tests {
         assert!(!is_unsupported_keyword("sphere"));
         assert!(is_reserved("sphere") && is_reserved("plane"));
         assert!(!is_reserved("Sphere"));
-        assert!(is_unsupported_directive("fopen"));
         assert!(!is_unsupported_directive("include"));
         assert!(is_directive("while") && !is_directive("sphere"));
         assert!(has_role("object", Role::Statement));

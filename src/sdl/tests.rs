@@ -293,8 +293,8 @@ fn errors_name_line_column_and_expectation() {
     assert!(m.contains("`wood`"), "{m}");
     let (_, _, m) = error("#include \"no-such-file.inc\"");
     assert!(m.contains("cannot open include file"), "{m}");
-    let (_, _, m) = error("#fopen F \"x\" read");
-    assert!(m.contains("`#fopen`"), "{m}");
+    let (_, _, m) = error("#fopen F \"no-such-data-file.txt\" read");
+    assert!(m.contains("cannot open"), "{m}");
 
     // Wrong kind of value.
     let (l, c, m) = error("sphere { 0, <1,2,3> }");

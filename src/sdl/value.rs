@@ -40,6 +40,8 @@ pub enum Value {
     Function(Arc<crate::vm::Function>),
     /// `spline { }`
     Spline(Arc<crate::scene::spline::Spline>),
+    /// A file opened with `#fopen` (its handle).
+    File(usize),
 }
 
 /// `array[d1][d2]… [{ … }]`: the sizes of each dimension and the elements in row-major
@@ -89,6 +91,7 @@ impl Value {
             Value::Macro(_) => "a macro",
             Value::Function(_) => "a function",
             Value::Spline(_) => "a spline",
+            Value::File(_) => "a file",
         }
     }
 

@@ -112,6 +112,10 @@ impl<'a> Parser<'a> {
             "break" => self.break_directive(t),
             "macro" => self.macro_definition(t),
             "include" => self.include(t),
+            "fopen" => self.fopen(t),
+            "fclose" => self.fclose(),
+            "read" => self.fread(),
+            "write" => self.fwrite(),
             "default" => self.default_directive(),
             "declare" | "local" => self.declare(name == "local", t),
             "undef" => {

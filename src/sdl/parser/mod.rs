@@ -8,6 +8,7 @@ mod colour;
 mod declare;
 mod directive;
 mod expr;
+mod file_io;
 mod function;
 mod functions;
 mod light;
@@ -122,6 +123,8 @@ pub(super) struct Parser<'a> {
     /// An operand already read, which the expression parser takes as its first primary
     /// (an array element met where any value may come).
     primed: Option<Numeric>,
+    /// The data files `#fopen` opened (`None` once closed).
+    user_files: Vec<Option<file_io::UserFile<'a>>>,
     /// Loop iterations and macro calls so far.
     steps: u64,
     /// Whether [`Parser::peeked`] is a directive or macro name read while directives were
@@ -156,6 +159,7 @@ impl<'a> Parser<'a> {
             primed: None,
             default_texture: None,
             steps: 0,
+            user_files: Vec::new(),
             peeked_waits: false,
             ok_to_declare: true,
         }

@@ -213,8 +213,65 @@ pub(crate) fn format_f(v: f64, width: i32, prec: i32) -> String {
     }
 }
 
+/// C's `printf("%g")`: six significant digits, trailing zeros dropped, exponent form
+/// below 1e-4 and from 1e6 on.
+pub(crate) fn format_g(v: f64) -> String {
+    if v == 0.0 {
+        return if v.is_sign_negative() {
+            "-0".into()
+        } else {
+            "0".into()
+        };
+    }
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let exp = v.abs().log10().floor() as i32;
+    // Rounding to 6 digits can carry into the next power of ten.
+    let rounded: f64 = format!("{v:.5e}").parse().unwrap_or(v);
+    let exp = if rounded.abs() >= 10f64.powi(exp + 1) {
+        exp + 1
+    } else {
+        exp
+    };
+    let trim = |s: String| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    };
+    if !(-4..6).contains(&exp) {
+        let m = format!("{v:.5e}");
+        let (mant, e) = m.split_once('e').unwrap_or((&m, "0"));
+        let e: i32 = e.parse().unwrap_or(0);
+        format!(
+            "{}e{}{:02}",
+            trim(mant.to_string()),
+            if e < 0 { '-' } else { '+' },
+            e.abs()
+        )
+    } else {
+        let decimals = (5 - exp).max(0) as usize;
+        trim(format!("{v:.decimals$}"))
+    }
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn g_formats_as_printf() {
+        use super::format_g;
+        assert_eq!(format_g(1.0), "1");
+        assert_eq!(format_g(0.5), "0.5");
+        assert_eq!(format_g(123456.0), "123456");
+        assert_eq!(format_g(1234567.0), "1.23457e+06");
+        assert_eq!(format_g(0.0001), "0.0001");
+        assert_eq!(format_g(0.00001234), "1.234e-05");
+        assert_eq!(format_g(-2.5), "-2.5");
+        assert_eq!(format_g(1.23456789), "1.23457");
+    }
+
     use super::*;
 
     #[test]
