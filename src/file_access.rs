@@ -179,6 +179,16 @@ impl FileAccess {
         }
     }
 
+    /// Nothing may be read or written (beyond what is permitted afterwards).
+    pub fn nothing(origin: &str) -> Self {
+        FileAccess {
+            restriction: IoRestriction::Restricted,
+            shellout: false,
+            paths: Vec::new(),
+            origin: origin.to_string(),
+        }
+    }
+
     /// The rules of a `povray.conf` text; `origin` names it in messages, relative folders
     /// are taken from `cwd`.
     pub fn parse(text: &str, origin: &str, cwd: &Path) -> Self {

@@ -16,11 +16,7 @@ fuzz_target!(|data: &[u8]| {
         max_loop_iterations: 100_000,
         system_includes: false,
         // No file may be read or written: the fuzzer writes `#fopen … write` too.
-        file_access: povrs::file_access::FileAccess::parse(
-            "[File I/O Security]\nrestricted\n",
-            "the fuzz target",
-            std::path::Path::new("/"),
-        ),
+        file_access: povrs::file_access::FileAccess::nothing("the fuzz target"),
         ..Default::default()
     };
     let Ok(loaded) = povrs::load_source_file(&file, &options) else {

@@ -8,6 +8,8 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 use clap::Args;
+
+use super::scratch::Scratch;
 use image::RgbImage;
 
 use super::compare::read_rgb;
@@ -103,27 +105,6 @@ pub struct CheckRun {
     pub povray: Option<(PathBuf, String)>,
     /// Worker threads povrs used.
     pub threads: usize,
-}
-
-/// A scratch folder under `/tmp` (POV-Ray may write only there and in its working
-/// folder), removed when dropped.
-struct Scratch(PathBuf);
-
-impl Scratch {
-    fn new() -> Result<Scratch, Error> {
-        let nanos = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.subsec_nanos());
-        let dir = Path::new("/tmp").join(format!("povrs-check-{}-{nanos}", std::process::id()));
-        std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
-        Ok(Scratch(dir))
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
 }
 
 /// The first line of `povray --version` that names POV-Ray.
@@ -320,7 +301,7 @@ pub fn check(args: &CheckArgs) -> Result<CheckRun, Error> {
     let chosen = manifest::select(&entries, &args.scenes).map_err(Error::Options)?;
     let threads = args.threads.max(1);
     let scratch = match &args.povray {
-        Some(_) => Some(Scratch::new()?),
+        Some(_) => Some(Scratch::new("check")?),
         None => None,
     };
     let povray = match &args.povray {

@@ -8,4 +8,5 @@ pub mod pov_switches;
 pub mod progress;
 pub mod render;
 pub mod report;
+pub mod scratch;
 pub mod suite;

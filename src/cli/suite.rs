@@ -29,6 +29,8 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use clap::Args;
+
+use super::scratch::Scratch;
 use image::RgbImage;
 
 use self::cache::{Cache, PovrayStatus, Record};
@@ -197,26 +199,6 @@ impl SceneRun {
             row.max_diff = Some(m.max_diff);
         }
         row
-    }
-}
-
-/// A scratch folder under `/tmp`, removed when dropped.
-struct Scratch(PathBuf);
-
-impl Scratch {
-    fn new() -> Result<Scratch, Error> {
-        let nanos = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.subsec_nanos());
-        let dir = Path::new("/tmp").join(format!("povrs-suite-{}-{nanos}", std::process::id()));
-        std::fs::create_dir_all(&dir).map_err(|e| Error::io(&dir, e))?;
-        Ok(Scratch(dir))
-    }
-}
-
-impl Drop for Scratch {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
     }
 }
 
@@ -920,7 +902,7 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
         let t = |i: usize| committed_times.get(&stills[i].name).copied().unwrap_or(0.0);
         t(b).total_cmp(&t(a)).then(a.cmp(&b))
     });
-    let scratch = Scratch::new()?;
+    let scratch = Scratch::new("suite")?;
     let povrs_exe = std::env::current_exe()
         .map_err(|e| Error::Options(format!("cannot find the povrs binary: {e}")))?;
     let plan = Plan {
