@@ -279,7 +279,7 @@ impl<'a> Parser<'a> {
         self.expect_punct('(', "after `#write`")?;
         let ft = self.next()?;
         let h = self.user_file_handle(ft)?;
-        let mut out = String::new();
+        let mut out: Vec<u8> = Vec::new();
         loop {
             let t = self.peek()?;
             match t.kind {
@@ -290,14 +290,36 @@ impl<'a> Parser<'a> {
                 TokenKind::Punct(',') => {
                     self.next()?;
                 }
-                _ if self.starts_string(t) => out.push_str(&self.parse_string()?),
+                TokenKind::Ident(w) if binary_format(w).is_some() => {
+                    // `uint8 V`, `sint16le V`, …: each component as an integer of that size,
+                    // rounded and clamped, as POV-Ray writes them.
+                    self.next()?;
+                    let (min, max, bytes, big_endian) = binary_format(w).expect("checked");
+                    let v = self.parse_full_expr()?;
+                    for &c in &v.v[..v.n.max(1)] {
+                        let n = if c <= min as f64 {
+                            min
+                        } else if c >= max as f64 {
+                            max
+                        } else {
+                            (c + 0.5).floor() as i64
+                        };
+                        for j in 0..bytes {
+                            let shift = if big_endian { bytes - 1 - j } else { j } * 8;
+                            out.push(((n >> shift) & 0xFF) as u8);
+                        }
+                    }
+                }
+                _ if self.starts_string(t) => {
+                    out.extend_from_slice(self.parse_string()?.as_bytes())
+                }
                 _ => {
                     let v = self.parse_full_expr()?;
                     let g: Vec<String> = v.v[..v.n.max(1)].iter().map(|&c| format_g(c)).collect();
                     if v.n == 1 {
-                        out.push_str(&g[0]);
+                        out.extend_from_slice(g[0].as_bytes());
                     } else {
-                        out.push_str(&format!("<{}> ", g.join(",")));
+                        out.extend_from_slice(format!("<{}> ", g.join(",")).as_bytes());
                     }
                 }
             }
@@ -305,7 +327,7 @@ impl<'a> Parser<'a> {
         match self.user_files.get_mut(h) {
             Some(Some(UserFile::Write(f, name))) => {
                 let name = name.clone();
-                f.write_all(out.as_bytes()).map_err(|e| {
+                f.write_all(&out).map_err(|e| {
                     self.error(ft.span, format!("cannot write {name}: {e}"), "write failed")
                 })
             }
@@ -316,4 +338,19 @@ impl<'a> Parser<'a> {
             )),
         }
     }
+}
+
+/// The range, size in bytes and byte order of `#write`'s binary formats.
+fn binary_format(w: &str) -> Option<(i64, i64, usize, bool)> {
+    Some(match w {
+        "sint8" => (-128, 127, 1, false),
+        "uint8" => (0, 255, 1, false),
+        "sint16le" => (-32768, 32767, 2, false),
+        "sint16be" => (-32768, 32767, 2, true),
+        "uint16le" => (0, 65535, 2, false),
+        "uint16be" => (0, 65535, 2, true),
+        "sint32le" => (-2_147_483_648, 2_147_483_647, 4, false),
+        "sint32be" => (-2_147_483_648, 2_147_483_647, 4, true),
+        _ => return None,
+    })
 }
