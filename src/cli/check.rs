@@ -107,25 +107,6 @@ pub struct CheckRun {
     pub threads: usize,
 }
 
-/// The first line of `povray --version` that names POV-Ray.
-fn povray_version(povray: &Path) -> Result<String, Error> {
-    let out = Command::new(povray)
-        .arg("--version")
-        .output()
-        .map_err(|e| Error::io(povray, e))?;
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    Ok(text
-        .lines()
-        .find(|l| l.contains("POV-Ray"))
-        .unwrap_or("POV-Ray (version unknown)")
-        .trim()
-        .to_string())
-}
-
 /// Renders `entry` with POV-Ray into `dir`, timing the whole process.
 fn render_povray(
     povray: &Path,
@@ -305,7 +286,10 @@ pub fn check(args: &CheckArgs) -> Result<CheckRun, Error> {
         None => None,
     };
     let povray = match &args.povray {
-        Some(p) => Some((p.clone(), povray_version(p)?)),
+        Some(p) => Some((
+            p.clone(),
+            super::povray::banner(p).map_err(|e| Error::io(p, e))?,
+        )),
         None => None,
     };
     match &povray {

@@ -5,6 +5,7 @@ pub mod check;
 pub mod compare;
 pub mod contact_sheet;
 pub mod pov_switches;
+pub mod povray;
 pub mod progress;
 pub mod render;
 pub mod report;

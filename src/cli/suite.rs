@@ -216,27 +216,12 @@ fn copy_folder(from: &Path, to: &Path) -> std::io::Result<()> {
 
 /// The first line of `povray --version` that names POV-Ray.
 pub fn povray_banner(povray: &Path) -> Result<String, Error> {
-    let out = Command::new(povray)
-        .arg("--version")
-        .output()
-        .map_err(|e| {
-            Error::Options(format!(
-                "cannot run {} (install POV-Ray, or use --reference {REFERENCE_DIR}): {e}",
-                povray.display()
-            ))
-        })?;
-    let text = format!(
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    Ok(text
-        .lines()
-        .find(|l| l.starts_with("POV-Ray"))
-        .or_else(|| text.lines().find(|l| l.contains("POV-Ray")))
-        .unwrap_or("POV-Ray (version unknown)")
-        .trim()
-        .to_string())
+    super::povray::banner(povray).map_err(|e| {
+        Error::Options(format!(
+            "cannot run {} (install POV-Ray, or use --reference {REFERENCE_DIR}): {e}",
+            povray.display()
+        ))
+    })
 }
 
 /// Where POV-Ray's images come from.

@@ -61,7 +61,7 @@ pub enum CondKind {
     /// The `#else` branch of an `#if` is being read.
     Else,
     /// `#while`: the condition's bookmark.
-    While(Bookmark, u64),
+    While(Bookmark),
     /// `#for`: the body's bookmark, the loop variable, the end value and the step.
     For {
         /// Where the body starts.
@@ -72,8 +72,6 @@ pub enum CondKind {
         end: f64,
         /// Increment.
         step: f64,
-        /// Iterations so far.
-        count: u64,
     },
     /// `#switch` whose matching `#case` is being read (the switch value).
     CaseTrue(f64),

@@ -20,15 +20,25 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(w) = t.kind else {
             return Ok(Value::Num(self.parse_full_expr()?));
         };
-        if let Some(v) = self.symbol_value(w) {
+        // What a declared name holds: a number, something callable, or another value.
+        let held = self.symbols.lookup(w).map(|e| match &e.borrow().value {
+            Value::Num(_) => Some(true),
+            Value::Function(_) | Value::Spline(_) => Some(false),
+            _ => None,
+        });
+        if let Some(held) = held {
             // A number, or a function or spline called, starts an expression.
-            let called =
-                matches!(v, Value::Function(_) | Value::Spline(_)) && self.followed_by_paren(t);
-            if matches!(v, Value::Num(_)) || called {
+            let starts_expression = held.is_some_and(|number| {
+                number
+                    || self
+                        .raw_after(t)
+                        .is_some_and(|a| a.kind == TokenKind::Punct('('))
+            });
+            if starts_expression {
                 return Ok(Value::Num(self.parse_full_expr()?));
             }
             self.next()?;
-            let v = self.index_value(v, w)?;
+            let v = self.identifier_value(w)?.expect("declared");
             if let Value::Num(n) = v {
                 // An array element that is a number starts an expression.
                 self.primed = Some(n);
@@ -185,26 +195,36 @@ impl<'a> Parser<'a> {
         Ok(())
     }
 
-    /// Applies the `[i][j]…` that follow an identifier (already read) to its value `v`:
-    /// the element, or `v` itself when no `[` follows.
-    pub(super) fn index_value(&mut self, v: Value, word: &str) -> PResult<Value> {
-        let Value::Array(a) = &v else {
-            return Ok(v);
+    /// The value of the declared identifier `word` (just read), after the `[i][j]…` that
+    /// follow it: of an array only the element is copied, never the whole array. `None`
+    /// when `word` is not declared.
+    pub(super) fn identifier_value(&mut self, word: &str) -> PResult<Option<Value>> {
+        let Some(entry) = self.symbols.lookup(word).cloned() else {
+            return Ok(None);
+        };
+        let rank = match &entry.borrow().value {
+            Value::Array(a) => a.dims.len(),
+            other => return Ok(Some(other.clone())),
         };
         if self.without_directives(|p| p.peek())?.kind != TokenKind::Punct('[') {
-            return Ok(v);
+            return Ok(Some(entry.borrow().value.clone()));
         }
         let mut indices = Vec::new();
-        while self.peek()?.kind == TokenKind::Punct('[') && indices.len() < a.dims.len() {
+        while self.peek()?.kind == TokenKind::Punct('[') && indices.len() < rank {
             self.next()?;
             let at = self.peek()?.span;
             let i = self.parse_float()?;
             indices.push((i, at.to(self.last_span)));
             self.expect_punct(']', "to close the array index")?;
         }
+        let sym = entry.borrow();
+        let Value::Array(a) = &sym.value else {
+            // An index expression redeclared the array (a macro can).
+            return Ok(Some(sym.value.clone()));
+        };
         let flat = self.array_index(a, &indices, word)?;
         match &a.items[flat] {
-            Some(e) => Ok(e.clone()),
+            Some(e) => Ok(Some(e.clone())),
             None => {
                 let span = indices[0].1.to(self.last_span);
                 Err(self.error(
@@ -238,42 +258,32 @@ impl<'a> Parser<'a> {
             o.default_texture = self.default_texture.clone();
             return Ok(o);
         }
-        {
-            {
-                self.expect_punct('{', "after `object`")?;
-                let inner = self.next()?;
-                let mut base = match inner.kind {
-                    TokenKind::Ident(w) if object_word(w) => self.parse_object_after(inner)?,
-                    TokenKind::Ident(w) => match self.symbol_value(w) {
-                        Some(v) => match self.index_value(v, w)? {
-                            Value::Object(o) => Arc::unwrap_or_clone(o),
-                            other => {
-                                return Err(self.error(
-                                    inner.span,
-                                    format!(
-                                        "expected an object identifier or shape in `object {{ }}`, found `{w}`, which is {}",
-                                        other.kind_name()
-                                    ),
-                                    "not an object",
-                                ));
-                            }
-                        },
-                        None => {
-                            return Err(self
-                                .expected(inner, "an object identifier or shape in `object { }`"));
-                        }
-                    },
-                    _ => {
-                        return Err(
-                            self.expected(inner, "an object identifier or shape in `object { }`")
-                        );
+        self.expect_punct('{', "after `object`")?;
+        let inner = self.next()?;
+        let mut base = match inner.kind {
+            TokenKind::Ident(w) if object_word(w) => self.parse_object_after(inner)?,
+            TokenKind::Ident(w) if self.symbols.contains(w) => {
+                match self.identifier_value(w)?.expect("declared") {
+                    Value::Object(o) => Arc::unwrap_or_clone(o),
+                    other => {
+                        return Err(self.error(
+                            inner.span,
+                            format!(
+                                "expected an object identifier or shape in `object {{ }}`, found `{w}`, which is {}",
+                                other.kind_name()
+                            ),
+                            "not an object",
+                        ));
                     }
-                };
-                let more = self.parse_object_modifiers("object")?;
-                base.modifiers.extend(more);
-                Ok(base)
+                }
             }
-        }
+            _ => {
+                return Err(self.expected(inner, "an object identifier or shape in `object { }`"));
+            }
+        };
+        let more = self.parse_object_modifiers("object")?;
+        base.modifiers.extend(more);
+        Ok(base)
     }
 
     /// `transform { Name | transforms… [inverse] }`.
@@ -453,24 +463,16 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(w) = t.kind else {
             return Ok(None);
         };
-        let Some(v) = self.symbol_value(w) else {
+        // A value of the kind, or an array holding one, starts the block.
+        let starts = self.symbol_is(w, |v| match v {
+            Value::Array(a) => a.items.iter().flatten().any(want),
+            v => want(v),
+        });
+        if !starts {
             return Ok(None);
-        };
-        let array = matches!(v, Value::Array(_));
-        if !want(&v) && !array {
-            return Ok(None);
-        }
-        if array {
-            // Only an element of the right kind starts the block.
-            let Some(Value::Array(a)) = self.symbol_value(w) else {
-                return Ok(None);
-            };
-            if !a.items.iter().flatten().any(want) {
-                return Ok(None);
-            }
         }
         self.next()?;
-        let v = self.index_value(v, w)?;
+        let v = self.identifier_value(w)?.expect("declared");
         if want(&v) {
             Ok(Some(v))
         } else {
@@ -487,22 +489,6 @@ impl<'a> Parser<'a> {
 }
 
 impl<'a> Parser<'a> {
-    /// Whether the raw token after `t` (the token just peeked) is `(`.
-    fn followed_by_paren(&self, t: Token<'a>) -> bool {
-        let top = self.stream.top();
-        if top.lexer.file() != t.span.file || top.lexer.pos() != t.span.end {
-            return false;
-        }
-        let mut ahead = top.lexer.clone();
-        matches!(
-            ahead.next_token(),
-            Ok(Token {
-                kind: TokenKind::Punct('('),
-                ..
-            })
-        )
-    }
-
     /// `spline { [Name] [linear_spline | quadratic_spline | cubic_spline | natural_spline]
     /// T, V [,] T, V … }` after the keyword (POV-Ray's `Parse_Spline`).
     pub(super) fn parse_spline(&mut self) -> PResult<crate::scene::spline::Spline> {

@@ -13,8 +13,8 @@ use crate::sdl::value::MacroDef;
 
 /// Where a skip over a false branch stopped.
 enum Stop<'a> {
-    /// At the matching `#end`.
-    End,
+    /// At the matching `#end` (the byte where it starts).
+    End(usize),
     /// At an `#else` of the same level.
     Else,
     /// At an `#elseif` of the same level.
@@ -89,7 +89,7 @@ impl<'a> Parser<'a> {
                 let bookmark = self.stream.bookmark();
                 let v = self.parse_cond()?;
                 if v.abs() > COND_EPSILON {
-                    self.open(CondKind::While(bookmark, 0), t.span);
+                    self.open(CondKind::While(bookmark), t.span);
                     Ok(())
                 } else {
                     self.skip(t.span, SkipMode::ToEnd).map(|_| ())
@@ -215,6 +215,19 @@ impl<'a> Parser<'a> {
         Ok(defined)
     }
 
+    /// A reserved word cannot be declared, read into, or name a macro, loop variable or
+    /// file: `what` says which (`be declared`, `name a macro`, …).
+    pub(super) fn refuse_reserved(&self, word: &str, at: Span, what: &str) -> PResult<()> {
+        if !is_reserved(word) {
+            return Ok(());
+        }
+        Err(self.error(
+            at,
+            format!("`{word}` is a reserved word and cannot {what}"),
+            "reserved word",
+        ))
+    }
+
     fn open(&mut self, kind: CondKind, at: Span) {
         self.stream.conds.push(Cond {
             kind,
@@ -261,7 +274,7 @@ impl<'a> Parser<'a> {
     fn false_if(&mut self, opened: Span) -> PResult<()> {
         loop {
             match self.skip(opened, SkipMode::IfBranch)? {
-                Stop::End => return Ok(()),
+                Stop::End(_) => return Ok(()),
                 Stop::Else => {
                     self.open(CondKind::Else, opened);
                     return Ok(());
@@ -303,7 +316,7 @@ impl<'a> Parser<'a> {
             };
             match d {
                 "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro" => depth += 1,
-                "end" if depth == 0 => return Ok(Stop::End),
+                "end" if depth == 0 => return Ok(Stop::End(t.span.start)),
                 "end" => depth -= 1,
                 "else" if depth == 0 && mode != SkipMode::ToEnd => return Ok(Stop::Else),
                 "elseif" if depth == 0 && mode == SkipMode::IfBranch => return Ok(Stop::Elseif),
@@ -346,7 +359,7 @@ impl<'a> Parser<'a> {
                 self.close_cond();
                 Ok(())
             }
-            CondKind::While(bookmark, count) => {
+            CondKind::While(bookmark) => {
                 let opened = self.stream.conds.last().expect("open").opened_at;
                 self.count_step(opened)?;
                 if !self.stream.seek(bookmark) {
@@ -358,9 +371,6 @@ impl<'a> Parser<'a> {
                 }
                 let v = self.parse_cond()?;
                 if v.abs() > COND_EPSILON {
-                    if let Some(c) = self.stream.conds.last_mut() {
-                        c.kind = CondKind::While(bookmark, count + 1);
-                    }
                     Ok(())
                 } else {
                     self.close_cond();
@@ -372,7 +382,6 @@ impl<'a> Parser<'a> {
                 var,
                 end,
                 step,
-                count,
             } => {
                 let opened = self.stream.conds.last().expect("open").opened_at;
                 self.count_step(opened)?;
@@ -413,11 +422,6 @@ impl<'a> Parser<'a> {
                         "mismatched `#end`",
                     ));
                 }
-                if let Some(CondKind::For { count: c, .. }) =
-                    self.stream.conds.last_mut().map(|c| &mut c.kind)
-                {
-                    *c = count + 1;
-                }
                 Ok(())
             }
             CondKind::Macro => self.return_from_macro(t),
@@ -449,13 +453,7 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(var) = id.kind else {
             return Err(self.expected(id, "the loop variable's name"));
         };
-        if is_reserved(var) {
-            return Err(self.error(
-                id.span,
-                format!("`{var}` is a reserved word and cannot be a loop variable"),
-                "reserved word",
-            ));
-        }
+        self.refuse_reserved(var, id.span, "be a loop variable")?;
         self.eat_punct(',')?;
         let start = self.parse_float()?;
         self.eat_punct(',')?;
@@ -484,7 +482,6 @@ impl<'a> Parser<'a> {
                     var: var.to_string(),
                     end,
                     step,
-                    count: 0,
                 },
                 t.span,
             );
@@ -511,7 +508,7 @@ impl<'a> Parser<'a> {
                 return Ok(());
             }
             match self.skip(t.span, SkipMode::Case)? {
-                Stop::End => return Ok(()),
+                Stop::End(_) => return Ok(()),
                 Stop::Else => {
                     self.open(CondKind::CaseTrue(value), t.span);
                     return Ok(());
@@ -562,13 +559,7 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(name) = id.kind else {
             return Err(self.expected(id, "the macro's name after `#macro`"));
         };
-        if is_reserved(name) {
-            return Err(self.error(
-                id.span,
-                format!("`{name}` is a reserved word and cannot name a macro"),
-                "reserved word",
-            ));
-        }
+        self.refuse_reserved(name, id.span, "name a macro")?;
         let open = self.raw()?;
         if open.kind != TokenKind::Punct('(') {
             return Err(self.expected(open, "`(` after the macro's name"));
@@ -593,20 +584,8 @@ impl<'a> Parser<'a> {
         let body_start = self.stream.bookmark();
         let file = body_start.file;
         // The body runs to the matching `#end`: skip it, noting where that is.
-        let mut depth = 0usize;
-        let end = loop {
-            let b = self.raw()?;
-            match b.kind {
-                TokenKind::Eof => {
-                    return Err(self.unclosed_at(b, t.span, "the end of the file"));
-                }
-                TokenKind::Directive(
-                    "if" | "ifdef" | "ifndef" | "while" | "for" | "switch" | "macro",
-                ) => depth += 1,
-                TokenKind::Directive("end") if depth == 0 => break b.span.start,
-                TokenKind::Directive("end") => depth -= 1,
-                _ => {}
-            }
+        let Stop::End(end) = self.skip(t.span, SkipMode::ToEnd)? else {
+            unreachable!("a skip to the end stops only there");
         };
         let def = MacroDef {
             name: name.to_string(),
@@ -720,13 +699,10 @@ impl<'a> Parser<'a> {
         let Some(entry) = self.symbols.lookup(w).cloned() else {
             return Ok(None);
         };
-        let top = self.stream.top();
-        if top.lexer.file() != p.span.file || top.lexer.pos() != p.span.end {
-            return Ok(None);
-        }
-        let mut ahead = top.lexer.clone();
-        let after = ahead.next_token().map_err(|e| self.lex_error(e))?;
-        Ok(matches!(after.kind, TokenKind::Punct(',' | ')')).then_some(entry))
+        let after = self.raw_after(p);
+        Ok(after
+            .is_some_and(|a| matches!(a.kind, TokenKind::Punct(',' | ')')))
+            .then_some(entry))
     }
 
     /// Leaves the macro body being run, back to just after its call.
@@ -821,13 +797,7 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(word) = id.kind else {
             return Err(self.expected(id, &format!("an identifier after `{directive}`")));
         };
-        if is_reserved(word) {
-            return Err(self.error(
-                id.span,
-                format!("`{word}` is a reserved word and cannot be declared"),
-                "reserved word",
-            ));
-        }
+        self.refuse_reserved(word, id.span, "be declared")?;
         let mut indices = Vec::new();
         if self.peek()?.kind == TokenKind::Punct('[') {
             while self.eat_punct('[')? {

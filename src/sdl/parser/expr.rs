@@ -320,26 +320,36 @@ impl<'a> Parser<'a> {
         word: &'a str,
         t: Token<'a>,
     ) -> PResult<Numeric> {
+        /// What a declared name holds, as far as an expression needs to know.
+        enum Found {
+            Num(Numeric),
+            Function(std::sync::Arc<crate::vm::Function>),
+            Spline(std::sync::Arc<crate::scene::spline::Spline>),
+            Other,
+        }
         let found = self.symbols.lookup(word).map(|e| {
             let e = e.borrow();
-            // A number is copied out at once; other values go through the array indices.
+            // A number is copied out at once; anything else is read through its indices.
             let v = match &e.value {
-                Value::Num(n) => Ok(*n),
-                other => Err(other.clone()),
+                Value::Num(n) => Found::Num(*n),
+                Value::Function(f) => Found::Function(f.clone()),
+                Value::Spline(s) => Found::Spline(s.clone()),
+                _ => Found::Other,
             };
             (v, e.declared_at)
         });
-        if let Some((Err(Value::Function(f)), _)) = found {
-            return self.call_function(f, word, t);
-        }
-        if let Some((Err(Value::Spline(sp)), _)) = found {
-            return self.call_spline(sp, word);
-        }
         if let Some((v, at)) = found {
-            self.used_symbol = Some((word, at));
             let v = match v {
-                Ok(n) => return Ok(n),
-                Err(v) => self.index_value(v, word)?,
+                Found::Function(f) => return self.call_function(f, word, t),
+                Found::Spline(sp) => return self.call_spline(sp, word),
+                Found::Num(n) => {
+                    self.used_symbol = Some((word, at));
+                    return Ok(n);
+                }
+                Found::Other => {
+                    self.used_symbol = Some((word, at));
+                    self.identifier_value(word)?.expect("declared")
+                }
             };
             return match v {
                 Value::Num(n) => Ok(n),

@@ -25,13 +25,7 @@ impl<'a> Parser<'a> {
         let TokenKind::Ident(name) = id.kind else {
             return Err(self.expected(id, "a file identifier after `#fopen`"));
         };
-        if is_reserved(name) {
-            return Err(self.error(
-                id.span,
-                format!("`{name}` is a reserved word and cannot name a file"),
-                "reserved word",
-            ));
-        }
+        self.refuse_reserved(name, id.span, "name a file")?;
         let (path_text, path_span) = self.parse_string_spanned()?;
         let mode = self.next()?;
         let access = match mode.kind {
@@ -105,13 +99,20 @@ impl<'a> Parser<'a> {
         if p.is_absolute() || access == Access::Write {
             return p.to_path_buf();
         }
-        let mut dirs: Vec<std::path::PathBuf> = self.ctx.scene_dir.iter().cloned().collect();
-        dirs.push(".".into());
-        dirs.extend(self.ctx.library_paths.iter().cloned());
-        dirs.iter()
+        self.data_file_dirs()
+            .iter()
             .map(|d| d.join(name))
             .find(|c| c.is_file())
             .unwrap_or_else(|| p.to_path_buf())
+    }
+
+    /// The folders a data file's relative name is looked for in, as POV-Ray's
+    /// `Locate_File` does: the scene's folder, the current folder, the library paths.
+    pub(super) fn data_file_dirs(&self) -> Vec<std::path::PathBuf> {
+        let mut dirs: Vec<std::path::PathBuf> = self.ctx.scene_dir.iter().cloned().collect();
+        dirs.push(".".into());
+        dirs.extend(self.ctx.library_paths.iter().cloned());
+        dirs
     }
 
     /// The open file `word` names.
@@ -161,13 +162,7 @@ impl<'a> Parser<'a> {
                 TokenKind::Punct(')') => break,
                 TokenKind::Punct(',') => continue,
                 TokenKind::Ident(var) if !ended => {
-                    if is_reserved(var) {
-                        return Err(self.error(
-                            t.span,
-                            format!("`{var}` is a reserved word and cannot be read into"),
-                            "reserved word",
-                        ));
-                    }
+                    self.refuse_reserved(var, t.span, "be read into")?;
                     match self.read_data_value(h)? {
                         Some(v) => self.symbols.declare(var, v, t.span),
                         None => ended = true,

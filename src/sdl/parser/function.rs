@@ -88,7 +88,7 @@ impl<'a> Parser<'a> {
         } else {
             params = vec!["x".into(), "y".into(), "z".into()];
         }
-        let open = self.expect_punct('{', "to start the function's body")?;
+        self.expect_punct('{', "to start the function's body")?;
         let first = self.peek()?;
         let body_kind = match first.kind {
             TokenKind::Ident(k @ ("pigment" | "pattern" | "spline" | "transform")) => Some(k),
@@ -98,7 +98,7 @@ impl<'a> Parser<'a> {
             // A pigment, pattern, spline or transform function: read past its block; calling
             // it says that povrs does not evaluate it yet.
             self.next()?;
-            self.skip_block(open)?;
+            self.skip_block()?;
             self.expect_punct('}', "to close the function")?;
             return Ok(Value::Function(Arc::new(Function {
                 params,
@@ -156,7 +156,7 @@ impl<'a> Parser<'a> {
 
     /// Reads tokens up to the `}` that closes the block whose `{` was read (the `}`
     /// itself is left).
-    fn skip_block(&mut self, _open: Span) -> PResult<()> {
+    fn skip_block(&mut self) -> PResult<()> {
         let mut depth = 0usize;
         loop {
             let t = self.peek()?;
@@ -179,7 +179,7 @@ impl<'a> Parser<'a> {
 
     /// `a ? b : c` over the other levels.
     fn fn_expr(&mut self, c: &mut Compiler) -> PResult<()> {
-        self.fn_logical(c)?;
+        self.fn_level(c, 0)?;
         if self.eat_punct('?')? {
             self.fn_expr(c)?;
             self.expect_punct(':', "in `? :`")?;
@@ -189,64 +189,45 @@ impl<'a> Parser<'a> {
         Ok(())
     }
 
-    fn fn_logical(&mut self, c: &mut Compiler) -> PResult<()> {
-        self.fn_relation(c)?;
-        loop {
-            let op = match self.peek()?.kind {
-                TokenKind::Punct('&') => BinaryOp::And,
-                TokenKind::Punct('|') => BinaryOp::Or,
-                _ => return Ok(()),
-            };
+    /// The binary operator levels, loosest first: `& |`, comparisons, `+ -`, `* /`; each
+    /// left-associative over the next, the last over the unary level.
+    fn fn_level(&mut self, c: &mut Compiler, level: usize) -> PResult<()> {
+        const LEVELS: [fn(TokenKind<'_>) -> Option<BinaryOp>; 4] = [
+            |k| match k {
+                TokenKind::Punct('&') => Some(BinaryOp::And),
+                TokenKind::Punct('|') => Some(BinaryOp::Or),
+                _ => None,
+            },
+            |k| match k {
+                TokenKind::Punct('<') => Some(BinaryOp::Lt),
+                TokenKind::Punct('>') => Some(BinaryOp::Gt),
+                TokenKind::Punct('=') => Some(BinaryOp::Eq),
+                TokenKind::Op("<=") => Some(BinaryOp::Le),
+                TokenKind::Op(">=") => Some(BinaryOp::Ge),
+                TokenKind::Op("!=") => Some(BinaryOp::Ne),
+                _ => None,
+            },
+            |k| match k {
+                TokenKind::Punct('+') => Some(BinaryOp::Add),
+                TokenKind::Punct('-') => Some(BinaryOp::Sub),
+                _ => None,
+            },
+            |k| match k {
+                TokenKind::Punct('*') => Some(BinaryOp::Mul),
+                TokenKind::Punct('/') => Some(BinaryOp::Div),
+                _ => None,
+            },
+        ];
+        let Some(op_of) = LEVELS.get(level) else {
+            return self.fn_unary(c);
+        };
+        self.fn_level(c, level + 1)?;
+        while let Some(op) = op_of(self.peek()?.kind) {
             self.next()?;
-            self.fn_relation(c)?;
+            self.fn_level(c, level + 1)?;
             c.emit(Op::Binary(op), -1);
         }
-    }
-
-    fn fn_relation(&mut self, c: &mut Compiler) -> PResult<()> {
-        self.fn_sum(c)?;
-        loop {
-            let op = match self.peek()?.kind {
-                TokenKind::Punct('<') => BinaryOp::Lt,
-                TokenKind::Punct('>') => BinaryOp::Gt,
-                TokenKind::Punct('=') => BinaryOp::Eq,
-                TokenKind::Op("<=") => BinaryOp::Le,
-                TokenKind::Op(">=") => BinaryOp::Ge,
-                TokenKind::Op("!=") => BinaryOp::Ne,
-                _ => return Ok(()),
-            };
-            self.next()?;
-            self.fn_sum(c)?;
-            c.emit(Op::Binary(op), -1);
-        }
-    }
-
-    fn fn_sum(&mut self, c: &mut Compiler) -> PResult<()> {
-        self.fn_term(c)?;
-        loop {
-            let op = match self.peek()?.kind {
-                TokenKind::Punct('+') => BinaryOp::Add,
-                TokenKind::Punct('-') => BinaryOp::Sub,
-                _ => return Ok(()),
-            };
-            self.next()?;
-            self.fn_term(c)?;
-            c.emit(Op::Binary(op), -1);
-        }
-    }
-
-    fn fn_term(&mut self, c: &mut Compiler) -> PResult<()> {
-        self.fn_unary(c)?;
-        loop {
-            let op = match self.peek()?.kind {
-                TokenKind::Punct('*') => BinaryOp::Mul,
-                TokenKind::Punct('/') => BinaryOp::Div,
-                _ => return Ok(()),
-            };
-            self.next()?;
-            self.fn_unary(c)?;
-            c.emit(Op::Binary(op), -1);
-        }
+        Ok(())
     }
 
     fn fn_unary(&mut self, c: &mut Compiler) -> PResult<()> {

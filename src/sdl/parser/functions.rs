@@ -316,10 +316,9 @@ impl<'a> Parser<'a> {
         if p.is_absolute() {
             return readable(p);
         }
-        let mut dirs: Vec<std::path::PathBuf> = self.ctx.scene_dir.iter().cloned().collect();
-        dirs.push(".".into());
-        dirs.extend(self.ctx.library_paths.iter().cloned());
-        dirs.iter().any(|d| readable(&d.join(name)))
+        self.data_file_dirs()
+            .iter()
+            .any(|d| readable(&d.join(name)))
     }
 }
 

@@ -443,18 +443,31 @@ impl<'a> Parser<'a> {
         self.symbols.lookup(name).map(|e| e.borrow().value.clone())
     }
 
-    /// Whether `name` is declared as a float, vector or colour.
-    pub(super) fn is_numeric_symbol(&self, name: &str) -> bool {
+    /// Whether `name` is declared with a value that `f` accepts.
+    pub(super) fn symbol_is(&self, name: &str, f: impl FnOnce(&Value) -> bool) -> bool {
         self.symbols
             .lookup(name)
-            .is_some_and(|e| matches!(e.borrow().value, Value::Num(_)))
+            .is_some_and(|e| f(&e.borrow().value))
+    }
+
+    /// Whether `name` is declared as a float, vector or colour.
+    pub(super) fn is_numeric_symbol(&self, name: &str) -> bool {
+        self.symbol_is(name, |v| matches!(v, Value::Num(_)))
     }
 
     /// Whether `name` is declared as a float.
     pub(super) fn is_float_symbol(&self, name: &str) -> bool {
-        self.symbols
-            .lookup(name)
-            .is_some_and(|e| matches!(&e.borrow().value, Value::Num(n) if n.n == 1))
+        self.symbol_is(name, |v| matches!(v, Value::Num(n) if n.n == 1))
+    }
+
+    /// The raw token after `t`, the token just peeked, without carrying anything out;
+    /// `None` when the reader is no longer right after `t` or cannot read on.
+    pub(super) fn raw_after(&self, t: Token<'a>) -> Option<Token<'a>> {
+        let top = self.stream.top();
+        if top.lexer.file() != t.span.file || top.lexer.pos() != t.span.end {
+            return None;
+        }
+        top.lexer.clone().next_token().ok()
     }
 
     // ----- top level -------------------------------------------------------------------

@@ -35,8 +35,7 @@ impl<'a> Parser<'a> {
                 self.error(Span::in_file(t.span.file, at, at + 2), msg, "bad escape")
             })?,
             TokenKind::Ident(w) => {
-                if let Some(v) = self.symbol_value(w) {
-                    let v = self.index_value(v, w)?;
+                if let Some(v) = self.identifier_value(w)? {
                     match v {
                         Value::Str(s) => s,
                         other => {
