@@ -6,9 +6,9 @@ use std::time::Duration;
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use povrs::procedural::{SCENE_HEADER, displaced_sphere, displaced_sphere_scene};
-use povrs::scene::mesh::Mesh;
-use povrs::scene::{Object, Scene, Shape, Texture};
-use povrs::{RenderOptions, accel::Aggregate};
+use povrs::scene::shape::Mesh;
+use povrs::scene::{Object, Scene, Shape};
+use povrs::{RenderOptions, accel::PartTree};
 
 const SIZES: [usize; 3] = [100_000, 1_000_000, 4_000_000];
 
@@ -19,12 +19,9 @@ fn scene(triangles: usize) -> Scene {
         .expect("header parses")
         .scene;
     let (mesh, _) = Mesh::from_mesh2(displaced_sphere(triangles).mesh2_node());
-    scene.objects.push(Object {
-        shape: Shape::Mesh(Box::new(mesh)),
-        texture: Texture::default(),
-        texture_list: Vec::new(),
-        no_shadow: false,
-    });
+    scene
+        .objects
+        .push(Object::from_shape(Shape::Mesh(Box::new(mesh))));
     scene
 }
 
@@ -45,13 +42,12 @@ fn bvh_build(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(10));
     for n in SIZES {
         let s = scene(n);
-        let tris = match &s.objects[0].shape {
-            Shape::Mesh(m) => m.triangles.len(),
-            _ => 0,
+        let Some(Shape::Mesh(m)) = s.objects[0].shape() else {
+            unreachable!("the bench scene holds one mesh")
         };
-        g.throughput(Throughput::Elements(tris as u64));
-        g.bench_with_input(BenchmarkId::from_parameter(n), &s, |b, s| {
-            b.iter(|| Aggregate::build(&s.objects))
+        g.throughput(Throughput::Elements(m.triangles.len() as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), m, |b, m| {
+            b.iter(|| PartTree::over_mesh(m))
         });
     }
     g.finish();

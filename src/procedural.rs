@@ -208,7 +208,7 @@ mod tests {
     fn scene_parses_with_the_requested_size() {
         let src = displaced_sphere_scene(2000);
         let loaded = crate::load_source("p.pov", &src, &crate::RenderOptions::default()).unwrap();
-        let crate::scene::Shape::Mesh(m) = &loaded.scene.objects[0].shape else {
+        let Some(crate::scene::Shape::Mesh(m)) = loaded.scene.objects[0].shape() else {
             panic!("not a mesh")
         };
         let n = m.triangles.len();

@@ -29,6 +29,24 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "an object after a CSG's modifiers",
+        file: "csg-non-object.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a cylinder whose ends are the same point",
+        file: "degenerate-cylinder.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a plane with a zero normal",
+        file: "zero-plane-normal.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "POV-Ray keyword povrs does not support",
         file: "unsupported-keyword.pov",
         args: &[],
@@ -319,6 +337,8 @@ fn first_line(case: &Case) -> String {
     let out_dir = root().join("target/bad-input-out");
     fs::create_dir_all(&out_dir).unwrap();
     let out_png = out_dir.join(case.file.replace(".pov", ".png"));
+    // A file left by an earlier run must not pass for this one's output.
+    let _ = fs::remove_file(&out_png);
     let mut args = vec!["render", case.file, "-q"];
     if !case.args.contains(&"-W") {
         args.extend(["-W", "8", "-H", "8"]);

@@ -19,7 +19,7 @@ use obvhs::{
 use rayon::prelude::*;
 
 use super::PrimitiveBounds;
-use crate::scene::mesh::Mesh;
+use crate::scene::shape::Mesh;
 
 /// Triangles per run.
 pub(super) const CHUNK: usize = 1 << 16;
@@ -148,7 +148,7 @@ mod tests {
     use super::*;
     use crate::accel::Aggregate;
     use crate::scene::geometry::Ray;
-    use crate::scene::{Object, Shape, Texture};
+    use crate::scene::{Object, Shape};
     use glam::DVec3;
 
     /// A mesh built in runs is a well-formed tree holding every triangle once, and finds
@@ -186,13 +186,8 @@ mod tests {
         }
         assert_eq!(leaves, n, "every triangle reachable from the root");
 
-        let objects = vec![Object {
-            shape: Shape::Mesh(Box::new(mesh)),
-            texture: Texture::default(),
-            texture_list: Vec::new(),
-            no_shadow: false,
-        }];
-        let Shape::Mesh(m) = &objects[0].shape else {
+        let objects = vec![Object::from_shape(Shape::Mesh(Box::new(mesh)))];
+        let Some(Shape::Mesh(m)) = objects[0].shape() else {
             unreachable!()
         };
         let agg = Aggregate::build(&objects);

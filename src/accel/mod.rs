@@ -18,8 +18,10 @@ use obvhs::{
 
 mod chunked;
 
+use crate::scene::Object;
 use crate::scene::geometry::Ray;
-use crate::scene::{Object, Shape};
+use crate::scene::object::Isect;
+use crate::scene::shape::Mesh;
 
 /// One primitive's bounds, as obvhs wants them.
 struct PrimitiveBounds(Aabb);
@@ -114,7 +116,7 @@ impl FastStack<u32> for TraversalStack {
 /// `ray` reaches, nearest box first; `test` returns a distance to prune beyond, or
 /// infinity. The order of the tests is obvhs's `ray_traverse`.
 #[inline(always)]
-fn traverse_closest(bvh: &Bvh2, ray: BvhRay, mut test: impl FnMut(usize) -> f32) {
+pub(crate) fn traverse_closest(bvh: &Bvh2, ray: BvhRay, mut test: impl FnMut(usize) -> f32) {
     let mut stack = TraversalStack::new();
     let mut hit = RayHit::none();
     bvh.ray_traverse_dynamic(
@@ -135,7 +137,7 @@ fn traverse_closest(bvh: &Bvh2, ray: BvhRay, mut test: impl FnMut(usize) -> f32)
 
 /// True when `blocks` accepts a primitive of a leaf `ray` reaches; stops at the first.
 #[inline(always)]
-fn traverse_any(bvh: &Bvh2, ray: BvhRay, mut blocks: impl FnMut(usize) -> bool) -> bool {
+pub(crate) fn traverse_any(bvh: &Bvh2, ray: BvhRay, mut blocks: impl FnMut(usize) -> bool) -> bool {
     let mut stack = TraversalStack::new();
     let mut found = false;
     bvh.ray_traverse_dynamic(
@@ -156,64 +158,87 @@ fn traverse_any(bvh: &Bvh2, ray: BvhRay, mut blocks: impl FnMut(usize) -> bool) 
 }
 
 /// A distance obvhs may prune beyond without losing the hit at `t`.
-fn prune_distance(t: f64) -> f32 {
+pub(crate) fn prune_distance(t: f64) -> f32 {
     (t * (1.0 + 1e-4) + 1e-4) as f32
 }
 
-/// The triangle hits of mesh `m` that POV-Ray reports for the mesh-space `ray`, as
-/// (mesh-space distance, triangle) pairs.
-///
-/// POV-Ray (`Mesh::intersect_bbox_tree`, for meshes without `inside_vector`) visits the
-/// triangles' bounding boxes through a priority queue keyed by the distance at which the
-/// ray enters each box ([`crate::scene::mesh::Mesh::pov_box_entry`]), records every
-/// triangle hit, sets `Best` to the distance of the hit just found, and stops at the first
-/// box entered beyond `Best`. Parents are entered no later than their children, so the
-/// triangles are tested in the order of their own box entries whatever the tree. The
-/// caller then picks the nearest recorded hit it accepts: a hit nearer than the caller's
-/// minimum distance (the ray re-entering the mesh next to where it starts) can end the
-/// search before a farther triangle that would be accepted. Every hit along the ray is
-/// gathered here and the search replayed in that order.
-fn pov_mesh_hits(m: &crate::scene::mesh::Mesh, blas: &Bvh2, ray: &Ray) -> Vec<(f64, u32)> {
-    let mut hits: Vec<(f64, f64, u32)> = Vec::new();
-    let bvh_ray = BvhRay::new_inf(ray.origin.as_vec3a(), ray.direction.as_vec3a());
-    traverse_closest(blas, bvh_ray, |id| {
-        let tri = blas.primitive_indices[id] as usize;
-        if let Some(d) = m.intersect_triangle(tri, ray)
-            && let Some(entry) = m.pov_box_entry(tri, ray)
-        {
-            hits.push((entry, d, tri as u32));
-        }
-        f32::INFINITY
-    });
-    hits.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut best = f64::INFINITY;
-    let mut reported = Vec::new();
-    for (entry, d, tri) in hits {
-        if entry > best {
-            break;
-        }
-        reported.push((d, tri));
-        best = d;
-    }
-    reported
-}
-
 /// The nearest hit of a ray.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Hit {
-    /// Index of the object in the scene.
+#[derive(Debug, Clone, Copy)]
+pub struct Hit<'a> {
+    /// Index of the object in the scene's list (the whole CSG when a part of one is hit).
     pub object: usize,
+    /// The primitive hit, with its texture, normal and flags.
+    pub leaf: &'a Object,
     /// World-space distance along the ray.
     pub t: f64,
-    /// Part of the object hit (the triangle of a mesh, else 0).
+    /// Part of the primitive hit (the triangle of a mesh, the side of a box, else 0).
     pub sub: u32,
 }
 
-/// A two-level BVH: one over the scene's objects, and one per mesh over its triangles in
-/// mesh space (so a transformed mesh moves the ray once, as POV-Ray does).
+/// A BVH a shape keeps over its own parts (a mesh's triangles, in mesh space).
+#[derive(Clone, Default)]
+pub struct PartTree(Option<std::sync::Arc<Bvh2>>);
+
+impl std::fmt::Debug for PartTree {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "PartTree({})",
+            if self.0.is_some() { "built" } else { "empty" }
+        )
+    }
+}
+
+/// Two shapes are equal whatever their trees: the tree is derived from the parts.
+impl PartialEq for PartTree {
+    fn eq(&self, _: &PartTree) -> bool {
+        true
+    }
+}
+
+impl PartTree {
+    /// The tree over `m`'s triangles (mesh space).
+    pub fn over_mesh(m: &Mesh) -> PartTree {
+        let tree = if m.triangles.len() > LARGE_BUILD {
+            chunked::build_mesh(m, BvhBuildParams::fast_build())
+        } else {
+            let prims: Vec<PrimitiveBounds> = (0..m.triangles.len())
+                .map(|i| PrimitiveBounds(chunked::triangle_box(m, i)))
+                .collect();
+            build(&prims)
+        };
+        PartTree(Some(std::sync::Arc::new(tree)))
+    }
+
+    /// The tree, once built.
+    #[inline]
+    pub fn get(&self) -> Option<&Bvh2> {
+        self.0.as_deref()
+    }
+
+    /// Approximate heap size in bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.0.as_deref().map_or(0, |b| {
+            b.nodes.capacity() * std::mem::size_of::<Bvh2Node>()
+                + b.primitive_indices.capacity() * 4
+        })
+    }
+}
+
+/// The obvhs ray of `ray`.
+#[inline]
+pub(crate) fn bvh_ray(ray: &Ray) -> BvhRay {
+    BvhRay::new_inf(ray.origin.as_vec3a(), ray.direction.as_vec3a())
+}
+
+/// A BVH over the scene's bounded objects, and the list of unbounded ones (planes,
+/// inverted solids), which every ray tests, as POV-Ray keeps infinite objects out of its
+/// bounding hierarchy.
 pub struct Aggregate {
     top: Option<Bvh2>,
-    meshes: Vec<Option<Bvh2>>,
+    /// Index in the BVH's primitive list → object index.
+    bounded: Vec<usize>,
+    unbounded: Vec<usize>,
 }
 
 /// Primitive count above which the quicker build preset is used (its BVH traces a little
@@ -237,150 +262,64 @@ fn build(prims: &[PrimitiveBounds]) -> Bvh2 {
 }
 
 impl Aggregate {
-    /// Builds the BVHs over `objects` (nothing to build for an empty scene).
+    /// Builds the BVH over `objects` (nothing to build for an empty scene).
     pub fn build(objects: &[Object]) -> Aggregate {
-        let meshes = objects
-            .iter()
-            .map(|o| match &o.shape {
-                Shape::Mesh(m) if m.triangles.len() > LARGE_BUILD => {
-                    Some(chunked::build_mesh(m, BvhBuildParams::fast_build()))
+        let mut bounded = Vec::new();
+        let mut unbounded = Vec::new();
+        let mut prims = Vec::new();
+        for (i, o) in objects.iter().enumerate() {
+            match o.bbox {
+                Some((min, max)) => {
+                    bounded.push(i);
+                    prims.push(PrimitiveBounds(f32_bounds(min, max)));
                 }
-                Shape::Mesh(m) => {
-                    let prims: Vec<PrimitiveBounds> = (0..m.triangles.len())
-                        .map(|i| PrimitiveBounds(chunked::triangle_box(m, i)))
-                        .collect();
-                    Some(build(&prims))
-                }
-                _ => None,
-            })
-            .collect();
-        if objects.is_empty() {
-            return Aggregate { top: None, meshes };
-        }
-        let prims: Vec<PrimitiveBounds> = objects
-            .iter()
-            .map(|o| {
-                let (min, max) = o.shape.bounds();
-                PrimitiveBounds(f32_bounds(min, max))
-            })
-            .collect();
-        Aggregate {
-            top: Some(build(&prims)),
-            meshes,
-        }
-    }
-
-    fn bvh_ray(ray: &Ray) -> BvhRay {
-        BvhRay::new_inf(ray.origin.as_vec3a(), ray.direction.as_vec3a())
-    }
-
-    /// The obvhs ray of mesh `m` for `ray`, whose obvhs ray is `world`: the same one when
-    /// the mesh is not transformed.
-    #[inline]
-    fn mesh_bvh_ray(m: &crate::scene::mesh::Mesh, local: &Ray, world: &BvhRay) -> BvhRay {
-        if m.transform.is_none() {
-            *world
-        } else {
-            Self::bvh_ray(local)
-        }
-    }
-
-    /// Whether a mesh-space `local` ray (world distance = mesh distance / `len`) hits a
-    /// triangle of `m` at a world distance of `t_min` or less: such a hit, refused by the
-    /// caller, can hide farther triangles from POV-Ray (see [`pov_mesh_hits`]). Meshes with
-    /// an `inside_vector` report every hit.
-    fn mesh_hit_below(
-        m: &crate::scene::mesh::Mesh,
-        blas: &Bvh2,
-        local: &Ray,
-        len: f64,
-        t_min: f64,
-    ) -> bool {
-        if m.inside_vector.is_some() {
-            return false;
-        }
-        let reach = prune_distance(t_min * len);
-        let short = BvhRay::new(
-            local.origin.as_vec3a(),
-            local.direction.as_vec3a(),
-            0.0,
-            reach,
-        );
-        traverse_any(blas, short, |id| {
-            let tri = blas.primitive_indices[id] as usize;
-            matches!(m.intersect_triangle(tri, local), Some(d) if d / len <= t_min)
-        })
-    }
-
-    /// Nearest hit of object `index` with world distance in `(t_min, limit)`.
-    #[inline]
-    fn intersect_object(
-        &self,
-        objects: &[Object],
-        index: usize,
-        ray: &Ray,
-        world: &BvhRay,
-        t_min: f64,
-        limit: f64,
-    ) -> Option<(f64, u32)> {
-        match (&objects[index].shape, &self.meshes[index]) {
-            (Shape::Mesh(m), Some(blas)) => {
-                let (local, len) = m.local_ray(ray);
-                let mut best: Option<(f64, u32)> = None;
-                traverse_closest(blas, Self::mesh_bvh_ray(m, &local, world), |id| {
-                    let tri = blas.primitive_indices[id] as usize;
-                    if let Some(d) = m.intersect_triangle(tri, &local) {
-                        let w = d / len;
-                        if w > t_min && w < limit && best.is_none_or(|(b, _)| w < b) {
-                            best = Some((w, tri as u32));
-                            return prune_distance(d);
-                        }
-                    }
-                    f32::INFINITY
-                });
-                if best.is_some() && Self::mesh_hit_below(m, blas, &local, len, t_min) {
-                    return pov_mesh_hits(m, blas, &local)
-                        .into_iter()
-                        .map(|(d, tri)| (d / len, tri))
-                        .filter(|&(w, _)| w > t_min && w < limit)
-                        .min_by(|a, b| a.0.total_cmp(&b.0));
-                }
-                best
+                None => unbounded.push(i),
             }
-            (shape, _) => shape.intersect(ray, t_min).filter(|(t, _)| *t < limit),
+        }
+        let top = (!prims.is_empty()).then(|| build(&prims));
+        Aggregate {
+            top,
+            bounded,
+            unbounded,
         }
     }
 
     /// Nearest hit with distance in `(t_min, t_max)` among objects accepted by `filter`.
-    pub fn closest(
+    pub fn closest<'o>(
         &self,
-        objects: &[Object],
+        objects: &'o [Object],
         ray: &Ray,
         t_min: f64,
         t_max: f64,
         filter: impl Fn(usize) -> bool,
-    ) -> Option<Hit> {
-        let top = self.top.as_ref()?;
-        let mut best: Option<Hit> = None;
-        let world = Self::bvh_ray(ray);
-        traverse_closest(top, world, |id| {
-            let index = top.primitive_indices[id] as usize;
+    ) -> Option<Hit<'o>> {
+        let mut best: Option<Hit<'o>> = None;
+        let consider = |index: usize, best: &mut Option<Hit<'o>>| -> Option<f64> {
             if !filter(index) {
-                return f32::INFINITY;
+                return None;
             }
             let limit = best.map_or(t_max, |h| h.t);
-            match self.intersect_object(objects, index, ray, &world, t_min, limit) {
-                Some((t, sub)) => {
-                    best = Some(Hit {
-                        object: index,
-                        t,
-                        sub,
-                    });
-                    prune_distance(t)
+            let Isect { t, sub, object, .. } = objects[index].nearest(ray, t_min, limit)?;
+            *best = Some(Hit {
+                object: index,
+                leaf: object,
+                t,
+                sub,
+            });
+            Some(t)
+        };
+        for &index in &self.unbounded {
+            consider(index, &mut best);
+        }
+        if let Some(top) = self.top.as_ref() {
+            traverse_closest(top, bvh_ray(ray), |id| {
+                let index = self.bounded[top.primitive_indices[id] as usize];
+                match consider(index, &mut best) {
+                    Some(t) => prune_distance(t),
+                    None => f32::INFINITY,
                 }
-                None => f32::INFINITY,
-            }
-        });
+            });
+        }
         best
     }
 
@@ -394,42 +333,24 @@ impl Aggregate {
         t_max: f64,
         filter: impl Fn(usize) -> bool,
     ) -> bool {
+        let blocks = |index: usize| filter(index) && objects[index].any(ray, t_min, t_max);
+        if self.unbounded.iter().any(|&i| blocks(i)) {
+            return true;
+        }
         let Some(top) = self.top.as_ref() else {
             return false;
         };
-        let world = Self::bvh_ray(ray);
-        traverse_any(top, world, |id| {
-            let index = top.primitive_indices[id] as usize;
-            if !filter(index) {
-                return false;
-            }
-            match (&objects[index].shape, &self.meshes[index]) {
-                (Shape::Mesh(m), Some(blas)) => {
-                    let (local, len) = m.local_ray(ray);
-                    let within = |d: f64| d / len > t_min && d / len < t_max;
-                    let hit = traverse_any(blas, Self::mesh_bvh_ray(m, &local, &world), |id| {
-                        let tri = blas.primitive_indices[id] as usize;
-                        matches!(m.intersect_triangle(tri, &local), Some(d) if within(d))
-                    });
-                    if hit && Self::mesh_hit_below(m, blas, &local, len, t_min) {
-                        return pov_mesh_hits(m, blas, &local)
-                            .into_iter()
-                            .any(|(d, _)| within(d));
-                    }
-                    hit
-                }
-                (shape, _) => shape.intersect(ray, t_min).is_some_and(|(t, _)| t < t_max),
-            }
+        traverse_any(top, bvh_ray(ray), |id| {
+            blocks(self.bounded[top.primitive_indices[id] as usize])
         })
     }
 
-    /// Approximate heap size of the BVHs in bytes.
+    /// Approximate heap size of the BVH in bytes.
     pub fn heap_bytes(&self) -> usize {
-        let one = |b: &Bvh2| {
+        self.top.as_ref().map_or(0, |b| {
             b.nodes.capacity() * std::mem::size_of::<Bvh2Node>()
                 + b.primitive_indices.capacity() * 4
-        };
-        self.top.as_ref().map_or(0, one) + self.meshes.iter().flatten().map(one).sum::<usize>()
+        }) + (self.bounded.capacity() + self.unbounded.capacity()) * 8
     }
 }
 
@@ -437,15 +358,9 @@ impl Aggregate {
 mod tests {
     use super::*;
     use crate::scene::shape::{Shape, Sphere};
-    use crate::scene::texture::Texture;
 
     fn ball(x: f64, r: f64) -> Object {
-        Object {
-            shape: Shape::Sphere(Sphere::new(DVec3::new(x, 0.0, 0.0), r)),
-            texture: Texture::default(),
-            texture_list: Vec::new(),
-            no_shadow: false,
-        }
+        Object::from_shape(Shape::Sphere(Sphere::new(DVec3::new(x, 0.0, 0.0), r)))
     }
 
     fn mesh_object(triangles: &[[DVec3; 3]], inside_vector: Option<DVec3>) -> Object {
@@ -458,13 +373,8 @@ mod tests {
                 span: Default::default(),
             })
             .collect();
-        let (m, _) = crate::scene::mesh::Mesh::from_triangles(&nodes, inside_vector);
-        Object {
-            shape: Shape::Mesh(Box::new(m)),
-            texture: Texture::default(),
-            texture_list: Vec::new(),
-            no_shadow: false,
-        }
+        let (m, _) = crate::scene::shape::Mesh::from_triangles(&nodes, inside_vector);
+        Object::from_shape(Shape::Mesh(Box::new(m)))
     }
 
     /// A triangle across the z axis in the plane `z`.
@@ -483,9 +393,9 @@ mod tests {
         let ray = Ray::new(DVec3::ZERO, DVec3::Z);
         let objects = vec![mesh_object(&[across(1e-5), across(1.0)], None)];
         let agg = Aggregate::build(&objects);
-        assert_eq!(
-            agg.closest(&objects, &ray, 1e-4, f64::INFINITY, |_| true),
-            None
+        assert!(
+            agg.closest(&objects, &ray, 1e-4, f64::INFINITY, |_| true)
+                .is_none()
         );
         assert!(!agg.any(&objects, &ray, 1e-4, 10.0, |_| true));
         // Without the near hit, the far triangle is found.
@@ -527,7 +437,7 @@ mod tests {
             let brute = objects
                 .iter()
                 .enumerate()
-                .filter_map(|(i, o)| o.shape.intersect(&ray, 1e-4).map(|(t, _)| (i, t)))
+                .filter_map(|(i, o)| o.nearest(&ray, 1e-4, f64::INFINITY).map(|h| (i, h.t)))
                 .min_by(|a, b| a.1.total_cmp(&b.1));
             let got = agg
                 .closest(&objects, &ray, 1e-4, f64::INFINITY, |_| true)

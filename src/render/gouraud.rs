@@ -12,7 +12,7 @@ use rayon::prelude::*;
 
 use super::trace::Tracer;
 use crate::scene::Shape;
-use crate::scene::mesh::Mesh;
+use crate::scene::shape::Mesh;
 
 /// Lit colours of one mesh's vertices.
 #[derive(Debug, Clone, PartialEq)]
@@ -72,7 +72,7 @@ impl GouraudTable {
             .objects
             .iter()
             .map(|object| {
-                let Shape::Mesh(m) = &object.shape else {
+                let Some(Shape::Mesh(m)) = object.shape() else {
                     return None;
                 };
                 // The texture of the first triangle using each vertex.
@@ -151,13 +151,13 @@ mod tests {
         let tracer = Tracer::new(&scene).with_gouraud();
         let table = GouraudTable::build(&tracer);
         let colours = table.colours(0).unwrap();
-        let Shape::Mesh(m) = &scene.objects[0].shape else {
+        let Some(Shape::Mesh(m)) = scene.objects[0].shape() else {
             panic!()
         };
         let corners = m.corners(0);
         let v = m.triangles[0].vertices;
         for k in 0..3 {
-            let at = colours.at(&scene.objects[0].shape, 0, corners[k]);
+            let at = colours.at(scene.objects[0].shape().unwrap(), 0, corners[k]);
             let want = colours.vertex(v[k] as usize);
             assert!(
                 (at - want).abs().max_element() < 1e-6,
@@ -168,7 +168,7 @@ mod tests {
         let centroid = (corners[0] + corners[1] + corners[2]) / 3.0;
         let mean = (0..3).fold(Vec3::ZERO, |a, k| a + colours.vertex(v[k] as usize)) / 3.0;
         assert!(
-            (colours.at(&scene.objects[0].shape, 0, centroid) - mean)
+            (colours.at(scene.objects[0].shape().unwrap(), 0, centroid) - mean)
                 .abs()
                 .max_element()
                 < 1e-6
@@ -176,7 +176,7 @@ mod tests {
         let mid = corners[0] * 0.25 + corners[1] * 0.75;
         let mix = colours.vertex(v[0] as usize) * 0.25 + colours.vertex(v[1] as usize) * 0.75;
         assert!(
-            (colours.at(&scene.objects[0].shape, 0, mid) - mix)
+            (colours.at(scene.objects[0].shape().unwrap(), 0, mid) - mix)
                 .abs()
                 .max_element()
                 < 1e-6
@@ -190,7 +190,7 @@ mod tests {
         let scene = scene();
         let tracer = Tracer::new(&scene);
         let table = GouraudTable::build(&tracer);
-        let Shape::Mesh(m) = &scene.objects[0].shape else {
+        let Some(Shape::Mesh(m)) = scene.objects[0].shape() else {
             panic!()
         };
         // A single triangle: the vertex normal is the face normal.

@@ -40,12 +40,12 @@ impl<'s> Tracer<'s> {
         let opaque_blocker: Vec<bool> = scene
             .objects
             .iter()
-            .map(|o| !o.no_shadow && o.is_opaque())
+            .map(|o| !o.flags.no_shadow && o.is_opaque())
             .collect();
         let transparent_blocker: Vec<bool> = scene
             .objects
             .iter()
-            .map(|o| !o.no_shadow && !o.is_opaque())
+            .map(|o| !o.flags.no_shadow && !o.is_opaque())
             .collect();
         let any_transparent = transparent_blocker.iter().any(|&t| t);
         Tracer {
@@ -106,12 +106,11 @@ impl<'s> Tracer<'s> {
     /// Surface colour at the hit of `ray` with object `index` at distance `t`
     /// (POV-Ray `ComputeLightedTexture` for one layer).
     fn shade(&self, ray: &Ray, hit: &Hit, weight: f64) -> Vec3 {
-        let scene = self.scene;
-        let object = &scene.objects[hit.object];
+        let object = hit.leaf;
         let p = ray.at(hit.t);
         let eye = ray.direction;
         // The normal always faces the incoming ray, so both sides are lit alike.
-        let mut n = object.shape.normal(p, hit.sub);
+        let mut n = object.normal(p, hit.sub);
         if n.dot(eye) > 0.0 {
             n = -n;
         }
@@ -119,8 +118,10 @@ impl<'s> Tracer<'s> {
         let q = object.pattern_point(texture, hit.sub, p);
         // Bump mapping perturbs the normal after it has been turned to face the ray.
         let n = texture.shading_normal(n, q);
-        if let Some(colours) = self.gouraud.as_ref().and_then(|g| g.colours(hit.object)) {
-            return colours.at(&object.shape, hit.sub, p);
+        if let Some(colours) = self.gouraud.as_ref().and_then(|g| g.colours(hit.object))
+            && let Some(shape) = object.shape()
+        {
+            return colours.at(shape, hit.sub, p);
         }
         self.illuminate(p, q, n, eye, texture, weight)
     }
@@ -246,7 +247,7 @@ impl<'s> Tracer<'s> {
         let mut remaining = dist;
         loop {
             let seg = Ray::new(origin, l);
-            let Some(Hit { object: i, t, sub }) = self.aggregate.closest(
+            let Some(Hit { leaf, t, sub, .. }) = self.aggregate.closest(
                 objects,
                 &seg,
                 SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH),
@@ -256,10 +257,8 @@ impl<'s> Tracer<'s> {
                 return lc;
             };
             let hit = seg.at(t);
-            let tex = objects[i].texture_for(sub);
-            let c = tex
-                .pigment
-                .colour_at(objects[i].pattern_point(tex, sub, hit));
+            let tex = leaf.texture_for(sub);
+            let c = tex.pigment.colour_at(leaf.pattern_point(tex, sub, hit));
             lc *= c.rgb * c.filter + Vec3::splat(c.transmit);
             if lc.max_element() <= 0.0 {
                 return Vec3::ZERO;

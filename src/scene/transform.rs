@@ -136,6 +136,55 @@ impl Transform {
     }
 }
 
+/// The transform that takes POV-Ray's canonical cone, cylinder or disc (unit radius
+/// about the z axis, `0 ≤ z ≤ 1`) to one of `radius` and `length` along the unit vector
+/// `up` from `origin` (POV-Ray `Compute_Coordinate_Transform`): scale by
+/// `<radius, radius, length>`, rotate by `acos(up.z)` about `<−up.y, up.x, 0>` (about x
+/// when `up` is within ε of the z axis, `up.z` then taken as ±1), translate to `origin`.
+pub fn coordinate_transform(origin: DVec3, up: DVec3, radius: f64, length: f64) -> Transform {
+    let scale = Transform::from_op(&TransformOp::Scale(DVec3::new(radius, radius, length)));
+    let mut up = up;
+    let axis = if up.z.abs() > 1.0 - crate::scene::geometry::EPSILON {
+        up.z = if up.z < 0.0 { -1.0 } else { 1.0 };
+        DVec3::X
+    } else {
+        DVec3::new(-up.y, up.x, 0.0)
+    };
+    scale
+        .then(&axis_rotation(axis, up.z.acos()))
+        .then(&Transform::from_op(&TransformOp::Translate(origin)))
+}
+
+/// Rotation by `angle` radians about `axis` (POV-Ray `Compute_Axis_Rotation_Transform`,
+/// whose rows are the columns here); the inverse is the transpose.
+pub fn axis_rotation(axis: DVec3, angle: f64) -> Transform {
+    let v = axis.normalize();
+    let (s, c) = (angle.sin(), angle.cos());
+    let row0 = glam::DVec4::new(
+        v.x * v.x + c * (1.0 - v.x * v.x),
+        v.x * v.y * (1.0 - c) + v.z * s,
+        v.x * v.z * (1.0 - c) - v.y * s,
+        0.0,
+    );
+    let row1 = glam::DVec4::new(
+        v.x * v.y * (1.0 - c) - v.z * s,
+        v.y * v.y + c * (1.0 - v.y * v.y),
+        v.y * v.z * (1.0 - c) + v.x * s,
+        0.0,
+    );
+    let row2 = glam::DVec4::new(
+        v.x * v.z * (1.0 - c) + v.y * s,
+        v.y * v.z * (1.0 - c) - v.x * s,
+        v.z * v.z + c * (1.0 - v.z * v.z),
+        0.0,
+    );
+    let matrix = DMat4::from_cols(row0, row1, row2, glam::DVec4::W);
+    Transform {
+        matrix,
+        inverse: matrix.transpose(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

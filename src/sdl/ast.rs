@@ -146,6 +146,73 @@ pub enum ShapeNode {
     Mesh(std::sync::Arc<MeshNode>),
     /// `mesh2 { vertex_vectors { } ... face_indices { } ... }`
     Mesh2(std::sync::Arc<Mesh2Node>),
+    /// `plane { <normal>, distance }`
+    Plane {
+        /// Normal as written (not zero).
+        normal: DVec3,
+        /// Distance along the unit normal.
+        distance: f64,
+    },
+    /// `box { <corner1>, <corner2> }`
+    Box {
+        /// Opposite corners as written.
+        corners: [DVec3; 2],
+    },
+    /// `cylinder { <base>, <cap>, radius [open] }`
+    Cylinder {
+        /// Centre of the base.
+        base: DVec3,
+        /// Centre of the cap.
+        cap: DVec3,
+        /// Radius.
+        radius: f64,
+        /// `open`: no end caps.
+        open: bool,
+    },
+    /// `cone { <base>, base radius, <cap>, cap radius [open] }`
+    Cone {
+        /// Centre of the base.
+        base: DVec3,
+        /// Radius at the base.
+        base_radius: f64,
+        /// Centre of the cap.
+        cap: DVec3,
+        /// Radius at the cap.
+        cap_radius: f64,
+        /// `open`: no end caps.
+        open: bool,
+    },
+    /// `disc { <centre>, <normal>, radius [, hole radius] }`
+    Disc {
+        /// Centre.
+        center: DVec3,
+        /// Normal as written.
+        normal: DVec3,
+        /// Outer radius.
+        radius: f64,
+        /// Radius of the hole (0 for none).
+        hole: f64,
+    },
+    /// `union`, `merge`, `intersection` or `difference { objects… }`
+    Csg {
+        /// Which operation.
+        op: CsgOp,
+        /// The objects in the order written.
+        children: Vec<ObjectNode>,
+    },
+}
+
+/// The CSG operations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CsgOp {
+    /// `union`
+    Union,
+    /// `merge`
+    Merge,
+    /// `intersection`
+    Intersection,
+    /// `difference`
+    Difference,
 }
 
 /// One `triangle` or `smooth_triangle` inside a `mesh`.
@@ -221,6 +288,24 @@ pub enum ObjectModifier {
     Transform(TransformOp),
     /// `no_shadow`: the object casts no shadow.
     NoShadow,
+    /// `no_image [on]`
+    NoImage(bool),
+    /// `no_reflection [on]`
+    NoReflection(bool),
+    /// `double_illuminate [on]`
+    DoubleIlluminate(bool),
+    /// `hollow [on]`
+    Hollow(bool),
+    /// `inverse`
+    Inverse,
+    /// `split_union on|off`
+    SplitUnion(bool),
+    /// `clipped_by { objects… }`, or `clipped_by { bounded_by }` (empty list, `true`).
+    ClippedBy(Vec<ObjectNode>, bool),
+    /// `bounded_by { objects… }`, or `bounded_by { clipped_by }` (empty list, `true`).
+    BoundedBy(Vec<ObjectNode>, bool),
+    /// `interior_texture { }`
+    InteriorTexture(TextureNode),
 }
 
 /// `texture { pigment finish transforms }`

@@ -12,6 +12,9 @@
 pub enum Role {
     /// Begins a top-level statement.
     Statement,
+    /// Begins an object (a shape, a CSG or `object { }`), at the top level or inside a
+    /// CSG.
+    Shape,
     /// Inside an object, after its shape's parameters.
     ObjectModifier,
     /// Inside `texture { }`.
@@ -37,6 +40,7 @@ impl Role {
     fn noun(self) -> &'static str {
         match self {
             Role::Statement => "a scene statement",
+            Role::Shape => "an object",
             Role::ObjectModifier => "an object modifier",
             Role::TextureItem => "a texture item",
             Role::PigmentItem => "a pigment item",
@@ -155,8 +159,8 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("blur_samples", false, &[]),
     kw("bmp", false, &[]),
     kw("bokeh", false, &[]),
-    kw("bounded_by", false, &[]),
-    kw("box", false, &[]),
+    kw("bounded_by", true, &[Role::ObjectModifier]),
+    kw("box", true, &[Role::Statement, Role::Shape]),
     kw("boxed", false, &[]),
     kw("bozo", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("break", true, &[Role::Directive]),
@@ -176,7 +180,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("checker", true, &[Role::PigmentItem]),
     kw("chr", true, &[]),
     kw("circular", false, &[]),
-    kw("clipped_by", false, &[]),
+    kw("clipped_by", true, &[Role::ObjectModifier]),
     kw("clock", true, &[]),
     kw("clock_on", true, &[]),
     kw("collect", false, &[]),
@@ -187,7 +191,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("component", false, &[]),
     kw("composite", false, &[]),
     kw("concat", true, &[]),
-    kw("cone", false, &[]),
+    kw("cone", true, &[Role::Statement, Role::Shape]),
     kw("confidence", false, &[]),
     kw("conic_sweep", false, &[]),
     kw("conserve_energy", false, &[]),
@@ -206,7 +210,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("cubic_spline", true, &[]),
     kw("cubic_wave", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("cutaway_textures", false, &[]),
-    kw("cylinder", false, &[]),
+    kw("cylinder", true, &[Role::Statement, Role::Shape]),
     kw("cylindrical", false, &[]),
     kw("datetime", false, &[]),
     kw("debug", true, &[Role::Directive]),
@@ -221,19 +225,19 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("dents", true, &[Role::NormalItem]),
     kw("deprecated", true, &[]),
     kw("df3", false, &[]),
-    kw("difference", false, &[]),
+    kw("difference", true, &[Role::Statement, Role::Shape]),
     kw("diffuse", true, &[Role::FinishItem]),
     kw("dimension_size", true, &[]),
     kw("dimensions", true, &[]),
     kw("direction", true, &[Role::CameraItem]),
-    kw("disc", false, &[]),
+    kw("disc", true, &[Role::Statement, Role::Shape]),
     kw("dispersion", false, &[]),
     kw("dispersion_samples", false, &[]),
     kw("dist_exp", false, &[]),
     kw("distance", false, &[]),
     kw("distance_maximum", false, &[]),
     kw("div", true, &[]),
-    kw("double_illuminate", false, &[]),
+    kw("double_illuminate", true, &[Role::ObjectModifier]),
     kw("dtag", false, &[]),
     kw("eccentricity", false, &[]),
     kw("else", true, &[Role::Directive]),
@@ -296,7 +300,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("hexagon", true, &[Role::PigmentItem]),
     kw("hf_gray_16", false, &[]),
     kw("hierarchy", false, &[]),
-    kw("hollow", false, &[]),
+    kw("hollow", true, &[Role::ObjectModifier]),
     kw("hypercomplex", false, &[]),
     kw("identifier", false, &[]),
     kw("if", true, &[Role::Directive]),
@@ -311,12 +315,12 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("inside_vector", true, &[]),
     kw("int", true, &[]),
     kw("interior", false, &[]),
-    kw("interior_texture", false, &[]),
+    kw("interior_texture", true, &[Role::ObjectModifier]),
     kw("internal", true, &[]),
     kw("interpolate", true, &[]),
-    kw("intersection", false, &[]),
+    kw("intersection", true, &[Role::Statement, Role::Shape]),
     kw("intervals", false, &[]),
-    kw("inverse", true, &[]),
+    kw("inverse", true, &[Role::ObjectModifier]),
     kw("ior", false, &[]),
     kw("irid", false, &[]),
     kw("irid_wavelength", false, &[]),
@@ -375,9 +379,9 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("media", false, &[]),
     kw("media_attenuation", false, &[]),
     kw("media_interaction", false, &[]),
-    kw("merge", false, &[]),
-    kw("mesh", true, &[Role::Statement]),
-    kw("mesh2", true, &[Role::Statement]),
+    kw("merge", true, &[Role::Statement, Role::Shape]),
+    kw("mesh", true, &[Role::Statement, Role::Shape]),
+    kw("mesh2", true, &[Role::Statement, Role::Shape]),
     kw("mesh_camera", false, &[]),
     kw("metallic", true, &[Role::FinishItem]),
     kw("method", false, &[]),
@@ -392,9 +396,9 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("nearest_count", false, &[]),
     kw("no", true, &[]),
     kw("no_bump_scale", true, &[Role::NormalItem]),
-    kw("no_image", false, &[]),
+    kw("no_image", true, &[Role::ObjectModifier]),
     kw("no_radiosity", false, &[]),
-    kw("no_reflection", false, &[]),
+    kw("no_reflection", true, &[Role::ObjectModifier]),
     kw("no_shadow", true, &[Role::ObjectModifier]),
     kw(
         "noise_generator",
@@ -409,7 +413,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("number_of_sides", false, &[]),
     kw("number_of_tiles", false, &[]),
     kw("number_of_waves", false, &[]),
-    kw("object", true, &[Role::Statement]),
+    kw("object", true, &[Role::Statement, Role::Shape]),
     kw("octaves", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("of", false, &[]),
     kw("off", true, &[]),
@@ -419,7 +423,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("on", true, &[]),
     kw("once", true, &[]),
     kw("onion", false, &[]),
-    kw("open", false, &[]),
+    kw("open", true, &[]),
     kw("orient", false, &[]),
     kw("orientation", false, &[]),
     kw("orthographic", false, &[]),
@@ -442,7 +446,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("pigment_map", false, &[]),
     kw("pigment_pattern", false, &[]),
     kw("planar", false, &[]),
-    kw("plane", false, &[]),
+    kw("plane", true, &[Role::Statement, Role::Shape]),
     kw("png", true, &[]),
     kw("point_at", false, &[]),
     kw("poly", false, &[]),
@@ -541,18 +545,18 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("slope", false, &[]),
     kw("slope_map", false, &[]),
     kw("smooth", false, &[]),
-    kw("smooth_triangle", true, &[Role::Statement]),
+    kw("smooth_triangle", true, &[Role::Statement, Role::Shape]),
     kw("solid", false, &[]),
     kw("sor", false, &[]),
     kw("spacing", false, &[]),
     kw("specular", true, &[Role::FinishItem]),
-    kw("sphere", true, &[Role::Statement]),
+    kw("sphere", true, &[Role::Statement, Role::Shape]),
     kw("sphere_sweep", false, &[]),
     kw("spherical", false, &[]),
     kw("spiral1", false, &[]),
     kw("spiral2", false, &[]),
     kw("spline", true, &[]),
-    kw("split_union", false, &[]),
+    kw("split_union", true, &[Role::ObjectModifier]),
     kw("spotlight", false, &[]),
     kw("spotted", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("sqr", true, &[]),
@@ -625,7 +629,7 @@ pub const KEYWORDS: &[Keyword] = &[
     ),
     kw("translucency", false, &[]),
     kw("transmit", true, &[]),
-    kw("triangle", true, &[Role::Statement]),
+    kw("triangle", true, &[Role::Statement, Role::Shape]),
     kw(
         "triangle_wave",
         true,
@@ -646,7 +650,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("undeclared", false, &[]),
     kw("undef", true, &[Role::Directive]),
     kw("unfinished", false, &[]),
-    kw("union", false, &[]),
+    kw("union", true, &[Role::Statement, Role::Shape]),
     kw("up", true, &[Role::CameraItem]),
     kw("use_alpha", false, &[]),
     kw("use_color", false, &[]),
@@ -758,14 +762,14 @@ mod tests {
     #[test]
     fn lookups() {
         assert!(is_unsupported_keyword("wood"));
-        assert!(is_unsupported_keyword("plane"));
+        assert!(is_unsupported_keyword("torus"));
         assert!(!is_unsupported_keyword("sphere"));
-        assert!(is_reserved("sphere") && is_reserved("plane"));
+        assert!(is_reserved("sphere") && is_reserved("torus"));
         assert!(!is_reserved("Sphere"));
         assert!(!is_unsupported_directive("include"));
         assert!(is_directive("while") && !is_directive("sphere"));
         assert!(has_role("object", Role::Statement));
-        assert!(!has_role("plane", Role::Statement));
+        assert!(has_role("plane", Role::Shape) && !has_role("torus", Role::Shape));
     }
 
     #[test]

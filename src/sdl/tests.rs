@@ -283,10 +283,10 @@ fn errors_name_line_column_and_expectation() {
     assert!(m.contains("missing `}`"), "{m}");
 
     // A known POV-Ray keyword that is not implemented says so by name.
-    let (l, c, m) = error("plane { y, 0 }");
+    let (l, c, m) = error("torus { 1, 0.5 }");
     assert_eq!((l, c), (1, 1));
     assert!(
-        m.contains("`plane` is a POV-Ray keyword that povrs does not support yet"),
+        m.contains("`torus` is a POV-Ray keyword that povrs does not support yet"),
         "{m}"
     );
     let (_, _, m) = error("sphere { 0, 1 pigment { wood } }");

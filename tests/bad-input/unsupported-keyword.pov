@@ -1,3 +1,3 @@
 #version 3.7;
 global_settings { assumed_gamma 1 }
-box { 0, 1 }
+torus { 1, 0.25 }

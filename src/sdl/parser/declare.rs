@@ -251,6 +251,17 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("smooth_triangle") => Some(self.parse_smooth_triangle()),
             TokenKind::Ident("mesh") => Some(self.parse_mesh()),
             TokenKind::Ident("mesh2") => Some(self.parse_mesh2()),
+            TokenKind::Ident("plane") => Some(self.parse_plane()),
+            TokenKind::Ident("box") => Some(self.parse_box()),
+            TokenKind::Ident("cylinder") => Some(self.parse_cylinder()),
+            TokenKind::Ident("cone") => Some(self.parse_cone()),
+            TokenKind::Ident("disc") => Some(self.parse_disc()),
+            TokenKind::Ident("union") => Some(self.parse_csg(CsgOp::Union, "union")),
+            TokenKind::Ident("merge") => Some(self.parse_csg(CsgOp::Merge, "merge")),
+            TokenKind::Ident("intersection") => {
+                Some(self.parse_csg(CsgOp::Intersection, "intersection"))
+            }
+            TokenKind::Ident("difference") => Some(self.parse_csg(CsgOp::Difference, "difference")),
             _ => None,
         };
         if let Some(o) = shape {

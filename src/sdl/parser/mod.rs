@@ -16,6 +16,7 @@ mod mesh;
 mod object;
 mod pattern;
 mod settings;
+mod shapes;
 mod strings;
 mod texture;
 
@@ -650,8 +651,5 @@ impl<'a> Parser<'a> {
 
 /// Words that begin an object statement.
 pub(super) fn object_word(w: &str) -> bool {
-    matches!(
-        w,
-        "sphere" | "triangle" | "smooth_triangle" | "mesh" | "mesh2" | "object"
-    )
+    has_role(w, Role::Shape)
 }

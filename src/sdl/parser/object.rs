@@ -21,6 +21,66 @@ impl<'a> Parser<'a> {
         })
     }
 
+    /// A float if one follows, else `default` (POV-Ray `Allow_Float`).
+    pub(super) fn allow_float(&mut self, default: f64) -> PResult<f64> {
+        match self.peek()?.kind {
+            TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+' | '!') => self.parse_float(),
+            TokenKind::Ident("true" | "false" | "on" | "off" | "yes" | "no") => self.parse_float(),
+            TokenKind::Ident(w) if self.is_float_symbol(w) => self.parse_float(),
+            _ => Ok(default),
+        }
+    }
+
+    /// A flag with an optional value: on unless a value of 0 or less follows.
+    fn allow_flag(&mut self) -> PResult<bool> {
+        Ok(self.allow_float(1.0)? > 0.0)
+    }
+
+    /// `{ objects… }` of `clipped_by`/`bounded_by`, or `{ other }` naming the other
+    /// list (returned as an empty list and `true`).
+    fn parse_bound_clip(&mut self, block: &str, other: &str) -> PResult<(Vec<ObjectNode>, bool)> {
+        self.expect_punct('{', &format!("after `{block}`"))?;
+        if self.peek_ident()? == Some(other) {
+            self.next()?;
+            self.expect_punct('}', &format!("after `{other}` in `{block}`"))?;
+            return Ok((Vec::new(), true));
+        }
+        let list = self.parse_object_list(block)?;
+        if list.is_empty() {
+            return Err(self.error(
+                self.last_span,
+                format!("`{block}` needs at least one object"),
+                "empty",
+            ));
+        }
+        Ok((list, false))
+    }
+
+    /// Objects up to the closing `}` of `block` (a CSG, `clipped_by`, `bounded_by`).
+    pub(super) fn parse_object_list(&mut self, block: &str) -> PResult<Vec<ObjectNode>> {
+        let mut list = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct('}') => return Ok(list),
+                TokenKind::Ident(w) if object_word(w) => list.push(self.parse_object_after(t)?),
+                TokenKind::Eof => {
+                    return Err(self.error(
+                        t.span,
+                        format!("unexpected end of file inside `{block}`: missing `}}`"),
+                        "missing `}`",
+                    ));
+                }
+                _ => {
+                    return Err(self.expected(
+                        t,
+                        &format!("{} or `}}` in `{block}`", expected(Role::Shape)),
+                    ));
+                }
+            }
+        }
+    }
+
     pub(super) fn parse_object_modifiers(
         &mut self,
         block: &str,
@@ -52,6 +112,53 @@ impl<'a> Parser<'a> {
                 "no_shadow" => {
                     self.next()?;
                     ObjectModifier::NoShadow
+                }
+                "no_image" => {
+                    self.next()?;
+                    ObjectModifier::NoImage(self.allow_flag()?)
+                }
+                "no_reflection" => {
+                    self.next()?;
+                    ObjectModifier::NoReflection(self.allow_flag()?)
+                }
+                "double_illuminate" => {
+                    self.next()?;
+                    ObjectModifier::DoubleIlluminate(self.allow_flag()?)
+                }
+                "hollow" => {
+                    self.next()?;
+                    ObjectModifier::Hollow(self.allow_flag()?)
+                }
+                "inverse" => {
+                    self.next()?;
+                    ObjectModifier::Inverse
+                }
+                "split_union" => {
+                    self.next()?;
+                    ObjectModifier::SplitUnion(self.parse_float()? != 0.0)
+                }
+                "clipped_by" => {
+                    self.next()?;
+                    let (list, linked) = self.parse_bound_clip("clipped_by", "bounded_by")?;
+                    ObjectModifier::ClippedBy(list, linked)
+                }
+                "bounded_by" => {
+                    self.next()?;
+                    let (list, linked) = self.parse_bound_clip("bounded_by", "clipped_by")?;
+                    ObjectModifier::BoundedBy(list, linked)
+                }
+                "interior_texture" => {
+                    self.next()?;
+                    ObjectModifier::InteriorTexture(self.parse_texture()?)
+                }
+                w if object_word(w) => {
+                    return Err(self.error(
+                        t.span,
+                        format!(
+                            "`{w}` after the modifiers of `{block}`: its objects must come before its modifiers"
+                        ),
+                        "object after the modifiers",
+                    ));
                 }
                 w => match self.parse_transform(w)? {
                     Some(op) => ObjectModifier::Transform(op),

@@ -167,14 +167,7 @@ impl<'a> Parser<'a> {
                 "metallic" => {
                     self.next()?;
                     // `metallic` alone means 1; a following number sets the amount.
-                    let amount = match self.peek()?.kind {
-                        TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => {
-                            self.parse_float()?
-                        }
-                        TokenKind::Ident(w) if self.is_float_symbol(w) => self.parse_float()?,
-                        _ => 1.0,
-                    };
-                    FinishItem::Metallic(amount)
+                    FinishItem::Metallic(self.allow_float(1.0)?)
                 }
                 _ => {
                     return Err(

@@ -5,8 +5,10 @@
 
 use glam::DVec3;
 
-use super::geometry::{DEPTH_TOLERANCE, EPSILON, MAX_DISTANCE, Ray};
-use super::transform::Transform;
+use super::{Bounds, Geometry};
+use crate::scene::geometry::{DEPTH_TOLERANCE, EPSILON, MAX_DISTANCE, Ray};
+use crate::scene::transform::Transform;
+use crate::sdl::ast::TransformOp;
 
 /// Index (0 = x, 1 = y, 2 = z) of the largest of three magnitudes, ties resolved as
 /// POV-Ray: `x > y ? (x > z ? X : Z) : (y > z ? Y : Z)`.
@@ -136,6 +138,9 @@ pub struct Triangle {
     pub axis: usize,
     /// For a `smooth_triangle`: vertex normals, `perp` and the interpolation axis.
     pub smooth: Option<SmoothData>,
+    /// The corners and vertex normals in the order written (transformed), from which the
+    /// rest is made again after each transform.
+    pub given: ([DVec3; 3], Option<[DVec3; 3]>),
 }
 
 /// The per-vertex part of a `smooth_triangle`.
@@ -162,6 +167,7 @@ impl Triangle {
     /// Builds a triangle from its corners and, for a smooth one, its vertex normals (as
     /// transformed, not necessarily unit).
     pub fn new(points: [DVec3; 3], normals: Option<[DVec3; 3]>) -> Result<Triangle, Degenerate> {
+        let given = (points, normals);
         let [mut p1, mut p2, p3] = points;
         let normal = face_normal(p1, p2, p3).ok_or(Degenerate::ZeroArea)?;
         let distance = -normal.dot(p1);
@@ -197,6 +203,7 @@ impl Triangle {
             distance,
             axis,
             smooth,
+            given,
         })
     }
 
@@ -235,11 +242,42 @@ impl Triangle {
             Some(s) => interpolate_normal(self.points, s.normals, s.perp, s.v_axis, p).normalize(),
         }
     }
+}
 
-    /// World bounds.
-    pub fn bounds(&self) -> (DVec3, DVec3) {
+impl Geometry for Triangle {
+    #[inline]
+    fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
+        if let Some(t) = intersect(self.points, self.normal, self.distance, self.axis, ray) {
+            hit(t, 0);
+        }
+    }
+
+    /// A triangle has no inside (POV-Ray `Triangle::Inside` is always false).
+    fn inside(&self, _: DVec3) -> bool {
+        false
+    }
+
+    fn normal(&self, p: DVec3, _: u32) -> DVec3 {
+        self.normal_at(p)
+    }
+
+    fn bounds(&self) -> Option<Bounds> {
         let [a, b, c] = self.points;
-        (a.min(b).min(c), a.max(b).max(c))
+        Some((a.min(b).min(c), a.max(b).max(c)))
+    }
+
+    /// POV-Ray keeps a standalone triangle's corners in world space: every transform
+    /// moves them (and the vertex normals), and the plane and edge data are made again.
+    fn transform(&mut self, t: &Transform, op: &TransformOp) {
+        let (mut points, mut normals) = self.given;
+        let scale = match op {
+            TransformOp::Scale(s) => Some(*s),
+            _ => None,
+        };
+        Triangle::transform_vertices(&mut points, &mut normals, t, scale);
+        if let Ok(moved) = Triangle::new(points, normals) {
+            *self = moved;
+        }
     }
 }
 

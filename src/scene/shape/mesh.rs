@@ -7,9 +7,12 @@ use std::collections::HashMap;
 use glam::{DVec2, DVec3, Vec2, Vec3};
 use rayon::prelude::*;
 
-use super::geometry::{EPSILON, Ray};
-use super::transform::Transform;
 use super::triangle::{dominant_axis, face_normal, interpolate_normal, needs_swap};
+use super::{Bounds, Geometry};
+use crate::accel::{PartTree, bvh_ray, prune_distance, traverse_any, traverse_closest};
+use crate::scene::geometry::{EPSILON, Ray};
+use crate::scene::transform::Transform;
+use crate::sdl::ast::TransformOp;
 
 /// One triangle of a mesh (48 bytes), with everything its intersection test reads but the
 /// corners, so that the test makes one indirection fewer.
@@ -53,6 +56,8 @@ pub struct Mesh {
     pub transform: Option<Transform>,
     /// Normalised `inside_vector`, when the mesh is solid.
     pub inside_vector: Option<DVec3>,
+    /// The BVH over the triangles in mesh space, built by [`Geometry::prepare`].
+    pub tree: PartTree,
 }
 
 /// What was dropped while building a mesh, for warnings.
@@ -266,14 +271,6 @@ impl Mesh {
         (mesh, report)
     }
 
-    /// Composes a transform after the mesh's current one.
-    pub fn transform(&mut self, t: &Transform) {
-        self.transform = Some(match &self.transform {
-            None => *t,
-            Some(old) => old.then(t),
-        });
-    }
-
     /// `ray` in mesh space with a unit direction, and the factor `len` such that a
     /// mesh-space distance `d` is `d / len` in world units.
     #[inline]
@@ -415,7 +412,7 @@ impl Mesh {
     }
 
     /// World bounds of the whole mesh.
-    pub fn bounds(&self) -> (DVec3, DVec3) {
+    pub fn world_bounds(&self) -> (DVec3, DVec3) {
         let mut min = Vec3::splat(f32::INFINITY);
         let mut max = Vec3::splat(f32::NEG_INFINITY);
         for t in &self.triangles {
@@ -453,6 +450,204 @@ impl Mesh {
             + self.uv_indices.capacity() * 12
             + self.triangles.capacity() * std::mem::size_of::<MeshTriangle>()
             + self.smooth_setup.capacity() * std::mem::size_of::<(Vec3, u8)>()
+            + self.tree.heap_bytes()
+    }
+
+    /// The obvhs ray of the mesh-space `local` ray, whose world ray is `world`.
+    #[inline]
+    fn tree_ray(&self, local: &Ray, world: &Ray) -> obvhs::ray::Ray {
+        bvh_ray(if self.transform.is_none() {
+            world
+        } else {
+            local
+        })
+    }
+
+    /// The triangle hits POV-Ray reports for the mesh-space `ray`, as (mesh-space
+    /// distance, triangle) pairs, in the order it reports them.
+    ///
+    /// POV-Ray (`Mesh::intersect_bbox_tree`, for meshes without `inside_vector`) visits the
+    /// triangles' bounding boxes through a priority queue keyed by the distance at which
+    /// the ray enters each box ([`Mesh::pov_box_entry`]), records every triangle hit, sets
+    /// `Best` to the distance of the hit just found, and stops at the first box entered
+    /// beyond `Best`. Parents are entered no later than their children, so the triangles
+    /// are tested in the order of their own box entries whatever the tree. The caller then
+    /// picks the nearest recorded hit it accepts: a hit nearer than the caller's minimum
+    /// distance (the ray re-entering the mesh next to where it starts) can end the search
+    /// before a farther triangle that would be accepted. Every hit along the ray is
+    /// gathered here and the search replayed in that order. With an `inside_vector` every
+    /// hit is reported.
+    fn pov_hits(&self, tree: &obvhs::bvh2::Bvh2, local: &Ray) -> Vec<(f64, u32)> {
+        let mut hits: Vec<(f64, f64, u32)> = Vec::new();
+        traverse_closest(tree, bvh_ray(local), |id| {
+            let tri = tree.primitive_indices[id] as usize;
+            if let Some(d) = self.intersect_triangle(tri, local)
+                && let Some(entry) = self.pov_box_entry(tri, local)
+            {
+                hits.push((entry, d, tri as u32));
+            }
+            f32::INFINITY
+        });
+        hits.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut best = f64::INFINITY;
+        let mut reported = Vec::new();
+        for (entry, d, tri) in hits {
+            if self.inside_vector.is_none() && entry > best {
+                break;
+            }
+            reported.push((d, tri));
+            best = d;
+        }
+        reported
+    }
+
+    /// Whether a mesh-space `local` ray (world distance = mesh distance / `len`) hits a
+    /// triangle at a world distance of `t_min` or less: such a hit, refused by the
+    /// caller, can hide farther triangles from POV-Ray (see [`Mesh::pov_hits`]). Meshes
+    /// with an `inside_vector` report every hit.
+    fn hit_below(&self, tree: &obvhs::bvh2::Bvh2, local: &Ray, len: f64, t_min: f64) -> bool {
+        if self.inside_vector.is_some() {
+            return false;
+        }
+        let reach = prune_distance(t_min * len);
+        let short = obvhs::ray::Ray::new(
+            local.origin.as_vec3a(),
+            local.direction.as_vec3a(),
+            0.0,
+            reach,
+        );
+        traverse_any(tree, short, |id| {
+            let tri = tree.primitive_indices[id] as usize;
+            matches!(self.intersect_triangle(tri, local), Some(d) if d / len <= t_min)
+        })
+    }
+
+    /// Every triangle along the mesh-space ray `local`, in triangle order (a mesh whose
+    /// tree is not built yet).
+    fn all_triangle_hits<'s>(&'s self, local: &'s Ray) -> impl Iterator<Item = (f64, u32)> + 's {
+        (0..self.triangles.len())
+            .filter_map(move |i| self.intersect_triangle(i, local).map(|d| (d, i as u32)))
+    }
+}
+
+impl Geometry for Mesh {
+    fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
+        let (local, len) = self.local_ray(ray);
+        match self.tree.get() {
+            Some(tree) => {
+                for (d, tri) in self.pov_hits(tree, &local) {
+                    hit(d / len, tri);
+                }
+            }
+            None => {
+                for (d, tri) in self.all_triangle_hits(&local) {
+                    hit(d / len, tri);
+                }
+            }
+        }
+    }
+
+    /// The nearest triangle through the BVH, pruning as it goes; POV-Ray's ordered search
+    /// (see [`Mesh::pov_hits`]) is replayed only when a triangle lies at or below `t_min`.
+    fn nearest(&self, ray: &Ray, t_min: f64, limit: f64) -> Option<(f64, u32)> {
+        let Some(tree) = self.tree.get() else {
+            let (local, len) = self.local_ray(ray);
+            return self
+                .all_triangle_hits(&local)
+                .map(|(d, tri)| (d / len, tri))
+                .filter(|&(w, _)| w > t_min && w < limit)
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+        };
+        let (local, len) = self.local_ray(ray);
+        let mut best: Option<(f64, u32)> = None;
+        traverse_closest(tree, self.tree_ray(&local, ray), |id| {
+            let tri = tree.primitive_indices[id] as usize;
+            if let Some(d) = self.intersect_triangle(tri, &local) {
+                let w = d / len;
+                if w > t_min && w < limit && best.is_none_or(|(b, _)| w < b) {
+                    best = Some((w, tri as u32));
+                    return prune_distance(d);
+                }
+            }
+            f32::INFINITY
+        });
+        if best.is_some() && self.hit_below(tree, &local, len, t_min) {
+            return self
+                .pov_hits(tree, &local)
+                .into_iter()
+                .map(|(d, tri)| (d / len, tri))
+                .filter(|&(w, _)| w > t_min && w < limit)
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        best
+    }
+
+    fn any(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
+        let Some(tree) = self.tree.get() else {
+            return self.nearest(ray, t_min, t_max).is_some();
+        };
+        let (local, len) = self.local_ray(ray);
+        let within = |d: f64| d / len > t_min && d / len < t_max;
+        let hit = traverse_any(tree, self.tree_ray(&local, ray), |id| {
+            let tri = tree.primitive_indices[id] as usize;
+            matches!(self.intersect_triangle(tri, &local), Some(d) if within(d))
+        });
+        if hit && self.hit_below(tree, &local, len, t_min) {
+            return self
+                .pov_hits(tree, &local)
+                .into_iter()
+                .any(|(d, _)| within(d));
+        }
+        hit
+    }
+
+    /// With an `inside_vector`, a point is inside when a ray from it along that vector
+    /// crosses the mesh an odd number of times (POV-Ray `Mesh::Inside`); without one, a
+    /// mesh has no inside.
+    fn inside(&self, p: DVec3) -> bool {
+        let Some(v) = self.inside_vector else {
+            return false;
+        };
+        // The vector is a world direction, moved into mesh space with the point.
+        let ray = match &self.transform {
+            None => Ray::new(p, v),
+            Some(t) => Ray::new(t.inverse_point(p), t.inverse_vector(v).normalize()),
+        };
+        let crossings = match self.tree.get() {
+            Some(tree) => {
+                let mut n = 0usize;
+                traverse_closest(tree, bvh_ray(&ray), |id| {
+                    let tri = tree.primitive_indices[id] as usize;
+                    if self.intersect_triangle(tri, &ray).is_some() {
+                        n += 1;
+                    }
+                    f32::INFINITY
+                });
+                n
+            }
+            None => self.all_triangle_hits(&ray).count(),
+        };
+        crossings % 2 == 1
+    }
+
+    fn normal(&self, p: DVec3, sub: u32) -> DVec3 {
+        self.normal_at(sub as usize, p)
+    }
+
+    fn bounds(&self) -> Option<Bounds> {
+        Some(self.world_bounds())
+    }
+
+    /// A mesh keeps its vertices and moves the ray instead (POV-Ray `Mesh::Transform`).
+    fn transform(&mut self, t: &Transform, _: &TransformOp) {
+        self.transform = Some(match &self.transform {
+            None => *t,
+            Some(old) => old.then(t),
+        });
+    }
+
+    fn prepare(&mut self) {
+        self.tree = PartTree::over_mesh(self);
     }
 }
 
@@ -566,7 +761,7 @@ mod tests {
             DVec3::new(0.0, 2.0, 1.0),
         ];
         let (m, _) = Mesh::from_triangles(&[tri(p, None)], None);
-        let single = crate::scene::triangle::Triangle::new(p, None).unwrap();
+        let single = crate::scene::shape::Triangle::new(p, None).unwrap();
         for k in 0..20 {
             let o = DVec3::new(k as f64 * 0.1 - 0.3, 0.5, -2.0);
             let r = Ray::new(o, DVec3::Z);

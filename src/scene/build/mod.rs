@@ -1,0 +1,278 @@
+//! Syntax tree → [`Scene`]: applies defaults, composes transforms, chooses the gamma mode.
+
+use glam::Vec3;
+
+mod files;
+mod material;
+mod object;
+
+pub use files::FileResolver;
+
+use super::Scene;
+use super::camera::{Camera, CameraWarning};
+use super::colour::Colour;
+use super::light::LightSource;
+use super::noise::NoiseGenerator;
+use super::settings::{GammaMode, GlobalSettings, WorkingGamma};
+use super::texture::{Pigment, Texture};
+use super::transform::Transform;
+use crate::sdl::ast::*;
+use crate::sdl::diagnostic::{SourceFile, SyntaxError, Warning};
+use crate::sdl::token::Span;
+
+/// The result of building: the scene and the warnings POV-Ray would print.
+#[derive(Debug, Clone)]
+pub struct Built {
+    /// The resolved scene.
+    pub scene: Scene,
+    /// Non-fatal messages, parse warnings included.
+    pub warnings: Vec<Warning>,
+}
+
+/// Resolves a parsed file into a scene; image files are looked for in the current folder.
+pub fn build_scene(file: &SourceFile, ast: SceneFile) -> Result<Built, Box<SyntaxError>> {
+    build_scene_with(file, ast, &FileResolver::default())
+}
+
+/// The source texts a parse read, for locating spans: the parse's own list, or the
+/// scene file alone when the tree was made without one.
+fn sources_of(file: &SourceFile, ast: &mut SceneFile) -> Vec<SourceFile> {
+    let mut sources = std::mem::take(&mut ast.sources);
+    if sources.is_empty() {
+        sources.push(file.clone());
+    }
+    sources
+}
+
+/// Resolves a parsed file into a scene, reading image files through `files`.
+pub fn build_scene_with(
+    file: &SourceFile,
+    mut ast: SceneFile,
+    files: &FileResolver,
+) -> Result<Built, Box<SyntaxError>> {
+    let sources = sources_of(file, &mut ast);
+    let file: &[SourceFile] = &sources;
+    let mut warnings: Vec<Warning> = ast
+        .warnings
+        .iter()
+        .map(|w| warning(file, w.span, &w.value))
+        .collect();
+    let mut camera = Camera::default();
+    let mut lights = Vec::new();
+    let mut objects = Vec::new();
+    let mut background = ColourValue::default();
+    let mut assumed_gamma: Option<f64> = None;
+    let mut settings = GlobalSettings::default();
+    let mut noise_generator = NoiseGenerator::default();
+    // Image maps are decoded for the gamma mode, which global_settings may set anywhere.
+    for item in &ast.items {
+        if let Item::GlobalSettings(list) = &item.value {
+            for s in list {
+                if let GlobalSetting::AssumedGamma(g) = s.value {
+                    assumed_gamma = Some(g);
+                }
+            }
+        }
+    }
+    let gamma_mode = gamma_mode(
+        ast.version,
+        ast.version_span,
+        assumed_gamma,
+        &mut warnings,
+        file,
+    );
+    let ctx = BuildContext {
+        file,
+        files,
+        gamma: gamma_mode,
+    };
+
+    for item in ast.items {
+        match item.value {
+            Item::Camera(items) => {
+                check_look_at(file, &items)?;
+                let (c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
+                camera = c;
+                for w in ws {
+                    match w {
+                        CameraWarning::SkyParallelToView => warnings.push(warning(
+                            file,
+                            item.span,
+                            "camera looks along its sky vector; the right vector was kept",
+                        )),
+                    }
+                }
+            }
+            Item::LightSource(l) => lights.push(build_light(&l)),
+            Item::Object(o) => {
+                object::build_object(&ctx, o, item.span, &mut objects, &mut warnings)?
+            }
+            Item::Background(c) => background = c,
+            Item::GlobalSettings(list) => {
+                for s in &list {
+                    match s.value {
+                        GlobalSetting::AssumedGamma(_) => {}
+                        GlobalSetting::AmbientLight(c) => {
+                            settings.ambient_light =
+                                Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)
+                        }
+                        GlobalSetting::MaxTraceLevel(n) => {
+                            settings.max_trace_level = (n as i64).clamp(1, 256) as u32
+                        }
+                        GlobalSetting::AdcBailout(b) => settings.adc_bailout = b,
+                        GlobalSetting::NoiseGenerator(n) => {
+                            noise_generator =
+                                NoiseGenerator::from_number(n as i64).unwrap_or_default()
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    if objects.is_empty() {
+        // POV-Ray: "Parse Warning: No objects in scene."
+        let end = file[0].text.len();
+        warnings.push(Warning::new(
+            file,
+            Span::new(end, end),
+            "no objects in scene",
+            "the file ends without an object",
+        ));
+    }
+
+    settings.gamma = gamma_mode;
+    // Patterns without their own noise_generator use the scene's.
+    for o in &mut objects {
+        o.visit_textures(&mut |t| resolve_noise(t, noise_generator));
+    }
+
+    // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
+    // earlier modes drop filter and transmit.
+    let mut bg = Colour::from_channels(background.0);
+    if !settings.gamma.pre_37() {
+        bg.rgb *= 1.0 - bg.transmit;
+    }
+    bg.filter = 0.0;
+    bg.transmit = 0.0;
+
+    Ok(Built {
+        scene: Scene {
+            camera,
+            lights,
+            objects,
+            background: bg,
+            settings,
+        },
+        warnings,
+    })
+}
+
+/// The gamma mode (POV-Ray 3.7): without `#version` the effective version is 3.62.
+fn gamma_mode(
+    version: Option<f64>,
+    version_span: Span,
+    assumed_gamma: Option<f64>,
+    warnings: &mut Vec<Warning>,
+    file: &[SourceFile],
+) -> GammaMode {
+    let version = version.unwrap_or(3.62);
+    let working = |g: f64| {
+        if g < 0.0 {
+            WorkingGamma::Srgb
+        } else {
+            WorkingGamma::Power(g)
+        }
+    };
+    match (version >= 3.7, assumed_gamma) {
+        (true, g) => {
+            if g.is_none() {
+                warnings.push(Warning::new(
+                    file,
+                    version_span,
+                    "assumed_gamma is not set in this 3.7 scene; using 1.0",
+                    "3.7 scene without assumed_gamma",
+                ));
+            }
+            GammaMode::Assumed37(working(g.unwrap_or(1.0)))
+        }
+        (false, Some(g)) => GammaMode::Assumed36(working(g)),
+        (false, None) => {
+            warnings.push(Warning::new(
+                file,
+                Span::new(0, 0),
+                "no assumed_gamma and no `#version 3.7`: gamma correction is off, as \
+                 POV-Ray does for scenes older than 3.7",
+                "no #version or assumed_gamma in this file",
+            ));
+            GammaMode::Legacy
+        }
+    }
+}
+
+fn resolve_noise(t: &mut Texture, scene: NoiseGenerator) {
+    if let Pigment::Pattern(pp) = &mut t.pigment {
+        pp.pattern.noise_generator.get_or_insert(scene);
+    }
+    if let Some(n) = &mut t.normal {
+        n.noise_generator.get_or_insert(scene);
+    }
+}
+
+/// What building an object needs besides its node.
+struct BuildContext<'a> {
+    file: &'a [SourceFile],
+    files: &'a FileResolver<'a>,
+    gamma: GammaMode,
+}
+
+/// POV-Ray refuses a camera whose `look_at` point is its location (there is no view
+/// direction); the location that counts is the last one given.
+fn check_look_at(
+    file: &[SourceFile],
+    items: &[Spanned<CameraItem>],
+) -> Result<(), Box<SyntaxError>> {
+    let mut location = Camera::default().location;
+    let mut look_at = None;
+    for item in items {
+        match item.value {
+            CameraItem::Location(v) => location = v,
+            CameraItem::LookAt(v) => look_at = Some((v, item.span)),
+            _ => {}
+        }
+    }
+    match look_at {
+        Some((target, span)) if target == location => Err(Box::new(
+            SyntaxError::new(
+                file,
+                span,
+                "camera location and look_at point must be different",
+                "same point as the camera location",
+            )
+            .with_help("POV-Ray stops with the same parse error"),
+        )),
+        _ => Ok(()),
+    }
+}
+
+fn warning(file: &[SourceFile], span: Span, message: &str) -> Warning {
+    Warning::new(file, span, message, "here")
+}
+
+fn build_light(l: &LightSourceNode) -> LightSource {
+    let t = compose(&l.transforms);
+    let c = l.colour.0;
+    LightSource {
+        location: t.point(l.location),
+        colour: Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32),
+        fade_distance: l.fade_distance.unwrap_or(0.0),
+        fade_power: l.fade_power.unwrap_or(0.0),
+        shadowless: l.shadowless,
+    }
+}
+
+fn compose(ops: &[TransformOp]) -> Transform {
+    ops.iter().fold(Transform::IDENTITY, |acc, op| {
+        acc.then(&Transform::from_op(op))
+    })
+}

@@ -1,0 +1,611 @@
+//! Objects: syntax nodes → scene objects, with POV-Ray's parse-time rules: transforms
+//! applied shape by shape, `inverse` and `difference`, textures handed down to children
+//! that have none (`Post_Process`), bounding boxes, and unions split into their children
+//! when linked to the frame (`Link_To_Frame`).
+
+use std::sync::Arc;
+
+use super::material::{build_finish, build_normal, build_pigment, build_texture, uses_uv_mapping};
+use super::{BuildContext, warning};
+use crate::scene::Object;
+use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
+use crate::scene::shape::cone::DegenerateCone;
+use crate::scene::shape::triangle::Degenerate;
+use crate::scene::shape::{
+    Bounds, BoxShape, Cone, Disc, Geometry, Mesh, Plane, Shape, Sphere, Triangle,
+};
+use crate::scene::texture::Texture;
+use crate::scene::transform::Transform;
+use crate::sdl::ast::*;
+use crate::sdl::diagnostic::{SyntaxError, Warning};
+use crate::sdl::token::Span;
+
+/// An object while its modifiers are applied: textures stay unset until the object is
+/// linked, when the ones missing are handed down.
+struct Pending {
+    kind: PendingKind,
+    texture: Option<Texture>,
+    interior_texture: Option<Texture>,
+    texture_list: Vec<Texture>,
+    flags: ObjectFlags,
+    clip: Vec<Pending>,
+    bound: Vec<Pending>,
+    split_union: bool,
+    span: Span,
+}
+
+#[allow(clippy::large_enum_variant)]
+enum PendingKind {
+    Shape(Shape),
+    Csg(CsgKind, Vec<Pending>),
+}
+
+type BuildResult<T> = Result<T, Box<SyntaxError>>;
+
+impl Pending {
+    fn new(kind: PendingKind, span: Span) -> Pending {
+        Pending {
+            kind,
+            texture: None,
+            interior_texture: None,
+            texture_list: Vec::new(),
+            flags: ObjectFlags::default(),
+            clip: Vec::new(),
+            bound: Vec::new(),
+            split_union: true,
+            span,
+        }
+    }
+
+    /// One transform statement, applied to the shape (or every child), the textures
+    /// already attached (except those mapped by the surface's (u, v), which move with it),
+    /// and the clipping and bounding objects (POV-Ray `Transform_Object`).
+    fn transform(&mut self, t: &Transform, op: &TransformOp) {
+        match &mut self.kind {
+            PendingKind::Shape(s) => s.transform(t, op),
+            PendingKind::Csg(_, children) => {
+                for c in children {
+                    c.transform(t, op);
+                }
+            }
+        }
+        for tex in self
+            .texture
+            .iter_mut()
+            .chain(self.interior_texture.iter_mut())
+            .chain(self.texture_list.iter_mut())
+            .filter(|t| !t.uv_mapping)
+        {
+            tex.apply_transform(t);
+        }
+        for c in self.clip.iter_mut().chain(self.bound.iter_mut()) {
+            c.transform(t, op);
+        }
+    }
+
+    /// `inverse` (POV-Ray `Invert_Object`, `Invert_CSG_Object`): a shape flips its inside
+    /// (a plane turns itself round); a union or merge becomes the intersection of its
+    /// inverted children, an intersection the merge of them.
+    fn invert(&mut self) {
+        match &mut self.kind {
+            PendingKind::Shape(s) => {
+                if !s.invert() {
+                    self.flags.inverted = !self.flags.inverted;
+                }
+            }
+            PendingKind::Csg(kind, children) => {
+                *kind = match *kind {
+                    CsgKind::Union | CsgKind::Merge => CsgKind::Intersection { difference: false },
+                    CsgKind::Intersection { .. } => CsgKind::Merge,
+                };
+                for c in children {
+                    c.invert();
+                }
+            }
+        }
+    }
+}
+
+/// The shape of a primitive node, or `None` (with a warning) when POV-Ray drops it.
+fn build_shape(
+    ctx: &BuildContext,
+    node: ShapeNode,
+    base: &Texture,
+    texture_list: &mut Vec<Texture>,
+    span: Span,
+    warnings: &mut Vec<Warning>,
+) -> BuildResult<Option<Shape>> {
+    let file = ctx.file;
+    Ok(Some(match node {
+        ShapeNode::Sphere { center, radius } => Shape::Sphere(Sphere::new(center, radius)),
+        ShapeNode::Triangle { points } => match Triangle::new(points, None) {
+            Ok(t) => Shape::Triangle(t),
+            Err(_) => {
+                warnings.push(warning(
+                    file,
+                    span,
+                    "degenerate triangle (zero area) skipped",
+                ));
+                return Ok(None);
+            }
+        },
+        ShapeNode::SmoothTriangle { points, normals } => {
+            // Vertex normals are normalised when parsed; a zero one makes the triangle
+            // degenerate.
+            if normals.iter().any(|n| n.length() == 0.0) {
+                warnings.push(warning(
+                    file,
+                    span,
+                    "smooth_triangle with a zero normal is skipped",
+                ));
+                return Ok(None);
+            }
+            match Triangle::new(points, Some(normals.map(|n| n.normalize()))) {
+                Ok(t) => Shape::Triangle(t),
+                Err(Degenerate::ZeroArea) => {
+                    warnings.push(warning(
+                        file,
+                        span,
+                        "degenerate triangle (zero area) skipped",
+                    ));
+                    return Ok(None);
+                }
+                // POV-Ray never hits such a smooth_triangle; it is kept out silently there.
+                Err(Degenerate::NormalsDisagree) => {
+                    warnings.push(warning(
+                        file,
+                        span,
+                        "smooth_triangle whose normals point to both sides of it is invisible (as in POV-Ray)",
+                    ));
+                    return Ok(None);
+                }
+            }
+        }
+        ShapeNode::Mesh(m) => {
+            let (mesh, report) = Mesh::from_triangles(&m.triangles, m.inside_vector);
+            if report.degenerate > 0 {
+                warnings.push(warning(
+                    file,
+                    span,
+                    &format!(
+                        "{} degenerate triangle(s) in mesh skipped",
+                        report.degenerate
+                    ),
+                ));
+            }
+            if mesh.triangles.is_empty() {
+                return Err(Box::new(SyntaxError::new(
+                    file,
+                    span,
+                    "this mesh has no triangle with a non-zero area",
+                    "empty mesh",
+                )));
+            }
+            Shape::Mesh(Box::new(mesh))
+        }
+        ShapeNode::Mesh2(m) => {
+            *texture_list = m
+                .textures
+                .iter()
+                .map(|t| {
+                    build_texture(ctx, t, base.clone()).map(|mut tex| {
+                        tex.finalize();
+                        tex
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            let (mesh, report) = Mesh::from_mesh2(Arc::unwrap_or_clone(m));
+            if report.degenerate > 0 {
+                warnings.push(warning(
+                    file,
+                    span,
+                    &format!("{} degenerate face(s) in mesh2 skipped", report.degenerate),
+                ));
+            }
+            if mesh.triangles.is_empty() {
+                return Err(Box::new(SyntaxError::new(
+                    file,
+                    span,
+                    "this mesh2 has no face with a non-zero area",
+                    "empty mesh",
+                )));
+            }
+            Shape::Mesh(Box::new(mesh))
+        }
+        ShapeNode::Plane { normal, distance } => {
+            Shape::Plane(Plane::new(normal / normal.length(), distance))
+        }
+        ShapeNode::Box { corners: [a, b] } => Shape::Box(BoxShape::new(a, b)),
+        ShapeNode::Cylinder {
+            base,
+            cap,
+            radius,
+            open,
+        } => Shape::Cone(
+            Cone::cylinder(base, cap, radius, open).map_err(|e| degenerate(ctx, span, e))?,
+        ),
+        ShapeNode::Cone {
+            base,
+            base_radius,
+            cap,
+            cap_radius,
+            open,
+        } => Shape::Cone(
+            Cone::new(base, base_radius, cap, cap_radius, open)
+                .map_err(|e| degenerate(ctx, span, e))?,
+        ),
+        ShapeNode::Disc {
+            center,
+            normal,
+            radius,
+            hole,
+        } => Shape::Disc(Disc::new(center, normal, radius, hole)),
+        ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
+    }))
+}
+
+fn degenerate(ctx: &BuildContext, span: Span, _: DegenerateCone) -> Box<SyntaxError> {
+    Box::new(SyntaxError::new(
+        ctx.file,
+        span,
+        "degenerate cone or cylinder: its two ends are the same point",
+        "degenerate",
+    ))
+}
+
+/// Builds one object node with its modifiers in the order written; `None` when POV-Ray
+/// drops the object.
+fn build_pending(
+    ctx: &BuildContext,
+    o: ObjectNode,
+    span: Span,
+    warnings: &mut Vec<Warning>,
+) -> BuildResult<Option<Pending>> {
+    let file = ctx.file;
+    // What textures start from: the `#default` in effect where the object was written.
+    let base = match &o.default_texture {
+        Some(d) => build_texture(ctx, d, Texture::default())?,
+        None => Texture::default(),
+    };
+    let mut texture_list = Vec::new();
+    let mut p = match o.shape {
+        ShapeNode::Csg { op, children } => {
+            let kind = match op {
+                CsgOp::Union => CsgKind::Union,
+                CsgOp::Merge => CsgKind::Merge,
+                CsgOp::Intersection => CsgKind::Intersection { difference: false },
+                CsgOp::Difference => CsgKind::Intersection { difference: true },
+            };
+            let mut built = Vec::new();
+            for child in children {
+                if let Some(mut c) = build_pending(ctx, child, span, warnings)? {
+                    // `difference`: every object after the first is inverted.
+                    if op == CsgOp::Difference && !built.is_empty() {
+                        c.invert();
+                    }
+                    built.push(c);
+                }
+            }
+            Pending::new(PendingKind::Csg(kind, built), span)
+        }
+        node => match build_shape(ctx, node, &base, &mut texture_list, span, warnings)? {
+            Some(s) => Pending::new(PendingKind::Shape(s), span),
+            None => return Ok(None),
+        },
+    };
+    p.texture_list = texture_list;
+    for m in o.modifiers {
+        match m.value {
+            ObjectModifier::Texture(t) => {
+                if p.texture.is_some() {
+                    return Err(Box::new(SyntaxError::new(
+                        file,
+                        m.span,
+                        "layered textures (a second `texture` in one object) are not supported yet",
+                        "second texture",
+                    )));
+                }
+                p.texture = Some(build_texture(ctx, &t, base.clone())?);
+            }
+            ObjectModifier::InteriorTexture(t) => {
+                p.interior_texture = Some(build_texture(ctx, &t, base.clone())?);
+            }
+            ObjectModifier::Pigment(pig) => {
+                let texture = p.texture.get_or_insert_with(|| base.clone());
+                texture.uv_mapping |= uses_uv_mapping(&pig);
+                texture.pigment = build_pigment(
+                    ctx,
+                    &pig,
+                    texture.pigment.clone(),
+                    &mut texture.pigment_transform,
+                )?;
+            }
+            ObjectModifier::Normal(n) => {
+                let texture = p.texture.get_or_insert_with(|| base.clone());
+                texture.normal = Some(build_normal(&n, texture.normal));
+            }
+            ObjectModifier::Finish(f) => {
+                let texture = p.texture.get_or_insert_with(|| base.clone());
+                texture.finish = build_finish(&f, texture.finish);
+            }
+            ObjectModifier::Transform(op) => p.transform(&Transform::from_op(&op), &op),
+            ObjectModifier::NoShadow => p.flags.no_shadow = true,
+            ObjectModifier::NoImage(b) => p.flags.no_image = b,
+            ObjectModifier::NoReflection(b) => p.flags.no_reflection = b,
+            ObjectModifier::DoubleIlluminate(b) => p.flags.double_illuminate = b,
+            ObjectModifier::Hollow(b) => p.flags.hollow = b,
+            ObjectModifier::Inverse => p.invert(),
+            ObjectModifier::SplitUnion(b) => {
+                if !matches!(p.kind, PendingKind::Csg(CsgKind::Union, _)) {
+                    return Err(Box::new(SyntaxError::new(
+                        file,
+                        m.span,
+                        "`split_union` is only for a union",
+                        "not a union",
+                    )));
+                }
+                p.split_union = b;
+            }
+            ObjectModifier::ClippedBy(list, linked) => {
+                if linked {
+                    p.clip = p.bound.iter().map(copy_pending).collect();
+                } else {
+                    for c in list {
+                        let c_span = span;
+                        if let Some(c) = build_pending(ctx, c, c_span, warnings)? {
+                            p.clip.push(c);
+                        }
+                    }
+                }
+            }
+            ObjectModifier::BoundedBy(list, linked) => {
+                if linked {
+                    p.bound = p.clip.iter().map(copy_pending).collect();
+                } else {
+                    for b in list {
+                        if let Some(b) = build_pending(ctx, b, span, warnings)? {
+                            p.bound.push(b);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let uv = |t: &Option<Texture>| t.as_ref().is_some_and(|t| t.uv_mapping);
+    let is_mesh = matches!(p.kind, PendingKind::Shape(Shape::Mesh(_)));
+    if !is_mesh && (uv(&p.texture) || p.texture_list.iter().any(|t| t.uv_mapping)) {
+        return Err(Box::new(SyntaxError::new(
+            file,
+            span,
+            "`uv_mapping` is supported on meshes (their uv_vectors) only so far",
+            "uv_mapping on a shape without uv coordinates",
+        )));
+    }
+    if p.interior_texture.is_some() && p.texture.is_none() {
+        return Err(Box::new(SyntaxError::new(
+            file,
+            span,
+            "an interior texture needs an exterior texture",
+            "interior_texture without texture",
+        )));
+    }
+    Ok(Some(p))
+}
+
+/// A copy of a clipping or bounding object, for `clipped_by { bounded_by }`.
+fn copy_pending(p: &Pending) -> Pending {
+    Pending {
+        kind: match &p.kind {
+            PendingKind::Shape(s) => PendingKind::Shape(s.clone()),
+            PendingKind::Csg(k, c) => PendingKind::Csg(*k, c.iter().map(copy_pending).collect()),
+        },
+        texture: p.texture.clone(),
+        interior_texture: p.interior_texture.clone(),
+        texture_list: p.texture_list.clone(),
+        flags: p.flags,
+        clip: p.clip.iter().map(copy_pending).collect(),
+        bound: p.bound.iter().map(copy_pending).collect(),
+        split_union: p.split_union,
+        span: p.span,
+    }
+}
+
+/// What a parent hands down to its children (POV-Ray `Post_Process`).
+struct Inherited<'a> {
+    texture: Option<&'a Texture>,
+    interior_texture: Option<&'a Texture>,
+    flags: ObjectFlags,
+}
+
+/// The smallest box around both; `None` (infinite) when either is.
+fn union_bounds(a: Option<Bounds>, b: Option<Bounds>) -> Option<Bounds> {
+    Some((a?.0.min(b?.0), a?.1.max(b?.1)))
+}
+
+/// The overlap of a list of boxes, skipping infinite ones; `None` when all are.
+fn overlap(boxes: impl Iterator<Item = Option<Bounds>>) -> Option<Bounds> {
+    boxes.flatten().reduce(|a, b| (a.0.max(b.0), a.1.min(b.1)))
+}
+
+/// The smaller of an object's box and the overlap of its clipping or bounding objects'
+/// (POV-Ray assigns theirs when it is smaller).
+fn narrowed(own: Option<Bounds>, by: &[Object]) -> Option<Bounds> {
+    let volume = |b: Option<Bounds>| {
+        b.map_or(f64::INFINITY, |(lo, hi)| {
+            (hi - lo).max(glam::DVec3::ZERO).element_product()
+        })
+    };
+    let limit = overlap(by.iter().filter(|o| !o.flags.inverted).map(|o| o.bbox));
+    if limit.is_some() && volume(limit) < volume(own) {
+        limit
+    } else {
+        own
+    }
+}
+
+/// Turns a pending object into a scene object, handing textures and flags down
+/// (POV-Ray `Post_Process`): a child without a texture takes its parent's, and one still
+/// without takes the default texture.
+fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
+    let mut flags = p.flags;
+    let mut texture = p.texture;
+    let mut interior_texture = p.interior_texture;
+    if let Some(up) = parent {
+        if texture.is_none() {
+            texture = up.texture.cloned();
+        }
+        if interior_texture.is_none() {
+            interior_texture = up.interior_texture.cloned();
+        }
+        flags.no_reflection |= up.flags.no_reflection;
+        flags.no_image |= up.flags.no_image;
+        flags.no_shadow |= up.flags.no_shadow;
+        flags.double_illuminate |= up.flags.double_illuminate;
+        flags.hollow |= up.flags.hollow;
+    }
+    let clip: Vec<Object> = p
+        .clip
+        .into_iter()
+        .map(|c| finish(c, None, default))
+        .collect();
+    let bound: Vec<Object> = p
+        .bound
+        .into_iter()
+        .map(|b| finish(b, None, default))
+        .collect();
+    let (kind, own_box) = match p.kind {
+        PendingKind::Shape(mut s) => {
+            s.prepare();
+            let b = s.bounds();
+            (ObjectKind::Shape(s), b)
+        }
+        PendingKind::Csg(kind, children) => {
+            let inherited = Inherited {
+                texture: texture.as_ref(),
+                interior_texture: interior_texture.as_ref(),
+                flags,
+            };
+            let children: Vec<Object> = children
+                .into_iter()
+                .map(|c| finish(c, Some(&inherited), default))
+                .collect();
+            let b = match kind {
+                CsgKind::Union | CsgKind::Merge => children
+                    .iter()
+                    .map(|c| c.bbox)
+                    .reduce(union_bounds)
+                    .flatten(),
+                CsgKind::Intersection { .. } => overlap(
+                    children
+                        .iter()
+                        .filter(|c| !c.flags.inverted)
+                        .map(|c| c.bbox),
+                ),
+            };
+            (ObjectKind::Csg(kind, children), b)
+        }
+    };
+    let bbox = narrowed(narrowed(own_box, &bound), &clip);
+    let mut texture = texture.unwrap_or_else(|| default.clone());
+    texture.finalize();
+    if let Some(t) = interior_texture.as_mut() {
+        t.finalize();
+    }
+    Object {
+        kind,
+        texture,
+        interior_texture,
+        texture_list: p.texture_list,
+        flags,
+        clip,
+        bound,
+        bbox,
+    }
+}
+
+/// Adds a finished top-level object to the frame's list (POV-Ray `Link_To_Frame`): a
+/// union that is not clipped and may be split is replaced by its children, each linked
+/// the same way; a bounding object around a single shape is dropped, as POV-Ray finds it
+/// unnecessary.
+fn link(
+    mut o: Object,
+    split: bool,
+    objects: &mut Vec<Object>,
+    warnings: &mut Vec<Warning>,
+    ctx: &BuildContext,
+    span: Span,
+) {
+    if !o.bound.is_empty()
+        && matches!(o.kind, ObjectKind::Shape(ref s) if !matches!(s, Shape::Mesh(_)))
+    {
+        o.bound.clear();
+        o.bbox = o.shape().and_then(Geometry::bounds);
+        o.bbox = narrowed(o.bbox, &o.clip);
+        warnings.push(warning(
+            ctx.file,
+            span,
+            "unnecessary bounding object removed",
+        ));
+    }
+    if let ObjectKind::Csg(CsgKind::Union, children) = &o.kind {
+        if children.iter().all(|c| c.flags.no_shadow) {
+            o.flags.no_shadow = true;
+        }
+        let finite = children.iter().all(|c| c.bbox.is_some());
+        if o.clip.is_empty() && split && (o.bound.is_empty() || finite) {
+            if !o.bound.is_empty() {
+                warnings.push(warning(ctx.file, span, "bounded CSG union split"));
+            }
+            let ObjectKind::Csg(_, children) = o.kind else {
+                unreachable!()
+            };
+            for c in children {
+                link(c, true, objects, warnings, ctx, span);
+            }
+            return;
+        }
+    }
+    objects.push(o);
+}
+
+/// Builds a top-level object node and links it to `objects`.
+pub(super) fn build_object(
+    ctx: &BuildContext,
+    o: ObjectNode,
+    span: Span,
+    objects: &mut Vec<Object>,
+    warnings: &mut Vec<Warning>,
+) -> BuildResult<()> {
+    let default = match &o.default_texture {
+        Some(d) => build_texture(ctx, d, Texture::default())?,
+        None => Texture::default(),
+    };
+    let Some(p) = build_pending(ctx, o, span, warnings)? else {
+        return Ok(());
+    };
+    let split = p.split_union;
+    let object = finish(p, None, &default);
+    link(object, split, objects, warnings, ctx, span);
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn boxes_combine_as_pov_ray() {
+        let a = Some((glam::DVec3::ZERO, glam::DVec3::ONE));
+        let b = Some((glam::DVec3::splat(0.5), glam::DVec3::splat(2.0)));
+        assert_eq!(
+            union_bounds(a, b),
+            Some((glam::DVec3::ZERO, glam::DVec3::splat(2.0)))
+        );
+        assert_eq!(union_bounds(a, None), None);
+        assert_eq!(
+            overlap([a, None, b].into_iter()),
+            Some((glam::DVec3::splat(0.5), glam::DVec3::ONE))
+        );
+        assert_eq!(overlap([None, None].into_iter()), None);
+    }
+}

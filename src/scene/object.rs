@@ -1,0 +1,330 @@
+//! Objects: a shape or a CSG of objects, with its textures, flags, clipping and bounding
+//! objects (POV-Ray `ObjectBase`, `csg.cpp`, `objects.cpp`).
+
+use glam::DVec3;
+use smallvec::SmallVec;
+
+use super::geometry::Ray;
+use super::shape::{Bounds, Geometry, Shape};
+use super::texture::Texture;
+
+/// The object flags POV-Ray's parser sets (`NO_SHADOW_FLAG`, …).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ObjectFlags {
+    /// `no_shadow`: casts no shadow.
+    pub no_shadow: bool,
+    /// `no_image`: unseen by camera rays.
+    pub no_image: bool,
+    /// `no_reflection`: unseen in reflections.
+    pub no_reflection: bool,
+    /// `double_illuminate`: lit on both sides.
+    pub double_illuminate: bool,
+    /// `hollow`.
+    pub hollow: bool,
+    /// `inverse` on a shape that keeps a flag for it: the inside test is negated.
+    pub inverted: bool,
+}
+
+/// The kind of a CSG.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CsgKind {
+    /// `union`: every child's surface.
+    Union,
+    /// `merge`: the surfaces of the children not inside another child.
+    Merge,
+    /// `intersection` (and `difference`, whose later children are inverted): the
+    /// surfaces of each child inside all the others.
+    Intersection {
+        /// Written as `difference`.
+        difference: bool,
+    },
+}
+
+/// What an object is made of. Most objects are shapes, kept in place: boxing them
+/// would add an indirection to every intersection test.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone, PartialEq)]
+pub enum ObjectKind {
+    /// A primitive.
+    Shape(Shape),
+    /// A CSG of objects.
+    Csg(CsgKind, Vec<Object>),
+}
+
+/// A renderable object: geometry plus appearance.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Object {
+    /// A shape or a CSG.
+    pub kind: ObjectKind,
+    /// Appearance (for a CSG, what its children without a texture were given).
+    pub texture: Texture,
+    /// `interior_texture`: the texture seen from inside.
+    pub interior_texture: Option<Texture>,
+    /// A mesh's own textures (`texture_list`), selected per triangle.
+    pub texture_list: Vec<Texture>,
+    /// Flags.
+    pub flags: ObjectFlags,
+    /// `clipped_by { }`: only the parts inside all of these are kept.
+    pub clip: Vec<Object>,
+    /// `bounded_by { }`: rays that miss all of these skip the object.
+    pub bound: Vec<Object>,
+    /// World bounds; `None` when infinite.
+    pub bbox: Option<Bounds>,
+}
+
+/// One intersection of a ray with a primitive of an object (an entry of POV-Ray's
+/// intersection stack).
+#[derive(Debug, Clone, Copy)]
+pub struct Isect<'a> {
+    /// World distance along the ray.
+    pub t: f64,
+    /// World point.
+    pub point: DVec3,
+    /// Part of the primitive (see [`Geometry::intersections`]).
+    pub sub: u32,
+    /// The primitive hit.
+    pub object: &'a Object,
+}
+
+/// An intersection stack: on the machine stack for the few hits a ray usually has.
+pub type Isects<'a> = SmallVec<[Isect<'a>; 16]>;
+
+/// Keeps the entries of `list` from `start` on that satisfy `keep`, then reverses them:
+/// POV-Ray moves a child's hits from a local stack to its own by popping, which turns
+/// their order round.
+fn filter_reversed<'a>(list: &mut Isects<'a>, start: usize, keep: impl Fn(&Isect<'a>) -> bool) {
+    let mut w = start;
+    for r in start..list.len() {
+        if keep(&list[r]) {
+            list[w] = list[r];
+            w += 1;
+        }
+    }
+    list.truncate(w);
+    list[start..].reverse();
+}
+
+impl Object {
+    /// A primitive with the default texture and no flags, ready to render.
+    pub fn from_shape(mut shape: Shape) -> Object {
+        shape.prepare();
+        let bbox = shape.bounds();
+        let mut texture = Texture::default();
+        texture.finalize();
+        Object {
+            kind: ObjectKind::Shape(shape),
+            texture,
+            interior_texture: None,
+            texture_list: Vec::new(),
+            flags: ObjectFlags::default(),
+            clip: Vec::new(),
+            bound: Vec::new(),
+            bbox,
+        }
+    }
+
+    /// The shape of a primitive object.
+    #[inline]
+    pub fn shape(&self) -> Option<&Shape> {
+        match &self.kind {
+            ObjectKind::Shape(s) => Some(s),
+            ObjectKind::Csg(..) => None,
+        }
+    }
+
+    /// The texture of part `sub` (a mesh triangle may have its own).
+    #[inline]
+    pub fn texture_for(&self, sub: u32) -> &Texture {
+        if let ObjectKind::Shape(Shape::Mesh(m)) = &self.kind
+            && let Some(t) = m.triangles.get(sub as usize)
+            && t.texture >= 0
+        {
+            return &self.texture_list[t.texture as usize];
+        }
+        &self.texture
+    }
+
+    /// The point at which `texture` evaluates its patterns for world point `p` of part
+    /// `sub`: `p` itself, or `(u, v, 0)` for a `uv_mapping` texture on a mesh.
+    #[inline]
+    pub fn pattern_point(&self, texture: &Texture, sub: u32, p: DVec3) -> DVec3 {
+        match (&self.kind, texture.uv_mapping) {
+            (ObjectKind::Shape(Shape::Mesh(m)), true) => m.uv_at(sub as usize, p).extend(0.0),
+            _ => p,
+        }
+    }
+
+    /// Unit normal of the primitive at `p`, part `sub`, before it faces the ray.
+    #[inline]
+    pub fn normal(&self, p: DVec3, sub: u32) -> DVec3 {
+        match &self.kind {
+            ObjectKind::Shape(s) => s.normal(p, sub),
+            ObjectKind::Csg(..) => DVec3::Z,
+        }
+    }
+
+    /// True when no texture of the object, or of its parts, lets light through.
+    pub fn is_opaque(&self) -> bool {
+        let own = self.texture.pigment.is_opaque()
+            && self.texture_list.iter().all(|t| t.pigment.is_opaque());
+        match &self.kind {
+            ObjectKind::Shape(_) => own,
+            ObjectKind::Csg(_, children) => children.iter().all(Object::is_opaque),
+        }
+    }
+
+    /// Every primitive of the object, depth first.
+    pub fn leaves(&self) -> Box<dyn Iterator<Item = &Object> + '_> {
+        match &self.kind {
+            ObjectKind::Shape(_) => Box::new(std::iter::once(self)),
+            ObjectKind::Csg(_, children) => Box::new(children.iter().flat_map(Object::leaves)),
+        }
+    }
+
+    /// Calls `f` on every texture of the object and its parts.
+    pub fn visit_textures(&mut self, f: &mut dyn FnMut(&mut Texture)) {
+        f(&mut self.texture);
+        if let Some(t) = self.interior_texture.as_mut() {
+            f(t);
+        }
+        for t in &mut self.texture_list {
+            f(t);
+        }
+        if let ObjectKind::Csg(_, children) = &mut self.kind {
+            for c in children {
+                c.visit_textures(f);
+            }
+        }
+    }
+
+    /// Whether `p` is inside every clipping object.
+    #[inline]
+    fn in_clip(&self, p: DVec3) -> bool {
+        self.clip.iter().all(|c| c.inside(p))
+    }
+
+    /// Whether world point `p` is inside the object (POV-Ray `Inside_Object`: inside
+    /// every clipping object and inside the object itself).
+    pub fn inside(&self, p: DVec3) -> bool {
+        if !self.in_clip(p) {
+            return false;
+        }
+        match &self.kind {
+            ObjectKind::Shape(s) => s.inside(p) != self.flags.inverted,
+            ObjectKind::Csg(CsgKind::Union | CsgKind::Merge, children) => {
+                children.iter().any(|c| c.inside(p))
+            }
+            ObjectKind::Csg(CsgKind::Intersection { .. }, children) => {
+                children.iter().all(|c| c.inside(p))
+            }
+        }
+    }
+
+    /// Whether `ray` may reach the object past its `bounded_by` objects (POV-Ray
+    /// `Ray_In_Bound`: each bound must be hit, or hold the ray's origin).
+    fn ray_in_bound(&self, ray: &Ray) -> bool {
+        self.bound.iter().all(|b| {
+            b.nearest(ray, crate::scene::geometry::MIN_ISECT_DEPTH, f64::INFINITY)
+                .is_some()
+                || b.inside(ray.origin)
+        })
+    }
+
+    /// Pushes every intersection of `ray` with the object on `out` (POV-Ray
+    /// `All_Intersections` of the shape or the CSG).
+    pub fn intersections<'a>(&'a self, ray: &Ray, out: &mut Isects<'a>) {
+        if !self.bound.is_empty() && !self.ray_in_bound(ray) {
+            return;
+        }
+        match &self.kind {
+            ObjectKind::Shape(s) => s.intersections(ray, &mut |t, sub| {
+                let point = ray.at(t);
+                if self.in_clip(point) {
+                    out.push(Isect {
+                        t,
+                        point,
+                        sub,
+                        object: self,
+                    });
+                }
+            }),
+            ObjectKind::Csg(CsgKind::Union, children) => {
+                for c in children {
+                    if self.clip.is_empty() {
+                        c.intersections(ray, out);
+                    } else {
+                        let start = out.len();
+                        c.intersections(ray, out);
+                        filter_reversed(out, start, |i| self.in_clip(i.point));
+                    }
+                }
+            }
+            ObjectKind::Csg(CsgKind::Intersection { .. }, children) => {
+                for (k, c) in children.iter().enumerate() {
+                    let start = out.len();
+                    c.intersections(ray, out);
+                    filter_reversed(out, start, |i| {
+                        children
+                            .iter()
+                            .enumerate()
+                            .all(|(j, o)| j == k || o.inside(i.point))
+                            && self.in_clip(i.point)
+                    });
+                }
+            }
+            ObjectKind::Csg(CsgKind::Merge, children) => {
+                for (k, c) in children.iter().enumerate() {
+                    let start = out.len();
+                    c.intersections(ray, out);
+                    filter_reversed(out, start, |i| {
+                        self.in_clip(i.point)
+                            && !children
+                                .iter()
+                                .enumerate()
+                                .any(|(j, o)| j != k && o.inside(i.point))
+                    });
+                }
+            }
+        }
+    }
+
+    /// The hit POV-Ray's `Find_Intersection` keeps: the nearest in `(t_min, limit)`, of
+    /// equal ones the last pushed.
+    #[inline]
+    pub fn nearest(&self, ray: &Ray, t_min: f64, limit: f64) -> Option<Isect<'_>> {
+        if let ObjectKind::Shape(s) = &self.kind
+            && self.clip.is_empty()
+            && self.bound.is_empty()
+        {
+            return s.nearest(ray, t_min, limit).map(|(t, sub)| Isect {
+                t,
+                point: ray.at(t),
+                sub,
+                object: self,
+            });
+        }
+        let mut list = Isects::new();
+        self.intersections(ray, &mut list);
+        list.into_iter()
+            .rev()
+            .fold(None, |best: Option<Isect<'_>>, i| {
+                if i.t > t_min && i.t < limit && best.is_none_or(|b| i.t < b.t) {
+                    Some(i)
+                } else {
+                    best
+                }
+            })
+    }
+
+    /// Whether `ray` hits the object at a distance in `(t_min, t_max)`.
+    #[inline]
+    pub fn any(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
+        if let ObjectKind::Shape(s) = &self.kind
+            && self.clip.is_empty()
+            && self.bound.is_empty()
+        {
+            return s.any(ray, t_min, t_max);
+        }
+        self.nearest(ray, t_min, t_max).is_some()
+    }
+}

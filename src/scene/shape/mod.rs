@@ -1,0 +1,197 @@
+//! The shapes: one interface ([`Geometry`]) that every primitive implements, one file per
+//! shape, after POV-Ray's `source/backend/shape/*.cpp`, and the table ([`Shape`]) that
+//! lists them. A new shape is a new file here and one line in the table.
+//!
+//! Distances are world distances along a ray with a unit direction. A shape reports every
+//! intersection it finds (CSG needs them all), each with a part number (`sub`: the side of
+//! a box, the triangle of a mesh) that its normal computation reads back.
+
+use glam::DVec3;
+
+use super::geometry::Ray;
+use super::transform::Transform;
+use crate::sdl::ast::TransformOp;
+
+pub mod boxes;
+pub mod cone;
+pub mod disc;
+pub mod mesh;
+pub mod plane;
+pub mod sphere;
+pub mod triangle;
+
+pub use boxes::BoxShape;
+pub use cone::Cone;
+pub use disc::Disc;
+pub use mesh::Mesh;
+pub use plane::Plane;
+pub use sphere::Sphere;
+pub use triangle::Triangle;
+
+/// An axis-aligned box in world space: (min, max).
+pub type Bounds = (DVec3, DVec3);
+
+/// What every shape provides (POV-Ray's `ObjectBase` interface).
+pub trait Geometry {
+    /// Calls `hit(t, sub)` for every intersection of `ray` with the surface that the
+    /// shape's own tolerances accept (POV-Ray `All_Intersections`), in the order POV-Ray
+    /// pushes them on its intersection stack.
+    fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32));
+
+    /// The hit POV-Ray's `Find_Intersection` keeps among [`Geometry::intersections`]: the
+    /// nearest in `(t_min, limit)`; of equal distances the one reported last (it pops the
+    /// stack from the top and replaces its best only by a strictly nearer hit).
+    fn nearest(&self, ray: &Ray, t_min: f64, limit: f64) -> Option<(f64, u32)> {
+        let mut best: Option<(f64, u32)> = None;
+        self.intersections(ray, &mut |t, sub| {
+            if t > t_min && t < limit && best.is_none_or(|(b, _)| t <= b) {
+                best = Some((t, sub));
+            }
+        });
+        best
+    }
+
+    /// Whether `ray` hits the surface at a distance in `(t_min, t_max)` (shadow rays).
+    fn any(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
+        self.nearest(ray, t_min, t_max).is_some()
+    }
+
+    /// Whether world point `p` is inside the solid (POV-Ray `Inside`, before inversion).
+    /// Shapes without an inside (triangles, discs' far side…) follow POV-Ray's answer.
+    fn inside(&self, p: DVec3) -> bool;
+
+    /// Unit world-space normal at surface point `p` of part `sub`, before it is turned
+    /// to face the ray.
+    fn normal(&self, p: DVec3, sub: u32) -> DVec3;
+
+    /// World bounds; `None` for an infinite shape, which is tested on every ray outside
+    /// the BVH, as POV-Ray keeps infinite objects out of its bounding hierarchy.
+    fn bounds(&self) -> Option<Bounds>;
+
+    /// Applies one transform statement `op` (whose matrix is `t`) by POV-Ray's rule for
+    /// this shape: a sphere stays a sphere under a move or a uniform scale, a box keeps its
+    /// corners under a move or a scale, anything else keeps a matrix.
+    fn transform(&mut self, t: &Transform, op: &TransformOp);
+
+    /// Called once the shape has every transform: builds what rendering needs (a mesh's
+    /// BVH).
+    fn prepare(&mut self) {}
+
+    /// `inverse` on a shape that changes its own data (a plane turns its normal round);
+    /// returns false for the others, whose object then flips the answer of
+    /// [`Geometry::inside`] (POV-Ray's `INVERTED_FLAG`).
+    fn invert(&mut self) -> bool {
+        false
+    }
+}
+
+/// Declares the table of shapes: the enum and its dispatch of every [`Geometry`] method.
+macro_rules! shapes {
+    ($($(#[$doc:meta])* $variant:ident($ty:ty),)*) => {
+        /// Every primitive povrs renders.
+        #[derive(Debug, Clone, PartialEq)]
+        pub enum Shape {
+            $($(#[$doc])* $variant($ty),)*
+        }
+
+        impl Geometry for Shape {
+            #[inline]
+            fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
+                match self { $(Shape::$variant(s) => s.intersections(ray, hit),)* }
+            }
+            #[inline]
+            fn nearest(&self, ray: &Ray, t_min: f64, limit: f64) -> Option<(f64, u32)> {
+                match self { $(Shape::$variant(s) => s.nearest(ray, t_min, limit),)* }
+            }
+            #[inline]
+            fn any(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
+                match self { $(Shape::$variant(s) => s.any(ray, t_min, t_max),)* }
+            }
+            #[inline]
+            fn inside(&self, p: DVec3) -> bool {
+                match self { $(Shape::$variant(s) => s.inside(p),)* }
+            }
+            #[inline]
+            fn normal(&self, p: DVec3, sub: u32) -> DVec3 {
+                match self { $(Shape::$variant(s) => s.normal(p, sub),)* }
+            }
+            fn bounds(&self) -> Option<Bounds> {
+                match self { $(Shape::$variant(s) => s.bounds(),)* }
+            }
+            fn transform(&mut self, t: &Transform, op: &TransformOp) {
+                match self { $(Shape::$variant(s) => s.transform(t, op),)* }
+            }
+            fn prepare(&mut self) {
+                match self { $(Shape::$variant(s) => s.prepare(),)* }
+            }
+            fn invert(&mut self) -> bool {
+                match self { $(Shape::$variant(s) => s.invert(),)* }
+            }
+        }
+    };
+}
+
+shapes! {
+    /// `sphere { }`
+    Sphere(Sphere),
+    /// `triangle { }` or `smooth_triangle { }`
+    Triangle(Triangle),
+    /// `mesh { }` or `mesh2 { }`
+    Mesh(Box<Mesh>),
+    /// `plane { }`
+    Plane(Plane),
+    /// `box { }`
+    Box(BoxShape),
+    /// `cone { }` and `cylinder { }`
+    Cone(Cone),
+    /// `disc { }`
+    Disc(Disc),
+}
+
+impl<T: Geometry + ?Sized> Geometry for Box<T> {
+    #[inline]
+    fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
+        (**self).intersections(ray, hit)
+    }
+    #[inline]
+    fn nearest(&self, ray: &Ray, t_min: f64, limit: f64) -> Option<(f64, u32)> {
+        (**self).nearest(ray, t_min, limit)
+    }
+    #[inline]
+    fn any(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
+        (**self).any(ray, t_min, t_max)
+    }
+    fn inside(&self, p: DVec3) -> bool {
+        (**self).inside(p)
+    }
+    fn normal(&self, p: DVec3, sub: u32) -> DVec3 {
+        (**self).normal(p, sub)
+    }
+    fn bounds(&self) -> Option<Bounds> {
+        (**self).bounds()
+    }
+    fn transform(&mut self, t: &Transform, op: &TransformOp) {
+        (**self).transform(t, op)
+    }
+    fn prepare(&mut self) {
+        (**self).prepare()
+    }
+    fn invert(&mut self) -> bool {
+        (**self).invert()
+    }
+}
+
+/// A ray moved into a shape's own space by the inverse of `t`: origin and direction, the
+/// direction left unnormalised (distances along it are world distances).
+#[inline]
+pub fn local_ray(t: &Transform, ray: &Ray) -> (DVec3, DVec3) {
+    (t.inverse_point(ray.origin), t.inverse_vector(ray.direction))
+}
+
+/// Composes `t` after an optional existing transform.
+pub fn compose(existing: &mut Option<Transform>, t: &Transform) {
+    *existing = Some(match existing {
+        None => *t,
+        Some(old) => old.then(t),
+    });
+}

@@ -1,0 +1,164 @@
+//! The solid shapes' parameters (`plane`, `box`, `cylinder`, `cone`, `disc`) and the CSG
+//! blocks (`union`, `merge`, `intersection`, `difference`), as POV-Ray's `Parse_Plane`,
+//! `Parse_Box`, … read them.
+
+use glam::DVec3;
+
+use super::*;
+
+impl<'a> Parser<'a> {
+    /// An object of `shape` with its modifiers, `block` naming it in messages.
+    fn finish_shape(&mut self, shape: ShapeNode, block: &str) -> PResult<ObjectNode> {
+        let modifiers = self.parse_object_modifiers(block)?;
+        Ok(ObjectNode {
+            shape,
+            modifiers,
+            default_texture: None,
+        })
+    }
+
+    /// Whether `open` follows (and reads it).
+    fn open_flag(&mut self) -> PResult<bool> {
+        if self.peek_ident()? == Some("open") {
+            self.next()?;
+            return Ok(true);
+        }
+        Ok(false)
+    }
+
+    /// A vector whose span is returned with it.
+    fn spanned_vector(&mut self) -> PResult<(DVec3, Span)> {
+        let start = self.peek()?.span;
+        let v = self.parse_vector()?;
+        Ok((v, start.to(self.last_span)))
+    }
+
+    /// `plane { <normal>, distance }`; a zero normal is an error, as in POV-Ray.
+    pub(super) fn parse_plane(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `plane`")?;
+        let (normal, span) = self.spanned_vector()?;
+        if normal.length() < 1e-10 {
+            return Err(self.error(span, "degenerate plane normal (zero length)", "zero normal"));
+        }
+        self.eat_punct(',')?;
+        let distance = self.parse_float()?;
+        self.finish_shape(ShapeNode::Plane { normal, distance }, "plane")
+    }
+
+    /// `box { <corner1>, <corner2> }`.
+    pub(super) fn parse_box(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `box`")?;
+        let a = self.parse_vector()?;
+        self.eat_punct(',')?;
+        let b = self.parse_vector()?;
+        self.finish_shape(ShapeNode::Box { corners: [a, b] }, "box")
+    }
+
+    /// The error of a cone or cylinder whose two ends coincide (POV-Ray stops there).
+    fn degenerate_axis(&self, span: Span, what: &str) -> Box<SyntaxError> {
+        self.error(
+            span,
+            format!("degenerate {what}: the base and the cap are the same point"),
+            "same point as the base",
+        )
+    }
+
+    /// `cylinder { <base>, <cap>, radius [open] }`.
+    pub(super) fn parse_cylinder(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `cylinder`")?;
+        let base = self.parse_vector()?;
+        self.eat_punct(',')?;
+        let (cap, cap_span) = self.spanned_vector()?;
+        self.eat_punct(',')?;
+        let radius = self.parse_float()?;
+        let open = self.open_flag()?;
+        if (cap - base).length() < 1e-10 {
+            return Err(self.degenerate_axis(cap_span, "cylinder"));
+        }
+        self.finish_shape(
+            ShapeNode::Cylinder {
+                base,
+                cap,
+                radius,
+                open,
+            },
+            "cylinder",
+        )
+    }
+
+    /// `cone { <base>, radius, <cap>, radius [open] }`.
+    pub(super) fn parse_cone(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `cone`")?;
+        let base = self.parse_vector()?;
+        self.eat_punct(',')?;
+        let base_radius = self.parse_float()?;
+        self.eat_punct(',')?;
+        let (cap, cap_span) = self.spanned_vector()?;
+        self.eat_punct(',')?;
+        let cap_radius = self.parse_float()?;
+        let open = self.open_flag()?;
+        if (cap - base).length() < 1e-10 {
+            return Err(self.degenerate_axis(cap_span, "cone"));
+        }
+        self.finish_shape(
+            ShapeNode::Cone {
+                base,
+                base_radius,
+                cap,
+                cap_radius,
+                open,
+            },
+            "cone",
+        )
+    }
+
+    /// `disc { <centre>, <normal>, radius [, hole radius] }`.
+    pub(super) fn parse_disc(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `disc`")?;
+        let center = self.parse_vector()?;
+        self.eat_punct(',')?;
+        let (normal, span) = self.spanned_vector()?;
+        if normal.length() < 1e-10 {
+            return Err(self.error(span, "degenerate disc normal (zero length)", "zero normal"));
+        }
+        self.eat_punct(',')?;
+        let radius = self.parse_float()?;
+        self.eat_punct(',')?;
+        let hole = self.allow_float(0.0)?;
+        self.finish_shape(
+            ShapeNode::Disc {
+                center,
+                normal,
+                radius,
+                hole,
+            },
+            "disc",
+        )
+    }
+
+    /// `union`, `merge`, `intersection` or `difference { objects… modifiers }`; POV-Ray
+    /// warns below two objects.
+    pub(super) fn parse_csg(&mut self, op: CsgOp, word: &str) -> PResult<ObjectNode> {
+        let open = self.expect_punct('{', &format!("after `{word}`"))?;
+        let mut children = Vec::new();
+        loop {
+            let t = self.peek()?;
+            match t.kind {
+                TokenKind::Ident(w) if object_word(w) => {
+                    let t = self.next()?;
+                    children.push(self.parse_object_after(t)?);
+                }
+                _ => break,
+            }
+        }
+        if children.len() < 2 {
+            self.warn(open, format!("`{word}` should have at least 2 objects"));
+        }
+        let modifiers = self.parse_object_modifiers(word)?;
+        Ok(ObjectNode {
+            shape: ShapeNode::Csg { op, children },
+            modifiers,
+            default_texture: None,
+        })
+    }
+}
