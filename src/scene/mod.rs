@@ -11,6 +11,7 @@ pub mod noise;
 pub mod normal;
 pub mod object;
 pub mod pattern;
+pub mod polysolve;
 pub mod settings;
 pub mod shape;
 pub mod spline;
