@@ -271,6 +271,10 @@ pub struct ObjectNode {
     /// The `#default` texture in effect where the object was written, if one was set:
     /// what its textures start from instead of POV-Ray's built-in default.
     pub default_texture: Option<std::sync::Arc<TextureNode>>,
+    /// For a top-level object, the `#default` texture in effect where its statement
+    /// ended: what its parts without a texture get when it is linked to the scene
+    /// (POV-Ray `Post_Process`).
+    pub linked_default: Option<std::sync::Arc<TextureNode>>,
 }
 
 /// Something written inside an object after its shape parameters.

@@ -68,7 +68,17 @@ impl SymbolTables {
 
     /// `#local name = value`: updates the entry of the innermost table, or adds one there.
     pub fn local(&mut self, name: &str, value: Value, at: Span) {
-        let top = self.tables.last_mut().expect("global table");
+        self.local_in(self.depth(), name, value, at);
+    }
+
+    /// `#local` into the table that was innermost when there were `depth` tables: a
+    /// declaration whose value ended a macro body (its `#end` read while looking for an
+    /// optional `;`) goes to the macro's table, which is gone, and so is dropped.
+    pub fn local_in(&mut self, depth: usize, name: &str, value: Value, at: Span) {
+        if depth == 0 || depth > self.tables.len() {
+            return;
+        }
+        let top = &mut self.tables[depth - 1];
         match top.get(name) {
             Some(e) => {
                 *e.borrow_mut() = Symbol {

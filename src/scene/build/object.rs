@@ -576,7 +576,7 @@ pub(super) fn build_object(
     objects: &mut Vec<Object>,
     warnings: &mut Vec<Warning>,
 ) -> BuildResult<()> {
-    let default = match &o.default_texture {
+    let default = match &o.linked_default {
         Some(d) => build_texture(ctx, d, Texture::default())?,
         None => Texture::default(),
     };

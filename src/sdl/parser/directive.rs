@@ -807,6 +807,12 @@ impl<'a> Parser<'a> {
             }
         }
         self.expect_punct('=', &format!("after `{directive} {word}`"))?;
+        // The entry is found before the value is read, as POV-Ray does: reading the value
+        // can end a macro body (its `#end` is read while looking for an optional `;`), and
+        // the assignment still goes where the name pointed inside the macro (a parameter
+        // passed by reference, a local).
+        let target = self.symbols.lookup(word).cloned();
+        let depth = self.symbols.depth();
         let value = self.parse_rvalue()?;
         let numeric = matches!(value, Value::Num(_));
         if numeric {
@@ -818,10 +824,15 @@ impl<'a> Parser<'a> {
         }
         let at = t.span.to(self.last_span);
         if indices.is_empty() {
-            if local {
-                self.symbols.local(word, value, at);
-            } else {
-                self.symbols.declare(word, value, at);
+            match (local, target) {
+                (true, _) => self.symbols.local_in(depth, word, value, at),
+                (false, Some(cell)) => {
+                    *cell.borrow_mut() = crate::sdl::symbols::Symbol {
+                        value,
+                        declared_at: at,
+                    }
+                }
+                (false, None) => self.symbols.declare(word, value, at),
             }
             return Ok(());
         }

@@ -26,6 +26,7 @@ impl<'a> Parser<'a> {
             shape: ShapeNode::Triangle { points },
             modifiers,
             default_texture: None,
+            linked_default: None,
         })
     }
 
@@ -41,6 +42,7 @@ impl<'a> Parser<'a> {
             },
             modifiers,
             default_texture: None,
+            linked_default: None,
         })
     }
 
@@ -111,6 +113,7 @@ impl<'a> Parser<'a> {
             shape: ShapeNode::Mesh(std::sync::Arc::new(mesh)),
             modifiers,
             default_texture: None,
+            linked_default: None,
         })
     }
 
@@ -549,6 +552,7 @@ impl<'a> Parser<'a> {
             shape: ShapeNode::Mesh2(std::sync::Arc::new(m)),
             modifiers,
             default_texture: None,
+            linked_default: None,
         })
     }
 

@@ -588,7 +588,11 @@ impl<'a> Parser<'a> {
             TokenKind::Eof => return Ok(false),
             TokenKind::Ident("camera") => Item::Camera(self.parse_camera()?),
             TokenKind::Ident("light_source") => Item::LightSource(self.parse_light()?),
-            TokenKind::Ident(w) if object_word(w) => Item::Object(self.parse_object_after(t)?),
+            TokenKind::Ident(w) if object_word(w) => {
+                let mut o = self.parse_object_after(t)?;
+                o.linked_default = self.default_texture.clone();
+                Item::Object(o)
+            }
             // `default { }` and `declare` without `#`, which POV-Ray still reads.
             TokenKind::Ident("default") => {
                 self.default_directive()?;

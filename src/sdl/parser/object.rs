@@ -18,6 +18,7 @@ impl<'a> Parser<'a> {
             shape: ShapeNode::Sphere { center, radius },
             modifiers,
             default_texture: None,
+            linked_default: None,
         })
     }
 

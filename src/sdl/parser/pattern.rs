@@ -220,6 +220,8 @@ impl<'a> Parser<'a> {
                 Some(w.to_string())
             }
             TokenKind::Str(_) => None,
+            TokenKind::Ident("concat" | "str" | "substr" | "chr" | "strupr" | "strlwr") => None,
+            TokenKind::Ident(w) if self.symbol_is(w, |v| matches!(v, Value::Str(_))) => None,
             _ => {
                 return Err(self.expected(
                     t,
@@ -227,10 +229,8 @@ impl<'a> Parser<'a> {
                 ));
             }
         };
-        let f = self.next()?;
-        let TokenKind::Str(file) = f.kind else {
-            return Err(self.expected(f, "the image file name as a string"));
-        };
+        // The name is any string expression (a literal, a declared string, `concat(…)`).
+        let (file, file_span) = self.parse_string_spanned()?;
         let format = format.unwrap_or_else(|| {
             let ext = file.rsplit('.').next().unwrap_or("").to_ascii_lowercase();
             match ext.as_str() {
@@ -240,8 +240,8 @@ impl<'a> Parser<'a> {
         });
         let mut node = ImageMapNode {
             format,
-            file: file.to_string(),
-            file_span: f.span,
+            file,
+            file_span,
             map_type: None,
             interpolate: None,
             once: false,

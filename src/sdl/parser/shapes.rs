@@ -14,6 +14,7 @@ impl<'a> Parser<'a> {
             shape,
             modifiers,
             default_texture: None,
+            linked_default: None,
         })
     }
 
@@ -159,6 +160,7 @@ impl<'a> Parser<'a> {
             shape: ShapeNode::Csg { op, children },
             modifiers,
             default_texture: None,
+            linked_default: None,
         })
     }
 }
