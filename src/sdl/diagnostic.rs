@@ -94,6 +94,12 @@ impl Locate for SourceFile {
     }
 }
 
+impl Locate for Vec<SourceFile> {
+    fn file_for(&self, span: Span) -> &SourceFile {
+        self.as_slice().file_for(span)
+    }
+}
+
 impl Locate for [SourceFile] {
     fn file_for(&self, span: Span) -> &SourceFile {
         self.get(span.file as usize).unwrap_or(&self[0])

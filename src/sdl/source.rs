@@ -77,3 +77,9 @@ impl SourceMap {
         format!("{}:{}:{}", f.name, line, col)
     }
 }
+
+impl crate::sdl::diagnostic::Locate for SourceMap {
+    fn file_for(&self, span: Span) -> &SourceFile {
+        self.file_of(span)
+    }
+}

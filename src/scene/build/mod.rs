@@ -17,7 +17,7 @@ use super::settings::{GammaMode, GlobalSettings, WorkingGamma};
 use super::texture::{Pigment, Texture};
 use super::transform::Transform;
 use crate::sdl::ast::*;
-use crate::sdl::diagnostic::{SourceFile, SyntaxError, Warning};
+use crate::sdl::diagnostic::{Locate, SourceFile, SyntaxError, Warning};
 use crate::sdl::token::Span;
 
 /// The result of building: the scene and the warnings POV-Ray would print.
@@ -52,10 +52,11 @@ pub fn build_scene_with(
 ) -> Result<Built, Box<SyntaxError>> {
     let sources = sources_of(file, &mut ast);
     let file: &[SourceFile] = &sources;
+    let located: &dyn Locate = &sources;
     let mut warnings: Vec<Warning> = ast
         .warnings
         .iter()
-        .map(|w| warning(file, w.span, &w.value))
+        .map(|w| warning(located, w.span, &w.value))
         .collect();
     let mut camera = Camera::default();
     let mut lights = Vec::new();
@@ -82,9 +83,10 @@ pub fn build_scene_with(
         file,
     );
     let ctx = BuildContext {
-        file,
+        file: located,
         files,
         gamma: gamma_mode,
+        geometry_only: false,
     };
 
     for item in ast.items {
@@ -96,7 +98,7 @@ pub fn build_scene_with(
                 for w in ws {
                     match w {
                         CameraWarning::SkyParallelToView => warnings.push(warning(
-                            file,
+                            located,
                             item.span,
                             "camera looks along its sky vector; the right vector was kept",
                         )),
@@ -221,9 +223,29 @@ fn resolve_noise(t: &mut Texture, scene: NoiseGenerator) {
 
 /// What building an object needs besides its node.
 struct BuildContext<'a> {
-    file: &'a [SourceFile],
+    file: &'a dyn Locate,
     files: &'a FileResolver<'a>,
     gamma: GammaMode,
+    /// Build shapes only, leaving textures out (the language's object queries).
+    geometry_only: bool,
+}
+
+/// The geometry of a declared object, as the language's object queries (`inside`,
+/// `trace`, `min_extent`, `max_extent`) see it while the scene is parsed: its shapes with
+/// every transform, CSG, clipping and bounding objects, no textures; spans are located in
+/// `sources`.
+pub fn object_geometry(
+    node: &ObjectNode,
+    sources: &dyn Locate,
+) -> Result<super::Object, Box<SyntaxError>> {
+    let files = FileResolver::default();
+    let ctx = BuildContext {
+        file: sources,
+        files: &files,
+        gamma: GammaMode::Legacy,
+        geometry_only: true,
+    };
+    object::geometry(&ctx, node.clone())
 }
 
 /// POV-Ray refuses a camera whose `look_at` point is its location (there is no view
@@ -255,7 +277,7 @@ fn check_look_at(
     }
 }
 
-fn warning(file: &[SourceFile], span: Span, message: &str) -> Warning {
+fn warning(file: &dyn Locate, span: Span, message: &str) -> Warning {
     Warning::new(file, span, message, "here")
 }
 

@@ -31,6 +31,11 @@ struct Pending {
     clip: Vec<Pending>,
     bound: Vec<Pending>,
     split_union: bool,
+    /// A CSG's bounding box as POV-Ray keeps it: made from the children's when the CSG
+    /// is parsed, then carried through each transform as the box around the moved box
+    /// (`Recompute_BBox`), and narrowed by bounding and clipping objects; `None` when
+    /// infinite.
+    bbox: Option<Bounds>,
     span: Span,
 }
 
@@ -53,8 +58,36 @@ impl Pending {
             clip: Vec::new(),
             bound: Vec::new(),
             split_union: true,
+            bbox: None,
             span,
         }
+    }
+
+    /// Whether POV-Ray leaves the object out of a CSG intersection's or a clipped
+    /// object's box: only shapes carry the inverted flag.
+    fn inverted_shape(&self) -> bool {
+        matches!(self.kind, PendingKind::Shape(_)) && self.flags.inverted
+    }
+
+    /// The bounding box POV-Ray has for the object now.
+    fn current_box(&self) -> Option<Bounds> {
+        match &self.kind {
+            PendingKind::Shape(s) => self.narrow(s.bounds().map(stored)),
+            PendingKind::Csg(..) => self.bbox,
+        }
+    }
+
+    /// `own` narrowed by the bounding and then the clipping objects' boxes, as at the end
+    /// of POV-Ray's `Parse_Object_Mods`.
+    fn narrow(&self, own: Option<Bounds>) -> Option<Bounds> {
+        let by = |list: &[Pending]| {
+            overlap(
+                list.iter()
+                    .filter(|o| !o.inverted_shape())
+                    .map(Pending::current_box),
+            )
+        };
+        smaller(smaller(own, by(&self.bound)), by(&self.clip))
     }
 
     /// One transform statement, applied to the shape (or every child), the textures
@@ -67,6 +100,9 @@ impl Pending {
                 for c in children {
                     c.transform(t, op);
                 }
+                self.bbox = self
+                    .bbox
+                    .and_then(|(lo, hi)| critical(stored(t.bounds(lo, hi))));
             }
         }
         for tex in self
@@ -183,6 +219,18 @@ fn build_shape(
             }
             Shape::Mesh(Box::new(mesh))
         }
+        ShapeNode::Mesh2(m) if ctx.geometry_only => {
+            let (mesh, _) = Mesh::from_mesh2(Arc::unwrap_or_clone(m));
+            if mesh.triangles.is_empty() {
+                return Err(Box::new(SyntaxError::new(
+                    file,
+                    span,
+                    "this mesh2 has no face with a non-zero area",
+                    "empty mesh",
+                )));
+            }
+            Shape::Mesh(Box::new(mesh))
+        }
         ShapeNode::Mesh2(m) => {
             *texture_list = m
                 .textures
@@ -264,8 +312,8 @@ fn build_pending(
     let file = ctx.file;
     // What textures start from: the `#default` in effect where the object was written.
     let base = match &o.default_texture {
-        Some(d) => build_texture(ctx, d, Texture::default())?,
-        None => Texture::default(),
+        Some(d) if !ctx.geometry_only => build_texture(ctx, d, Texture::default())?,
+        _ => Texture::default(),
     };
     let mut texture_list = Vec::new();
     let mut p = match o.shape {
@@ -286,7 +334,10 @@ fn build_pending(
                     built.push(c);
                 }
             }
-            Pending::new(PendingKind::Csg(kind, built), span)
+            let bbox = csg_box(kind, &built);
+            let mut p = Pending::new(PendingKind::Csg(kind, built), span);
+            p.bbox = bbox;
+            p
         }
         node => match build_shape(ctx, node, &base, &mut texture_list, span, warnings)? {
             Some(s) => Pending::new(PendingKind::Shape(s), span),
@@ -295,6 +346,17 @@ fn build_pending(
     };
     p.texture_list = texture_list;
     for m in o.modifiers {
+        let material = matches!(
+            m.value,
+            ObjectModifier::Texture(_)
+                | ObjectModifier::InteriorTexture(_)
+                | ObjectModifier::Pigment(_)
+                | ObjectModifier::Normal(_)
+                | ObjectModifier::Finish(_)
+        );
+        if material && ctx.geometry_only {
+            continue;
+        }
         match m.value {
             ObjectModifier::Texture(t) => {
                 if p.texture.is_some() {
@@ -371,6 +433,9 @@ fn build_pending(
             }
         }
     }
+    if matches!(p.kind, PendingKind::Csg(..)) {
+        p.bbox = p.narrow(p.bbox);
+    }
     let uv = |t: &Option<Texture>| t.as_ref().is_some_and(|t| t.uv_mapping);
     let is_mesh = matches!(p.kind, PendingKind::Shape(Shape::Mesh(_)));
     if !is_mesh && (uv(&p.texture) || p.texture_list.iter().any(|t| t.uv_mapping)) {
@@ -406,6 +471,7 @@ fn copy_pending(p: &Pending) -> Pending {
         clip: p.clip.iter().map(copy_pending).collect(),
         bound: p.bound.iter().map(copy_pending).collect(),
         split_union: p.split_union,
+        bbox: p.bbox,
         span: p.span,
     }
 }
@@ -427,20 +493,67 @@ fn overlap(boxes: impl Iterator<Item = Option<Bounds>>) -> Option<Bounds> {
     boxes.flatten().reduce(|a, b| (a.0.max(b.0), a.1.min(b.1)))
 }
 
-/// The smaller of an object's box and the overlap of its clipping or bounding objects'
-/// (POV-Ray assigns theirs when it is smaller).
-fn narrowed(own: Option<Bounds>, by: &[Object]) -> Option<Bounds> {
-    let volume = |b: Option<Bounds>| {
-        b.map_or(f64::INFINITY, |(lo, hi)| {
-            (hi - lo).max(glam::DVec3::ZERO).element_product()
-        })
-    };
-    let limit = overlap(by.iter().filter(|o| !o.flags.inverted).map(|o| o.bbox));
+/// Volume of a box (infinite for `None`, 0 for an empty one).
+fn volume(b: Option<Bounds>) -> f64 {
+    b.map_or(f64::INFINITY, |(lo, hi)| {
+        (hi - lo).max(glam::DVec3::ZERO).element_product()
+    })
+}
+
+/// `limit` where it is smaller than `own` (POV-Ray assigns a bounding or clipping
+/// object's box when its volume is smaller).
+fn smaller(own: Option<Bounds>, limit: Option<Bounds>) -> Option<Bounds> {
     if limit.is_some() && volume(limit) < volume(own) {
         limit
     } else {
         own
     }
+}
+
+/// `own` narrowed by the boxes of `by` (finished bounding or clipping objects).
+fn narrowed(own: Option<Bounds>, by: &[Object]) -> Option<Bounds> {
+    smaller(
+        own,
+        overlap(by.iter().filter(|o| !o.flags.inverted).map(|o| o.bbox)),
+    )
+}
+
+/// A box as POV-Ray stores it, in single precision: the lower corner and the lengths
+/// (`Make_BBox_from_min_max`), read back as corners in double precision.
+fn stored((lo, hi): Bounds) -> Bounds {
+    let low = lo.as_vec3().as_dvec3();
+    (low, low + (hi - lo).as_vec3().as_dvec3())
+}
+
+/// POV-Ray's `CRITICAL_LENGTH`: a CSG box longer than this on an axis is taken as
+/// infinite.
+const CRITICAL_LENGTH: f64 = 1e6;
+
+/// `None` for an empty box or one too long to bound anything (see [`CRITICAL_LENGTH`]).
+fn critical(b: Bounds) -> Option<Bounds> {
+    let len = b.1 - b.0;
+    (len.min_element() >= 0.0 && len.max_element() <= CRITICAL_LENGTH).then_some(b)
+}
+
+/// A CSG's box when it is parsed (POV-Ray `CSG::Compute_BBox`): a union or merge takes
+/// the box around its children's, an intersection the overlap of its children's that are
+/// not inverted shapes; a degenerate overlap or one longer than [`CRITICAL_LENGTH`] leaves
+/// the box infinite.
+fn csg_box(kind: CsgKind, children: &[Pending]) -> Option<Bounds> {
+    let b = match kind {
+        CsgKind::Union | CsgKind::Merge => children
+            .iter()
+            .map(Pending::current_box)
+            .reduce(union_bounds)
+            .flatten(),
+        CsgKind::Intersection { .. } => overlap(
+            children
+                .iter()
+                .filter(|c| !c.inverted_shape())
+                .map(Pending::current_box),
+        ),
+    }?;
+    critical(stored(b))
 }
 
 /// Turns a pending object into a scene object, handing textures and flags down
@@ -489,23 +602,13 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
                 .into_iter()
                 .map(|c| finish(c, Some(&inherited), default))
                 .collect();
-            let b = match kind {
-                CsgKind::Union | CsgKind::Merge => children
-                    .iter()
-                    .map(|c| c.bbox)
-                    .reduce(union_bounds)
-                    .flatten(),
-                CsgKind::Intersection { .. } => overlap(
-                    children
-                        .iter()
-                        .filter(|c| !c.flags.inverted)
-                        .map(|c| c.bbox),
-                ),
-            };
-            (ObjectKind::Csg(kind, children), b)
+            (ObjectKind::Csg(kind, children), p.bbox)
         }
     };
-    let bbox = narrowed(narrowed(own_box, &bound), &clip);
+    let bbox = match kind {
+        ObjectKind::Shape(_) => narrowed(narrowed(own_box, &bound), &clip),
+        ObjectKind::Csg(..) => own_box,
+    };
     let mut texture = texture.unwrap_or_else(|| default.clone());
     texture.finalize();
     if let Some(t) = interior_texture.as_mut() {
@@ -566,6 +669,20 @@ fn link(
         }
     }
     objects.push(o);
+}
+
+/// The geometry of an object node on its own, not linked to a scene (see
+/// [`super::object_geometry`]).
+pub(super) fn geometry(ctx: &BuildContext, o: ObjectNode) -> BuildResult<super::super::Object> {
+    let span = crate::sdl::token::Span::default();
+    let mut warnings = Vec::new();
+    match build_pending(ctx, o, span, &mut warnings)? {
+        Some(p) => Ok(finish(p, None, &Texture::default())),
+        None => Ok(Object::from_shape(Shape::Sphere(Sphere::new(
+            glam::DVec3::ZERO,
+            0.0,
+        )))),
+    }
 }
 
 /// Builds a top-level object node and links it to `objects`.

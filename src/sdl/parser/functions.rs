@@ -31,11 +31,14 @@ const FUNCTIONS: &[&str] = &[
     "exp",
     "file_exists",
     "floor",
+    "inside",
     "int",
     "ln",
     "log",
     "max",
+    "max_extent",
     "min",
+    "min_extent",
     "mod",
     "pow",
     "radians",
@@ -50,6 +53,7 @@ const FUNCTIONS: &[&str] = &[
     "strlen",
     "tan",
     "tanh",
+    "trace",
     "val",
     "vaxis_rotate",
     "vcross",
@@ -65,6 +69,18 @@ pub(super) fn is_function(w: &str) -> bool {
     FUNCTIONS.contains(&w)
 }
 
+/// A box corner as POV-Ray reports it: its bounding boxes are single precision, a lower
+/// corner and lengths (`max_extent` adds them in single precision).
+fn extent(bbox: Option<(DVec3, DVec3)>, upper: bool) -> DVec3 {
+    // An infinite object's box spans POV-Ray's `±BOUND_HUGE / 2`.
+    let (lo, hi) = bbox.unwrap_or((DVec3::splat(-1e10), DVec3::splat(1e10)));
+    let low = lo.as_vec3();
+    if !upper {
+        return low.as_dvec3();
+    }
+    (low + (hi - lo).as_vec3()).as_dvec3()
+}
+
 /// POV-Ray's `POV_rand`: a linear congruential step of a 32-bit stream, scaled to [0, 1].
 pub fn pov_rand(state: &mut u32) -> f64 {
     *state = state.wrapping_mul(1_812_433_253).wrapping_add(12345);
@@ -72,6 +88,75 @@ pub fn pov_rand(state: &mut u32) -> f64 {
 }
 
 impl<'a> Parser<'a> {
+    /// `inside(O, P)`, `trace(O, A, D [, N])`, `min_extent(O)`, `max_extent(O)` after the
+    /// `(` (POV-Ray `Parse_Inside`, `Parse_Trace`, the extents of the object's bounding
+    /// box). `trace` casts a ray from `A` along the normalised `D` and returns the nearest
+    /// hit at least `MIN_ISECT_DEPTH` away, or `<0, 0, 0>`; the vector identifier `N`
+    /// receives the normal there (turned round on an inverted shape), or `<0, 0, 0>`.
+    fn object_query(&mut self, name: &str) -> PResult<Numeric> {
+        let id = self.next()?;
+        let node = match id.kind {
+            TokenKind::Ident(w) => match self.symbol_value(w) {
+                Some(Value::Object(o)) => o,
+                _ => return Err(self.expected(id, &format!("an object identifier in `{name}(…)`"))),
+            },
+            _ => return Err(self.expected(id, &format!("an object identifier in `{name}(…)`"))),
+        };
+        let object = crate::scene::build::object_geometry(&node, self.sources)?;
+        Ok(match name {
+            "min_extent" | "max_extent" => {
+                Numeric::vector(extent(object.bbox, name == "max_extent"))
+            }
+            "inside" => {
+                self.eat_punct(',')?;
+                let p = self.parse_vector()?;
+                Numeric::float(bool_f(object.inside(p)))
+            }
+            _ => {
+                self.eat_punct(',')?;
+                let origin = self.parse_vector()?;
+                self.eat_punct(',')?;
+                let at = self.peek()?.span;
+                let d = self.parse_vector()?;
+                if d.length() == 0.0 {
+                    return Err(self.error(
+                        at.to(self.last_span),
+                        "the direction of `trace` is zero",
+                        "zero direction",
+                    ));
+                }
+                let ray = crate::scene::geometry::Ray::new(origin, d.normalize());
+                let hit =
+                    object.nearest(&ray, crate::scene::geometry::MIN_ISECT_DEPTH, f64::INFINITY);
+                let (point, normal) = match hit {
+                    Some(h) => {
+                        let n = h.object.normal(h.point, h.sub);
+                        let n = if h.object.flags.inverted { -n } else { n };
+                        (h.point, n)
+                    }
+                    None => (DVec3::ZERO, DVec3::ZERO),
+                };
+                if self.eat_punct(',')? {
+                    let t = self.raw()?;
+                    let TokenKind::Ident(w) = t.kind else {
+                        return Err(
+                            self.expected(t, "a vector identifier for the normal in `trace`")
+                        );
+                    };
+                    let Some(cell) = self.symbols.lookup(w).cloned() else {
+                        return Err(self.error(
+                            t.span,
+                            format!("`{w}` is not declared: `trace` stores the normal in a declared identifier"),
+                            "undeclared",
+                        ));
+                    };
+                    cell.borrow_mut().value = Value::Num(Numeric::vector(normal));
+                }
+                Numeric::vector(point)
+            }
+        })
+    }
+
     /// A built-in function call whose name `t` was read, or `None` when `name` is not one.
     pub(super) fn parse_function(&mut self, name: &str, t: Token<'a>) -> PResult<Option<Numeric>> {
         if !is_function(name) {
@@ -130,6 +215,7 @@ impl<'a> Parser<'a> {
                     Numeric::float(a.dims[d as usize - 1] as f64)
                 }
             }
+            "inside" | "trace" | "min_extent" | "max_extent" => self.object_query(name)?,
             _ => {
                 let mut args = vec![self.parse_full_expr()?];
                 while self.eat_punct(',')? {
