@@ -230,14 +230,20 @@ impl Object {
         })
     }
 
-    /// Pushes every intersection of `ray` with the object on `out` (POV-Ray
-    /// `All_Intersections` of the shape or the CSG).
-    pub fn intersections<'a>(&'a self, ray: &Ray, out: &mut Isects<'a>) {
+    /// Pushes every intersection of `ray` with the object at a distance in `range` on
+    /// `out` (POV-Ray `All_Intersections` of the shape or the CSG). Hits outside the range
+    /// are dropped before a CSG tests them against its other children: whether a point
+    /// is inside an object does not depend on the ray, so this changes nothing that a
+    /// caller asking only for hits in the range can see, and saves the inside tests.
+    pub fn intersections<'a>(&'a self, ray: &Ray, range: (f64, f64), out: &mut Isects<'a>) {
         if !self.bound.is_empty() && !self.ray_in_bound(ray) {
             return;
         }
         match &self.kind {
             ObjectKind::Shape(s) => s.intersections(ray, &mut |t, sub| {
+                if t <= range.0 || t >= range.1 {
+                    return;
+                }
                 let point = ray.at(t);
                 if self.in_clip(point) {
                     out.push(Isect {
@@ -251,10 +257,10 @@ impl Object {
             ObjectKind::Csg(CsgKind::Union, children) => {
                 for c in children {
                     if self.clip.is_empty() {
-                        c.intersections(ray, out);
+                        c.intersections(ray, range, out);
                     } else {
                         let start = out.len();
-                        c.intersections(ray, out);
+                        c.intersections(ray, range, out);
                         filter_reversed(out, start, |i| self.in_clip(i.point));
                     }
                 }
@@ -262,7 +268,7 @@ impl Object {
             ObjectKind::Csg(CsgKind::Intersection { .. }, children) => {
                 for (k, c) in children.iter().enumerate() {
                     let start = out.len();
-                    c.intersections(ray, out);
+                    c.intersections(ray, range, out);
                     filter_reversed(out, start, |i| {
                         children
                             .iter()
@@ -275,7 +281,7 @@ impl Object {
             ObjectKind::Csg(CsgKind::Merge, children) => {
                 for (k, c) in children.iter().enumerate() {
                     let start = out.len();
-                    c.intersections(ray, out);
+                    c.intersections(ray, range, out);
                     filter_reversed(out, start, |i| {
                         self.in_clip(i.point)
                             && !children
@@ -304,16 +310,15 @@ impl Object {
             });
         }
         let mut list = Isects::new();
-        self.intersections(ray, &mut list);
-        list.into_iter()
-            .rev()
-            .fold(None, |best: Option<Isect<'_>>, i| {
-                if i.t > t_min && i.t < limit && best.is_none_or(|b| i.t < b.t) {
-                    Some(i)
-                } else {
-                    best
-                }
-            })
+        self.intersections(ray, (t_min, limit), &mut list);
+        // From the top of the stack, replaced only by a strictly nearer hit.
+        let mut best: Option<&Isect<'_>> = None;
+        for i in list.iter().rev() {
+            if best.is_none_or(|b| i.t < b.t) {
+                best = Some(i);
+            }
+        }
+        best.copied()
     }
 
     /// Whether `ray` hits the object at a distance in `(t_min, t_max)`.
@@ -325,6 +330,8 @@ impl Object {
         {
             return s.any(ray, t_min, t_max);
         }
-        self.nearest(ray, t_min, t_max).is_some()
+        let mut list = Isects::new();
+        self.intersections(ray, (t_min, t_max), &mut list);
+        !list.is_empty()
     }
 }
