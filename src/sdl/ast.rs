@@ -193,6 +193,31 @@ pub enum ShapeNode {
         /// Radius of the hole (0 for none).
         hole: f64,
     },
+    /// `torus { major radius, minor radius }`
+    Torus {
+        /// Radius of the centre circle.
+        major: f64,
+        /// Radius of the tube.
+        minor: f64,
+    },
+    /// `quadric { <A, E, H>, <B, C, F>, <D, G, I>, J }`
+    Quadric {
+        /// `<A, E, H>`: the x², y², z² coefficients.
+        square: DVec3,
+        /// `<B, C, F>`: the xy, xz, yz coefficients.
+        mixed: DVec3,
+        /// `<D, G, I>`: the x, y, z coefficients.
+        linear: DVec3,
+        /// `J`.
+        constant: f64,
+    },
+    /// `poly { order, <coefficients> }`, `cubic { <20> }` or `quartic { <35> }`
+    Poly {
+        /// Degree, 2 to 35.
+        order: usize,
+        /// Every term's coefficient, in POV-Ray's order.
+        coeffs: Vec<f64>,
+    },
     /// `union`, `merge`, `intersection` or `difference { objects… }`
     Csg {
         /// Which operation.
@@ -306,6 +331,8 @@ pub enum ObjectModifier {
     BoundedBy(Vec<ObjectNode>, bool),
     /// `interior_texture { }`
     InteriorTexture(TextureNode),
+    /// `sturm [on]`: roots by Sturm sequences (torus, poly, cubic, quartic).
+    Sturm(bool),
 }
 
 /// `texture { pigment finish transforms }`

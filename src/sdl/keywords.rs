@@ -206,7 +206,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("crackle", false, &[]),
     kw("crand", false, &[]),
     kw("cube", false, &[]),
-    kw("cubic", false, &[]),
+    kw("cubic", true, &[Role::Statement, Role::Shape]),
     kw("cubic_spline", true, &[]),
     kw("cubic_wave", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("cutaway_textures", false, &[]),
@@ -449,7 +449,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("plane", true, &[Role::Statement, Role::Shape]),
     kw("png", true, &[]),
     kw("point_at", false, &[]),
-    kw("poly", false, &[]),
+    kw("poly", true, &[Role::Statement, Role::Shape]),
     kw("poly_wave", false, &[]),
     kw("polygon", false, &[]),
     kw("polynomial", false, &[]),
@@ -466,8 +466,8 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("projected_through", false, &[]),
     kw("pwr", false, &[]),
     kw("quadratic_spline", true, &[]),
-    kw("quadric", false, &[]),
-    kw("quartic", false, &[]),
+    kw("quadric", true, &[Role::Statement, Role::Shape]),
+    kw("quartic", true, &[Role::Statement, Role::Shape]),
     kw("quaternion", false, &[]),
     kw("quick_color", false, &[]),
     kw("quick_colour", false, &[]),
@@ -576,7 +576,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("strlen", true, &[]),
     kw("strlwr", true, &[]),
     kw("strupr", true, &[]),
-    kw("sturm", false, &[]),
+    kw("sturm", true, &[Role::ObjectModifier]),
     kw("substr", true, &[]),
     kw("subsurface", false, &[]),
     kw("sum", false, &[]),
@@ -601,7 +601,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("tiling", false, &[]),
     kw("tolerance", false, &[]),
     kw("toroidal", false, &[]),
-    kw("torus", false, &[]),
+    kw("torus", true, &[Role::Statement, Role::Shape]),
     kw("trace", false, &[]),
     kw(
         "transform",
@@ -762,14 +762,14 @@ mod tests {
     #[test]
     fn lookups() {
         assert!(is_unsupported_keyword("wood"));
-        assert!(is_unsupported_keyword("torus"));
+        assert!(is_unsupported_keyword("julia_fractal"));
         assert!(!is_unsupported_keyword("sphere"));
-        assert!(is_reserved("sphere") && is_reserved("torus"));
+        assert!(is_reserved("sphere") && is_reserved("julia_fractal"));
         assert!(!is_reserved("Sphere"));
         assert!(!is_unsupported_directive("include"));
         assert!(is_directive("while") && !is_directive("sphere"));
         assert!(has_role("object", Role::Statement));
-        assert!(has_role("plane", Role::Shape) && !has_role("torus", Role::Shape));
+        assert!(has_role("plane", Role::Shape) && !has_role("julia_fractal", Role::Shape));
     }
 
     #[test]

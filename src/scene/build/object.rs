@@ -12,7 +12,8 @@ use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
-    Bounds, BoxShape, Cone, Disc, Geometry, Mesh, Plane, Shape, Sphere, Triangle,
+    Bounds, BoxShape, Cone, Disc, Geometry, Mesh, Plane, Poly, Quadric, Shape, Sphere, Torus,
+    Triangle,
 };
 use crate::scene::texture::Texture;
 use crate::scene::transform::Transform;
@@ -240,6 +241,14 @@ fn build_shape(
             radius,
             hole,
         } => Shape::Disc(Disc::new(center, normal, radius, hole)),
+        ShapeNode::Torus { major, minor } => Shape::Torus(Torus::new(major, minor)),
+        ShapeNode::Quadric {
+            square,
+            mixed,
+            linear,
+            constant,
+        } => Shape::Quadric(Quadric::new(square, mixed, linear, constant)),
+        ShapeNode::Poly { order, coeffs } => Shape::Poly(Box::new(Poly::new(order, coeffs))),
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
 }
@@ -335,6 +344,20 @@ fn build_pending(
             ObjectModifier::DoubleIlluminate(b) => p.flags.double_illuminate = b,
             ObjectModifier::Hollow(b) => p.flags.hollow = b,
             ObjectModifier::Inverse => p.invert(),
+            ObjectModifier::Sturm(on) => {
+                let accepted = match &mut p.kind {
+                    PendingKind::Shape(s) => s.sturm(on),
+                    PendingKind::Csg(..) => false,
+                };
+                if !accepted {
+                    return Err(Box::new(SyntaxError::new(
+                        file,
+                        m.span,
+                        "`sturm` cannot be used with this object (only torus, poly, cubic and quartic)",
+                        "not with this object",
+                    )));
+                }
+            }
             ObjectModifier::SplitUnion(b) => {
                 if !matches!(p.kind, PendingKind::Csg(CsgKind::Union, _)) {
                     return Err(Box::new(SyntaxError::new(
@@ -523,6 +546,17 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
     }
 }
 
+/// Whether POV-Ray removes a bounding object around this shape as unnecessary: not
+/// around a mesh, a polynomial surface, or a quadric whose own box was not found from
+/// its coefficients (the exceptions in `Parse_Object_Mods`).
+fn drops_bound(s: &Shape) -> bool {
+    match s {
+        Shape::Mesh(_) | Shape::Poly(_) => false,
+        Shape::Quadric(q) => q.automatic_bounds,
+        _ => true,
+    }
+}
+
 /// Adds a finished top-level object to the frame's list (POV-Ray `Link_To_Frame`): a
 /// union that is not clipped and may be split is replaced by its children, each linked
 /// the same way; a bounding object around a single shape is dropped, as POV-Ray finds it
@@ -535,9 +569,7 @@ fn link(
     ctx: &BuildContext,
     span: Span,
 ) {
-    if !o.bound.is_empty()
-        && matches!(o.kind, ObjectKind::Shape(ref s) if !matches!(s, Shape::Mesh(_)))
-    {
+    if !o.bound.is_empty() && matches!(o.kind, ObjectKind::Shape(ref s) if drops_bound(s)) {
         o.bound.clear();
         o.bbox = o.shape().and_then(Geometry::bounds);
         o.bbox = narrowed(o.bbox, &o.clip);

@@ -17,7 +17,10 @@ pub mod cone;
 pub mod disc;
 pub mod mesh;
 pub mod plane;
+pub mod poly;
+pub mod quadric;
 pub mod sphere;
+pub mod torus;
 pub mod triangle;
 
 pub use boxes::BoxShape;
@@ -25,7 +28,10 @@ pub use cone::Cone;
 pub use disc::Disc;
 pub use mesh::Mesh;
 pub use plane::Plane;
+pub use poly::Poly;
+pub use quadric::Quadric;
 pub use sphere::Sphere;
+pub use torus::Torus;
 pub use triangle::Triangle;
 
 /// An axis-aligned box in world space: (min, max).
@@ -83,6 +89,13 @@ pub trait Geometry {
     fn invert(&mut self) -> bool {
         false
     }
+
+    /// `sturm` (on or off) on a shape whose polynomial roots may be found by Sturm
+    /// sequences; returns false for the others, which POV-Ray refuses it on (its
+    /// `STURM_OK_OBJECT` test in `Parse_Object_Mods`).
+    fn sturm(&mut self, _on: bool) -> bool {
+        false
+    }
 }
 
 /// Declares the table of shapes: the enum and its dispatch of every [`Geometry`] method.
@@ -127,6 +140,9 @@ macro_rules! shapes {
             fn invert(&mut self) -> bool {
                 match self { $(Shape::$variant(s) => s.invert(),)* }
             }
+            fn sturm(&mut self, on: bool) -> bool {
+                match self { $(Shape::$variant(s) => s.sturm(on),)* }
+            }
         }
     };
 }
@@ -146,6 +162,12 @@ shapes! {
     Cone(Cone),
     /// `disc { }`
     Disc(Disc),
+    /// `torus { }`
+    Torus(Torus),
+    /// `quadric { }`
+    Quadric(Quadric),
+    /// `poly { }`, `cubic { }` or `quartic { }`
+    Poly(Box<Poly>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {
@@ -178,6 +200,9 @@ impl<T: Geometry + ?Sized> Geometry for Box<T> {
     }
     fn invert(&mut self) -> bool {
         (**self).invert()
+    }
+    fn sturm(&mut self, on: bool) -> bool {
+        (**self).sturm(on)
     }
 }
 

@@ -256,6 +256,9 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("cylinder") => Some(self.parse_cylinder()),
             TokenKind::Ident("cone") => Some(self.parse_cone()),
             TokenKind::Ident("disc") => Some(self.parse_disc()),
+            TokenKind::Ident(w @ ("torus" | "quadric" | "poly" | "cubic" | "quartic")) => {
+                Some(self.parse_polynomial_shape(w))
+            }
             TokenKind::Ident("union") => Some(self.parse_csg(CsgOp::Union, "union")),
             TokenKind::Ident("merge") => Some(self.parse_csg(CsgOp::Merge, "merge")),
             TokenKind::Ident("intersection") => {

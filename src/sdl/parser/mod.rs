@@ -15,6 +15,7 @@ mod light;
 mod mesh;
 mod object;
 mod pattern;
+mod polynomial;
 mod settings;
 mod shapes;
 mod strings;

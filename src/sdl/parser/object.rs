@@ -133,6 +133,10 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     ObjectModifier::Inverse
                 }
+                "sturm" => {
+                    self.next()?;
+                    ObjectModifier::Sturm(self.allow_flag()?)
+                }
                 "split_union" => {
                     self.next()?;
                     ObjectModifier::SplitUnion(self.parse_float()? != 0.0)

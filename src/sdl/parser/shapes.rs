@@ -8,7 +8,7 @@ use super::*;
 
 impl<'a> Parser<'a> {
     /// An object of `shape` with its modifiers, `block` naming it in messages.
-    fn finish_shape(&mut self, shape: ShapeNode, block: &str) -> PResult<ObjectNode> {
+    pub(super) fn finish_shape(&mut self, shape: ShapeNode, block: &str) -> PResult<ObjectNode> {
         let modifiers = self.parse_object_modifiers(block)?;
         Ok(ObjectNode {
             shape,
@@ -27,7 +27,7 @@ impl<'a> Parser<'a> {
     }
 
     /// A vector whose span is returned with it.
-    fn spanned_vector(&mut self) -> PResult<(DVec3, Span)> {
+    pub(super) fn spanned_vector(&mut self) -> PResult<(DVec3, Span)> {
         let start = self.peek()?.span;
         let v = self.parse_vector()?;
         Ok((v, start.to(self.last_span)))
