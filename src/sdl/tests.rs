@@ -283,12 +283,19 @@ fn errors_name_line_column_and_expectation() {
     assert!(m.contains("missing `}`"), "{m}");
 
     // A known POV-Ray keyword that is not implemented says so by name.
-    let (l, c, m) = error("torus { 1, 0.5 }");
+    let (l, c, m) = error("julia_fractal { <0, 0, 0, 0> }");
     assert_eq!((l, c), (1, 1));
     assert!(
-        m.contains("`torus` is a POV-Ray keyword that povrs does not support yet"),
+        m.contains("`julia_fractal` is a POV-Ray keyword that povrs does not support yet"),
         "{m}"
     );
+    // Polynomial shapes: a wrong coefficient count or order is located.
+    let (l, c, m) = error("cubic { <1, 2, 3> }");
+    assert_eq!((l, c), (1, 9));
+    assert!(m.contains("takes 20 coefficients, this one has 3"), "{m}");
+    let (_, c, m) = error("poly { 1, <1, 2, 3, 4> }");
+    assert_eq!(c, 8);
+    assert!(m.contains("order of a poly must be 2 to 35"), "{m}");
     let (_, _, m) = error("sphere { 0, 1 pigment { wood } }");
     assert!(m.contains("`wood`"), "{m}");
     let (_, _, m) = error("#include \"no-such-file.inc\"");
@@ -821,4 +828,36 @@ fn long_mesh2_lists_keep_their_located_errors() {
     });
     let m = mesh2_of(&text);
     assert_eq!(m.vertices[400], glam::Vec3::new(800.0, 1.0, -2.0));
+}
+
+#[test]
+fn sturm_only_on_polynomial_shapes() {
+    let build = |src: &str| {
+        let f = SourceFile::new("t.pov", src);
+        let ast = parse_scene(&f, ParseContext::default()).unwrap();
+        crate::scene::build_scene(&f, ast)
+    };
+    for ok in [
+        "torus { 1, 0.25 sturm }",
+        "torus { 1, 0.25 sturm off }",
+        "quartic { <1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+           1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, -1> sturm }",
+        "poly { 2, <1, 0, 0, 0, 1, 0, 0, 1, 0, -1> sturm }",
+        "quadric { <1, 1, 1>, <0, 0, 0>, <0, 0, 0>, -1 }",
+    ] {
+        assert!(build(ok).is_ok(), "{ok}");
+    }
+    let e = build("sphere { 0, 1\n  sturm }").unwrap_err();
+    assert_eq!((e.line, e.column), (2, 3));
+    assert!(
+        e.message.contains("`sturm` cannot be used"),
+        "{}",
+        e.message
+    );
+    let e = build("quadric { <1, 1, 1>, <0, 0, 0>, <0, 0, 0>, -1 sturm }").unwrap_err();
+    assert!(
+        e.message.contains("`sturm` cannot be used"),
+        "{}",
+        e.message
+    );
 }

@@ -1,3 +1,3 @@
 #version 3.7;
 global_settings { assumed_gamma 1 }
-torus { 1, 0.25 }
+julia_fractal { <0, 0, 0, 0> }
