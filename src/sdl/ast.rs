@@ -193,6 +193,19 @@ pub enum ShapeNode {
         /// Radius of the hole (0 for none).
         hole: f64,
     },
+    /// `superellipsoid { <e, n> }`
+    Superellipsoid {
+        /// East-west exponent `e`.
+        e: f64,
+        /// North-south exponent `n`.
+        n: f64,
+    },
+    /// `sor { count, <r, h>… [open] [sturm] }`
+    Sor(std::sync::Arc<SweptNode>),
+    /// `lathe { [spline] count, <r, h>… [sturm] }`
+    Lathe(std::sync::Arc<SweptNode>),
+    /// `prism { [spline] [sweep] h1, h2, count, <x, z>… [open] [sturm] }`
+    Prism(std::sync::Arc<SweptNode>),
     /// `union`, `merge`, `intersection` or `difference { objects… }`
     Csg {
         /// Which operation.
@@ -525,4 +538,38 @@ pub enum NormalItem {
     Modifier(PatternModifier),
     /// A transform of the normal.
     Transform(TransformOp),
+}
+
+/// The spline kind of a `lathe` or `prism`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SplineKind {
+    /// `linear_spline` (the default)
+    #[default]
+    Linear,
+    /// `quadratic_spline`
+    Quadratic,
+    /// `cubic_spline`
+    Cubic,
+    /// `bezier_spline`
+    Bezier,
+}
+
+/// The points and options of a `sor`, `lathe` or `prism`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SweptNode {
+    /// The spline kind (`Cubic` for a `sor`, whose curve always is one).
+    pub spline: SplineKind,
+    /// `conic_sweep` (prisms only; `linear_sweep` is the default).
+    pub conic: bool,
+    /// The prism's two heights, in order (unused by the others).
+    pub heights: [f64; 2],
+    /// The points as written (`<radius, height>`, or a prism's `<x, z>`).
+    pub points: Vec<glam::DVec2>,
+    /// `open`: no end caps.
+    pub open: bool,
+    /// `sturm`: the Sturm-sequence root solver.
+    pub sturm: bool,
+    /// A prism whose curve does not close: kept for its inside test but never hit (POV-Ray's
+    /// `DEGENERATE_FLAG`).
+    pub unclosed: bool,
 }

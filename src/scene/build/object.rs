@@ -12,7 +12,8 @@ use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
-    Bounds, BoxShape, Cone, Disc, Geometry, Mesh, Plane, Shape, Sphere, Triangle,
+    Bounds, BoxShape, Cone, Disc, Geometry, Lathe, Mesh, Plane, Prism, Shape, Sor, Sphere,
+    Superellipsoid, Triangle,
 };
 use crate::scene::texture::Texture;
 use crate::scene::transform::Transform;
@@ -240,8 +241,21 @@ fn build_shape(
             radius,
             hole,
         } => Shape::Disc(Disc::new(center, normal, radius, hole)),
+        ShapeNode::Superellipsoid { e, n } => Shape::Superellipsoid(Superellipsoid::new(e, n)),
+        ShapeNode::Sor(n) => Shape::Sor(Box::new(
+            Sor::new(&n).map_err(|e| swept_error(ctx, span, e))?,
+        )),
+        ShapeNode::Lathe(n) => Shape::Lathe(Box::new(Lathe::new(&n))),
+        ShapeNode::Prism(n) => Shape::Prism(Box::new(
+            Prism::new(&n).map_err(|e| swept_error(ctx, span, e))?,
+        )),
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
+}
+
+/// The located error of a `sor` or `prism` POV-Ray refuses while building it.
+fn swept_error(ctx: &BuildContext, span: Span, message: &str) -> Box<SyntaxError> {
+    Box::new(SyntaxError::new(ctx.file, span, message, "cannot be built"))
 }
 
 fn degenerate(ctx: &BuildContext, span: Span, _: DegenerateCone) -> Box<SyntaxError> {

@@ -12,20 +12,29 @@ use super::geometry::Ray;
 use super::transform::Transform;
 use crate::sdl::ast::TransformOp;
 
+pub mod bcyl;
 pub mod boxes;
 pub mod cone;
 pub mod disc;
+pub mod lathe;
 pub mod mesh;
 pub mod plane;
+pub mod prism;
+pub mod sor;
 pub mod sphere;
+pub mod superellipsoid;
 pub mod triangle;
 
 pub use boxes::BoxShape;
 pub use cone::Cone;
 pub use disc::Disc;
+pub use lathe::Lathe;
 pub use mesh::Mesh;
 pub use plane::Plane;
+pub use prism::Prism;
+pub use sor::Sor;
 pub use sphere::Sphere;
+pub use superellipsoid::Superellipsoid;
 pub use triangle::Triangle;
 
 /// An axis-aligned box in world space: (min, max).
@@ -146,6 +155,14 @@ shapes! {
     Cone(Cone),
     /// `disc { }`
     Disc(Disc),
+    /// `superellipsoid { }`
+    Superellipsoid(Superellipsoid),
+    /// `sor { }`
+    Sor(Box<Sor>),
+    /// `lathe { }`
+    Lathe(Box<Lathe>),
+    /// `prism { }`
+    Prism(Box<Prism>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

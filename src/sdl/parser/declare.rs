@@ -256,6 +256,10 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("cylinder") => Some(self.parse_cylinder()),
             TokenKind::Ident("cone") => Some(self.parse_cone()),
             TokenKind::Ident("disc") => Some(self.parse_disc()),
+            TokenKind::Ident("superellipsoid") => Some(self.parse_superellipsoid()),
+            TokenKind::Ident("sor") => Some(self.parse_sor()),
+            TokenKind::Ident("lathe") => Some(self.parse_lathe()),
+            TokenKind::Ident("prism") => Some(self.parse_prism()),
             TokenKind::Ident("union") => Some(self.parse_csg(CsgOp::Union, "union")),
             TokenKind::Ident("merge") => Some(self.parse_csg(CsgOp::Merge, "merge")),
             TokenKind::Ident("intersection") => {

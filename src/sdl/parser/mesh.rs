@@ -115,7 +115,7 @@ impl<'a> Parser<'a> {
     }
 
     /// A 2-D vector (a float is promoted).
-    fn parse_uv(&mut self) -> PResult<DVec2> {
+    pub(super) fn parse_uv(&mut self) -> PResult<DVec2> {
         let start = self.peek()?.span;
         let v = self.parse_expr()?;
         if v.n > 2 && !(v.n == 3 && v.v[2] == 0.0) {

@@ -18,6 +18,7 @@ mod pattern;
 mod settings;
 mod shapes;
 mod strings;
+mod swept;
 mod texture;
 
 use std::path::PathBuf;

@@ -8,7 +8,7 @@ use super::*;
 
 impl<'a> Parser<'a> {
     /// An object of `shape` with its modifiers, `block` naming it in messages.
-    fn finish_shape(&mut self, shape: ShapeNode, block: &str) -> PResult<ObjectNode> {
+    pub(super) fn finish_shape(&mut self, shape: ShapeNode, block: &str) -> PResult<ObjectNode> {
         let modifiers = self.parse_object_modifiers(block)?;
         Ok(ObjectNode {
             shape,
@@ -18,7 +18,7 @@ impl<'a> Parser<'a> {
     }
 
     /// Whether `open` follows (and reads it).
-    fn open_flag(&mut self) -> PResult<bool> {
+    pub(super) fn open_flag(&mut self) -> PResult<bool> {
         if self.peek_ident()? == Some("open") {
             self.next()?;
             return Ok(true);
