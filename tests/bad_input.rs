@@ -137,6 +137,18 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a surface of revolution with fewer than four points",
+        file: "sor-too-few-points.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a prism whose curve does not close (rendered without it, as POV-Ray)",
+        file: "prism-not-closed.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
         what: "zero-radius sphere (rendered, as POV-Ray)",
         file: "zero-radius.pov",
         args: &[],

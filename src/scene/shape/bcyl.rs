@@ -169,7 +169,7 @@ impl BCyl {
                 let k = s
                     .intervals
                     .iter()
-                    .position(|iv| !(d0 > iv.d))
+                    .position(|iv| d0.partial_cmp(&iv.d) != Some(std::cmp::Ordering::Greater))
                     .unwrap_or(s.intervals.len());
                 s.intervals.insert(k, Interval { d: d0, n: i });
             }

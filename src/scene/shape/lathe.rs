@@ -203,7 +203,8 @@ impl Geometry for Lathe {
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();
-        let d = d / len;
+        // POV-Ray's `VInverseScaleEq`: a multiplication by the reciprocal.
+        let d = d * (1.0 / len);
         let dylen = d.y * len;
         if (d.y >= 0.0 && p.y > self.height2)
             || (d.y <= 0.0 && p.y < self.height1)

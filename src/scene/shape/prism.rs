@@ -295,7 +295,8 @@ impl Geometry for Prism {
         }
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();
-        let d = d / len;
+        // POV-Ray's `VInverseScaleEq`: a multiplication by the reciprocal.
+        let d = d * (1.0 / len);
         if (d.x >= 0.0 && p.x > self.x2)
             || (d.x <= 0.0 && p.x < self.x1)
             || (d.z >= 0.0 && p.z > self.y2)

@@ -226,7 +226,8 @@ impl Geometry for Sor {
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();
-        let d = d / len;
+        // POV-Ray's `VInverseScaleEq`: a multiplication by the reciprocal.
+        let d = d * (1.0 / len);
         if (d.y >= 0.0 && p.y > self.height2)
             || (d.y <= 0.0 && p.y < self.height1)
             || (d.x >= 0.0 && p.x > self.radius2)

@@ -167,7 +167,7 @@ impl Superellipsoid {
                     }
                     dmin = tmin;
                 }
-            } else if pa < MIN_VALUE || pa > MAX_VALUE {
+            } else if !(MIN_VALUE..=MAX_VALUE).contains(&pa) {
                 return None;
             }
         }
@@ -263,7 +263,8 @@ impl Geometry for Superellipsoid {
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();
-        let d = d / len;
+        // POV-Ray's `VInverseScaleEq`: a multiplication by the reciprocal.
+        let d = d * (1.0 / len);
         let Some((mut t1, t2)) = Self::cube(p, d) else {
             return;
         };
