@@ -1,6 +1,7 @@
 // Lathes with every spline kind: a linear stepped tower, a quadratic bowl, a cubic vase
 // tilted and squashed, a Bezier bell, and a cubic solid cut by a box in a difference and
-// by a plane in an intersection; a grazing Bezier ring lies flat in front.
+// by a plane in an intersection; a grazing Bezier ring lies flat in front. The bowl
+// uses the Sturm solver.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 
@@ -18,7 +19,7 @@ plane { y, 0 pigment { checker color rgb 0.85 color rgb 0.5 scale 0.8 } finish {
 
 lathe { linear_spline 8, <0, 0>, <0.8, 0>, <0.8, 0.5>, <0.5, 0.5>, <0.5, 1.4>, <0.3, 1.4>, <0.3, 2>, <0, 2.2>
   pigment { color rgb <0.8, 0.3, 0.25> } finish { F } rotate <0, 20, 0> translate <-2.8, 0, 0.8> }
-lathe { quadratic_spline 6, <0, -0.3>, <0.1, 0>, <0.8, 0.3>, <1, 0.9>, <0.9, 1>, <0.7, 1.1>
+lathe { quadratic_spline 6, <0, -0.3>, <0.1, 0>, <0.8, 0.3>, <1, 0.9>, <0.9, 1>, <0.7, 1.1> sturm
   pigment { color rgb <0.3, 0.6, 0.9> } finish { F } translate <-0.6, 0, 1.8> }
 lathe { cubic_spline 7, <0, -0.5>, <0, 0>, <0.6, 0.2>, <0.3, 1.0>, <0.5, 1.6>, <0.2, 2.0>, <0, 2.5>
   pigment { color rgb <0.3, 0.8, 0.4> } finish { F }

@@ -1,6 +1,7 @@
 // Prisms with every spline kind and both sweeps: a linear star (closed for it), a
 // quadratic blob, a cubic open shell, a Bezier heart with a hole, a conic pyramid and a
-// conic cubic cone, transformed, and inside a difference and an intersection.
+// conic cubic cone, transformed, and inside a difference and an intersection. The open
+// shell uses the Sturm solver.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 
@@ -23,7 +24,7 @@ prism { quadratic_spline 0, 1.0, 7,
   <-0.8, 0.2>, <0, 0.9>, <0.8, 0.3>, <0.3, -0.7>, <-0.6, -0.4>, <0, 0.9>, <0.8, 0.3>
   pigment { color rgb <0.3, 0.6, 0.9> } finish { F } translate <-0.4, 0, 1.9> }
 prism { cubic_spline 0, 1.2, 8,
-  <0.9, 0.2>, <0, 0.8>, <-0.8, 0>, <-0.2, -0.6>, <0.6, -0.5>, <0, 0.8>, <-0.8, 0>, <-0.2, -0.6> open
+  <0.9, 0.2>, <0, 0.8>, <-0.8, 0>, <-0.2, -0.6>, <0.6, -0.5>, <0, 0.8>, <-0.8, 0>, <-0.2, -0.6> open sturm
   pigment { color rgb <0.3, 0.8, 0.4> } finish { F } scale <1.1, 1, 0.8> rotate <-25, 30, 10> translate <1.4, 0.4, 1.6> }
 prism { bezier_spline -0.3, 0.3, 16,
   <0, -0.9>, <0.5, -0.4>, <1.1, 0.2>, <0.9, 0.7>,

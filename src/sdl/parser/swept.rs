@@ -260,3 +260,42 @@ fn prism_closed(spline: SplineKind, points: &[DVec2]) -> (bool, DVec2) {
     }
     (closed, first)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pts(v: &[(f64, f64)]) -> Vec<DVec2> {
+        v.iter().map(|&(x, y)| DVec2::new(x, y)).collect()
+    }
+
+    #[test]
+    fn closure_of_prism_curves() {
+        let square = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
+        // A linear curve not back at its start is closed with its first point.
+        assert_eq!(
+            prism_closed(SplineKind::Linear, &pts(&square)),
+            (false, DVec2::ZERO)
+        );
+        let mut closed = square.to_vec();
+        closed.push((0.0, 0.0));
+        assert!(prism_closed(SplineKind::Linear, &pts(&closed)).0);
+        // A quadratic curve returns to its second point.
+        let q = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (1.0, 0.0)];
+        assert!(prism_closed(SplineKind::Quadratic, &pts(&q)).0);
+        // Bézier segments must join and the run must end at its start.
+        let b = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
+        assert!(!prism_closed(SplineKind::Bezier, &pts(&b)).0);
+        let b = [
+            (0.0, 0.0),
+            (1.0, 0.0),
+            (1.0, 1.0),
+            (0.5, 1.0),
+            (0.5, 1.0),
+            (0.0, 1.0),
+            (0.0, 0.5),
+            (0.0, 0.0),
+        ];
+        assert!(prism_closed(SplineKind::Bezier, &pts(&b)).0);
+    }
+}
