@@ -200,6 +200,8 @@ impl Geometry for Lathe {
     /// the roots `w ∈ [0, 1]` of the segment's polynomial, last root first; the distance
     /// comes from the height `y(w)`, or for a level ray from the circle of radius `x(w)`
     /// (POV-Ray `Lathe::Intersect`).
+    /// POV-Ray skips the segments that start beyond its nearest hit so far for an object
+    /// outside a CSG; only farther hits are lost that way, so all are reported here.
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();

@@ -223,6 +223,8 @@ impl Geometry for Sor {
     /// After the bounding tests, the base disc and the cap disc of a closed one, then for
     /// each segment whose ring the ray passes (nearest first) the roots of the cubic whose
     /// height lies in the segment, last root first (POV-Ray `Sor::Intersect`).
+    /// POV-Ray skips the segments that start beyond its nearest hit so far for an object
+    /// outside a CSG; only farther hits are lost that way, so all are reported here.
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();

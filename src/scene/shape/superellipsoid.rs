@@ -260,6 +260,8 @@ impl Geometry for Superellipsoid {
     /// splitting planes (sorted), then reports a hit at every sample on the surface, at
     /// every sign change (refined) and where a same-sign gap hides a touching root; a
     /// hidden root that is too near ends the search (POV-Ray `Superellipsoid::Intersect`).
+    /// POV-Ray stops at the first hit of an object outside a CSG; that hit is the nearest
+    /// of those reported here, which is all a lone object's intersection keeps.
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();
