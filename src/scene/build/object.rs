@@ -12,8 +12,8 @@ use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
-    Bounds, BoxShape, Cone, Disc, Geometry, Mesh, Plane, Poly, Quadric, Shape, Sphere, Torus,
-    Triangle,
+    Bounds, BoxShape, Cone, Disc, Geometry, Lathe, Mesh, Plane, Poly, Prism, Quadric, Shape, Sor,
+    Sphere, Superellipsoid, Torus, Triangle,
 };
 use crate::scene::texture::Texture;
 use crate::scene::transform::Transform;
@@ -297,8 +297,21 @@ fn build_shape(
             constant,
         } => Shape::Quadric(Quadric::new(square, mixed, linear, constant)),
         ShapeNode::Poly { order, coeffs } => Shape::Poly(Box::new(Poly::new(order, coeffs))),
+        ShapeNode::Superellipsoid { e, n } => Shape::Superellipsoid(Superellipsoid::new(e, n)),
+        ShapeNode::Sor(n) => Shape::Sor(Box::new(
+            Sor::new(&n).map_err(|e| swept_error(ctx, span, e))?,
+        )),
+        ShapeNode::Lathe(n) => Shape::Lathe(Box::new(Lathe::new(&n))),
+        ShapeNode::Prism(n) => Shape::Prism(Box::new(
+            Prism::new(&n).map_err(|e| swept_error(ctx, span, e))?,
+        )),
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
+}
+
+/// The located error of a `sor` or `prism` POV-Ray refuses while building it.
+fn swept_error(ctx: &BuildContext, span: Span, message: &str) -> Box<SyntaxError> {
+    Box::new(SyntaxError::new(ctx.file, span, message, "cannot be built"))
 }
 
 fn degenerate(ctx: &BuildContext, span: Span, _: DegenerateCone) -> Box<SyntaxError> {

@@ -12,25 +12,34 @@ use super::geometry::Ray;
 use super::transform::Transform;
 use crate::sdl::ast::TransformOp;
 
+pub mod bcyl;
 pub mod boxes;
 pub mod cone;
 pub mod disc;
+pub mod lathe;
 pub mod mesh;
 pub mod plane;
 pub mod poly;
+pub mod prism;
 pub mod quadric;
+pub mod sor;
 pub mod sphere;
+pub mod superellipsoid;
 pub mod torus;
 pub mod triangle;
 
 pub use boxes::BoxShape;
 pub use cone::Cone;
 pub use disc::Disc;
+pub use lathe::Lathe;
 pub use mesh::Mesh;
 pub use plane::Plane;
 pub use poly::Poly;
+pub use prism::Prism;
 pub use quadric::Quadric;
+pub use sor::Sor;
 pub use sphere::Sphere;
+pub use superellipsoid::Superellipsoid;
 pub use torus::Torus;
 pub use triangle::Triangle;
 
@@ -168,6 +177,14 @@ shapes! {
     Quadric(Quadric),
     /// `poly { }`, `cubic { }` or `quartic { }`
     Poly(Box<Poly>),
+    /// `superellipsoid { }`
+    Superellipsoid(Superellipsoid),
+    /// `sor { }`
+    Sor(Box<Sor>),
+    /// `lathe { }`
+    Lathe(Box<Lathe>),
+    /// `prism { }`
+    Prism(Box<Prism>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

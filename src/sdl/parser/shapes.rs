@@ -19,7 +19,7 @@ impl<'a> Parser<'a> {
     }
 
     /// Whether `open` follows (and reads it).
-    fn open_flag(&mut self) -> PResult<bool> {
+    pub(super) fn open_flag(&mut self) -> PResult<bool> {
         if self.peek_ident()? == Some("open") {
             self.next()?;
             return Ok(true);
