@@ -21,7 +21,9 @@ pub struct ObjectFlags {
     pub double_illuminate: bool,
     /// `hollow`.
     pub hollow: bool,
-    /// `inverse` on a shape that keeps a flag for it: the inside test is negated.
+    /// `inverse`: a shape's inside test is negated (a plane turns itself round instead);
+    /// on a CSG, whose kind was morphed, it only keeps the CSG out of bounding-box
+    /// overlaps, as in POV-Ray.
     pub inverted: bool,
 }
 

@@ -65,9 +65,9 @@ impl Pending {
     }
 
     /// Whether POV-Ray leaves the object out of a CSG intersection's or a clipped
-    /// object's box: only shapes carry the inverted flag.
-    fn inverted_shape(&self) -> bool {
-        matches!(self.kind, PendingKind::Shape(_)) && self.flags.inverted
+    /// object's box.
+    fn is_inverted(&self) -> bool {
+        self.flags.inverted
     }
 
     /// The bounding box POV-Ray has for the object now.
@@ -84,7 +84,7 @@ impl Pending {
         let by = |list: &[Pending]| {
             overlap(
                 list.iter()
-                    .filter(|o| !o.inverted_shape())
+                    .filter(|o| !o.is_inverted())
                     .map(Pending::current_box),
             )
         };
@@ -131,6 +131,9 @@ impl Pending {
                 }
             }
             PendingKind::Csg(kind, children) => {
+                // The flag only keeps the CSG out of bounding-box overlaps, as in POV-Ray;
+                // its inside test comes from the morphed kind.
+                self.flags.inverted = !self.flags.inverted;
                 *kind = match *kind {
                     CsgKind::Union | CsgKind::Merge => CsgKind::Intersection { difference: false },
                     CsgKind::Intersection { .. } => CsgKind::Merge,
@@ -262,7 +265,7 @@ fn build_shape(
             Shape::Mesh(Box::new(mesh))
         }
         ShapeNode::Plane { normal, distance } => {
-            Shape::Plane(Plane::new(normal / normal.length(), distance))
+            Shape::Plane(Plane::new(normal * (1.0 / normal.length()), distance))
         }
         ShapeNode::Box { corners: [a, b] } => Shape::Box(BoxShape::new(a, b)),
         ShapeNode::Cylinder {
@@ -585,7 +588,7 @@ fn csg_box(kind: CsgKind, children: &[Pending]) -> Option<Bounds> {
         CsgKind::Intersection { .. } => overlap(
             children
                 .iter()
-                .filter(|c| !c.inverted_shape())
+                .filter(|c| !c.is_inverted())
                 .map(Pending::current_box),
         ),
     }?;

@@ -48,7 +48,7 @@ impl Cone {
             return Err(DegenerateCone);
         }
         Ok(Cone {
-            transform: coordinate_transform(base, axis / len, radius, len),
+            transform: coordinate_transform(base, axis * (1.0 / len), radius, len),
             dist: 0.0,
             cylinder: true,
             closed: !open,
@@ -71,7 +71,7 @@ impl Cone {
         if len < EPSILON {
             return Err(DegenerateCone);
         }
-        let mut axis = axis / len;
+        let mut axis = axis * (1.0 / len);
         if (apex_r - base_r).abs() < EPSILON {
             return Cone::cylinder(base, apex, apex_r, open);
         }
@@ -104,7 +104,7 @@ impl Geometry for Cone {
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();
-        let d = d / len;
+        let d = d * (1.0 / len);
         let dist = self.dist;
         let side = |t: f64, hit: &mut dyn FnMut(f64, u32)| {
             let z = p.z + t * d.z;

@@ -44,7 +44,7 @@ impl Geometry for Disc {
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
         let (p, d) = super::local_ray(&self.transform, ray);
         let len = d.length();
-        let d = d / len;
+        let d = d * (1.0 / len);
         if d.z.abs() <= EPSILON {
             return;
         }

@@ -280,7 +280,7 @@ impl Mesh {
             Some(t) => {
                 let d = t.inverse_vector(ray.direction);
                 let len = d.length();
-                (Ray::new(t.inverse_point(ray.origin), d / len), len)
+                (Ray::new(t.inverse_point(ray.origin), d * (1.0 / len)), len)
             }
         }
     }

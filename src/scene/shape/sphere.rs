@@ -67,7 +67,7 @@ impl Geometry for Sphere {
             Some(tr) => {
                 let d = tr.inverse_vector(ray.direction);
                 let len = d.length();
-                (tr.inverse_point(ray.origin), d / len, len)
+                (tr.inverse_point(ray.origin), d * (1.0 / len), len)
             }
         };
         if let Some(roots) = self.roots(o, d) {
@@ -86,7 +86,7 @@ impl Geometry for Sphere {
             Some(tr) => {
                 let d = tr.inverse_vector(ray.direction);
                 let len = d.length();
-                (tr.inverse_point(ray.origin), d / len, len)
+                (tr.inverse_point(ray.origin), d * (1.0 / len), len)
             }
         };
         self.roots(o, d)?
