@@ -40,7 +40,7 @@ povrs="$root/target/release/povrs"
 work=$(mktemp -d /tmp/povrs-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cp -r scenes "$work/"
-cp benches/macro-calls.pov "$work/"
+cp benches/macro-calls.pov benches/csg-field.pov "$work/"
 "$povrs" generate --triangles 1000000 -o "$work/mesh-1m.pov" >/dev/null
 "$povrs" generate --spheres 1000 -o "$work/spheres-1000.pov" >/dev/null
 
@@ -57,6 +57,8 @@ cases=(
     "mesh2-1M|mesh-1m.pov|$mesh_w|$mesh_h|0.3"
     "spheres-1000|spheres-1000.pov|$big_w|$big_h|off"
     "bumped-earth|scenes/maps/bumped-earth.pov|$big_w|$big_h|0.3"
+    # 400 differences and intersections of boxes, spheres, cylinders and planes on a plane.
+    "csg-field-400|csg-field.pov|$big_w|$big_h|off"
     # Parsing: 100,000 macro calls in a #while loop, a tiny image.
     "macro-calls-100k|macro-calls.pov|160|120|off"
 )

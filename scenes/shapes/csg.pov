@@ -1,5 +1,5 @@
 // CSG: union (split and kept whole), merge, intersection, difference, inverse, textures
-// handed down to children, clipped_by and bounded_by.
+// handed down to children, clipped_by, bounded_by, and a no_image sphere.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 
@@ -81,3 +81,6 @@ union {
   pigment { rgb <0.9, 0.4, 0.5> }
   finish { Shine }
 }
+
+// Unseen by the camera, but casting its shadow on the floor.
+sphere { <-3.5, 0.6, -3.8>, 0.4 pigment { rgb 1 } no_image }

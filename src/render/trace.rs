@@ -94,10 +94,14 @@ impl<'s> Tracer<'s> {
 
     fn trace_at_depth(&self, ray: &Ray, weight: f64) -> Vec3 {
         let objects = &self.scene.objects;
+        // Every ray traced here is an image ray (from the camera, or continued straight
+        // through a transparent surface): objects marked `no_image` are not seen
+        // (POV-Ray's `NoSomethingFlagRayObjectCondition`).
         match self
             .aggregate
-            .closest(objects, ray, MIN_ISECT_DEPTH, f64::INFINITY, |_| true)
-        {
+            .closest(objects, ray, MIN_ISECT_DEPTH, f64::INFINITY, |i| {
+                !objects[i].flags.no_image
+            }) {
             None => self.scene.background.rgb,
             Some(hit) => self.shade(ray, &hit, weight),
         }
