@@ -114,7 +114,7 @@ impl GouraudTable {
                         } else {
                             p
                         };
-                        tracer.illuminate(p, q, n, eye, texture, 1.0)
+                        tracer.illuminate(p, q, n, eye, texture, 1.0, false)
                     })
                     .collect();
                 Some(VertexColours { colours })
@@ -200,7 +200,7 @@ mod tests {
         if n.dot(eye) > 0.0 {
             n = -n;
         }
-        let direct = tracer.illuminate(p, p, n, eye, &scene.objects[0].texture, 1.0);
+        let direct = tracer.illuminate(p, p, n, eye, &scene.objects[0].texture, 1.0, false);
         assert_eq!(table.colours(0).unwrap().vertex(0), direct);
     }
 }

@@ -9,7 +9,8 @@ use crate::scene::colour::scale;
 /// `ComputeDiffuseColour`, `intensity *= diffuse * attenuation`, so the two factors are
 /// multiplied first; the power is skipped when brilliance is 1).
 pub fn diffuse_intensity(cos_nl: f64, brilliance: f32, diffuse: f32, att: f64) -> f64 {
-    let mut i = cos_nl;
+    // `fabs`: a `double_illuminate` surface is lit from behind as from the front.
+    let mut i = cos_nl.abs();
     if brilliance != 1.0 {
         i = i.powf(brilliance as f64);
     }

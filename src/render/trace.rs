@@ -115,10 +115,20 @@ impl<'s> Tracer<'s> {
         let eye = ray.direction;
         // The normal always faces the incoming ray, so both sides are lit alike.
         let mut n = object.normal(p, hit.sub);
-        if n.dot(eye) > 0.0 {
+        // An inverted shape's normal points into it (POV-Ray turns it round first), and a
+        // normal pointing along the ray means a hit from inside (`normaldirection > 0`):
+        // the interior texture, if any, is used there.
+        if object.flags.inverted {
             n = -n;
         }
-        let texture = object.texture_for(hit.sub);
+        let from_inside = n.dot(eye) > 0.0;
+        if from_inside {
+            n = -n;
+        }
+        let texture = match (&object.interior_texture, from_inside) {
+            (Some(t), true) => t,
+            _ => object.texture_for(hit.sub),
+        };
         let q = object.pattern_point(texture, hit.sub, p);
         // Bump mapping perturbs the normal after it has been turned to face the ray.
         let n = texture.shading_normal(n, q);
@@ -127,7 +137,15 @@ impl<'s> Tracer<'s> {
         {
             return colours.at(shape, hit.sub, p);
         }
-        self.illuminate(p, q, n, eye, texture, weight)
+        self.illuminate(
+            p,
+            q,
+            n,
+            eye,
+            texture,
+            weight,
+            object.flags.double_illuminate,
+        )
     }
 
     /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
@@ -144,6 +162,7 @@ impl<'s> Tracer<'s> {
         eye: DVec3,
         texture: &Texture,
         weight: f64,
+        double_illuminate: bool,
     ) -> Vec3 {
         let scene = self.scene;
         let pigment = texture.pigment.colour_at(q);
@@ -167,8 +186,9 @@ impl<'s> Tracer<'s> {
                 continue;
             }
             let cos_nl = n.dot(l);
-            // Lights behind the surface (as seen from the ray's side) contribute nothing.
-            if cos_nl < 1e-10 {
+            // Lights behind the surface (as seen from the ray's side) contribute nothing,
+            // unless the object is `double_illuminate`.
+            if cos_nl < 1e-10 && !double_illuminate {
                 continue;
             }
             if !light.shadowless {
