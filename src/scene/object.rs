@@ -333,7 +333,47 @@ impl Object {
             return s.any(ray, t_min, t_max);
         }
         let mut list = Isects::new();
-        self.intersections(ray, (t_min, t_max), &mut list);
-        !list.is_empty()
+        self.any_in(ray, (t_min, t_max), &mut list)
+    }
+
+    /// Whether the object has an intersection in `range` (what [`Object::intersections`]
+    /// would push), stopping at the first one found: a CSG does not intersect the rest of
+    /// its children once one of them gave a hit it keeps. `scratch` is working space.
+    fn any_in<'a>(&'a self, ray: &Ray, range: (f64, f64), scratch: &mut Isects<'a>) -> bool {
+        let start = scratch.len();
+        let found = match &self.kind {
+            ObjectKind::Csg(kind, children) if self.bound.is_empty() => {
+                let mut found = false;
+                for (k, c) in children.iter().enumerate() {
+                    let from = scratch.len();
+                    c.intersections(ray, range, scratch);
+                    found = scratch[from..].iter().any(|i| {
+                        self.in_clip(i.point)
+                            && match kind {
+                                CsgKind::Union => true,
+                                CsgKind::Intersection { .. } => children
+                                    .iter()
+                                    .enumerate()
+                                    .all(|(j, o)| j == k || o.inside(i.point)),
+                                CsgKind::Merge => !children
+                                    .iter()
+                                    .enumerate()
+                                    .any(|(j, o)| j != k && o.inside(i.point)),
+                            }
+                    });
+                    scratch.truncate(from);
+                    if found {
+                        break;
+                    }
+                }
+                found
+            }
+            _ => {
+                self.intersections(ray, range, scratch);
+                scratch.len() > start
+            }
+        };
+        scratch.truncate(start);
+        found
     }
 }
