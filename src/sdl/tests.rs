@@ -861,3 +861,32 @@ fn sturm_only_on_polynomial_shapes() {
         e.message
     );
 }
+
+#[test]
+fn macros_are_called_inside_conditions() {
+    // POV-Ray calls a macro met in an `#if`, `#while` or `#switch` condition.
+    let s = parse(
+        "#macro Pos(A) (A > 0) #end
+         #if (!Pos(-1) & Pos(2)) #debug \"yes\" #else #debug \"no\" #end
+         #declare N = 0;
+         #while (Pos(3 - N)) #declare N = N + 1; #end
+         #debug str(N, 0, 0)",
+    );
+    assert_eq!(s.debug, "yes3");
+}
+
+#[test]
+fn object_queries_see_the_declared_geometry() {
+    let s = parse(
+        "#declare B = box { -1, 1 translate x }
+         #declare N = <0, 0, 0>;
+         #declare P = trace(B, <1, 0, -5>, z, N);
+         #debug concat(vstr(3, P, \",\", 0, 1), \" \", vstr(3, N, \",\", 0, 1))
+         #debug concat(\" \", str(inside(B, <1.5, 0, 0>), 0, 0), str(inside(B, <-0.5, 0, 0>), 0, 0))
+         #debug concat(\" \", vstr(3, min_extent(B), \",\", 0, 1), \" \", vstr(3, max_extent(B), \",\", 0, 1))",
+    );
+    assert_eq!(
+        s.debug,
+        "1.0,0.0,-1.0 0.0,0.0,-1.0 10 0.0,-1.0,-1.0 2.0,1.0,1.0"
+    );
+}

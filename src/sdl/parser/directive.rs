@@ -185,7 +185,27 @@ impl<'a> Parser<'a> {
 
     /// `( float )` of `#if`, `#while`, `#switch`, `#case`.
     fn parse_cond(&mut self) -> PResult<f64> {
-        self.without_directives(|p| p.parse_float())
+        // POV-Ray's `Parse_Cond_Param`: `( expression )`, macros called inside as
+        // anywhere, and nothing read past the `)`, so that a directive after it runs only
+        // once this one has been carried out.
+        let open = self.peek()?;
+        if open.kind != TokenKind::Punct('(') {
+            return self.without_directives(|p| p.parse_float());
+        }
+        self.next()?;
+        let start = self.peek()?.span;
+        // Inside the parentheses relations are allowed, as in any parenthesised
+        // expression.
+        let v = self.parse_full_expr()?;
+        if v.n != 1 {
+            return Err(self.error(
+                start.to(self.last_span),
+                format!("expected a float, found {}", v.kind_name()),
+                "expected a float",
+            ));
+        }
+        self.expect_punct(')', "to close the condition")?;
+        Ok(v.v[0])
     }
 
     /// `( identifier )` of `#ifdef`/`#ifndef`, read without running a macro it names;

@@ -102,7 +102,16 @@ impl<'a> Parser<'a> {
             },
             _ => return Err(self.expected(id, &format!("an object identifier in `{name}(…)`"))),
         };
-        let object = crate::scene::build::object_geometry(&node, self.sources)?;
+        let key = std::sync::Arc::as_ptr(&node);
+        let object = match self.queried.get(&key) {
+            Some((_, o)) => o.clone(),
+            None => {
+                let o =
+                    std::rc::Rc::new(crate::scene::build::object_geometry(&node, self.sources)?);
+                self.queried.insert(key, (node, o.clone()));
+                o
+            }
+        };
         Ok(match name {
             "min_extent" | "max_extent" => {
                 Numeric::vector(extent(object.bbox, name == "max_extent"))

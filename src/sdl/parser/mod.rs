@@ -138,6 +138,15 @@ pub(super) struct Parser<'a> {
     /// Whether directives are carried out when met (POV-Ray's `Ok_To_Declare`); off
     /// while looking for the optional `;` after a declared value.
     ok_to_declare: bool,
+    /// The geometry the object queries built, by the declared object it was built from
+    /// (kept alive here, so that its address cannot be reused), for `trace` in a loop.
+    queried: rustc_hash::FxHashMap<
+        *const ObjectNode,
+        (
+            std::sync::Arc<ObjectNode>,
+            std::rc::Rc<crate::scene::Object>,
+        ),
+    >,
 }
 
 /// Words that start or modify a colour.
@@ -165,6 +174,7 @@ impl<'a> Parser<'a> {
             user_files: Vec::new(),
             peeked_waits: false,
             ok_to_declare: true,
+            queried: Default::default(),
         }
     }
 
