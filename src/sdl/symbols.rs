@@ -28,12 +28,16 @@ pub type SymbolRef = Rc<RefCell<Symbol>>;
 #[derive(Debug)]
 pub struct SymbolTables {
     tables: Vec<HashMap<String, SymbolRef>>,
+    /// Every name a macro was ever declared under: the token layer asks of each
+    /// identifier whether it calls a macro, and most are not in here.
+    macro_names: rustc_hash::FxHashSet<String>,
 }
 
 impl Default for SymbolTables {
     fn default() -> Self {
         SymbolTables {
             tables: vec![HashMap::default()],
+            macro_names: Default::default(),
         }
     }
 }
@@ -42,6 +46,12 @@ impl SymbolTables {
     /// The innermost visible entry of `name`.
     pub fn lookup(&self, name: &str) -> Option<&SymbolRef> {
         self.tables.iter().rev().find_map(|t| t.get(name))
+    }
+
+    /// Whether `name` may name a macro (false: it certainly does not).
+    #[inline]
+    pub fn may_be_macro(&self, name: &str) -> bool {
+        !self.macro_names.is_empty() && self.macro_names.contains(name)
     }
 
     /// Whether `name` is declared in any visible table.
@@ -63,6 +73,9 @@ impl SymbolTables {
 
     /// Declares `name` in the global table whatever is visible (macros are global).
     pub fn declare_global(&mut self, name: &str, value: Value, at: Span) {
+        if matches!(value, Value::Macro(_)) {
+            self.macro_names.insert(name.to_string());
+        }
         self.tables[0].insert(name.to_string(), cell(value, at));
     }
 

@@ -253,6 +253,9 @@ impl<'a> Parser<'a> {
 
     /// The macro `name` declares, if it is one.
     fn macro_named(&self, name: &str) -> Option<std::sync::Arc<crate::sdl::value::MacroDef>> {
+        if !self.symbols.may_be_macro(name) {
+            return None;
+        }
         match &self.symbols.lookup(name)?.borrow().value {
             Value::Macro(m) => Some(m.clone()),
             _ => None,
