@@ -231,6 +231,8 @@ pub enum ShapeNode {
     Lathe(std::sync::Arc<SweptNode>),
     /// `prism { [spline] [sweep] h1, h2, count, <x, z>… [open] [sturm] }`
     Prism(std::sync::Arc<SweptNode>),
+    /// `blob { [threshold T] components… }`
+    Blob(std::sync::Arc<BlobNode>),
     /// `union`, `merge`, `intersection` or `difference { objects… }`
     Csg {
         /// Which operation.
@@ -350,6 +352,8 @@ pub enum ObjectModifier {
     InteriorTexture(TextureNode),
     /// `sturm [on]`: roots by Sturm sequences (torus, poly, cubic, quartic).
     Sturm(bool),
+    /// `hierarchy [on]`: a blob's or mesh's bounding hierarchy (accepted, no effect).
+    Hierarchy(bool),
 }
 
 /// `texture { pigment finish transforms }`
@@ -603,4 +607,60 @@ pub struct SweptNode {
     /// A prism whose curve does not close: kept for its inside test but never hit (POV-Ray's
     /// `DEGENERATE_FLAG`).
     pub unclosed: bool,
+}
+
+/// `blob { [threshold T] components… }` as written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BlobNode {
+    /// `threshold` (1 unless given).
+    pub threshold: f64,
+    /// The components in the order written.
+    pub components: Vec<BlobComponentNode>,
+}
+
+/// The shape of one blob component.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BlobComponentShape {
+    /// `sphere { <centre>, radius, … }` or `component strength, radius, <centre>`.
+    Sphere {
+        /// Centre.
+        center: DVec3,
+        /// Radius of influence.
+        radius: f64,
+    },
+    /// `cylinder { <base>, <apex>, radius, … }`.
+    Cylinder {
+        /// Centre of the base.
+        base: DVec3,
+        /// Centre of the apex.
+        apex: DVec3,
+        /// Radius of influence.
+        radius: f64,
+    },
+}
+
+/// One blob component: its shape, strength and own modifiers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BlobComponentNode {
+    /// Sphere or cylinder.
+    pub shape: BlobComponentShape,
+    /// `[strength] S` (negative to subtract).
+    pub strength: f64,
+    /// The component's own transforms and textures, in order.
+    pub modifiers: Vec<Spanned<BlobComponentModifier>>,
+}
+
+/// A modifier inside a blob component.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BlobComponentModifier {
+    /// `translate`, `rotate`, `scale`, `transform` or `matrix`.
+    Transform(TransformOp),
+    /// `texture { }`
+    Texture(TextureNode),
+    /// `pigment { }`
+    Pigment(PigmentNode),
+    /// `normal { }`
+    Normal(NormalNode),
+    /// `finish { }`
+    Finish(FinishNode),
 }

@@ -13,6 +13,7 @@ use super::transform::Transform;
 use crate::sdl::ast::TransformOp;
 
 pub mod bcyl;
+pub mod blob;
 pub mod boxes;
 pub mod cone;
 pub mod disc;
@@ -28,6 +29,7 @@ pub mod superellipsoid;
 pub mod torus;
 pub mod triangle;
 
+pub use blob::Blob;
 pub use boxes::BoxShape;
 pub use cone::Cone;
 pub use disc::Disc;
@@ -185,6 +187,8 @@ shapes! {
     Lathe(Box<Lathe>),
     /// `prism { }`
     Prism(Box<Prism>),
+    /// `blob { }`
+    Blob(Box<Blob>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

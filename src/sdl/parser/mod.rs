@@ -3,6 +3,7 @@
 //! tokenizer does), evaluates expressions and declarations as it goes, and builds the
 //! syntax tree.
 
+mod blob;
 mod camera;
 mod colour;
 mod declare;

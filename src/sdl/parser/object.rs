@@ -138,6 +138,10 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     ObjectModifier::Sturm(self.allow_flag()?)
                 }
+                "hierarchy" => {
+                    self.next()?;
+                    ObjectModifier::Hierarchy(self.allow_flag()?)
+                }
                 "split_union" => {
                     self.next()?;
                     ObjectModifier::SplitUnion(self.parse_float()? != 0.0)
