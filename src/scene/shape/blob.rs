@@ -7,7 +7,6 @@
 //! by the shared polynomial solver.
 
 use glam::DVec3;
-use smallvec::SmallVec;
 
 use super::{Bounds, Geometry};
 use crate::scene::geometry::{EPSILON, MAX_DISTANCE, Ray};
@@ -431,8 +430,15 @@ struct Interval {
     element: u32,
 }
 
-/// The interval list of a ray, on the machine stack for blobs of a few components.
-type Intervals = SmallVec<[Interval; 32]>;
+/// Per-thread scratch space for [`Blob::trace`]: the interval list and the elements'
+/// quartics, kept between rays so that tracing allocates nothing once they have grown.
+type Scratch = (Vec<Interval>, Vec<[f64; 5]>);
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = const {
+        std::cell::RefCell::new((Vec::new(), Vec::new()))
+    };
+}
 
 /// A blob: its threshold and elements, in POV-Ray's order (the components in reverse
 /// order of writing, each cylinder followed by its base and apex hemispheres).
@@ -525,7 +531,8 @@ impl Blob {
     /// The sorted list of where the elements start and stop acting along `p + t·d`
     /// (POV-Ray `determine_influences` without its bounding-sphere tree, with
     /// `insert_hit`: an entry goes before the first one it is not beyond).
-    fn influences(&self, p: DVec3, d: DVec3, mindist: f64, list: &mut Intervals) {
+    fn influences(&self, p: DVec3, d: DVec3, mindist: f64, list: &mut Vec<Interval>) {
+        list.clear();
         for (i, e) in self.elements.iter().enumerate() {
             let Some((t0, t1)) = e.reach(p, d, mindist) else {
                 continue;
@@ -566,9 +573,26 @@ impl Blob {
     /// world distances in `(DEPTH_TOLERANCE, MAX_DISTANCE)`. With `first_only` (a blob
     /// that is not part of a CSG) the search ends after the first stretch with a hit.
     fn trace(&self, ray: &Ray, first_only: bool, hit: &mut dyn FnMut(f64, u32)) {
+        SCRATCH.with(|s| match s.try_borrow_mut() {
+            Ok(mut g) => {
+                let (list, own) = &mut *g;
+                self.trace_with(ray, first_only, list, own, hit)
+            }
+            Err(_) => self.trace_with(ray, first_only, &mut Vec::new(), &mut Vec::new(), hit),
+        })
+    }
+
+    /// [`Blob::trace`] with its scratch space.
+    fn trace_with(
+        &self,
+        ray: &Ray,
+        first_only: bool,
+        list: &mut Vec<Interval>,
+        own: &mut Vec<[f64; 5]>,
+        hit: &mut dyn FnMut(f64, u32),
+    ) {
         let (mut p, mut d, len) = self.blob_ray(ray);
-        let mut list = Intervals::new();
-        self.influences(p, d, BLOB_DEPTH_TOLERANCE, &mut list);
+        self.influences(p, d, BLOB_DEPTH_TOLERANCE, list);
         if list.is_empty() {
             return;
         }
@@ -594,7 +618,8 @@ impl Blob {
         } else {
             scale = 1.0;
         }
-        let mut own: SmallVec<[[f64; 5]; 16]> = SmallVec::from_elem([0.0; 5], self.elements.len());
+        own.clear();
+        own.resize(self.elements.len(), [0.0; 5]);
         let mut coeffs = [0.0, 0.0, 0.0, 0.0, -self.threshold];
         let mut active = 0usize;
         let mut roots = [0.0; MAX_ORDER];
