@@ -193,6 +193,27 @@ pub enum ShapeNode {
         /// Radius of the hole (0 for none).
         hole: f64,
     },
+    /// `isosurface { function { … } … }` (POV-Ray's defaults filled in)
+    Isosurface {
+        /// The function of `x, y, z`.
+        function: std::sync::Arc<crate::vm::Function>,
+        /// `contained_by { sphere { centre, radius } }`, else the box of `corners`.
+        sphere: Option<(DVec3, f64)>,
+        /// The container box's corners, ordered per axis.
+        corners: (DVec3, DVec3),
+        /// `threshold`.
+        threshold: f64,
+        /// `accuracy`.
+        accuracy: f64,
+        /// `max_gradient`.
+        max_gradient: f64,
+        /// `evaluate P0, P1, P2`.
+        evaluate: Option<[f64; 3]>,
+        /// `open`.
+        open: bool,
+        /// `max_trace` (or 10 for `all_intersections`), within 1 ..= 10.
+        max_trace: i32,
+    },
     /// `torus { major radius, minor radius }`
     Torus {
         /// Radius of the centre circle.

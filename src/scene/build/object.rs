@@ -308,6 +308,36 @@ fn build_shape(
         ShapeNode::Prism(n) => Shape::Prism(Box::new(
             Prism::new(&n).map_err(|e| swept_error(ctx, span, e))?,
         )),
+        ShapeNode::Isosurface {
+            function,
+            sphere,
+            corners,
+            threshold,
+            accuracy,
+            max_gradient,
+            evaluate,
+            open,
+            max_trace,
+        } => {
+            use crate::scene::shape::isosurface::{Container, Isosurface, MaxGradient};
+            let container = match sphere {
+                Some((center, radius)) => Container::Sphere { center, radius },
+                None => Container::Box {
+                    min: corners.0,
+                    max: corners.1,
+                },
+            };
+            Shape::Isosurface(Box::new(Isosurface {
+                container,
+                threshold,
+                accuracy,
+                max_gradient: MaxGradient::new(max_gradient),
+                evaluate,
+                closed: !open,
+                max_trace,
+                ..Isosurface::new(function)
+            }))
+        }
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
 }

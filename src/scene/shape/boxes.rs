@@ -50,111 +50,124 @@ impl BoxShape {
             None => (ray.origin, ray.direction),
             Some(t) => super::local_ray(t, ray),
         };
-        let (c1, c2) = (self.min, self.max);
-        let mut tmin = 0.0;
-        let mut tmax = BOUND_HUGE;
-        let (mut smin, mut smax) = (0, 0);
-
-        // x: no tie rule.
-        if d.x < -EPSILON || d.x > EPSILON {
-            let (near, far, s_near, s_far) = if d.x < 0.0 {
-                (c2.x, c1.x, SIDE_X_1, SIDE_X_0)
-            } else {
-                (c1.x, c2.x, SIDE_X_0, SIDE_X_1)
-            };
-            let t = (far - p.x) / d.x;
-            if t < tmin {
-                return None;
-            }
-            if t <= tmax {
-                smax = s_far;
-                tmax = t;
-            }
-            let t = (near - p.x) / d.x;
-            if t >= tmin {
-                if t > tmax {
-                    return None;
-                }
-                smin = s_near;
-                tmin = t;
-            }
-        } else if p.x < c1.x || p.x > c2.x {
-            return None;
-        }
-
-        // y: on a near-tie the side whose direction component dominates x wins.
-        if d.y < -EPSILON || d.y > EPSILON {
-            let (near, far, s_near, s_far) = if d.y < 0.0 {
-                (c2.y, c1.y, SIDE_Y_1, SIDE_Y_0)
-            } else {
-                (c1.y, c2.y, SIDE_Y_0, SIDE_Y_1)
-            };
-            let dominant = d.y.abs() > d.x.abs();
-            let t = (far - p.y) / d.y;
-            if t < tmin {
-                return None;
-            }
-            if t <= tmax - CLOSE_TOLERANCE {
-                smax = s_far;
-                tmax = t;
-            } else if t <= tmax + CLOSE_TOLERANCE && dominant {
-                smax = s_far;
-            }
-            let t = (near - p.y) / d.y;
-            if t >= tmin + CLOSE_TOLERANCE {
-                if t > tmax {
-                    return None;
-                }
-                smin = s_near;
-                tmin = t;
-            } else if t >= tmin - CLOSE_TOLERANCE && dominant {
-                smin = s_near;
-            }
-        } else if p.y < c1.y || p.y > c2.y {
-            return None;
-        }
-
-        // z: on a near-tie, compared with the axis of the side found so far.
-        if d.z < -EPSILON || d.z > EPSILON {
-            let (near, far, s_near, s_far) = if d.z < 0.0 {
-                (c2.z, c1.z, SIDE_Z_1, SIDE_Z_0)
-            } else {
-                (c1.z, c2.z, SIDE_Z_0, SIDE_Z_1)
-            };
-            let beats = |side: u32| match side {
-                SIDE_X_0 | SIDE_X_1 => d.z.abs() > d.x.abs(),
-                SIDE_Y_0 | SIDE_Y_1 => d.z.abs() > d.y.abs(),
-                _ => false,
-            };
-            let t = (far - p.z) / d.z;
-            if t < tmin {
-                return None;
-            }
-            if t <= tmax - CLOSE_TOLERANCE {
-                smax = s_far;
-                tmax = t;
-            } else if t <= tmax + CLOSE_TOLERANCE && beats(smax) {
-                smax = s_far;
-            }
-            let t = (near - p.z) / d.z;
-            if t >= tmin + CLOSE_TOLERANCE {
-                if t > tmax {
-                    return None;
-                }
-                smin = s_near;
-                tmin = t;
-            } else if t >= tmin - CLOSE_TOLERANCE && beats(smin) {
-                smin = s_near;
-            }
-        } else if p.z < c1.z || p.z > c2.z {
-            return None;
-        }
-
-        if tmax < DEPTH_TOLERANCE {
-            return None;
-        }
-        Some((tmin, smin, tmax, smax))
+        slab_intersect(self.min, self.max, p, d)
     }
+}
+
+/// Entry and exit distances and sides of the ray `p + t·d` with the box of ordered corners
+/// `c1`, `c2` in the ray's own space (POV-Ray `Box::Intersect` once its ray is in box
+/// space); the entry distance is never below 0, and `None` means a miss or a box behind
+/// (`exit < DEPTH_TOLERANCE`). Shared with the isosurface's container.
+#[inline]
+pub(crate) fn slab_intersect(
+    c1: DVec3,
+    c2: DVec3,
+    p: DVec3,
+    d: DVec3,
+) -> Option<(f64, u32, f64, u32)> {
+    let mut tmin = 0.0;
+    let mut tmax = BOUND_HUGE;
+    let (mut smin, mut smax) = (0, 0);
+
+    // x: no tie rule.
+    if d.x < -EPSILON || d.x > EPSILON {
+        let (near, far, s_near, s_far) = if d.x < 0.0 {
+            (c2.x, c1.x, SIDE_X_1, SIDE_X_0)
+        } else {
+            (c1.x, c2.x, SIDE_X_0, SIDE_X_1)
+        };
+        let t = (far - p.x) / d.x;
+        if t < tmin {
+            return None;
+        }
+        if t <= tmax {
+            smax = s_far;
+            tmax = t;
+        }
+        let t = (near - p.x) / d.x;
+        if t >= tmin {
+            if t > tmax {
+                return None;
+            }
+            smin = s_near;
+            tmin = t;
+        }
+    } else if p.x < c1.x || p.x > c2.x {
+        return None;
+    }
+
+    // y: on a near-tie the side whose direction component dominates x wins.
+    if d.y < -EPSILON || d.y > EPSILON {
+        let (near, far, s_near, s_far) = if d.y < 0.0 {
+            (c2.y, c1.y, SIDE_Y_1, SIDE_Y_0)
+        } else {
+            (c1.y, c2.y, SIDE_Y_0, SIDE_Y_1)
+        };
+        let dominant = d.y.abs() > d.x.abs();
+        let t = (far - p.y) / d.y;
+        if t < tmin {
+            return None;
+        }
+        if t <= tmax - CLOSE_TOLERANCE {
+            smax = s_far;
+            tmax = t;
+        } else if t <= tmax + CLOSE_TOLERANCE && dominant {
+            smax = s_far;
+        }
+        let t = (near - p.y) / d.y;
+        if t >= tmin + CLOSE_TOLERANCE {
+            if t > tmax {
+                return None;
+            }
+            smin = s_near;
+            tmin = t;
+        } else if t >= tmin - CLOSE_TOLERANCE && dominant {
+            smin = s_near;
+        }
+    } else if p.y < c1.y || p.y > c2.y {
+        return None;
+    }
+
+    // z: on a near-tie, compared with the axis of the side found so far.
+    if d.z < -EPSILON || d.z > EPSILON {
+        let (near, far, s_near, s_far) = if d.z < 0.0 {
+            (c2.z, c1.z, SIDE_Z_1, SIDE_Z_0)
+        } else {
+            (c1.z, c2.z, SIDE_Z_0, SIDE_Z_1)
+        };
+        let beats = |side: u32| match side {
+            SIDE_X_0 | SIDE_X_1 => d.z.abs() > d.x.abs(),
+            SIDE_Y_0 | SIDE_Y_1 => d.z.abs() > d.y.abs(),
+            _ => false,
+        };
+        let t = (far - p.z) / d.z;
+        if t < tmin {
+            return None;
+        }
+        if t <= tmax - CLOSE_TOLERANCE {
+            smax = s_far;
+            tmax = t;
+        } else if t <= tmax + CLOSE_TOLERANCE && beats(smax) {
+            smax = s_far;
+        }
+        let t = (near - p.z) / d.z;
+        if t >= tmin + CLOSE_TOLERANCE {
+            if t > tmax {
+                return None;
+            }
+            smin = s_near;
+            tmin = t;
+        } else if t >= tmin - CLOSE_TOLERANCE && beats(smin) {
+            smin = s_near;
+        }
+    } else if p.z < c1.z || p.z > c2.z {
+        return None;
+    }
+
+    if tmax < DEPTH_TOLERANCE {
+        return None;
+    }
+    Some((tmin, smin, tmax, smax))
 }
 
 impl Geometry for BoxShape {

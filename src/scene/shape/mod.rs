@@ -16,6 +16,7 @@ pub mod bcyl;
 pub mod boxes;
 pub mod cone;
 pub mod disc;
+pub mod isosurface;
 pub mod lathe;
 pub mod mesh;
 pub mod plane;
@@ -31,6 +32,7 @@ pub mod triangle;
 pub use boxes::BoxShape;
 pub use cone::Cone;
 pub use disc::Disc;
+pub use isosurface::Isosurface;
 pub use lathe::Lathe;
 pub use mesh::Mesh;
 pub use plane::Plane;
@@ -185,6 +187,8 @@ shapes! {
     Lathe(Box<Lathe>),
     /// `prism { }`
     Prism(Box<Prism>),
+    /// `isosurface { }`
+    Isosurface(Box<Isosurface>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

@@ -35,25 +35,33 @@ impl Sphere {
     /// `tca ∓ √h²`.
     #[inline]
     fn roots(&self, o: DVec3, d: DVec3) -> Option<[f64; 2]> {
-        let oc = self.center - o;
-        let oc2 = oc.dot(oc);
-        let tca = oc.dot(d);
-        let r2 = self.radius * self.radius;
-        if oc2 >= r2 && tca < EPSILON {
-            return None;
-        }
-        let h2 = r2 - oc2 + tca * tca;
-        if h2 <= EPSILON {
-            return None;
-        }
-        let h = h2.sqrt();
-        Some([tca - h, tca + h])
+        sphere_roots(self.center, self.radius, o, d)
     }
 
     /// Nearest intersection distance in `(t_min, ∞)` along `ray`, if any.
     pub fn intersect(&self, ray: &Ray, t_min: f64) -> Option<f64> {
         self.nearest(ray, t_min, f64::INFINITY).map(|(t, _)| t)
     }
+}
+
+/// Both roots of the ray `o + t·d` with the sphere of `center` and `radius` (POV-Ray
+/// `Sphere::Intersect`, described at [`Sphere`]'s own use of it); shared with the
+/// isosurface's container.
+#[inline]
+pub(crate) fn sphere_roots(center: DVec3, radius: f64, o: DVec3, d: DVec3) -> Option<[f64; 2]> {
+    let oc = center - o;
+    let oc2 = oc.dot(oc);
+    let tca = oc.dot(d);
+    let r2 = radius * radius;
+    if oc2 >= r2 && tca < EPSILON {
+        return None;
+    }
+    let h2 = r2 - oc2 + tca * tca;
+    if h2 <= EPSILON {
+        return None;
+    }
+    let h = h2.sqrt();
+    Some([tca - h, tca + h])
 }
 
 impl Geometry for Sphere {

@@ -11,6 +11,7 @@ mod expr;
 mod file_io;
 mod function;
 mod functions;
+mod isosurface;
 mod light;
 mod mesh;
 mod object;
