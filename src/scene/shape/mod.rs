@@ -17,6 +17,7 @@ pub mod blob;
 pub mod boxes;
 pub mod cone;
 pub mod disc;
+pub mod isosurface;
 pub mod lathe;
 pub mod mesh;
 pub mod plane;
@@ -33,6 +34,7 @@ pub use blob::Blob;
 pub use boxes::BoxShape;
 pub use cone::Cone;
 pub use disc::Disc;
+pub use isosurface::Isosurface;
 pub use lathe::Lathe;
 pub use mesh::Mesh;
 pub use plane::Plane;
@@ -189,6 +191,8 @@ shapes! {
     Prism(Box<Prism>),
     /// `blob { }`
     Blob(Box<Blob>),
+    /// `isosurface { }`
+    Isosurface(Box<Isosurface>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

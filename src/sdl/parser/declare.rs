@@ -264,6 +264,7 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("lathe") => Some(self.parse_lathe()),
             TokenKind::Ident("prism") => Some(self.parse_prism()),
             TokenKind::Ident("blob") => Some(self.parse_blob()),
+            TokenKind::Ident("isosurface") => Some(self.parse_isosurface()),
             TokenKind::Ident("union") => Some(self.parse_csg(CsgOp::Union, "union")),
             TokenKind::Ident("merge") => Some(self.parse_csg(CsgOp::Merge, "merge")),
             TokenKind::Ident("intersection") => {
