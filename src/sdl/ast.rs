@@ -231,6 +231,9 @@ pub enum ShapeNode {
     Lathe(std::sync::Arc<SweptNode>),
     /// `prism { [spline] [sweep] h1, h2, count, <x, z>… [open] [sturm] }`
     Prism(std::sync::Arc<SweptNode>),
+    /// `polygon { n, <p1>, … }`: the points as parsed, closed (a repeated first point ends
+    /// each sub-polygon).
+    Polygon(std::sync::Arc<Vec<DVec3>>),
     /// `union`, `merge`, `intersection` or `difference { objects… }`
     Csg {
         /// Which operation.

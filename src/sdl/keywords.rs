@@ -451,7 +451,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("point_at", false, &[]),
     kw("poly", true, &[Role::Statement, Role::Shape]),
     kw("poly_wave", false, &[]),
-    kw("polygon", false, &[]),
+    kw("polygon", true, &[Role::Statement, Role::Shape]),
     kw("polynomial", false, &[]),
     kw("pot", false, &[]),
     kw("pow", true, &[]),

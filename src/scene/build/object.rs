@@ -12,8 +12,8 @@ use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
-    Bounds, BoxShape, Cone, Disc, Geometry, Lathe, Mesh, Plane, Poly, Prism, Quadric, Shape, Sor,
-    Sphere, Superellipsoid, Torus, Triangle,
+    Bounds, BoxShape, Cone, Disc, Geometry, Lathe, Mesh, Plane, Poly, Polygon, Prism, Quadric,
+    Shape, Sor, Sphere, Superellipsoid, Torus, Triangle,
 };
 use crate::scene::texture::Texture;
 use crate::scene::transform::Transform;
@@ -308,6 +308,7 @@ fn build_shape(
         ShapeNode::Prism(n) => Shape::Prism(Box::new(
             Prism::new(&n).map_err(|e| swept_error(ctx, span, e))?,
         )),
+        ShapeNode::Polygon(p) => Shape::Polygon(Box::new(Polygon::new(&p))),
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
 }

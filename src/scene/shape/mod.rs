@@ -20,6 +20,7 @@ pub mod lathe;
 pub mod mesh;
 pub mod plane;
 pub mod poly;
+pub mod polygon;
 pub mod prism;
 pub mod quadric;
 pub mod sor;
@@ -35,6 +36,7 @@ pub use lathe::Lathe;
 pub use mesh::Mesh;
 pub use plane::Plane;
 pub use poly::Poly;
+pub use polygon::Polygon;
 pub use prism::Prism;
 pub use quadric::Quadric;
 pub use sor::Sor;
@@ -185,6 +187,8 @@ shapes! {
     Lathe(Box<Lathe>),
     /// `prism { }`
     Prism(Box<Prism>),
+    /// `polygon { }`
+    Polygon(Box<Polygon>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

@@ -19,6 +19,7 @@ mod polynomial;
 mod settings;
 mod shapes;
 mod strings;
+mod surfaces;
 mod swept;
 mod texture;
 
