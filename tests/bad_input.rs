@@ -215,6 +215,18 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a height field whose image file is missing",
+        file: "missing-height-field.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a polygon with fewer than three points",
+        file: "polygon-too-few.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "missing include file (every folder searched is named)",
         file: "missing-include.pov",
         args: &["--no-system-includes"],

@@ -234,6 +234,8 @@ pub enum ShapeNode {
     /// `polygon { n, <p1>, … }`: the points as parsed, closed (a repeated first point ends
     /// each sub-polygon).
     Polygon(std::sync::Arc<Vec<DVec3>>),
+    /// `height_field { [type] "file" [smooth] [water_level W] [hierarchy B] }`
+    HeightField(std::sync::Arc<HeightFieldNode>),
     /// `union`, `merge`, `intersection` or `difference { objects… }`
     Csg {
         /// Which operation.
@@ -241,6 +243,24 @@ pub enum ShapeNode {
         /// The objects in the order written.
         children: Vec<ObjectNode>,
     },
+}
+
+/// The parameters of a `height_field`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeightFieldNode {
+    /// File type keyword (`gif`, `png`, `pgm`, `ppm`, `tga`, `jpeg`, `sys`), or the one
+    /// the name's extension implies.
+    pub format: String,
+    /// File name as written.
+    pub file: String,
+    /// Where the file name was written.
+    pub file_span: Span,
+    /// `smooth`: normals blended across the cells.
+    pub smooth: bool,
+    /// `water_level W`, 0 to 1 (0 when absent).
+    pub water_level: f64,
+    /// `hierarchy`: cells walked block by block (on unless turned off).
+    pub hierarchy: bool,
 }
 
 /// The CSG operations.

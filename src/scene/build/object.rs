@@ -12,8 +12,8 @@ use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
-    Bounds, BoxShape, Cone, Disc, Geometry, Lathe, Mesh, Plane, Poly, Polygon, Prism, Quadric,
-    Shape, Sor, Sphere, Superellipsoid, Torus, Triangle,
+    Bounds, BoxShape, Cone, Disc, Geometry, HeightField, Lathe, Mesh, Plane, Poly, Polygon, Prism,
+    Quadric, Shape, Sor, Sphere, Superellipsoid, Torus, Triangle,
 };
 use crate::scene::texture::Texture;
 use crate::scene::transform::Transform;
@@ -309,8 +309,35 @@ fn build_shape(
             Prism::new(&n).map_err(|e| swept_error(ctx, span, e))?,
         )),
         ShapeNode::Polygon(p) => Shape::Polygon(Box::new(Polygon::new(&p))),
+        ShapeNode::HeightField(h) => Shape::HeightField(Box::new(height_field(ctx, &h)?)),
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
+}
+
+/// A height field from its image file, read through the file-access rules.
+fn height_field(ctx: &BuildContext, h: &HeightFieldNode) -> Result<HeightField, Box<SyntaxError>> {
+    let fail = |m: String| Box::new(SyntaxError::new(ctx.file, h.file_span, m, "image file"));
+    let bytes = ctx.files.read(&h.file).map_err(|e| {
+        fail(format!(
+            "cannot read height field image \"{}\": {e}",
+            h.file
+        ))
+    })?;
+    let (map, w, d) = crate::scene::shape::height_field::decode_heights(&bytes, &h.format)
+        .map_err(|e| {
+            fail(format!(
+                "cannot decode height field image \"{}\" as {}: {e}",
+                h.file, h.format
+            ))
+        })?;
+    Ok(HeightField::new(
+        map,
+        w,
+        d,
+        h.smooth,
+        h.water_level,
+        h.hierarchy,
+    ))
 }
 
 /// The located error of a `sor` or `prism` POV-Ray refuses while building it.

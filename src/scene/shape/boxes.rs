@@ -45,7 +45,7 @@ impl BoxShape {
     /// Entry and exit distances and sides (POV-Ray `Box::Intersect`), `None` when the ray
     /// misses or the box lies behind (`exit < DEPTH_TOLERANCE`).
     #[inline]
-    fn slabs(&self, ray: &Ray) -> Option<(f64, u32, f64, u32)> {
+    pub(crate) fn slabs(&self, ray: &Ray) -> Option<(f64, u32, f64, u32)> {
         let (p, d) = match &self.transform {
             None => (ray.origin, ray.direction),
             Some(t) => super::local_ray(t, ray),

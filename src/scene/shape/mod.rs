@@ -16,6 +16,7 @@ pub mod bcyl;
 pub mod boxes;
 pub mod cone;
 pub mod disc;
+pub mod height_field;
 pub mod lathe;
 pub mod mesh;
 pub mod plane;
@@ -32,6 +33,7 @@ pub mod triangle;
 pub use boxes::BoxShape;
 pub use cone::Cone;
 pub use disc::Disc;
+pub use height_field::HeightField;
 pub use lathe::Lathe;
 pub use mesh::Mesh;
 pub use plane::Plane;
@@ -189,6 +191,8 @@ shapes! {
     Prism(Box<Prism>),
     /// `polygon { }`
     Polygon(Box<Polygon>),
+    /// `height_field { }`
+    HeightField(Box<HeightField>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

@@ -264,6 +264,7 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("lathe") => Some(self.parse_lathe()),
             TokenKind::Ident("prism") => Some(self.parse_prism()),
             TokenKind::Ident("polygon") => Some(self.parse_polygon()),
+            TokenKind::Ident("height_field") => Some(self.parse_height_field()),
             TokenKind::Ident("union") => Some(self.parse_csg(CsgOp::Union, "union")),
             TokenKind::Ident("merge") => Some(self.parse_csg(CsgOp::Merge, "merge")),
             TokenKind::Ident("intersection") => {

@@ -57,4 +57,86 @@ impl<'a> Parser<'a> {
         }
         self.finish_shape(ShapeNode::Polygon(std::sync::Arc::new(points)), "polygon")
     }
+
+    /// `height_field { [type] "file" [water_level W] [smooth] [hierarchy [B]] … }` (POV-Ray
+    /// `Parse_HField` and `Parse_Image`): the file type keyword, or the one the name's
+    /// extension implies; `water_level` and `smooth` in any order, then the modifiers.
+    /// `hierarchy` is read with them here rather than among the modifiers.
+    pub(super) fn parse_height_field(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `height_field`")?;
+        let t = self.peek()?;
+        let format = match t.kind {
+            TokenKind::Ident(w @ ("gif" | "png" | "pgm" | "ppm" | "tga" | "jpeg" | "sys")) => {
+                self.next()?;
+                Some(w.to_string())
+            }
+            TokenKind::Ident("function") => {
+                return Err(self.error(
+                    t.span,
+                    "`height_field { function … }` is not supported yet",
+                    "function height field",
+                ));
+            }
+            TokenKind::Str(_) => None,
+            TokenKind::Ident("concat" | "str" | "substr" | "chr" | "strupr" | "strlwr") => None,
+            TokenKind::Ident(w) if self.symbol_is(w, |v| matches!(v, Value::Str(_))) => None,
+            _ => {
+                return Err(self.expected(
+                    t,
+                    "an image file type (gif, png, pgm, ppm, tga, jpeg, sys) and a file name",
+                ));
+            }
+        };
+        let (file, file_span) = self.parse_string_spanned()?;
+        let format = match format {
+            Some(f) => f,
+            None => {
+                let ext = file
+                    .rsplit_once('.')
+                    .map_or("", |(_, e)| e)
+                    .to_ascii_lowercase();
+                match ext.as_str() {
+                    "jpg" | "jpeg" => "jpeg".to_string(),
+                    "gif" | "png" | "pgm" | "ppm" | "tga" => ext,
+                    _ => {
+                        return Err(self.error(
+                            file_span,
+                            "Could not determine valid image file type from extension.",
+                            "unknown extension",
+                        ));
+                    }
+                }
+            }
+        };
+        let (mut smooth, mut water_level, mut hierarchy) = (false, 0.0, true);
+        loop {
+            match self.peek_ident()? {
+                Some("water_level") => {
+                    self.next()?;
+                    water_level = self.parse_float()?;
+                }
+                Some("smooth") => {
+                    self.next()?;
+                    smooth = true;
+                }
+                Some("hierarchy") => {
+                    self.next()?;
+                    hierarchy = self.allow_float(1.0)? > 0.0;
+                }
+                _ => break,
+            }
+        }
+        let node = HeightFieldNode {
+            format,
+            file,
+            file_span,
+            smooth,
+            water_level,
+            hierarchy,
+        };
+        self.finish_shape(
+            ShapeNode::HeightField(std::sync::Arc::new(node)),
+            "height_field",
+        )
+    }
 }
