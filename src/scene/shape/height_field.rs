@@ -614,7 +614,8 @@ pub fn decode_heights(bytes: &[u8], format: &str) -> Result<(Vec<u16>, usize, us
     Ok((out, w, h))
 }
 
-/// A PNG's heights, palette images by index (the `png` crate without expansion).
+/// A PNG's heights, palette images by index (the `png` crate without expansion), as
+/// POV-Ray's PNG reader stores them (`png.cpp` `Read`).
 fn decode_png(bytes: &[u8]) -> Result<(Vec<u16>, usize, usize), String> {
     let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
     decoder.set_transformations(png::Transformations::IDENTITY);
@@ -642,9 +643,11 @@ fn decode_png(bytes: &[u8]) -> Result<(Vec<u16>, usize, usize), String> {
             }
         }
     };
-    let scale_low = |v: u16| -> u8 {
-        // Grey below 8 bits is widened to 8 as the PNG reader does.
-        (v as u32 * 255 / ((1u32 << bits) - 1)) as u8
+    // Grey of up to 8 bits goes through a grey colour table: each level `v / max` as
+    // red, green and blue, stored back as `(u8)(grey · 255)` of their weighted grey.
+    let table_grey = |v: u16| -> u8 {
+        let f = v as f32 / ((1u32 << bits) - 1) as f32;
+        ((f * 0.297 + f * 0.589 + f * 0.114) * 255.0) as u8
     };
     let mut out = Vec::with_capacity(w * h);
     for y in 0..h {
@@ -653,10 +656,10 @@ fn decode_png(bytes: &[u8]) -> Result<(Vec<u16>, usize, usize), String> {
             let s = |c: usize| sample(row, x * channels + c);
             out.push(match info.color_type {
                 png::ColorType::Indexed => s(0) * 256,
+                png::ColorType::Grayscale if bits <= 8 => grey8(table_grey(s(0))),
                 png::ColorType::Grayscale | png::ColorType::GrayscaleAlpha => match bits {
                     16 => grey16(s(0)),
-                    8 => grey8(s(0) as u8),
-                    _ => grey8(scale_low(s(0))),
+                    _ => grey8(s(0) as u8),
                 },
                 png::ColorType::Rgb | png::ColorType::Rgba => {
                     if bits == 16 {
