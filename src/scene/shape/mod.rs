@@ -17,11 +17,13 @@ pub mod blob;
 pub mod boxes;
 pub mod cone;
 pub mod disc;
+pub mod height_field;
 pub mod isosurface;
 pub mod lathe;
 pub mod mesh;
 pub mod plane;
 pub mod poly;
+pub mod polygon;
 pub mod prism;
 pub mod quadric;
 pub mod sor;
@@ -34,11 +36,13 @@ pub use blob::Blob;
 pub use boxes::BoxShape;
 pub use cone::Cone;
 pub use disc::Disc;
+pub use height_field::HeightField;
 pub use isosurface::Isosurface;
 pub use lathe::Lathe;
 pub use mesh::Mesh;
 pub use plane::Plane;
 pub use poly::Poly;
+pub use polygon::Polygon;
 pub use prism::Prism;
 pub use quadric::Quadric;
 pub use sor::Sor;
@@ -193,6 +197,10 @@ shapes! {
     Blob(Box<Blob>),
     /// `isosurface { }`
     Isosurface(Box<Isosurface>),
+    /// `polygon { }`
+    Polygon(Box<Polygon>),
+    /// `height_field { }`
+    HeightField(Box<HeightField>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

@@ -265,6 +265,8 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("prism") => Some(self.parse_prism()),
             TokenKind::Ident("blob") => Some(self.parse_blob()),
             TokenKind::Ident("isosurface") => Some(self.parse_isosurface()),
+            TokenKind::Ident("polygon") => Some(self.parse_polygon()),
+            TokenKind::Ident("height_field") => Some(self.parse_height_field()),
             TokenKind::Ident("union") => Some(self.parse_csg(CsgOp::Union, "union")),
             TokenKind::Ident("merge") => Some(self.parse_csg(CsgOp::Merge, "merge")),
             TokenKind::Ident("intersection") => {

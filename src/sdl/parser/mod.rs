@@ -21,6 +21,7 @@ mod polynomial;
 mod settings;
 mod shapes;
 mod strings;
+mod surfaces;
 mod swept;
 mod texture;
 

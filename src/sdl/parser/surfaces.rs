@@ -1,0 +1,142 @@
+//! The flat and sampled surfaces' parameters (`polygon`, `height_field`), as POV-Ray's
+//! `Parse_Polygon` and `Parse_HField` read them, with their checks and messages.
+
+use super::*;
+
+/// POV-Ray's `EPSILON`, within which a point repeats a polygon's first point.
+const EPSILON: f64 = 1e-10;
+
+impl<'a> Parser<'a> {
+    /// `polygon { count, <point>… }` (POV-Ray `Parse_Polygon`): at least three points; a
+    /// point within `EPSILON` of its sub-polygon's first point on every axis closes it and
+    /// is made exactly equal to it, the next point starting another; when the last point
+    /// read did not close one, the last sub-polygon's first point is appended, with a
+    /// warning.
+    pub(super) fn parse_polygon(&mut self) -> PResult<ObjectNode> {
+        let open_brace = self.expect_punct('{', "after `polygon`")?;
+        let start = self.peek()?.span;
+        let count = self.parse_float()? as i64;
+        if count < 3 {
+            return Err(self.error(
+                start.to(self.last_span),
+                "Polygon needs at least three points.",
+                "fewer than three points",
+            ));
+        }
+        let mut points = Vec::with_capacity(count as usize + 1);
+        for _ in 0..count {
+            self.eat_punct(',')?;
+            points.push(self.parse_vector()?);
+        }
+        let n = points.len();
+        let mut first = points[0];
+        let mut closed = false;
+        let mut i = 1;
+        while i < n {
+            closed = false;
+            let p = points[i];
+            if (first.x - p.x).abs() < EPSILON
+                && (first.y - p.y).abs() < EPSILON
+                && (first.z - p.z).abs() < EPSILON
+            {
+                points[i] = first;
+                i += 1;
+                if i < n {
+                    first = points[i];
+                }
+                closed = true;
+            }
+            i += 1;
+        }
+        if !closed {
+            self.warn(
+                open_brace.to(self.last_span),
+                "Polygon not closed. Closing it.",
+            );
+            points.push(first);
+        }
+        self.finish_shape(ShapeNode::Polygon(std::sync::Arc::new(points)), "polygon")
+    }
+
+    /// `height_field { [type] "file" [water_level W] [smooth] [hierarchy [B]] … }` (POV-Ray
+    /// `Parse_HField` and `Parse_Image`): the file type keyword, or the one the name's
+    /// extension implies; `water_level` and `smooth` in any order, then the modifiers.
+    /// `hierarchy` is read with them here rather than among the modifiers.
+    pub(super) fn parse_height_field(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `height_field`")?;
+        let t = self.peek()?;
+        let format = match t.kind {
+            TokenKind::Ident(w @ ("gif" | "png" | "pgm" | "ppm" | "tga" | "jpeg" | "sys")) => {
+                self.next()?;
+                Some(w.to_string())
+            }
+            TokenKind::Ident("function") => {
+                return Err(self.error(
+                    t.span,
+                    "`height_field { function … }` is not supported yet",
+                    "function height field",
+                ));
+            }
+            TokenKind::Str(_) => None,
+            TokenKind::Ident("concat" | "str" | "substr" | "chr" | "strupr" | "strlwr") => None,
+            TokenKind::Ident(w) if self.symbol_is(w, |v| matches!(v, Value::Str(_))) => None,
+            _ => {
+                return Err(self.expected(
+                    t,
+                    "an image file type (gif, png, pgm, ppm, tga, jpeg, sys) and a file name",
+                ));
+            }
+        };
+        let (file, file_span) = self.parse_string_spanned()?;
+        let format = match format {
+            Some(f) => f,
+            None => {
+                let ext = file
+                    .rsplit_once('.')
+                    .map_or("", |(_, e)| e)
+                    .to_ascii_lowercase();
+                match ext.as_str() {
+                    "jpg" | "jpeg" => "jpeg".to_string(),
+                    "gif" | "png" | "pgm" | "ppm" | "tga" => ext,
+                    _ => {
+                        return Err(self.error(
+                            file_span,
+                            "Could not determine valid image file type from extension.",
+                            "unknown extension",
+                        ));
+                    }
+                }
+            }
+        };
+        let (mut smooth, mut water_level, mut hierarchy) = (false, 0.0, true);
+        loop {
+            match self.peek_ident()? {
+                Some("water_level") => {
+                    self.next()?;
+                    water_level = self.parse_float()?;
+                }
+                Some("smooth") => {
+                    self.next()?;
+                    smooth = true;
+                }
+                Some("hierarchy") => {
+                    self.next()?;
+                    hierarchy = self.allow_float(1.0)? > 0.0;
+                }
+                _ => break,
+            }
+        }
+        let node = HeightFieldNode {
+            format,
+            file,
+            file_span,
+            smooth,
+            water_level,
+            hierarchy,
+        };
+        self.finish_shape(
+            ShapeNode::HeightField(std::sync::Arc::new(node)),
+            "height_field",
+        )
+    }
+}
