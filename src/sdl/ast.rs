@@ -231,6 +231,8 @@ pub enum ShapeNode {
     Lathe(std::sync::Arc<SweptNode>),
     /// `prism { [spline] [sweep] h1, h2, count, <x, z>… [open] [sturm] }`
     Prism(std::sync::Arc<SweptNode>),
+    /// `text { ttf "font" "string" thickness, <offset> }`
+    Text(std::sync::Arc<TextNode>),
     /// `union`, `merge`, `intersection` or `difference { objects… }`
     Csg {
         /// Which operation.
@@ -603,4 +605,22 @@ pub struct SweptNode {
     /// A prism whose curve does not close: kept for its inside test but never hit (POV-Ray's
     /// `DEGENERATE_FLAG`).
     pub unclosed: bool,
+}
+
+/// The parameters of a `text` object.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextNode {
+    /// The font file name as written.
+    pub font: String,
+    /// Where the font file name was written.
+    pub font_span: Span,
+    /// The characters, decoded as the `charset` in effect says.
+    pub chars: Vec<u32>,
+    /// Whether they were decoded as UTF-8 (`charset utf8` or `sys`), which orders the
+    /// font's character maps.
+    pub utf8: bool,
+    /// The extrusion thickness along z.
+    pub thickness: f64,
+    /// Added to the position after each character.
+    pub offset: DVec3,
 }

@@ -308,6 +308,10 @@ fn build_shape(
         ShapeNode::Prism(n) => Shape::Prism(Box::new(
             Prism::new(&n).map_err(|e| swept_error(ctx, span, e))?,
         )),
+        ShapeNode::Text(n) => Shape::Text(Box::new(
+            crate::scene::shape::text::build(ctx.files, &n)
+                .map_err(|e| Box::new(SyntaxError::new(ctx.file, n.font_span, e, "font file")))?,
+        )),
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
 }

@@ -25,6 +25,7 @@ pub mod quadric;
 pub mod sor;
 pub mod sphere;
 pub mod superellipsoid;
+pub mod text;
 pub mod torus;
 pub mod triangle;
 
@@ -40,6 +41,7 @@ pub use quadric::Quadric;
 pub use sor::Sor;
 pub use sphere::Sphere;
 pub use superellipsoid::Superellipsoid;
+pub use text::Text;
 pub use torus::Torus;
 pub use triangle::Triangle;
 
@@ -185,6 +187,8 @@ shapes! {
     Lathe(Box<Lathe>),
     /// `prism { }`
     Prism(Box<Prism>),
+    /// `text { }`
+    Text(Box<Text>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

@@ -263,6 +263,7 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("sor") => Some(self.parse_sor()),
             TokenKind::Ident("lathe") => Some(self.parse_lathe()),
             TokenKind::Ident("prism") => Some(self.parse_prism()),
+            TokenKind::Ident("text") => Some(self.parse_text()),
             TokenKind::Ident("union") => Some(self.parse_csg(CsgOp::Union, "union")),
             TokenKind::Ident("merge") => Some(self.parse_csg(CsgOp::Merge, "merge")),
             TokenKind::Ident("intersection") => {

@@ -20,6 +20,7 @@ mod settings;
 mod shapes;
 mod strings;
 mod swept;
+mod text;
 mod texture;
 
 use std::path::PathBuf;
@@ -138,6 +139,9 @@ pub(super) struct Parser<'a> {
     /// Whether directives are carried out when met (POV-Ray's `Ok_To_Declare`); off
     /// while looking for the optional `;` after a declared value.
     ok_to_declare: bool,
+    /// Whether strings are UTF-8 (`global_settings { charset utf8 }` or `sys`); ASCII
+    /// until then, as POV-Ray's `stringEncoding`.
+    utf8_strings: bool,
 }
 
 /// Words that start or modify a colour.
@@ -165,6 +169,7 @@ impl<'a> Parser<'a> {
             user_files: Vec::new(),
             peeked_waits: false,
             ok_to_declare: true,
+            utf8_strings: false,
         }
     }
 

@@ -43,6 +43,16 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     GlobalSetting::AdcBailout(self.parse_float()?)
                 }
+                "charset" => {
+                    self.next()?;
+                    let t = self.next()?;
+                    self.utf8_strings = match t.kind {
+                        TokenKind::Ident("ascii") => false,
+                        TokenKind::Ident("utf8" | "sys") => true,
+                        _ => return Err(self.expected(t, "ascii, utf8 or sys")),
+                    };
+                    continue;
+                }
                 "noise_generator" => {
                     self.next()?;
                     let start = self.peek()?.span;
