@@ -209,6 +209,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "missing font file",
+        file: "missing-font.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "corrupt image file",
         file: "corrupt-image.pov",
         args: &[],

@@ -79,6 +79,28 @@ fn manifest_scenes_and_references_exist() {
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
+/// The fonts (`ttf "name"`) the entry's scene names that are neither beside the scene nor
+/// in POV-Ray's include folders: they ship with POV-Ray, not with povrs.
+fn missing_fonts(entry: &Entry) -> Vec<String> {
+    let scene = scene_path(entry);
+    let text = fs::read_to_string(&scene).unwrap_or_default();
+    let mut dirs: Vec<PathBuf> = scene.parent().map(PathBuf::from).into_iter().collect();
+    dirs.extend(povrs::sdl::include::system_library_paths());
+    let mut missing = Vec::new();
+    for part in text.split("ttf").skip(1) {
+        let Some(rest) = part.trim_start().strip_prefix('"') else {
+            continue;
+        };
+        let Some(name) = rest.split('"').next() else {
+            continue;
+        };
+        if !dirs.iter().any(|d| d.join(name).is_file()) && !missing.iter().any(|m| m == name) {
+            missing.push(name.to_string());
+        }
+    }
+    missing
+}
+
 /// Outcome of one manifest entry.
 struct Outcome {
     line: String,
@@ -97,6 +119,28 @@ fn run_entry(entry: &Entry) -> Outcome {
     let options = entry.render_options();
     let size = format!("{}x{}", entry.width, entry.height);
     let prefix = format!("{:<20} {:>9} {:>4}", entry.id, size, entry.aa_text);
+
+    let missing = missing_fonts(entry);
+    if !missing.is_empty() {
+        let what = format!(
+            "{}: needs POV-Ray's fonts {}, not installed",
+            entry.id,
+            missing.join(", ")
+        );
+        if std::env::var_os("CI").is_some() {
+            return Outcome {
+                line: format!("{prefix} fonts missing  FAIL"),
+                passed: false,
+                notes: vec![format!("{what} (CI is set: install povray-includes)")],
+            };
+        }
+        eprintln!("NOTICE: {what}; skipped");
+        return Outcome {
+            line: format!("{prefix} fonts missing  skipped"),
+            passed: true,
+            notes: Vec::new(),
+        };
+    }
 
     let start = Instant::now();
     let rendered = povrs::render_file(&scene_path(entry), &options);

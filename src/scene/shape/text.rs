@@ -710,10 +710,11 @@ impl Text {
                 t1 = t;
             }
         }
-        if t0 > 0.0 && t0 > TTF_TOLERANCE {
+        // POV-Ray tests `t > 0` and then `t > TTF_Tolerance`; the second decides.
+        if t0 > TTF_TOLERANCE {
             hit(t0, BOTTOM_HIT << 30);
         }
-        if t1 > 0.0 && t1 > TTF_TOLERANCE {
+        if t1 > TTF_TOLERANCE {
             hit(t1, TOP_HIT << 30);
         }
         let dirflag = if d.x.abs() < EPSILON {
