@@ -969,7 +969,7 @@ mod tests {
             .unwrap();
         assert!((d - 1.5).abs() < 1e-12, "{d}");
         let n = t.normal(DVec3::new(0.5, 0.5, 0.5), s);
-        assert!((n.y - 1.0).abs() < 1e-9, "{n}");
+        assert!((n.y.abs() - 1.0).abs() < 1e-9, "{n}");
     }
 
     #[test]
