@@ -259,6 +259,8 @@ pub enum ShapeNode {
     Polygon(std::sync::Arc<Vec<DVec3>>),
     /// `height_field { [type] "file" [smooth] [water_level W] [hierarchy B] }`
     HeightField(std::sync::Arc<HeightFieldNode>),
+    /// `text { ttf "font" "string" thickness, <offset> }`
+    Text(std::sync::Arc<TextNode>),
     /// `union`, `merge`, `intersection` or `difference { objects… }`
     Csg {
         /// Which operation.
@@ -707,4 +709,22 @@ pub enum BlobComponentModifier {
     Normal(NormalNode),
     /// `finish { }`
     Finish(FinishNode),
+}
+
+/// The parameters of a `text` object.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextNode {
+    /// The font file name as written.
+    pub font: String,
+    /// Where the font file name was written.
+    pub font_span: Span,
+    /// The characters, decoded as the `charset` in effect says.
+    pub chars: Vec<u32>,
+    /// Whether they were decoded as UTF-8 (`charset utf8` or `sys`), which orders the
+    /// font's character maps.
+    pub utf8: bool,
+    /// The extrusion thickness along z.
+    pub thickness: f64,
+    /// Added to the position after each character.
+    pub offset: DVec3,
 }

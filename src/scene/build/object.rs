@@ -343,6 +343,10 @@ fn build_shape(
         }
         ShapeNode::Polygon(p) => Shape::Polygon(Box::new(Polygon::new(&p))),
         ShapeNode::HeightField(h) => Shape::HeightField(Box::new(height_field(ctx, &h)?)),
+        ShapeNode::Text(n) => Shape::Text(Box::new(
+            crate::scene::shape::text::build(ctx.files, &n)
+                .map_err(|e| Box::new(SyntaxError::new(ctx.file, n.font_span, e, "font file")))?,
+        )),
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
 }

@@ -29,6 +29,7 @@ pub mod quadric;
 pub mod sor;
 pub mod sphere;
 pub mod superellipsoid;
+pub mod text;
 pub mod torus;
 pub mod triangle;
 
@@ -48,6 +49,7 @@ pub use quadric::Quadric;
 pub use sor::Sor;
 pub use sphere::Sphere;
 pub use superellipsoid::Superellipsoid;
+pub use text::Text;
 pub use torus::Torus;
 pub use triangle::Triangle;
 
@@ -201,6 +203,8 @@ shapes! {
     Polygon(Box<Polygon>),
     /// `height_field { }`
     HeightField(Box<HeightField>),
+    /// `text { }`
+    Text(Box<Text>),
 }
 
 impl<T: Geometry + ?Sized> Geometry for Box<T> {

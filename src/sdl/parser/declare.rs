@@ -267,6 +267,7 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("isosurface") => Some(self.parse_isosurface()),
             TokenKind::Ident("polygon") => Some(self.parse_polygon()),
             TokenKind::Ident("height_field") => Some(self.parse_height_field()),
+            TokenKind::Ident("text") => Some(self.parse_text()),
             TokenKind::Ident("union") => Some(self.parse_csg(CsgOp::Union, "union")),
             TokenKind::Ident("merge") => Some(self.parse_csg(CsgOp::Merge, "merge")),
             TokenKind::Ident("intersection") => {

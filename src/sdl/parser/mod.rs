@@ -23,6 +23,7 @@ mod shapes;
 mod strings;
 mod surfaces;
 mod swept;
+mod text;
 mod texture;
 
 use std::path::PathBuf;
@@ -150,6 +151,9 @@ pub(super) struct Parser<'a> {
             std::rc::Rc<crate::scene::Object>,
         ),
     >,
+    /// Whether strings are UTF-8 (`global_settings { charset utf8 }` or `sys`); ASCII
+    /// until then, as POV-Ray's `stringEncoding`.
+    utf8_strings: bool,
 }
 
 /// Words that start or modify a colour.
@@ -178,6 +182,7 @@ impl<'a> Parser<'a> {
             peeked_waits: false,
             ok_to_declare: true,
             queried: Default::default(),
+            utf8_strings: false,
         }
     }
 
