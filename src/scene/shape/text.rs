@@ -123,8 +123,12 @@ pub fn build(
     // in other folders (the scene's, `+L` ones) give no such right.
     let mut access = files.access.cloned();
     if let Some(a) = access.as_mut() {
-        let name = std::path::Path::new(&node.font);
-        for d in &crate::sdl::include::system_library_paths() {
+        let with_ext = format!("{}.ttf", node.font);
+        let names = [node.font.as_str(), with_ext.as_str()];
+        for (d, name) in crate::sdl::include::system_library_paths()
+            .iter()
+            .flat_map(|d| names.iter().map(move |n| (d, n)))
+        {
             let link = d.join(name);
             let folder_readable = a
                 .check(&d.join(".povrs-folder"), crate::file_access::Access::Read)
@@ -145,8 +149,16 @@ pub fn build(
         access: access.as_ref().or(files.access),
         ..*files
     };
+    // A name without its `.ttf` is tried with it too, as POV-Ray's `Locate_File` does.
     let bytes = resolver
         .read(&node.font)
+        .or_else(|e| {
+            if std::path::Path::new(&node.font).extension().is_none() {
+                resolver.read(&format!("{}.ttf", node.font)).map_err(|_| e)
+            } else {
+                Err(e)
+            }
+        })
         .map_err(|e| format!("cannot read font file \"{}\": {e}", node.font))?;
     let charset = if node.utf8 {
         Charset::Utf8
