@@ -23,7 +23,9 @@ impl<'a> Parser<'a> {
                 "fewer than three points",
             ));
         }
-        let mut points = Vec::with_capacity(count as usize + 1);
+        // Room for the points announced, up to a bound: a count is only a claim until the
+        // points are read.
+        let mut points = Vec::with_capacity((count as usize).min(1 << 12) + 1);
         for _ in 0..count {
             self.eat_punct(',')?;
             points.push(self.parse_vector()?);

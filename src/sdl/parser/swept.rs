@@ -30,8 +30,11 @@ impl<'a> Parser<'a> {
 
     /// `count` points, each after an optional comma, with their spans.
     fn swept_points(&mut self, count: i64) -> PResult<(Vec<DVec2>, Vec<Span>)> {
-        let mut points = Vec::with_capacity(count.max(0) as usize);
-        let mut spans = Vec::with_capacity(points.capacity());
+        // Room for the points announced, up to a bound: a count is only a claim until the
+        // points are read.
+        let room = count.clamp(0, 1 << 12) as usize;
+        let mut points = Vec::with_capacity(room);
+        let mut spans = Vec::with_capacity(room);
         for _ in 0..count {
             self.eat_punct(',')?;
             let start = self.peek()?.span;
