@@ -299,7 +299,7 @@ impl<'a> Parser<'a> {
     ) -> PResult<Vec<[u32; 3]>> {
         let mut list = self
             .bulk_data_items(count, |v| index_triple(v, limit))
-            .unwrap_or_else(|| Vec::with_capacity(count));
+            .unwrap_or_else(|| Vec::with_capacity(count.min(1 << 16)));
         for i in list.len()..count {
             let (v, span) = self.data_item(section, count, i, count_span)?;
             list.push(self.check_index_triple(v, span, what, limit)?);
@@ -335,7 +335,7 @@ impl<'a> Parser<'a> {
                     {
                         m.vertices = vs;
                     } else {
-                        m.vertices = Vec::with_capacity(n);
+                        m.vertices = Vec::with_capacity(n.min(1 << 16));
                         for i in 0..n {
                             let (v, _) = self.data_item("vertex_vectors", n, i, cs)?;
                             m.vertices.push(v.as_vec3());
@@ -356,7 +356,7 @@ impl<'a> Parser<'a> {
                     };
                     m.normals = self
                         .bulk_data_items(n, nonzero)
-                        .unwrap_or_else(|| Vec::with_capacity(n));
+                        .unwrap_or_else(|| Vec::with_capacity(n.min(1 << 16)));
                     let mut warned = false;
                     for i in m.normals.len()..n {
                         let (mut v, span) = self.data_item("normal_vectors", n, i, cs)?;
@@ -379,7 +379,7 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     self.expect_punct('{', "after `uv_vectors`")?;
                     let (n, cs) = self.parse_count("uv_vectors")?;
-                    m.uvs = Vec::with_capacity(n);
+                    m.uvs = Vec::with_capacity(n.min(1 << 16));
                     for i in 0..n {
                         let uv = self.section_item("uv_vectors", n, i, cs, |p| p.parse_uv())?;
                         m.uvs.push(Vec2::new(uv.x as f32, uv.y as f32));
