@@ -175,14 +175,6 @@ impl Object {
         }
     }
 
-    /// Every primitive of the object, depth first.
-    pub fn leaves(&self) -> Box<dyn Iterator<Item = &Object> + '_> {
-        match &self.kind {
-            ObjectKind::Shape(_) => Box::new(std::iter::once(self)),
-            ObjectKind::Csg(_, children) => Box::new(children.iter().flat_map(Object::leaves)),
-        }
-    }
-
     /// Calls `f` on every texture of the object and its parts.
     pub fn visit_textures(&mut self, f: &mut dyn FnMut(&mut Texture)) {
         f(&mut self.texture);
@@ -256,44 +248,37 @@ impl Object {
                     });
                 }
             }),
-            ObjectKind::Csg(CsgKind::Union, children) => {
-                for c in children {
-                    if self.clip.is_empty() {
-                        c.intersections(ray, range, out);
-                    } else {
-                        let start = out.len();
-                        c.intersections(ray, range, out);
-                        filter_reversed(out, start, |i| self.in_clip(i.point));
+            ObjectKind::Csg(kind, children) => {
+                for (k, c) in children.iter().enumerate() {
+                    let start = out.len();
+                    c.intersections(ray, range, out);
+                    // An unclipped union keeps its children's hits as they were pushed.
+                    if *kind != CsgKind::Union || !self.clip.is_empty() {
+                        filter_reversed(out, start, |i| {
+                            self.csg_keeps(*kind, children, k, i.point)
+                        });
                     }
                 }
             }
-            ObjectKind::Csg(CsgKind::Intersection { .. }, children) => {
-                for (k, c) in children.iter().enumerate() {
-                    let start = out.len();
-                    c.intersections(ray, range, out);
-                    filter_reversed(out, start, |i| {
-                        children
-                            .iter()
-                            .enumerate()
-                            .all(|(j, o)| j == k || o.inside(i.point))
-                            && self.in_clip(i.point)
-                    });
-                }
-            }
-            ObjectKind::Csg(CsgKind::Merge, children) => {
-                for (k, c) in children.iter().enumerate() {
-                    let start = out.len();
-                    c.intersections(ray, range, out);
-                    filter_reversed(out, start, |i| {
-                        self.in_clip(i.point)
-                            && !children
-                                .iter()
-                                .enumerate()
-                                .any(|(j, o)| j != k && o.inside(i.point))
-                    });
-                }
-            }
         }
+    }
+
+    /// Whether a hit at `p` on child `k` of this CSG is on the CSG's surface: inside its
+    /// clipping objects, and for an intersection inside every other child, for a merge
+    /// inside none (POV-Ray's tests in `CSGUnion`, `CSGIntersection` and `CSGMerge`
+    /// `All_Intersections`).
+    fn csg_keeps(&self, kind: CsgKind, children: &[Object], k: usize, p: DVec3) -> bool {
+        let mut others = children
+            .iter()
+            .enumerate()
+            .filter(|&(j, _)| j != k)
+            .map(|(_, o)| o);
+        self.in_clip(p)
+            && match kind {
+                CsgKind::Union => true,
+                CsgKind::Intersection { .. } => others.all(|o| o.inside(p)),
+                CsgKind::Merge => !others.any(|o| o.inside(p)),
+            }
     }
 
     /// The hit POV-Ray's `Find_Intersection` keeps: the nearest in `(t_min, limit)`, of
@@ -347,20 +332,9 @@ impl Object {
                 for (k, c) in children.iter().enumerate() {
                     let from = scratch.len();
                     c.intersections(ray, range, scratch);
-                    found = scratch[from..].iter().any(|i| {
-                        self.in_clip(i.point)
-                            && match kind {
-                                CsgKind::Union => true,
-                                CsgKind::Intersection { .. } => children
-                                    .iter()
-                                    .enumerate()
-                                    .all(|(j, o)| j == k || o.inside(i.point)),
-                                CsgKind::Merge => !children
-                                    .iter()
-                                    .enumerate()
-                                    .any(|(j, o)| j != k && o.inside(i.point)),
-                            }
-                    });
+                    found = scratch[from..]
+                        .iter()
+                        .any(|i| self.csg_keeps(*kind, children, k, i.point));
                     scratch.truncate(from);
                     if found {
                         break;

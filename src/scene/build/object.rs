@@ -223,29 +223,19 @@ fn build_shape(
             }
             Shape::Mesh(Box::new(mesh))
         }
-        ShapeNode::Mesh2(m) if ctx.geometry_only => {
-            let (mesh, _) = Mesh::from_mesh2(Arc::unwrap_or_clone(m));
-            if mesh.triangles.is_empty() {
-                return Err(Box::new(SyntaxError::new(
-                    file,
-                    span,
-                    "this mesh2 has no face with a non-zero area",
-                    "empty mesh",
-                )));
-            }
-            Shape::Mesh(Box::new(mesh))
-        }
         ShapeNode::Mesh2(m) => {
-            *texture_list = m
-                .textures
-                .iter()
-                .map(|t| {
-                    build_texture(ctx, t, base.clone()).map(|mut tex| {
-                        tex.finalize();
-                        tex
+            if !ctx.geometry_only {
+                *texture_list = m
+                    .textures
+                    .iter()
+                    .map(|t| {
+                        build_texture(ctx, t, base.clone()).map(|mut tex| {
+                            tex.finalize();
+                            tex
+                        })
                     })
-                })
-                .collect::<Result<Vec<_>, _>>()?;
+                    .collect::<Result<Vec<_>, _>>()?;
+            }
             let (mesh, report) = Mesh::from_mesh2(Arc::unwrap_or_clone(m));
             if report.degenerate > 0 {
                 warnings.push(warning(

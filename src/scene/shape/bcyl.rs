@@ -325,6 +325,15 @@ pub(super) fn quantum(seg_bits: u32) -> f64 {
     1.0 / ((1u32 << (30 - seg_bits)) - 1) as f64
 }
 
+/// The box around a surface of revolution's overall cylinder of `radius` from height
+/// `h1` to `h2`, as its lower corner and the corner its lengths reach (POV-Ray's
+/// `Sor::Compute_BBox` and `Lathe::Compute_BBox`, before the transform).
+pub fn cylinder_box(radius: f64, h1: f64, h2: f64) -> (DVec3, DVec3) {
+    let lo = DVec3::new(-radius, h1, -radius);
+    let size = DVec3::new(2.0 * radius, h2 - h1, 2.0 * radius);
+    (lo, lo + size)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

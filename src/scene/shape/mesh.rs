@@ -640,10 +640,7 @@ impl Geometry for Mesh {
 
     /// A mesh keeps its vertices and moves the ray instead (POV-Ray `Mesh::Transform`).
     fn transform(&mut self, t: &Transform, _: &TransformOp) {
-        self.transform = Some(match &self.transform {
-            None => *t,
-            Some(old) => old.then(t),
-        });
+        super::compose(&mut self.transform, t);
     }
 
     fn prepare(&mut self) {

@@ -321,13 +321,8 @@ impl Geometry for Sor {
 
     /// The overall cylinder's box under the transform (POV-Ray `Sor::Compute_BBox`).
     fn bounds(&self) -> Option<Bounds> {
-        let lo = DVec3::new(-self.radius2, self.height1, -self.radius2);
-        let size = DVec3::new(
-            2.0 * self.radius2,
-            self.height2 - self.height1,
-            2.0 * self.radius2,
-        );
-        Some(self.transform.bounds(lo, lo + size))
+        let (lo, hi) = super::bcyl::cylinder_box(self.radius2, self.height1, self.height2);
+        Some(self.transform.bounds(lo, hi))
     }
 
     /// Every transform is kept as a matrix.

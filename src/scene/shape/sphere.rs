@@ -38,6 +38,21 @@ impl Sphere {
         sphere_roots(self.center, self.radius, o, d)
     }
 
+    /// `ray` in the sphere's own space: origin, unit direction, and the length `len` of
+    /// the moved direction before it was made unit (a distance there is `len` times the
+    /// world distance); the ray itself for a plain sphere.
+    #[inline]
+    fn local_ray(&self, ray: &Ray) -> (DVec3, DVec3, f64) {
+        match &self.transform {
+            None => (ray.origin, ray.direction, 1.0),
+            Some(tr) => {
+                let d = tr.inverse_vector(ray.direction);
+                let len = d.length();
+                (tr.inverse_point(ray.origin), d * (1.0 / len), len)
+            }
+        }
+    }
+
     /// Nearest intersection distance in `(t_min, ∞)` along `ray`, if any.
     pub fn intersect(&self, ray: &Ray, t_min: f64) -> Option<f64> {
         self.nearest(ray, t_min, f64::INFINITY).map(|(t, _)| t)
@@ -70,14 +85,7 @@ impl Geometry for Sphere {
     /// distances divided by that direction's length (POV-Ray `All_Intersections`).
     #[inline]
     fn intersections(&self, ray: &Ray, hit: &mut dyn FnMut(f64, u32)) {
-        let (o, d, len) = match &self.transform {
-            None => (ray.origin, ray.direction, 1.0),
-            Some(tr) => {
-                let d = tr.inverse_vector(ray.direction);
-                let len = d.length();
-                (tr.inverse_point(ray.origin), d * (1.0 / len), len)
-            }
-        };
+        let (o, d, len) = self.local_ray(ray);
         if let Some(roots) = self.roots(o, d) {
             for t in roots {
                 if t > DEPTH_TOLERANCE && t < MAX_DISTANCE {
@@ -89,14 +97,7 @@ impl Geometry for Sphere {
 
     #[inline]
     fn nearest(&self, ray: &Ray, t_min: f64, limit: f64) -> Option<(f64, u32)> {
-        let (o, d, len) = match &self.transform {
-            None => (ray.origin, ray.direction, 1.0),
-            Some(tr) => {
-                let d = tr.inverse_vector(ray.direction);
-                let len = d.length();
-                (tr.inverse_point(ray.origin), d * (1.0 / len), len)
-            }
-        };
+        let (o, d, len) = self.local_ray(ray);
         self.roots(o, d)?
             .into_iter()
             .filter(|&t| t > DEPTH_TOLERANCE && t < MAX_DISTANCE)

@@ -59,27 +59,21 @@ impl<'a> Parser<'a> {
 
     /// Objects up to the closing `}` of `block` (a CSG, `clipped_by`, `bounded_by`).
     pub(super) fn parse_object_list(&mut self, block: &str) -> PResult<Vec<ObjectNode>> {
+        let list = self.parse_objects()?;
+        self.close_or_expected(block, &expected(Role::Shape))?;
+        Ok(list)
+    }
+
+    /// The objects that follow, up to the first token that does not begin one.
+    pub(super) fn parse_objects(&mut self) -> PResult<Vec<ObjectNode>> {
         let mut list = Vec::new();
-        loop {
+        while let Some(w) = self.peek_ident()?
+            && object_word(w)
+        {
             let t = self.next()?;
-            match t.kind {
-                TokenKind::Punct('}') => return Ok(list),
-                TokenKind::Ident(w) if object_word(w) => list.push(self.parse_object_after(t)?),
-                TokenKind::Eof => {
-                    return Err(self.error(
-                        t.span,
-                        format!("unexpected end of file inside `{block}`: missing `}}`"),
-                        "missing `}`",
-                    ));
-                }
-                _ => {
-                    return Err(self.expected(
-                        t,
-                        &format!("{} or `}}` in `{block}`", expected(Role::Shape)),
-                    ));
-                }
-            }
+            list.push(self.parse_object_after(t)?);
         }
+        Ok(list)
     }
 
     pub(super) fn parse_object_modifiers(

@@ -141,26 +141,10 @@ impl<'a> Parser<'a> {
     /// warns below two objects.
     pub(super) fn parse_csg(&mut self, op: CsgOp, word: &str) -> PResult<ObjectNode> {
         let open = self.expect_punct('{', &format!("after `{word}`"))?;
-        let mut children = Vec::new();
-        loop {
-            let t = self.peek()?;
-            match t.kind {
-                TokenKind::Ident(w) if object_word(w) => {
-                    let t = self.next()?;
-                    children.push(self.parse_object_after(t)?);
-                }
-                _ => break,
-            }
-        }
+        let children = self.parse_objects()?;
         if children.len() < 2 {
             self.warn(open, format!("`{word}` should have at least 2 objects"));
         }
-        let modifiers = self.parse_object_modifiers(word)?;
-        Ok(ObjectNode {
-            shape: ShapeNode::Csg { op, children },
-            modifiers,
-            default_texture: None,
-            linked_default: None,
-        })
+        self.finish_shape(ShapeNode::Csg { op, children }, word)
     }
 }
