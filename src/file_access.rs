@@ -290,6 +290,41 @@ impl FileAccess {
         });
     }
 
+    /// Follows the link `dir/name` out of a folder installed with POV-Ray (its include
+    /// folder holds its fonts as links into a system font folder on Debian): when `dir`
+    /// may be read and `dir/name` is a symbolic link, the folder the link leads into may be
+    /// read too. Only the caller decides which folders are trusted so: a scene cannot make
+    /// links, but the folders a scene names may hold some.
+    pub fn follow_link(&mut self, dir: &Path, name: &str) {
+        let link = dir.join(name);
+        if !self.folder_readable(dir) || !link.is_symlink() {
+            return;
+        }
+        if let Some(target) = link
+            .canonicalize()
+            .ok()
+            .and_then(|t| t.parent().map(Path::to_path_buf))
+        {
+            self.permit(&target, false);
+        }
+    }
+
+    /// Whether files directly in `dir` may be read.
+    fn folder_readable(&self, dir: &Path) -> bool {
+        if self.restriction != IoRestriction::Restricted {
+            return true;
+        }
+        let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("/"));
+        let dir = resolve(dir, &cwd);
+        self.paths.iter().any(|p| {
+            if p.recursive {
+                dir.starts_with(&p.dir)
+            } else {
+                dir == p.dir
+            }
+        })
+    }
+
     /// Whether `path` may be read or written; the path as resolved.
     pub fn check(&self, path: &Path, access: Access) -> Result<PathBuf, Refusal> {
         let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("/"));
@@ -392,6 +427,31 @@ mod tests {
         );
         assert_eq!(b.restriction, IoRestriction::None);
         assert!(b.shellout);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_link_is_followed_only_out_of_a_readable_folder_asked_for() {
+        let root = scratch("follow");
+        let (fonts, elsewhere, hidden) = (
+            root.join("fonts"),
+            root.join("include"),
+            root.join("hidden"),
+        );
+        for d in [&fonts, &elsewhere, &hidden] {
+            std::fs::create_dir_all(d).unwrap();
+        }
+        std::fs::write(fonts.join("a.ttf"), "x").unwrap();
+        std::os::unix::fs::symlink(fonts.join("a.ttf"), elsewhere.join("a.ttf")).unwrap();
+        std::os::unix::fs::symlink(fonts.join("a.ttf"), hidden.join("a.ttf")).unwrap();
+        let mut a = FileAccess::parse("[File I/O Security]\nrestricted\n", "t", &root);
+        a.permit(&elsewhere, false);
+        assert!(a.check(&elsewhere.join("a.ttf"), Access::Read).is_err());
+        // A folder that may not be read gives no right through its links.
+        a.follow_link(&hidden, "a.ttf");
+        assert!(a.check(&fonts.join("a.ttf"), Access::Read).is_err());
+        a.follow_link(&elsewhere, "a.ttf");
+        assert!(a.check(&elsewhere.join("a.ttf"), Access::Read).is_ok());
     }
 
     #[test]

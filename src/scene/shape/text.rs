@@ -118,29 +118,14 @@ pub fn build(
             paths.push(p);
         }
     }
-    // POV-Ray's own include folder may hold its fonts as links into a font folder
-    // (Debian's packages do): the folder a font there links into is readable too. Links
-    // in other folders (the scene's, `+L` ones) give no such right.
+    // Links out of POV-Ray's own include folders are followed (see
+    // `FileAccess::follow_link`); links in other folders (the scene's, `+L` ones) are not.
     let mut access = files.access.cloned();
     if let Some(a) = access.as_mut() {
         let with_ext = format!("{}.ttf", node.font);
-        let names = [node.font.as_str(), with_ext.as_str()];
-        for (d, name) in crate::sdl::include::system_library_paths()
-            .iter()
-            .flat_map(|d| names.iter().map(move |n| (d, n)))
-        {
-            let link = d.join(name);
-            let folder_readable = a
-                .check(&d.join(".povrs-folder"), crate::file_access::Access::Read)
-                .is_ok();
-            if folder_readable
-                && link.is_symlink()
-                && let Some(target) = link
-                    .canonicalize()
-                    .ok()
-                    .and_then(|t| t.parent().map(|p| p.to_path_buf()))
-            {
-                a.permit(&target, false);
+        for d in crate::sdl::include::system_library_paths() {
+            for name in [node.font.as_str(), with_ext.as_str()] {
+                a.follow_link(&d, name);
             }
         }
     }
