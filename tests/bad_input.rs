@@ -347,6 +347,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a polynomial term of a degree above the order",
+        file: "polynomial-term.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "missing scene file",
         file: "missing.pov",
         args: &[],

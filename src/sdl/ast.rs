@@ -714,10 +714,13 @@ pub enum BlobComponentModifier {
 /// The parameters of a `text` object.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TextNode {
-    /// The font file name as written.
+    /// The font file name as written, or for a built-in font (`internal N`) the name of
+    /// the file POV-Ray's include folder ships with the same font.
     pub font: String,
-    /// Where the font file name was written.
+    /// Where the font file name (or the built-in font's number) was written.
     pub font_span: Span,
+    /// The number of a built-in font (`internal N`), or `None` for `ttf "file"`.
+    pub builtin: Option<i32>,
     /// The characters, decoded as the `charset` in effect says.
     pub chars: Vec<u32>,
     /// Whether they were decoded as UTF-8 (`charset utf8` or `sys`), which orders the

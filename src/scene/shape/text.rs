@@ -129,8 +129,19 @@ pub fn build(
             }
         }
     }
+    // A built-in font is POV-Ray's own file: it is looked for in the library paths and
+    // POV-Ray's include folders only, so a file of the same name beside the scene does
+    // not replace it.
+    let builtin_paths: Vec<_>;
+    let (base_dir, library_paths) = if node.builtin.is_some() {
+        builtin_paths = paths.iter().filter(|p| p.is_absolute()).cloned().collect();
+        (None, builtin_paths.as_slice())
+    } else {
+        (files.base_dir, paths.as_slice())
+    };
     let resolver = crate::scene::build::FileResolver {
-        library_paths: &paths,
+        base_dir,
+        library_paths,
         access: access.as_ref().or(files.access),
         ..*files
     };
@@ -144,7 +155,13 @@ pub fn build(
                 Err(e)
             }
         })
-        .map_err(|e| format!("cannot read font file \"{}\": {e}", node.font))?;
+        .map_err(|e| match node.builtin {
+            Some(n) => format!(
+                "built-in font {n} is POV-Ray's \"{}\", which was not found: {e} (Debian installs it with the povray-includes package)",
+                node.font
+            ),
+            None => format!("cannot read font file \"{}\": {e}", node.font),
+        })?;
     let charset = if node.utf8 {
         Charset::Utf8
     } else {

@@ -256,9 +256,9 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("cylinder") => Some(self.parse_cylinder()),
             TokenKind::Ident("cone") => Some(self.parse_cone()),
             TokenKind::Ident("disc") => Some(self.parse_disc()),
-            TokenKind::Ident(w @ ("torus" | "quadric" | "poly" | "cubic" | "quartic")) => {
-                Some(self.parse_polynomial_shape(w))
-            }
+            TokenKind::Ident(
+                w @ ("torus" | "quadric" | "poly" | "cubic" | "quartic" | "polynomial"),
+            ) => Some(self.parse_polynomial_shape(w)),
             TokenKind::Ident("superellipsoid") => Some(self.parse_superellipsoid()),
             TokenKind::Ident("sor") => Some(self.parse_sor()),
             TokenKind::Ident("lathe") => Some(self.parse_lathe()),

@@ -1,4 +1,4 @@
-//! `text { ttf "font.ttf" "string" thickness, <offset> }`, as POV-Ray's
+//! `text { ttf "font.ttf" | internal N  "string" thickness, <offset> }`, as POV-Ray's
 //! `Parser::Parse_TrueType` reads it; the string is decoded as its `Parse_String` does
 //! for the `charset` in effect.
 
@@ -25,23 +25,37 @@ pub(crate) fn decode_string(s: &str, utf8: bool) -> Vec<u32> {
     }
 }
 
+/// The font file behind POV-Ray's built-in font `internal n`: POV-Ray 3.7 compiles four
+/// of the fonts its include folder ships into its binary and picks one by number
+/// (`IMemStream::IMemStream(font_id)` in `base/fileinputoutput.cpp`): 1 `timrom`,
+/// 2 `cyrvetic`, 3 `crystal`, any other number `povlogo`.
+pub(crate) fn builtin_font(n: i32) -> &'static str {
+    match n {
+        1 => "timrom.ttf",
+        2 => "cyrvetic.ttf",
+        3 => "crystal.ttf",
+        _ => "povlogo.ttf",
+    }
+}
+
 impl<'a> Parser<'a> {
-    /// `text { ttf "font" [,] "string" [,] thickness [,] <offset> modifiers… }`.
+    /// `text { ttf "font" | internal N [,] "string" [,] thickness [,] <offset> modifiers… }`.
     pub(super) fn parse_text(&mut self) -> PResult<ObjectNode> {
         self.expect_punct('{', "after `text`")?;
         let t = self.next()?;
-        match t.kind {
-            TokenKind::Ident("ttf") => {}
-            TokenKind::Ident("internal") => {
-                return Err(self.error(
-                    t.span,
-                    "POV-Ray's built-in fonts (`internal`) are not supported; name a font file with `ttf`",
-                    "not supported",
-                ));
+        let (font, font_span, builtin) = match t.kind {
+            TokenKind::Ident("ttf") => {
+                let (font, span) = self.parse_string_spanned()?;
+                (font, span, None)
             }
-            _ => return Err(self.expected(t, "ttf")),
-        }
-        let (font, font_span) = self.parse_string_spanned()?;
+            TokenKind::Ident("internal") => {
+                let start = self.peek()?.span;
+                let n = self.parse_float()? as i32;
+                let span = start.to(self.last_span);
+                (builtin_font(n).to_string(), span, Some(n))
+            }
+            _ => return Err(self.expected(t, "ttf or internal")),
+        };
         self.eat_punct(',')?;
         let string = self.parse_string()?;
         self.eat_punct(',')?;
@@ -51,6 +65,7 @@ impl<'a> Parser<'a> {
         let node = TextNode {
             font,
             font_span,
+            builtin,
             chars: decode_string(&string, self.utf8_strings),
             utf8: self.utf8_strings,
             thickness,
