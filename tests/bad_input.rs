@@ -353,6 +353,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a function height field of one point across",
+        file: "height-field-grid.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "missing scene file",
         file: "missing.pov",
         args: &[],

@@ -257,7 +257,7 @@ pub enum ShapeNode {
     /// `polygon { n, <p1>, … }`: the points as parsed, closed (a repeated first point ends
     /// each sub-polygon).
     Polygon(std::sync::Arc<Vec<DVec3>>),
-    /// `height_field { [type] "file" [smooth] [water_level W] [hierarchy B] }`
+    /// `height_field { [type] "file" | function W, H { … } [smooth] [water_level W] [hierarchy B] }`
     HeightField(std::sync::Arc<HeightFieldNode>),
     /// `text { ttf "font" "string" thickness, <offset> }`
     Text(std::sync::Arc<TextNode>),
@@ -273,12 +273,9 @@ pub enum ShapeNode {
 /// The parameters of a `height_field`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HeightFieldNode {
-    /// File type keyword (`gif`, `png`, `pgm`, `ppm`, `tga`, `jpeg`, `sys`), or the one
-    /// the name's extension implies.
-    pub format: String,
-    /// File name as written.
-    pub file: String,
-    /// Where the file name was written.
+    /// Where the heights come from.
+    pub source: HeightSource,
+    /// Where the file name or the function was written.
     pub file_span: Span,
     /// `smooth`: normals blended across the cells.
     pub smooth: bool,
@@ -286,6 +283,29 @@ pub struct HeightFieldNode {
     pub water_level: f64,
     /// `hierarchy`: cells walked block by block (on unless turned off).
     pub hierarchy: bool,
+}
+
+/// The heights of a `height_field`: an image file, or a function sampled on a grid
+/// (POV-Ray `Parse_Image` with `function W, H { … }`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum HeightSource {
+    /// `[type] "file"`.
+    Image {
+        /// File type keyword (`gif`, `png`, `pgm`, `ppm`, `tga`, `jpeg`, `sys`), or the
+        /// one the name's extension implies.
+        format: String,
+        /// File name as written.
+        file: String,
+    },
+    /// `function W, H { expr }`: the function at `x = i/(W−1)`, `y = j/(H−1)`, `z = 0`.
+    Function {
+        /// Grid points across (`W`, rounded).
+        width: usize,
+        /// Grid points down (`H`, rounded).
+        height: usize,
+        /// The function.
+        function: std::sync::Arc<crate::vm::Function>,
+    },
 }
 
 /// The CSG operations.

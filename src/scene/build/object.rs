@@ -341,22 +341,36 @@ fn build_shape(
     }))
 }
 
-/// A height field from its image file, read through the file-access rules.
+/// A height field from its image file, read through the file-access rules, or from its
+/// function sampled on its grid.
 fn height_field(ctx: &BuildContext, h: &HeightFieldNode) -> Result<HeightField, Box<SyntaxError>> {
-    let fail = |m: String| Box::new(SyntaxError::new(ctx.file, h.file_span, m, "image file"));
-    let bytes = ctx.files.read(&h.file).map_err(|e| {
-        fail(format!(
-            "cannot read height field image \"{}\": {e}",
-            h.file
-        ))
-    })?;
-    let (map, w, d) = crate::scene::shape::height_field::decode_heights(&bytes, &h.format)
-        .map_err(|e| {
-            fail(format!(
-                "cannot decode height field image \"{}\" as {}: {e}",
-                h.file, h.format
-            ))
-        })?;
+    let (map, w, d) = match &h.source {
+        HeightSource::Image { format, file } => {
+            let fail =
+                |m: String| Box::new(SyntaxError::new(ctx.file, h.file_span, m, "image file"));
+            let bytes = ctx
+                .files
+                .read(file)
+                .map_err(|e| fail(format!("cannot read height field image \"{file}\": {e}")))?;
+            crate::scene::shape::height_field::decode_heights(&bytes, format).map_err(|e| {
+                fail(format!(
+                    "cannot decode height field image \"{file}\" as {format}: {e}"
+                ))
+            })?
+        }
+        HeightSource::Function {
+            width,
+            height,
+            function,
+        } => {
+            let map =
+                crate::scene::shape::height_field::function_heights(*width, *height, |x, y| {
+                    function.eval(&[x, y, 0.0])
+                })
+                .map_err(|e| Box::new(SyntaxError::new(ctx.file, h.file_span, e, "function")))?;
+            (map, *width, *height)
+        }
+    };
     Ok(HeightField::new(
         map,
         w,

@@ -614,6 +614,42 @@ pub fn decode_heights(bytes: &[u8], format: &str) -> Result<(Vec<u16>, usize, us
     Ok((out, w, h))
 }
 
+/// The heights of `height_field { function W, H { … } }`, in the order
+/// [`decode_heights`] gives them: POV-Ray samples the function into a 16-bit grey image
+/// (`Make_Pattern_Image`), the pixel in column `i`, row `j` being `f(i/(W−1), j/(H−1))`,
+/// and reads it back as any grey image; the image's row 0 is the far edge (grid row
+/// `H−1`).
+pub fn function_heights(
+    width: usize,
+    height: usize,
+    mut f: impl FnMut(f64, f64) -> Result<f64, String>,
+) -> Result<Vec<u16>, String> {
+    let mut out = vec![0; width * height];
+    for j in 0..height {
+        let y = j as f64 / (height as f64 - 1.0);
+        let row = &mut out[(height - 1 - j) * width..(height - j) * width];
+        for (i, cell) in row.iter_mut().enumerate() {
+            let x = i as f64 / (width as f64 - 1.0);
+            *cell = grey16(grey16_store(f(x, y)? as f32));
+        }
+    }
+    Ok(out)
+}
+
+/// A grey value stored in a 16-bit grey image as POV-Ray's `GrayImage::SetGrayValue`
+/// does, `unsigned short(gray * 65535.0f)` with no clipping: on x86-64 the float goes to
+/// a 32-bit integer by truncation (the "integer indefinite" `i32::MIN` when it is out of
+/// range or NaN) whose low 16 bits are kept, so values past 0…1 wrap around.
+fn grey16_store(gray: f32) -> u16 {
+    let v = gray * 65535.0;
+    let i = if v.is_finite() && v > -2147483649.0 && v < 2147483648.0 {
+        v as i32
+    } else {
+        i32::MIN
+    };
+    i as u16
+}
+
 /// A PNG's heights, palette images by index (the `png` crate without expansion), as
 /// POV-Ray's PNG reader stores them (`png.cpp` `Read`).
 fn decode_png(bytes: &[u8]) -> Result<(Vec<u16>, usize, usize), String> {

@@ -2,9 +2,14 @@
 //! `Parse_Polygon` and `Parse_HField` read them, with their checks and messages.
 
 use super::*;
+use crate::vm::Body;
 
 /// POV-Ray's `EPSILON`, within which a point repeats a polygon's first point.
 const EPSILON: f64 = 1e-10;
+
+/// The most grid points a function height field may have (64 Mi, 128 MB of heights):
+/// POV-Ray sets no limit, but a scene from a stranger must not exhaust memory.
+const MAX_FUNCTION_POINTS: f64 = (1u64 << 26) as f64;
 
 impl<'a> Parser<'a> {
     /// `polygon { count, <point>… }` (POV-Ray `Parse_Polygon`): at least three points; a
@@ -73,11 +78,8 @@ impl<'a> Parser<'a> {
                 Some(w.to_string())
             }
             TokenKind::Ident("function") => {
-                return Err(self.error(
-                    t.span,
-                    "`height_field { function … }` is not supported yet",
-                    "function height field",
-                ));
+                self.next()?;
+                return self.parse_function_height_field(t);
             }
             TokenKind::Str(_) => None,
             TokenKind::Ident("concat" | "str" | "substr" | "chr" | "strupr" | "strlwr") => None,
@@ -110,6 +112,62 @@ impl<'a> Parser<'a> {
                 }
             }
         };
+        self.finish_height_field(HeightSource::Image { format, file }, file_span)
+    }
+
+    /// `function W, H { expr }` after `height_field {` (POV-Ray `Parse_Image`): the grid
+    /// size rounded to whole points, then the function, which must give one number.
+    fn parse_function_height_field(&mut self, t: Token<'a>) -> PResult<ObjectNode> {
+        let size_start = self.peek()?.span;
+        let width = (self.parse_float()? + 0.5).floor();
+        self.eat_punct(',')?;
+        let height = (self.parse_float()? + 0.5).floor();
+        let size_span = size_start.to(self.last_span);
+        // POV-Ray needs at least 2 × 2 points for the cells between them; it keeps the
+        // size as a float and would divide by zero below that.
+        if !(2.0..=65536.0).contains(&width)
+            || !(2.0..=65536.0).contains(&height)
+            || width * height > MAX_FUNCTION_POINTS
+        {
+            return Err(self.error(
+                size_span,
+                format!(
+                    "a function height field needs 2 to 65536 points each way and at most \
+                     {MAX_FUNCTION_POINTS} in all, not {width} × {height}"
+                ),
+                "grid size",
+            ));
+        }
+        let brace = self.peek()?;
+        if brace.kind != TokenKind::Punct('{') {
+            return Err(self.expected(brace, "`{` to start the height field's function"));
+        }
+        let function = match self.parse_function_value(t)? {
+            Value::Function(f) => f,
+            _ => unreachable!("a function block gives a function"),
+        };
+        let span = t.span.to(self.last_span);
+        if let Body::Unsupported(what) = &function.body {
+            return Err(self.error(
+                span,
+                format!("{what} is a POV-Ray feature that povrs does not support yet"),
+                "not supported yet",
+            ));
+        }
+        let source = HeightSource::Function {
+            width: width as usize,
+            height: height as usize,
+            function,
+        };
+        self.finish_height_field(source, span)
+    }
+
+    /// A height field's settings after its source, then its object modifiers.
+    fn finish_height_field(
+        &mut self,
+        source: HeightSource,
+        file_span: Span,
+    ) -> PResult<ObjectNode> {
         let (mut smooth, mut water_level, mut hierarchy) = (false, 0.0, true);
         loop {
             match self.peek_ident()? {
@@ -129,8 +187,7 @@ impl<'a> Parser<'a> {
             }
         }
         let node = HeightFieldNode {
-            format,
-            file,
+            source,
             file_span,
             smooth,
             water_level,
