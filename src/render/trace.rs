@@ -125,6 +125,21 @@ impl<'s> Tracer<'s> {
         if from_inside {
             n = -n;
         }
+        // A blob whose components have textures blends them, each lit on its own and
+        // weighted (POV-Ray `ComputeLightedTexture`: textures below `adc_bailout` are
+        // skipped, the weighted colours summed in single precision).
+        if let Some(textures) = object.blended_textures(p) {
+            let mut sum = Vec3::ZERO;
+            for (w, texture, q) in textures {
+                if (w as f64) < self.scene.settings.adc_bailout {
+                    continue;
+                }
+                let n = texture.shading_normal(n, q);
+                let double = object.flags.double_illuminate;
+                sum += self.illuminate(p, q, n, eye, texture, weight, double) * w;
+            }
+            return sum;
+        }
         let texture = match (&object.interior_texture, from_inside) {
             (Some(t), true) => t,
             _ => object.texture_for(hit.sub),
@@ -281,9 +296,23 @@ impl<'s> Tracer<'s> {
                 return lc;
             };
             let hit = seg.at(t);
-            let tex = leaf.texture_for(sub);
-            let c = tex.pigment.colour_at(leaf.pattern_point(tex, sub, hit));
-            lc *= c.rgb * c.filter + Vec3::splat(c.transmit);
+            // A blob blending its components' textures filters by the weighted sum of
+            // their filter colours (POV-Ray `ComputeShadowColour`).
+            if let Some(textures) = leaf.blended_textures(hit) {
+                let mut f = Vec3::ZERO;
+                for (w, tex, q) in textures {
+                    if (w as f64) < self.scene.settings.adc_bailout {
+                        continue;
+                    }
+                    let c = tex.pigment.colour_at(q);
+                    f += (c.rgb * c.filter + Vec3::splat(c.transmit)) * w;
+                }
+                lc *= f;
+            } else {
+                let tex = leaf.texture_for(sub);
+                let c = tex.pigment.colour_at(leaf.pattern_point(tex, sub, hit));
+                lc *= c.rgb * c.filter + Vec3::splat(c.transmit);
+            }
             if lc.max_element() <= 0.0 {
                 return Vec3::ZERO;
             }

@@ -88,6 +88,10 @@ pub struct Isect<'a> {
     pub object: &'a Object,
 }
 
+/// The textures a blob blends at a point: each with its weight and the point at which
+/// it evaluates its patterns ([`Object::blended_textures`]).
+pub type BlendedTextures<'a> = SmallVec<[(f32, &'a Texture, DVec3); 8]>;
+
 /// An intersection stack: on the machine stack for the few hits a ray usually has.
 pub type Isects<'a> = SmallVec<[Isect<'a>; 16]>;
 
@@ -144,6 +148,35 @@ impl Object {
             return &self.texture_list[t.texture as usize];
         }
         &self.texture
+    }
+
+    /// The textures blended at world point `p`, their weights and the points at which
+    /// each evaluates its patterns, when the object is a blob some of whose components
+    /// have textures of their own (POV-Ray's `MULTITEXTURE_FLAG` and
+    /// `Determine_Textures`); `None` for one texture. A component's own texture is
+    /// evaluated at `p` taken back into the blob's space, the blob's texture at `p`
+    /// itself. (Measured: POV-Ray 3.7.0.10 renders a component's pattern as if every
+    /// transform of the blob had moved it twice, once as a texture and once more;
+    /// evaluating it at the blob-space point reproduces its images exactly.)
+    pub fn blended_textures(&self, p: DVec3) -> Option<BlendedTextures<'_>> {
+        let ObjectKind::Shape(Shape::Blob(b)) = &self.kind else {
+            return None;
+        };
+        if !b.multi_textured() {
+            return None;
+        }
+        let mut weights = SmallVec::new();
+        b.texture_weights(p, &mut weights);
+        let local = b.local_point(p);
+        Some(
+            weights
+                .iter()
+                .map(|&(w, i)| match usize::try_from(i) {
+                    Ok(i) => (w, &self.texture_list[i], local),
+                    Err(_) => (w, &self.texture, p),
+                })
+                .collect(),
+        )
     }
 
     /// The point at which `texture` evaluates its patterns for world point `p` of part

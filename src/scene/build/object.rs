@@ -298,9 +298,16 @@ fn build_shape(
         ShapeNode::Prism(n) => Shape::Prism(Box::new(
             Prism::new(&n).map_err(|e| swept_error(ctx, span, e))?,
         )),
-        ShapeNode::Blob(n) => Shape::Blob(Box::new(
-            Blob::from_node(&n).map_err(|e| swept_error(ctx, span, e))?,
-        )),
+        ShapeNode::Blob(n) => {
+            let textures = if ctx.geometry_only {
+                Vec::new()
+            } else {
+                blob_textures(ctx, &n, base, texture_list)?
+            };
+            Shape::Blob(Box::new(
+                Blob::from_node(&n, &textures).map_err(|e| swept_error(ctx, span, e))?,
+            ))
+        }
         ShapeNode::Isosurface {
             function,
             sphere,
@@ -339,6 +346,65 @@ fn build_shape(
         )),
         ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
     }))
+}
+
+/// The textures of a blob's components (POV-Ray `Parse_Blob_Element_Mods`): a
+/// component's `texture`, or the default texture changed by its `pigment`, `normal` and
+/// `finish`, moved by the component's transforms written after it. Each is appended to
+/// `texture_list`; the result gives each component's index there, −1 for none.
+fn blob_textures(
+    ctx: &BuildContext,
+    node: &BlobNode,
+    base: &Texture,
+    texture_list: &mut Vec<Texture>,
+) -> BuildResult<Vec<i32>> {
+    let mut indices = Vec::with_capacity(node.components.len());
+    for c in &node.components {
+        let mut tex: Option<Texture> = None;
+        for m in &c.modifiers {
+            match &m.value {
+                BlobComponentModifier::Transform(op) => {
+                    if let Some(t) = tex.as_mut().filter(|t| !t.uv_mapping) {
+                        t.apply_transform(&Transform::from_op(op));
+                    }
+                }
+                BlobComponentModifier::Texture(t) => {
+                    if tex.is_some() {
+                        return Err(Box::new(SyntaxError::new(
+                            ctx.file,
+                            m.span,
+                            "layered textures (a second `texture` in one blob component) are not supported yet",
+                            "second texture",
+                        )));
+                    }
+                    tex = Some(build_texture(ctx, t, base.clone())?);
+                }
+                BlobComponentModifier::Pigment(pig) => {
+                    let t = tex.get_or_insert_with(|| base.clone());
+                    t.uv_mapping |= uses_uv_mapping(pig);
+                    t.pigment =
+                        build_pigment(ctx, pig, t.pigment.clone(), &mut t.pigment_transform)?;
+                }
+                BlobComponentModifier::Normal(n) => {
+                    let t = tex.get_or_insert_with(|| base.clone());
+                    t.normal = Some(build_normal(n, t.normal));
+                }
+                BlobComponentModifier::Finish(f) => {
+                    let t = tex.get_or_insert_with(|| base.clone());
+                    t.finish = build_finish(f, t.finish);
+                }
+            }
+        }
+        indices.push(match tex {
+            Some(mut t) => {
+                t.finalize();
+                texture_list.push(t);
+                texture_list.len() as i32 - 1
+            }
+            None => -1,
+        });
+    }
+    Ok(indices)
 }
 
 /// A height field from its image file, read through the file-access rules, or from its

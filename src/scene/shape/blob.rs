@@ -55,6 +55,9 @@ pub struct BlobElement {
     pub coeffs: [f64; 3],
     /// Element space → blob space (none for a [`ElementKind::Sphere`]).
     pub transform: Option<Transform>,
+    /// The component's own texture: an index into the object's `texture_list`, or −1
+    /// for the blob's texture (POV-Ray's `Element_Texture` entry, `NULL` for none).
+    pub texture: i32,
 }
 
 impl BlobElement {
@@ -68,6 +71,7 @@ impl BlobElement {
             rad2: radius * radius,
             coeffs: [0.0, 0.0, strength],
             transform: None,
+            texture: -1,
         }
     }
 
@@ -88,6 +92,7 @@ impl BlobElement {
             rad2: radius * radius,
             coeffs: [0.0, 0.0, strength],
             transform: Some(coordinate_transform(base, axis, 1.0, 1.0)),
+            texture: -1,
         })
     }
 
@@ -452,6 +457,8 @@ pub struct Blob {
     pub transform: Option<Transform>,
     /// Whether the quartics are solved by Sturm sequences (`sturm`).
     pub sturm: bool,
+    /// Whether a component has a texture of its own (POV-Ray's `MULTITEXTURE_FLAG`).
+    multi_texture: bool,
 }
 
 impl Blob {
@@ -474,22 +481,25 @@ impl Blob {
                 }
             }
         }
+        let multi_texture = elements.iter().any(|e| e.texture >= 0);
         Blob {
             threshold,
             elements,
             transform: None,
             sturm: false,
+            multi_texture,
         }
     }
 
     /// The blob a parsed `blob { }` describes: each component with its own transforms
-    /// applied in order (POV-Ray `Parse_Blob`, `Parse_Blob_Element_Mods`). A component's
-    /// own texture, pigment, normal or finish is refused: POV-Ray blends those by the
-    /// components' fields at the hit point (`Blob::Determine_Textures`), which is not
-    /// implemented.
-    pub fn from_node(node: &BlobNode) -> Result<Blob, &'static str> {
+    /// applied in order (POV-Ray `Parse_Blob`, `Parse_Blob_Element_Mods`), and the
+    /// texture of component `i` set to `textures[i]` (an index into the object's
+    /// `texture_list`, −1 for none; missing entries count as none). A component's
+    /// texture, pigment, normal and finish are read by the build stage, which gives
+    /// the indices.
+    pub fn from_node(node: &BlobNode, textures: &[i32]) -> Result<Blob, &'static str> {
         let mut components = Vec::with_capacity(node.components.len());
-        for c in &node.components {
+        for (i, c) in node.components.iter().enumerate() {
             let mut e = match c.shape {
                 BlobComponentShape::Sphere { center, radius } => {
                     BlobElement::sphere(center, radius, c.strength)
@@ -500,18 +510,56 @@ impl Blob {
                 }
             };
             for m in &c.modifiers {
-                match &m.value {
-                    BlobComponentModifier::Transform(op) => e.apply(&Transform::from_op(op), op),
-                    _ => {
-                        return Err(
-                            "a texture, pigment, normal or finish of a single blob component is not supported",
-                        );
-                    }
+                if let BlobComponentModifier::Transform(op) = &m.value {
+                    e.apply(&Transform::from_op(op), op);
                 }
             }
+            e.texture = textures.get(i).copied().unwrap_or(-1);
             components.push(e);
         }
         Ok(Blob::new(node.threshold, components))
+    }
+
+    /// World point `p` in the blob's own space.
+    #[inline]
+    pub fn local_point(&self, p: DVec3) -> DVec3 {
+        match &self.transform {
+            Some(t) => t.inverse_point(p),
+            None => p,
+        }
+    }
+
+    /// Whether a component has a texture of its own (POV-Ray's `MULTITEXTURE_FLAG`):
+    /// the blob's surface then blends the textures by the elements' fields.
+    pub fn multi_textured(&self) -> bool {
+        self.multi_texture
+    }
+
+    /// The textures acting at world point `p` and their weights (POV-Ray
+    /// `Blob::Determine_Textures`, stepping through the elements in order rather than
+    /// through its bounding-sphere tree): every element whose field at `p` is not zero,
+    /// weighted by the field's magnitude, the weights (single precision, as POV-Ray's
+    /// `COLC`) then scaled to sum to 1. Each entry is `(weight, texture)`, the texture an
+    /// index into the object's `texture_list` or −1 for the blob's own.
+    pub fn texture_weights(&self, p: DVec3, out: &mut smallvec::SmallVec<[(f32, i32); 8]>) {
+        out.clear();
+        let q = self.local_point(p);
+        for e in &self.elements {
+            let density = e.field(q).abs();
+            if density > 0.0 {
+                out.push((density as f32, e.texture));
+            }
+        }
+        if !out.is_empty() {
+            let mut sum = 0.0f32;
+            for w in out.iter() {
+                sum += w.0;
+            }
+            let sum = 1.0 / sum;
+            for w in out.iter_mut() {
+                w.0 *= sum;
+            }
+        }
     }
 
     /// The ray in blob space: origin, unit direction and the length the world
