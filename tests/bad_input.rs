@@ -347,6 +347,30 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "an ovus with a negative radius",
+        file: "ovus-negative-radius.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a bicubic patch without a type",
+        file: "bicubic-no-type.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a quaternion julia fractal with a function other than sqr or cube",
+        file: "julia-quaternion-sin.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a julia fractal slice whose fourth component is zero",
+        file: "julia-slice-t.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "missing scene file",
         file: "missing.pov",
         args: &[],

@@ -147,11 +147,12 @@ impl Object {
     }
 
     /// The point at which `texture` evaluates its patterns for world point `p` of part
-    /// `sub`: `p` itself, or `(u, v, 0)` for a `uv_mapping` texture on a mesh.
+    /// `sub`: `p` itself, or `(u, v, 0)` for a `uv_mapping` texture on a mesh or a bicubic patch.
     #[inline]
     pub fn pattern_point(&self, texture: &Texture, sub: u32, p: DVec3) -> DVec3 {
         match (&self.kind, texture.uv_mapping) {
             (ObjectKind::Shape(Shape::Mesh(m)), true) => m.uv_at(sub as usize, p).extend(0.0),
+            (ObjectKind::Shape(Shape::BicubicPatch(b)), true) => b.uv_at(sub, p).extend(0.0),
             _ => p,
         }
     }

@@ -221,6 +221,18 @@ pub enum ShapeNode {
         /// Radius of the tube.
         minor: f64,
     },
+    /// `ovus { bottom radius, top radius }` (the parser makes a sphere of a top radius of
+    /// twice the bottom one or more, as POV-Ray does)
+    Ovus {
+        /// Radius of the sphere at the origin.
+        bottom: f64,
+        /// Radius of the sphere on top of it.
+        top: f64,
+    },
+    /// `bicubic_patch { type T … <16 control points> }`
+    BicubicPatch(std::sync::Arc<BicubicPatchNode>),
+    /// `julia_fractal { <c> … }`
+    JuliaFractal(std::sync::Arc<JuliaNode>),
     /// `quadric { <A, E, H>, <B, C, F>, <D, G, I>, J }`
     Quadric {
         /// `<A, E, H>`: the x², y², z² coefficients.
@@ -268,6 +280,44 @@ pub enum ShapeNode {
         /// The objects in the order written.
         children: Vec<ObjectNode>,
     },
+}
+
+/// The parameters of a `bicubic_patch`, POV-Ray's defaults filled in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BicubicPatchNode {
+    /// `type`: 0 (subdivided for each ray) or 1 (subdivided once).
+    pub patch_type: i32,
+    /// `flatness` (0 unless given).
+    pub flatness: f64,
+    /// `u_steps` (0 unless given).
+    pub u_steps: i32,
+    /// `v_steps` (0 unless given).
+    pub v_steps: i32,
+    /// `uv_vectors`: the texture coordinates of the patch's corners `(0,0)`, `(1,0)`,
+    /// `(1,1)` and `(0,1)`.
+    pub uv: [glam::DVec2; 4],
+    /// The control points, four rows of four.
+    pub points: [[DVec3; 4]; 4],
+}
+
+/// The parameters of a `julia_fractal`, POV-Ray's defaults filled in.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JuliaNode {
+    /// The 4-D constant of the iteration.
+    pub c: [f64; 4],
+    /// `quaternion` (the default) or `hypercomplex`.
+    pub algebra: crate::scene::shape::julia::Algebra,
+    /// `sqr` (the default), `cube`, `reciprocal`, `pwr(a, b)`, `exp`, `sin`, ….
+    pub function: crate::scene::shape::julia::JuliaFunction,
+    /// `max_iteration` (20 unless given, at least 1).
+    pub iterations: usize,
+    /// 1 / `precision` (1/20 unless given; `precision` is at least 1).
+    pub precision: f64,
+    /// `slice <s>, d`: the unit 4-D normal of the slicing hyperplane (`<0, 0, 0, 1>`
+    /// unless given).
+    pub slice: [f64; 4],
+    /// The hyperplane's distance (0 unless given).
+    pub slice_dist: f64,
 }
 
 /// The parameters of a `height_field`.

@@ -149,7 +149,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("b_spline", false, &[]),
     kw("background", true, &[Role::Statement]),
     kw("bezier_spline", true, &[]),
-    kw("bicubic_patch", false, &[]),
+    kw("bicubic_patch", true, &[Role::Statement, Role::Shape]),
     kw("bitwise_and", true, &[]),
     kw("bitwise_or", true, &[]),
     kw("bitwise_xor", true, &[]),
@@ -205,7 +205,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("count", false, &[]),
     kw("crackle", false, &[]),
     kw("crand", false, &[]),
-    kw("cube", false, &[]),
+    kw("cube", true, &[]),
     kw("cubic", true, &[Role::Statement, Role::Shape]),
     kw("cubic_spline", true, &[]),
     kw("cubic_wave", true, &[Role::PigmentItem, Role::NormalItem]),
@@ -269,7 +269,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("filter", true, &[]),
     kw("finish", true, &[Role::ObjectModifier, Role::TextureItem]),
     kw("fisheye", false, &[]),
-    kw("flatness", false, &[]),
+    kw("flatness", true, &[]),
     kw("flip", false, &[]),
     kw("float", false, &[]),
     kw("floor", true, &[]),
@@ -301,7 +301,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("hf_gray_16", false, &[]),
     kw("hierarchy", true, &[Role::ObjectModifier]),
     kw("hollow", true, &[Role::ObjectModifier]),
-    kw("hypercomplex", false, &[]),
+    kw("hypercomplex", true, &[]),
     kw("identifier", false, &[]),
     kw("if", true, &[Role::Directive]),
     kw("ifdef", true, &[Role::Directive]),
@@ -328,7 +328,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("jitter", false, &[]),
     kw("jpeg", true, &[]),
     kw("julia", false, &[]),
-    kw("julia_fractal", false, &[]),
+    kw("julia_fractal", true, &[Role::Statement, Role::Shape]),
     kw("keyword", false, &[]),
     kw("lambda", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("lathe", true, &[Role::Statement, Role::Shape]),
@@ -371,7 +371,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("max_extent", true, &[]),
     kw("max_gradient", true, &[]),
     kw("max_intersections", false, &[]),
-    kw("max_iteration", false, &[]),
+    kw("max_iteration", true, &[]),
     kw("max_sample", false, &[]),
     kw("max_trace", true, &[]),
     kw("max_trace_level", true, &[Role::GlobalSetting]),
@@ -427,7 +427,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("orient", false, &[]),
     kw("orientation", false, &[]),
     kw("orthographic", false, &[]),
-    kw("ovus", false, &[]),
+    kw("ovus", true, &[Role::Statement, Role::Shape]),
     kw("panoramic", false, &[]),
     kw("parallel", false, &[]),
     kw("parameter", false, &[]),
@@ -456,7 +456,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("pot", false, &[]),
     kw("pow", true, &[]),
     kw("ppm", true, &[]),
-    kw("precision", false, &[]),
+    kw("precision", true, &[]),
     kw("precompute", false, &[]),
     kw("premultiplied", false, &[]),
     kw("pretrace_end", false, &[]),
@@ -464,11 +464,11 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("prism", true, &[Role::Statement, Role::Shape]),
     kw("prod", false, &[]),
     kw("projected_through", false, &[]),
-    kw("pwr", false, &[]),
+    kw("pwr", true, &[]),
     kw("quadratic_spline", true, &[]),
     kw("quadric", true, &[Role::Statement, Role::Shape]),
     kw("quartic", true, &[Role::Statement, Role::Shape]),
-    kw("quaternion", false, &[]),
+    kw("quaternion", true, &[]),
     kw("quick_color", false, &[]),
     kw("quick_colour", false, &[]),
     kw("quilted", false, &[]),
@@ -482,7 +482,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("range", true, &[Role::Directive]),
     kw("ratio", false, &[]),
     kw("read", true, &[Role::Directive]),
-    kw("reciprocal", false, &[]),
+    kw("reciprocal", true, &[]),
     kw("recursion_limit", false, &[]),
     kw("red", true, &[]),
     kw("reflection", false, &[]),
@@ -541,7 +541,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("size", false, &[]),
     kw("sky", true, &[Role::CameraItem]),
     kw("sky_sphere", false, &[]),
-    kw("slice", false, &[]),
+    kw("slice", true, &[]),
     kw("slope", false, &[]),
     kw("slope_map", false, &[]),
     kw("smooth", true, &[]),
@@ -640,9 +640,9 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("ttf", true, &[]),
     kw("turb_depth", false, &[]),
     kw("turbulence", true, &[Role::PigmentItem, Role::NormalItem]),
-    kw("type", false, &[]),
+    kw("type", true, &[]),
     kw("u", true, &[]),
-    kw("u_steps", false, &[]),
+    kw("u_steps", true, &[]),
     kw("uint16be", true, &[]),
     kw("uint16le", true, &[]),
     kw("uint8", true, &[]),
@@ -662,7 +662,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("uv_mapping", true, &[Role::TextureItem, Role::PigmentItem]),
     kw("uv_vectors", true, &[]),
     kw("v", true, &[]),
-    kw("v_steps", false, &[]),
+    kw("v_steps", true, &[]),
     kw("val", true, &[]),
     kw("variance", false, &[]),
     kw("vaxis_rotate", true, &[]),
@@ -762,14 +762,14 @@ mod tests {
     #[test]
     fn lookups() {
         assert!(is_unsupported_keyword("wood"));
-        assert!(is_unsupported_keyword("julia_fractal"));
+        assert!(is_unsupported_keyword("sphere_sweep"));
         assert!(!is_unsupported_keyword("sphere"));
-        assert!(is_reserved("sphere") && is_reserved("julia_fractal"));
+        assert!(is_reserved("sphere") && is_reserved("sphere_sweep"));
         assert!(!is_reserved("Sphere"));
         assert!(!is_unsupported_directive("include"));
         assert!(is_directive("while") && !is_directive("sphere"));
         assert!(has_role("object", Role::Statement));
-        assert!(has_role("plane", Role::Shape) && !has_role("julia_fractal", Role::Shape));
+        assert!(has_role("plane", Role::Shape) && !has_role("sphere_sweep", Role::Shape));
     }
 
     #[test]

@@ -283,10 +283,10 @@ fn errors_name_line_column_and_expectation() {
     assert!(m.contains("missing `}`"), "{m}");
 
     // A known POV-Ray keyword that is not implemented says so by name.
-    let (l, c, m) = error("julia_fractal { <0, 0, 0, 0> }");
+    let (l, c, m) = error("sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }");
     assert_eq!((l, c), (1, 1));
     assert!(
-        m.contains("`julia_fractal` is a POV-Ray keyword that povrs does not support yet"),
+        m.contains("`sphere_sweep` is a POV-Ray keyword that povrs does not support yet"),
         "{m}"
     );
     // Polynomial shapes: a wrong coefficient count or order is located.

@@ -12,8 +12,9 @@ use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
-    Blob, Bounds, BoxShape, Cone, Disc, Geometry, HeightField, Lathe, Mesh, Plane, Poly, Polygon,
-    Prism, Quadric, Shape, Sor, Sphere, Superellipsoid, Torus, Triangle,
+    BicubicPatch, Blob, Bounds, BoxShape, Cone, Disc, Geometry, HeightField, JuliaFractal, Lathe,
+    Mesh, Ovus, Plane, Poly, Polygon, Prism, Quadric, Shape, Sor, Sphere, Superellipsoid, Torus,
+    Triangle,
 };
 use crate::scene::texture::Texture;
 use crate::scene::transform::Transform;
@@ -291,6 +292,19 @@ fn build_shape(
         } => Shape::Quadric(Quadric::new(square, mixed, linear, constant)),
         ShapeNode::Poly { order, coeffs } => Shape::Poly(Box::new(Poly::new(order, coeffs))),
         ShapeNode::Superellipsoid { e, n } => Shape::Superellipsoid(Superellipsoid::new(e, n)),
+        ShapeNode::Ovus { bottom, top } => Shape::Ovus(Ovus::new(bottom, top)),
+        ShapeNode::JuliaFractal(n) => Shape::JuliaFractal(Box::new(JuliaFractal::new(
+            n.c,
+            n.algebra,
+            n.function,
+            n.iterations,
+            n.precision,
+            n.slice,
+            n.slice_dist,
+        ))),
+        ShapeNode::BicubicPatch(n) => Shape::BicubicPatch(Box::new(BicubicPatch::new(
+            n.points, n.u_steps, n.v_steps, n.flatness, n.uv,
+        ))),
         ShapeNode::Sor(n) => Shape::Sor(Box::new(
             Sor::new(&n).map_err(|e| swept_error(ctx, span, e))?,
         )),
@@ -486,7 +500,7 @@ fn build_pending(
                     return Err(Box::new(SyntaxError::new(
                         file,
                         m.span,
-                        "`sturm` cannot be used with this object (only torus, poly, cubic and quartic)",
+                        "`sturm` cannot be used with this object (only torus, poly, cubic, quartic, ovus, blob, sor, lathe and prism)",
                         "not with this object",
                     )));
                 }
@@ -531,13 +545,21 @@ fn build_pending(
     if matches!(p.kind, PendingKind::Csg(..)) {
         p.bbox = p.narrow(p.bbox);
     }
+    // POV-Ray sets a fractal up after its own modifiers, and that clears an `inverse`
+    // among them (`Fractal::SetUp_Fractal` calls `Compute_BBox`).
+    if let PendingKind::Shape(Shape::JuliaFractal(j)) = &mut p.kind {
+        j.inverted = false;
+    }
     let uv = |t: &Option<Texture>| t.as_ref().is_some_and(|t| t.uv_mapping);
-    let is_mesh = matches!(p.kind, PendingKind::Shape(Shape::Mesh(_)));
-    if !is_mesh && (uv(&p.texture) || p.texture_list.iter().any(|t| t.uv_mapping)) {
+    let has_uv = matches!(
+        p.kind,
+        PendingKind::Shape(Shape::Mesh(_) | Shape::BicubicPatch(_))
+    );
+    if !has_uv && (uv(&p.texture) || p.texture_list.iter().any(|t| t.uv_mapping)) {
         return Err(Box::new(SyntaxError::new(
             file,
             span,
-            "`uv_mapping` is supported on meshes (their uv_vectors) only so far",
+            "`uv_mapping` is supported on meshes and bicubic patches (their uv_vectors) only so far",
             "uv_mapping on a shape without uv coordinates",
         )));
     }

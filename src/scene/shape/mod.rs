@@ -13,14 +13,17 @@ use super::transform::Transform;
 use crate::sdl::ast::TransformOp;
 
 pub mod bcyl;
+pub mod bicubic;
 pub mod blob;
 pub mod boxes;
 pub mod cone;
 pub mod disc;
 pub mod height_field;
 pub mod isosurface;
+pub mod julia;
 pub mod lathe;
 pub mod mesh;
+pub mod ovus;
 pub mod plane;
 pub mod poly;
 pub mod polygon;
@@ -33,14 +36,17 @@ pub mod text;
 pub mod torus;
 pub mod triangle;
 
+pub use bicubic::BicubicPatch;
 pub use blob::Blob;
 pub use boxes::BoxShape;
 pub use cone::Cone;
 pub use disc::Disc;
 pub use height_field::HeightField;
 pub use isosurface::Isosurface;
+pub use julia::JuliaFractal;
 pub use lathe::Lathe;
 pub use mesh::Mesh;
+pub use ovus::Ovus;
 pub use plane::Plane;
 pub use poly::Poly;
 pub use polygon::Polygon;
@@ -189,6 +195,12 @@ shapes! {
     Poly(Box<Poly>),
     /// `superellipsoid { }`
     Superellipsoid(Superellipsoid),
+    /// `ovus { }`
+    Ovus(Ovus),
+    /// `bicubic_patch { }`
+    BicubicPatch(Box<BicubicPatch>),
+    /// `julia_fractal { }`
+    JuliaFractal(Box<JuliaFractal>),
     /// `sor { }`
     Sor(Box<Sor>),
     /// `lathe { }`

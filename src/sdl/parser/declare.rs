@@ -260,6 +260,9 @@ impl<'a> Parser<'a> {
                 Some(self.parse_polynomial_shape(w))
             }
             TokenKind::Ident("superellipsoid") => Some(self.parse_superellipsoid()),
+            TokenKind::Ident("ovus") => Some(self.parse_ovus()),
+            TokenKind::Ident("bicubic_patch") => Some(self.parse_bicubic_patch()),
+            TokenKind::Ident("julia_fractal") => Some(self.parse_julia_fractal()),
             TokenKind::Ident("sor") => Some(self.parse_sor()),
             TokenKind::Ident("lathe") => Some(self.parse_lathe()),
             TokenKind::Ident("prism") => Some(self.parse_prism()),

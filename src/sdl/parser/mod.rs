@@ -3,6 +3,7 @@
 //! tokenizer does), evaluates expressions and declarations as it goes, and builds the
 //! syntax tree.
 
+mod bicubic;
 mod blob;
 mod camera;
 mod colour;
@@ -13,6 +14,7 @@ mod file_io;
 mod function;
 mod functions;
 mod isosurface;
+mod julia;
 mod light;
 mod mesh;
 mod object;

@@ -24,12 +24,21 @@ impl<'a> Parser<'a> {
 
     /// A float if one follows, else `default` (POV-Ray `Allow_Float`).
     pub(super) fn allow_float(&mut self, default: f64) -> PResult<f64> {
-        match self.peek()?.kind {
-            TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+' | '!') => self.parse_float(),
-            TokenKind::Ident("true" | "false" | "on" | "off" | "yes" | "no") => self.parse_float(),
-            TokenKind::Ident(w) if self.is_float_symbol(w) => self.parse_float(),
-            _ => Ok(default),
+        if self.float_follows()? {
+            self.parse_float()
+        } else {
+            Ok(default)
         }
+    }
+
+    /// Whether the next token starts a float expression (POV-Ray's `CASE_FLOAT`).
+    pub(super) fn float_follows(&mut self) -> PResult<bool> {
+        Ok(match self.peek()?.kind {
+            TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+' | '!') => true,
+            TokenKind::Ident("true" | "false" | "on" | "off" | "yes" | "no") => true,
+            TokenKind::Ident(w) => self.is_float_symbol(w),
+            _ => false,
+        })
     }
 
     /// A flag with an optional value: on unless a value of 0 or less follows.

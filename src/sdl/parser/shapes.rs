@@ -137,6 +137,35 @@ impl<'a> Parser<'a> {
         )
     }
 
+    /// `ovus { bottom radius, top radius }`: neither radius negative; a top radius of
+    /// twice the bottom one or more makes the sphere the ovus would be, centred at
+    /// `<0, bottom, 0>`, with a warning (POV-Ray `Parse_Ovus`).
+    pub(super) fn parse_ovus(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `ovus`")?;
+        let start = self.peek()?.span;
+        let bottom = self.parse_float()?;
+        self.eat_punct(',')?;
+        let top = self.parse_float()?;
+        let span = start.to(self.last_span);
+        if bottom < 0.0 || top < 0.0 {
+            return Err(self.error(span, "both ovus radii must be positive", "negative radius"));
+        }
+        if top < 2.0 * bottom {
+            return self.finish_shape(ShapeNode::Ovus { bottom, top }, "ovus");
+        }
+        self.warn(
+            span,
+            "ovus second radius should be less than twice first radius; a sphere is used instead, as it would be identical",
+        );
+        self.finish_shape(
+            ShapeNode::Sphere {
+                center: DVec3::new(0.0, bottom, 0.0),
+                radius: top,
+            },
+            "ovus",
+        )
+    }
+
     /// `union`, `merge`, `intersection` or `difference { objects… modifiers }`; POV-Ray
     /// warns below two objects.
     pub(super) fn parse_csg(&mut self, op: CsgOp, word: &str) -> PResult<ObjectNode> {
