@@ -297,8 +297,8 @@ impl ComplexFunction {
                     t.x -= 1.0;
                 }
                 let mut t = csqrt(t);
-                t.x = a.x + t.x;
-                t.y = a.y + t.y;
+                t.x += a.x;
+                t.y += a.y;
                 cln(t)
             }
             ComplexFunction::Atanh => catanh(target, a),

@@ -42,10 +42,7 @@ impl<'a> Parser<'a> {
             slice_dist: 0.0,
         };
         let mut function_span: Option<Span> = None;
-        loop {
-            let Some(word) = self.peek_ident()? else {
-                break;
-            };
+        while let Some(word) = self.peek_ident()? {
             let complex = match word {
                 "exp" => Some(ComplexFunction::Exp),
                 "ln" => Some(ComplexFunction::Ln),
