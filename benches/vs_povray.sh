@@ -6,7 +6,8 @@
 #   benches/vs_povray.sh [--runs N] [--threads N] [--quick] [--scaling]
 #
 # The PSNR column compares the last two images, so a speed-up that changed the picture
-# shows. --scaling also times both with one thread and prints their speed-ups, and whether
+# shows. A second table compares the parse times alone, as each renderer reports them
+# (POV-Ray's "Parse Time", povrs's "parse" figure), for the scenes whose cost is parsing. --scaling also times both with one thread and prints their speed-ups, and whether
 # povrs's two images are byte-identical.
 #
 # Needs `povray` on PATH (Debian: apt-get install -y povray povray-includes) and GNU time
@@ -130,9 +131,43 @@ for c in "${cases[@]}"; do
     fi
 done
 echo "medians of $runs run(s), $threads thread(s) each, $(nproc) cores, $(date -u +%Y-%m-%d)"
+
 if $scaling; then
     echo
     printf '%-20s %9s %9s %9s %9s %9s %9s   %s\n' scene "povrs 1" "povrs $threads" speed-up \
         "POV 1" "POV $threads" speed-up "povrs images"
     printf '%s\n' "${scaling_rows[@]}"
 fi
+
+# Parse time alone (s): POV-Ray's own "Parse Time" statistic, and the parse figure povrs
+# prints after writing the image.
+pov_parse() {
+    ( cd "$work" && povray "+I$1" "+O$work/pov-parse.png" +W160 +H120 -A -D -V "+WT$threads" 2>&1 >/dev/null ) |
+        sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' | head -1 || true
+}
+povrs_parse() {
+    ( cd "$work" && "$povrs" render "$1" -o "$work/povrs-parse.png" -W 160 -H 120 --threads "$threads" 2>&1 ) |
+        sed -n 's/.*, parse \([0-9.]*\)s,.*/\1/p' | head -1 || true
+}
+# name | scene (relative to $work)
+parse_cases=(
+    # 100,000 macro calls in a #while loop: the token layer and the macro machinery.
+    "macro-calls-100k|macro-calls.pov"
+)
+echo
+printf '%-20s %12s %12s %7s\n' scene "POV-Ray parse" "povrs parse" ratio
+for c in "${parse_cases[@]}"; do
+    IFS='|' read -r name scene <<<"$c"
+    pov_times=(); rs_times=()
+    for ((i = 0; i < runs; i++)); do
+        t=$(pov_parse "$scene"); [[ -n $t ]] || { echo "no POV-Ray parse time for $scene" >&2; exit 1; }
+        pov_times+=("$t")
+        t=$(povrs_parse "$scene"); [[ -n $t ]] || { echo "no povrs parse time for $scene" >&2; exit 1; }
+        rs_times+=("$t")
+    done
+    pt=$(printf '%s\n' "${pov_times[@]}" | median)
+    rt=$(printf '%s\n' "${rs_times[@]}" | median)
+    ratio=$(awk -v a="$rt" -v b="$pt" 'BEGIN { printf "%.3f", (b > 0) ? a / b : 0 }')
+    printf '%-20s %12.3f %12.3f %7s\n' "$name" "$pt" "$rt" "$ratio"
+done
+echo "parse times: medians of $runs run(s), seconds"

@@ -1,16 +1,11 @@
-//! Tokeniser for POV-Ray's scene description language, built from nom combinators.
+//! Tokeniser for POV-Ray's scene description language: a byte-level reader of each
+//! token (every token starts with an ASCII character), with nom combinators for the
+//! rarer parts (block comments, string bodies).
 //!
 //! The lexer is pulled one token at a time by the parser, so a large file is never turned
 //! into a token vector, and a later `#include` can push a second lexer on a stack.
 
-use nom::{
-    IResult, Parser,
-    branch::alt,
-    bytes::complete::{tag, take_until, take_while, take_while1},
-    character::complete::{char, digit0, digit1, one_of},
-    combinator::{opt, recognize},
-    sequence::pair,
-};
+use nom::{IResult, Parser, bytes::complete::take_until};
 use rayon::prelude::*;
 
 use super::token::{Span, Token, TokenKind};
@@ -33,32 +28,6 @@ pub struct Lexer<'a> {
     src: &'a str,
     pos: usize,
     file: super::token::FileId,
-}
-
-/// A number: digits with an optional fraction, or a bare fraction, then an optional exponent.
-fn number(i: &str) -> IResult<&str, &str> {
-    recognize((
-        alt((
-            recognize((digit1, opt((char('.'), digit0)))),
-            recognize((char('.'), digit1)),
-        )),
-        opt((one_of("eE"), opt(one_of("+-")), digit1)),
-    ))
-    .parse(i)
-}
-
-/// An identifier or keyword: a letter or underscore, then letters, digits and underscores.
-fn identifier(i: &str) -> IResult<&str, &str> {
-    recognize(pair(
-        take_while1(|c: char| c.is_ascii_alphabetic() || c == '_'),
-        take_while(|c: char| c.is_ascii_alphanumeric() || c == '_'),
-    ))
-    .parse(i)
-}
-
-/// A `//` comment up to (not including) the end of the line.
-fn line_comment(i: &str) -> IResult<&str, &str> {
-    recognize(pair(tag("//"), take_while(|c| c != '\n'))).parse(i)
 }
 
 /// A string literal body between double quotes (backslash escapes kept verbatim).
@@ -218,31 +187,29 @@ impl<'a> Lexer<'a> {
     }
 
     /// Skips white space and comments; `/* */` comments nest, as in POV-Ray.
+    #[inline]
     fn skip_trivia(&mut self) -> Result<(), LexError> {
         let bytes = self.src.as_bytes();
         loop {
-            while self.pos < bytes.len() && bytes[self.pos].is_ascii_whitespace() {
+            // White space is C's isspace: the ASCII white space and vertical tab; other
+            // Unicode white space is not, as in POV-Ray.
+            while self.pos < bytes.len() && matches!(bytes[self.pos], b' ' | b'\t'..=b'\r') {
                 self.pos += 1;
-            }
-            // Vertical tab and form feed count as white space too (C's isspace); other
-            // Unicode white space does not, as in POV-Ray.
-            if matches!(bytes.get(self.pos), Some(b'\x0b' | b'\x0c')) {
-                self.pos += 1;
-                continue;
             }
             if bytes.get(self.pos) != Some(&b'/') {
                 return Ok(());
             }
-            let rest = &self.src[self.pos..];
-            if let Ok((after, _)) = line_comment(rest) {
-                self.pos = self.src.len() - after.len();
-                continue;
+            match bytes.get(self.pos + 1) {
+                Some(b'/') => {
+                    // A `//` comment, up to (not including) the end of the line.
+                    self.pos = match bytes[self.pos..].iter().position(|&c| c == b'\n') {
+                        Some(n) => self.pos + n,
+                        None => bytes.len(),
+                    };
+                }
+                Some(b'*') => self.skip_block_comment()?,
+                _ => return Ok(()),
             }
-            if rest.starts_with("/*") {
-                self.skip_block_comment()?;
-                continue;
-            }
-            return Ok(());
         }
     }
 
@@ -283,45 +250,42 @@ impl<'a> Lexer<'a> {
     }
 
     /// Produces the next token, or `TokenKind::Eof` at the end of the text.
+    ///
+    /// Reads bytes: every token starts with an ASCII character, and only the messages
+    /// about other characters decode one.
     pub fn next_token(&mut self) -> Result<Token<'a>, LexError> {
         self.skip_trivia()?;
         let start = self.pos;
-        let rest = &self.src[start..];
-        let Some(c) = rest.chars().next() else {
+        let bytes = self.src.as_bytes();
+        let Some(&b) = bytes.get(start) else {
             return Ok(Token {
                 kind: TokenKind::Eof,
                 span: self.span(start, start),
             });
         };
-        let (len, kind) = if c.is_ascii_digit() || (c == '.' && number(rest).is_ok()) {
-            let (_, text) = number(rest).expect("checked");
-            let value: f64 = fast_float2::parse(text).map_err(|_| LexError {
-                span: self.span(start, start + text.len()),
-                message: format!("`{text}` is not a valid number"),
-            })?;
-            if !value.is_finite() {
-                return Err(LexError {
-                    span: self.span(start, start + text.len()),
-                    message: format!(
-                        "number `{text}` is out of range (the largest is about 1.8e308)"
-                    ),
-                });
+        let (len, kind) = match b {
+            b'0'..=b'9' => self.number_at(start)?,
+            b'.' if bytes.get(start + 1).is_some_and(u8::is_ascii_digit) => {
+                self.number_at(start)?
             }
-            (text.len(), TokenKind::Number(value))
-        } else if c.is_ascii_alphabetic() || c == '_' {
-            let (_, text) = identifier(rest).expect("checked");
-            (text.len(), TokenKind::Ident(text))
-        } else if c == '#' {
-            // POV-Ray reads the token after `#` (white space and line breaks between
-            // are allowed); a `#` before anything but a word stands alone.
-            let after = &rest[1..];
-            let ws = after.len() - after.trim_start().len();
-            match identifier(&after[ws..]) {
-                Ok((_, word)) => (1 + ws + word.len(), TokenKind::Directive(word)),
-                Err(_) => (1, TokenKind::Punct('#')),
+            b'a'..=b'z' | b'A'..=b'Z' | b'_' => {
+                let len = ident_len(&bytes[start..]);
+                (len, TokenKind::Ident(&self.src[start..start + len]))
             }
-        } else if c == '"' {
-            match string_body(&rest[1..]) {
+            b'#' => {
+                // POV-Ray reads the token after `#` (white space and line breaks between
+                // are allowed); a `#` before anything but a word stands alone.
+                let after = &self.src[start + 1..];
+                let ws = match after.as_bytes().first() {
+                    Some(c) if c.is_ascii_alphabetic() || *c == b'_' => 0,
+                    _ => after.len() - after.trim_start().len(),
+                };
+                match ident_len(&after.as_bytes()[ws..]) {
+                    0 => (1, TokenKind::Punct('#')),
+                    n => (1 + ws + n, TokenKind::Directive(&after[ws..ws + n])),
+                }
+            }
+            b'"' => match string_body(&self.src[start + 1..]) {
                 Ok((_, body)) => (body.len() + 2, TokenKind::Str(body)),
                 Err(_) => {
                     return Err(LexError {
@@ -330,39 +294,100 @@ impl<'a> Lexer<'a> {
                             .into(),
                     });
                 }
+            },
+            b'<' | b'>' | b'!' if bytes.get(start + 1) == Some(&b'=') => (
+                2,
+                TokenKind::Op(match b {
+                    b'<' => "<=",
+                    b'>' => ">=",
+                    _ => "!=",
+                }),
+            ),
+            b'{' | b'}' | b'(' | b')' | b'<' | b'>' | b',' | b';' | b'+' | b'-' | b'*' | b'/'
+            | b'=' | b'!' | b'?' | b':' | b'.' | b'&' | b'|' | b'[' | b']' => {
+                (1, TokenKind::Punct(b as char))
             }
-        } else if let Some(op) = ["<=", ">=", "!="]
-            .into_iter()
-            .find(|op| rest.starts_with(op))
-        {
-            (2, TokenKind::Op(op))
-        } else if "{}()<>,;+-*/=!?:.&|[]".contains(c) {
-            (1, TokenKind::Punct(c))
-        } else if c == '\u{FEFF}' {
-            return Err(LexError {
-                span: self.span(start, start + c.len_utf8()),
-                message: "a byte order mark (U+FEFF) is only allowed at the very start of a file"
-                    .into(),
-            });
-        } else if !c.is_ascii() {
-            return Err(LexError {
-                span: self.span(start, start + c.len_utf8()),
-                message: format!(
-                    "character `{c}` (U+{:04X}) is not valid here: {NON_ASCII_RULE}",
-                    c as u32
-                ),
-            });
-        } else {
-            return Err(LexError {
-                span: self.span(start, start + c.len_utf8()),
-                message: format!("unexpected character `{}`", c.escape_default()),
-            });
+            _ => return Err(self.bad_character(start)),
         };
         self.pos = start + len;
         Ok(Token {
             kind,
             span: self.span(start, start + len),
         })
+    }
+
+    /// The number literal at byte `start`: its length and value.
+    fn number_at(&self, start: usize) -> Result<(usize, TokenKind<'a>), LexError> {
+        let b = &self.src.as_bytes()[start..];
+        let digits =
+            |from: usize| from + b[from..].iter().take_while(|c| c.is_ascii_digit()).count();
+        let int_end = digits(0);
+        let mut end = int_end;
+        if b.get(end) == Some(&b'.') {
+            end = digits(end + 1);
+        }
+        if matches!(b.get(end), Some(b'e' | b'E')) {
+            let mut e = end + 1;
+            if matches!(b.get(e), Some(b'+' | b'-')) {
+                e += 1;
+            }
+            let exp_end = digits(e);
+            if exp_end > e {
+                end = exp_end;
+            }
+        }
+        // Up to 15 digits and nothing else: the integer is exact as a float.
+        if end == int_end && int_end <= 15 {
+            let v = b[..end]
+                .iter()
+                .fold(0u64, |acc, &c| acc * 10 + u64::from(c - b'0'));
+            return Ok((end, TokenKind::Number(v as f64)));
+        }
+        let text = &self.src[start..start + end];
+        let value: f64 = fast_float2::parse(text).map_err(|_| LexError {
+            span: self.span(start, start + text.len()),
+            message: format!("`{text}` is not a valid number"),
+        })?;
+        if !value.is_finite() {
+            return Err(LexError {
+                span: self.span(start, start + text.len()),
+                message: format!("number `{text}` is out of range (the largest is about 1.8e308)"),
+            });
+        }
+        Ok((end, TokenKind::Number(value)))
+    }
+
+    /// The error for a character that starts no token, at byte `start`.
+    #[cold]
+    fn bad_character(&self, start: usize) -> LexError {
+        let c = self.src[start..].chars().next().expect("not at the end");
+        let span = self.span(start, start + c.len_utf8());
+        let message = if c == '\u{FEFF}' {
+            "a byte order mark (U+FEFF) is only allowed at the very start of a file".into()
+        } else if !c.is_ascii() {
+            format!(
+                "character `{c}` (U+{:04X}) is not valid here: {NON_ASCII_RULE}",
+                c as u32
+            )
+        } else {
+            format!("unexpected character `{}`", c.escape_default())
+        };
+        LexError { span, message }
+    }
+}
+
+/// Length of the identifier or keyword at the start of `b` (0: none there): a letter or
+/// underscore, then letters, digits and underscores.
+#[inline]
+fn ident_len(b: &[u8]) -> usize {
+    match b.first() {
+        Some(c) if c.is_ascii_alphabetic() || *c == b'_' => {
+            1 + b[1..]
+                .iter()
+                .take_while(|c| c.is_ascii_alphanumeric() || **c == b'_')
+                .count()
+        }
+        _ => 0,
     }
 }
 

@@ -5,6 +5,10 @@
 //! id + byte offset) that loops rewind to. The directives themselves are carried out by
 //! the parser (`parser/directive.rs`), which pulls tokens through this layer; they
 //! therefore work between any two tokens.
+//!
+//! Loops and macro bodies read the same text again and again: each text has a small
+//! cache of the tokens read at each byte offset ([`TokenCache`]), so that a rewound read
+//! position finds its tokens without lexing them anew.
 
 use super::lexer::{LexError, Lexer};
 use super::source::SourceMap;
@@ -23,7 +27,7 @@ pub enum FrameKind {
     /// A macro body being run.
     Macro {
         /// The macro's name.
-        name: String,
+        name: std::sync::Arc<str>,
         /// Where it was called.
         at: Span,
         /// Byte offset of the body's `#end` in the macro's file.
@@ -88,14 +92,63 @@ pub struct Cond {
     pub opened_at: Span,
 }
 
+/// The tokens lately read in one text, by the byte offset the lexer started from (the
+/// end of the token before): a direct-mapped table, so that the body of a loop or a macro
+/// shorter than [`CACHE_SLOTS`] bytes or so is lexed once however often it runs. The
+/// lexer reads a token from the text and the offset alone, so a cached token is the one
+/// it would read.
+struct TokenCache<'a> {
+    slots: Box<[Option<(usize, Token<'a>)>]>,
+}
+
+/// Slots of a [`TokenCache`] (a power of two).
+const CACHE_SLOTS: usize = 2048;
+
+impl<'a> TokenCache<'a> {
+    fn new() -> Self {
+        TokenCache {
+            slots: vec![None; CACHE_SLOTS].into_boxed_slice(),
+        }
+    }
+
+    #[inline]
+    fn slot(pos: usize) -> usize {
+        pos & (CACHE_SLOTS - 1)
+    }
+
+    /// The token read from offset `pos`, if cached.
+    #[inline]
+    fn get(&self, pos: usize) -> Option<Token<'a>> {
+        match self.slots[Self::slot(pos)] {
+            Some((p, t)) if p == pos => Some(t),
+            _ => None,
+        }
+    }
+
+    #[inline]
+    fn put(&mut self, pos: usize, t: Token<'a>) {
+        self.slots[Self::slot(pos)] = Some((pos, t));
+    }
+}
+
 /// The include stack, the conditional stack and the read position.
-#[derive(Debug)]
 pub struct TokenStream<'a> {
     /// Every text read so far.
     pub sources: &'a SourceMap,
     frames: Vec<Frame<'a>>,
     /// Open conditional directives, innermost last.
     pub conds: Vec<Cond>,
+    /// The token cache of each text, by file id (made when the text is first read).
+    caches: Vec<Option<TokenCache<'a>>>,
+}
+
+impl std::fmt::Debug for TokenStream<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("TokenStream")
+            .field("frames", &self.frames)
+            .field("conds", &self.conds)
+            .finish_non_exhaustive()
+    }
 }
 
 /// Deepest nesting of include files and macro calls (POV-Ray allows 32 nested
@@ -114,13 +167,45 @@ impl<'a> TokenStream<'a> {
                 cond_base: 0,
             }],
             conds: Vec::new(),
+            caches: Vec::new(),
         }
     }
 
     /// The next token of the innermost frame, directives not carried out; `Eof` at the
     /// end of that frame's text (the caller decides whether to leave the frame).
+    #[inline]
     pub fn raw_next(&mut self) -> Result<Token<'a>, LexError> {
-        self.top_mut().lexer.next_token()
+        let lexer = &mut self.frames.last_mut().expect("the scene frame").lexer;
+        let (file, pos) = (lexer.file() as usize, lexer.pos());
+        if let Some(Some(cache)) = self.caches.get(file)
+            && let Some(t) = cache.get(pos)
+        {
+            lexer.set_pos(t.span.end);
+            return Ok(t);
+        }
+        let t = lexer.next_token()?;
+        if self.caches.len() <= file {
+            self.caches.resize_with(file + 1, || None);
+        }
+        self.caches[file]
+            .get_or_insert_with(TokenCache::new)
+            .put(pos, t);
+        Ok(t)
+    }
+
+    /// The raw token after `t`, the token just read, without moving; `None` when the
+    /// innermost frame no longer reads right after `t` or cannot read on.
+    pub fn raw_after(&self, t: Token<'a>) -> Option<Token<'a>> {
+        let lexer = &self.top().lexer;
+        if lexer.file() != t.span.file || lexer.pos() != t.span.end {
+            return None;
+        }
+        if let Some(Some(cache)) = self.caches.get(lexer.file() as usize)
+            && let Some(next) = cache.get(lexer.pos())
+        {
+            return Some(next);
+        }
+        lexer.clone().next_token().ok()
     }
 
     /// The innermost frame.

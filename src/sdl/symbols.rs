@@ -6,6 +6,7 @@
 
 use std::cell::RefCell;
 use std::rc::Rc;
+use std::sync::Arc;
 
 use rustc_hash::FxHashMap as HashMap;
 
@@ -24,22 +25,49 @@ pub struct Symbol {
 /// A shared symbol cell.
 pub type SymbolRef = Rc<RefCell<Symbol>>;
 
+/// One table: names (shared with the macro definitions whose parameters they are) to
+/// cells.
+type Table = HashMap<Arc<str>, SymbolRef>;
+
 /// The stack of tables; the first is the global one.
 #[derive(Debug)]
 pub struct SymbolTables {
-    tables: Vec<HashMap<String, SymbolRef>>,
+    tables: Vec<Table>,
+    /// Tables closed, emptied and kept for the next include file or macro call, so that
+    /// a macro called in a loop does not allocate one each time.
+    spare: Vec<Table>,
     /// Every name a macro was ever declared under: the token layer asks of each
     /// identifier whether it calls a macro, and most are not in here.
     macro_names: rustc_hash::FxHashSet<String>,
+    /// Bit `n` (`n` < 63) or 63 (longer) is set when a macro name has `n` bytes: a cheap
+    /// first test of [`SymbolTables::may_be_macro`].
+    macro_lengths: u64,
+    /// Bit `c` is set when a macro name starts with byte `c` (names are ASCII).
+    macro_initials: u128,
 }
 
 impl Default for SymbolTables {
     fn default() -> Self {
         SymbolTables {
             tables: vec![HashMap::default()],
+            spare: Vec::new(),
             macro_names: Default::default(),
+            macro_lengths: 0,
+            macro_initials: 0,
         }
     }
+}
+
+/// The bit of [`SymbolTables::macro_lengths`] for a name of `len` bytes.
+#[inline]
+fn length_bit(len: usize) -> u64 {
+    1 << len.min(63)
+}
+
+/// The bit of [`SymbolTables::macro_initials`] for a name starting with byte `c`.
+#[inline]
+fn initial_bit(c: u8) -> u128 {
+    1 << (c & 127)
 }
 
 impl SymbolTables {
@@ -51,7 +79,12 @@ impl SymbolTables {
     /// Whether `name` may name a macro (false: it certainly does not).
     #[inline]
     pub fn may_be_macro(&self, name: &str) -> bool {
-        !self.macro_names.is_empty() && self.macro_names.contains(name)
+        self.macro_lengths & length_bit(name.len()) != 0
+            && name
+                .as_bytes()
+                .first()
+                .is_some_and(|&c| self.macro_initials & initial_bit(c) != 0)
+            && self.macro_names.contains(name)
     }
 
     /// Whether `name` is declared in any visible table.
@@ -68,15 +101,19 @@ impl SymbolTables {
             };
             return;
         }
-        self.tables[0].insert(name.to_string(), cell(value, at));
+        self.tables[0].insert(name.into(), cell(value, at));
     }
 
     /// Declares `name` in the global table whatever is visible (macros are global).
     pub fn declare_global(&mut self, name: &str, value: Value, at: Span) {
         if matches!(value, Value::Macro(_)) {
             self.macro_names.insert(name.to_string());
+            self.macro_lengths |= length_bit(name.len());
+            if let Some(&c) = name.as_bytes().first() {
+                self.macro_initials |= initial_bit(c);
+            }
         }
-        self.tables[0].insert(name.to_string(), cell(value, at));
+        self.tables[0].insert(name.into(), cell(value, at));
     }
 
     /// `#local name = value`: updates the entry of the innermost table, or adds one there.
@@ -100,17 +137,17 @@ impl SymbolTables {
                 };
             }
             None => {
-                top.insert(name.to_string(), cell(value, at));
+                top.insert(name.into(), cell(value, at));
             }
         }
     }
 
     /// Binds `name` in the innermost table to an existing cell (a by-reference parameter).
-    pub fn bind(&mut self, name: &str, entry: SymbolRef) {
+    pub fn bind(&mut self, name: &Arc<str>, entry: SymbolRef) {
         self.tables
             .last_mut()
             .expect("global table")
-            .insert(name.to_string(), entry);
+            .insert(name.clone(), entry);
     }
 
     /// `#undef name`: removes the innermost entry; false when there was none.
@@ -124,13 +161,19 @@ impl SymbolTables {
 
     /// Opens a table (an include file or a macro call begins).
     pub fn push(&mut self) {
-        self.tables.push(HashMap::default());
+        let table = self.spare.pop().unwrap_or_default();
+        self.tables.push(table);
     }
 
     /// Closes the innermost table; the global one stays.
     pub fn pop(&mut self) {
-        if self.tables.len() > 1 {
-            self.tables.pop();
+        if self.tables.len() > 1
+            && let Some(mut table) = self.tables.pop()
+        {
+            table.clear();
+            if self.spare.len() < SPARE_TABLES {
+                self.spare.push(table);
+            }
         }
     }
 
@@ -139,6 +182,9 @@ impl SymbolTables {
         self.tables.len()
     }
 }
+
+/// Most emptied tables kept for reuse.
+const SPARE_TABLES: usize = 64;
 
 /// A new cell.
 pub fn cell(value: Value, at: Span) -> SymbolRef {
@@ -174,7 +220,7 @@ mod tests {
         s.declare("X", Value::float(1.0), Span::default());
         let e = s.lookup("X").unwrap().clone();
         s.push();
-        s.bind("P", e);
+        s.bind(&"P".into(), e);
         s.declare("P", Value::float(5.0), Span::default());
         s.pop();
         assert_eq!(s.lookup("X").unwrap().borrow().value, Value::float(5.0));

@@ -73,6 +73,12 @@ pub struct Token<'a> {
 }
 
 impl TokenKind<'_> {
+    /// Whether this is the punctuation character `c` (what most tests of a token ask).
+    #[inline]
+    pub fn is_punct(&self, c: char) -> bool {
+        matches!(self, TokenKind::Punct(p) if *p == c)
+    }
+
     /// How the token reads in a message: ``found `foo` ``.
     pub fn describe(&self) -> String {
         match self {

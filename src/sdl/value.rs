@@ -58,9 +58,9 @@ pub struct ArrayValue {
 #[derive(Debug, Clone, PartialEq)]
 pub struct MacroDef {
     /// Its name.
-    pub name: String,
+    pub name: Arc<str>,
     /// Parameter names, and whether each is `optional`.
-    pub params: Vec<(String, bool)>,
+    pub params: Vec<(Arc<str>, bool)>,
     /// The source text of the body and the byte where it starts (just after `)`).
     pub body: Span,
     /// Where `#macro` was written.

@@ -14,37 +14,60 @@ impl<'a> Parser<'a> {
     /// any kind, or a float/vector/colour expression.
     pub(super) fn parse_rvalue(&mut self) -> PResult<Value> {
         let t = self.peek()?;
-        if self.starts_string(t) {
-            return Ok(Value::Str(self.parse_string()?));
-        }
         let TokenKind::Ident(w) = t.kind else {
+            if let TokenKind::Str(_) = t.kind {
+                return Ok(Value::Str(self.parse_string()?));
+            }
             return Ok(Value::Num(self.parse_full_expr()?));
         };
-        // What a declared name holds: a number, something callable, or another value.
-        let held = self.symbols.lookup(w).map(|e| match &e.borrow().value {
-            Value::Num(_) => Some(true),
-            Value::Function(_) | Value::Spline(_) => Some(false),
-            _ => None,
-        });
-        if let Some(held) = held {
-            // A number, or a function or spline called, starts an expression.
-            let starts_expression = held.is_some_and(|number| {
-                number
-                    || self
-                        .raw_after(t)
-                        .is_some_and(|a| a.kind == TokenKind::Punct('('))
-            });
-            if starts_expression {
-                return Ok(Value::Num(self.parse_full_expr()?));
+        /// What a declared name holds, as far as reading a value needs to know.
+        enum Held {
+            Num(Numeric, Span),
+            Str,
+            Callable,
+            Other,
+        }
+        let held = self.symbols.lookup(w).map(|e| {
+            let e = e.borrow();
+            match &e.value {
+                Value::Num(n) => Held::Num(*n, e.declared_at),
+                Value::Str(_) => Held::Str,
+                Value::Function(_) | Value::Spline(_) => Held::Callable,
+                _ => Held::Other,
             }
-            self.next()?;
-            let v = self.identifier_value(w)?.expect("declared");
-            if let Value::Num(n) = v {
-                // An array element that is a number starts an expression.
+        });
+        match held {
+            Some(Held::Str) => return Ok(Value::Str(self.parse_string()?)),
+            None if super::strings::STRING_FUNCTIONS.contains(&w) => {
+                return Ok(Value::Str(self.parse_string()?));
+            }
+            Some(Held::Num(n, at)) => {
+                // A number starts an expression, with the name's value as its first
+                // operand (what the expression would read for it).
+                self.next()?;
+                self.used_symbol = Some((w, at));
                 self.primed = Some(n);
                 return Ok(Value::Num(self.parse_full_expr()?));
             }
-            return Ok(v);
+            // A function or spline called starts an expression.
+            Some(Held::Callable)
+                if self
+                    .raw_after(t)
+                    .is_some_and(|a| a.kind == TokenKind::Punct('(')) =>
+            {
+                return Ok(Value::Num(self.parse_full_expr()?));
+            }
+            Some(_) => {
+                self.next()?;
+                let v = self.identifier_value(w)?.expect("declared");
+                if let Value::Num(n) = v {
+                    // An array element that is a number starts an expression.
+                    self.primed = Some(n);
+                    return Ok(Value::Num(self.parse_full_expr()?));
+                }
+                return Ok(v);
+            }
+            None => {}
         }
         Ok(match w {
             "array" => {
@@ -114,7 +137,7 @@ impl<'a> Parser<'a> {
     /// `array[d1][d2]… [{ v, v, … }]` after the `array` keyword `t`.
     fn parse_array(&mut self, t: Token<'a>) -> PResult<ArrayValue> {
         let mut dims = Vec::new();
-        while self.without_directives(|p| p.peek())?.kind == TokenKind::Punct('[') {
+        while self.without_directives(|p| p.peek())?.kind.is_punct('[') {
             self.next()?;
             let at = self.peek()?.span;
             let n = self.parse_float()?;
@@ -142,7 +165,7 @@ impl<'a> Parser<'a> {
         let mut a = ArrayValue::new(dims);
         // What follows the sizes is looked at without carrying out a directive there,
         // which must wait until this array is declared.
-        if self.without_directives(|p| p.peek())?.kind == TokenKind::Punct('{') {
+        if self.without_directives(|p| p.peek())?.kind.is_punct('{') {
             let mut filled = 0;
             self.parse_initialiser(&mut a, 0, &mut filled)?;
         }
@@ -160,7 +183,7 @@ impl<'a> Parser<'a> {
         let size = a.dims[dim];
         let mut count = 0;
         loop {
-            if self.peek()?.kind == TokenKind::Punct('}') {
+            if self.peek()?.kind.is_punct('}') {
                 break;
             }
             if count == size {
@@ -210,7 +233,7 @@ impl<'a> Parser<'a> {
             return Ok(Some(entry.borrow().value.clone()));
         }
         let mut indices = Vec::new();
-        while self.peek()?.kind == TokenKind::Punct('[') && indices.len() < rank {
+        while self.peek()?.kind.is_punct('[') && indices.len() < rank {
             self.next()?;
             let at = self.peek()?.span;
             let i = self.parse_float()?;
@@ -571,7 +594,7 @@ impl<'a> Parser<'a> {
         w: &str,
     ) -> PResult<Numeric> {
         use crate::scene::spline::SplineKind;
-        self.expect_punct('(', &format!("to evaluate spline `{w}`"))?;
+        self.expect_punct_with('(', || format!("to evaluate spline `{w}`"))?;
         let t = self.parse_float()?;
         let mut kind = sp.kind;
         if self.eat_punct(',')? {
@@ -587,7 +610,7 @@ impl<'a> Parser<'a> {
                 )
             })?;
         }
-        self.expect_punct(')', &format!("to close `{w}(`"))?;
+        self.expect_punct_with(')', || format!("to close `{w}(`"))?;
         let v = if kind == sp.kind {
             sp.eval(t)
         } else {

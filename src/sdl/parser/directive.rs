@@ -217,7 +217,7 @@ impl<'a> Parser<'a> {
             return Err(self.expected(id, "an identifier"));
         };
         let mut defined = self.symbols.contains(w);
-        if self.peek()?.kind == TokenKind::Punct('[') {
+        if self.peek()?.kind.is_punct('[') {
             let v = self.symbol_value(w);
             let mut indices = Vec::new();
             while self.eat_punct('[')? {
@@ -584,7 +584,7 @@ impl<'a> Parser<'a> {
         if open.kind != TokenKind::Punct('(') {
             return Err(self.expected(open, "`(` after the macro's name"));
         }
-        let mut params: Vec<(String, bool)> = Vec::new();
+        let mut params: Vec<(Arc<str>, bool)> = Vec::new();
         loop {
             let p = self.raw()?;
             match p.kind {
@@ -595,9 +595,9 @@ impl<'a> Parser<'a> {
                     let TokenKind::Ident(w) = q.kind else {
                         return Err(self.expected(q, "a parameter name after `optional`"));
                     };
-                    params.push((w.to_string(), true));
+                    params.push((w.into(), true));
                 }
-                TokenKind::Ident(w) => params.push((w.to_string(), false)),
+                TokenKind::Ident(w) => params.push((w.into(), false)),
                 _ => return Err(self.expected(p, "a parameter name, `,` or `)`")),
             }
         }
@@ -608,7 +608,7 @@ impl<'a> Parser<'a> {
             unreachable!("a skip to the end stops only there");
         };
         let def = MacroDef {
-            name: name.to_string(),
+            name: name.into(),
             params,
             body: Span::in_file(file, body_start.pos, end),
             declared_at: t.span.to(id.span),
@@ -638,12 +638,13 @@ impl<'a> Parser<'a> {
         if open.kind != TokenKind::Punct('(') {
             return Err(self.expected(open, &format!("`(` to call macro `{}`", m.name)));
         }
-        let mut bound: Vec<(usize, crate::sdl::symbols::SymbolRef)> = Vec::new();
+        let mut bound: smallvec::SmallVec<[(usize, crate::sdl::symbols::SymbolRef); 8]> =
+            smallvec::SmallVec::new();
         let n = m.params.len();
         let mut i = 0;
         loop {
             let p = self.peek()?;
-            if p.kind == TokenKind::Punct(')') {
+            if p.kind.is_punct(')') {
                 break;
             }
             if i >= n {
@@ -659,7 +660,7 @@ impl<'a> Parser<'a> {
                         "declared here",
                     ));
             }
-            if p.kind == TokenKind::Punct(',') && m.params[i].1 {
+            if p.kind.is_punct(',') && m.params[i].1 {
                 // An optional parameter left out.
                 self.next()?;
                 i += 1;
@@ -819,14 +820,14 @@ impl<'a> Parser<'a> {
         };
         self.refuse_reserved(word, id.span, "be declared")?;
         let mut indices = Vec::new();
-        if self.peek()?.kind == TokenKind::Punct('[') {
+        if self.peek()?.kind.is_punct('[') {
             while self.eat_punct('[')? {
                 let at = self.peek()?.span;
                 indices.push((self.parse_float()?, at.to(self.last_span)));
                 self.expect_punct(']', "to close the array index")?;
             }
         }
-        self.expect_punct('=', &format!("after `{directive} {word}`"))?;
+        self.expect_punct_with('=', || format!("after `{directive} {word}`"))?;
         // The entry is found before the value is read, as POV-Ray does: reading the value
         // can end a macro body (its `#end` is read while looking for an optional `;`), and
         // the assignment still goes where the name pointed inside the macro (a parameter

@@ -27,7 +27,7 @@ impl<'a> Parser<'a> {
     pub(super) fn parse_full_expr(&mut self) -> PResult<Numeric> {
         let start = self.peek_span()?;
         let c = self.parse_logical()?;
-        if self.peek()?.kind != TokenKind::Punct('?') {
+        if !self.peek()?.kind.is_punct('?') {
             return self.check_finite(c, start);
         }
         let q = self.next()?;
@@ -226,7 +226,7 @@ impl<'a> Parser<'a> {
             Some(v) => v,
             None => self.parse_primary()?,
         };
-        while self.peek()?.kind == TokenKind::Punct('.') {
+        while self.peek()?.kind.is_punct('.') {
             let dot = self.next()?;
             let m = self.next()?;
             let index = match m.kind {
@@ -273,7 +273,7 @@ impl<'a> Parser<'a> {
                     comps.push(self.parse_float_in_vector()?);
                 }
                 let close = self.next()?;
-                if close.kind != TokenKind::Punct('>') {
+                if !close.kind.is_punct('>') {
                     return Err(self.expected(close, "`,` or `>` in a vector"));
                 }
                 if !(2..=5).contains(&comps.len()) {

@@ -192,7 +192,7 @@ impl<'a> Parser<'a> {
         let next = |lx: &mut super::super::lexer::Lexer<'a>| -> Result<Token<'a>, super::super::lexer::LexError> {
             loop {
                 let t = lx.next_token()?;
-                if t.kind != TokenKind::Punct(',') {
+                if !t.kind.is_punct(',') {
                     return Ok(t);
                 }
             }
@@ -219,7 +219,7 @@ impl<'a> Parser<'a> {
                 let mut comps = Vec::new();
                 loop {
                     let c = next(&mut lexer).map_err(|e| self.lex_error(e))?;
-                    if c.kind == TokenKind::Punct('>') {
+                    if c.kind.is_punct('>') {
                         break;
                     }
                     match signed(&mut lexer, c).map_err(|e| self.lex_error(e))? {

@@ -314,7 +314,7 @@ impl<'a> Parser<'a> {
             "false" | "no" | "off" => c.emit(Op::Const(0.0), 1),
             "clock" => c.emit(Op::Const(self.ctx.clock), 1),
             "min" | "max" | "select" => {
-                self.expect_punct('(', &format!("after `{w}`"))?;
+                self.expect_punct_with('(', || format!("after `{w}`"))?;
                 let mut n = 0u8;
                 loop {
                     self.fn_expr(c)?;
@@ -323,7 +323,7 @@ impl<'a> Parser<'a> {
                         break;
                     }
                 }
-                self.expect_punct(')', &format!("to close `{w}(`"))?;
+                self.expect_punct_with(')', || format!("to close `{w}(`"))?;
                 let span = t.span.to(self.last_span);
                 if w == "select" {
                     if !(3..=4).contains(&n) {
@@ -347,16 +347,16 @@ impl<'a> Parser<'a> {
             }
             _ => {
                 if let Some(f) = unary_builtin(w) {
-                    self.expect_punct('(', &format!("after `{w}`"))?;
+                    self.expect_punct_with('(', || format!("after `{w}`"))?;
                     self.fn_expr(c)?;
-                    self.expect_punct(')', &format!("to close `{w}(`"))?;
+                    self.expect_punct_with(')', || format!("to close `{w}(`"))?;
                     c.emit(Op::Call1(f), 0);
                 } else if let Some(f) = binary_builtin(w) {
-                    self.expect_punct('(', &format!("after `{w}`"))?;
+                    self.expect_punct_with('(', || format!("after `{w}`"))?;
                     self.fn_expr(c)?;
-                    self.expect_punct(',', &format!("between the arguments of `{w}`"))?;
+                    self.expect_punct_with(',', || format!("between the arguments of `{w}`"))?;
                     self.fn_expr(c)?;
-                    self.expect_punct(')', &format!("to close `{w}(`"))?;
+                    self.expect_punct_with(')', || format!("to close `{w}(`"))?;
                     c.emit(Op::Call2(f), -1);
                 } else if is_unsupported_keyword(w) {
                     return Err(self.error(
@@ -387,9 +387,9 @@ impl<'a> Parser<'a> {
         w: &str,
         t: Token<'a>,
     ) -> PResult<()> {
-        self.expect_punct('(', &format!("to call `{w}`"))?;
+        self.expect_punct_with('(', || format!("to call `{w}`"))?;
         let mut n = 0usize;
-        if self.peek()?.kind != TokenKind::Punct(')') {
+        if !self.peek()?.kind.is_punct(')') {
             loop {
                 self.fn_expr(c)?;
                 n += 1;
@@ -398,7 +398,7 @@ impl<'a> Parser<'a> {
                 }
             }
         }
-        self.expect_punct(')', &format!("to close `{w}(`"))?;
+        self.expect_punct_with(')', || format!("to close `{w}(`"))?;
         if n != f.arity() {
             return Err(self.error(
                 t.span.to(self.last_span),
@@ -419,9 +419,9 @@ impl<'a> Parser<'a> {
         w: &str,
         t: Token<'a>,
     ) -> PResult<Numeric> {
-        self.expect_punct('(', &format!("to call `{w}`"))?;
+        self.expect_punct_with('(', || format!("to call `{w}`"))?;
         let mut args: Vec<f64> = Vec::new();
-        if self.peek()?.kind != TokenKind::Punct(')') {
+        if !self.peek()?.kind.is_punct(')') {
             loop {
                 args.push(self.parse_float()?);
                 if !self.eat_punct(',')? {
@@ -429,7 +429,7 @@ impl<'a> Parser<'a> {
                 }
             }
         }
-        self.expect_punct(')', &format!("to close `{w}(`"))?;
+        self.expect_punct_with(')', || format!("to close `{w}(`"))?;
         let span = t.span.to(self.last_span);
         if args.len() != f.arity() {
             return Err(self.error(

@@ -171,7 +171,7 @@ impl<'a> Parser<'a> {
         if !is_function(name) {
             return Ok(None);
         }
-        self.expect_punct('(', &format!("after `{name}`"))?;
+        self.expect_punct_with('(', || format!("after `{name}`"))?;
         let v = match name {
             "strlen" | "asc" | "val" | "file_exists" => {
                 let s = self.parse_string()?;
@@ -230,12 +230,12 @@ impl<'a> Parser<'a> {
                 while self.eat_punct(',')? {
                     args.push(self.parse_full_expr()?);
                 }
-                self.expect_punct(')', &format!("to close `{name}(`"))?;
+                self.expect_punct_with(')', || format!("to close `{name}(`"))?;
                 let span = t.span.to(self.last_span);
                 return self.apply(name, &args, span).map(Some);
             }
         };
-        self.expect_punct(')', &format!("to close `{name}(`"))?;
+        self.expect_punct_with(')', || format!("to close `{name}(`"))?;
         Ok(Some(v))
     }
 

@@ -55,7 +55,7 @@ impl<'a> Parser<'a> {
             match self.peek_ident()? {
                 Some(kw @ ("triangle" | "smooth_triangle")) => {
                     self.next()?;
-                    self.expect_punct('{', &format!("after `{kw}`"))?;
+                    self.expect_punct_with('{', || format!("after `{kw}`"))?;
                     let (points, normals) = if kw == "triangle" {
                         (self.parse_points::<3>()?, None)
                     } else {
@@ -82,7 +82,7 @@ impl<'a> Parser<'a> {
                             "not supported yet",
                         ));
                     }
-                    self.expect_punct('}', &format!("to close `{kw}` (after its vectors)"))?;
+                    self.expect_punct_with('}', || format!("to close `{kw}` (after its vectors)"))?;
                     mesh.triangles.push(MeshTriangleNode {
                         points,
                         normals,
@@ -204,7 +204,7 @@ impl<'a> Parser<'a> {
     /// how the items and the count disagree.
     fn close_section(&mut self, section: &str, count: usize, count_span: Span) -> PResult<()> {
         let t = self.next()?;
-        if t.kind == TokenKind::Punct('}') {
+        if t.kind.is_punct('}') {
             return Ok(());
         }
         Err(self
@@ -232,7 +232,7 @@ impl<'a> Parser<'a> {
             self.eat_punct(',')?;
         }
         let t = self.peek()?;
-        if t.kind == TokenKind::Punct('}') || t.kind == TokenKind::Eof {
+        if t.kind.is_punct('}') || t.kind == TokenKind::Eof {
             return Err(self
                 .error(
                     t.span,

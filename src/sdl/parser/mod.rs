@@ -284,6 +284,7 @@ impl<'a> Parser<'a> {
     }
 
     /// One raw token of the innermost frame (no directive carried out).
+    #[inline]
     pub(super) fn raw(&mut self) -> PResult<Token<'a>> {
         let r = self.stream.raw_next();
         r.map_err(|e| self.lex_error(e))
@@ -439,15 +440,29 @@ impl<'a> Parser<'a> {
 
     pub(super) fn expect_punct(&mut self, c: char, context: &str) -> PResult<Span> {
         let t = self.next()?;
-        if t.kind == TokenKind::Punct(c) {
+        if t.kind.is_punct(c) {
             Ok(t.span)
         } else {
             Err(self.expected(t, &format!("`{c}` {context}")))
         }
     }
 
+    /// [`Parser::expect_punct`] with a context built only for the error.
+    pub(super) fn expect_punct_with(
+        &mut self,
+        c: char,
+        context: impl FnOnce() -> String,
+    ) -> PResult<Span> {
+        let t = self.next()?;
+        if t.kind.is_punct(c) {
+            Ok(t.span)
+        } else {
+            Err(self.expected(t, &format!("`{c}` {}", context())))
+        }
+    }
+
     pub(super) fn eat_punct(&mut self, c: char) -> PResult<bool> {
-        if self.peek()?.kind == TokenKind::Punct(c) {
+        if self.peek()?.kind.is_punct(c) {
             self.next()?;
             Ok(true)
         } else {
@@ -487,11 +502,7 @@ impl<'a> Parser<'a> {
     /// The raw token after `t`, the token just peeked, without carrying anything out;
     /// `None` when the reader is no longer right after `t` or cannot read on.
     pub(super) fn raw_after(&self, t: Token<'a>) -> Option<Token<'a>> {
-        let top = self.stream.top();
-        if top.lexer.file() != t.span.file || top.lexer.pos() != t.span.end {
-            return None;
-        }
-        top.lexer.clone().next_token().ok()
+        self.stream.raw_after(t)
     }
 
     // ----- top level -------------------------------------------------------------------
@@ -661,7 +672,7 @@ impl<'a> Parser<'a> {
     /// Reads `}` or reports what was expected inside `block`.
     pub(super) fn close_or_expected(&mut self, block: &str, expected: &str) -> PResult<bool> {
         let t = self.peek()?;
-        if t.kind == TokenKind::Punct('}') {
+        if t.kind.is_punct('}') {
             self.next()?;
             return Ok(true);
         }

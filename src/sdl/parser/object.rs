@@ -40,10 +40,10 @@ impl<'a> Parser<'a> {
     /// `{ objects… }` of `clipped_by`/`bounded_by`, or `{ other }` naming the other
     /// list (returned as an empty list and `true`).
     fn parse_bound_clip(&mut self, block: &str, other: &str) -> PResult<(Vec<ObjectNode>, bool)> {
-        self.expect_punct('{', &format!("after `{block}`"))?;
+        self.expect_punct_with('{', || format!("after `{block}`"))?;
         if self.peek_ident()? == Some(other) {
             self.next()?;
-            self.expect_punct('}', &format!("after `{other}` in `{block}`"))?;
+            self.expect_punct_with('}', || format!("after `{other}` in `{block}`"))?;
             return Ok((Vec::new(), true));
         }
         let list = self.parse_object_list(block)?;
@@ -201,7 +201,7 @@ impl<'a> Parser<'a> {
             }
             "transform" => {
                 self.next()?;
-                let ops = if self.peek()?.kind == TokenKind::Punct('{') {
+                let ops = if self.peek()?.kind.is_punct('{') {
                     self.parse_transform_block()?
                 } else {
                     let t = self.next()?;

@@ -35,7 +35,7 @@ impl<'a> Parser<'a> {
     fn parse_colour_list(&mut self, max: usize) -> PResult<Vec<ColourValue>> {
         let mut out = Vec::new();
         while out.len() < max {
-            if !out.is_empty() && self.peek()?.kind == TokenKind::Punct(',') {
+            if !out.is_empty() && self.peek()?.kind.is_punct(',') {
                 self.next()?;
                 if !self.starts_colour()? {
                     let t = self.peek()?;

@@ -9,7 +9,7 @@ impl<'a> Parser<'a> {
     /// `torus`, `quadric`, `poly`, `cubic` or `quartic { … }`, `word` being the keyword
     /// already read.
     pub(super) fn parse_polynomial_shape(&mut self, word: &str) -> PResult<ObjectNode> {
-        self.expect_punct('{', &format!("after `{word}`"))?;
+        self.expect_punct_with('{', || format!("after `{word}`"))?;
         let shape = match word {
             "torus" => self.parse_torus()?,
             "quadric" => self.parse_quadric()?,
@@ -63,11 +63,12 @@ impl<'a> Parser<'a> {
     /// `<c₀, c₁, …>` with exactly as many coefficients as a polynomial of degree `order`
     /// has terms, commas optional (POV-Ray `Parse_Coeffs`); a wrong count is an error.
     fn parse_poly(&mut self, order: usize, word: &str) -> PResult<ShapeNode> {
-        let open = self.expect_punct('<', &format!("before the coefficients of `{word}`"))?;
+        let open =
+            self.expect_punct_with('<', || format!("before the coefficients of `{word}`"))?;
         let want = term_count(order);
         let mut coeffs = Vec::with_capacity(want);
         loop {
-            if self.peek()?.kind == TokenKind::Punct('>') && !coeffs.is_empty() {
+            if self.peek()?.kind.is_punct('>') && !coeffs.is_empty() {
                 self.next()?;
                 break;
             }

@@ -140,7 +140,7 @@ impl<'a> Parser<'a> {
     /// `union`, `merge`, `intersection` or `difference { objects… modifiers }`; POV-Ray
     /// warns below two objects.
     pub(super) fn parse_csg(&mut self, op: CsgOp, word: &str) -> PResult<ObjectNode> {
-        let open = self.expect_punct('{', &format!("after `{word}`"))?;
+        let open = self.expect_punct_with('{', || format!("after `{word}`"))?;
         let children = self.parse_objects()?;
         if children.len() < 2 {
             self.warn(open, format!("`{word}` should have at least 2 objects"));

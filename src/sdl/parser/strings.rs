@@ -62,7 +62,7 @@ impl<'a> Parser<'a> {
         if !STRING_FUNCTIONS.contains(&name) {
             return Err(self.expected(t, "a string"));
         }
-        self.expect_punct('(', &format!("after `{name}`"))?;
+        self.expect_punct_with('(', || format!("after `{name}`"))?;
         let s = match name {
             "concat" => {
                 let mut s = self.parse_string()?;
@@ -141,7 +141,7 @@ impl<'a> Parser<'a> {
                 ));
             }
         };
-        self.expect_punct(')', &format!("to close `{name}(`"))?;
+        self.expect_punct_with(')', || format!("to close `{name}(`"))?;
         Ok(s)
     }
 }
