@@ -64,8 +64,31 @@ impl<'a> Parser<'a> {
     fn parse_relation(&mut self) -> PResult<Numeric> {
         if self.primed.is_none() {
             let t = self.peek()?;
-            if self.starts_string(t) {
-                return self.parse_string_relation();
+            match t.kind {
+                TokenKind::Str(_) => return self.parse_string_relation(),
+                TokenKind::Ident(w) => {
+                    // One look-up says whether a declared name is a string or a number;
+                    // a number is read here as the first operand, as the primary would.
+                    let held = self.symbols.lookup(w).map(|e| {
+                        let e = e.borrow();
+                        match &e.value {
+                            Value::Num(n) => Some((*n, e.declared_at)),
+                            _ => None,
+                        }
+                    });
+                    match held {
+                        Some(Some((n, at))) => {
+                            self.next()?;
+                            self.used_symbol = Some((w, at));
+                            self.primed = Some(n);
+                        }
+                        Some(None) | None if self.starts_string(t) => {
+                            return self.parse_string_relation();
+                        }
+                        _ => {}
+                    }
+                }
+                _ => {}
             }
         }
         let mut lhs = self.parse_sum()?;
