@@ -72,8 +72,15 @@ fn initial_bit(c: u8) -> u128 {
 
 impl SymbolTables {
     /// The innermost visible entry of `name`.
+    #[inline]
     pub fn lookup(&self, name: &str) -> Option<&SymbolRef> {
-        self.tables.iter().rev().find_map(|t| t.get(name))
+        // Empty tables (an include file or a macro without locals) are passed over
+        // without hashing the name for them.
+        self.tables
+            .iter()
+            .rev()
+            .filter(|t| !t.is_empty())
+            .find_map(|t| t.get(name))
     }
 
     /// Whether `name` may name a macro (false: it certainly does not).

@@ -95,8 +95,10 @@ impl<'a> Parser<'a> {
         // Comparisons chain left to right, as in POV-Ray (`0 < M < 360` is `(0 < M) < 360`).
         loop {
             let op = match self.peek()?.kind {
-                TokenKind::Punct(c @ ('<' | '>' | '=')) => c.to_string(),
-                TokenKind::Op(o) => o.to_string(),
+                TokenKind::Punct('<') => "<",
+                TokenKind::Punct('>') => ">",
+                TokenKind::Punct('=') => "=",
+                TokenKind::Op(o) => o,
                 _ => return Ok(lhs),
             };
             self.next()?;
@@ -105,7 +107,7 @@ impl<'a> Parser<'a> {
             // difference, |d| > 1e-10); `<` and `>` exactly.
             lhs = lhs.zip(rhs, |a, b| {
                 let differ = (a - b).abs() > 1e-10;
-                bool_f(match op.as_str() {
+                bool_f(match op {
                     "<" => a < b,
                     ">" => a > b,
                     "<=" => a <= b || !differ,
@@ -123,14 +125,16 @@ impl<'a> Parser<'a> {
         let lhs = self.parse_string()?;
         let t = self.next()?;
         let op = match t.kind {
-            TokenKind::Punct(c @ ('<' | '>' | '=')) => c.to_string(),
-            TokenKind::Op(o) => o.to_string(),
+            TokenKind::Punct('<') => "<",
+            TokenKind::Punct('>') => ">",
+            TokenKind::Punct('=') => "=",
+            TokenKind::Op(o) => o,
             _ => return Err(self.expected(t, "a string comparison operator (<, <=, =, !=, >=, >)")),
         };
         let rhs = self.parse_string()?;
         let ord = lhs.cmp(&rhs);
         use std::cmp::Ordering::*;
-        Ok(Numeric::float(bool_f(match op.as_str() {
+        Ok(Numeric::float(bool_f(match op {
             "<" => ord == Less,
             "<=" => ord != Greater,
             "=" => ord == Equal,
