@@ -132,10 +132,9 @@ impl<'a> Parser<'a> {
             };
             mods.push(Spanned::new(m, t.span.to(self.last_span)));
         }
-        self.close_or_expected(
-            block,
-            "a transform, `texture`, `pigment`, `normal` or `finish`",
-        )?;
+        self.close_or_expected(block, || {
+            "a transform, `texture`, `pigment`, `normal` or `finish`".to_string()
+        })?;
         Ok(mods)
     }
 }

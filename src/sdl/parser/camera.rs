@@ -16,7 +16,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("camera", &expected(Role::CameraItem))?;
+                self.close_or_expected("camera", || expected(Role::CameraItem))?;
                 return Ok(items);
             };
             let item = match word {

@@ -30,7 +30,7 @@ impl<'a> Parser<'a> {
         };
         loop {
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("light_source", &expected(Role::LightItem))?;
+                self.close_or_expected("light_source", || expected(Role::LightItem))?;
                 return Ok(light);
             };
             match word {

@@ -670,7 +670,12 @@ impl<'a> Parser<'a> {
     }
 
     /// Reads `}` or reports what was expected inside `block`.
-    pub(super) fn close_or_expected(&mut self, block: &str, expected: &str) -> PResult<bool> {
+    /// `expected` is built only for the error.
+    pub(super) fn close_or_expected(
+        &mut self,
+        block: &str,
+        expected: impl FnOnce() -> String,
+    ) -> PResult<bool> {
         let t = self.peek()?;
         if t.kind.is_punct('}') {
             self.next()?;
@@ -683,7 +688,7 @@ impl<'a> Parser<'a> {
                 "missing `}`",
             ));
         }
-        Err(self.expected(t, &format!("{expected} or `}}` in `{block}`")))
+        Err(self.expected(t, &format!("{} or `}}` in `{block}`", expected())))
     }
 }
 

@@ -60,7 +60,7 @@ impl<'a> Parser<'a> {
     /// Objects up to the closing `}` of `block` (a CSG, `clipped_by`, `bounded_by`).
     pub(super) fn parse_object_list(&mut self, block: &str) -> PResult<Vec<ObjectNode>> {
         let list = self.parse_objects()?;
-        self.close_or_expected(block, &expected(Role::Shape))?;
+        self.close_or_expected(block, || expected(Role::Shape))?;
         Ok(list)
     }
 
@@ -84,7 +84,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected(block, &expected(Role::ObjectModifier))?;
+                self.close_or_expected(block, || expected(Role::ObjectModifier))?;
                 return Ok(mods);
             };
             let m = match word {

@@ -251,10 +251,10 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected(
-                    "image_map",
-                    "an image_map item (map_type, interpolate, once, filter all, transmit all)",
-                )?;
+                self.close_or_expected("image_map", || {
+                    "an image_map item (map_type, interpolate, once, filter all, transmit all)"
+                        .to_string()
+                })?;
                 return Ok(node);
             };
             match word {
@@ -324,11 +324,10 @@ impl<'a> Parser<'a> {
         {
             node = n;
         }
-        let normal_expected = expected(Role::NormalItem);
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("normal", &normal_expected)?;
+                self.close_or_expected("normal", || expected(Role::NormalItem))?;
                 return Ok(node);
             };
             let kind = match word {
@@ -365,7 +364,7 @@ impl<'a> Parser<'a> {
             } else if let Some(op) = self.parse_transform(word)? {
                 NormalItem::Transform(op)
             } else {
-                return Err(self.expected(t, &format!("{normal_expected} or `}}`")));
+                return Err(self.expected(t, &format!("{} or `}}`", expected(Role::NormalItem))));
             };
             node.items
                 .push(Spanned::new(item, t.span.to(self.last_span)));

@@ -9,7 +9,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("global_settings", &expected(Role::GlobalSetting))?;
+                self.close_or_expected("global_settings", || expected(Role::GlobalSetting))?;
                 return Ok(out);
             };
             let s = match word {

@@ -25,7 +25,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("texture", &expected(Role::TextureItem))?;
+                self.close_or_expected("texture", || expected(Role::TextureItem))?;
                 return Ok(tex);
             };
             let item = match word {
@@ -130,7 +130,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("finish", &expected(Role::FinishItem))?;
+                self.close_or_expected("finish", || expected(Role::FinishItem))?;
                 return Ok(fin);
             };
             let item = match word {
