@@ -27,7 +27,7 @@ impl<'a> Parser<'a> {
     pub(super) fn parse_full_expr(&mut self) -> PResult<Numeric> {
         let start = self.peek_span()?;
         let c = self.parse_logical()?;
-        if self.peek()?.kind != TokenKind::Punct('?') {
+        if !self.peek()?.kind.is_punct('?') {
             return self.check_finite(c, start);
         }
         let q = self.next()?;
@@ -64,16 +64,41 @@ impl<'a> Parser<'a> {
     fn parse_relation(&mut self) -> PResult<Numeric> {
         if self.primed.is_none() {
             let t = self.peek()?;
-            if self.starts_string(t) {
-                return self.parse_string_relation();
+            match t.kind {
+                TokenKind::Str(_) => return self.parse_string_relation(),
+                TokenKind::Ident(w) => {
+                    // One look-up says whether a declared name is a string or a number;
+                    // a number is read here as the first operand, as the primary would.
+                    let held = self.symbols.lookup(w).map(|e| {
+                        let e = e.borrow();
+                        match &e.value {
+                            Value::Num(n) => Some((*n, e.declared_at)),
+                            _ => None,
+                        }
+                    });
+                    match held {
+                        Some(Some((n, at))) => {
+                            self.next()?;
+                            self.used_symbol = Some((w, at));
+                            self.primed = Some(n);
+                        }
+                        Some(None) | None if self.starts_string(t) => {
+                            return self.parse_string_relation();
+                        }
+                        _ => {}
+                    }
+                }
+                _ => {}
             }
         }
         let mut lhs = self.parse_sum()?;
         // Comparisons chain left to right, as in POV-Ray (`0 < M < 360` is `(0 < M) < 360`).
         loop {
             let op = match self.peek()?.kind {
-                TokenKind::Punct(c @ ('<' | '>' | '=')) => c.to_string(),
-                TokenKind::Op(o) => o.to_string(),
+                TokenKind::Punct('<') => "<",
+                TokenKind::Punct('>') => ">",
+                TokenKind::Punct('=') => "=",
+                TokenKind::Op(o) => o,
                 _ => return Ok(lhs),
             };
             self.next()?;
@@ -82,7 +107,7 @@ impl<'a> Parser<'a> {
             // difference, |d| > 1e-10); `<` and `>` exactly.
             lhs = lhs.zip(rhs, |a, b| {
                 let differ = (a - b).abs() > 1e-10;
-                bool_f(match op.as_str() {
+                bool_f(match op {
                     "<" => a < b,
                     ">" => a > b,
                     "<=" => a <= b || !differ,
@@ -100,14 +125,16 @@ impl<'a> Parser<'a> {
         let lhs = self.parse_string()?;
         let t = self.next()?;
         let op = match t.kind {
-            TokenKind::Punct(c @ ('<' | '>' | '=')) => c.to_string(),
-            TokenKind::Op(o) => o.to_string(),
+            TokenKind::Punct('<') => "<",
+            TokenKind::Punct('>') => ">",
+            TokenKind::Punct('=') => "=",
+            TokenKind::Op(o) => o,
             _ => return Err(self.expected(t, "a string comparison operator (<, <=, =, !=, >=, >)")),
         };
         let rhs = self.parse_string()?;
         let ord = lhs.cmp(&rhs);
         use std::cmp::Ordering::*;
-        Ok(Numeric::float(bool_f(match op.as_str() {
+        Ok(Numeric::float(bool_f(match op {
             "<" => ord == Less,
             "<=" => ord != Greater,
             "=" => ord == Equal,
@@ -226,7 +253,7 @@ impl<'a> Parser<'a> {
             Some(v) => v,
             None => self.parse_primary()?,
         };
-        while self.peek()?.kind == TokenKind::Punct('.') {
+        while self.peek()?.kind.is_punct('.') {
             let dot = self.next()?;
             let m = self.next()?;
             let index = match m.kind {
@@ -273,7 +300,7 @@ impl<'a> Parser<'a> {
                     comps.push(self.parse_float_in_vector()?);
                 }
                 let close = self.next()?;
-                if close.kind != TokenKind::Punct('>') {
+                if !close.kind.is_punct('>') {
                     return Err(self.expected(close, "`,` or `>` in a vector"));
                 }
                 if !(2..=5).contains(&comps.len()) {

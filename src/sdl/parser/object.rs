@@ -49,10 +49,10 @@ impl<'a> Parser<'a> {
     /// `{ objects… }` of `clipped_by`/`bounded_by`, or `{ other }` naming the other
     /// list (returned as an empty list and `true`).
     fn parse_bound_clip(&mut self, block: &str, other: &str) -> PResult<(Vec<ObjectNode>, bool)> {
-        self.expect_punct('{', &format!("after `{block}`"))?;
+        self.expect_punct_with('{', || format!("after `{block}`"))?;
         if self.peek_ident()? == Some(other) {
             self.next()?;
-            self.expect_punct('}', &format!("after `{other}` in `{block}`"))?;
+            self.expect_punct_with('}', || format!("after `{other}` in `{block}`"))?;
             return Ok((Vec::new(), true));
         }
         let list = self.parse_object_list(block)?;
@@ -69,7 +69,7 @@ impl<'a> Parser<'a> {
     /// Objects up to the closing `}` of `block` (a CSG, `clipped_by`, `bounded_by`).
     pub(super) fn parse_object_list(&mut self, block: &str) -> PResult<Vec<ObjectNode>> {
         let list = self.parse_objects()?;
-        self.close_or_expected(block, &expected(Role::Shape))?;
+        self.close_or_expected(block, || expected(Role::Shape))?;
         Ok(list)
     }
 
@@ -93,7 +93,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected(block, &expected(Role::ObjectModifier))?;
+                self.close_or_expected(block, || expected(Role::ObjectModifier))?;
                 return Ok(mods);
             };
             let m = match word {
@@ -210,7 +210,7 @@ impl<'a> Parser<'a> {
             }
             "transform" => {
                 self.next()?;
-                let ops = if self.peek()?.kind == TokenKind::Punct('{') {
+                let ops = if self.peek()?.kind.is_punct('{') {
                     self.parse_transform_block()?
                 } else {
                     let t = self.next()?;
