@@ -341,8 +341,8 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
-        what: "an internal function povrs does not evaluate yet",
-        file: "unsupported-internal.pov",
+        what: "an internal function number POV-Ray does not have",
+        file: "unknown-internal.pov",
         args: &[],
         fails: true,
     },

@@ -279,6 +279,22 @@ pub fn granite(p: DVec3, generator: NoiseGenerator) -> f64 {
     sum
 }
 
+/// `a + f·(b − a)` per channel as POV-Ray's `Compute_Pigment` blends two map entries: the
+/// difference in single precision, its product with the double-precision fraction rounded
+/// to single precision, then the sum.
+pub fn blend(a: Colour, b: Colour, f: f64) -> Colour {
+    let mix = |a: f32, b: f32| a + (((b - a) as f64) * f) as f32;
+    Colour {
+        rgb: glam::Vec3::new(
+            mix(a.rgb.x, b.rgb.x),
+            mix(a.rgb.y, b.rgb.y),
+            mix(a.rgb.z, b.rgb.z),
+        ),
+        filter: mix(a.filter, b.filter),
+        transmit: mix(a.transmit, b.transmit),
+    }
+}
+
 /// One `[value colour]` entry of a colour map (value in single precision, as POV-Ray stores
 /// it).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -352,13 +368,8 @@ impl ColourMap {
             return cur.colour;
         }
         let prev = &e[i - 1];
-        let f = ((v - prev.value as f64) / (cur.value as f64 - prev.value as f64)) as f32;
-        let (a, b) = (prev.colour, cur.colour);
-        Colour {
-            rgb: a.rgb + f * (b.rgb - a.rgb),
-            filter: a.filter + f * (b.filter - a.filter),
-            transmit: a.transmit + f * (b.transmit - a.transmit),
-        }
+        let f = (v - prev.value as f64) / (cur.value as f64 - prev.value as f64);
+        blend(prev.colour, cur.colour, f)
     }
 
     /// True when every colour of the map is opaque.

@@ -44,6 +44,14 @@ pub struct PatternPigment {
 }
 
 impl PatternPigment {
+    /// The pattern's value at world point `p` (pattern point, turbulence, then frequency,
+    /// phase and wave form), as a pattern function gives it (POV-Ray's `f_pattern`:
+    /// `Warp_EPoint` then `Evaluate_TPat`).
+    pub fn pattern_value(&self, p: DVec3) -> f64 {
+        self.pattern
+            .value(self.pattern.warp(self.transform.inverse_point(p)))
+    }
+
     /// The colour at world point `p`: pattern point `T = P·M⁻¹`, turbulence, then the
     /// image, the block colour `list[raw value]`, or `map(value)`.
     pub fn colour_at(&self, p: DVec3) -> Colour {
@@ -65,13 +73,7 @@ impl PatternPigment {
                 if i + 1 >= list.len() {
                     return list[i];
                 }
-                let f = (v - i as f64) as f32;
-                let (a, b) = (list[i], list[i + 1]);
-                Colour {
-                    rgb: a.rgb + f * (b.rgb - a.rgb),
-                    filter: a.filter + f * (b.filter - a.filter),
-                    transmit: a.transmit + f * (b.transmit - a.transmit),
-                }
+                super::pattern::blend(list[i], list[i + 1], v - i as f64)
             }
             PigmentColours::Map(map) => map.lookup(self.pattern.value(t)),
         }

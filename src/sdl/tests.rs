@@ -890,3 +890,63 @@ fn object_queries_see_the_declared_geometry() {
         "1.0,0.0,-1.0 0.0,0.0,-1.0 10 0.0,-1.0,-1.0 2.0,1.0,1.0"
     );
 }
+
+/// Pattern functions (`function { pattern { … } }`) and pigment functions with their
+/// members, called from the scene language and from other functions, against the values
+/// POV-Ray 3.7.0.10 prints for them.
+#[test]
+fn pattern_and_pigment_functions_agree_with_povray() {
+    let data = include_str!("testdata/pattern-functions.txt");
+    let decls: String = data
+        .lines()
+        .filter(|l| l.starts_with("#declare"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let mut cases = 0;
+    for line in data.lines().filter(|l| !l.starts_with('#')) {
+        let w: Vec<&str> = line.split_whitespace().collect();
+        let (call, member) = match w[0].split_once('.') {
+            Some((f, m)) => (f, format!(".{m}")),
+            None => (w[0], String::new()),
+        };
+        let src = format!(
+            "{decls}#declare V = {call}({}, {}, {}){member};\nsphere {{ 0, V }}",
+            w[1], w[2], w[3]
+        );
+        let o = sphere_last(&src);
+        let want: f64 = w[4].parse().unwrap();
+        assert!((o - want).abs() <= 1e-12, "{line}: got {o:.16}");
+        cases += 1;
+    }
+    assert_eq!(cases, 145);
+}
+
+/// The radius of the last item of `src`, a sphere.
+fn sphere_last(src: &str) -> f64 {
+    let file = parse(src);
+    match &file.items.last().unwrap().value {
+        Item::Object(o) => match o.shape {
+            ShapeNode::Sphere { radius, .. } => radius,
+            ref other => panic!("not a sphere: {other:?}"),
+        },
+        other => panic!("not an object: {other:?}"),
+    }
+}
+
+#[test]
+fn pattern_and_pigment_function_errors() {
+    let (_, _, m) = error("#declare F = function(a) { pattern { bozo } }");
+    assert!(m.contains("no parameter list"), "{m}");
+    let (_, _, m) =
+        error("#declare F = function { pattern { bozo color_map { [0 rgb 0] [1 rgb 1] } } }");
+    assert!(m.contains("not colours"), "{m}");
+    let (_, _, m) = error("#declare F = function { pattern { scale 2 } }");
+    assert!(m.contains("needs a pattern"), "{m}");
+    let (_, _, m) = error(
+        "#declare P = function { pigment { bozo } }\n#declare G = function { P(x, y, z) + 1 }",
+    );
+    assert!(m.contains("pigment function"), "{m}");
+    let (_, _, m) =
+        error("#declare P = function { pigment { bozo } }\n#declare G = function { P(x, y, z).q }");
+    assert!(m.contains("member"), "{m}");
+}

@@ -7,6 +7,10 @@ pub mod internal;
 
 use std::sync::Arc;
 
+use glam::DVec3;
+
+use crate::scene::texture::{PatternPigment, Pigment};
+
 /// One instruction. Operands are taken from the top of the stack, the result pushed.
 #[derive(Debug, Clone)]
 pub enum Op {
@@ -42,6 +46,17 @@ pub enum Op {
         index: u16,
         /// Number of arguments.
         n: u8,
+    },
+    /// Calls the pigment function `calls[i]` with the top `n` values and keeps one member
+    /// of its colour: 0 to 4 red, green, blue, filter, transmit; 5 its grey
+    /// (`.gray`, POV-Ray's `0.297·r + 0.589·g + 0.114·b`).
+    CallMember {
+        /// Index into [`Function::calls`].
+        index: u16,
+        /// Number of arguments.
+        n: u8,
+        /// Which member.
+        member: u8,
     },
 }
 
@@ -81,8 +96,15 @@ pub enum Body {
     Code(Vec<Op>),
     /// One of POV-Ray's built-in functions (`internal(N)`, as `functions.inc` declares them).
     Internal(u16),
-    /// A kind povrs does not evaluate yet (a pattern, pigment or spline function): calling
-    /// it is an error that says so.
+    /// `function { pattern { … } }`: the value of the pattern (its transforms, warps,
+    /// frequency, phase and wave form applied; POV-Ray's `f_pattern`).
+    Pattern(Box<PatternPigment>),
+    /// `function { pigment { … } }`: a colour-valued function (POV-Ray's `f_pigment`), read
+    /// through a member (`.red`, `.gray`, …) inside functions, or as a colour in the scene
+    /// language.
+    Pigment(Box<Pigment>),
+    /// A kind povrs does not evaluate yet (a spline or transform function): calling it is
+    /// an error that says so.
     Unsupported(String),
 }
 
@@ -128,6 +150,28 @@ impl Function {
         self.eval_at(args, 0)
     }
 
+    /// True for a function whose value is a colour (a pigment function).
+    pub fn is_colour(&self) -> bool {
+        matches!(self.body, Body::Pigment(_))
+    }
+
+    /// The colour of a pigment function at `args` (x, y, z): red, green, blue, filter,
+    /// transmit, as POV-Ray's `f_pigment` returns them; `None` for other functions.
+    pub fn eval_colour(&self, args: &[f64]) -> Option<[f64; 5]> {
+        let Body::Pigment(p) = &self.body else {
+            return None;
+        };
+        let a = |i: usize| args.get(i).copied().unwrap_or(0.0);
+        let c = p.colour_at(DVec3::new(a(0), a(1), a(2)));
+        Some([
+            c.rgb.x as f64,
+            c.rgb.y as f64,
+            c.rgb.z as f64,
+            c.filter as f64,
+            c.transmit as f64,
+        ])
+    }
+
     fn eval_at(&self, args: &[f64], depth: usize) -> Result<f64, String> {
         if depth > MAX_CALL_DEPTH {
             return Err(format!(
@@ -137,6 +181,16 @@ impl Function {
         let code = match &self.body {
             Body::Code(c) => c,
             Body::Internal(n) => return internal::eval(*n, args),
+            Body::Pattern(p) => {
+                let a = |i: usize| args.get(i).copied().unwrap_or(0.0);
+                return Ok(p.pattern_value(DVec3::new(a(0), a(1), a(2))));
+            }
+            Body::Pigment(_) => {
+                return Err(
+                    "a pigment function gives a colour: read one of its members, such as .red or .gray"
+                        .into(),
+                );
+            }
             Body::Unsupported(what) => {
                 return Err(format!(
                     "{what} is a POV-Ray feature that povrs does not support yet"
@@ -201,6 +255,21 @@ impl Function {
                     let n = *n as usize;
                     let f = &self.calls[*index as usize];
                     let r = f.eval_at(&stack[sp - n..sp], depth + 1)?;
+                    sp -= n;
+                    stack[sp] = r;
+                    sp += 1;
+                }
+                Op::CallMember { index, n, member } => {
+                    let n = *n as usize;
+                    let f = &self.calls[*index as usize];
+                    let c = f
+                        .eval_colour(&stack[sp - n..sp])
+                        .ok_or("only a pigment function has colour members")?;
+                    let r = match member {
+                        // As POV-Ray compiles `.gray` (fncode.cpp `compile_member`).
+                        5 => c[0] * 0.297 + c[1] * 0.589 + c[2] * 0.114,
+                        m => c[*m as usize],
+                    };
                     sp -= n;
                     stack[sp] = r;
                     sp += 1;

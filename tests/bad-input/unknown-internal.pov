@@ -1,4 +1,5 @@
 #version 3.7;
 global_settings { assumed_gamma 1 }
-#declare F_Heart = function { internal(23) }
-sphere { 0, F_Heart(1, 0, 0, 1) }
+// functions.inc numbers its internal functions 0 to 78.
+#declare F_None = function { internal(79) }
+sphere { 0, 1 }

@@ -230,6 +230,71 @@ struct BuildContext<'a> {
     geometry_only: bool,
 }
 
+/// The pigment of a pigment function (`function { pigment { … } }`), built while the scene
+/// is parsed, as POV-Ray's `Parse_DeclareFunction` builds it (`Parse_Pigment`,
+/// `Post_Pigment`); image files are looked for in the current folder.
+pub fn function_pigment(
+    node: &PigmentNode,
+    sources: &dyn Locate,
+) -> Result<Pigment, Box<SyntaxError>> {
+    let files = FileResolver::default();
+    let ctx = BuildContext {
+        file: sources,
+        files: &files,
+        gamma: GammaMode::Legacy,
+        geometry_only: false,
+    };
+    let mut transform = Transform::IDENTITY;
+    material::build_pigment(&ctx, node, Pigment::default(), &mut transform)
+}
+
+/// The pattern of a pattern function (`function { pattern { … } }`, POV-Ray's
+/// `Parse_PatternFunction`): a pattern with its modifiers and transforms, no colours. `span`
+/// is the whole block, for the error when it names no pattern.
+pub fn function_pattern(
+    node: &PigmentNode,
+    span: Span,
+    sources: &dyn Locate,
+) -> Result<super::texture::PatternPigment, Box<SyntaxError>> {
+    let error = |span: Span, message: &str, label: &str| {
+        Box::new(SyntaxError::new(sources, span, message.to_string(), label))
+    };
+    for item in &node.items {
+        match &item.value {
+            PigmentItem::Colour(_) | PigmentItem::ColourMap(_) => {
+                return Err(error(
+                    item.span,
+                    "a pattern function takes a pattern, its modifiers and transforms, not colours",
+                    "not in a pattern function",
+                ));
+            }
+            PigmentItem::Pattern(PatternNode::ImageMap(_)) => {
+                return Err(error(
+                    item.span,
+                    "image_map is a pigment: a pattern function cannot use it",
+                    "not in a pattern function",
+                ));
+            }
+            _ => {}
+        }
+    }
+    match function_pigment(node, sources)? {
+        Pigment::Pattern(mut pp) => {
+            // Block patterns give their raw colour index: POV-Ray sets their frequency
+            // to 0 when it reads the pattern keyword.
+            if pp.pattern.is_block() && pp.pattern.frequency == 1.0 {
+                pp.pattern.frequency = 0.0;
+            }
+            Ok(*pp)
+        }
+        Pigment::Solid(_) => Err(error(
+            span,
+            "a pattern function needs a pattern (such as bozo, gradient y or checker)",
+            "no pattern",
+        )),
+    }
+}
+
 /// The geometry of a declared object, as the language's object queries (`inside`,
 /// `trace`, `min_extent`, `max_extent`) see it while the scene is parsed: its shapes with
 /// every transform, CSG, clipping and bounding objects, no textures; spans are located in

@@ -25,6 +25,46 @@ impl Compiler {
     }
 }
 
+/// POV-Ray's patterns that povrs does not evaluate yet: a pattern or pigment function made
+/// of one of them can be declared but not called.
+const UNSUPPORTED_PATTERNS: &[&str] = &[
+    "aoi",
+    "average",
+    "boxed",
+    "bumps",
+    "cells",
+    "crackle",
+    "cubic",
+    "cylindrical",
+    "density_file",
+    "dents",
+    "facets",
+    "function",
+    "image_pattern",
+    "julia",
+    "leopard",
+    "magnet",
+    "mandel",
+    "object",
+    "onion",
+    "pavement",
+    "pigment_pattern",
+    "planar",
+    "quilted",
+    "radial",
+    "ripples",
+    "slope",
+    "spherical",
+    "spiral1",
+    "spiral2",
+    "square",
+    "tiling",
+    "triangular",
+    "waves",
+    "wood",
+    "wrinkles",
+];
+
 /// One-argument functions of the function language.
 fn unary_builtin(name: &str) -> Option<fn(f64) -> f64> {
     Some(match name {
@@ -70,7 +110,8 @@ impl<'a> Parser<'a> {
     /// `function …` after the keyword `t`.
     pub(super) fn parse_function_value(&mut self, t: Token<'a>) -> PResult<Value> {
         let mut params: Vec<String> = Vec::new();
-        if self.eat_punct('(')? {
+        let explicit_params = self.eat_punct('(')?;
+        if explicit_params {
             loop {
                 let p = self.raw()?;
                 match p.kind {
@@ -90,13 +131,64 @@ impl<'a> Parser<'a> {
         }
         self.expect_punct('{', "to start the function's body")?;
         let first = self.peek()?;
+        if let TokenKind::Ident(kind @ ("pigment" | "pattern")) = first.kind {
+            // POV-Ray's Parse_DeclareFunction: these take x, y, z only.
+            if explicit_params {
+                return Err(self.error(
+                    first.span,
+                    format!(
+                        "a {kind} function takes no parameter list (its parameters are x, y, z)"
+                    ),
+                    "parameters not allowed",
+                ));
+            }
+            self.next()?;
+            let start = self.peek()?.span;
+            self.expect_punct('{', &format!("after `{kind}`"))?;
+            if let TokenKind::Ident(w) = self.peek()?.kind
+                && UNSUPPORTED_PATTERNS.contains(&w)
+            {
+                // A pattern povrs does not have yet: declaring the function is fine (as
+                // functions.inc does for all of them), calling it says so.
+                self.skip_block()?;
+                self.expect_punct('}', &format!("to close `{kind} {{`"))?;
+                self.expect_punct('}', "to close the function")?;
+                return Ok(Value::Function(Arc::new(Function {
+                    params,
+                    body: Body::Unsupported(format!("a `{kind}` function of the `{w}` pattern")),
+                    calls: Vec::new(),
+                    max_stack: 0,
+                })));
+            }
+            let node = self.parse_pigment_body()?;
+            let span = start.to(self.last_span);
+            let body = if kind == "pattern" {
+                Body::Pattern(Box::new(crate::scene::build::function_pattern(
+                    &node,
+                    span,
+                    self.sources,
+                )?))
+            } else {
+                Body::Pigment(Box::new(crate::scene::build::function_pigment(
+                    &node,
+                    self.sources,
+                )?))
+            };
+            self.expect_punct('}', "to close the function")?;
+            return Ok(Value::Function(Arc::new(Function {
+                params,
+                body,
+                calls: Vec::new(),
+                max_stack: 0,
+            })));
+        }
         let body_kind = match first.kind {
-            TokenKind::Ident(k @ ("pigment" | "pattern" | "spline" | "transform")) => Some(k),
+            TokenKind::Ident(k @ ("spline" | "transform")) => Some(k),
             _ => None,
         };
         if let Some(kind) = body_kind {
-            // A pigment, pattern, spline or transform function: read past its block; calling
-            // it says that povrs does not evaluate it yet.
+            // A spline or transform function: read past its block; calling it says that
+            // povrs does not evaluate it yet.
             self.next()?;
             self.skip_block()?;
             self.expect_punct('}', "to close the function")?;
@@ -407,6 +499,42 @@ impl<'a> Parser<'a> {
             ));
         }
         let index = c.calls.len() as u16;
+        if f.is_colour() {
+            // A colour function is read through a member (fnsyntax.cpp: a vector function
+            // call must be followed by `.`; fncode.cpp `compile_member`).
+            let dot = self.next()?;
+            if dot.kind != TokenKind::Punct('.') {
+                return Err(self.expected(
+                    dot,
+                    &format!("`.` and a member after `{w}(…)`: it is a pigment function and gives a colour"),
+                ));
+            }
+            let m = self.next()?;
+            let member = match m.kind {
+                TokenKind::Ident("x" | "u" | "red") => 0,
+                TokenKind::Ident("y" | "v" | "green") => 1,
+                TokenKind::Ident("z" | "blue") => 2,
+                TokenKind::Ident("t" | "filter") => 3,
+                TokenKind::Ident("transmit") => 4,
+                TokenKind::Ident("gray" | "grey") => 5,
+                _ => {
+                    return Err(self.expected(
+                        m,
+                        "a member (x, y, z, t, u, v, red, green, blue, filter, transmit, gray)",
+                    ));
+                }
+            };
+            c.calls.push(f);
+            c.emit(
+                Op::CallMember {
+                    index,
+                    n: n as u8,
+                    member,
+                },
+                1 - n as isize,
+            );
+            return Ok(());
+        }
         c.calls.push(f);
         c.emit(Op::Call { index, n: n as u8 }, 1 - n as isize);
         Ok(())
@@ -441,6 +569,14 @@ impl<'a> Parser<'a> {
                 ),
                 "wrong number of arguments",
             ));
+        }
+        if let Some(c) = f.eval_colour(&args) {
+            // A pigment function gives a colour (POV-Ray's vector functions).
+            return Ok(Numeric {
+                n: 5,
+                v: c,
+                colour: true,
+            });
         }
         f.eval(&args)
             .map(Numeric::float)

@@ -31,6 +31,13 @@ impl<'a> Parser<'a> {
                 "not supported yet",
             ));
         }
+        if function.is_colour() {
+            return Err(self.error(
+                t.span.to(self.last_span),
+                "an isosurface needs a float function: a pigment function gives a colour",
+                "colour function",
+            ));
+        }
         let mut sphere: Option<(DVec3, f64)> = None;
         let mut corners = (DVec3::splat(-1.0), DVec3::splat(1.0));
         let mut threshold = 0.0;

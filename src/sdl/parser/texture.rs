@@ -61,6 +61,11 @@ impl<'a> Parser<'a> {
 
     pub(super) fn parse_pigment(&mut self) -> PResult<PigmentNode> {
         self.expect_punct('{', "after `pigment`")?;
+        self.parse_pigment_body()
+    }
+
+    /// The inside of `pigment { … }` after its `{`, up to and with its `}`.
+    pub(super) fn parse_pigment_body(&mut self) -> PResult<PigmentNode> {
         let mut pig = PigmentNode::default();
         if let Some(Value::Pigment(p)) =
             self.leading_identifier(|v| matches!(v, Value::Pigment(_)))?
