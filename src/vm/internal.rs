@@ -125,7 +125,7 @@ fn clamp10(k: f64, r: f64) -> f64 {
 }
 
 /// POV-Ray's `M_PI_180` (degrees to radians), as its headers spell it.
-const M_PI_180: f64 = 0.017_453_292_519_943_295_76;
+const M_PI_180: f64 = 0.017_453_292_519_943_295;
 
 /// The noise generator an internal function's parameter selects: `(int)v & 3`, where 2 is
 /// the range-corrected noise, 3 Perlin's and 0 or 1 the original (as `Noise` in
