@@ -891,9 +891,9 @@ fn object_queries_see_the_declared_geometry() {
     );
 }
 
-/// Pattern functions (`function { pattern { … } }`) and pigment functions with their
-/// members, called from the scene language and from other functions, against the values
-/// POV-Ray 3.7.0.10 prints for them.
+/// Pattern functions (`function { pattern { … } }`), pigment and transform functions with
+/// their members, called from the scene language and from other functions, against the
+/// values POV-Ray 3.7.0.10 prints for them.
 #[test]
 fn pattern_and_pigment_functions_agree_with_povray() {
     let data = include_str!("testdata/pattern-functions.txt");
@@ -918,7 +918,7 @@ fn pattern_and_pigment_functions_agree_with_povray() {
         assert!((o - want).abs() <= 1e-12, "{line}: got {o:.16}");
         cases += 1;
     }
-    assert_eq!(cases, 145);
+    assert_eq!(cases, 166);
 }
 
 /// The radius of the last item of `src`, a sphere.
@@ -937,6 +937,8 @@ fn sphere_last(src: &str) -> f64 {
 fn pattern_and_pigment_function_errors() {
     let (_, _, m) = error("#declare F = function(a) { pattern { bozo } }");
     assert!(m.contains("no parameter list"), "{m}");
+    let (_, _, m) = error("#declare F = function(a) { transform { scale 2 } }");
+    assert!(m.contains("no parameter list"), "{m}");
     let (_, _, m) =
         error("#declare F = function { pattern { bozo color_map { [0 rgb 0] [1 rgb 1] } } }");
     assert!(m.contains("not colours"), "{m}");
@@ -945,7 +947,7 @@ fn pattern_and_pigment_function_errors() {
     let (_, _, m) = error(
         "#declare P = function { pigment { bozo } }\n#declare G = function { P(x, y, z) + 1 }",
     );
-    assert!(m.contains("pigment function"), "{m}");
+    assert!(m.contains("pigment or transform function"), "{m}");
     let (_, _, m) =
         error("#declare P = function { pigment { bozo } }\n#declare G = function { P(x, y, z).q }");
     assert!(m.contains("member"), "{m}");

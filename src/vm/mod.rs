@@ -10,6 +10,7 @@ use std::sync::Arc;
 use glam::DVec3;
 
 use crate::scene::texture::{PatternPigment, Pigment};
+use crate::scene::transform::Transform;
 
 /// One instruction. Operands are taken from the top of the stack, the result pushed.
 #[derive(Debug, Clone)]
@@ -47,8 +48,9 @@ pub enum Op {
         /// Number of arguments.
         n: u8,
     },
-    /// Calls the pigment function `calls[i]` with the top `n` values and keeps one member
-    /// of its colour: 0 to 4 red, green, blue, filter, transmit; 5 its grey
+    /// Calls the pigment or transform function `calls[i]` with the top `n` values and keeps
+    /// one member of its value: 0 to 4 red, green, blue, filter, transmit (x, y, z, t); 5
+    /// its grey
     /// (`.gray`, POV-Ray's `0.297·r + 0.589·g + 0.114·b`).
     CallMember {
         /// Index into [`Function::calls`].
@@ -103,8 +105,11 @@ pub enum Body {
     /// through a member (`.red`, `.gray`, …) inside functions, or as a colour in the scene
     /// language.
     Pigment(Box<Pigment>),
-    /// A kind povrs does not evaluate yet (a spline or transform function): calling it is
-    /// an error that says so.
+    /// `function { transform { … } }`: the point moved by the transform (POV-Ray's
+    /// `f_transform`), a vector read through `.x`, `.y`, `.z`.
+    Transform(Transform),
+    /// A kind povrs does not evaluate yet (a spline function): calling it is an error that
+    /// says so.
     Unsupported(String),
 }
 
@@ -150,26 +155,38 @@ impl Function {
         self.eval_at(args, 0)
     }
 
-    /// True for a function whose value is a colour (a pigment function).
-    pub fn is_colour(&self) -> bool {
-        matches!(self.body, Body::Pigment(_))
+    /// True for a function whose value is a colour or a vector (a pigment or transform
+    /// function).
+    pub fn is_vector(&self) -> bool {
+        matches!(self.body, Body::Pigment(_) | Body::Transform(_))
     }
 
-    /// The colour of a pigment function at `args` (x, y, z): red, green, blue, filter,
-    /// transmit, as POV-Ray's `f_pigment` returns them; `None` for other functions.
-    pub fn eval_colour(&self, args: &[f64]) -> Option<[f64; 5]> {
-        let Body::Pigment(p) = &self.body else {
-            return None;
-        };
+    /// The value of a pigment or transform function at `args` (x, y, z) and how many of
+    /// its components count: red, green, blue, filter, transmit as POV-Ray's `f_pigment`
+    /// returns them, or the transformed point (`f_transform`); `None` for other functions.
+    pub fn eval_vector(&self, args: &[f64]) -> Option<([f64; 5], usize)> {
         let a = |i: usize| args.get(i).copied().unwrap_or(0.0);
-        let c = p.colour_at(DVec3::new(a(0), a(1), a(2)));
-        Some([
-            c.rgb.x as f64,
-            c.rgb.y as f64,
-            c.rgb.z as f64,
-            c.filter as f64,
-            c.transmit as f64,
-        ])
+        let p = DVec3::new(a(0), a(1), a(2));
+        match &self.body {
+            Body::Pigment(pig) => {
+                let c = pig.colour_at(p);
+                Some((
+                    [
+                        c.rgb.x as f64,
+                        c.rgb.y as f64,
+                        c.rgb.z as f64,
+                        c.filter as f64,
+                        c.transmit as f64,
+                    ],
+                    5,
+                ))
+            }
+            Body::Transform(t) => {
+                let q = t.point(p);
+                Some(([q.x, q.y, q.z, 0.0, 0.0], 3))
+            }
+            _ => None,
+        }
     }
 
     fn eval_at(&self, args: &[f64], depth: usize) -> Result<f64, String> {
@@ -185,9 +202,9 @@ impl Function {
                 let a = |i: usize| args.get(i).copied().unwrap_or(0.0);
                 return Ok(p.pattern_value(DVec3::new(a(0), a(1), a(2))));
             }
-            Body::Pigment(_) => {
+            Body::Pigment(_) | Body::Transform(_) => {
                 return Err(
-                    "a pigment function gives a colour: read one of its members, such as .red or .gray"
+                    "a pigment or transform function gives a colour or vector: read one of its members, such as .red or .x"
                         .into(),
                 );
             }
@@ -262,9 +279,9 @@ impl Function {
                 Op::CallMember { index, n, member } => {
                     let n = *n as usize;
                     let f = &self.calls[*index as usize];
-                    let c = f
-                        .eval_colour(&stack[sp - n..sp])
-                        .ok_or("only a pigment function has colour members")?;
+                    let (c, _) = f
+                        .eval_vector(&stack[sp - n..sp])
+                        .ok_or("only a pigment or transform function has members")?;
                     let r = match member {
                         // As POV-Ray compiles `.gray` (fncode.cpp `compile_member`).
                         5 => c[0] * 0.297 + c[1] * 0.589 + c[2] * 0.114,

@@ -182,13 +182,32 @@ impl<'a> Parser<'a> {
                 max_stack: 0,
             })));
         }
+        if first.kind == TokenKind::Ident("transform") {
+            if explicit_params {
+                return Err(self.error(
+                    first.span,
+                    "a transform function takes no parameter list (its parameters are x, y, z)",
+                    "parameters not allowed",
+                ));
+            }
+            self.next()?;
+            let ops = self.parse_transform_block()?;
+            self.expect_punct('}', "to close the function")?;
+            let t = crate::scene::transform::Transform::from_op(&super::object::compose_ops(&ops));
+            return Ok(Value::Function(Arc::new(Function {
+                params,
+                body: Body::Transform(t),
+                calls: Vec::new(),
+                max_stack: 0,
+            })));
+        }
         let body_kind = match first.kind {
-            TokenKind::Ident(k @ ("spline" | "transform")) => Some(k),
+            TokenKind::Ident(k @ "spline") => Some(k),
             _ => None,
         };
         if let Some(kind) = body_kind {
-            // A spline or transform function: read past its block; calling it says that
-            // povrs does not evaluate it yet.
+            // A spline function: read past its block; calling it says that povrs does not
+            // evaluate it yet.
             self.next()?;
             self.skip_block()?;
             self.expect_punct('}', "to close the function")?;
@@ -499,14 +518,14 @@ impl<'a> Parser<'a> {
             ));
         }
         let index = c.calls.len() as u16;
-        if f.is_colour() {
-            // A colour function is read through a member (fnsyntax.cpp: a vector function
-            // call must be followed by `.`; fncode.cpp `compile_member`).
+        if f.is_vector() {
+            // A colour or vector function is read through a member (fnsyntax.cpp: a vector
+            // function call must be followed by `.`; fncode.cpp `compile_member`).
             let dot = self.next()?;
             if dot.kind != TokenKind::Punct('.') {
                 return Err(self.expected(
                     dot,
-                    &format!("`.` and a member after `{w}(…)`: it is a pigment function and gives a colour"),
+                    &format!("`.` and a member after `{w}(…)`: it is a pigment or transform function, whose value is a colour or vector"),
                 ));
             }
             let m = self.next()?;
@@ -570,12 +589,13 @@ impl<'a> Parser<'a> {
                 "wrong number of arguments",
             ));
         }
-        if let Some(c) = f.eval_colour(&args) {
-            // A pigment function gives a colour (POV-Ray's vector functions).
+        if let Some((v, n)) = f.eval_vector(&args) {
+            // A pigment function gives a colour, a transform function a vector (POV-Ray's
+            // vector functions, express.cpp `Parse_Vector_Function_Call`).
             return Ok(Numeric {
-                n: 5,
-                v: c,
-                colour: true,
+                n,
+                v,
+                colour: n == 5,
             });
         }
         f.eval(&args)

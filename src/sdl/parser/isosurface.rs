@@ -31,11 +31,11 @@ impl<'a> Parser<'a> {
                 "not supported yet",
             ));
         }
-        if function.is_colour() {
+        if function.is_vector() {
             return Err(self.error(
                 t.span.to(self.last_span),
-                "an isosurface needs a float function: a pigment function gives a colour",
-                "colour function",
+                "an isosurface needs a float function: a pigment or transform function gives a colour or vector",
+                "vector function",
             ));
         }
         let mut sphere: Option<(DVec3, f64)> = None;
