@@ -107,7 +107,7 @@ pub enum Body {
     Pigment(Box<Pigment>),
     /// `function { transform { … } }`: the point moved by the transform (POV-Ray's
     /// `f_transform`), a vector read through `.x`, `.y`, `.z`.
-    Transform(Transform),
+    Transform(Box<Transform>),
     /// A kind povrs does not evaluate yet (a spline function): calling it is an error that
     /// says so.
     Unsupported(String),

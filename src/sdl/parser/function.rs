@@ -196,7 +196,7 @@ impl<'a> Parser<'a> {
             let t = crate::scene::transform::Transform::from_op(&super::object::compose_ops(&ops));
             return Ok(Value::Function(Arc::new(Function {
                 params,
-                body: Body::Transform(t),
+                body: Body::Transform(Box::new(t)),
                 calls: Vec::new(),
                 max_stack: 0,
             })));
