@@ -102,13 +102,15 @@ struct Axis {
 
 #[inline]
 fn axis(c: f64) -> Axis {
-    let ci = if c >= 0.0 {
-        c.trunc()
+    let t = if c >= 0.0 { c } else { c - (1.0 - 1e-10) };
+    // POV-Ray's `(int)` on x86: truncation, and INT_MIN for a value out of range (or NaN).
+    let ci = if t > -2_147_483_649.0 && t < 2_147_483_648.0 {
+        t as i32
     } else {
-        (c - (1.0 - 1e-10)).trunc()
+        i32::MIN
     };
-    let i = ((ci as i64 + 10000) & 0xFFF) as usize;
-    let f = c - ci;
+    let i = (ci.wrapping_add(10000) & 0xFFF) as usize;
+    let f = c - ci as f64;
     let s = f * f * (3.0 - 2.0 * f);
     Axis {
         i,

@@ -124,6 +124,11 @@ fn clamp10(k: f64, r: f64) -> f64 {
     smin(10.0, smax(k * r, -10.0))
 }
 
+/// Most octaves (noise fractals) or tubes (`f_polytubes`) evaluated: POV-Ray loops as many
+/// times as a parameter says, which for a huge value never ends; beyond this many the
+/// terms add nothing a double can hold anyway.
+const MAX_LOOPS: i64 = 10_000;
+
 /// POV-Ray's `M_PI_180` (degrees to radians), as its headers spell it.
 const M_PI_180: f64 = 0.017_453_292_519_943_295;
 
@@ -466,10 +471,10 @@ pub fn eval(n: u16, args: &[f64]) -> Result<f64, String> {
             v *= q(1);
             let step = q(1).powf(-q(0));
             let mut ea = step;
-            let mut i = 1;
-            while (i as f64) < q(2) {
+            let mut i: i64 = 1;
+            while (i as f64) < q(2) && i < MAX_LOOPS {
                 let mut inc = ((noise(v, g) * 2.0 - 1.0) + q(3)) * ea;
-                for _ in 0..(q(4) as i32).max(0) {
+                for _ in 0..(q(4) as i64).clamp(0, MAX_LOOPS) {
                     inc *= signal;
                 }
                 signal += inc;
@@ -611,7 +616,7 @@ pub fn eval(n: u16, args: &[f64]) -> Result<f64, String> {
         52 => {
             let r2 = q(1) + q(2) * y + q(3) * y2 + q(4) * y2 * y + q(5) * y2 * y2;
             let mut r = -10000.0;
-            for i in 0..(q(0) as i32).max(0) {
+            for i in 0..(q(0) as i64).clamp(0, MAX_LOOPS) {
                 let an = 2.0 * PI / q(0) * i as f64;
                 let dx = x - r2 * an.sin();
                 let dz = z - r2 * an.cos();
@@ -646,6 +651,7 @@ pub fn eval(n: u16, args: &[f64]) -> Result<f64, String> {
             let (lambda, omega) = (q(0), q(2));
             let (mut l, mut o) = (lambda, omega);
             let octaves = q(1) as i32;
+            let loops = (octaves as i64).min(MAX_LOOPS) as i32;
             let (off, ridge) = (q(3), q(4));
             let rscale = 1.0 / smax(ridge, 1.0 - ridge);
             let scale = 1.0 / smax(off, 1.0 - off);
@@ -653,7 +659,7 @@ pub fn eval(n: u16, args: &[f64]) -> Result<f64, String> {
             let v = (noise(e, g) - ridge).abs() * rscale;
             let mut value = v - off;
             let mut tot = 1.0;
-            for _ in 2..=octaves {
+            for _ in 2..=loops {
                 let v = (noise(e * l, g) - ridge).abs() * rscale;
                 value += o * (v - off);
                 tot += o;
@@ -680,8 +686,8 @@ pub fn eval(n: u16, args: &[f64]) -> Result<f64, String> {
             let mut signal = ridge(v);
             let mut result = signal;
             let mut freq = 1.0;
-            let mut i = 1;
-            while (i as f64) < q(2) {
+            let mut i: i64 = 1;
+            while (i as f64) < q(2) && i < MAX_LOOPS {
                 freq *= q(1);
                 v *= q(1);
                 let weight = (signal * q(4)).clamp(0.0, 1.0);
@@ -815,6 +821,16 @@ mod tests {
         assert_eq!(name(61), Some("f_sphere"));
         assert_eq!(name(76), Some("f_noise3d"));
         assert_eq!(arity(70), Some(5));
+    }
+
+    #[test]
+    fn huge_loop_counts_end() {
+        // Octaves and tube counts far beyond any scene's: evaluated in bounded time.
+        for n in [29u16, 59] {
+            eval(n, &[0.3, 0.2, 0.1, 0.5, 2.0, 1e300, 0.3, 1e12, 2.0]).unwrap();
+        }
+        eval(58, &[0.3, 0.2, 0.1, 2.0, 1e300, 0.5, 0.6, 0.3, 1.0]).unwrap();
+        eval(52, &[0.3, 0.2, 0.1, 1e300, 0.5, 0.0, 0.0, 0.0, 0.0]).unwrap();
     }
 
     #[test]
