@@ -7,6 +7,11 @@ pub mod internal;
 
 use std::sync::Arc;
 
+use glam::DVec3;
+
+use crate::scene::texture::{PatternPigment, Pigment};
+use crate::scene::transform::Transform;
+
 /// One instruction. Operands are taken from the top of the stack, the result pushed.
 #[derive(Debug, Clone)]
 pub enum Op {
@@ -42,6 +47,18 @@ pub enum Op {
         index: u16,
         /// Number of arguments.
         n: u8,
+    },
+    /// Calls the pigment or transform function `calls[i]` with the top `n` values and keeps
+    /// one member of its value: 0 to 4 red, green, blue, filter, transmit (x, y, z, t); 5
+    /// its grey
+    /// (`.gray`, POV-Ray's `0.297·r + 0.589·g + 0.114·b`).
+    CallMember {
+        /// Index into [`Function::calls`].
+        index: u16,
+        /// Number of arguments.
+        n: u8,
+        /// Which member.
+        member: u8,
     },
 }
 
@@ -81,8 +98,18 @@ pub enum Body {
     Code(Vec<Op>),
     /// One of POV-Ray's built-in functions (`internal(N)`, as `functions.inc` declares them).
     Internal(u16),
-    /// A kind povrs does not evaluate yet (a pattern, pigment or spline function): calling
-    /// it is an error that says so.
+    /// `function { pattern { … } }`: the value of the pattern (its transforms, warps,
+    /// frequency, phase and wave form applied; POV-Ray's `f_pattern`).
+    Pattern(Box<PatternPigment>),
+    /// `function { pigment { … } }`: a colour-valued function (POV-Ray's `f_pigment`), read
+    /// through a member (`.red`, `.gray`, …) inside functions, or as a colour in the scene
+    /// language.
+    Pigment(Box<Pigment>),
+    /// `function { transform { … } }`: the point moved by the transform (POV-Ray's
+    /// `f_transform`), a vector read through `.x`, `.y`, `.z`.
+    Transform(Box<Transform>),
+    /// A kind povrs does not evaluate yet (a spline function): calling it is an error that
+    /// says so.
     Unsupported(String),
 }
 
@@ -128,6 +155,40 @@ impl Function {
         self.eval_at(args, 0)
     }
 
+    /// True for a function whose value is a colour or a vector (a pigment or transform
+    /// function).
+    pub fn is_vector(&self) -> bool {
+        matches!(self.body, Body::Pigment(_) | Body::Transform(_))
+    }
+
+    /// The value of a pigment or transform function at `args` (x, y, z) and how many of
+    /// its components count: red, green, blue, filter, transmit as POV-Ray's `f_pigment`
+    /// returns them, or the transformed point (`f_transform`); `None` for other functions.
+    pub fn eval_vector(&self, args: &[f64]) -> Option<([f64; 5], usize)> {
+        let a = |i: usize| args.get(i).copied().unwrap_or(0.0);
+        let p = DVec3::new(a(0), a(1), a(2));
+        match &self.body {
+            Body::Pigment(pig) => {
+                let c = pig.colour_at(p);
+                Some((
+                    [
+                        c.rgb.x as f64,
+                        c.rgb.y as f64,
+                        c.rgb.z as f64,
+                        c.filter as f64,
+                        c.transmit as f64,
+                    ],
+                    5,
+                ))
+            }
+            Body::Transform(t) => {
+                let q = t.point(p);
+                Some(([q.x, q.y, q.z, 0.0, 0.0], 3))
+            }
+            _ => None,
+        }
+    }
+
     fn eval_at(&self, args: &[f64], depth: usize) -> Result<f64, String> {
         if depth > MAX_CALL_DEPTH {
             return Err(format!(
@@ -137,6 +198,16 @@ impl Function {
         let code = match &self.body {
             Body::Code(c) => c,
             Body::Internal(n) => return internal::eval(*n, args),
+            Body::Pattern(p) => {
+                let a = |i: usize| args.get(i).copied().unwrap_or(0.0);
+                return Ok(p.pattern_value(DVec3::new(a(0), a(1), a(2))));
+            }
+            Body::Pigment(_) | Body::Transform(_) => {
+                return Err(
+                    "a pigment or transform function gives a colour or vector: read one of its members, such as .red or .x"
+                        .into(),
+                );
+            }
             Body::Unsupported(what) => {
                 return Err(format!(
                     "{what} is a POV-Ray feature that povrs does not support yet"
@@ -201,6 +272,21 @@ impl Function {
                     let n = *n as usize;
                     let f = &self.calls[*index as usize];
                     let r = f.eval_at(&stack[sp - n..sp], depth + 1)?;
+                    sp -= n;
+                    stack[sp] = r;
+                    sp += 1;
+                }
+                Op::CallMember { index, n, member } => {
+                    let n = *n as usize;
+                    let f = &self.calls[*index as usize];
+                    let (c, _) = f
+                        .eval_vector(&stack[sp - n..sp])
+                        .ok_or("only a pigment or transform function has members")?;
+                    let r = match member {
+                        // As POV-Ray compiles `.gray` (fncode.cpp `compile_member`).
+                        5 => c[0] * 0.297 + c[1] * 0.589 + c[2] * 0.114,
+                        m => c[*m as usize],
+                    };
                     sp -= n;
                     stack[sp] = r;
                     sp += 1;
