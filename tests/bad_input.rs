@@ -347,6 +347,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a cubic sphere sweep with fewer than four spheres",
+        file: "sphere-sweep-too-few.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "missing scene file",
         file: "missing.pov",
         args: &[],

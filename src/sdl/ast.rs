@@ -254,6 +254,8 @@ pub enum ShapeNode {
     Prism(std::sync::Arc<SweptNode>),
     /// `blob { [threshold T] components… }`
     Blob(std::sync::Arc<BlobNode>),
+    /// `sphere_sweep { spline count, <centre>, radius… [tolerance T] }`
+    SphereSweep(std::sync::Arc<SphereSweepNode>),
     /// `polygon { n, <p1>, … }`: the points as parsed, closed (a repeated first point ends
     /// each sub-polygon).
     Polygon(std::sync::Arc<Vec<DVec3>>),
@@ -653,6 +655,28 @@ pub struct SweptNode {
     /// A prism whose curve does not close: kept for its inside test but never hit (POV-Ray's
     /// `DEGENERATE_FLAG`).
     pub unclosed: bool,
+}
+
+/// The spline kind of a `sphere_sweep`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepSpline {
+    /// `linear_spline`: straight segments between the spheres.
+    Linear,
+    /// `cubic_spline`: a Catmull-Rom spline through the inner spheres.
+    CatmullRom,
+    /// `b_spline`: a uniform cubic B-spline near the spheres.
+    BSpline,
+}
+
+/// `sphere_sweep { spline count, <centre>, radius… [tolerance T] }` as written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SphereSweepNode {
+    /// The spline kind.
+    pub spline: SweepSpline,
+    /// The modeling spheres: centre and radius, in order.
+    pub spheres: Vec<(DVec3, f64)>,
+    /// `tolerance` (POV-Ray's default 10⁻⁶).
+    pub tolerance: f64,
 }
 
 /// `blob { [threshold T] components… }` as written.

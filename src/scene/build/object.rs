@@ -13,7 +13,7 @@ use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
     Blob, Bounds, BoxShape, Cone, Disc, Geometry, HeightField, Lathe, Mesh, Plane, Poly, Polygon,
-    Prism, Quadric, Shape, Sor, Sphere, Superellipsoid, Torus, Triangle,
+    Prism, Quadric, Shape, Sor, Sphere, SphereSweep, Superellipsoid, Torus, Triangle,
 };
 use crate::scene::texture::Texture;
 use crate::scene::transform::Transform;
@@ -301,6 +301,7 @@ fn build_shape(
         ShapeNode::Blob(n) => Shape::Blob(Box::new(
             Blob::from_node(&n).map_err(|e| swept_error(ctx, span, e))?,
         )),
+        ShapeNode::SphereSweep(n) => Shape::SphereSweep(Box::new(SphereSweep::new(&n))),
         ShapeNode::Isosurface {
             function,
             sphere,

@@ -28,6 +28,7 @@ pub mod prism;
 pub mod quadric;
 pub mod sor;
 pub mod sphere;
+pub mod sphere_sweep;
 pub mod superellipsoid;
 pub mod text;
 pub mod torus;
@@ -48,6 +49,7 @@ pub use prism::Prism;
 pub use quadric::Quadric;
 pub use sor::Sor;
 pub use sphere::Sphere;
+pub use sphere_sweep::SphereSweep;
 pub use superellipsoid::Superellipsoid;
 pub use text::Text;
 pub use torus::Torus;
@@ -197,6 +199,8 @@ shapes! {
     Prism(Box<Prism>),
     /// `blob { }`
     Blob(Box<Blob>),
+    /// `sphere_sweep { }`
+    SphereSweep(Box<SphereSweep>),
     /// `isosurface { }`
     Isosurface(Box<Isosurface>),
     /// `polygon { }`

@@ -5,7 +5,7 @@
 use glam::DVec2;
 
 use super::*;
-use crate::sdl::ast::{SplineKind, SweptNode};
+use crate::sdl::ast::{SphereSweepNode, SplineKind, SweepSpline, SweptNode};
 
 /// POV-Ray's `EPSILON`, which its prism closure test compares with.
 const EPSILON: f64 = 1e-10;
@@ -159,6 +159,62 @@ impl<'a> Parser<'a> {
             ..SweptNode::default()
         };
         self.finish_shape(ShapeNode::Lathe(std::sync::Arc::new(node)), "lathe")
+    }
+
+    /// `sphere_sweep { linear_spline | cubic_spline | b_spline [,] count, <centre>, radius…
+    /// [tolerance T] }`: the spline word is required, a linear sweep needs two spheres and
+    /// the cubic ones four (POV-Ray `Parse_Sphere_Sweep`).
+    pub(super) fn parse_sphere_sweep(&mut self) -> PResult<ObjectNode> {
+        self.expect_punct('{', "after `sphere_sweep`")?;
+        let t = self.peek()?;
+        let spline = match self.peek_ident()? {
+            Some("linear_spline") => SweepSpline::Linear,
+            Some("cubic_spline") => SweepSpline::CatmullRom,
+            Some("b_spline") => SweepSpline::BSpline,
+            _ => {
+                return Err(self.error(
+                    t.span,
+                    "Invalid type of interpolation.",
+                    "expected linear_spline, cubic_spline or b_spline",
+                ));
+            }
+        };
+        self.next()?;
+        self.eat_punct(',')?;
+        let (count, count_span) = self.point_count()?;
+        if count < 2 || (spline != SweepSpline::Linear && count < 4) {
+            return Err(self.error(
+                count_span,
+                "Too few modeling spheres for interpolation type.",
+                if spline == SweepSpline::Linear {
+                    "a linear sweep needs at least two spheres"
+                } else {
+                    "a cubic or B-spline sweep needs at least four spheres"
+                },
+            ));
+        }
+        let mut spheres = Vec::with_capacity(count.min(1 << 12) as usize);
+        for _ in 0..count {
+            self.eat_punct(',')?;
+            let center = self.parse_vector()?;
+            self.eat_punct(',')?;
+            let radius = self.parse_float()?;
+            spheres.push((center, radius));
+        }
+        let mut tolerance = 1e-6;
+        if self.peek_ident()? == Some("tolerance") {
+            self.next()?;
+            tolerance = self.parse_float()?;
+        }
+        let node = SphereSweepNode {
+            spline,
+            spheres,
+            tolerance,
+        };
+        self.finish_shape(
+            ShapeNode::SphereSweep(std::sync::Arc::new(node)),
+            "sphere_sweep",
+        )
     }
 
     /// `prism { [spline] [sweep] height1, height2, count, <x, z>… [open] }` (POV-Ray
