@@ -103,6 +103,9 @@ pub struct Function {
 /// deep).
 pub const MAX_STACK: usize = 256;
 
+/// Stack size of the functions nested at most this deep.
+const SMALL_STACK: usize = 16;
+
 /// Deepest chain of function calls (a function that calls itself through another never
 /// returns otherwise).
 pub const MAX_CALL_DEPTH: usize = 64;
@@ -143,7 +146,18 @@ impl Function {
                 ));
             }
         };
-        let mut stack = [0.0f64; MAX_STACK];
+        // A small stack for the usual shallow expression: zeroing the full one on every
+        // call costs more than evaluating it.
+        if self.max_stack <= SMALL_STACK {
+            self.run::<SMALL_STACK>(code, args, depth)
+        } else {
+            self.run::<MAX_STACK>(code, args, depth)
+        }
+    }
+
+    /// Runs `code` on a stack of `N` entries (at least `max_stack`).
+    fn run<const N: usize>(&self, code: &[Op], args: &[f64], depth: usize) -> Result<f64, String> {
+        let mut stack = [0.0f64; N];
         let mut sp = 0usize;
         for op in code {
             match op {
