@@ -353,6 +353,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a parametric without its second corner",
+        file: "parametric-missing-corner.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "missing scene file",
         file: "missing.pov",
         args: &[],

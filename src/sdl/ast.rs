@@ -256,6 +256,8 @@ pub enum ShapeNode {
     Blob(std::sync::Arc<BlobNode>),
     /// `sphere_sweep { spline count, <centre>, radius… [tolerance T] }`
     SphereSweep(std::sync::Arc<SphereSweepNode>),
+    /// `parametric { fx, fy, fz <u1, v1>, <u2, v2> … }`
+    Parametric(std::sync::Arc<ParametricNode>),
     /// `polygon { n, <p1>, … }`: the points as parsed, closed (a repeated first point ends
     /// each sub-polygon).
     Polygon(std::sync::Arc<Vec<DVec3>>),
@@ -677,6 +679,27 @@ pub struct SphereSweepNode {
     pub spheres: Vec<(DVec3, f64)>,
     /// `tolerance` (POV-Ray's default 10⁻⁶).
     pub tolerance: f64,
+}
+
+/// `parametric { fx, fy, fz <u1, v1>, <u2, v2> [settings] }` with POV-Ray's defaults.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParametricNode {
+    /// The x, y and z functions of `u, v`.
+    pub functions: [std::sync::Arc<crate::vm::Function>; 3],
+    /// Lower corner of the parameter rectangle (each coordinate the smaller one).
+    pub uv_min: glam::DVec2,
+    /// Upper corner of the parameter rectangle.
+    pub uv_max: glam::DVec2,
+    /// `contained_by { sphere { centre, radius } }`, else the box of `corners`.
+    pub sphere: Option<(DVec3, f64)>,
+    /// The container box's corners, ordered per axis (`<-1,-1,-1>, <1,1,1>` unless given).
+    pub corners: (DVec3, DVec3),
+    /// `accuracy` (0.001 unless given).
+    pub accuracy: f64,
+    /// `max_gradient` (1 unless given).
+    pub max_gradient: f64,
+    /// `precompute depth, [x], [y], [z]`: the depth (1 to 20) and the functions named.
+    pub precompute: Option<(u32, [bool; 3])>,
 }
 
 /// `blob { [threshold T] components… }` as written.

@@ -12,8 +12,9 @@ use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
-    Blob, Bounds, BoxShape, Cone, Disc, Geometry, HeightField, Lathe, Mesh, Plane, Poly, Polygon,
-    Prism, Quadric, Shape, Sor, Sphere, SphereSweep, Superellipsoid, Torus, Triangle,
+    Blob, Bounds, BoxShape, Cone, Disc, Geometry, HeightField, Lathe, Mesh, Parametric, Plane,
+    Poly, Polygon, Prism, Quadric, Shape, Sor, Sphere, SphereSweep, Superellipsoid, Torus,
+    Triangle,
 };
 use crate::scene::texture::Texture;
 use crate::scene::transform::Transform;
@@ -302,6 +303,30 @@ fn build_shape(
             Blob::from_node(&n).map_err(|e| swept_error(ctx, span, e))?,
         )),
         ShapeNode::SphereSweep(n) => Shape::SphereSweep(Box::new(SphereSweep::new(&n))),
+        ShapeNode::Parametric(n) => {
+            use crate::scene::shape::isosurface::Container;
+            let container = match n.sphere {
+                Some((center, radius)) => Container::Sphere { center, radius },
+                None => Container::Box {
+                    min: n.corners.0,
+                    max: n.corners.1,
+                },
+            };
+            let mut p = Parametric {
+                functions: n.functions.clone(),
+                uv_min: n.uv_min,
+                uv_max: n.uv_max,
+                container,
+                accuracy: n.accuracy,
+                max_gradient: n.max_gradient,
+                precomputed: None,
+                transform: Transform::IDENTITY,
+            };
+            if let Some((depth, which)) = n.precompute {
+                p.precompute(which, depth);
+            }
+            Shape::Parametric(Box::new(p))
+        }
         ShapeNode::Isosurface {
             function,
             sphere,

@@ -21,6 +21,7 @@ pub mod height_field;
 pub mod isosurface;
 pub mod lathe;
 pub mod mesh;
+pub mod parametric;
 pub mod plane;
 pub mod poly;
 pub mod polygon;
@@ -42,6 +43,7 @@ pub use height_field::HeightField;
 pub use isosurface::Isosurface;
 pub use lathe::Lathe;
 pub use mesh::Mesh;
+pub use parametric::Parametric;
 pub use plane::Plane;
 pub use poly::Poly;
 pub use polygon::Polygon;
@@ -201,6 +203,8 @@ shapes! {
     Blob(Box<Blob>),
     /// `sphere_sweep { }`
     SphereSweep(Box<SphereSweep>),
+    /// `parametric { }`
+    Parametric(Box<Parametric>),
     /// `isosurface { }`
     Isosurface(Box<Isosurface>),
     /// `polygon { }`

@@ -265,6 +265,7 @@ impl<'a> Parser<'a> {
             TokenKind::Ident("prism") => Some(self.parse_prism()),
             TokenKind::Ident("blob") => Some(self.parse_blob()),
             TokenKind::Ident("sphere_sweep") => Some(self.parse_sphere_sweep()),
+            TokenKind::Ident("parametric") => Some(self.parse_parametric()),
             TokenKind::Ident("isosurface") => Some(self.parse_isosurface()),
             TokenKind::Ident("polygon") => Some(self.parse_polygon()),
             TokenKind::Ident("height_field") => Some(self.parse_height_field()),

@@ -154,6 +154,32 @@ impl<'a> Parser<'a> {
         })))
     }
 
+    /// A function body written without `function { }` around it, of parameters `x, y, z`
+    /// (POV-Ray `Parse_FunctionContent`); `start` is where it began, for messages.
+    pub(super) fn parse_function_content(&mut self, start: Span) -> PResult<Arc<Function>> {
+        let mut c = Compiler {
+            params: vec!["x".into(), "y".into(), "z".into()],
+            code: Vec::new(),
+            calls: Vec::new(),
+            depth: 0,
+            max_depth: 0,
+        };
+        self.fn_expr(&mut c)?;
+        if c.max_depth > MAX_STACK {
+            return Err(self.error(
+                start.to(self.last_span),
+                format!("this function is nested more than {MAX_STACK} deep"),
+                "too deep",
+            ));
+        }
+        Ok(Arc::new(Function {
+            params: c.params,
+            body: Body::Code(c.code),
+            calls: c.calls,
+            max_stack: c.max_depth,
+        }))
+    }
+
     /// Reads tokens up to the `}` that closes the block whose `{` was read (the `}`
     /// itself is left).
     fn skip_block(&mut self) -> PResult<()> {
@@ -274,6 +300,23 @@ impl<'a> Parser<'a> {
     }
 
     fn fn_identifier(&mut self, c: &mut Compiler, w: &'a str, t: Token<'a>) -> PResult<()> {
+        // `x` and `u` both name the parameter called `x` or `u` (the last one), `y` and `v`
+        // the one called `y` or `v`, and `z` the one called `z`; without such a parameter
+        // they are 0 (POV-Ray's `FNCode::compile_variable` and `compile_parameters`, which
+        // keep the three in registers).
+        let group: Option<&[&str]> = match w {
+            "x" | "u" => Some(&["x", "u"]),
+            "y" | "v" => Some(&["y", "v"]),
+            "z" => Some(&["z"]),
+            _ => None,
+        };
+        if let Some(names) = group {
+            match c.params.iter().rposition(|p| names.contains(&p.as_str())) {
+                Some(i) => c.emit(Op::Param(i as u8), 1),
+                None => c.emit(Op::Const(0.0), 1),
+            }
+            return Ok(());
+        }
         if let Some(i) = c.params.iter().position(|p| p == w) {
             c.emit(Op::Param(i as u8), 1);
             return Ok(());

@@ -16,6 +16,7 @@ mod isosurface;
 mod light;
 mod mesh;
 mod object;
+mod parametric;
 mod pattern;
 mod polynomial;
 mod settings;
