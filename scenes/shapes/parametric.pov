@@ -1,4 +1,4 @@
-// Parametric surfaces: a torus in a sphere container, a wavy ribbon in a box with
+// Parametric surfaces: a dome in a sphere container, a wavy ribbon in a box with
 // precomputed bounds, and a bent cone stretched and turned.
 #version 3.7;
 global_settings { assumed_gamma 1 }
@@ -16,15 +16,16 @@ plane { y, 0 pigment { checker color rgb 0.85 color rgb 0.5 scale 0.8 } finish {
 #declare F = finish { ambient 0.12 diffuse 0.75 phong 0.5 phong_size 30 };
 
 parametric {
-  function { (1 + 0.35*cos(v))*cos(u) }
-  function { 0.35*sin(v) }
-  function { (1 + 0.35*cos(v))*sin(u) }
-  <0, 0>, <2*pi, 2*pi>
-  contained_by { sphere { 0, 1.4 } }
-  max_gradient 1.4
-  accuracy 0.002
+  function { 0.6*cos(u)*sin(v) }
+  function { 0.6*cos(v) }
+  function { 0.6*sin(u)*sin(v) }
+  <0, 0>, <2*pi, 0.5*pi>
+  contained_by { sphere { 0, 0.65 } }
+  max_gradient 0.7
+  accuracy 0.005
+  precompute 12, x, y, z
   pigment { color rgb <0.8, 0.3, 0.25> } finish { F }
-  rotate <-30, 0, 0> translate <-2.3, 1.1, 0.6>
+  rotate <-20, 0, 0> translate <-2.1, 0.3, 0.6>
 }
 
 parametric {
@@ -44,6 +45,7 @@ parametric {
   <0, 0>, <2*pi, 1>
   contained_by { box { <-0.7, 0, -0.7>, <1, 1.7, 0.7> } }
   max_gradient 1.7
+  precompute 12, x, y, z
   pigment { color rgb <0.3, 0.6, 0.9> } finish { F }
   scale <1, 0.8, 1.3> rotate <0, 40, 0> translate <2.3, 0, 0.2>
 }
