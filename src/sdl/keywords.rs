@@ -146,7 +146,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("atanh", true, &[]),
     kw("autostop", false, &[]),
     kw("average", false, &[]),
-    kw("b_spline", false, &[]),
+    kw("b_spline", true, &[]),
     kw("background", true, &[Role::Statement]),
     kw("bezier_spline", true, &[]),
     kw("bicubic_patch", true, &[Role::Statement, Role::Shape]),
@@ -431,7 +431,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("panoramic", false, &[]),
     kw("parallel", false, &[]),
     kw("parameter", false, &[]),
-    kw("parametric", false, &[]),
+    kw("parametric", true, &[Role::Statement, Role::Shape]),
     kw("pass_through", false, &[]),
     kw("pattern", false, &[]),
     kw("pavement", false, &[]),
@@ -457,7 +457,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("pow", true, &[]),
     kw("ppm", true, &[]),
     kw("precision", true, &[]),
-    kw("precompute", false, &[]),
+    kw("precompute", true, &[]),
     kw("premultiplied", false, &[]),
     kw("pretrace_end", false, &[]),
     kw("pretrace_start", false, &[]),
@@ -551,7 +551,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("spacing", false, &[]),
     kw("specular", true, &[Role::FinishItem]),
     kw("sphere", true, &[Role::Statement, Role::Shape]),
-    kw("sphere_sweep", false, &[]),
+    kw("sphere_sweep", true, &[Role::Statement, Role::Shape]),
     kw("spherical", false, &[]),
     kw("spiral1", false, &[]),
     kw("spiral2", false, &[]),
@@ -599,7 +599,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("tile2", false, &[]),
     kw("tiles", false, &[]),
     kw("tiling", false, &[]),
-    kw("tolerance", false, &[]),
+    kw("tolerance", true, &[]),
     kw("toroidal", false, &[]),
     kw("torus", true, &[Role::Statement, Role::Shape]),
     kw("trace", true, &[]),
@@ -762,14 +762,14 @@ mod tests {
     #[test]
     fn lookups() {
         assert!(is_unsupported_keyword("wood"));
-        assert!(is_unsupported_keyword("sphere_sweep"));
+        assert!(is_unsupported_keyword("rainbow"));
         assert!(!is_unsupported_keyword("sphere"));
-        assert!(is_reserved("sphere") && is_reserved("sphere_sweep"));
+        assert!(is_reserved("sphere") && is_reserved("rainbow"));
         assert!(!is_reserved("Sphere"));
         assert!(!is_unsupported_directive("include"));
         assert!(is_directive("while") && !is_directive("sphere"));
         assert!(has_role("object", Role::Statement));
-        assert!(has_role("plane", Role::Shape) && !has_role("sphere_sweep", Role::Shape));
+        assert!(has_role("plane", Role::Shape) && !has_role("rainbow", Role::Shape));
     }
 
     #[test]

@@ -24,6 +24,7 @@ pub mod julia;
 pub mod lathe;
 pub mod mesh;
 pub mod ovus;
+pub mod parametric;
 pub mod plane;
 pub mod poly;
 pub mod polygon;
@@ -31,6 +32,7 @@ pub mod prism;
 pub mod quadric;
 pub mod sor;
 pub mod sphere;
+pub mod sphere_sweep;
 pub mod superellipsoid;
 pub mod text;
 pub mod torus;
@@ -47,6 +49,7 @@ pub use julia::JuliaFractal;
 pub use lathe::Lathe;
 pub use mesh::Mesh;
 pub use ovus::Ovus;
+pub use parametric::Parametric;
 pub use plane::Plane;
 pub use poly::Poly;
 pub use polygon::Polygon;
@@ -54,6 +57,7 @@ pub use prism::Prism;
 pub use quadric::Quadric;
 pub use sor::Sor;
 pub use sphere::Sphere;
+pub use sphere_sweep::SphereSweep;
 pub use superellipsoid::Superellipsoid;
 pub use text::Text;
 pub use torus::Torus;
@@ -209,6 +213,10 @@ shapes! {
     Prism(Box<Prism>),
     /// `blob { }`
     Blob(Box<Blob>),
+    /// `sphere_sweep { }`
+    SphereSweep(Box<SphereSweep>),
+    /// `parametric { }`
+    Parametric(Box<Parametric>),
     /// `isosurface { }`
     Isosurface(Box<Isosurface>),
     /// `polygon { }`

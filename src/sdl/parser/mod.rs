@@ -18,6 +18,7 @@ mod julia;
 mod light;
 mod mesh;
 mod object;
+mod parametric;
 mod pattern;
 mod polynomial;
 mod settings;
