@@ -330,6 +330,11 @@ impl Object {
                 object: self,
             });
         }
+        if let ObjectKind::Csg(kind @ (CsgKind::Intersection { .. } | CsgKind::Merge), children) =
+            &self.kind
+        {
+            return self.nearest_kept(*kind, children, ray, (t_min, limit));
+        }
         let mut list = Isects::new();
         self.intersections(ray, (t_min, limit), &mut list);
         // From the top of the stack, replaced only by a strictly nearer hit.
@@ -340,6 +345,65 @@ impl Object {
             }
         }
         best.copied()
+    }
+
+    /// [`Object::nearest`] of an intersection or a merge: the nearest of
+    /// [`Object::intersections`], without building its stack. The children's hits are
+    /// taken in the order they are pushed; a hit is tested against the other children
+    /// only when it would replace the best so far, which it does when nearer, or as far
+    /// and from a later child: `intersections` reverses each child's hits onto its
+    /// stack, so of equal distances the hit of the latest child, and of that child the
+    /// first pushed, is the highest on the stack, the one `nearest` keeps. Whether a hit
+    /// is kept depends only on its point, so the tests skipped change nothing.
+    fn nearest_kept<'a>(
+        &'a self,
+        kind: CsgKind,
+        children: &'a [Object],
+        ray: &Ray,
+        range: (f64, f64),
+    ) -> Option<Isect<'a>> {
+        if !self.bound.is_empty() && !self.ray_in_bound(ray) {
+            return None;
+        }
+        let mut best: Option<(Isect<'a>, usize)> = None;
+        let replaces = |best: &Option<(Isect<'a>, usize)>, t: f64, k: usize| match best {
+            None => true,
+            Some((b, bk)) => t < b.t || (t == b.t && k != *bk),
+        };
+        let mut scratch = Isects::new();
+        for (k, c) in children.iter().enumerate() {
+            if let ObjectKind::Shape(s) = &c.kind
+                && c.bound.is_empty()
+            {
+                // As the push in `intersections`, without the stack.
+                s.intersections(ray, &mut |t, sub| {
+                    if t <= range.0 || t >= range.1 || !replaces(&best, t, k) {
+                        return;
+                    }
+                    let point = ray.at(t);
+                    if c.in_clip(point) && self.csg_keeps(kind, children, k, point) {
+                        best = Some((
+                            Isect {
+                                t,
+                                point,
+                                sub,
+                                object: c,
+                            },
+                            k,
+                        ));
+                    }
+                });
+            } else {
+                scratch.clear();
+                c.intersections(ray, range, &mut scratch);
+                for i in &scratch {
+                    if replaces(&best, i.t, k) && self.csg_keeps(kind, children, k, i.point) {
+                        best = Some((*i, k));
+                    }
+                }
+            }
+        }
+        best.map(|(i, _)| i)
     }
 
     /// Whether `ray` hits the object at a distance in `(t_min, t_max)`.
@@ -364,12 +428,25 @@ impl Object {
             ObjectKind::Csg(kind, children) if self.bound.is_empty() => {
                 let mut found = false;
                 for (k, c) in children.iter().enumerate() {
-                    let from = scratch.len();
-                    c.intersections(ray, range, scratch);
-                    found = scratch[from..]
-                        .iter()
-                        .any(|i| self.csg_keeps(*kind, children, k, i.point));
-                    scratch.truncate(from);
+                    if let ObjectKind::Shape(s) = &c.kind
+                        && c.bound.is_empty()
+                    {
+                        // As the push in `intersections`, without the stack.
+                        s.intersections(ray, &mut |t, _| {
+                            if found || t <= range.0 || t >= range.1 {
+                                return;
+                            }
+                            let point = ray.at(t);
+                            found = c.in_clip(point) && self.csg_keeps(*kind, children, k, point);
+                        });
+                    } else {
+                        let from = scratch.len();
+                        c.intersections(ray, range, scratch);
+                        found = scratch[from..]
+                            .iter()
+                            .any(|i| self.csg_keeps(*kind, children, k, i.point));
+                        scratch.truncate(from);
+                    }
                     if found {
                         break;
                     }
