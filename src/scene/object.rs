@@ -233,7 +233,18 @@ impl Object {
 
     /// Whether world point `p` is inside the object (POV-Ray `Inside_Object`: inside
     /// every clipping object and inside the object itself).
+    #[inline]
     pub fn inside(&self, p: DVec3) -> bool {
+        if let ObjectKind::Shape(s) = &self.kind
+            && self.clip.is_empty()
+        {
+            return s.inside(p) != self.flags.inverted;
+        }
+        self.inside_general(p)
+    }
+
+    /// [`Object::inside`] of a CSG or a clipped shape.
+    fn inside_general(&self, p: DVec3) -> bool {
         if !self.in_clip(p) {
             return false;
         }
@@ -302,16 +313,17 @@ impl Object {
     /// inside none (POV-Ray's tests in `CSGUnion`, `CSGIntersection` and `CSGMerge`
     /// `All_Intersections`).
     fn csg_keeps(&self, kind: CsgKind, children: &[Object], k: usize, p: DVec3) -> bool {
-        let mut others = children
-            .iter()
-            .enumerate()
-            .filter(|&(j, _)| j != k)
-            .map(|(_, o)| o);
         self.in_clip(p)
             && match kind {
                 CsgKind::Union => true,
-                CsgKind::Intersection { .. } => others.all(|o| o.inside(p)),
-                CsgKind::Merge => !others.any(|o| o.inside(p)),
+                CsgKind::Intersection { .. } => children
+                    .iter()
+                    .enumerate()
+                    .all(|(j, o)| j == k || o.inside(p)),
+                CsgKind::Merge => !children
+                    .iter()
+                    .enumerate()
+                    .any(|(j, o)| j != k && o.inside(p)),
             }
     }
 
