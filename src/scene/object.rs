@@ -165,9 +165,9 @@ impl Object {
         if !b.multi_textured() {
             return None;
         }
-        let mut weights = SmallVec::new();
-        b.texture_weights(p, &mut weights);
         let local = b.local_point(p);
+        let mut weights = SmallVec::new();
+        b.texture_weights(local, &mut weights);
         Some(
             weights
                 .iter()

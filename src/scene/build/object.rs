@@ -325,13 +325,7 @@ fn build_shape(
         ShapeNode::SphereSweep(n) => Shape::SphereSweep(Box::new(SphereSweep::new(&n))),
         ShapeNode::Parametric(n) => {
             use crate::scene::shape::isosurface::Container;
-            let container = match n.sphere {
-                Some((center, radius)) => Container::Sphere { center, radius },
-                None => Container::Box {
-                    min: n.corners.0,
-                    max: n.corners.1,
-                },
-            };
+            let container = Container::new(n.sphere, n.corners);
             let mut p = Parametric {
                 functions: n.functions.clone(),
                 uv_min: n.uv_min,
@@ -359,13 +353,7 @@ fn build_shape(
             max_trace,
         } => {
             use crate::scene::shape::isosurface::{Container, Isosurface, MaxGradient};
-            let container = match sphere {
-                Some((center, radius)) => Container::Sphere { center, radius },
-                None => Container::Box {
-                    min: corners.0,
-                    max: corners.1,
-                },
-            };
+            let container = Container::new(sphere, corners);
             Shape::Isosurface(Box::new(Isosurface {
                 container,
                 threshold,

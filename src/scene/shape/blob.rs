@@ -535,15 +535,14 @@ impl Blob {
         self.multi_texture
     }
 
-    /// The textures acting at world point `p` and their weights (POV-Ray
+    /// The textures acting at blob-space point `q` and their weights (POV-Ray
     /// `Blob::Determine_Textures`, stepping through the elements in order rather than
-    /// through its bounding-sphere tree): every element whose field at `p` is not zero,
+    /// through its bounding-sphere tree): every element whose field at `q` is not zero,
     /// weighted by the field's magnitude, the weights (single precision, as POV-Ray's
     /// `COLC`) then scaled to sum to 1. Each entry is `(weight, texture)`, the texture an
     /// index into the object's `texture_list` or −1 for the blob's own.
-    pub fn texture_weights(&self, p: DVec3, out: &mut smallvec::SmallVec<[(f32, i32); 8]>) {
+    pub fn texture_weights(&self, q: DVec3, out: &mut smallvec::SmallVec<[(f32, i32); 8]>) {
         out.clear();
-        let q = self.local_point(p);
         for e in &self.elements {
             let density = e.field(q).abs();
             if density > 0.0 {

@@ -42,6 +42,30 @@ pub enum Container {
     },
 }
 
+impl Container {
+    /// The container a parsed `contained_by` gives: the sphere when one was written
+    /// last, else the box of `corners`.
+    pub fn new(sphere: Option<(DVec3, f64)>, corners: (DVec3, DVec3)) -> Container {
+        match sphere {
+            Some((center, radius)) => Container::Sphere { center, radius },
+            None => Container::Box {
+                min: corners.0,
+                max: corners.1,
+            },
+        }
+    }
+
+    /// The container's own-space box (a sphere's the cube around it).
+    pub fn corners(&self) -> (DVec3, DVec3) {
+        match *self {
+            Container::Box { min, max } => (min, max),
+            Container::Sphere { center, radius } => {
+                (center - DVec3::splat(radius), center + DVec3::splat(radius))
+            }
+        }
+    }
+}
+
 /// `max_gradient`, which `evaluate` raises while rendering (POV-Ray writes the member
 /// from every render thread); a copy of the shape starts from the value of the original.
 #[derive(Debug)]
@@ -456,12 +480,7 @@ impl Geometry for Isosurface {
     }
 
     fn bounds(&self) -> Option<Bounds> {
-        let (min, max) = match self.container {
-            Container::Box { min, max } => (min, max),
-            Container::Sphere { center, radius } => {
-                (center - DVec3::splat(radius), center + DVec3::splat(radius))
-            }
-        };
+        let (min, max) = self.container.corners();
         Some(self.transform.bounds(min, max))
     }
 

@@ -127,20 +127,7 @@ impl Ovus {
         // The connecting surface: the torus of major radius `horizontal` and minor radius
         // `connecting_radius` about the axis through its centre, as in `torus.cpp`.
         let q = p - DVec3::new(0.0, self.vertical, 0.0);
-        let big2 = self.horizontal * self.horizontal;
-        let small2 = self.connecting_radius * self.connecting_radius;
-        let py2 = q.y * q.y;
-        let dy2 = d.y * d.y;
-        let pdy2 = q.y * d.y;
-        let k1 = q.x * q.x + q.z * q.z + py2 - big2 - small2;
-        let k2 = q.x * d.x + q.z * d.z + pdy2;
-        let c = [
-            1.0,
-            4.0 * k2,
-            2.0 * (k1 + 2.0 * (k2 * k2 + big2 * dy2)),
-            4.0 * (k2 * k1 + 2.0 * big2 * pdy2),
-            k1 * k1 + 4.0 * big2 * (py2 - small2),
-        ];
+        let c = super::torus::ray_quartic(q, d, self.horizontal, self.connecting_radius);
         let mut roots = [0.0; MAX_ORDER];
         let n = solve_polynomial(4, &c, &mut roots, self.sturm, ROOT_TOLERANCE);
         // Only the inner "lemon" of the spindle torus belongs to the ovus, between the

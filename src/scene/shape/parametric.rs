@@ -361,12 +361,7 @@ impl Geometry for Parametric {
 
     /// The container's box, transformed (POV-Ray `Parametric::Compute_BBox`).
     fn bounds(&self) -> Option<Bounds> {
-        let (min, max) = match self.container {
-            Container::Box { min, max } => (min, max),
-            Container::Sphere { center, radius } => {
-                (center - DVec3::splat(radius), center + DVec3::splat(radius))
-            }
-        };
+        let (min, max) = self.container.corners();
         Some(self.transform.bounds(min, max))
     }
 

@@ -15,6 +15,26 @@ const TORUS_DEPTH_TOLERANCE: f64 = 1e-4;
 /// The root tolerance handed to the solver (`torus.cpp`'s `ROOT_TOLERANCE`).
 const TORUS_ROOT_TOLERANCE: f64 = 1e-4;
 
+/// The quartic in `t` (highest power first) whose roots are where `p + t·d` (`d` a unit
+/// vector) meets the torus of radii `big` and `small` about the y axis (POV-Ray
+/// `Torus::Intersect`, whose terms the ovus's connecting surface shares).
+pub(super) fn ray_quartic(p: DVec3, d: DVec3, big: f64, small: f64) -> [f64; 5] {
+    let big2 = big * big;
+    let small2 = small * small;
+    let py2 = p.y * p.y;
+    let dy2 = d.y * d.y;
+    let pdy2 = p.y * d.y;
+    let k1 = p.x * p.x + p.z * p.z + py2 - big2 - small2;
+    let k2 = p.x * d.x + p.z * d.z + pdy2;
+    [
+        1.0,
+        4.0 * k2,
+        2.0 * (k1 + 2.0 * (k2 * k2 + big2 * dy2)),
+        4.0 * (k2 * k1 + 2.0 * big2 * pdy2),
+        k1 * k1 + 4.0 * big2 * (py2 - small2),
+    ]
+}
+
 /// A torus about the y axis of its own space.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Torus {
@@ -113,20 +133,7 @@ impl Geometry for Torus {
             closer = dist2.sqrt() - sphere;
             p += closer * d;
         }
-        let big2 = big * big;
-        let small2 = small * small;
-        let py2 = p.y * p.y;
-        let dy2 = d.y * d.y;
-        let pdy2 = p.y * d.y;
-        let k1 = p.x * p.x + p.z * p.z + py2 - big2 - small2;
-        let k2 = p.x * d.x + p.z * d.z + pdy2;
-        let c = [
-            1.0,
-            4.0 * k2,
-            2.0 * (k1 + 2.0 * (k2 * k2 + big2 * dy2)),
-            4.0 * (k2 * k1 + 2.0 * big2 * pdy2),
-            k1 * k1 + 4.0 * big2 * (py2 - small2),
-        ];
+        let c = ray_quartic(p, d, big, small);
         let mut roots = [0.0; MAX_ORDER];
         let n = solve_polynomial(4, &c, &mut roots, self.sturm, TORUS_ROOT_TOLERANCE);
         for &r in roots[..n].iter().rev() {

@@ -107,6 +107,23 @@ fn binary_builtin(name: &str) -> Option<fn(f64, f64) -> f64> {
 }
 
 impl<'a> Parser<'a> {
+    /// `function …` after the keyword `t` where a shape evaluates it: a function povrs
+    /// does not evaluate yet (a spline function, a pattern function of a missing
+    /// pattern) is a located error here rather than when the shape is rendered.
+    pub(super) fn parse_evaluable_function(&mut self, t: Token<'a>) -> PResult<Arc<Function>> {
+        let Value::Function(f) = self.parse_function_value(t)? else {
+            unreachable!("a function block gives a function")
+        };
+        if let Body::Unsupported(what) = &f.body {
+            return Err(self.error(
+                t.span.to(self.last_span),
+                format!("{what} is a POV-Ray feature that povrs does not support yet"),
+                "not supported yet",
+            ));
+        }
+        Ok(f)
+    }
+
     /// `function …` after the keyword `t`.
     pub(super) fn parse_function_value(&mut self, t: Token<'a>) -> PResult<Value> {
         let mut params: Vec<String> = Vec::new();

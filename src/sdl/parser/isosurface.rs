@@ -4,7 +4,6 @@
 use glam::DVec3;
 
 use super::*;
-use crate::vm::Body;
 
 /// The most roots one ray may report (`ISOSURFACE_MAXTRACE`).
 const MAXTRACE: f64 = 10.0;
@@ -20,17 +19,7 @@ impl<'a> Parser<'a> {
         if t.kind != TokenKind::Ident("function") {
             return Err(self.expected(t, "`function` to start the isosurface"));
         }
-        let function = match self.parse_function_value(t)? {
-            Value::Function(f) => f,
-            _ => unreachable!("a function block gives a function"),
-        };
-        if let Body::Unsupported(what) = &function.body {
-            return Err(self.error(
-                t.span.to(self.last_span),
-                format!("{what} is a POV-Ray feature that povrs does not support yet"),
-                "not supported yet",
-            ));
-        }
+        let function = self.parse_evaluable_function(t)?;
         if function.is_vector() {
             return Err(self.error(
                 t.span.to(self.last_span),
@@ -51,30 +40,7 @@ impl<'a> Parser<'a> {
             match self.peek_ident()? {
                 Some("contained_by") => {
                     self.next()?;
-                    self.expect_punct('{', "after `contained_by`")?;
-                    match self.peek_ident()? {
-                        Some("box") => {
-                            self.next()?;
-                            self.expect_punct('{', "after `box`")?;
-                            let a = self.parse_vector()?;
-                            self.eat_punct(',')?;
-                            let b = self.parse_vector()?;
-                            self.expect_punct('}', "to close the container box")?;
-                            corners = (a.min(b), a.max(b));
-                            sphere = None;
-                        }
-                        Some("sphere") => {
-                            self.next()?;
-                            self.expect_punct('{', "after `sphere`")?;
-                            let c = self.parse_vector()?;
-                            self.eat_punct(',')?;
-                            let r = self.parse_float()?;
-                            self.expect_punct('}', "to close the container sphere")?;
-                            sphere = Some((c, r));
-                        }
-                        _ => {}
-                    }
-                    self.expect_punct('}', "to close `contained_by`")?;
+                    self.parse_contained_by(&mut sphere, &mut corners)?;
                 }
                 Some("threshold") => {
                     self.next()?;
@@ -156,5 +122,40 @@ impl<'a> Parser<'a> {
             },
             "isosurface",
         )
+    }
+
+    /// `{ box { c1, c2 } | sphere { centre, radius } }` after `contained_by` (POV-Ray
+    /// `Parse_IsoSurface`, `Parse_Parametric`): a box orders its corners per axis and
+    /// drops an earlier sphere; anything else inside the braces leaves both as they were.
+    pub(super) fn parse_contained_by(
+        &mut self,
+        sphere: &mut Option<(DVec3, f64)>,
+        corners: &mut (DVec3, DVec3),
+    ) -> PResult<()> {
+        self.expect_punct('{', "after `contained_by`")?;
+        match self.peek_ident()? {
+            Some("box") => {
+                self.next()?;
+                self.expect_punct('{', "after `box`")?;
+                let a = self.parse_vector()?;
+                self.eat_punct(',')?;
+                let b = self.parse_vector()?;
+                self.expect_punct('}', "to close the container box")?;
+                *corners = (a.min(b), a.max(b));
+                *sphere = None;
+            }
+            Some("sphere") => {
+                self.next()?;
+                self.expect_punct('{', "after `sphere`")?;
+                let c = self.parse_vector()?;
+                self.eat_punct(',')?;
+                let r = self.parse_float()?;
+                self.expect_punct('}', "to close the container sphere")?;
+                *sphere = Some((c, r));
+            }
+            _ => {}
+        }
+        self.expect_punct('}', "to close `contained_by`")?;
+        Ok(())
     }
 }

@@ -7,7 +7,7 @@ use glam::DVec3;
 
 use super::*;
 use crate::sdl::ast::ParametricNode;
-use crate::vm::{Body, Function};
+use crate::vm::Function;
 
 impl<'a> Parser<'a> {
     /// `parametric { fx [,] fy [,] fz <u1, v1> [,] <u2, v2> [accuracy F] [max_gradient F]
@@ -62,30 +62,7 @@ impl<'a> Parser<'a> {
                 }
                 Some("contained_by") => {
                     self.next()?;
-                    self.expect_punct('{', "after `contained_by`")?;
-                    match self.peek_ident()? {
-                        Some("box") => {
-                            self.next()?;
-                            self.expect_punct('{', "after `box`")?;
-                            let a = self.parse_vector()?;
-                            self.eat_punct(',')?;
-                            let b = self.parse_vector()?;
-                            self.expect_punct('}', "to close the container box")?;
-                            node.corners = (a.min(b), a.max(b));
-                            node.sphere = None;
-                        }
-                        Some("sphere") => {
-                            self.next()?;
-                            self.expect_punct('{', "after `sphere`")?;
-                            let c = self.parse_vector()?;
-                            self.eat_punct(',')?;
-                            let r = self.parse_float()?;
-                            self.expect_punct('}', "to close the container sphere")?;
-                            node.sphere = Some((c, r));
-                        }
-                        _ => {}
-                    }
-                    self.expect_punct('}', "to close `contained_by`")?;
+                    self.parse_contained_by(&mut node.sphere, &mut node.corners)?;
                 }
                 _ => break,
             }
@@ -110,18 +87,7 @@ impl<'a> Parser<'a> {
         let t = self.peek()?;
         if t.kind == TokenKind::Ident("function") {
             self.next()?;
-            let f = match self.parse_function_value(t)? {
-                Value::Function(f) => f,
-                _ => unreachable!("a function block gives a function"),
-            };
-            if let Body::Unsupported(what) = &f.body {
-                return Err(self.error(
-                    t.span.to(self.last_span),
-                    format!("{what} is a POV-Ray feature that povrs does not support yet"),
-                    "not supported yet",
-                ));
-            }
-            return Ok(f);
+            return self.parse_evaluable_function(t);
         }
         // POV-Ray reads the bare form's first token as its `EXPECT` loop's and does not give
         // it back: the expression starts after it.

@@ -2,7 +2,6 @@
 //! `Parse_Polygon` and `Parse_HField` read them, with their checks and messages.
 
 use super::*;
-use crate::vm::Body;
 
 /// POV-Ray's `EPSILON`, within which a point repeats a polygon's first point.
 const EPSILON: f64 = 1e-10;
@@ -142,18 +141,8 @@ impl<'a> Parser<'a> {
         if brace.kind != TokenKind::Punct('{') {
             return Err(self.expected(brace, "`{` to start the height field's function"));
         }
-        let function = match self.parse_function_value(t)? {
-            Value::Function(f) => f,
-            _ => unreachable!("a function block gives a function"),
-        };
+        let function = self.parse_evaluable_function(t)?;
         let span = t.span.to(self.last_span);
-        if let Body::Unsupported(what) = &function.body {
-            return Err(self.error(
-                span,
-                format!("{what} is a POV-Ray feature that povrs does not support yet"),
-                "not supported yet",
-            ));
-        }
         let source = HeightSource::Function {
             width: width as usize,
             height: height as usize,
