@@ -244,7 +244,7 @@ impl<'s> Tracer<'s> {
         // Transparency with no interior (ior 1): the ray continues straight on, filtered
         // by Fc = C·f + t, without using up a trace level.
         if !pigment.is_opaque() {
-            let fc = c * pigment.filter + Vec3::splat(pigment.transmit);
+            let fc = pigment.filter_colour();
             let trans = greyscale(fc).abs().min(1.0) as f64;
             let bailout = scene.settings.adc_bailout;
             if trans > bailout {
@@ -304,14 +304,13 @@ impl<'s> Tracer<'s> {
                     if (w as f64) < self.scene.settings.adc_bailout {
                         continue;
                     }
-                    let c = tex.pigment.colour_at(q);
-                    f += (c.rgb * c.filter + Vec3::splat(c.transmit)) * w;
+                    f += tex.pigment.colour_at(q).filter_colour() * w;
                 }
                 lc *= f;
             } else {
                 let tex = leaf.texture_for(sub);
                 let c = tex.pigment.colour_at(leaf.pattern_point(tex, sub, hit));
-                lc *= c.rgb * c.filter + Vec3::splat(c.transmit);
+                lc *= c.filter_colour();
             }
             if lc.max_element() <= 0.0 {
                 return Vec3::ZERO;

@@ -32,6 +32,12 @@ impl Colour {
         }
     }
 
+    /// What light passing through this colour is multiplied by: `C·filter + transmit`
+    /// (POV-Ray's filter colour of a surface in a shadow or transparency ray).
+    pub fn filter_colour(&self) -> Vec3 {
+        self.rgb * self.filter + Vec3::splat(self.transmit)
+    }
+
     /// True when the colour lets no light through (no filter, no transmit).
     pub fn is_opaque(&self) -> bool {
         self.filter == 0.0 && self.transmit == 0.0

@@ -375,6 +375,59 @@ fn build_shape(
     }))
 }
 
+/// A texture, pigment, normal or finish written on an object or a blob component.
+enum Material<'n> {
+    Texture(&'n TextureNode),
+    Pigment(&'n PigmentNode),
+    Normal(&'n NormalNode),
+    Finish(&'n FinishNode),
+}
+
+/// Applies `item` to the texture in `slot` (POV-Ray `Parse_Object_Mods` and
+/// `Parse_Blob_Element_Mods`): a `texture` fills an empty slot from the default `base`,
+/// a second one is refused (layered textures); a `pigment`, `normal` or `finish` changes
+/// the texture there, made from `base` when there is none yet. `owner` names what the
+/// texture belongs to in the message.
+fn apply_material(
+    ctx: &BuildContext,
+    slot: &mut Option<Texture>,
+    base: &Texture,
+    item: Material<'_>,
+    span: Span,
+    owner: &str,
+) -> BuildResult<()> {
+    if let Material::Texture(t) = item {
+        if slot.is_some() {
+            return Err(Box::new(SyntaxError::new(
+                ctx.file,
+                span,
+                format!(
+                    "layered textures (a second `texture` in one {owner}) are not supported yet"
+                ),
+                "second texture",
+            )));
+        }
+        *slot = Some(build_texture(ctx, t, base.clone())?);
+        return Ok(());
+    }
+    let texture = slot.get_or_insert_with(|| base.clone());
+    match item {
+        Material::Texture(_) => unreachable!("handled above"),
+        Material::Pigment(pig) => {
+            texture.uv_mapping |= uses_uv_mapping(pig);
+            texture.pigment = build_pigment(
+                ctx,
+                pig,
+                texture.pigment.clone(),
+                &mut texture.pigment_transform,
+            )?;
+        }
+        Material::Normal(n) => texture.normal = Some(build_normal(n, texture.normal)),
+        Material::Finish(f) => texture.finish = build_finish(f, texture.finish),
+    }
+    Ok(())
+}
+
 /// The textures of a blob's components (POV-Ray `Parse_Blob_Element_Mods`): a
 /// component's `texture`, or the default texture changed by its `pigment`, `normal` and
 /// `finish`, moved by the component's transforms written after it. Each is appended to
@@ -389,37 +442,19 @@ fn blob_textures(
     for c in &node.components {
         let mut tex: Option<Texture> = None;
         for m in &c.modifiers {
+            let mat = |slot: &mut Option<Texture>, item| {
+                apply_material(ctx, slot, base, item, m.span, "blob component")
+            };
             match &m.value {
                 BlobComponentModifier::Transform(op) => {
                     if let Some(t) = tex.as_mut().filter(|t| !t.uv_mapping) {
                         t.apply_transform(&Transform::from_op(op));
                     }
                 }
-                BlobComponentModifier::Texture(t) => {
-                    if tex.is_some() {
-                        return Err(Box::new(SyntaxError::new(
-                            ctx.file,
-                            m.span,
-                            "layered textures (a second `texture` in one blob component) are not supported yet",
-                            "second texture",
-                        )));
-                    }
-                    tex = Some(build_texture(ctx, t, base.clone())?);
-                }
-                BlobComponentModifier::Pigment(pig) => {
-                    let t = tex.get_or_insert_with(|| base.clone());
-                    t.uv_mapping |= uses_uv_mapping(pig);
-                    t.pigment =
-                        build_pigment(ctx, pig, t.pigment.clone(), &mut t.pigment_transform)?;
-                }
-                BlobComponentModifier::Normal(n) => {
-                    let t = tex.get_or_insert_with(|| base.clone());
-                    t.normal = Some(build_normal(n, t.normal));
-                }
-                BlobComponentModifier::Finish(f) => {
-                    let t = tex.get_or_insert_with(|| base.clone());
-                    t.finish = build_finish(f, t.finish);
-                }
+                BlobComponentModifier::Texture(t) => mat(&mut tex, Material::Texture(t))?,
+                BlobComponentModifier::Pigment(pig) => mat(&mut tex, Material::Pigment(pig))?,
+                BlobComponentModifier::Normal(n) => mat(&mut tex, Material::Normal(n))?,
+                BlobComponentModifier::Finish(f) => mat(&mut tex, Material::Finish(f))?,
             }
         }
         indices.push(match tex {
@@ -544,39 +579,18 @@ fn build_pending(
         if material && ctx.geometry_only {
             continue;
         }
+        let span = m.span;
+        let mat = |slot: &mut Option<Texture>, item| {
+            apply_material(ctx, slot, &base, item, span, "object")
+        };
         match m.value {
-            ObjectModifier::Texture(t) => {
-                if p.texture.is_some() {
-                    return Err(Box::new(SyntaxError::new(
-                        file,
-                        m.span,
-                        "layered textures (a second `texture` in one object) are not supported yet",
-                        "second texture",
-                    )));
-                }
-                p.texture = Some(build_texture(ctx, &t, base.clone())?);
-            }
+            ObjectModifier::Texture(t) => mat(&mut p.texture, Material::Texture(&t))?,
             ObjectModifier::InteriorTexture(t) => {
                 p.interior_texture = Some(build_texture(ctx, &t, base.clone())?);
             }
-            ObjectModifier::Pigment(pig) => {
-                let texture = p.texture.get_or_insert_with(|| base.clone());
-                texture.uv_mapping |= uses_uv_mapping(&pig);
-                texture.pigment = build_pigment(
-                    ctx,
-                    &pig,
-                    texture.pigment.clone(),
-                    &mut texture.pigment_transform,
-                )?;
-            }
-            ObjectModifier::Normal(n) => {
-                let texture = p.texture.get_or_insert_with(|| base.clone());
-                texture.normal = Some(build_normal(&n, texture.normal));
-            }
-            ObjectModifier::Finish(f) => {
-                let texture = p.texture.get_or_insert_with(|| base.clone());
-                texture.finish = build_finish(&f, texture.finish);
-            }
+            ObjectModifier::Pigment(pig) => mat(&mut p.texture, Material::Pigment(&pig))?,
+            ObjectModifier::Normal(n) => mat(&mut p.texture, Material::Normal(&n))?,
+            ObjectModifier::Finish(f) => mat(&mut p.texture, Material::Finish(&f))?,
             ObjectModifier::Transform(op) => p.transform(&Transform::from_op(&op), &op),
             ObjectModifier::NoShadow => p.flags.no_shadow = true,
             ObjectModifier::NoImage(b) => p.flags.no_image = b,
