@@ -435,7 +435,7 @@ impl<'a> Parser<'a> {
                 "include file",
             )
         })?;
-        Ok(self.sources.add(SourceFile::from_bytes(shown, bytes)))
+        Ok(self.add_source(SourceFile::from_bytes(shown, bytes)))
     }
 
     /// The folders searched for include files, in order: the scene's folder, the `+L`

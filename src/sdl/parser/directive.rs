@@ -238,7 +238,7 @@ impl<'a> Parser<'a> {
     /// A reserved word cannot be declared, read into, or name a macro, loop variable or
     /// file: `what` says which (`be declared`, `name a macro`, …).
     pub(super) fn refuse_reserved(&self, word: &str, at: Span, what: &str) -> PResult<()> {
-        if !is_reserved(word) {
+        if self.symbols.keyword(word).is_none() {
             return Ok(());
         }
         Err(self.error(

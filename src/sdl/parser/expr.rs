@@ -11,7 +11,7 @@ impl<'a> Parser<'a> {
     /// A sum of terms: what POV-Ray reads for a float or vector parameter.
     pub(super) fn parse_expr(&mut self) -> PResult<Numeric> {
         let start = self.peek_span()?;
-        let v = self.parse_sum()?;
+        let v = self.parse_arith(SUM)?;
         self.check_finite(v, start)
     }
 
@@ -91,32 +91,8 @@ impl<'a> Parser<'a> {
                 _ => {}
             }
         }
-        let mut lhs = self.parse_sum()?;
         // Comparisons chain left to right, as in POV-Ray (`0 < M < 360` is `(0 < M) < 360`).
-        loop {
-            let op = match self.peek()?.kind {
-                TokenKind::Punct('<') => "<",
-                TokenKind::Punct('>') => ">",
-                TokenKind::Punct('=') => "=",
-                TokenKind::Op(o) => o,
-                _ => return Ok(lhs),
-            };
-            self.next()?;
-            let rhs = self.parse_sum()?;
-            // POV-Ray: `<=`, `=`, `>=` and `!=` compare with a tolerance (`ftrue` of the
-            // difference, |d| > 1e-10); `<` and `>` exactly.
-            lhs = lhs.zip(rhs, |a, b| {
-                let differ = (a - b).abs() > 1e-10;
-                bool_f(match op {
-                    "<" => a < b,
-                    ">" => a > b,
-                    "<=" => a <= b || !differ,
-                    ">=" => a >= b || !differ,
-                    "=" => !differ,
-                    _ => differ,
-                })
-            });
-        }
+        self.parse_arith(COMPARE)
     }
 
     /// `"a" < "b"` and the other comparisons of strings (POV-Ray's
@@ -163,43 +139,56 @@ impl<'a> Parser<'a> {
         Ok(v)
     }
 
-    fn parse_sum(&mut self) -> PResult<Numeric> {
-        let mut lhs = self.parse_term()?;
-        loop {
-            let op = match self.peek()?.kind {
-                TokenKind::Punct('+') => BinOp::Add,
-                TokenKind::Punct('-') => BinOp::Sub,
-                _ => return Ok(lhs),
-            };
-            self.next()?;
-            let rhs = self.parse_term()?;
-            lhs = lhs.binary(op, rhs).expect("only division fails");
-        }
-    }
-
-    pub(super) fn parse_term(&mut self) -> PResult<Numeric> {
+    /// Comparisons over sums over products over unary expressions, by precedence
+    /// climbing: operators binding at least as tightly as `min` ([`COMPARE`], [`SUM`],
+    /// [`PRODUCT`]) are read, each left to right, as POV-Ray's `Parse_Rel_Factor`,
+    /// `Parse_Sum` and `Parse_Product` read them.
+    fn parse_arith(&mut self, min: u8) -> PResult<Numeric> {
         let mut lhs = self.parse_unary()?;
         loop {
-            let (op, span) = match self.peek()? {
-                Token {
-                    kind: TokenKind::Punct('*'),
-                    span,
-                } => (BinOp::Mul, span),
-                Token {
-                    kind: TokenKind::Punct('/'),
-                    span,
-                } => (BinOp::Div, span),
+            let t = self.peek()?;
+            let (op, level) = match t.kind {
+                TokenKind::Punct('*') => (Infix::Arith(BinOp::Mul), PRODUCT),
+                TokenKind::Punct('/') => (Infix::Arith(BinOp::Div), PRODUCT),
+                TokenKind::Punct('+') => (Infix::Arith(BinOp::Add), SUM),
+                TokenKind::Punct('-') => (Infix::Arith(BinOp::Sub), SUM),
+                TokenKind::Punct('<') => (Infix::Compare("<"), COMPARE),
+                TokenKind::Punct('>') => (Infix::Compare(">"), COMPARE),
+                TokenKind::Punct('=') => (Infix::Compare("="), COMPARE),
+                TokenKind::Op(o) => (Infix::Compare(o), COMPARE),
                 _ => return Ok(lhs),
             };
+            if level < min {
+                return Ok(lhs);
+            }
             self.next()?;
-            let rhs = self.parse_unary()?;
-            lhs = lhs.binary(op, rhs).ok_or_else(|| {
-                self.error(
-                    span.to(self.last_span),
-                    "division by zero",
-                    "divides by zero",
-                )
-            })?;
+            let rhs = if level == PRODUCT {
+                self.parse_unary()?
+            } else {
+                self.parse_arith(level + 1)?
+            };
+            lhs = match op {
+                Infix::Arith(op) => lhs.binary(op, rhs).ok_or_else(|| {
+                    self.error(
+                        t.span.to(self.last_span),
+                        "division by zero",
+                        "divides by zero",
+                    )
+                })?,
+                // POV-Ray: `<=`, `=`, `>=` and `!=` compare with a tolerance (`ftrue` of
+                // the difference, |d| > 1e-10); `<` and `>` exactly.
+                Infix::Compare(op) => lhs.zip(rhs, |a, b| {
+                    let differ = (a - b).abs() > 1e-10;
+                    bool_f(match op {
+                        "<" => a < b,
+                        ">" => a > b,
+                        "<=" => a <= b || !differ,
+                        ">=" => a >= b || !differ,
+                        "=" => !differ,
+                        _ => differ,
+                    })
+                }),
+            };
         }
     }
 
@@ -494,6 +483,22 @@ impl<'a> Parser<'a> {
         }
         Ok(v.as_vector())
     }
+}
+
+/// Binding level of the comparisons.
+const COMPARE: u8 = 1;
+/// Binding level of `+` and `-`.
+const SUM: u8 = 2;
+/// Binding level of `*` and `/`.
+const PRODUCT: u8 = 3;
+
+/// A binary operator of [`Parser::parse_arith`].
+#[derive(Clone, Copy)]
+enum Infix {
+    /// `+ - * /`.
+    Arith(BinOp),
+    /// `< <= = != >= >`.
+    Compare(&'static str),
 }
 
 /// 1.0 for true, 0.0 for false.

@@ -62,7 +62,7 @@ impl<'a> Parser<'a> {
                     )
                 })?;
                 let shown = resolved.display().to_string();
-                let id = self.sources.add(SourceFile::from_bytes(shown, bytes));
+                let id = self.add_source(SourceFile::from_bytes(shown, bytes));
                 UserFile::Read(super::super::lexer::Lexer::in_file(
                     &self.sources.get(id).text,
                     id,

@@ -171,7 +171,11 @@ impl<'a> Parser<'a> {
             stream: TokenStream::new(sources),
             peeked: None,
             last_span: Span::default(),
-            symbols: SymbolTables::default(),
+            symbols: {
+                let mut s = SymbolTables::default();
+                s.lasting_text(&sources.get(0).text);
+                s
+            },
             used_symbol: None,
             ctx,
             scene: SceneFile::default(),
@@ -187,6 +191,13 @@ impl<'a> Parser<'a> {
             queried: Default::default(),
             utf8_strings: false,
         }
+    }
+
+    /// Adds a text read to the source map (an include file, a data file).
+    pub(super) fn add_source(&mut self, file: SourceFile) -> super::token::FileId {
+        let id = self.sources.add(file);
+        self.symbols.lasting_text(&self.sources.get(id).text);
+        id
     }
 
     // ----- token plumbing -------------------------------------------------------------
@@ -236,7 +247,12 @@ impl<'a> Parser<'a> {
                 // A `#` before a word that is not a directive is ignored, as POV-Ray
                 // does (the word is read as it is).
                 TokenKind::Punct('#') => {}
-                TokenKind::Directive(d) if !super::keywords::is_directive(d) => {
+                TokenKind::Directive(d)
+                    if !self
+                        .symbols
+                        .keyword(d)
+                        .is_some_and(|k| k.roles.contains(&super::keywords::Role::Directive)) =>
+                {
                     let start = t.span.end - d.len();
                     self.peeked = Some(Token {
                         kind: TokenKind::Ident(d),
