@@ -98,16 +98,24 @@ pub struct Cond {
 /// lexer reads a token from the text and the offset alone, so a cached token is the one
 /// it would read.
 struct TokenCache<'a> {
-    slots: Box<[Option<(usize, Token<'a>)>]>,
+    /// By slot: the offset read from ([`EMPTY`] for none) and the token read.
+    slots: Box<[(usize, Token<'a>)]>,
 }
 
 /// Slots of a [`TokenCache`] (a power of two).
 const CACHE_SLOTS: usize = 2048;
 
+/// The offset of a [`TokenCache`] slot that holds no token.
+const EMPTY: usize = usize::MAX;
+
 impl<'a> TokenCache<'a> {
     fn new() -> Self {
+        let none = Token {
+            kind: super::token::TokenKind::Eof,
+            span: Span::default(),
+        };
         TokenCache {
-            slots: vec![None; CACHE_SLOTS].into_boxed_slice(),
+            slots: vec![(EMPTY, none); CACHE_SLOTS].into_boxed_slice(),
         }
     }
 
@@ -118,16 +126,14 @@ impl<'a> TokenCache<'a> {
 
     /// The token read from offset `pos`, if cached.
     #[inline]
-    fn get(&self, pos: usize) -> Option<Token<'a>> {
-        match self.slots[Self::slot(pos)] {
-            Some((p, t)) if p == pos => Some(t),
-            _ => None,
-        }
+    fn get(&self, pos: usize) -> Option<&Token<'a>> {
+        let (p, t) = &self.slots[Self::slot(pos)];
+        (*p == pos).then_some(t)
     }
 
     #[inline]
     fn put(&mut self, pos: usize, t: Token<'a>) {
-        self.slots[Self::slot(pos)] = Some((pos, t));
+        self.slots[Self::slot(pos)] = (pos, t);
     }
 }
 
@@ -181,8 +187,16 @@ impl<'a> TokenStream<'a> {
             && let Some(t) = cache.get(pos)
         {
             lexer.set_pos(t.span.end);
-            return Ok(t);
+            return Ok(*t);
         }
+        self.lex_next()
+    }
+
+    /// [`TokenStream::raw_next`] when the token is not cached: lexes it and caches it.
+    #[inline(never)]
+    fn lex_next(&mut self) -> Result<Token<'a>, LexError> {
+        let lexer = &mut self.frames.last_mut().expect("the scene frame").lexer;
+        let (file, pos) = (lexer.file() as usize, lexer.pos());
         let t = lexer.next_token()?;
         if self.caches.len() <= file {
             self.caches.resize_with(file + 1, || None);
@@ -203,7 +217,7 @@ impl<'a> TokenStream<'a> {
         if let Some(Some(cache)) = self.caches.get(lexer.file() as usize)
             && let Some(next) = cache.get(lexer.pos())
         {
-            return Some(next);
+            return Some(*next);
         }
         lexer.clone().next_token().ok()
     }

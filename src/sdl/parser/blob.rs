@@ -106,7 +106,7 @@ impl<'a> Parser<'a> {
     ) -> PResult<Vec<Spanned<BlobComponentModifier>>> {
         let mut mods = Vec::new();
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let m = match self.peek_ident()? {
                 Some("texture") => {
                     self.next()?;

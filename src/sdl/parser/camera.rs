@@ -14,7 +14,7 @@ impl<'a> Parser<'a> {
             first = false;
         }
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
                 self.close_or_expected("camera", || expected(Role::CameraItem))?;
                 return Ok(items);
@@ -59,7 +59,7 @@ impl<'a> Parser<'a> {
                 w => match self.parse_transform(w)? {
                     Some(op) => CameraItem::Transform(op),
                     None => {
-                        let t = self.peek()?;
+                        let t = *self.peek()?;
                         return Err(
                             self.expected(t, &format!("{} or `}}`", expected(Role::CameraItem)))
                         );

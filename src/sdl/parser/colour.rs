@@ -75,7 +75,7 @@ impl<'a> Parser<'a> {
                     if any {
                         break;
                     }
-                    let t = self.peek()?;
+                    let t = *self.peek()?;
                     let starts_expr = match t.kind {
                         TokenKind::Number(_) => true,
                         TokenKind::Punct('<' | '(' | '-' | '+') => true,

@@ -13,7 +13,7 @@ impl<'a> Parser<'a> {
     /// finish, camera, light source, transform or colour map, a declared identifier of
     /// any kind, or a float/vector/colour expression.
     pub(super) fn parse_rvalue(&mut self) -> PResult<Value> {
-        let t = self.peek()?;
+        let t = *self.peek()?;
         let TokenKind::Ident(w) = t.kind else {
             if let TokenKind::Str(_) = t.kind {
                 return Ok(Value::Str(self.parse_string()?));
@@ -90,7 +90,9 @@ impl<'a> Parser<'a> {
                 self.next()?;
                 let mut layers = vec![self.parse_texture()?];
                 // More `texture { }` right after are layers of the same texture.
-                while self.without_directives(|p| p.peek())?.kind == TokenKind::Ident("texture") {
+                while self.without_directives(|p| p.peek().copied())?.kind
+                    == TokenKind::Ident("texture")
+                {
                     self.next()?;
                     layers.push(self.parse_texture()?);
                 }
@@ -137,7 +139,11 @@ impl<'a> Parser<'a> {
     /// `array[d1][d2]… [{ v, v, … }]` after the `array` keyword `t`.
     fn parse_array(&mut self, t: Token<'a>) -> PResult<ArrayValue> {
         let mut dims = Vec::new();
-        while self.without_directives(|p| p.peek())?.kind.is_punct('[') {
+        while self
+            .without_directives(|p| p.peek().copied())?
+            .kind
+            .is_punct('[')
+        {
             self.next()?;
             let at = self.peek()?.span;
             let n = self.parse_float()?;
@@ -165,7 +171,11 @@ impl<'a> Parser<'a> {
         let mut a = ArrayValue::new(dims);
         // What follows the sizes is looked at without carrying out a directive there,
         // which must wait until this array is declared.
-        if self.without_directives(|p| p.peek())?.kind.is_punct('{') {
+        if self
+            .without_directives(|p| p.peek().copied())?
+            .kind
+            .is_punct('{')
+        {
             let mut filled = 0;
             self.parse_initialiser(&mut a, 0, &mut filled)?;
         }
@@ -187,7 +197,7 @@ impl<'a> Parser<'a> {
                 break;
             }
             if count == size {
-                let t = self.peek()?;
+                let t = *self.peek()?;
                 return Err(self.error(
                     t.span,
                     format!(
@@ -229,7 +239,7 @@ impl<'a> Parser<'a> {
             Value::Array(a) => a.dims.len(),
             other => return Ok(Some(other.clone())),
         };
-        if self.without_directives(|p| p.peek())?.kind != TokenKind::Punct('[') {
+        if self.without_directives(|p| p.peek().copied())?.kind != TokenKind::Punct('[') {
             return Ok(Some(entry.borrow().value.clone()));
         }
         let mut indices = Vec::new();
@@ -342,7 +352,7 @@ impl<'a> Parser<'a> {
         self.expect_punct('{', "after `transform`")?;
         let mut ops = Vec::new();
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             match t.kind {
                 TokenKind::Punct('}') => {
                     self.next()?;
@@ -510,7 +520,7 @@ impl<'a> Parser<'a> {
         &mut self,
         want: fn(&Value) -> bool,
     ) -> PResult<Option<Value>> {
-        let t = self.peek()?;
+        let t = *self.peek()?;
         let TokenKind::Ident(w) = t.kind else {
             return Ok(None);
         };
@@ -557,7 +567,7 @@ impl<'a> Parser<'a> {
             sp.kind = kind;
         }
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let starts_float = match t.kind {
                 TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => true,
                 TokenKind::Ident(w) => self.is_float_symbol(w) || super::functions::is_function(w),

@@ -188,7 +188,7 @@ impl<'a> Parser<'a> {
         // POV-Ray's `Parse_Cond_Param`: `( expression )`, macros called inside as
         // anywhere, and nothing read past the `)`, so that a directive after it runs only
         // once this one has been carried out.
-        let open = self.peek()?;
+        let open = *self.peek()?;
         if open.kind != TokenKind::Punct('(') {
             return self.without_directives(|p| p.parse_float());
         }
@@ -643,7 +643,7 @@ impl<'a> Parser<'a> {
         let n = m.params.len();
         let mut i = 0;
         loop {
-            let p = self.peek()?;
+            let p = *self.peek()?;
             if p.kind.is_punct(')') {
                 break;
             }
@@ -713,7 +713,7 @@ impl<'a> Parser<'a> {
     /// When the next argument is a declared identifier alone (followed by `,` or `)`),
     /// its symbol cell, for passing by reference.
     fn by_reference_argument(&mut self) -> PResult<Option<crate::sdl::symbols::SymbolRef>> {
-        let p = self.peek()?;
+        let p = *self.peek()?;
         let TokenKind::Ident(w) = p.kind else {
             return Ok(None);
         };

@@ -63,7 +63,7 @@ impl<'a> Parser<'a> {
 
     fn parse_relation(&mut self) -> PResult<Numeric> {
         if self.primed.is_none() {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             match t.kind {
                 TokenKind::Str(_) => return self.parse_string_relation(),
                 TokenKind::Ident(w) => {
@@ -146,7 +146,7 @@ impl<'a> Parser<'a> {
     fn parse_arith(&mut self, min: u8) -> PResult<Numeric> {
         let mut lhs = self.parse_unary()?;
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let (op, level) = match t.kind {
                 TokenKind::Punct('*') => (Infix::Arith(BinOp::Mul), PRODUCT),
                 TokenKind::Punct('/') => (Infix::Arith(BinOp::Div), PRODUCT),

@@ -276,7 +276,7 @@ impl<'a> Parser<'a> {
         let h = self.user_file_handle(ft)?;
         let mut out: Vec<u8> = Vec::new();
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             match t.kind {
                 TokenKind::Punct(')') => {
                     self.next()?;

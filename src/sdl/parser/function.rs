@@ -147,7 +147,7 @@ impl<'a> Parser<'a> {
             params = vec!["x".into(), "y".into(), "z".into()];
         }
         self.expect_punct('{', "to start the function's body")?;
-        let first = self.peek()?;
+        let first = *self.peek()?;
         if let TokenKind::Ident(kind @ ("pigment" | "pattern")) = first.kind {
             // POV-Ray's Parse_DeclareFunction: these take x, y, z only.
             if explicit_params {
@@ -313,7 +313,7 @@ impl<'a> Parser<'a> {
     fn skip_block(&mut self) -> PResult<()> {
         let mut depth = 0usize;
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             match t.kind {
                 TokenKind::Punct('{') => depth += 1,
                 TokenKind::Punct('}') if depth == 0 => return Ok(()),
@@ -385,7 +385,7 @@ impl<'a> Parser<'a> {
     }
 
     fn fn_unary(&mut self, c: &mut Compiler) -> PResult<()> {
-        let start = self.peek()?;
+        let start = *self.peek()?;
         if self.depth >= MAX_NESTING {
             return Err(self.error(
                 start.span,

@@ -52,7 +52,7 @@ impl<'a> Parser<'a> {
                 w => match self.parse_transform(w)? {
                     Some(op) => light.transforms.push(op),
                     None => {
-                        let t = self.peek()?;
+                        let t = *self.peek()?;
                         return Err(
                             self.expected(t, &format!("{} or `}}`", expected(Role::LightItem)))
                         );

@@ -51,7 +51,7 @@ impl<'a> Parser<'a> {
         self.expect_punct('{', "after `mesh`")?;
         let mut mesh = MeshNode::default();
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             match self.peek_ident()? {
                 Some(kw @ ("triangle" | "smooth_triangle")) => {
                     self.next()?;
@@ -75,7 +75,7 @@ impl<'a> Parser<'a> {
                         uvs = Some(uv);
                     }
                     if self.peek_ident()? == Some("texture") {
-                        let tt = self.peek()?;
+                        let tt = *self.peek()?;
                         return Err(self.error(
                             tt.span,
                             "a texture on one triangle of a mesh needs a declared texture, which povrs does not support yet",
@@ -98,7 +98,7 @@ impl<'a> Parser<'a> {
             }
         }
         if mesh.triangles.is_empty() {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             return Err(self.error(
                 t.span,
                 format!(
@@ -231,7 +231,7 @@ impl<'a> Parser<'a> {
         if index > 0 {
             self.eat_punct(',')?;
         }
-        let t = self.peek()?;
+        let t = *self.peek()?;
         if t.kind.is_punct('}') || t.kind == TokenKind::Eof {
             return Err(self
                 .error(
@@ -317,7 +317,7 @@ impl<'a> Parser<'a> {
         let mut vertex_span = None;
         // Vertex, normal and uv vectors in any order; texture_list ends this part.
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             match self.peek_ident()? {
                 Some("vertex_vectors") => {
                     self.next()?;
@@ -408,7 +408,7 @@ impl<'a> Parser<'a> {
                 _ => break,
             }
         }
-        let t = self.peek()?;
+        let t = *self.peek()?;
         if vertex_span.is_none() {
             return Err(self.expected(t, "`vertex_vectors { }` in `mesh2`"));
         }
@@ -462,7 +462,7 @@ impl<'a> Parser<'a> {
         }
         // normal_indices and uv_indices in either order.
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             match self.peek_ident()? {
                 Some("normal_indices") => {
                     if m.normal_indices.is_some() {
@@ -521,7 +521,7 @@ impl<'a> Parser<'a> {
             m.inside_vector = Some(self.parse_vector()?);
         }
         // POV-Ray's rules for left-out index sections.
-        let t = self.peek()?;
+        let t = *self.peek()?;
         if m.normal_indices.is_none()
             && !m.normals.is_empty()
             && m.normals.len() != m.vertices.len()

@@ -205,20 +205,18 @@ impl<'a> Parser<'a> {
     /// The next token of the grammar: directives met on the way are carried out, macro
     /// calls entered, include files and macro bodies left at their end.
     #[inline]
-    pub(super) fn peek(&mut self) -> PResult<Token<'a>> {
-        if let Some(t) = self.peeked {
-            // A token the layer has seen through is the grammar's; one that a lookahead
-            // with directives off gave back (a directive, a macro's name) waits for them.
-            if !(self.peeked_waits && self.ok_to_declare) {
-                return Ok(t);
-            }
+    pub(super) fn peek(&mut self) -> PResult<&Token<'a>> {
+        // A token the layer has seen through is the grammar's; one that a lookahead
+        // with directives off gave back (a directive, a macro's name) waits for them.
+        if self.peeked.is_some() && !(self.peeked_waits && self.ok_to_declare) {
+            return Ok(self.peeked.as_ref().expect("peeked"));
         }
         self.peek_slow()
     }
 
     /// [`Parser::peek`] when the token layer has to run.
     #[inline(never)]
-    fn peek_slow(&mut self) -> PResult<Token<'a>> {
+    fn peek_slow(&mut self) -> PResult<&Token<'a>> {
         let t = self.pull()?;
         self.peeked_waits = !self.ok_to_declare
             && match t.kind {
@@ -226,8 +224,7 @@ impl<'a> Parser<'a> {
                 TokenKind::Ident(w) => self.macro_named(w).is_some(),
                 _ => false,
             };
-        self.peeked = Some(t);
-        Ok(t)
+        Ok(self.peeked.insert(t))
     }
 
     /// The token layer's loop: one raw token after another (or the token given back by
@@ -380,7 +377,7 @@ impl<'a> Parser<'a> {
 
     #[inline]
     pub(super) fn next(&mut self) -> PResult<Token<'a>> {
-        let t = self.peek()?;
+        let t = *self.peek()?;
         self.peeked = None;
         self.last_span = t.span;
         Ok(t)
@@ -536,7 +533,7 @@ impl<'a> Parser<'a> {
         let mut errors: Vec<Box<SyntaxError>> = Vec::new();
         loop {
             let start = match self.peek() {
-                Ok(t) => t,
+                Ok(t) => *t,
                 Err(e) => {
                     errors.push(e);
                     break;
@@ -695,7 +692,7 @@ impl<'a> Parser<'a> {
         block: &str,
         expected: impl FnOnce() -> String,
     ) -> PResult<bool> {
-        let t = self.peek()?;
+        let t = *self.peek()?;
         if t.kind.is_punct('}') {
             self.next()?;
             return Ok(true);

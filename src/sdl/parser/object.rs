@@ -91,7 +91,7 @@ impl<'a> Parser<'a> {
     ) -> PResult<Vec<Spanned<ObjectModifier>>> {
         let mut mods = Vec::new();
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
                 self.close_or_expected(block, || expected(Role::ObjectModifier))?;
                 return Ok(mods);

@@ -84,7 +84,7 @@ impl<'a> Parser<'a> {
     /// One of the three functions: `function { expr }`, or else an expression that starts
     /// after the token read in place of `function`.
     fn parametric_function(&mut self) -> PResult<Arc<Function>> {
-        let t = self.peek()?;
+        let t = *self.peek()?;
         if t.kind == TokenKind::Ident("function") {
             self.next()?;
             return self.parse_evaluable_function(t);

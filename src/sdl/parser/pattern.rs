@@ -38,7 +38,7 @@ impl<'a> Parser<'a> {
             if !out.is_empty() && self.peek()?.kind.is_punct(',') {
                 self.next()?;
                 if !self.starts_colour()? {
-                    let t = self.peek()?;
+                    let t = *self.peek()?;
                     return Err(self.expected(t, "a colour after `,`"));
                 }
             }
@@ -153,7 +153,7 @@ impl<'a> Parser<'a> {
             out = m;
         }
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             match t.kind {
                 TokenKind::Punct('}') => {
                     self.next()?;
@@ -172,7 +172,7 @@ impl<'a> Parser<'a> {
                     let v = self.parse_float()?;
                     let v_span = v_start.to(self.last_span);
                     self.eat_punct(',')?;
-                    let t2 = self.peek()?;
+                    let t2 = *self.peek()?;
                     let second_value = match t2.kind {
                         TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => true,
                         TokenKind::Ident(w) => self.is_float_symbol(w),
@@ -213,7 +213,7 @@ impl<'a> Parser<'a> {
     /// `image_map { ... }` after the keyword.
     fn parse_image_map(&mut self) -> PResult<ImageMapNode> {
         self.expect_punct('{', "after `image_map`")?;
-        let t = self.peek()?;
+        let t = *self.peek()?;
         let format = match t.kind {
             TokenKind::Ident(w) if IMAGE_FORMATS.contains(&w) => {
                 self.next()?;
@@ -249,7 +249,7 @@ impl<'a> Parser<'a> {
             transmit_all: None,
         };
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
                 self.close_or_expected("image_map", || {
                     "an image_map item (map_type, interpolate, once, filter all, transmit all)"
@@ -289,7 +289,7 @@ impl<'a> Parser<'a> {
                 }
                 "filter" | "transmit" => {
                     self.next()?;
-                    let a = self.peek()?;
+                    let a = *self.peek()?;
                     if self.peek_ident()? != Some("all") {
                         return Err(self.error(
                             a.span,
@@ -325,7 +325,7 @@ impl<'a> Parser<'a> {
             node = n;
         }
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
                 self.close_or_expected("normal", || expected(Role::NormalItem))?;
                 return Ok(node);
@@ -345,7 +345,8 @@ impl<'a> Parser<'a> {
             };
             let item = if let Some(k) = kind {
                 self.next()?;
-                let amount = match self.peek()?.kind {
+                let next = self.peek()?.kind;
+                let amount = match next {
                     TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => {
                         Some(self.parse_float()?)
                     }

@@ -7,7 +7,7 @@ impl<'a> Parser<'a> {
         self.expect_punct('{', "after `global_settings`")?;
         let mut out = Vec::new();
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
                 self.close_or_expected("global_settings", || expected(Role::GlobalSetting))?;
                 return Ok(out);

@@ -70,7 +70,7 @@ impl<'a> Parser<'a> {
     /// `hierarchy` is read with them here rather than among the modifiers.
     pub(super) fn parse_height_field(&mut self) -> PResult<ObjectNode> {
         self.expect_punct('{', "after `height_field`")?;
-        let t = self.peek()?;
+        let t = *self.peek()?;
         let format = match t.kind {
             TokenKind::Ident(w @ ("gif" | "png" | "pgm" | "ppm" | "tga" | "jpeg" | "sys")) => {
                 self.next()?;
@@ -137,7 +137,7 @@ impl<'a> Parser<'a> {
                 "grid size",
             ));
         }
-        let brace = self.peek()?;
+        let brace = *self.peek()?;
         if brace.kind != TokenKind::Punct('{') {
             return Err(self.expected(brace, "`{` to start the height field's function"));
         }

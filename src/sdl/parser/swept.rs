@@ -166,7 +166,7 @@ impl<'a> Parser<'a> {
     /// the cubic ones four (POV-Ray `Parse_Sphere_Sweep`).
     pub(super) fn parse_sphere_sweep(&mut self) -> PResult<ObjectNode> {
         self.expect_punct('{', "after `sphere_sweep`")?;
-        let t = self.peek()?;
+        let t = *self.peek()?;
         let spline = match self.peek_ident()? {
             Some("linear_spline") => SweepSpline::Linear,
             Some("cubic_spline") => SweepSpline::CatmullRom,

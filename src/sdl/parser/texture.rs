@@ -23,7 +23,7 @@ impl<'a> Parser<'a> {
             tex = layers.into_iter().next().unwrap_or_default();
         }
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
                 self.close_or_expected("texture", || expected(Role::TextureItem))?;
                 return Ok(tex);
@@ -73,7 +73,7 @@ impl<'a> Parser<'a> {
             pig = p;
         }
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let item = match t.kind {
                 TokenKind::Punct('}') => {
                     self.next()?;
@@ -133,7 +133,7 @@ impl<'a> Parser<'a> {
             fin = f;
         }
         loop {
-            let t = self.peek()?;
+            let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
                 self.close_or_expected("finish", || expected(Role::FinishItem))?;
                 return Ok(fin);
