@@ -205,6 +205,10 @@ impl<'a> Parser<'a> {
     /// The next token of the grammar: directives met on the way are carried out, macro
     /// calls entered, include files and macro bodies left at their end.
     #[inline]
+    // Returning a borrow of `self.peeked` from inside an `if let` on it would keep it
+    // borrowed on the path that goes on to `peek_slow`: the check and the borrow are
+    // separate.
+    #[allow(clippy::unnecessary_unwrap)]
     pub(super) fn peek(&mut self) -> PResult<&Token<'a>> {
         // A token the layer has seen through is the grammar's; one that a lookahead
         // with directives off gave back (a directive, a macro's name) waits for them.
