@@ -192,6 +192,22 @@ impl<'a> TokenStream<'a> {
         self.lex_next()
     }
 
+    /// [`TokenStream::raw_next`] into `out`, so that a cached token is copied once.
+    #[inline]
+    pub fn raw_next_into(&mut self, out: &mut Option<Token<'a>>) -> Result<(), LexError> {
+        let lexer = &mut self.frames.last_mut().expect("the scene frame").lexer;
+        let (file, pos) = (lexer.file() as usize, lexer.pos());
+        if let Some(Some(cache)) = self.caches.get(file)
+            && let Some(t) = cache.get(pos)
+        {
+            lexer.set_pos(t.span.end);
+            *out = Some(*t);
+            return Ok(());
+        }
+        *out = Some(self.lex_next()?);
+        Ok(())
+    }
+
     /// [`TokenStream::raw_next`] when the token is not cached: lexes it and caches it.
     #[inline(never)]
     fn lex_next(&mut self) -> Result<Token<'a>, LexError> {

@@ -138,6 +138,23 @@ pub struct SymbolTables {
     /// By name number: whether a macro was ever declared under the name (the token layer
     /// asks of each identifier whether it calls a macro).
     macro_names: Vec<bool>,
+    /// Bit `n` (`n` < 63) or 63 (longer) is set when a macro name has `n` bytes: a cheap
+    /// first test of [`SymbolTables::may_be_macro`].
+    macro_lengths: u64,
+    /// Bit `c` is set when a macro name starts with byte `c` (names are ASCII).
+    macro_initials: u128,
+}
+
+/// The bit of [`SymbolTables::macro_lengths`] for a name of `len` bytes.
+#[inline]
+fn length_bit(len: usize) -> u64 {
+    1 << len.min(63)
+}
+
+/// The bit of [`SymbolTables::macro_initials`] for a name starting with byte `c`.
+#[inline]
+fn initial_bit(c: u8) -> u128 {
+    1 << (c & 127)
 }
 
 impl std::fmt::Debug for SymbolTables {
@@ -156,6 +173,8 @@ impl Default for SymbolTables {
             tables: vec![Vec::new()],
             spare: Vec::new(),
             macro_names: Vec::new(),
+            macro_lengths: 0,
+            macro_initials: 0,
         }
     }
 }
@@ -187,6 +206,16 @@ impl SymbolTables {
     /// Whether `name` may name a macro (false: it certainly does not).
     #[inline]
     pub fn may_be_macro(&self, name: &str) -> bool {
+        self.macro_lengths & length_bit(name.len()) != 0
+            && name
+                .as_bytes()
+                .first()
+                .is_some_and(|&c| self.macro_initials & initial_bit(c) != 0)
+            && self.may_be_macro_slow(name)
+    }
+
+    #[inline(never)]
+    fn may_be_macro_slow(&self, name: &str) -> bool {
         self.names
             .find(name)
             .is_some_and(|s| self.macro_names.get(s as usize).copied().unwrap_or(false))
@@ -243,6 +272,10 @@ impl SymbolTables {
                 self.macro_names.resize(s + 1, false);
             }
             self.macro_names[s] = true;
+            self.macro_lengths |= length_bit(name.len());
+            if let Some(&c) = name.as_bytes().first() {
+                self.macro_initials |= initial_bit(c);
+            }
         }
         self.set_in(0, name, cell(value, at));
     }

@@ -144,7 +144,15 @@ impl<'a> Parser<'a> {
     /// [`PRODUCT`]) are read, each left to right, as POV-Ray's `Parse_Rel_Factor`,
     /// `Parse_Sum` and `Parse_Product` read them.
     fn parse_arith(&mut self, min: u8) -> PResult<Numeric> {
-        let mut lhs = self.parse_unary()?;
+        let mut lhs = Numeric::float(0.0);
+        self.arith_into(min, &mut lhs)?;
+        Ok(lhs)
+    }
+
+    /// [`Parser::parse_arith`] into `lhs`: values are made where they are kept, not
+    /// passed up by value through each level.
+    fn arith_into(&mut self, min: u8, lhs: &mut Numeric) -> PResult<()> {
+        self.unary_into(lhs)?;
         loop {
             let t = *self.peek()?;
             let (op, level) = match t.kind {
@@ -156,18 +164,19 @@ impl<'a> Parser<'a> {
                 TokenKind::Punct('>') => (Infix::Compare(">"), COMPARE),
                 TokenKind::Punct('=') => (Infix::Compare("="), COMPARE),
                 TokenKind::Op(o) => (Infix::Compare(o), COMPARE),
-                _ => return Ok(lhs),
+                _ => return Ok(()),
             };
             if level < min {
-                return Ok(lhs);
+                return Ok(());
             }
             self.next()?;
-            let rhs = if level == PRODUCT {
-                self.parse_unary()?
+            let mut rhs = Numeric::float(0.0);
+            if level == PRODUCT {
+                self.unary_into(&mut rhs)?;
             } else {
-                self.parse_arith(level + 1)?
-            };
-            lhs = match op {
+                self.arith_into(level + 1, &mut rhs)?;
+            }
+            *lhs = match op {
                 Infix::Arith(op) => lhs.binary(op, rhs).ok_or_else(|| {
                     self.error(
                         t.span.to(self.last_span),
@@ -195,7 +204,7 @@ impl<'a> Parser<'a> {
     /// One unary expression; every nested expression passes here, so this is where
     /// the nesting depth is limited ([`MAX_NESTING`]): deep input is an error, never a
     /// stack overflow.
-    pub(super) fn parse_unary(&mut self) -> PResult<Numeric> {
+    fn unary_into(&mut self, out: &mut Numeric) -> PResult<()> {
         let start = self.peek_span()?;
         if self.depth >= MAX_NESTING {
             return Err(self.error(
@@ -205,43 +214,53 @@ impl<'a> Parser<'a> {
             ));
         }
         self.depth += 1;
-        let v = self.parse_unary_inner();
+        let r = self.unary_inner_into(out);
         self.depth -= 1;
+        r?;
         // Only a function or an operator makes a NaN or an infinity: check what they made.
-        match v {
-            Ok(n) if n.v.iter().all(|c| c.is_finite()) => Ok(n),
-            other => self.check_finite(other?, start),
+        if !out.v.iter().all(|c| c.is_finite()) {
+            *out = self.check_finite(*out, start)?;
         }
+        Ok(())
     }
 
-    fn parse_unary_inner(&mut self) -> PResult<Numeric> {
+    fn unary_inner_into(&mut self, out: &mut Numeric) -> PResult<()> {
         if self.primed.is_some() {
-            return self.parse_postfix();
+            return self.postfix_into(out);
         }
         match self.peek()?.kind {
             TokenKind::Punct('-') => {
                 self.next()?;
-                Ok(self.parse_unary()?.negated())
+                self.unary_into(out)?;
+                *out = out.negated();
             }
             TokenKind::Punct('+') => {
                 self.next()?;
-                self.parse_unary()
+                self.unary_into(out)?;
             }
             TokenKind::Punct('!') => {
                 self.next()?;
-                let v = self.parse_unary()?;
-                Ok(v.map(|a| bool_f(a.abs() <= 1e-10)))
+                self.unary_into(out)?;
+                *out = out.map(|a| bool_f(a.abs() <= 1e-10));
             }
-            _ => self.parse_postfix(),
+            _ => self.postfix_into(out)?,
         }
+        Ok(())
     }
 
     /// A primary followed by any `.x`, `.red`, … component selections.
     pub(super) fn parse_postfix(&mut self) -> PResult<Numeric> {
-        let mut v = match self.primed.take() {
-            Some(v) => v,
-            None => self.parse_primary()?,
-        };
+        let mut v = Numeric::float(0.0);
+        self.postfix_into(&mut v)?;
+        Ok(v)
+    }
+
+    /// [`Parser::parse_postfix`] into `v`.
+    fn postfix_into(&mut self, v: &mut Numeric) -> PResult<()> {
+        match self.primed.take() {
+            Some(p) => *v = p,
+            None => self.primary_into(v)?,
+        }
         while self.peek()?.kind.is_punct('.') {
             let dot = self.next()?;
             let m = self.next()?;
@@ -252,7 +271,7 @@ impl<'a> Parser<'a> {
                 TokenKind::Ident("t" | "filter") => 3,
                 TokenKind::Ident("transmit") => 4,
                 TokenKind::Ident("gray" | "grey") => {
-                    v = Numeric::float(v.v[0] * 0.297 + v.v[1] * 0.589 + v.v[2] * 0.114);
+                    *v = Numeric::float(v.v[0] * 0.297 + v.v[1] * 0.589 + v.v[2] * 0.114);
                     continue;
                 }
                 _ => {
@@ -269,50 +288,56 @@ impl<'a> Parser<'a> {
                     "not a vector",
                 ));
             }
-            v = Numeric::float(v.v[index]);
+            *v = Numeric::float(v.v[index]);
         }
-        Ok(v)
+        Ok(())
     }
 
-    pub(super) fn parse_primary(&mut self) -> PResult<Numeric> {
+    /// A number, a parenthesised expression, a vector or a name's value, into `out`.
+    fn primary_into(&mut self, out: &mut Numeric) -> PResult<()> {
         let t = self.next()?;
-        match t.kind {
-            TokenKind::Number(x) => Ok(Numeric::float(x)),
+        *out = match t.kind {
+            TokenKind::Number(x) => Numeric::float(x),
             TokenKind::Punct('(') => {
                 let v = self.parse_full_expr()?;
                 self.expect_punct(')', "to close the parenthesis")?;
-                Ok(v)
+                v
             }
             TokenKind::Punct('<') => {
-                let mut comps = vec![self.parse_float_in_vector()?];
-                while self.eat_punct(',')? {
-                    comps.push(self.parse_float_in_vector()?);
+                // Up to five components are kept; more are counted for the message.
+                let mut v = [0.0; 5];
+                let mut n = 0;
+                loop {
+                    let c = self.parse_float_in_vector()?;
+                    if n < 5 {
+                        v[n] = c;
+                    }
+                    n += 1;
+                    if !self.eat_punct(',')? {
+                        break;
+                    }
                 }
                 let close = self.next()?;
                 if !close.kind.is_punct('>') {
                     return Err(self.expected(close, "`,` or `>` in a vector"));
                 }
-                if !(2..=5).contains(&comps.len()) {
+                if !(2..=5).contains(&n) {
                     return Err(self.error(
                         t.span.to(close.span),
-                        format!(
-                            "a vector has 2 to 5 components, this one has {}",
-                            comps.len()
-                        ),
+                        format!("a vector has 2 to 5 components, this one has {n}"),
                         "wrong number of components",
                     ));
                 }
-                let mut v = [0.0; 5];
-                v[..comps.len()].copy_from_slice(&comps);
-                Ok(Numeric {
-                    n: comps.len(),
+                Numeric {
+                    n,
                     v,
                     colour: false,
-                })
+                }
             }
-            TokenKind::Ident(word) => self.parse_identifier_value(word, t),
-            _ => Err(self.expected(t, "a number, vector or identifier")),
-        }
+            TokenKind::Ident(word) => self.parse_identifier_value(word, t)?,
+            _ => return Err(self.expected(t, "a number, vector or identifier")),
+        };
+        Ok(())
     }
 
     pub(super) fn parse_float_in_vector(&mut self) -> PResult<f64> {

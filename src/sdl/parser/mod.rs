@@ -221,62 +221,94 @@ impl<'a> Parser<'a> {
     /// [`Parser::peek`] when the token layer has to run.
     #[inline(never)]
     fn peek_slow(&mut self) -> PResult<&Token<'a>> {
-        let t = self.pull()?;
+        self.pull()?;
+        let t = self.peeked.as_ref().expect("pulled");
         self.peeked_waits = !self.ok_to_declare
             && match t.kind {
                 TokenKind::Directive(_) => true,
                 TokenKind::Ident(w) => self.macro_named(w).is_some(),
                 _ => false,
             };
-        Ok(self.peeked.insert(t))
+        Ok(self.peeked.as_ref().expect("pulled"))
     }
 
     /// The token layer's loop: one raw token after another (or the token given back by
-    /// a lookahead) until one for the grammar.
-    fn pull(&mut self) -> PResult<Token<'a>> {
+    /// a lookahead) until one for the grammar, which is left in [`Parser::peeked`]. The
+    /// token is read from the cache into place, not passed along by value.
+    #[inline]
+    fn pull(&mut self) -> PResult<()> {
         loop {
-            let t = match self.peeked.take() {
-                Some(t) => t,
-                None => self.raw()?,
+            if self.peeked.is_none()
+                && let Err(e) = self.stream.raw_next_into(&mut self.peeked)
+            {
+                return Err(self.lex_error(e));
+            }
+            let Some(t) = &self.peeked else {
+                unreachable!("a token was read");
             };
             match t.kind {
-                TokenKind::Eof => {
-                    if !self.leave_frame(t)? {
-                        return Ok(t);
+                TokenKind::Ident(w) => {
+                    if self.ok_to_declare
+                        && self.symbols.may_be_macro(w)
+                        && let Some(m) = self.macro_named(w)
+                    {
+                        let t = self.peeked.take().expect("read");
+                        self.invoke_macro(m, t)?;
+                        continue;
+                    }
+                    return Ok(());
+                }
+                TokenKind::Eof | TokenKind::Punct('#') | TokenKind::Directive(_) => {
+                    let t = self.peeked.take().expect("read");
+                    if let Some(t) = self.pull_special(t)? {
+                        self.peeked = Some(t);
+                        return Ok(());
                     }
                 }
-                // A `#` before a word that is not a directive is ignored, as POV-Ray
-                // does (the word is read as it is).
-                TokenKind::Punct('#') => {}
-                TokenKind::Directive(d)
-                    if !self
-                        .symbols
-                        .keyword(d)
-                        .is_some_and(|k| k.roles.contains(&super::keywords::Role::Directive)) =>
-                {
-                    let start = t.span.end - d.len();
-                    self.peeked = Some(Token {
-                        kind: TokenKind::Ident(d),
-                        span: Span::in_file(t.span.file, start, t.span.end),
-                    });
-                }
-                TokenKind::Directive(d) => {
-                    // The `#end` of a running macro always returns from it; other
-                    // directives wait while declarations are off.
-                    let macro_end = d == "end"
-                        && matches!(self.stream.top().kind, FrameKind::Macro { end, .. } if t.span.start >= end);
-                    if !self.ok_to_declare && !macro_end {
-                        return Ok(t);
-                    }
-                    self.directive(d, t)?;
-                }
-                TokenKind::Ident(w) if self.ok_to_declare => match self.macro_named(w) {
-                    Some(m) => self.invoke_macro(m, t)?,
-                    None => return Ok(t),
-                },
-                _ => return Ok(t),
+                _ => return Ok(()),
             }
         }
+    }
+
+    /// What [`Parser::pull`] does with the end of a text, a lone `#` and a directive:
+    /// the token for the grammar, or `None` to read on.
+    #[inline(never)]
+    fn pull_special(&mut self, t: Token<'a>) -> PResult<Option<Token<'a>>> {
+        match t.kind {
+            TokenKind::Eof => {
+                if !self.leave_frame(t)? {
+                    return Ok(Some(t));
+                }
+            }
+            // A `#` before a word that is not a directive is ignored, as POV-Ray
+            // does (the word is read as it is).
+            TokenKind::Punct('#') => {}
+            TokenKind::Directive(d)
+                if !self
+                    .symbols
+                    .keyword(d)
+                    .is_some_and(|k| k.roles.contains(&super::keywords::Role::Directive)) =>
+            {
+                let start = t.span.end - d.len();
+                self.peeked = Some(Token {
+                    kind: TokenKind::Ident(d),
+                    span: Span::in_file(t.span.file, start, t.span.end),
+                });
+                self.peeked_waits = false;
+            }
+            TokenKind::Directive(d) => {
+                // The `#end` of a running macro always returns from it; other
+                // directives wait while declarations are off.
+                let macro_end = d == "end"
+                    && matches!(self.stream.top().kind, FrameKind::Macro { end, .. } if t.span.start >= end);
+                if !self.ok_to_declare && !macro_end {
+                    return Ok(Some(t));
+                }
+                self.directive(d, t)?;
+            }
+            _ => return Ok(Some(t)),
+        }
+        Ok(None)
     }
 
     /// The macro `name` declares, if it is one.
