@@ -25,47 +25,68 @@ impl<'a> Parser<'a> {
 
     /// A full expression: `c ? a : b` over `|`/`&` over comparisons over sums.
     pub(super) fn parse_full_expr(&mut self) -> PResult<Numeric> {
+        let mut v = Numeric::float(0.0);
+        self.full_expr_into(&mut v)?;
+        Ok(v)
+    }
+
+    /// [`Parser::parse_full_expr`] into `out`.
+    fn full_expr_into(&mut self, out: &mut Numeric) -> PResult<()> {
         let start = self.peek_span()?;
-        let c = self.parse_logical()?;
+        self.logical_into(out)?;
         if !self.peek()?.kind.is_punct('?') {
-            return self.check_finite(c, start);
+            if !out.v.iter().all(|c| c.is_finite()) {
+                *out = self.check_finite(*out, start)?;
+            }
+            return Ok(());
         }
         let q = self.next()?;
-        if c.n != 1 {
+        if out.n != 1 {
             return Err(self.error(
                 start.to(q.span),
                 "the condition of `? :` must be a float",
                 "not a float",
             ));
         }
-        let a = self.parse_full_expr()?;
+        let c = out.v[0];
+        let mut a = Numeric::float(0.0);
+        self.full_expr_into(&mut a)?;
         self.expect_punct(':', "in `? :`")?;
-        let b = self.parse_full_expr()?;
-        Ok(if c.v[0].abs() > 1e-10 { a } else { b })
+        self.full_expr_into(out)?;
+        if c.abs() > 1e-10 {
+            *out = a;
+        }
+        Ok(())
     }
 
-    fn parse_logical(&mut self) -> PResult<Numeric> {
-        let mut lhs = self.parse_relation()?;
+    /// `|` and `&` over comparisons, left to right, into `lhs`.
+    fn logical_into(&mut self, lhs: &mut Numeric) -> PResult<()> {
+        self.relation_into(lhs)?;
         loop {
             let op = match self.peek()?.kind {
                 TokenKind::Punct('&') => '&',
                 TokenKind::Punct('|') => '|',
-                _ => return Ok(lhs),
+                _ => return Ok(()),
             };
             self.next()?;
-            let rhs = self.parse_relation()?;
-            lhs = lhs.zip(rhs, |a, b| {
+            let mut rhs = Numeric::float(0.0);
+            self.relation_into(&mut rhs)?;
+            *lhs = lhs.zip(rhs, |a, b| {
                 let (a, b) = (a.abs() > 1e-10, b.abs() > 1e-10);
                 bool_f(if op == '&' { a && b } else { a || b })
             });
         }
     }
 
-    fn parse_relation(&mut self) -> PResult<Numeric> {
+    /// Comparisons over sums, or a comparison of strings, into `out`.
+    fn relation_into(&mut self, out: &mut Numeric) -> PResult<()> {
         if self.primed.is_none() {
             let t = *self.peek()?;
             match t.kind {
-                TokenKind::Str(_) => return self.parse_string_relation(),
+                TokenKind::Str(_) => {
+                    *out = self.parse_string_relation()?;
+                    return Ok(());
+                }
                 TokenKind::Ident(w) => {
                     // One look-up says whether a declared name is a string or a number;
                     // a number is read here as the first operand, as the primary would.
@@ -83,7 +104,8 @@ impl<'a> Parser<'a> {
                             self.primed = Some(n);
                         }
                         Some(None) | None if self.starts_string(t) => {
-                            return self.parse_string_relation();
+                            *out = self.parse_string_relation()?;
+                            return Ok(());
                         }
                         _ => {}
                     }
@@ -92,7 +114,7 @@ impl<'a> Parser<'a> {
             }
         }
         // Comparisons chain left to right, as in POV-Ray (`0 < M < 360` is `(0 < M) < 360`).
-        self.parse_arith(COMPARE)
+        self.arith_into(COMPARE, out)
     }
 
     /// `"a" < "b"` and the other comparisons of strings (POV-Ray's
@@ -299,9 +321,9 @@ impl<'a> Parser<'a> {
         *out = match t.kind {
             TokenKind::Number(x) => Numeric::float(x),
             TokenKind::Punct('(') => {
-                let v = self.parse_full_expr()?;
+                self.full_expr_into(out)?;
                 self.expect_punct(')', "to close the parenthesis")?;
-                v
+                return Ok(());
             }
             TokenKind::Punct('<') => {
                 // Up to five components are kept; more are counted for the message.
@@ -334,7 +356,7 @@ impl<'a> Parser<'a> {
                     colour: false,
                 }
             }
-            TokenKind::Ident(word) => self.parse_identifier_value(word, t)?,
+            TokenKind::Ident(word) => return self.identifier_into(word, t, out),
             _ => return Err(self.expected(t, "a number, vector or identifier")),
         };
         Ok(())
@@ -356,11 +378,26 @@ impl<'a> Parser<'a> {
         Ok(v.v[0])
     }
 
-    pub(super) fn parse_identifier_value(
-        &mut self,
-        word: &'a str,
-        t: Token<'a>,
-    ) -> PResult<Numeric> {
+    /// The value of the name `word` (token `t`) in an expression, into `out`: a declared
+    /// number, a function or spline called, or a built-in constant.
+    fn identifier_into(&mut self, word: &'a str, t: Token<'a>, out: &mut Numeric) -> PResult<()> {
+        // A declared number, the common case, is copied straight into place.
+        if let Some(e) = self.symbols.lookup(word) {
+            let e = e.borrow();
+            if let Value::Num(n) = &e.value {
+                *out = *n;
+                let at = e.declared_at;
+                drop(e);
+                self.used_symbol = Some((word, at));
+                return Ok(());
+            }
+        }
+        *out = self.identifier_value_slow(word, t)?;
+        Ok(())
+    }
+
+    /// [`Parser::identifier_into`] for anything but a declared number.
+    fn identifier_value_slow(&mut self, word: &'a str, t: Token<'a>) -> PResult<Numeric> {
         /// What a declared name holds, as far as an expression needs to know.
         enum Found {
             Num(Numeric),
