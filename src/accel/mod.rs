@@ -205,7 +205,7 @@ impl PartTree {
             let prims: Vec<PrimitiveBounds> = (0..m.triangles.len())
                 .map(|i| PrimitiveBounds(chunked::triangle_box(m, i)))
                 .collect();
-            build(&prims)
+            build(&prims, LEAF)
         };
         PartTree(Some(std::sync::Arc::new(tree)))
     }
@@ -231,6 +231,17 @@ pub(crate) fn bvh_ray(ray: &Ray) -> BvhRay {
     BvhRay::new_inf(ray.origin.as_vec3a(), ray.direction.as_vec3a())
 }
 
+/// The obvhs ray of `ray`, which prunes boxes beyond `limit` (see [`prune_distance`]).
+#[inline]
+fn bvh_ray_to(ray: &Ray, limit: f64) -> BvhRay {
+    let tmax = if limit.is_finite() {
+        prune_distance(limit)
+    } else {
+        f32::INFINITY
+    };
+    BvhRay::new(ray.origin.as_vec3a(), ray.direction.as_vec3a(), 0.0, tmax)
+}
+
 /// A BVH over the scene's bounded objects, and the list of unbounded ones (planes,
 /// inverted solids), which every ray tests, as POV-Ray keeps infinite objects out of its
 /// bounding hierarchy.
@@ -245,16 +256,21 @@ pub struct Aggregate {
 /// slower, but building a million-triangle mesh takes a fraction of the time) and meshes
 /// are built in runs ([`chunked`]), which bounds the builder's temporary memory.
 const LARGE_BUILD: usize = 200_000;
-/// Leaf size of the medium preset for scenes and meshes up to [`LARGE_BUILD`]: smaller
+/// Leaf size of the medium preset for meshes up to [`LARGE_BUILD`] triangles: smaller
 /// leaves than its default 8 cost fewer exact (double-precision) primitive tests per ray.
 const LEAF: u32 = 2;
+/// Leaf size of the medium preset for a scene's objects: one object a leaf, as an
+/// object's exact test (a CSG's above all) costs far more than a box test. (Measured on
+/// benches/csg-field.pov: 6% fewer instructions than leaves of two.)
+const OBJECT_LEAF: u32 = 1;
 
-fn build(prims: &[PrimitiveBounds]) -> Bvh2 {
+/// The tree over `prims`, with leaves of up to `leaf` primitives below [`LARGE_BUILD`].
+fn build(prims: &[PrimitiveBounds], leaf: u32) -> Bvh2 {
     let params = if prims.len() > LARGE_BUILD {
         BvhBuildParams::fast_build()
     } else {
         BvhBuildParams {
-            max_prims_per_leaf: LEAF,
+            max_prims_per_leaf: leaf,
             ..BvhBuildParams::medium_build()
         }
     };
@@ -276,7 +292,7 @@ impl Aggregate {
                 None => unbounded.push(i),
             }
         }
-        let top = (!prims.is_empty()).then(|| build(&prims));
+        let top = (!prims.is_empty()).then(|| build(&prims, OBJECT_LEAF));
         Aggregate {
             top,
             bounded,
@@ -312,7 +328,8 @@ impl Aggregate {
             consider(index, &mut best);
         }
         if let Some(top) = self.top.as_ref() {
-            traverse_closest(top, bvh_ray(ray), |id| {
+            let limit = best.map_or(t_max, |h| h.t);
+            traverse_closest(top, bvh_ray_to(ray, limit), |id| {
                 let index = self.bounded[top.primitive_indices[id] as usize];
                 match consider(index, &mut best) {
                     Some(t) => prune_distance(t),
@@ -340,7 +357,7 @@ impl Aggregate {
         let Some(top) = self.top.as_ref() else {
             return false;
         };
-        traverse_any(top, bvh_ray(ray), |id| {
+        traverse_any(top, bvh_ray_to(ray, t_max), |id| {
             blocks(self.bounded[top.primitive_indices[id] as usize])
         })
     }
