@@ -110,118 +110,63 @@ fn filter_reversed<'a>(list: &mut Isects<'a>, start: usize, keep: impl Fn(&Isect
     list[start..].reverse();
 }
 
-/// How much [`box_span`] grows a box, relative to the largest coordinate involved: far
-/// above the rounding of a hit point or of an inside test (about 1e-15 of that
-/// coordinate), so that the span it gives can never exclude a hit that POV-Ray's tests
-/// would keep.
-const SPAN_MARGIN: f64 = 1e-7;
-
-/// A ray prepared for [`SpanRay::span`]: its origin, the reciprocals of its direction's
-/// components and the largest magnitude of its origin's.
-#[derive(Clone, Copy)]
-struct SpanRay {
-    origin: DVec3,
-    inv: DVec3,
-    reach: f64,
-}
-
-impl SpanRay {
-    #[inline]
-    fn new(ray: &Ray) -> SpanRay {
-        SpanRay {
-            origin: ray.origin,
-            inv: ray.direction.recip(),
-            reach: ray.origin.abs().max_element(),
-        }
-    }
-
-    /// The distances between which the ray may be in box `b` grown by [`SPAN_MARGIN`]: no
-    /// point of the ray outside them is in the box; empty (`lo > hi`) when the ray misses
-    /// the box. A direction component of zero gives infinite distances, or NaN for an
-    /// origin on a grown face; `f64::min` and `max` drop a NaN, so such a ray, which runs
-    /// outside the box itself, gets an empty span.
-    #[inline]
-    fn span(&self, (lo, hi): Bounds) -> (f64, f64) {
-        let m = lo.abs().max(hi.abs()).max_element();
-        let pad = DVec3::splat(SPAN_MARGIN * (1.0 + m + self.reach));
-        let a = (lo - pad - self.origin) * self.inv;
-        let b = (hi + pad - self.origin) * self.inv;
-        (a.min(b).max_element(), a.max(b).min_element())
-    }
-}
-
-/// The world box of a CSG child that holds every hit the child reports and every point
-/// its inside test accepts, when it is known to: a sphere, box, cone or cylinder with
-/// neither clipping nor bounding objects (a bounding object narrows the box but not the
-/// inside test). POV-Ray tests no child's box; a ray outside this one can only miss the
-/// child, or find nothing inside it.
+/// The span of `ray` in CSG child `c` ([`Geometry::span`]), when its shape gives one and
+/// neither clipping nor bounding objects change what it reports or holds.
 #[inline]
-fn tight_box(c: &Object) -> Option<Bounds> {
+fn child_span(c: &Object, ray: &Ray) -> Option<(f64, f64)> {
     match &c.kind {
-        ObjectKind::Shape(Shape::Sphere(_) | Shape::Box(_) | Shape::Cone(_))
-            if c.clip.is_empty() && c.bound.is_empty() =>
-        {
-            c.bbox
-        }
+        ObjectKind::Shape(s) if c.clip.is_empty() && c.bound.is_empty() => s.span(ray),
         _ => None,
     }
 }
 
-/// Whether child `c` of an intersection (or difference) bounds its window: it is not
-/// inverted, and has a tight box ([`tight_box`]).
+/// Whether child `c` of a CSG of kind `kind` bounds its window: a child of an
+/// intersection (or difference) that is not inverted, every hit the CSG keeps being
+/// inside it.
 #[inline]
-fn bounds_window(kind: CsgKind, c: &Object) -> Option<Bounds> {
-    match kind {
-        CsgKind::Intersection { .. } if !c.flags.inverted => tight_box(c),
-        _ => None,
-    }
+fn bounds_window(kind: CsgKind, c: &Object) -> bool {
+    matches!(kind, CsgKind::Intersection { .. }) && !c.flags.inverted
 }
 
 /// The part of `range` where a hit of the CSG may lie: for an intersection (or
-/// difference), every hit it keeps is inside each of its children that is not inverted,
-/// so within the span of each such child with a tight box. `None` when that part is
-/// empty, and so the CSG is missed.
+/// difference), within the span of each child that bounds the window
+/// ([`bounds_window`]) and gives one. `None` when that part is empty, and so the CSG is
+/// missed.
 #[inline]
 fn csg_window(
     kind: CsgKind,
     children: &[Object],
-    ray: &SpanRay,
+    ray: &Ray,
     range: (f64, f64),
 ) -> Option<(f64, f64)> {
     let mut window = range;
-    for c in children {
-        if let Some(b) = bounds_window(kind, c) {
-            let (a, b) = ray.span(b);
-            window = (window.0.max(a), window.1.min(b));
-            if window.0 > window.1 {
-                return None;
+    if matches!(kind, CsgKind::Intersection { .. }) {
+        for c in children {
+            if bounds_window(kind, c)
+                && let Some((a, b)) = child_span(c, ray)
+            {
+                window = (window.0.max(a), window.1.min(b));
+                if window.0 > window.1 {
+                    return None;
+                }
             }
         }
     }
     Some(window)
 }
 
-/// Whether child `c` of a CSG may give a hit in `window` not beyond `before`: a child with
-/// a tight box has all its hits within its span. A child that bounds the window
-/// ([`bounds_window`]) has a span around the window already.
+/// Whether child `c` of a CSG may give a hit in `window` not beyond `before`: all its hits
+/// lie in its span. A child that bounds the window ([`bounds_window`]) has a span around
+/// the window already.
 #[inline]
-fn child_may_hit(
-    kind: CsgKind,
-    c: &Object,
-    ray: &SpanRay,
-    window: (f64, f64),
-    before: f64,
-) -> bool {
+fn child_may_hit(kind: CsgKind, c: &Object, ray: &Ray, window: (f64, f64), before: f64) -> bool {
     if window.0 > before {
         return false;
     }
-    if bounds_window(kind, c).is_some() {
+    if bounds_window(kind, c) {
         return true;
     }
-    tight_box(c).is_none_or(|b| {
-        let (a, b) = ray.span(b);
-        a <= window.1.min(before) && b >= window.0
-    })
+    child_span(c, ray).is_none_or(|(a, b)| a <= window.1.min(before) && b >= window.0)
 }
 
 impl Object {
@@ -496,13 +441,12 @@ impl Object {
             None => true,
             Some((b, bk)) => t < b.t || (t == b.t && k != *bk),
         };
-        let span_ray = SpanRay::new(ray);
-        let window = csg_window(kind, children, &span_ray, range)?;
+        let window = csg_window(kind, children, ray, range)?;
         let outside = |t: f64| t <= range.0 || t >= range.1 || t < window.0 || t > window.1;
         let mut scratch = Isects::new();
         for (k, c) in children.iter().enumerate() {
             let before = best.map_or(f64::INFINITY, |(b, _)| b.t);
-            if !child_may_hit(kind, c, &span_ray, window, before) {
+            if !child_may_hit(kind, c, ray, window, before) {
                 continue;
             }
             if let ObjectKind::Shape(s) = &c.kind
@@ -563,13 +507,12 @@ impl Object {
         let found = match &self.kind {
             ObjectKind::Csg(kind, children) if self.bound.is_empty() => {
                 let mut found = false;
-                let span_ray = SpanRay::new(ray);
-                let Some(window) = csg_window(*kind, children, &span_ray, range) else {
+                let Some(window) = csg_window(*kind, children, ray, range) else {
                     return false;
                 };
                 let outside = |t: f64| t <= range.0 || t >= range.1 || t < window.0 || t > window.1;
                 for (k, c) in children.iter().enumerate() {
-                    if !child_may_hit(*kind, c, &span_ray, window, f64::INFINITY) {
+                    if !child_may_hit(*kind, c, ray, window, f64::INFINITY) {
                         continue;
                     }
                     if let ObjectKind::Shape(s) = &c.kind

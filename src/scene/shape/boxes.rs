@@ -183,6 +183,16 @@ impl Geometry for BoxShape {
         }
     }
 
+    /// The slabs of the grown box, in its own space (a distance there is a world one).
+    #[inline]
+    fn span(&self, ray: &Ray) -> Option<(f64, f64)> {
+        let (p, d) = match &self.transform {
+            None => (ray.origin, ray.direction),
+            Some(t) => super::local_ray(t, ray),
+        };
+        Some(super::padded_slab(p, d, self.min, self.max))
+    }
+
     fn inside(&self, p: DVec3) -> bool {
         let q = self.transform.as_ref().map_or(p, |t| t.inverse_point(p));
         !(q.x < self.min.x

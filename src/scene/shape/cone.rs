@@ -156,6 +156,19 @@ impl Geometry for Cone {
         }
     }
 
+    /// The slabs of the grown canonical box `[-1, 1]² × [dist, 1]`, which holds the
+    /// solid with its inside margin of ε.
+    #[inline]
+    fn span(&self, ray: &Ray) -> Option<(f64, f64)> {
+        let (p, d) = super::local_ray(&self.transform, ray);
+        Some(super::padded_slab(
+            p,
+            d,
+            DVec3::new(-1.0, -1.0, self.dist),
+            DVec3::ONE,
+        ))
+    }
+
     /// Inside the canonical solid, with a margin of ε outwards for an open one and
     /// inwards for a closed one (POV-Ray `Cone::Inside`).
     fn inside(&self, p: DVec3) -> bool {

@@ -103,6 +103,16 @@ pub trait Geometry {
     /// the BVH, as POV-Ray keeps infinite objects out of its bounding hierarchy.
     fn bounds(&self) -> Option<Bounds>;
 
+    /// The distances between which `ray` may be inside the solid or on its surface,
+    /// grown by a margin far above rounding ([`padded_slab`]): no point of the ray outside
+    /// them is accepted by [`Geometry::inside`] or reported by
+    /// [`Geometry::intersections`]. Empty (`lo > hi`) when the ray misses the solid;
+    /// `None` when the shape does not say. A CSG uses it to skip children that cannot
+    /// matter; POV-Ray tests every child.
+    fn span(&self, _ray: &Ray) -> Option<(f64, f64)> {
+        None
+    }
+
     /// Applies one transform statement `op` (whose matrix is `t`) by POV-Ray's rule for
     /// this shape: a sphere stays a sphere under a move or a uniform scale, a box keeps its
     /// corners under a move or a scale, anything else keeps a matrix.
@@ -156,6 +166,10 @@ macro_rules! shapes {
             #[inline]
             fn normal(&self, p: DVec3, sub: u32) -> DVec3 {
                 match self { $(Shape::$variant(s) => s.normal(p, sub),)* }
+            }
+            #[inline]
+            fn span(&self, ray: &Ray) -> Option<(f64, f64)> {
+                match self { $(Shape::$variant(s) => s.span(ray),)* }
             }
             fn bounds(&self) -> Option<Bounds> {
                 match self { $(Shape::$variant(s) => s.bounds(),)* }
@@ -246,6 +260,9 @@ impl<T: Geometry + ?Sized> Geometry for Box<T> {
     fn normal(&self, p: DVec3, sub: u32) -> DVec3 {
         (**self).normal(p, sub)
     }
+    fn span(&self, ray: &Ray) -> Option<(f64, f64)> {
+        (**self).span(ray)
+    }
     fn bounds(&self) -> Option<Bounds> {
         (**self).bounds()
     }
@@ -276,4 +293,23 @@ pub fn compose(existing: &mut Option<Transform>, t: &Transform) {
         None => *t,
         Some(old) => old.then(t),
     });
+}
+
+/// How much [`Geometry::span`] grows a solid, relative to the largest magnitude involved:
+/// far above the rounding of a hit point or of an inside test (about 1e-15 of it), so
+/// that a span never excludes a point POV-Ray's tests would accept.
+pub const SPAN_MARGIN: f64 = 1e-7;
+
+/// The distances between which the ray `o + t·d` may be in the box `lo..hi` grown by
+/// [`SPAN_MARGIN`]; empty (`lo > hi`) when it misses. A direction component of zero gives
+/// infinite distances, or NaN for an origin on a grown face; `f64::min` and `max` drop a
+/// NaN, so such a ray, which runs outside the box itself, gets an empty span.
+#[inline]
+pub fn padded_slab(o: DVec3, d: DVec3, lo: DVec3, hi: DVec3) -> (f64, f64) {
+    let m = lo.abs().max(hi.abs()).max(o.abs()).max_element();
+    let pad = DVec3::splat(SPAN_MARGIN * (1.0 + m));
+    let inv = d.recip();
+    let a = (lo - pad - o) * inv;
+    let b = (hi + pad - o) * inv;
+    (a.min(b).max_element(), a.max(b).min_element())
 }

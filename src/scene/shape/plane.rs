@@ -50,6 +50,35 @@ impl Geometry for Plane {
         }
     }
 
+    /// The half-line where `N·P + D < ε` grown by [`super::SPAN_MARGIN`]: from the
+    /// origin's side, all of the ray or none when it runs along the plane, else up to or
+    /// on from the crossing, grown again along the ray.
+    #[inline]
+    fn span(&self, ray: &Ray) -> Option<(f64, f64)> {
+        let (o, d) = match &self.transform {
+            None => (ray.origin, ray.direction),
+            Some(t) => super::local_ray(t, ray),
+        };
+        let from = self.normal.dot(o) + self.distance;
+        let nd = self.normal.dot(d);
+        let m = super::SPAN_MARGIN * (1.0 + o.abs().max_element() + self.distance.abs());
+        let slack = EPSILON + m;
+        if nd == 0.0 {
+            return Some(if from < slack {
+                (f64::NEG_INFINITY, f64::INFINITY)
+            } else {
+                (f64::INFINITY, f64::NEG_INFINITY)
+            });
+        }
+        let t = (slack - from) / nd;
+        let pad = super::SPAN_MARGIN * (1.0 + t.abs());
+        Some(if nd > 0.0 {
+            (f64::NEG_INFINITY, t + pad)
+        } else {
+            (t - pad, f64::INFINITY)
+        })
+    }
+
     /// `N·P + D < ε`.
     fn inside(&self, p: DVec3) -> bool {
         let q = self.transform.as_ref().map_or(p, |t| t.inverse_point(p));

@@ -106,6 +106,26 @@ impl Geometry for Sphere {
             .map(|t| (t, 0))
     }
 
+    /// For a plain sphere, the roots of `|C − O − t·D|² = r²` with `r²` grown by
+    /// [`super::SPAN_MARGIN`] of the magnitudes the inside test sums, and then grown again
+    /// along the ray; an ellipsoid does not say.
+    #[inline]
+    fn span(&self, ray: &Ray) -> Option<(f64, f64)> {
+        if self.transform.is_some() {
+            return None;
+        }
+        let oc = self.center - ray.origin;
+        let oc2 = oc.dot(oc);
+        let tca = oc.dot(ray.direction);
+        let r2 = self.radius * self.radius;
+        let h2 = r2 - oc2 + tca * tca + super::SPAN_MARGIN * (1.0 + r2 + oc2);
+        if h2 < 0.0 {
+            return Some((f64::INFINITY, f64::NEG_INFINITY));
+        }
+        let h = h2.sqrt() + super::SPAN_MARGIN * (1.0 + tca.abs());
+        Some((tca - h, tca + h))
+    }
+
     /// `|C − P|² < r²` (in the sphere's own space for an ellipsoid).
     fn inside(&self, p: DVec3) -> bool {
         let q = self.transform.as_ref().map_or(p, |t| t.inverse_point(p));
