@@ -247,6 +247,10 @@ fn bvh_ray_to(ray: &Ray, limit: f64) -> BvhRay {
 /// bounding hierarchy.
 pub struct Aggregate {
     top: Option<Bvh2>,
+    /// Whether the traversal prunes boxes beyond the first limit it knows (the caller's,
+    /// or the nearest unbounded hit); off, like the one-object leaves, in a scene with an
+    /// object whose tests [depend on history](Object::depends_on_history).
+    prune_first: bool,
     /// Index in the BVH's primitive list → object index.
     bounded: Vec<usize>,
     unbounded: Vec<usize>,
@@ -261,7 +265,8 @@ const LARGE_BUILD: usize = 200_000;
 const LEAF: u32 = 2;
 /// Leaf size of the medium preset for a scene's objects: one object a leaf, as an
 /// object's exact test (a CSG's above all) costs far more than a box test. (Measured on
-/// benches/csg-field.pov: 6% fewer instructions than leaves of two.)
+/// benches/csg-field.pov: 6% fewer instructions than leaves of two.) A scene with an
+/// object whose tests depend on history keeps leaves of [`LEAF`].
 const OBJECT_LEAF: u32 = 1;
 
 /// The tree over `prims`, with leaves of up to `leaf` primitives below [`LARGE_BUILD`].
@@ -292,9 +297,12 @@ impl Aggregate {
                 None => unbounded.push(i),
             }
         }
-        let top = (!prims.is_empty()).then(|| build(&prims, OBJECT_LEAF));
+        let prune_first = !objects.iter().any(Object::depends_on_history);
+        let leaf = if prune_first { OBJECT_LEAF } else { LEAF };
+        let top = (!prims.is_empty()).then(|| build(&prims, leaf));
         Aggregate {
             top,
+            prune_first,
             bounded,
             unbounded,
         }
@@ -328,7 +336,11 @@ impl Aggregate {
             consider(index, &mut best);
         }
         if let Some(top) = self.top.as_ref() {
-            let limit = best.map_or(t_max, |h| h.t);
+            let limit = if self.prune_first {
+                best.map_or(t_max, |h| h.t)
+            } else {
+                f64::INFINITY
+            };
             traverse_closest(top, bvh_ray_to(ray, limit), |id| {
                 let index = self.bounded[top.primitive_indices[id] as usize];
                 match consider(index, &mut best) {
@@ -357,7 +369,12 @@ impl Aggregate {
         let Some(top) = self.top.as_ref() else {
             return false;
         };
-        traverse_any(top, bvh_ray_to(ray, t_max), |id| {
+        let limit = if self.prune_first {
+            t_max
+        } else {
+            f64::INFINITY
+        };
+        traverse_any(top, bvh_ray_to(ray, limit), |id| {
             blocks(self.bounded[top.primitive_indices[id] as usize])
         })
     }

@@ -140,7 +140,7 @@ fn csg_window(
     range: (f64, f64),
 ) -> Option<(f64, f64)> {
     let mut window = range;
-    if matches!(kind, CsgKind::Intersection { .. }) {
+    if matches!(kind, CsgKind::Intersection { .. }) && !children.iter().any(history) {
         for c in children {
             if bounds_window(kind, c)
                 && let Some((a, b)) = child_span(c, ray)
@@ -155,11 +155,33 @@ fn csg_window(
     Some(window)
 }
 
+/// [`Object::depends_on_history`] of a CSG child, for a shape without a look further.
+#[inline]
+fn history(c: &Object) -> bool {
+    match &c.kind {
+        ObjectKind::Shape(s) if c.clip.is_empty() && c.bound.is_empty() => {
+            matches!(s, Shape::Isosurface(_) | Shape::JuliaFractal(_))
+        }
+        _ => c.depends_on_history(),
+    }
+}
+
 /// Whether child `c` of a CSG may give a hit in `window` not beyond `before`: all its hits
 /// lie in its span. A child that bounds the window ([`bounds_window`]) has a span around
-/// the window already.
+/// the window already. With `all` set (a CSG with a child that
+/// [depends on history](Object::depends_on_history)), every child is tested.
 #[inline]
-fn child_may_hit(kind: CsgKind, c: &Object, ray: &Ray, window: (f64, f64), before: f64) -> bool {
+fn child_may_hit(
+    kind: CsgKind,
+    c: &Object,
+    ray: &Ray,
+    window: (f64, f64),
+    before: f64,
+    all: bool,
+) -> bool {
+    if all {
+        return true;
+    }
     if window.0 > before {
         return false;
     }
@@ -282,6 +304,22 @@ impl Object {
                 c.visit_textures(f);
             }
         }
+    }
+
+    /// Whether an intersection test of the object depends on the tests its thread ran
+    /// before: an isosurface keeps POV-Ray's per-thread root cache, and a Julia fractal
+    /// works in a per-thread orbit buffer. Such objects are tested exactly as they were
+    /// before the CSG and tree shortcuts, which skip or reorder tests.
+    pub fn depends_on_history(&self) -> bool {
+        let own = match &self.kind {
+            ObjectKind::Shape(s) => matches!(s, Shape::Isosurface(_) | Shape::JuliaFractal(_)),
+            ObjectKind::Csg(_, children) => children.iter().any(Object::depends_on_history),
+        };
+        own || self
+            .clip
+            .iter()
+            .chain(&self.bound)
+            .any(Object::depends_on_history)
     }
 
     /// Whether `p` is inside every clipping object.
@@ -442,11 +480,12 @@ impl Object {
             Some((b, bk)) => t < b.t || (t == b.t && k != *bk),
         };
         let window = csg_window(kind, children, ray, range)?;
+        let all = children.iter().any(history);
         let outside = |t: f64| t <= range.0 || t >= range.1 || t < window.0 || t > window.1;
         let mut scratch = Isects::new();
         for (k, c) in children.iter().enumerate() {
             let before = best.map_or(f64::INFINITY, |(b, _)| b.t);
-            if !child_may_hit(kind, c, ray, window, before) {
+            if !child_may_hit(kind, c, ray, window, before, all) {
                 continue;
             }
             if let ObjectKind::Shape(s) = &c.kind
@@ -510,9 +549,10 @@ impl Object {
                 let Some(window) = csg_window(*kind, children, ray, range) else {
                     return false;
                 };
+                let all = children.iter().any(history);
                 let outside = |t: f64| t <= range.0 || t >= range.1 || t < window.0 || t > window.1;
                 for (k, c) in children.iter().enumerate() {
-                    if !child_may_hit(*kind, c, ray, window, f64::INFINITY) {
+                    if !child_may_hit(*kind, c, ray, window, f64::INFINITY, all) {
                         continue;
                     }
                     if let ObjectKind::Shape(s) = &c.kind
