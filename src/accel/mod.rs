@@ -249,7 +249,7 @@ pub struct Aggregate {
     top: Option<Bvh2>,
     /// Whether the traversal prunes boxes beyond the first limit it knows (the caller's,
     /// or the nearest unbounded hit); off, like the one-object leaves, in a scene with an
-    /// object whose tests [depend on history](Object::depends_on_history).
+    /// object whose tests depend on history ([`crate::scene::object::history_of`]).
     prune_first: bool,
     /// Index in the BVH's primitive list → object index.
     bounded: Vec<usize>,
@@ -297,7 +297,7 @@ impl Aggregate {
                 None => unbounded.push(i),
             }
         }
-        let prune_first = !objects.iter().any(Object::depends_on_history);
+        let prune_first = !objects.iter().any(|o| o.history);
         let leaf = if prune_first { OBJECT_LEAF } else { LEAF };
         let top = (!prims.is_empty()).then(|| build(&prims, leaf));
         Aggregate {

@@ -72,6 +72,21 @@ pub struct Object {
     pub bound: Vec<Object>,
     /// World bounds; `None` when infinite.
     pub bbox: Option<Bounds>,
+    /// Whether an intersection test of the object, or of a part of it, depends on the
+    /// tests its thread ran before ([`history_of`]); set when the object is made.
+    pub history: bool,
+}
+
+/// Whether an object made of `kind`, `clip` and `bound` has tests that depend on the tests
+/// its thread ran before: an isosurface keeps POV-Ray's per-thread root cache, and a Julia
+/// fractal works in a per-thread orbit buffer. Such objects are tested exactly as POV-Ray's
+/// CSG and povrs's tree did before their shortcuts, which skip or reorder tests.
+pub fn history_of(kind: &ObjectKind, clip: &[Object], bound: &[Object]) -> bool {
+    let own = match kind {
+        ObjectKind::Shape(s) => matches!(s, Shape::Isosurface(_) | Shape::JuliaFractal(_)),
+        ObjectKind::Csg(_, children) => children.iter().any(|c| c.history),
+    };
+    own || clip.iter().chain(bound).any(|o| o.history)
 }
 
 /// One intersection of a ray with a primitive of an object (an entry of POV-Ray's
@@ -140,7 +155,7 @@ fn csg_window(
     range: (f64, f64),
 ) -> Option<(f64, f64)> {
     let mut window = range;
-    if matches!(kind, CsgKind::Intersection { .. }) && !children.iter().any(history) {
+    if matches!(kind, CsgKind::Intersection { .. }) {
         for c in children {
             if bounds_window(kind, c)
                 && let Some((a, b)) = child_span(c, ray)
@@ -155,33 +170,11 @@ fn csg_window(
     Some(window)
 }
 
-/// [`Object::depends_on_history`] of a CSG child, for a shape without a look further.
-#[inline]
-fn history(c: &Object) -> bool {
-    match &c.kind {
-        ObjectKind::Shape(s) if c.clip.is_empty() && c.bound.is_empty() => {
-            matches!(s, Shape::Isosurface(_) | Shape::JuliaFractal(_))
-        }
-        _ => c.depends_on_history(),
-    }
-}
-
 /// Whether child `c` of a CSG may give a hit in `window` not beyond `before`: all its hits
 /// lie in its span. A child that bounds the window ([`bounds_window`]) has a span around
-/// the window already. With `all` set (a CSG with a child that
-/// [depends on history](Object::depends_on_history)), every child is tested.
+/// the window already.
 #[inline]
-fn child_may_hit(
-    kind: CsgKind,
-    c: &Object,
-    ray: &Ray,
-    window: (f64, f64),
-    before: f64,
-    all: bool,
-) -> bool {
-    if all {
-        return true;
-    }
+fn child_may_hit(kind: CsgKind, c: &Object, ray: &Ray, window: (f64, f64), before: f64) -> bool {
     if window.0 > before {
         return false;
     }
@@ -198,8 +191,10 @@ impl Object {
         let bbox = shape.bounds();
         let mut texture = Texture::default();
         texture.finalize();
+        let kind = ObjectKind::Shape(shape);
         Object {
-            kind: ObjectKind::Shape(shape),
+            history: history_of(&kind, &[], &[]),
+            kind,
             texture,
             interior_texture: None,
             texture_list: Vec::new(),
@@ -304,22 +299,6 @@ impl Object {
                 c.visit_textures(f);
             }
         }
-    }
-
-    /// Whether an intersection test of the object depends on the tests its thread ran
-    /// before: an isosurface keeps POV-Ray's per-thread root cache, and a Julia fractal
-    /// works in a per-thread orbit buffer. Such objects are tested exactly as they were
-    /// before the CSG and tree shortcuts, which skip or reorder tests.
-    pub fn depends_on_history(&self) -> bool {
-        let own = match &self.kind {
-            ObjectKind::Shape(s) => matches!(s, Shape::Isosurface(_) | Shape::JuliaFractal(_)),
-            ObjectKind::Csg(_, children) => children.iter().any(Object::depends_on_history),
-        };
-        own || self
-            .clip
-            .iter()
-            .chain(&self.bound)
-            .any(Object::depends_on_history)
     }
 
     /// Whether `p` is inside every clipping object.
@@ -479,13 +458,17 @@ impl Object {
             None => true,
             Some((b, bk)) => t < b.t || (t == b.t && k != *bk),
         };
-        let window = csg_window(kind, children, ray, range)?;
-        let all = children.iter().any(history);
+        // A CSG whose tests depend on history tests every child ([`history_of`]).
+        let window = if self.history {
+            range
+        } else {
+            csg_window(kind, children, ray, range)?
+        };
         let outside = |t: f64| t <= range.0 || t >= range.1 || t < window.0 || t > window.1;
         let mut scratch = Isects::new();
         for (k, c) in children.iter().enumerate() {
             let before = best.map_or(f64::INFINITY, |(b, _)| b.t);
-            if !child_may_hit(kind, c, ray, window, before, all) {
+            if !self.history && !child_may_hit(kind, c, ray, window, before) {
                 continue;
             }
             if let ObjectKind::Shape(s) = &c.kind
@@ -546,13 +529,18 @@ impl Object {
         let found = match &self.kind {
             ObjectKind::Csg(kind, children) if self.bound.is_empty() => {
                 let mut found = false;
-                let Some(window) = csg_window(*kind, children, ray, range) else {
-                    return false;
+                // A CSG whose tests depend on history tests every child ([`history_of`]).
+                let window = if self.history {
+                    range
+                } else {
+                    let Some(window) = csg_window(*kind, children, ray, range) else {
+                        return false;
+                    };
+                    window
                 };
-                let all = children.iter().any(history);
                 let outside = |t: f64| t <= range.0 || t >= range.1 || t < window.0 || t > window.1;
                 for (k, c) in children.iter().enumerate() {
-                    if !child_may_hit(*kind, c, ray, window, f64::INFINITY, all) {
+                    if !self.history && !child_may_hit(*kind, c, ray, window, f64::INFINITY) {
                         continue;
                     }
                     if let ObjectKind::Shape(s) = &c.kind

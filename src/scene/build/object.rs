@@ -8,7 +8,7 @@ use std::sync::Arc;
 use super::material::{build_finish, build_normal, build_pigment, build_texture, uses_uv_mapping};
 use super::{BuildContext, warning};
 use crate::scene::Object;
-use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
+use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind, history_of};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
 use crate::scene::shape::{
@@ -839,6 +839,7 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
         t.finalize();
     }
     Object {
+        history: history_of(&kind, &clip, &bound),
         kind,
         texture,
         interior_texture,
