@@ -577,3 +577,93 @@ impl Object {
         found
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The CSGs of a scene whose children give spans (boxes, spheres, cylinders, cones,
+    /// planes), turned and moved, with inverted children and an inverse.
+    const SCENE: &str = r#"
+        difference {
+          box { -0.45, 0.45 }
+          sphere { 0, 0.58 }
+          cylinder { <0, -1, 0>, <0, 1, 0>, 0.2 }
+          rotate y * 27 translate <0.3, 0.5, 0.1>
+        }
+        intersection {
+          sphere { 0, 0.5 }
+          cylinder { <0, -1, 0>, <0, 1, 0>, 0.38 open }
+          plane { <0.3, 1, -0.2>, 0.2 }
+          translate <-1.1, 0.5, 0.4>
+        }
+        merge {
+          box { <-0.3, 0, -0.3>, <0.3, 0.6, 0.3> rotate x * 20 }
+          cone { <0, 0, 0>, 0.4, <0, 1, 0>, 0.1 }
+          translate <1.2, 0, -0.8>
+        }
+        union {
+          sphere { <0, 0.3, 0>, 0.3 inverse }
+          box { <-0.2, 0, -0.2>, <0.2, 0.4, 0.2> }
+          clipped_by { plane { y, 0.35 } }
+          translate <-0.4, 0, -1.2>
+        }
+        difference {
+          plane { y, 0.8 }
+          sphere { <0, 0.8, 0>, 0.6 scale <1, 0.5, 1> }
+          cone { <0, 0, 0>, 0.5, <0, 1.2, 0>, 0 }
+          translate <0, 0, 1.4>
+        }
+    "#;
+
+    /// The hit `nearest` picks from the stack `intersections` builds, as `nearest` does
+    /// for a union: from the top, replaced only by a strictly nearer hit.
+    fn from_stack<'a>(o: &'a Object, ray: &Ray, range: (f64, f64)) -> Option<(f64, u32)> {
+        let mut list = Isects::new();
+        o.intersections(ray, range, &mut list);
+        let mut best: Option<&Isect<'_>> = None;
+        for i in list.iter().rev() {
+            if best.is_none_or(|b| i.t < b.t) {
+                best = Some(i);
+            }
+        }
+        best.map(|i| (i.t, i.sub))
+    }
+
+    #[test]
+    fn spans_change_no_csg_answer() {
+        let loaded =
+            crate::load_source("csg.pov", SCENE, &crate::RenderOptions::default()).unwrap();
+        let objects = &loaded.scene.objects;
+        assert_eq!(objects.len(), 5);
+        // A fixed sequence of rays from around the objects, through and along them.
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut hits = 0;
+        for n in 0..20000 {
+            let origin = DVec3::new(next() * 6.0 - 3.0, next() * 3.0 - 0.5, next() * 6.0 - 3.0);
+            let mut dir = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5);
+            // Some rays run along an axis.
+            match n % 7 {
+                0 => dir.x = 0.0,
+                1 => dir = DVec3::new(0.0, -1.0, 0.0),
+                _ => {}
+            }
+            let ray = Ray::new(origin, dir.normalize());
+            let limit = if n % 3 == 0 { 2.0 } else { f64::INFINITY };
+            for o in objects {
+                let expected = from_stack(o, &ray, (1e-4, limit));
+                let got = o.nearest(&ray, 1e-4, limit).map(|i| (i.t, i.sub));
+                assert_eq!(got, expected, "ray {n}: {ray:?}");
+                assert_eq!(o.any(&ray, 1e-4, limit), expected.is_some(), "ray {n}");
+                hits += usize::from(expected.is_some());
+            }
+        }
+        assert!(hits > 2000, "{hits} hits");
+    }
+}
