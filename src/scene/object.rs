@@ -618,7 +618,7 @@ mod tests {
 
     /// The hit `nearest` picks from the stack `intersections` builds, as `nearest` does
     /// for a union: from the top, replaced only by a strictly nearer hit.
-    fn from_stack<'a>(o: &'a Object, ray: &Ray, range: (f64, f64)) -> Option<(f64, u32)> {
+    fn from_stack(o: &Object, ray: &Ray, range: (f64, f64)) -> Option<(f64, u32)> {
         let mut list = Isects::new();
         o.intersections(ray, range, &mut list);
         let mut best: Option<&Isect<'_>> = None;
