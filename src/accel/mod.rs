@@ -205,7 +205,7 @@ impl PartTree {
             let prims: Vec<PrimitiveBounds> = (0..m.triangles.len())
                 .map(|i| PrimitiveBounds(chunked::triangle_box(m, i)))
                 .collect();
-            build(&prims)
+            build(&prims, LEAF)
         };
         PartTree(Some(std::sync::Arc::new(tree)))
     }
@@ -231,11 +231,26 @@ pub(crate) fn bvh_ray(ray: &Ray) -> BvhRay {
     BvhRay::new_inf(ray.origin.as_vec3a(), ray.direction.as_vec3a())
 }
 
+/// The obvhs ray of `ray`, which prunes boxes beyond `limit` (see [`prune_distance`]).
+#[inline]
+fn bvh_ray_to(ray: &Ray, limit: f64) -> BvhRay {
+    let tmax = if limit.is_finite() {
+        prune_distance(limit)
+    } else {
+        f32::INFINITY
+    };
+    BvhRay::new(ray.origin.as_vec3a(), ray.direction.as_vec3a(), 0.0, tmax)
+}
+
 /// A BVH over the scene's bounded objects, and the list of unbounded ones (planes,
 /// inverted solids), which every ray tests, as POV-Ray keeps infinite objects out of its
 /// bounding hierarchy.
 pub struct Aggregate {
     top: Option<Bvh2>,
+    /// Whether the traversal prunes boxes beyond the first limit it knows (the caller's,
+    /// or the nearest unbounded hit); off, like the one-object leaves, in a scene with an
+    /// object whose tests depend on history ([`crate::scene::object::history_of`]).
+    prune_first: bool,
     /// Index in the BVH's primitive list → object index.
     bounded: Vec<usize>,
     unbounded: Vec<usize>,
@@ -245,16 +260,22 @@ pub struct Aggregate {
 /// slower, but building a million-triangle mesh takes a fraction of the time) and meshes
 /// are built in runs ([`chunked`]), which bounds the builder's temporary memory.
 const LARGE_BUILD: usize = 200_000;
-/// Leaf size of the medium preset for scenes and meshes up to [`LARGE_BUILD`]: smaller
+/// Leaf size of the medium preset for meshes up to [`LARGE_BUILD`] triangles: smaller
 /// leaves than its default 8 cost fewer exact (double-precision) primitive tests per ray.
 const LEAF: u32 = 2;
+/// Leaf size of the medium preset for a scene's objects: one object a leaf, as an
+/// object's exact test (a CSG's above all) costs far more than a box test. (Measured on
+/// benches/csg-field.pov: 6% fewer instructions than leaves of two.) A scene with an
+/// object whose tests depend on history keeps leaves of [`LEAF`].
+const OBJECT_LEAF: u32 = 1;
 
-fn build(prims: &[PrimitiveBounds]) -> Bvh2 {
+/// The tree over `prims`, with leaves of up to `leaf` primitives below [`LARGE_BUILD`].
+fn build(prims: &[PrimitiveBounds], leaf: u32) -> Bvh2 {
     let params = if prims.len() > LARGE_BUILD {
         BvhBuildParams::fast_build()
     } else {
         BvhBuildParams {
-            max_prims_per_leaf: LEAF,
+            max_prims_per_leaf: leaf,
             ..BvhBuildParams::medium_build()
         }
     };
@@ -276,9 +297,12 @@ impl Aggregate {
                 None => unbounded.push(i),
             }
         }
-        let top = (!prims.is_empty()).then(|| build(&prims));
+        let prune_first = !objects.iter().any(|o| o.history);
+        let leaf = if prune_first { OBJECT_LEAF } else { LEAF };
+        let top = (!prims.is_empty()).then(|| build(&prims, leaf));
         Aggregate {
             top,
+            prune_first,
             bounded,
             unbounded,
         }
@@ -312,7 +336,12 @@ impl Aggregate {
             consider(index, &mut best);
         }
         if let Some(top) = self.top.as_ref() {
-            traverse_closest(top, bvh_ray(ray), |id| {
+            let limit = if self.prune_first {
+                best.map_or(t_max, |h| h.t)
+            } else {
+                f64::INFINITY
+            };
+            traverse_closest(top, bvh_ray_to(ray, limit), |id| {
                 let index = self.bounded[top.primitive_indices[id] as usize];
                 match consider(index, &mut best) {
                     Some(t) => prune_distance(t),
@@ -340,7 +369,12 @@ impl Aggregate {
         let Some(top) = self.top.as_ref() else {
             return false;
         };
-        traverse_any(top, bvh_ray(ray), |id| {
+        let limit = if self.prune_first {
+            t_max
+        } else {
+            f64::INFINITY
+        };
+        traverse_any(top, bvh_ray_to(ray, limit), |id| {
             blocks(self.bounded[top.primitive_indices[id] as usize])
         })
     }

@@ -72,6 +72,21 @@ pub struct Object {
     pub bound: Vec<Object>,
     /// World bounds; `None` when infinite.
     pub bbox: Option<Bounds>,
+    /// Whether an intersection test of the object, or of a part of it, depends on the
+    /// tests its thread ran before ([`history_of`]); set when the object is made.
+    pub history: bool,
+}
+
+/// Whether an object made of `kind`, `clip` and `bound` has tests that depend on the tests
+/// its thread ran before: an isosurface keeps POV-Ray's per-thread root cache, and a Julia
+/// fractal works in a per-thread orbit buffer. Such objects are tested exactly as POV-Ray's
+/// CSG and povrs's tree did before their shortcuts, which skip or reorder tests.
+pub fn history_of(kind: &ObjectKind, clip: &[Object], bound: &[Object]) -> bool {
+    let own = match kind {
+        ObjectKind::Shape(s) => matches!(s, Shape::Isosurface(_) | Shape::JuliaFractal(_)),
+        ObjectKind::Csg(_, children) => children.iter().any(|c| c.history),
+    };
+    own || clip.iter().chain(bound).any(|o| o.history)
 }
 
 /// One intersection of a ray with a primitive of an object (an entry of POV-Ray's
@@ -110,6 +125,65 @@ fn filter_reversed<'a>(list: &mut Isects<'a>, start: usize, keep: impl Fn(&Isect
     list[start..].reverse();
 }
 
+/// The span of `ray` in CSG child `c` ([`Geometry::span`]), when its shape gives one and
+/// neither clipping nor bounding objects change what it reports or holds.
+#[inline]
+fn child_span(c: &Object, ray: &Ray) -> Option<(f64, f64)> {
+    match &c.kind {
+        ObjectKind::Shape(s) if c.clip.is_empty() && c.bound.is_empty() => s.span(ray),
+        _ => None,
+    }
+}
+
+/// Whether child `c` of a CSG of kind `kind` bounds its window: a child of an
+/// intersection (or difference) that is not inverted, every hit the CSG keeps being
+/// inside it.
+#[inline]
+fn bounds_window(kind: CsgKind, c: &Object) -> bool {
+    matches!(kind, CsgKind::Intersection { .. }) && !c.flags.inverted
+}
+
+/// The part of `range` where a hit of the CSG may lie: for an intersection (or
+/// difference), within the span of each child that bounds the window
+/// ([`bounds_window`]) and gives one. `None` when that part is empty, and so the CSG is
+/// missed.
+#[inline]
+fn csg_window(
+    kind: CsgKind,
+    children: &[Object],
+    ray: &Ray,
+    range: (f64, f64),
+) -> Option<(f64, f64)> {
+    let mut window = range;
+    if matches!(kind, CsgKind::Intersection { .. }) {
+        for c in children {
+            if bounds_window(kind, c)
+                && let Some((a, b)) = child_span(c, ray)
+            {
+                window = (window.0.max(a), window.1.min(b));
+                if window.0 > window.1 {
+                    return None;
+                }
+            }
+        }
+    }
+    Some(window)
+}
+
+/// Whether child `c` of a CSG may give a hit in `window` not beyond `before`: all its hits
+/// lie in its span. A child that bounds the window ([`bounds_window`]) has a span around
+/// the window already.
+#[inline]
+fn child_may_hit(kind: CsgKind, c: &Object, ray: &Ray, window: (f64, f64), before: f64) -> bool {
+    if window.0 > before {
+        return false;
+    }
+    if bounds_window(kind, c) {
+        return true;
+    }
+    child_span(c, ray).is_none_or(|(a, b)| a <= window.1.min(before) && b >= window.0)
+}
+
 impl Object {
     /// A primitive with the default texture and no flags, ready to render.
     pub fn from_shape(mut shape: Shape) -> Object {
@@ -117,8 +191,10 @@ impl Object {
         let bbox = shape.bounds();
         let mut texture = Texture::default();
         texture.finalize();
+        let kind = ObjectKind::Shape(shape);
         Object {
-            kind: ObjectKind::Shape(shape),
+            history: history_of(&kind, &[], &[]),
+            kind,
             texture,
             interior_texture: None,
             texture_list: Vec::new(),
@@ -382,14 +458,25 @@ impl Object {
             None => true,
             Some((b, bk)) => t < b.t || (t == b.t && k != *bk),
         };
+        // A CSG whose tests depend on history tests every child ([`history_of`]).
+        let window = if self.history {
+            range
+        } else {
+            csg_window(kind, children, ray, range)?
+        };
+        let outside = |t: f64| t <= range.0 || t >= range.1 || t < window.0 || t > window.1;
         let mut scratch = Isects::new();
         for (k, c) in children.iter().enumerate() {
+            let before = best.map_or(f64::INFINITY, |(b, _)| b.t);
+            if !self.history && !child_may_hit(kind, c, ray, window, before) {
+                continue;
+            }
             if let ObjectKind::Shape(s) = &c.kind
                 && c.bound.is_empty()
             {
                 // As the push in `intersections`, without the stack.
                 s.intersections(ray, &mut |t, sub| {
-                    if t <= range.0 || t >= range.1 || !replaces(&best, t, k) {
+                    if outside(t) || !replaces(&best, t, k) {
                         return;
                     }
                     let point = ray.at(t);
@@ -409,7 +496,10 @@ impl Object {
                 scratch.clear();
                 c.intersections(ray, range, &mut scratch);
                 for i in &scratch {
-                    if replaces(&best, i.t, k) && self.csg_keeps(kind, children, k, i.point) {
+                    if !outside(i.t)
+                        && replaces(&best, i.t, k)
+                        && self.csg_keeps(kind, children, k, i.point)
+                    {
                         best = Some((*i, k));
                     }
                 }
@@ -439,13 +529,26 @@ impl Object {
         let found = match &self.kind {
             ObjectKind::Csg(kind, children) if self.bound.is_empty() => {
                 let mut found = false;
+                // A CSG whose tests depend on history tests every child ([`history_of`]).
+                let window = if self.history {
+                    range
+                } else {
+                    let Some(window) = csg_window(*kind, children, ray, range) else {
+                        return false;
+                    };
+                    window
+                };
+                let outside = |t: f64| t <= range.0 || t >= range.1 || t < window.0 || t > window.1;
                 for (k, c) in children.iter().enumerate() {
+                    if !self.history && !child_may_hit(*kind, c, ray, window, f64::INFINITY) {
+                        continue;
+                    }
                     if let ObjectKind::Shape(s) = &c.kind
                         && c.bound.is_empty()
                     {
                         // As the push in `intersections`, without the stack.
                         s.intersections(ray, &mut |t, _| {
-                            if found || t <= range.0 || t >= range.1 {
+                            if found || outside(t) {
                                 return;
                             }
                             let point = ray.at(t);
@@ -456,7 +559,7 @@ impl Object {
                         c.intersections(ray, range, scratch);
                         found = scratch[from..]
                             .iter()
-                            .any(|i| self.csg_keeps(*kind, children, k, i.point));
+                            .any(|i| !outside(i.t) && self.csg_keeps(*kind, children, k, i.point));
                         scratch.truncate(from);
                     }
                     if found {
@@ -472,5 +575,95 @@ impl Object {
         };
         scratch.truncate(start);
         found
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The CSGs of a scene whose children give spans (boxes, spheres, cylinders, cones,
+    /// planes), turned and moved, with inverted children and an inverse.
+    const SCENE: &str = r#"
+        difference {
+          box { -0.45, 0.45 }
+          sphere { 0, 0.58 }
+          cylinder { <0, -1, 0>, <0, 1, 0>, 0.2 }
+          rotate y * 27 translate <0.3, 0.5, 0.1>
+        }
+        intersection {
+          sphere { 0, 0.5 }
+          cylinder { <0, -1, 0>, <0, 1, 0>, 0.38 open }
+          plane { <0.3, 1, -0.2>, 0.2 }
+          translate <-1.1, 0.5, 0.4>
+        }
+        merge {
+          box { <-0.3, 0, -0.3>, <0.3, 0.6, 0.3> rotate x * 20 }
+          cone { <0, 0, 0>, 0.4, <0, 1, 0>, 0.1 }
+          translate <1.2, 0, -0.8>
+        }
+        union {
+          sphere { <0, 0.3, 0>, 0.3 inverse }
+          box { <-0.2, 0, -0.2>, <0.2, 0.4, 0.2> }
+          clipped_by { plane { y, 0.35 } }
+          translate <-0.4, 0, -1.2>
+        }
+        difference {
+          plane { y, 0.8 }
+          sphere { <0, 0.8, 0>, 0.6 scale <1, 0.5, 1> }
+          cone { <0, 0, 0>, 0.5, <0, 1.2, 0>, 0 }
+          translate <0, 0, 1.4>
+        }
+    "#;
+
+    /// The hit `nearest` picks from the stack `intersections` builds, as `nearest` does
+    /// for a union: from the top, replaced only by a strictly nearer hit.
+    fn from_stack(o: &Object, ray: &Ray, range: (f64, f64)) -> Option<(f64, u32)> {
+        let mut list = Isects::new();
+        o.intersections(ray, range, &mut list);
+        let mut best: Option<&Isect<'_>> = None;
+        for i in list.iter().rev() {
+            if best.is_none_or(|b| i.t < b.t) {
+                best = Some(i);
+            }
+        }
+        best.map(|i| (i.t, i.sub))
+    }
+
+    #[test]
+    fn spans_change_no_csg_answer() {
+        let loaded =
+            crate::load_source("csg.pov", SCENE, &crate::RenderOptions::default()).unwrap();
+        let objects = &loaded.scene.objects;
+        assert_eq!(objects.len(), 5);
+        // A fixed sequence of rays from around the objects, through and along them.
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut hits = 0;
+        for n in 0..20000 {
+            let origin = DVec3::new(next() * 6.0 - 3.0, next() * 3.0 - 0.5, next() * 6.0 - 3.0);
+            let mut dir = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5);
+            // Some rays run along an axis.
+            match n % 7 {
+                0 => dir.x = 0.0,
+                1 => dir = DVec3::new(0.0, -1.0, 0.0),
+                _ => {}
+            }
+            let ray = Ray::new(origin, dir.normalize());
+            let limit = if n % 3 == 0 { 2.0 } else { f64::INFINITY };
+            for o in objects {
+                let expected = from_stack(o, &ray, (1e-4, limit));
+                let got = o.nearest(&ray, 1e-4, limit).map(|i| (i.t, i.sub));
+                assert_eq!(got, expected, "ray {n}: {ray:?}");
+                assert_eq!(o.any(&ray, 1e-4, limit), expected.is_some(), "ray {n}");
+                hits += usize::from(expected.is_some());
+            }
+        }
+        assert!(hits > 2000, "{hits} hits");
     }
 }
