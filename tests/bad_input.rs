@@ -371,6 +371,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a spline function given a parameter list",
+        file: "spline-function-params.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a polynomial term of a degree above the order",
         file: "polynomial-term.pov",
         args: &[],

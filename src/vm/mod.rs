@@ -108,8 +108,11 @@ pub enum Body {
     /// `function { transform { … } }`: the point moved by the transform (POV-Ray's
     /// `f_transform`), a vector read through `.x`, `.y`, `.z`.
     Transform(Box<Transform>),
-    /// A kind povrs does not evaluate yet (a spline function): calling it is an error that
-    /// says so.
+    /// `function { spline { … } }`: the spline's value at the one argument, a vector of the
+    /// spline's 2 to 5 components (POV-Ray's `f_spline`), read through `.x`, `.y`, ….
+    Spline(Arc<crate::scene::spline::Spline>),
+    /// A kind povrs does not evaluate yet (a pattern function of a pattern povrs lacks):
+    /// calling it is an error that says so.
     Unsupported(String),
 }
 
@@ -161,7 +164,10 @@ impl Function {
     /// True for a function whose value is a colour or a vector (a pigment or transform
     /// function).
     pub fn is_vector(&self) -> bool {
-        matches!(self.body, Body::Pigment(_) | Body::Transform(_))
+        matches!(
+            self.body,
+            Body::Pigment(_) | Body::Transform(_) | Body::Spline(_)
+        )
     }
 
     /// The value of a pigment or transform function at `args` (x, y, z) and how many of
@@ -188,6 +194,7 @@ impl Function {
                 let q = t.point(p);
                 Some(([q.x, q.y, q.z, 0.0, 0.0], 3))
             }
+            Body::Spline(sp) => Some((sp.eval(a(0)), sp.terms)),
             _ => None,
         }
     }
@@ -205,9 +212,9 @@ impl Function {
                 let a = |i: usize| args.get(i).copied().unwrap_or(0.0);
                 return Ok(p.pattern_value(DVec3::new(a(0), a(1), a(2))));
             }
-            Body::Pigment(_) | Body::Transform(_) => {
+            Body::Pigment(_) | Body::Transform(_) | Body::Spline(_) => {
                 return Err(
-                    "a pigment or transform function gives a colour or vector: read one of its members, such as .red or .x"
+                    "a pigment, transform or spline function gives a colour or vector: read one of its members, such as .red or .x"
                         .into(),
                 );
             }

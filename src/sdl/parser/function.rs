@@ -218,19 +218,30 @@ impl<'a> Parser<'a> {
                 max_stack: 0,
             })));
         }
-        let body_kind = match first.kind {
-            TokenKind::Ident(k @ "spline") => Some(k),
-            _ => None,
-        };
-        if let Some(kind) = body_kind {
-            // A spline function: read past its block; calling it says that povrs does not
-            // evaluate it yet.
+        if first.kind == TokenKind::Ident("spline") {
+            // POV-Ray's Parse_DeclareFunction: a spline function has one parameter, the
+            // spline's parameter, and its value is the spline's 2- to 5-component vector
+            // (`f_spline`); POV-Ray counts it among its experimental features.
+            if explicit_params {
+                return Err(self.error(
+                    first.span,
+                    "a spline function takes no parameter list (its one parameter is the spline's)",
+                    "parameters not allowed",
+                ));
+            }
             self.next()?;
-            self.skip_block()?;
+            let sp = self.parse_spline()?;
             self.expect_punct('}', "to close the function")?;
+            if !self.warned_spline_function {
+                self.warned_spline_function = true;
+                self.warn(
+                    first.span,
+                    "this scene uses an experimental feature of POV-Ray 3.7: spline functions (their design may change in later versions)",
+                );
+            }
             return Ok(Value::Function(Arc::new(Function {
-                params,
-                body: Body::Unsupported(format!("a `{kind}` function")),
+                params: vec!["t".into()],
+                body: Body::Spline(Arc::new(sp)),
                 calls: Vec::new(),
                 max_stack: 0,
             })));
@@ -655,7 +666,7 @@ impl<'a> Parser<'a> {
             return Ok(Numeric {
                 n,
                 v,
-                colour: n == 5,
+                colour: matches!(f.body, Body::Pigment(_)),
             });
         }
         f.eval(&args)

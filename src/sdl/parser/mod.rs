@@ -157,6 +157,8 @@ pub(super) struct Parser<'a> {
     /// Whether strings are UTF-8 (`global_settings { charset utf8 }` or `sys`); ASCII
     /// until then, as POV-Ray's `stringEncoding`.
     utf8_strings: bool,
+    /// Whether POV-Ray's warning about spline functions (an experimental feature) was given.
+    warned_spline_function: bool,
 }
 
 /// Words that start or modify a colour.
@@ -190,6 +192,7 @@ impl<'a> Parser<'a> {
             ok_to_declare: true,
             queried: Default::default(),
             utf8_strings: false,
+            warned_spline_function: false,
         }
     }
 
