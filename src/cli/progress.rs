@@ -100,6 +100,7 @@ pub fn statistics(width: u32, height: u32, t: &Timings) -> String {
          Camera Rays:     {:>12}\n\
          Shadow Ray Tests:{:>12}\n\
          Transmitted Rays:{:>12}\n\
+         Reflected Rays:  {:>12}\n\
          {rule}\n\
          Parse Time:      {:>12}\n\
          BVH Build Time:  {:>12}\n\
@@ -115,6 +116,7 @@ pub fn statistics(width: u32, height: u32, t: &Timings) -> String {
         s.rays.primary,
         s.rays.shadow,
         s.rays.transmitted,
+        s.rays.reflected,
         seconds(t.parse),
         seconds(s.bvh_build),
         seconds(s.trace),
@@ -138,6 +140,7 @@ mod tests {
                     primary: 200,
                     shadow: 150,
                     transmitted: 50,
+                    reflected: 5,
                 },
                 pixels: 100,
                 primitives: 3,

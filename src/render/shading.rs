@@ -69,6 +69,24 @@ pub fn highlight_colour(light: Vec3, surface: Vec3, metallic: f32, cos_nl: f64) 
     light * (Vec3::ONE + scale(surface - Vec3::ONE, k))
 }
 
+/// Reflectivity tinted by the surface colour for `reflection { metallic }`, with the
+/// same Fresnel-like falloff as [`highlight_colour`] at the angle of incidence:
+/// `R · (1 + m·(1 − F)·(C − 1))` per channel in double precision, rounded once
+/// (POV-Ray `ComputeLightedTexture`). A cosine just past 1 gives `F = 0`, as POV-Ray's
+/// `min(1, max(0, NaN))` does.
+pub fn metallic_tint(reflec: Vec3, surface: Vec3, metallic: f32, cos_i: f64) -> Vec3 {
+    let x = cos_i.acos().abs() / std::f64::consts::FRAC_PI_2;
+    let f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    let f = if f > 0.0 { f.min(1.0) } else { 0.0 };
+    let k = metallic as f64 * (1.0 - f);
+    let tint = |r: f32, c: f32| (r as f64 * (1.0 + k * (c as f64 - 1.0))) as f32;
+    Vec3::new(
+        tint(reflec.x, surface.x),
+        tint(reflec.y, surface.y),
+        tint(reflec.z, surface.z),
+    )
+}
+
 /// Share of a surface's own colour that is opaque: `1 − f − t` in 3.7 mode,
 /// `1 − (f·max(r,g,b) + t)` in the earlier modes.
 pub fn opacity(rgb: Vec3, filter: f32, transmit: f32, pre_37: bool) -> f32 {

@@ -16,14 +16,16 @@ pub struct RayCounts {
     pub primary: u64,
     /// Shadow tests: one per light tested at a hit point (not shadowless lights).
     pub shadow: u64,
-    /// Rays continued through a transparent surface.
+    /// Rays continued through a transparent surface or refracted.
     pub transmitted: u64,
+    /// Reflected rays (total internal reflections included).
+    pub reflected: u64,
 }
 
 impl RayCounts {
     /// All rays together.
     pub fn total(&self) -> u64 {
-        self.primary + self.shadow + self.transmitted
+        self.primary + self.shadow + self.transmitted + self.reflected
     }
 }
 
@@ -34,6 +36,7 @@ impl Add for RayCounts {
             primary: self.primary + o.primary,
             shadow: self.shadow + o.shadow,
             transmitted: self.transmitted + o.transmitted,
+            reflected: self.reflected + o.reflected,
         }
     }
 }
@@ -51,13 +54,19 @@ impl Sub for RayCounts {
             primary: self.primary - o.primary,
             shadow: self.shadow - o.shadow,
             transmitted: self.transmitted - o.transmitted,
+            reflected: self.reflected - o.reflected,
         }
     }
 }
 
 thread_local! {
     static COUNTS: Cell<RayCounts> = const {
-        Cell::new(RayCounts { primary: 0, shadow: 0, transmitted: 0 })
+        Cell::new(RayCounts {
+            primary: 0,
+            shadow: 0,
+            transmitted: 0,
+            reflected: 0,
+        })
     };
 }
 
@@ -82,6 +91,11 @@ pub fn count_shadow() {
 /// Counts one transmitted ray on this thread.
 pub fn count_transmitted() {
     bump(|c| c.transmitted += 1);
+}
+
+/// Counts one reflected ray on this thread.
+pub fn count_reflected() {
+    bump(|c| c.reflected += 1);
 }
 
 /// This thread's counts so far (they only grow; take differences).
@@ -142,7 +156,8 @@ mod tests {
             RayCounts {
                 primary: 2,
                 shadow: 1,
-                transmitted: 1
+                transmitted: 1,
+                reflected: 0,
             }
         );
         assert_eq!(d.total(), 4);
@@ -157,6 +172,7 @@ mod tests {
                 primary: 300,
                 shadow: 100,
                 transmitted: 0,
+                reflected: 0,
             },
             pixels: 100,
             trace: Duration::from_secs(2),

@@ -1,17 +1,91 @@
 //! Tracing one ray: nearest hit through the BVH, POV-Ray's lighting at the hit (ambient,
-//! diffuse, phong, specular, hard shadows, fade) and straight-through transparency.
+//! diffuse, phong, specular, hard shadows, fade), reflection, and refraction through the
+//! objects' interiors, with POV-Ray's trace-level and `adc_bailout` rules
+//! (`Trace::TraceRay`, `ComputeLightedTexture`, `ComputeReflection`, `ComputeRefraction`
+//! in trace.cpp).
 
 use glam::{DVec3, Vec3};
+use smallvec::SmallVec;
 
 use super::gouraud::GouraudTable;
 use super::shading::{
-    diffuse_intensity, highlight_colour, opacity, phong_intensity, specular_intensity,
+    diffuse_intensity, highlight_colour, metallic_tint, opacity, phong_intensity,
+    specular_intensity,
 };
 use crate::accel::{Aggregate, Hit};
 use crate::scene::Scene;
 use crate::scene::colour::{greyscale, scale};
-use crate::scene::geometry::{MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
-use crate::scene::texture::Texture;
+use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
+use crate::scene::interior::Interior;
+use crate::scene::texture::{Finish, Texture};
+
+/// The interiors a ray is inside, innermost (last entered) last (POV-Ray's
+/// `Ray::interiors`).
+pub type Interiors<'s> = SmallVec<[&'s Interior; 4]>;
+
+/// What kind of ray is traced, as POV-Ray's ray flags: decides which objects it sees.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RayKind {
+    /// From the camera.
+    pub primary: bool,
+    /// A reflected ray, or refracted after a reflection.
+    pub reflection: bool,
+    /// A refracted or transmitted ray, or reflected after a refraction.
+    pub refraction: bool,
+}
+
+impl RayKind {
+    /// A camera ray.
+    pub const PRIMARY: RayKind = RayKind {
+        primary: true,
+        reflection: false,
+        refraction: false,
+    };
+
+    /// Seen as the image: `no_image` objects are skipped (`Ray::IsImageRay`).
+    fn image(self) -> bool {
+        self.primary || (self.refraction && !self.reflection)
+    }
+
+    /// The kind of a ray reflected from this one (`Ray::SetFlags(ReflectionRay, …)`).
+    fn reflected(self) -> RayKind {
+        RayKind {
+            primary: false,
+            reflection: true,
+            refraction: self.refraction,
+        }
+    }
+
+    /// The kind of a ray refracted or transmitted from this one.
+    fn refracted(self) -> RayKind {
+        RayKind {
+            primary: false,
+            reflection: self.reflection,
+            refraction: true,
+        }
+    }
+}
+
+/// A ray being traced: where it goes, its kind and the interiors it is inside.
+#[derive(Clone, Copy)]
+struct RayCtx<'a, 's> {
+    ray: &'a Ray,
+    kind: RayKind,
+    interiors: &'a Interiors<'s>,
+}
+
+/// Where a texture is lit: the point, the pattern point, the shading normal (facing the
+/// ray, perturbed), the raw normal (facing the ray), the hit distance and the object's
+/// interior.
+struct SurfacePoint<'s> {
+    p: DVec3,
+    q: DVec3,
+    n: DVec3,
+    raw: DVec3,
+    depth: f64,
+    interior: &'s Interior,
+    double_illuminate: bool,
+}
 
 /// Traces rays through one scene.
 pub struct Tracer<'s> {
@@ -24,6 +98,9 @@ pub struct Tracer<'s> {
     transparent_blocker: Vec<bool>,
     /// Whether any object filters light: otherwise shadow rays need one query only.
     any_transparent: bool,
+    /// The interiors of the top-level objects the camera is in (POV-Ray
+    /// `TracePixel::InitRayContainerState`).
+    camera_interiors: Interiors<'s>,
 }
 
 /// Hard cap on nested rays (transmitted rays included) in one trace.
@@ -48,6 +125,13 @@ impl<'s> Tracer<'s> {
             .map(|o| !o.flags.no_shadow && !o.is_opaque())
             .collect();
         let any_transparent = transparent_blocker.iter().any(|&t| t);
+        let eye = scene.camera.location;
+        let camera_interiors = scene
+            .objects
+            .iter()
+            .filter(|o| o.inside(eye))
+            .map(|o| &o.interior)
+            .collect();
         Tracer {
             scene,
             aggregate: Aggregate::build(&scene.objects),
@@ -55,6 +139,7 @@ impl<'s> Tracer<'s> {
             opaque_blocker,
             transparent_blocker,
             any_transparent,
+            camera_interiors,
         }
     }
 
@@ -72,45 +157,60 @@ impl<'s> Tracer<'s> {
 
     /// Colour seen along a primary ray.
     pub fn trace_primary(&self, ray: &Ray) -> Vec3 {
-        self.trace(ray, 1.0)
+        let ctx = RayCtx {
+            ray,
+            kind: RayKind::PRIMARY,
+            interiors: &self.camera_interiors,
+        };
+        self.trace(ctx, 1.0, 0, false)
     }
 
-    /// Colour seen along `ray`, whose contribution to the pixel is `weight`.
+    /// Colour seen along a ray whose contribution to the pixel is `weight`, traced at
+    /// trace level `level` (POV-Ray `Trace::TraceRay`): black once the level reaches
+    /// `max_trace_level` or the weight falls below `adc_bailout`; a ray continued
+    /// straight through a surface (`continued`) does not take a level.
     ///
-    /// Rays through transparent surfaces without an interior do not use up
-    /// `max_trace_level`, but they still nest calls: past [`MAX_RAY_DEPTH`] nested rays the
-    /// ray is black (POV-Ray's colour for a ray cut off by the trace level), so no scene
-    /// can exhaust the stack.
-    fn trace(&self, ray: &Ray, weight: f64) -> Vec3 {
+    /// Continued rays still nest calls: past [`MAX_RAY_DEPTH`] nested rays the ray is
+    /// black, so no scene can exhaust the stack.
+    fn trace(&self, ctx: RayCtx<'_, 's>, weight: f64, level: u32, continued: bool) -> Vec3 {
+        // POV-Ray passes the weight as a single-precision colour component.
+        let weight = weight as f32 as f64;
+        let settings = &self.scene.settings;
+        if level >= settings.max_trace_level || weight < settings.adc_bailout {
+            return Vec3::ZERO;
+        }
         let depth = RAY_DEPTH.get();
         if depth >= MAX_RAY_DEPTH {
             return Vec3::ZERO;
         }
         RAY_DEPTH.set(depth + 1);
-        let c = self.trace_at_depth(ray, weight);
+        let level = if continued { level } else { level + 1 };
+        let c = self.trace_at_level(ctx, weight, level);
         RAY_DEPTH.set(depth);
         c
     }
 
-    fn trace_at_depth(&self, ray: &Ray, weight: f64) -> Vec3 {
+    fn trace_at_level(&self, ctx: RayCtx<'_, 's>, weight: f64, level: u32) -> Vec3 {
         let objects = &self.scene.objects;
-        // Every ray traced here is an image ray (from the camera, or continued straight
-        // through a transparent surface): objects marked `no_image` are not seen
-        // (POV-Ray's `NoSomethingFlagRayObjectCondition`).
+        // Image rays do not see `no_image` objects, reflected rays not `no_reflection`
+        // ones (POV-Ray's `NoSomethingFlagRayObjectCondition`).
+        let image = ctx.kind.image();
+        let reflection = ctx.kind.reflection;
         match self
             .aggregate
-            .closest(objects, ray, MIN_ISECT_DEPTH, f64::INFINITY, |i| {
-                !objects[i].flags.no_image
+            .closest(objects, ctx.ray, MIN_ISECT_DEPTH, f64::INFINITY, |i| {
+                let f = &objects[i].flags;
+                !((image && f.no_image) || (reflection && f.no_reflection))
             }) {
             None => self.scene.background.rgb,
-            Some(hit) => self.shade(ray, &hit, weight),
+            Some(hit) => self.shade(ctx, &hit, weight, level),
         }
     }
 
-    /// Surface colour at the hit of `ray` with object `index` at distance `t`
-    /// (POV-Ray `ComputeLightedTexture` for one layer).
-    fn shade(&self, ray: &Ray, hit: &Hit, weight: f64) -> Vec3 {
+    /// Surface colour at the hit of a ray (POV-Ray `ComputeTextureColour`).
+    fn shade(&self, ctx: RayCtx<'_, 's>, hit: &Hit<'s>, weight: f64, level: u32) -> Vec3 {
         let object = hit.leaf;
+        let ray = ctx.ray;
         let p = ray.at(hit.t);
         let eye = ray.direction;
         // The normal always faces the incoming ray, so both sides are lit alike.
@@ -125,6 +225,7 @@ impl<'s> Tracer<'s> {
         if from_inside {
             n = -n;
         }
+        let double_illuminate = object.flags.double_illuminate;
         // A blob whose components have textures blends them, each lit on its own and
         // weighted (POV-Ray `ComputeLightedTexture`: textures below `adc_bailout` are
         // skipped, the weighted colours summed in single precision).
@@ -134,9 +235,16 @@ impl<'s> Tracer<'s> {
                 if (w as f64) < self.scene.settings.adc_bailout {
                     continue;
                 }
-                let n = texture.shading_normal(n, q);
-                let double = object.flags.double_illuminate;
-                sum += self.illuminate(p, q, n, eye, texture, weight, double) * w;
+                let at = SurfacePoint {
+                    p,
+                    q,
+                    n: texture.shading_normal(n, q),
+                    raw: n,
+                    depth: hit.t,
+                    interior: &object.interior,
+                    double_illuminate,
+                };
+                sum += self.lit_texture(ctx, &at, texture, weight, level) * w;
             }
             return sum;
         }
@@ -145,28 +253,28 @@ impl<'s> Tracer<'s> {
             _ => object.texture_for(hit.sub),
         };
         let q = object.pattern_point(texture, hit.sub, p);
-        // Bump mapping perturbs the normal after it has been turned to face the ray.
-        let n = texture.shading_normal(n, q);
         if let Some(colours) = self.gouraud.as_ref().and_then(|g| g.colours(hit.object))
             && let Some(shape) = object.shape()
         {
             return colours.at(shape, hit.sub, p);
         }
-        self.illuminate(
+        // Bump mapping perturbs the normal after it has been turned to face the ray.
+        let at = SurfacePoint {
             p,
             q,
-            n,
-            eye,
-            texture,
-            weight,
-            object.flags.double_illuminate,
-        )
+            n: texture.shading_normal(n, q),
+            raw: n,
+            depth: hit.t,
+            interior: &object.interior,
+            double_illuminate,
+        };
+        self.lit_texture(ctx, &at, texture, weight, level)
     }
 
     /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
-    /// facing the viewer and perturbed), seen along unit direction `eye`: ambient,
-    /// emission, every light's diffuse and highlights, and what shows through a
-    /// transparent pigment.
+    /// facing the viewer and perturbed), seen along unit direction `eye` from outside
+    /// any object: ambient, emission, every light's diffuse and highlights, and what
+    /// shows through a transparent pigment and in a reflection.
     /// `q` is where the patterns are evaluated: `p`, or `(u, v, 0)` with `uv_mapping`.
     #[allow(clippy::too_many_arguments)]
     pub fn illuminate(
@@ -179,17 +287,114 @@ impl<'s> Tracer<'s> {
         weight: f64,
         double_illuminate: bool,
     ) -> Vec3 {
+        let ray = Ray::new(p - eye, eye);
+        let none = Interiors::new();
+        let ctx = RayCtx {
+            ray: &ray,
+            kind: RayKind::PRIMARY,
+            interiors: &none,
+        };
+        let at = SurfacePoint {
+            p,
+            q,
+            n,
+            raw: n,
+            depth: 1.0,
+            interior: &crate::scene::interior::OUTSIDE,
+            double_illuminate,
+        };
+        self.lit_texture(ctx, &at, texture, weight, 1)
+    }
+
+    /// One texture lit at a surface point (POV-Ray `ComputeLightedTexture` for a
+    /// texture of one layer): the layer's own colour, then what is seen through it
+    /// (refracted or transmitted), then its reflection.
+    fn lit_texture(
+        &self,
+        ctx: RayCtx<'_, 's>,
+        at: &SurfacePoint<'s>,
+        texture: &Texture,
+        weight: f64,
+        level: u32,
+    ) -> Vec3 {
         let scene = self.scene;
-        let pigment = texture.pigment.colour_at(q);
+        let adc = scene.settings.adc_bailout;
+        let pigment = texture.pigment.colour_at(at.q);
         let finish = &texture.finish;
         let c = pigment.rgb;
+        let eye = ctx.ray.direction;
+        let n = at.n;
+
+        // Reflectivity of the layer and the weight of its reflected ray
+        // (`ComputeReflectivity`, then the metallic tint).
+        let mut reflect_weight = weight;
+        let mut reflec = Vec3::ZERO;
+        if finish.reflects() {
+            let cos_i = -eye.dot(n);
+            reflec = self.reflectivity(finish, cos_i, ctx, at.interior, &mut reflect_weight);
+            if finish.reflection_metallic != 0.0 {
+                reflec = metallic_tint(reflec, c, finish.reflection_metallic, cos_i);
+            }
+        }
+
+        let mut s = self.local_light(at, eye, c, &pigment, finish, ctx.interiors);
+
+        // What shows through: the filter colour `C·f + t`, dimmed by the reflectivity
+        // with `conserve_energy`.
+        let mut fil = pigment.filter_colour();
+        if finish.conserve_energy {
+            fil *= (Vec3::ONE - reflec).min(Vec3::ONE);
+        }
+        let trans = greyscale(fil).abs().min(1.0) as f64;
+        let mut tir = false;
+        if trans > adc {
+            let w = weight * fil.abs().max_element() as f64;
+            let (seen, total) = self.refraction(ctx, at, w, level);
+            tir = total;
+            let mut att = Vec3::splat(at.interior.old_refract);
+            if ctx.interiors.iter().any(|i| i.id == at.interior.id) {
+                att *= at.interior.fade(at.depth);
+            }
+            // After total internal reflection the light is not filtered.
+            s += if tir { att * seen } else { att * seen * fil };
+        }
+
+        // The reflection, skipped when total internal reflection already traced it.
+        if !tir && reflec != Vec3::ZERO {
+            let seen = self.reflection(ctx, at.p, n, at.raw, reflect_weight, level);
+            s += if finish.reflection_exponent != 1.0 {
+                let e = finish.reflection_exponent as f64;
+                let pw = |r: f32, c: f32| (r as f64 * (c as f64).powf(e)) as f32;
+                Vec3::new(
+                    pw(reflec.x, seen.x),
+                    pw(reflec.y, seen.y),
+                    pw(reflec.z, seen.z),
+                )
+            } else {
+                reflec * seen
+            };
+        }
+        s
+    }
+
+    /// Ambient, emission and every light's diffuse and highlights.
+    fn local_light(
+        &self,
+        at: &SurfacePoint<'s>,
+        eye: DVec3,
+        c: Vec3,
+        pigment: &crate::scene::colour::Colour,
+        finish: &Finish,
+        interiors: &Interiors<'s>,
+    ) -> Vec3 {
+        let scene = self.scene;
+        let (p, n) = (at.p, at.n);
         let pre_37 = scene.settings.gamma.pre_37();
         let att = opacity(c, pigment.filter, pigment.transmit, pre_37);
 
         // Ambient and emission: C·ambient·ambient_light·att + C·emission·att.
         let mut s =
             c * finish.ambient * scene.settings.ambient_light * att + c * finish.emission * att;
-
         for light in &scene.lights {
             let to_light = light.location - p;
             let dist = to_light.length();
@@ -203,12 +408,12 @@ impl<'s> Tracer<'s> {
             let cos_nl = n.dot(l);
             // Lights behind the surface (as seen from the ray's side) contribute nothing,
             // unless the object is `double_illuminate`.
-            if cos_nl < 1e-10 && !double_illuminate {
+            if cos_nl < 1e-10 && !at.double_illuminate {
                 continue;
             }
             if !light.shadowless {
                 super::stats::count_shadow();
-                lc = self.shadow_filter(p, l, dist, lc);
+                lc = self.shadow_filter(p, l, dist, lc, interiors);
                 if lc.max_element() <= 0.0 {
                     continue;
                 }
@@ -241,24 +446,161 @@ impl<'s> Tracer<'s> {
             s += from_light;
         }
 
-        // Transparency with no interior (ior 1): the ray continues straight on, filtered
-        // by Fc = C·f + t, without using up a trace level.
-        if !pigment.is_opaque() {
-            let fc = pigment.filter_colour();
-            let trans = greyscale(fc).abs().min(1.0) as f64;
-            let bailout = scene.settings.adc_bailout;
-            if trans > bailout {
-                let w = weight * fc.abs().max_element() as f64;
-                let behind = if w < bailout {
-                    Vec3::ZERO
-                } else {
-                    super::stats::count_transmitted();
-                    self.trace(&Ray::new(p, eye), w)
-                };
-                s += fc * behind;
+        s
+    }
+
+    /// Reflectivity at cosine of incidence `cos_i` (POV-Ray `ComputeReflectivity`):
+    /// the blend from minimum to maximum by `(1 − cos)^falloff`, or by the Fresnel
+    /// formula for the relative index of refraction; scales `weight` for the reflected ray.
+    fn reflectivity(
+        &self,
+        finish: &Finish,
+        cos_i: f64,
+        ctx: RayCtx<'_, 's>,
+        interior: &Interior,
+        weight: &mut f64,
+    ) -> Vec3 {
+        let (max, min) = (finish.reflection_max, finish.reflection_min);
+        let blend = |f: f64| scale(max, f) + scale(min, 1.0 - f);
+        if !finish.reflection_fresnel {
+            *weight *= max.max_element().max(min.max_element()) as f64;
+            let falloff = finish.reflection_falloff as f64;
+            let frac = if (falloff - 1.0).abs() > EPSILON {
+                (1.0 - cos_i).powf(falloff)
+            } else {
+                1.0 - cos_i
+            };
+            return if frac.abs() < EPSILON {
+                min
+            } else if (frac - 1.0).abs() < EPSILON {
+                max
+            } else {
+                blend(frac)
+            };
+        }
+        let ior = relative_ior(ctx.interiors, interior);
+        let sqx = ior * ior + cos_i * cos_i - 1.0;
+        let r = if sqx > 0.0 {
+            let g = sqx.sqrt();
+            let sq = |x: f64| x * x;
+            let mut f = 0.5 * (sq(g - cos_i) / sq(g + cos_i));
+            f *= 1.0 + sq(cos_i * (g + cos_i) - 1.0) / sq(cos_i * (g - cos_i) + 1.0);
+            blend(f.clamp(0.0, 1.0))
+        } else {
+            max
+        };
+        *weight *= r.max_element() as f64;
+        r
+    }
+
+    /// Colour seen in the mirror direction (POV-Ray `ComputeReflection`): the eye ray
+    /// mirrored about the shading normal `n`, mended with the raw normal when bump
+    /// mapping would send it into the surface.
+    fn reflection(
+        &self,
+        ctx: RayCtx<'_, 's>,
+        p: DVec3,
+        n: DVec3,
+        raw: DVec3,
+        weight: f64,
+        level: u32,
+    ) -> Vec3 {
+        let d = ctx.ray.direction;
+        let mut r = d + (-2.0 * d.dot(n)) * n;
+        let k = r.dot(raw);
+        if k < 0.0 {
+            if r.dot(n) < 0.0 {
+                // Reflected inside the rear virtual surface: mirror about the raw normal.
+                r = d + (-2.0 * d.dot(raw)) * raw;
+            } else {
+                // Mirror the reflected ray once more about the raw normal.
+                r += (-2.0 * k) * raw;
             }
         }
-        s
+        let ray = Ray::new(p, r.normalize());
+        super::stats::count_reflected();
+        let next = RayCtx {
+            ray: &ray,
+            kind: ctx.kind.reflected(),
+            interiors: ctx.interiors,
+        };
+        self.trace(next, weight, level, false)
+    }
+
+    /// Colour seen through the surface (POV-Ray `ComputeRefraction` and
+    /// `TraceRefractionRay`): the ray enters or leaves the object's interior; with equal
+    /// indices of refraction on both sides it goes straight on without taking a trace
+    /// level, otherwise it is bent by Heckbert's method, or totally reflected. Returns
+    /// the colour and whether total internal reflection happened.
+    fn refraction(
+        &self,
+        ctx: RayCtx<'_, 's>,
+        at: &SurfacePoint<'s>,
+        weight: f64,
+        level: u32,
+    ) -> (Vec3, bool) {
+        let interior = at.interior;
+        let mut inside: Interiors<'s> = ctx.interiors.clone();
+        // Nested objects count as outside the ones containing them; in an overlap the
+        // object entered last counts.
+        let ior = match inside.last() {
+            None => {
+                inside.push(interior);
+                1.0 / interior.ior as f64
+            }
+            Some(back) if back.id == interior.id => {
+                remove_interior(&mut inside, interior);
+                match inside.last() {
+                    None => interior.ior as f64,
+                    Some(outer) => (interior.ior / outer.ior) as f64,
+                }
+            }
+            Some(back) => {
+                let back = *back;
+                if remove_interior(&mut inside, interior) {
+                    1.0
+                } else {
+                    inside.push(interior);
+                    (back.ior / interior.ior) as f64
+                }
+            }
+        };
+        let d = ctx.ray.direction;
+        let kind = ctx.kind.refracted();
+        if (ior - 1.0).abs() < EPSILON {
+            super::stats::count_transmitted();
+            let ray = Ray::new(at.p, d);
+            let next = RayCtx {
+                ray: &ray,
+                kind,
+                interiors: &inside,
+            };
+            return (self.trace(next, weight, level, true), false);
+        }
+        let normal = at.n;
+        let mut cos = d.dot(normal);
+        let local = if cos <= 0.0 {
+            cos = -cos;
+            normal
+        } else {
+            -normal
+        };
+        let t: f64 = 1.0 + ior * ior * (cos * cos - 1.0);
+        if t < 0.0 {
+            return (
+                self.reflection(ctx, at.p, normal, at.raw, weight, level),
+                true,
+            );
+        }
+        let t = ior * cos - t.sqrt();
+        let ray = Ray::new(at.p, ior * d + t * local);
+        super::stats::count_transmitted();
+        let next = RayCtx {
+            ray: &ray,
+            kind,
+            interiors: &inside,
+        };
+        (self.trace(next, weight, level, false), false)
     }
 
     /// Light colour reaching `p` from a light at distance `dist` along unit `l`: zero when
@@ -267,7 +609,18 @@ impl<'s> Tracer<'s> {
     /// `1e-3 < t < dist − 1e-3`. (Measured: with bump mapping a point whose geometric
     /// normal faces slightly away from the light is lit through its perturbed normal, and
     /// POV-Ray shadows it by its own sphere at t ≈ 7e-4, below the 1e-3 tolerance.)
-    fn shadow_filter(&self, p: DVec3, l: DVec3, dist: f64, mut lc: Vec3) -> Vec3 {
+    /// The shadow ray starts inside the eye ray's `interiors` and enters or leaves each
+    /// blocker's: a blocker whose interior it is inside also fades the light by the
+    /// distance travelled since the previous blocker, and an interior with
+    /// `caustics` brightens it by `1 + |N·L|^caustics` (POV-Ray `ComputeShadowTexture`).
+    fn shadow_filter(
+        &self,
+        p: DVec3,
+        l: DVec3,
+        dist: f64,
+        mut lc: Vec3,
+        interiors: &Interiors<'s>,
+    ) -> Vec3 {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
         let t_min = MIN_ISECT_DEPTH;
@@ -282,6 +635,7 @@ impl<'s> Tracer<'s> {
             return lc;
         }
         let transparent = |i: usize| self.transparent_blocker[i];
+        let mut inside = interiors.clone();
         let mut origin = p;
         let mut remaining = dist;
         loop {
@@ -308,15 +662,74 @@ impl<'s> Tracer<'s> {
                 }
                 lc *= f;
             } else {
-                let tex = leaf.texture_for(sub);
-                let c = tex.pigment.colour_at(leaf.pattern_point(tex, sub, hit));
-                lc *= c.filter_colour();
+                // The normal turned to face the shadow ray; hit from inside, the
+                // interior texture filters (POV-Ray `ComputeShadowColour`).
+                let mut n = leaf.normal(hit, sub);
+                if leaf.flags.inverted {
+                    n = -n;
+                }
+                let from_inside = n.dot(l) > 0.0;
+                if from_inside {
+                    n = -n;
+                }
+                let tex = match (&leaf.interior_texture, from_inside) {
+                    (Some(t), true) => t,
+                    _ => leaf.texture_for(sub),
+                };
+                let q = leaf.pattern_point(tex, sub, hit);
+                let mut f = tex.pigment.colour_at(q).filter_colour();
+                let interior = &leaf.interior;
+                if interior.caustics != 0.0 {
+                    let n = tex.shading_normal(n, q);
+                    f = scale(f, 1.0 + n.dot(l).abs().powf(interior.caustics as f64));
+                }
+                if interior.fade_power > 0.0 && inside.iter().any(|i| i.id == interior.id) {
+                    f *= interior.fade(t);
+                }
+                lc *= f;
+            }
+            // The shadow ray enters the blocker's interior, or leaves it if it was inside
+            // (POV-Ray `ComputeShadowMedia`).
+            if !remove_interior(&mut inside, &leaf.interior) {
+                inside.push(&leaf.interior);
             }
             if lc.max_element() <= 0.0 {
                 return Vec3::ZERO;
             }
             origin = hit;
             remaining -= t;
+        }
+    }
+}
+
+/// Removes the first occurrence of `interior` from the list (POV-Ray
+/// `Ray::RemoveInterior`); whether it was there.
+fn remove_interior(list: &mut Interiors<'_>, interior: &Interior) -> bool {
+    match list.iter().position(|i| i.id == interior.id) {
+        Some(k) => {
+            list.remove(k);
+            true
+        }
+        None => false,
+    }
+}
+
+/// The index of refraction of `interior` relative to where the ray is, as the Fresnel
+/// reflectivity takes it (POV-Ray `ComputeRelativeIOR`): entering from the atmosphere,
+/// leaving into it or into the innermost interior, or entering from that one.
+fn relative_ior(interiors: &Interiors<'_>, interior: &Interior) -> f64 {
+    match interiors.last() {
+        None => interior.ior as f64,
+        Some(back) => {
+            if interiors.iter().any(|i| i.id == interior.id) {
+                if interiors.len() == 1 {
+                    1.0 / interior.ior as f64
+                } else {
+                    (back.ior / interior.ior) as f64
+                }
+            } else {
+                (interior.ior / back.ior) as f64
+            }
         }
     }
 }

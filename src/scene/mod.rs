@@ -6,6 +6,7 @@ pub mod camera;
 pub mod colour;
 pub mod geometry;
 pub mod image_map;
+pub mod interior;
 pub mod light;
 pub mod noise;
 pub mod normal;

@@ -5,6 +5,7 @@ use glam::DVec3;
 use smallvec::SmallVec;
 
 use super::geometry::Ray;
+use super::interior::Interior;
 use super::shape::{Bounds, Geometry, Shape};
 use super::texture::Texture;
 
@@ -62,6 +63,8 @@ pub struct Object {
     pub texture: Texture,
     /// `interior_texture`: the texture seen from inside.
     pub interior_texture: Option<Texture>,
+    /// What is inside: index of refraction and fading.
+    pub interior: Interior,
     /// A mesh's own textures (`texture_list`), selected per triangle.
     pub texture_list: Vec<Texture>,
     /// Flags.
@@ -121,6 +124,10 @@ impl Object {
             kind: ObjectKind::Shape(shape),
             texture,
             interior_texture: None,
+            interior: Interior {
+                ior: 1.0,
+                ..Interior::default()
+            },
             texture_list: Vec::new(),
             flags: ObjectFlags::default(),
             clip: Vec::new(),

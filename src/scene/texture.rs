@@ -131,6 +131,28 @@ pub struct Finish {
     pub specular_exponent: f32,
     /// How much highlights take the surface colour (default 0; `metallic` alone is 1).
     pub metallic: f32,
+    /// Reflectivity at grazing angles (`reflection`'s maximum; default black).
+    pub reflection_max: Vec3,
+    /// Reflectivity facing the viewer (`reflection`'s minimum; default black).
+    pub reflection_min: Vec3,
+    /// `fresnel`: the reflectivity follows the Fresnel formula (POV-Ray's
+    /// `Reflection_Type` 1).
+    pub reflection_fresnel: bool,
+    /// `falloff`: the exponent of the blend from minimum to maximum (default 1).
+    pub reflection_falloff: f32,
+    /// The reciprocal of `exponent`/`reflection_exponent` (default 1).
+    pub reflection_exponent: f32,
+    /// `reflection { metallic }`: how much the reflection takes the surface colour.
+    pub reflection_metallic: f32,
+    /// `conserve_energy`: what is seen through the surface is dimmed by its reflectivity.
+    pub conserve_energy: bool,
+    /// The old `finish { ior }`, promoted to the interior; negative when not given.
+    pub ior: f32,
+    /// The old `finish { caustics }`, promoted to the interior; negative when not given.
+    pub caustics: f32,
+    /// The old `finish { refraction }` (default 1): scales what is seen through the
+    /// object, and replaces the interior's own `refraction`.
+    pub refraction: f32,
 }
 
 impl Default for Finish {
@@ -145,7 +167,24 @@ impl Default for Finish {
             specular: 0.0,
             specular_exponent: 1.0 / 0.05,
             metallic: 0.0,
+            reflection_max: Vec3::ZERO,
+            reflection_min: Vec3::ZERO,
+            reflection_fresnel: false,
+            reflection_falloff: 1.0,
+            reflection_exponent: 1.0,
+            reflection_metallic: 0.0,
+            conserve_energy: false,
+            ior: -1.0,
+            caustics: -1.0,
+            refraction: 1.0,
         }
+    }
+}
+
+impl Finish {
+    /// Whether the surface reflects anything.
+    pub fn reflects(&self) -> bool {
+        self.reflection_max != Vec3::ZERO || self.reflection_min != Vec3::ZERO
     }
 }
 

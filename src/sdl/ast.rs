@@ -470,6 +470,8 @@ pub enum ObjectModifier {
     BoundedBy(Vec<ObjectNode>, bool),
     /// `interior_texture { }`
     InteriorTexture(TextureNode),
+    /// `interior { }`
+    Interior(InteriorNode),
     /// `sturm [on]`: roots by Sturm sequences (torus, poly, cubic, quartic).
     Sturm(bool),
     /// `hierarchy [on]`: a blob's or mesh's bounding hierarchy (accepted, no effect).
@@ -550,6 +552,66 @@ pub enum FinishItem {
     Roughness(f64),
     /// `metallic [F]` (alone: 1)
     Metallic(f64),
+    /// `reflection C`: the old form, one colour (a float is grey) for every angle.
+    Reflection([f64; 3]),
+    /// `reflection { C1 [, C2] modifiers }`.
+    ReflectionBlock(ReflectionBlock),
+    /// `reflection_exponent F`
+    ReflectionExponent(f64),
+    /// `conserve_energy`
+    ConserveEnergy,
+    /// `ior F` (old form; promoted to the object's interior)
+    Ior(f64),
+    /// `caustics F` (old form; promoted to the object's interior)
+    Caustics(f64),
+    /// `refraction F` (old form; scales what is seen through the object)
+    Refraction(f64),
+}
+
+/// `reflection { C1 [, C2] [fresnel [B]] [falloff F] [exponent F] [metallic [F]] }`:
+/// the first colour is the minimum, the second (default: the first) the maximum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReflectionBlock {
+    /// The first colour.
+    pub min: [f64; 3],
+    /// The second colour, if given.
+    pub max: Option<[f64; 3]>,
+    /// `fresnel [B]`: the last value written (0 or 1).
+    pub fresnel: Option<bool>,
+    /// Whether a `fresnel on` without a second colour set the minimum to black.
+    pub clears_min: bool,
+    /// `falloff F`
+    pub falloff: Option<f64>,
+    /// `exponent F`
+    pub exponent: Option<f64>,
+    /// `metallic [F]`
+    pub metallic: Option<f64>,
+}
+
+/// `interior { [INTERIOR_ID] items }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct InteriorNode {
+    /// Whether it starts with a declared interior, which replaces the object's.
+    pub declared: bool,
+    /// Contents in source order (a leading identifier's items first).
+    pub items: Vec<Spanned<InteriorItem>>,
+}
+
+/// One statement inside `interior { }`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum InteriorItem {
+    /// `ior F`
+    Ior(f64),
+    /// `caustics F`
+    Caustics(f64),
+    /// `fade_colour C`
+    FadeColour([f64; 3]),
+    /// `fade_distance F`
+    FadeDistance(f64),
+    /// `fade_power F`
+    FadePower(f64),
+    /// `refraction F`
+    Refraction(f64),
 }
 
 /// One statement inside `global_settings { }`.

@@ -25,6 +25,8 @@ pub enum Role {
     NormalItem,
     /// Inside `finish { }`.
     FinishItem,
+    /// Inside `interior { }`.
+    InteriorItem,
     /// Inside `camera { }`.
     CameraItem,
     /// Inside `light_source { }` after the location.
@@ -46,6 +48,7 @@ impl Role {
             Role::PigmentItem => "a pigment item",
             Role::NormalItem => "a normal item",
             Role::FinishItem => "a finish item",
+            Role::InteriorItem => "an interior item",
             Role::CameraItem => "a camera item",
             Role::LightItem => "a light modifier",
             Role::GlobalSetting => "a global setting",
@@ -173,7 +176,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("bumps", true, &[Role::NormalItem]),
     kw("camera", true, &[Role::Statement]),
     kw("case", true, &[Role::Directive]),
-    kw("caustics", false, &[]),
+    kw("caustics", true, &[Role::FinishItem, Role::InteriorItem]),
     kw("ceil", true, &[]),
     kw("cells", false, &[]),
     kw("charset", true, &[Role::GlobalSetting]),
@@ -194,7 +197,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("cone", true, &[Role::Statement, Role::Shape]),
     kw("confidence", false, &[]),
     kw("conic_sweep", true, &[]),
-    kw("conserve_energy", false, &[]),
+    kw("conserve_energy", true, &[Role::FinishItem]),
     kw("constant", false, &[]),
     kw("contained_by", true, &[]),
     kw("control0", false, &[]),
@@ -250,17 +253,21 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("evaluate", true, &[]),
     kw("exp", true, &[]),
     kw("expand_thresholds", false, &[]),
-    kw("exponent", false, &[]),
+    kw("exponent", true, &[]),
     kw("exr", false, &[]),
     kw("exterior", false, &[]),
     kw("extinction", false, &[]),
     kw("face_indices", true, &[]),
     kw("facets", false, &[]),
-    kw("fade_color", false, &[]),
-    kw("fade_colour", false, &[]),
-    kw("fade_distance", true, &[Role::LightItem]),
-    kw("fade_power", true, &[Role::LightItem]),
-    kw("falloff", false, &[]),
+    kw("fade_color", true, &[Role::InteriorItem]),
+    kw("fade_colour", true, &[Role::InteriorItem]),
+    kw(
+        "fade_distance",
+        true,
+        &[Role::LightItem, Role::InteriorItem],
+    ),
+    kw("fade_power", true, &[Role::LightItem, Role::InteriorItem]),
+    kw("falloff", true, &[]),
     kw("falloff_angle", false, &[]),
     kw("false", true, &[]),
     kw("fclose", true, &[Role::Directive]),
@@ -282,7 +289,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("for", true, &[Role::Directive]),
     kw("form", false, &[]),
     kw("frequency", true, &[Role::PigmentItem, Role::NormalItem]),
-    kw("fresnel", false, &[]),
+    kw("fresnel", true, &[]),
     kw("function", true, &[]),
     kw("gamma", false, &[]),
     kw("gather", false, &[]),
@@ -314,14 +321,14 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("inside", true, &[]),
     kw("inside_vector", true, &[]),
     kw("int", true, &[]),
-    kw("interior", false, &[]),
+    kw("interior", true, &[Role::ObjectModifier]),
     kw("interior_texture", true, &[Role::ObjectModifier]),
     kw("internal", true, &[]),
     kw("interpolate", true, &[]),
     kw("intersection", true, &[Role::Statement, Role::Shape]),
     kw("intervals", false, &[]),
     kw("inverse", true, &[Role::ObjectModifier]),
-    kw("ior", false, &[]),
+    kw("ior", true, &[Role::FinishItem, Role::InteriorItem]),
     kw("irid", false, &[]),
     kw("irid_wavelength", false, &[]),
     kw("isosurface", true, &[Role::Statement, Role::Shape]),
@@ -485,9 +492,9 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("reciprocal", true, &[]),
     kw("recursion_limit", false, &[]),
     kw("red", true, &[]),
-    kw("reflection", false, &[]),
-    kw("reflection_exponent", false, &[]),
-    kw("refraction", false, &[]),
+    kw("reflection", true, &[Role::FinishItem]),
+    kw("reflection_exponent", true, &[Role::FinishItem]),
+    kw("refraction", true, &[Role::FinishItem, Role::InteriorItem]),
     kw("render", true, &[Role::Directive]),
     kw("repeat", false, &[]),
     kw("rgb", true, &[Role::PigmentItem, Role::LightItem]),
@@ -779,7 +786,8 @@ mod tests {
             e.starts_with("a finish item (ambient, brilliance, diffuse"),
             "{e}"
         );
-        assert!(!e.contains("reflection"), "{e}");
+        assert!(e.contains("reflection"), "{e}");
+        assert!(!expected(Role::FinishItem).contains("sphere"));
     }
 
     #[test]

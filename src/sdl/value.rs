@@ -26,6 +26,8 @@ pub enum Value {
     Normal(NormalNode),
     /// `finish { }`
     Finish(FinishNode),
+    /// `interior { }`
+    Interior(InteriorNode),
     /// `camera { }`
     Camera(Vec<Spanned<CameraItem>>),
     /// `light_source { }`
@@ -84,6 +86,7 @@ impl Value {
             Value::Pigment(_) => "a pigment",
             Value::Normal(_) => "a normal",
             Value::Finish(_) => "a finish",
+            Value::Interior(_) => "an interior",
             Value::Camera(_) => "a camera",
             Value::Light(_) => "a light source",
             Value::Transform(_) => "a transform",

@@ -7,6 +7,7 @@ use glam::{DVec3, Vec3};
 use super::BuildContext;
 use crate::scene::colour::Colour;
 use crate::scene::image_map::{ImageOptions, Interpolation, MapType, decode_image};
+use crate::scene::interior::Interior;
 use crate::scene::noise::{NoiseGenerator, Turbulence};
 use crate::scene::normal::{Normal, NormalKind};
 use crate::scene::pattern::{ColourMap, MapEntry, Pattern, PatternKind, Wave};
@@ -338,7 +339,61 @@ pub(super) fn build_finish(f: &FinishNode, mut fin: Finish) -> Finish {
             FinishItem::Specular(v) => fin.specular = v as f32,
             FinishItem::Roughness(v) => fin.specular_exponent = (1.0 / v) as f32,
             FinishItem::Metallic(v) => fin.metallic = v as f32,
+            // The old form resets the falloff and the type (POV-Ray `Parse_Finish`).
+            FinishItem::Reflection(c) => {
+                fin.reflection_max = rgb32(c);
+                fin.reflection_min = rgb32(c);
+                fin.reflection_falloff = 1.0;
+                fin.reflection_fresnel = false;
+            }
+            FinishItem::ReflectionBlock(r) => {
+                fin.reflection_min = rgb32(r.min);
+                fin.reflection_max = rgb32(r.max.unwrap_or(r.min));
+                if let Some(f) = r.fresnel {
+                    fin.reflection_fresnel = f;
+                }
+                if r.clears_min {
+                    fin.reflection_min = Vec3::ZERO;
+                }
+                if let Some(f) = r.falloff {
+                    fin.reflection_falloff = f as f32;
+                }
+                if let Some(e) = r.exponent {
+                    fin.reflection_exponent = (1.0 / e) as f32;
+                }
+                if let Some(m) = r.metallic {
+                    fin.reflection_metallic = m as f32;
+                }
+            }
+            FinishItem::ReflectionExponent(e) => fin.reflection_exponent = (1.0 / e) as f32,
+            FinishItem::ConserveEnergy => fin.conserve_energy = true,
+            FinishItem::Ior(v) => fin.ior = v as f32,
+            FinishItem::Caustics(v) => fin.caustics = v as f32,
+            FinishItem::Refraction(v) => fin.refraction = v as f32,
         }
     }
     fin
+}
+
+/// Applies `interior { }` to `interior` (POV-Ray `Parse_Interior`): a declared interior
+/// at its start replaces what was there; the items then change it in order.
+pub(super) fn build_interior(node: &InteriorNode, mut interior: Interior) -> Interior {
+    if node.declared {
+        interior = Interior {
+            id: interior.id,
+            ..Interior::default()
+        };
+    }
+    for item in &node.items {
+        match item.value {
+            InteriorItem::Ior(v) => interior.ior = v as f32,
+            // Stored times 45, as POV-Ray does.
+            InteriorItem::Caustics(v) => interior.caustics = (v * 45.0) as f32,
+            InteriorItem::FadeColour(c) => interior.fade_colour = rgb32(c),
+            InteriorItem::FadeDistance(v) => interior.fade_distance = v as f32,
+            InteriorItem::FadePower(v) => interior.fade_power = v as f32,
+            InteriorItem::Refraction(v) => interior.old_refract = v as f32,
+        }
+    }
+    interior
 }

@@ -5,9 +5,12 @@
 
 use std::sync::Arc;
 
-use super::material::{build_finish, build_normal, build_pigment, build_texture, uses_uv_mapping};
+use super::material::{
+    build_finish, build_interior, build_normal, build_pigment, build_texture, uses_uv_mapping,
+};
 use super::{BuildContext, warning};
 use crate::scene::Object;
+use crate::scene::interior::Interior;
 use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
@@ -28,6 +31,8 @@ struct Pending {
     kind: PendingKind,
     texture: Option<Texture>,
     interior_texture: Option<Texture>,
+    /// `interior { }`, when written.
+    interior: Option<Interior>,
     texture_list: Vec<Texture>,
     flags: ObjectFlags,
     clip: Vec<Pending>,
@@ -55,6 +60,7 @@ impl Pending {
             kind,
             texture: None,
             interior_texture: None,
+            interior: None,
             texture_list: Vec::new(),
             flags: ObjectFlags::default(),
             clip: Vec::new(),
@@ -597,6 +603,10 @@ fn build_pending(
             ObjectModifier::NoReflection(b) => p.flags.no_reflection = b,
             ObjectModifier::DoubleIlluminate(b) => p.flags.double_illuminate = b,
             ObjectModifier::Hollow(b) => p.flags.hollow = b,
+            ObjectModifier::Interior(node) => {
+                let current = p.interior.take().unwrap_or_default();
+                p.interior = Some(build_interior(&node, current));
+            }
             ObjectModifier::Inverse => p.invert(),
             ObjectModifier::Sturm(on) => {
                 let accepted = match &mut p.kind {
@@ -690,6 +700,7 @@ fn copy_pending(p: &Pending) -> Pending {
         },
         texture: p.texture.clone(),
         interior_texture: p.interior_texture.clone(),
+        interior: p.interior.as_ref().map(Interior::copied),
         texture_list: p.texture_list.clone(),
         flags: p.flags,
         clip: p.clip.iter().map(copy_pending).collect(),
@@ -704,6 +715,7 @@ fn copy_pending(p: &Pending) -> Pending {
 struct Inherited<'a> {
     texture: Option<&'a Texture>,
     interior_texture: Option<&'a Texture>,
+    interior: Interior,
     flags: ObjectFlags,
 }
 
@@ -787,6 +799,13 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
     let mut flags = p.flags;
     let mut texture = p.texture;
     let mut interior_texture = p.interior_texture;
+    // An object without an interior of its own shares its parent's, or gets a new one
+    // (POV-Ray `Post_Process`).
+    let mut interior = match (p.interior, parent) {
+        (Some(i), _) => i,
+        (None, Some(up)) => up.interior,
+        (None, None) => Interior::default(),
+    };
     if let Some(up) = parent {
         if texture.is_none() {
             texture = up.texture.cloned();
@@ -810,6 +829,21 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
         .into_iter()
         .map(|b| finish(b, None, default))
         .collect();
+    // The finish's old `ior`, `caustics` and `refraction` go to the interior; with no
+    // index of refraction the atmosphere's (1) is used (POV-Ray `Post_Process`).
+    {
+        let fin = &texture.as_ref().unwrap_or(default).finish;
+        if fin.ior >= 0.0 {
+            interior.ior = fin.ior;
+        }
+        if fin.caustics >= 0.0 {
+            interior.caustics = fin.caustics;
+        }
+        interior.old_refract = fin.refraction;
+        if interior.ior == 0.0 {
+            interior.ior = 1.0;
+        }
+    }
     let (kind, own_box) = match p.kind {
         PendingKind::Shape(mut s) => {
             s.prepare();
@@ -820,6 +854,7 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
             let inherited = Inherited {
                 texture: texture.as_ref(),
                 interior_texture: interior_texture.as_ref(),
+                interior,
                 flags,
             };
             let children: Vec<Object> = children
@@ -842,6 +877,7 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
         kind,
         texture,
         interior_texture,
+        interior,
         texture_list: p.texture_list,
         flags,
         clip,

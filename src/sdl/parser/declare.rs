@@ -108,6 +108,10 @@ impl<'a> Parser<'a> {
                 self.next()?;
                 Value::Finish(self.parse_finish()?)
             }
+            "interior" => {
+                self.next()?;
+                Value::Interior(self.parse_interior()?)
+            }
             "camera" => {
                 self.next()?;
                 Value::Camera(self.parse_camera()?)

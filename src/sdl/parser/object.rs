@@ -163,6 +163,10 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     ObjectModifier::InteriorTexture(self.parse_texture()?)
                 }
+                "interior" => {
+                    self.next()?;
+                    ObjectModifier::Interior(self.parse_interior()?)
+                }
                 w if object_word(w) => {
                     return Err(self.error(
                         t.span,

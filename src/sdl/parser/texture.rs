@@ -174,6 +174,34 @@ impl<'a> Parser<'a> {
                     // `metallic` alone means 1; a following number sets the amount.
                     FinishItem::Metallic(self.allow_float(1.0)?)
                 }
+                "reflection" => {
+                    self.next()?;
+                    if self.peek()?.kind.is_punct('{') {
+                        FinishItem::ReflectionBlock(self.parse_reflection_block()?)
+                    } else {
+                        FinishItem::Reflection(self.parse_rgb_or_float()?)
+                    }
+                }
+                "reflection_exponent" => {
+                    self.next()?;
+                    FinishItem::ReflectionExponent(self.parse_float()?)
+                }
+                "conserve_energy" => {
+                    self.next()?;
+                    FinishItem::ConserveEnergy
+                }
+                "ior" => {
+                    self.next()?;
+                    FinishItem::Ior(self.parse_float()?)
+                }
+                "caustics" => {
+                    self.next()?;
+                    FinishItem::Caustics(self.parse_float()?)
+                }
+                "refraction" => {
+                    self.next()?;
+                    FinishItem::Refraction(self.parse_float()?)
+                }
                 _ => {
                     return Err(
                         self.expected(t, &format!("{} or `}}`", expected(Role::FinishItem)))
@@ -181,6 +209,121 @@ impl<'a> Parser<'a> {
                 }
             };
             fin.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+
+    /// `{ C1 [, C2] modifiers }` after `reflection` (POV-Ray `Parse_Finish`,
+    /// `REFLECTION_TOKEN`).
+    fn parse_reflection_block(&mut self) -> PResult<ReflectionBlock> {
+        self.expect_punct('{', "after `reflection`")?;
+        let min = self.parse_rgb_or_float()?;
+        if self.peek()?.kind.is_punct(',') {
+            self.next()?;
+        }
+        let mut r = ReflectionBlock {
+            min,
+            max: None,
+            fresnel: None,
+            clears_min: false,
+            falloff: None,
+            exponent: None,
+            metallic: None,
+        };
+        // Anything but a modifier or the closing brace starts the second colour.
+        let t = self.peek()?;
+        let starts_colour = !t.kind.is_punct('}')
+            && !matches!(
+                self.peek_ident()?,
+                Some("fresnel" | "falloff" | "exponent" | "metallic")
+            );
+        if starts_colour {
+            r.max = Some(self.parse_rgb_or_float()?);
+        }
+        loop {
+            let t = self.peek()?;
+            match self.peek_ident()? {
+                Some("fresnel") => {
+                    self.next()?;
+                    let v_start = self.peek()?.span;
+                    let v = self.allow_float(1.0)? as i64;
+                    if !(0..=1).contains(&v) {
+                        return Err(self.error(
+                            v_start.to(self.last_span),
+                            "fresnel must be true or false",
+                            "not 0 or 1",
+                        ));
+                    }
+                    r.fresnel = Some(v == 1);
+                    if r.max.is_none() && v == 1 {
+                        r.clears_min = true;
+                    }
+                }
+                Some("falloff") => {
+                    self.next()?;
+                    r.falloff = Some(self.parse_float()?);
+                }
+                Some("exponent") => {
+                    self.next()?;
+                    r.exponent = Some(self.parse_float()?);
+                }
+                Some("metallic") => {
+                    self.next()?;
+                    r.metallic = Some(self.allow_float(1.0)?);
+                }
+                _ => {
+                    if t.kind.is_punct('}') {
+                        self.next()?;
+                        return Ok(r);
+                    }
+                    return Err(self.expected(
+                        t,
+                        "`fresnel`, `falloff`, `exponent`, `metallic` or `}` in `reflection`",
+                    ));
+                }
+            }
+        }
+    }
+
+    /// `interior { [INTERIOR_ID] items }` after the word (POV-Ray `Parse_Interior`).
+    pub(super) fn parse_interior(&mut self) -> PResult<InteriorNode> {
+        self.expect_punct('{', "after `interior`")?;
+        let mut node = InteriorNode::default();
+        if let Some(Value::Interior(i)) =
+            self.leading_identifier(|v| matches!(v, Value::Interior(_)))?
+        {
+            node = i;
+            node.declared = true;
+        }
+        loop {
+            let t = self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected("interior", || expected(Role::InteriorItem))?;
+                return Ok(node);
+            };
+            let item = match word {
+                "ior" | "caustics" | "fade_distance" | "fade_power" | "refraction" => {
+                    self.next()?;
+                    let v = self.parse_float()?;
+                    match word {
+                        "ior" => InteriorItem::Ior(v),
+                        "caustics" => InteriorItem::Caustics(v),
+                        "fade_distance" => InteriorItem::FadeDistance(v),
+                        "fade_power" => InteriorItem::FadePower(v),
+                        _ => InteriorItem::Refraction(v),
+                    }
+                }
+                "fade_color" | "fade_colour" => {
+                    self.next()?;
+                    InteriorItem::FadeColour(self.parse_rgb_or_float()?)
+                }
+                _ => {
+                    return Err(
+                        self.expected(t, &format!("{} or `}}`", expected(Role::InteriorItem)))
+                    );
+                }
+            };
+            node.items
                 .push(Spanned::new(item, t.span.to(self.last_span)));
         }
     }
