@@ -371,6 +371,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "`fresnel` with a value other than 0 or 1",
+        file: "fresnel-not-boolean.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a polynomial term of a degree above the order",
         file: "polynomial-term.pov",
         args: &[],
