@@ -377,6 +377,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "fewer than 2 `dispersion_samples`",
+        file: "dispersion-samples.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a polynomial term of a degree above the order",
         file: "polynomial-term.pov",
         args: &[],

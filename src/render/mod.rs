@@ -6,6 +6,7 @@ pub mod gouraud;
 pub mod jitter;
 pub mod sampling;
 pub mod shading;
+pub mod spectral;
 pub mod stats;
 pub mod trace;
 

@@ -12,6 +12,7 @@ use super::shading::{
     diffuse_intensity, highlight_colour, metallic_tint, opacity, phong_intensity,
     specular_intensity,
 };
+use super::spectral::SpectralBand;
 use crate::accel::{Aggregate, Hit};
 use crate::scene::Scene;
 use crate::scene::colour::{greyscale, scale};
@@ -24,7 +25,7 @@ use crate::scene::texture::{Finish, Texture};
 pub type Interiors<'s> = SmallVec<[&'s Interior; 4]>;
 
 /// What kind of ray is traced, as POV-Ray's ray flags: decides which objects it sees.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RayKind {
     /// From the camera.
     pub primary: bool,
@@ -32,6 +33,8 @@ pub struct RayKind {
     pub reflection: bool,
     /// A refracted or transmitted ray, or reflected after a refraction.
     pub refraction: bool,
+    /// The band of wavelengths of a ray split by dispersion (a monochromatic ray).
+    pub band: Option<SpectralBand>,
 }
 
 impl RayKind {
@@ -40,6 +43,7 @@ impl RayKind {
         primary: true,
         reflection: false,
         refraction: false,
+        band: None,
     };
 
     /// Seen as the image: `no_image` objects are skipped (`Ray::IsImageRay`).
@@ -53,6 +57,7 @@ impl RayKind {
             primary: false,
             reflection: true,
             refraction: self.refraction,
+            band: self.band,
         }
     }
 
@@ -62,6 +67,7 @@ impl RayKind {
             primary: false,
             reflection: self.reflection,
             refraction: true,
+            band: self.band,
         }
     }
 }
@@ -527,11 +533,12 @@ impl<'s> Tracer<'s> {
         self.trace(next, weight, level, false)
     }
 
-    /// Colour seen through the surface (POV-Ray `ComputeRefraction` and
-    /// `TraceRefractionRay`): the ray enters or leaves the object's interior; with equal
-    /// indices of refraction on both sides it goes straight on without taking a trace
-    /// level, otherwise it is bent by Heckbert's method, or totally reflected. Returns
-    /// the colour and whether total internal reflection happened.
+    /// Colour seen through the surface (POV-Ray `ComputeRefraction`): the ray enters
+    /// or leaves the object's interior; with equal indices of refraction (and
+    /// dispersions) on both sides it goes straight on without taking a trace level,
+    /// otherwise it is bent, or split into `dispersion_samples` bands each bent by its
+    /// own index and tinted by its hue. Returns the colour and whether total internal
+    /// reflection happened (never reported for a split ray, as in POV-Ray).
     fn refraction(
         &self,
         ctx: RayCtx<'_, 's>,
@@ -541,33 +548,44 @@ impl<'s> Tracer<'s> {
     ) -> (Vec3, bool) {
         let interior = at.interior;
         let mut inside: Interiors<'s> = ctx.interiors.clone();
+        let mut bands = interior.dispersion_samples;
         // Nested objects count as outside the ones containing them; in an overlap the
         // object entered last counts.
-        let ior = match inside.last() {
+        let (ior, dispersion) = match inside.last() {
             None => {
                 inside.push(interior);
-                1.0 / interior.ior as f64
+                (1.0 / interior.ior as f64, 1.0 / interior.dispersion as f64)
             }
             Some(back) if back.id == interior.id => {
                 remove_interior(&mut inside, interior);
                 match inside.last() {
-                    None => interior.ior as f64,
-                    Some(outer) => (interior.ior / outer.ior) as f64,
+                    None => (interior.ior as f64, interior.dispersion as f64),
+                    Some(outer) => {
+                        bands = bands.max(outer.dispersion_samples);
+                        (
+                            (interior.ior / outer.ior) as f64,
+                            (interior.dispersion / outer.dispersion) as f64,
+                        )
+                    }
                 }
             }
             Some(back) => {
                 let back = *back;
                 if remove_interior(&mut inside, interior) {
-                    1.0
+                    (1.0, 1.0)
                 } else {
                     inside.push(interior);
-                    (back.ior / interior.ior) as f64
+                    (
+                        (back.ior / interior.ior) as f64,
+                        (back.dispersion / interior.dispersion) as f64,
+                    )
                 }
             }
         };
         let d = ctx.ray.direction;
         let kind = ctx.kind.refracted();
-        if (ior - 1.0).abs() < EPSILON {
+        let no_dispersion = (dispersion - 1.0).abs() < EPSILON;
+        if (ior - 1.0).abs() < EPSILON && no_dispersion {
             super::stats::count_transmitted();
             let ray = Ray::new(at.p, d);
             let next = RayCtx {
@@ -585,20 +603,58 @@ impl<'s> Tracer<'s> {
         } else {
             -normal
         };
+        let bend = |ior: f64, kind: RayKind| {
+            self.refracted_ray(ctx, at, &inside, kind, (ior, cos, local), weight, level)
+        };
+        if no_dispersion {
+            return bend(ior, kind);
+        }
+        if let Some(band) = kind.band {
+            return bend(band.ior(ior, dispersion), kind);
+        }
+        let mut sum = Vec3::ZERO;
+        for i in 0..bands {
+            let band = SpectralBand::nth(i, bands);
+            let kind = RayKind {
+                band: Some(band),
+                ..kind
+            };
+            let (c, _) = bend(band.ior(ior, dispersion), kind);
+            sum += c * band.hue();
+        }
+        let n = bands as f64;
+        let avg = |c: f32| (c as f64 / n) as f32;
+        (Vec3::new(avg(sum.x), avg(sum.y), avg(sum.z)), false)
+    }
+
+    /// The ray bent by Heckbert's method for relative index `ior`, with `cos` the cosine
+    /// of incidence and `local` the normal on the incoming side, or reflected when
+    /// the angle is past the critical one (POV-Ray `TraceRefractionRay`).
+    #[allow(clippy::too_many_arguments)]
+    fn refracted_ray(
+        &self,
+        ctx: RayCtx<'_, 's>,
+        at: &SurfacePoint<'s>,
+        inside: &Interiors<'s>,
+        kind: RayKind,
+        (ior, cos, local): (f64, f64, DVec3),
+        weight: f64,
+        level: u32,
+    ) -> (Vec3, bool) {
         let t: f64 = 1.0 + ior * ior * (cos * cos - 1.0);
         if t < 0.0 {
             return (
-                self.reflection(ctx, at.p, normal, at.raw, weight, level),
+                self.reflection(ctx, at.p, at.n, at.raw, weight, level),
                 true,
             );
         }
         let t = ior * cos - t.sqrt();
-        let ray = Ray::new(at.p, ior * d + t * local);
+        let ray = Ray::new(at.p, ior * ctx.ray.direction + t * local);
         super::stats::count_transmitted();
         let next = RayCtx {
             ray: &ray,
             kind,
-            interiors: &inside,
+            interiors: inside,
         };
         (self.trace(next, weight, level, false), false)
     }

@@ -15,6 +15,11 @@ pub struct Interior {
     /// Index of refraction; 0 until the object is finished, then the atmosphere's (1)
     /// if none was given.
     pub ior: f32,
+    /// `dispersion`: the ratio of the index of refraction at violet to that at red
+    /// (default 1, none).
+    pub dispersion: f32,
+    /// `dispersion_samples`: how many bands a dispersing ray is split into (default 7).
+    pub dispersion_samples: u32,
     /// `caustics` times 45 (default 0).
     pub caustics: f32,
     /// `refraction` (default 1): scales what is seen through the object.
@@ -33,6 +38,8 @@ static NEXT_ID: AtomicU32 = AtomicU32::new(1);
 pub static OUTSIDE: Interior = Interior {
     id: 0,
     ior: 1.0,
+    dispersion: 1.0,
+    dispersion_samples: 7,
     caustics: 0.0,
     old_refract: 1.0,
     fade_distance: 0.0,
@@ -46,6 +53,8 @@ impl Default for Interior {
         Interior {
             id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
             ior: 0.0,
+            dispersion: 1.0,
+            dispersion_samples: 7,
             caustics: 0.0,
             old_refract: 1.0,
             fade_distance: 0.0,

@@ -602,6 +602,10 @@ pub struct InteriorNode {
 pub enum InteriorItem {
     /// `ior F`
     Ior(f64),
+    /// `dispersion F`
+    Dispersion(f64),
+    /// `dispersion_samples N` (at least 2)
+    DispersionSamples(f64),
     /// `caustics F`
     Caustics(f64),
     /// `fade_colour C`

@@ -234,8 +234,8 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("dimensions", true, &[]),
     kw("direction", true, &[Role::CameraItem]),
     kw("disc", true, &[Role::Statement, Role::Shape]),
-    kw("dispersion", false, &[]),
-    kw("dispersion_samples", false, &[]),
+    kw("dispersion", true, &[Role::InteriorItem]),
+    kw("dispersion_samples", true, &[Role::InteriorItem]),
     kw("dist_exp", false, &[]),
     kw("distance", false, &[]),
     kw("distance_maximum", false, &[]),
@@ -783,11 +783,11 @@ mod tests {
     fn expected_lists_come_from_the_table() {
         let e = expected(Role::FinishItem);
         assert!(
-            e.starts_with("a finish item (ambient, brilliance, diffuse"),
+            e.starts_with("a finish item (ambient, brilliance, caustics, conserve_energy, diffuse"),
             "{e}"
         );
         assert!(e.contains("reflection"), "{e}");
-        assert!(!expected(Role::FinishItem).contains("sphere"));
+        assert!(!e.contains("sphere") && !e.contains("fade_power"), "{e}");
     }
 
     #[test]

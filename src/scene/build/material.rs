@@ -387,6 +387,8 @@ pub(super) fn build_interior(node: &InteriorNode, mut interior: Interior) -> Int
     for item in &node.items {
         match item.value {
             InteriorItem::Ior(v) => interior.ior = v as f32,
+            InteriorItem::Dispersion(v) => interior.dispersion = v as f32,
+            InteriorItem::DispersionSamples(v) => interior.dispersion_samples = v as i64 as u32,
             // Stored times 45, as POV-Ray does.
             InteriorItem::Caustics(v) => interior.caustics = (v * 45.0) as f32,
             InteriorItem::FadeColour(c) => interior.fade_colour = rgb32(c),

@@ -835,6 +835,7 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
         let fin = &texture.as_ref().unwrap_or(default).finish;
         if fin.ior >= 0.0 {
             interior.ior = fin.ior;
+            interior.dispersion = 1.0;
         }
         if fin.caustics >= 0.0 {
             interior.caustics = fin.caustics;
@@ -842,6 +843,7 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
         interior.old_refract = fin.refraction;
         if interior.ior == 0.0 {
             interior.ior = 1.0;
+            interior.dispersion = 1.0;
         }
     }
     let (kind, own_box) = match p.kind {

@@ -302,16 +302,31 @@ impl<'a> Parser<'a> {
                 return Ok(node);
             };
             let item = match word {
-                "ior" | "caustics" | "fade_distance" | "fade_power" | "refraction" => {
+                "ior" | "dispersion" | "caustics" | "fade_distance" | "fade_power"
+                | "refraction" => {
                     self.next()?;
                     let v = self.parse_float()?;
                     match word {
                         "ior" => InteriorItem::Ior(v),
+                        "dispersion" => InteriorItem::Dispersion(v),
                         "caustics" => InteriorItem::Caustics(v),
                         "fade_distance" => InteriorItem::FadeDistance(v),
                         "fade_power" => InteriorItem::FadePower(v),
                         _ => InteriorItem::Refraction(v),
                     }
+                }
+                "dispersion_samples" => {
+                    self.next()?;
+                    let v_start = self.peek()?.span;
+                    let v = self.parse_float()?;
+                    if (v as i64) < 2 {
+                        return Err(self.error(
+                            v_start.to(self.last_span),
+                            "Dispersion samples minimum is 2.",
+                            "fewer than 2",
+                        ));
+                    }
+                    InteriorItem::DispersionSamples(v)
                 }
                 "fade_color" | "fade_colour" => {
                     self.next()?;
