@@ -472,6 +472,8 @@ pub enum ObjectModifier {
     InteriorTexture(TextureNode),
     /// `interior { }`
     Interior(InteriorNode),
+    /// `material { }`
+    Material(MaterialNode),
     /// `sturm [on]`: roots by Sturm sequences (torus, poly, cubic, quartic).
     Sturm(bool),
     /// `hierarchy [on]`: a blob's or mesh's bounding hierarchy (accepted, no effect).
@@ -586,6 +588,28 @@ pub struct ReflectionBlock {
     pub exponent: Option<f64>,
     /// `metallic [F]`
     pub metallic: Option<f64>,
+}
+
+/// `material { [MATERIAL_ID] items }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MaterialNode {
+    /// Whether it starts with a declared material, whose interior replaces the object's.
+    pub declared: bool,
+    /// Contents in source order (a leading identifier's items first).
+    pub items: Vec<Spanned<MaterialItem>>,
+}
+
+/// One statement inside `material { }`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MaterialItem {
+    /// `texture { }`
+    Texture(TextureNode),
+    /// `interior_texture { }`
+    InteriorTexture(TextureNode),
+    /// `interior { }`
+    Interior(InteriorNode),
+    /// A transform: of the texture (and the interior) so far.
+    Transform(TransformOp),
 }
 
 /// `interior { [INTERIOR_ID] items }`

@@ -360,7 +360,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("map", false, &[]),
     kw("map_type", true, &[]),
     kw("marble", true, &[Role::PigmentItem, Role::NormalItem]),
-    kw("material", false, &[]),
+    kw("material", true, &[Role::ObjectModifier]),
     kw("material_map", false, &[]),
     kw(
         "matrix",

@@ -28,6 +28,8 @@ pub enum Value {
     Finish(FinishNode),
     /// `interior { }`
     Interior(InteriorNode),
+    /// `material { }`
+    Material(MaterialNode),
     /// `camera { }`
     Camera(Vec<Spanned<CameraItem>>),
     /// `light_source { }`
@@ -87,6 +89,7 @@ impl Value {
             Value::Normal(_) => "a normal",
             Value::Finish(_) => "a finish",
             Value::Interior(_) => "an interior",
+            Value::Material(_) => "a material",
             Value::Camera(_) => "a camera",
             Value::Light(_) => "a light source",
             Value::Transform(_) => "a transform",

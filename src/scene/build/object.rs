@@ -581,6 +581,7 @@ fn build_pending(
                 | ObjectModifier::Pigment(_)
                 | ObjectModifier::Normal(_)
                 | ObjectModifier::Finish(_)
+                | ObjectModifier::Material(_)
         );
         if material && ctx.geometry_only {
             continue;
@@ -606,6 +607,47 @@ fn build_pending(
             ObjectModifier::Interior(node) => {
                 let current = p.interior.take().unwrap_or_default();
                 p.interior = Some(build_interior(&node, current));
+            }
+            // POV-Ray `Parse_Material`: a declared material's interior replaces the
+            // object's; its textures are added to the object's (a second texture would be
+            // a layer); its transforms move the texture so far, not the interior texture.
+            ObjectModifier::Material(material) => {
+                if material.declared {
+                    p.interior = None;
+                }
+                for item in &material.items {
+                    let span = item.span;
+                    match &item.value {
+                        MaterialItem::Texture(t) => apply_material(
+                            ctx,
+                            &mut p.texture,
+                            &base,
+                            Material::Texture(t),
+                            span,
+                            "object",
+                        )?,
+                        MaterialItem::InteriorTexture(t) => {
+                            if p.interior_texture.is_some() {
+                                return Err(Box::new(SyntaxError::new(
+                                    file,
+                                    span,
+                                    "layered textures (a second `interior_texture` in one object) are not supported yet",
+                                    "second interior texture",
+                                )));
+                            }
+                            p.interior_texture = Some(build_texture(ctx, t, base.clone())?);
+                        }
+                        MaterialItem::Interior(node) => {
+                            let current = p.interior.take().unwrap_or_default();
+                            p.interior = Some(build_interior(node, current));
+                        }
+                        MaterialItem::Transform(op) => {
+                            if let Some(t) = p.texture.as_mut() {
+                                t.apply_transform(&Transform::from_op(op));
+                            }
+                        }
+                    }
+                }
             }
             ObjectModifier::Inverse => p.invert(),
             ObjectModifier::Sturm(on) => {

@@ -112,6 +112,10 @@ impl<'a> Parser<'a> {
                 self.next()?;
                 Value::Interior(self.parse_interior()?)
             }
+            "material" => {
+                self.next()?;
+                Value::Material(self.parse_material()?)
+            }
             "camera" => {
                 self.next()?;
                 Value::Camera(self.parse_camera()?)

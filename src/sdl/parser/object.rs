@@ -167,6 +167,10 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     ObjectModifier::Interior(self.parse_interior()?)
                 }
+                "material" => {
+                    self.next()?;
+                    ObjectModifier::Material(self.parse_material()?)
+                }
                 w if object_word(w) => {
                     return Err(self.error(
                         t.span,

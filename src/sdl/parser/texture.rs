@@ -342,4 +342,51 @@ impl<'a> Parser<'a> {
                 .push(Spanned::new(item, t.span.to(self.last_span)));
         }
     }
+
+    /// `material { [MATERIAL_ID] texture interior_texture interior transforms }` after
+    /// the word (POV-Ray `Parse_Material`).
+    pub(super) fn parse_material(&mut self) -> PResult<MaterialNode> {
+        self.expect_punct('{', "after `material`")?;
+        let mut node = MaterialNode::default();
+        if let Some(Value::Material(m)) =
+            self.leading_identifier(|v| matches!(v, Value::Material(_)))?
+        {
+            node = m;
+            node.declared = true;
+        }
+        loop {
+            let t = self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected("material", || {
+                    "`texture`, `interior_texture`, `interior` or a transform".to_string()
+                })?;
+                return Ok(node);
+            };
+            let item = match word {
+                "texture" => {
+                    self.next()?;
+                    MaterialItem::Texture(self.parse_texture()?)
+                }
+                "interior_texture" => {
+                    self.next()?;
+                    MaterialItem::InteriorTexture(self.parse_texture()?)
+                }
+                "interior" => {
+                    self.next()?;
+                    MaterialItem::Interior(self.parse_interior()?)
+                }
+                w => match self.parse_transform(w)? {
+                    Some(op) => MaterialItem::Transform(op),
+                    None => {
+                        return Err(self.expected(
+                            t,
+                            "`texture`, `interior_texture`, `interior`, a transform or `}` in `material`",
+                        ));
+                    }
+                },
+            };
+            node.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
 }
