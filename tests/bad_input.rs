@@ -383,6 +383,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a negative `ior` (POV-Ray renders it; so does povrs, identically)",
+        file: "negative-ior.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
         what: "a polynomial term of a degree above the order",
         file: "polynomial-term.pov",
         args: &[],
