@@ -413,9 +413,14 @@ impl<'s> Tracer<'s> {
             }
             let cos_nl = n.dot(l);
             // Lights behind the surface (as seen from the ray's side) contribute nothing,
-            // unless the object is `double_illuminate`.
+            // unless the object is `double_illuminate`, or only the backside diffuse
+            // amount and no highlights (POV-Ray `ComputeOneDiffuseLight`).
+            let mut backside = false;
             if cos_nl < 1e-10 && !at.double_illuminate {
-                continue;
+                if finish.diffuse_back == 0.0 {
+                    continue;
+                }
+                backside = true;
             }
             if !light.shadowless {
                 super::stats::count_shadow();
@@ -429,12 +434,17 @@ impl<'s> Tracer<'s> {
             // gathers them in a fresh colour before `colour += tmpCol`). Each term scales
             // an f32 colour by an f64 intensity, rounding once: `float(double(C) · i)`.
             let mut from_light = Vec3::ZERO;
-            if finish.diffuse > 0.0 {
-                let i = diffuse_intensity(cos_nl, finish.brilliance, finish.diffuse, att as f64);
+            let diffuse = if backside {
+                finish.diffuse_back
+            } else {
+                finish.diffuse
+            };
+            if diffuse > 0.0 {
+                let i = diffuse_intensity(cos_nl, finish.brilliance, diffuse, att as f64);
                 // `intensity · C · Lc` = `(intensity · C) · Lc`.
                 from_light += scale(c, i) * lc;
             }
-            if !light.shadowless {
+            if !light.shadowless && !backside {
                 if finish.phong > 0.0 {
                     let i = phong_intensity(eye, n, l, finish.phong, finish.phong_size);
                     if i > 0.0 {

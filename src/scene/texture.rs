@@ -119,6 +119,8 @@ pub struct Finish {
     pub emission: Vec3,
     /// Lambertian diffuse factor (default 0.6).
     pub diffuse: f32,
+    /// Diffuse factor for light from behind the surface (`diffuse F, B`; default 0).
+    pub diffuse_back: f32,
     /// Exponent on the diffuse cosine (default 1).
     pub brilliance: f32,
     /// Phong highlight amount (default 0).
@@ -161,6 +163,7 @@ impl Default for Finish {
             ambient: Vec3::splat(0.1),
             emission: Vec3::ZERO,
             diffuse: 0.6,
+            diffuse_back: 0.0,
             brilliance: 1.0,
             phong: 0.0,
             phong_size: 40.0,

@@ -540,8 +540,8 @@ pub enum FinishItem {
     Ambient([f64; 3]),
     /// `emission C`
     Emission([f64; 3]),
-    /// `diffuse F`
-    Diffuse(f64),
+    /// `diffuse F [, B]`: the front amount and the backside one (0 when not given).
+    Diffuse(f64, f64),
     /// `brilliance F`
     Brilliance(f64),
     /// `phong F`

@@ -229,7 +229,7 @@ fn finish_texture_and_transforms() {
         items,
         vec![
             FinishItem::Ambient([0.2; 3]),
-            FinishItem::Diffuse(0.7),
+            FinishItem::Diffuse(0.7, 0.0),
             FinishItem::Brilliance(2.0),
             FinishItem::Phong(1.0),
             FinishItem::PhongSize(10.0),

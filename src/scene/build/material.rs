@@ -332,7 +332,10 @@ pub(super) fn build_finish(f: &FinishNode, mut fin: Finish) -> Finish {
         match item.value {
             FinishItem::Ambient(c) => fin.ambient = rgb32(c),
             FinishItem::Emission(c) => fin.emission = rgb32(c),
-            FinishItem::Diffuse(v) => fin.diffuse = v as f32,
+            FinishItem::Diffuse(v, back) => {
+                fin.diffuse = v as f32;
+                fin.diffuse_back = back as f32;
+            }
             FinishItem::Brilliance(v) => fin.brilliance = v as f32,
             FinishItem::Phong(v) => fin.phong = v as f32,
             FinishItem::PhongSize(v) => fin.phong_size = v as f32,

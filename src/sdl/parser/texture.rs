@@ -147,12 +147,21 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     FinishItem::Emission(self.parse_rgb_or_float()?)
                 }
-                "diffuse" | "brilliance" | "phong" | "phong_size" | "specular" | "roughness" => {
+                "diffuse" => {
+                    self.next()?;
+                    let front = self.parse_float()?;
+                    // POV-Ray `Parse_Comma` then `Allow_Float(0.0)`: an optional comma and
+                    // an optional backside amount, which resets to 0 when left out.
+                    if self.peek()?.kind.is_punct(',') {
+                        self.next()?;
+                    }
+                    FinishItem::Diffuse(front, self.allow_float(0.0)?)
+                }
+                "brilliance" | "phong" | "phong_size" | "specular" | "roughness" => {
                     self.next()?;
                     let v_start = self.peek()?.span;
                     let v = self.parse_float()?;
                     match word {
-                        "diffuse" => FinishItem::Diffuse(v),
                         "brilliance" => FinishItem::Brilliance(v),
                         "phong" => FinishItem::Phong(v),
                         "phong_size" => FinishItem::PhongSize(v),
