@@ -4,6 +4,9 @@
 use glam::{DVec3, Vec3};
 
 use crate::scene::colour::scale;
+use crate::scene::noise::Turbulence;
+use crate::scene::settings::GlobalSettings;
+use crate::scene::texture::Finish;
 
 /// Diffuse intensity factor `|N·L|^brilliance · (diffuse · att)` (POV-Ray
 /// `ComputeDiffuseColour`, `intensity *= diffuse * attenuation`, so the two factors are
@@ -85,6 +88,37 @@ pub fn metallic_tint(reflec: Vec3, surface: Vec3, metallic: f32, cos_i: f64) -> 
         tint(reflec.y, surface.y),
         tint(reflec.z, surface.z),
     )
+}
+
+/// Thin-film interference of `irid`, as a factor on a colour (POV-Ray
+/// `ComputeIridColour`): the film thickness, varied by turbulence (5 octaves, ω 0.5,
+/// λ 2) at `p` when `irid { turbulence }` is set, gives the phase
+/// `2π·thickness·(|N·L| + |N·E|)`, and each channel is scaled by
+/// `1 + irid·cos(phase/wavelength)` with the `irid_wavelength` of that channel.
+pub fn irid_factor(
+    finish: &Finish,
+    settings: &GlobalSettings,
+    light: DVec3,
+    eye: DVec3,
+    n: DVec3,
+    p: DVec3,
+) -> Vec3 {
+    let mut film = finish.irid_thickness as f64;
+    if finish.irid_turbulence != 0.0 {
+        let turb = Turbulence {
+            octaves: 5,
+            omega: 0.5,
+            lambda: 2.0,
+            ..Turbulence::default()
+        };
+        let noise = 2.0 * turb.scalar(p, settings.noise_generator) - 1.0;
+        film *= 1.0 + noise * finish.irid_turbulence as f64;
+    }
+    let phase = 2.0 * std::f64::consts::PI * film * (n.dot(light).abs() + n.dot(eye).abs());
+    let irid = finish.irid as f64;
+    let wl = settings.irid_wavelength;
+    let f = |w: f32| (1.0 + irid * (phase / w as f64).cos()) as f32;
+    Vec3::new(f(wl.x), f(wl.y), f(wl.z))
 }
 
 /// Share of a surface's own colour that is opaque: `1 − f − t` in 3.7 mode,

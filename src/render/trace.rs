@@ -9,7 +9,7 @@ use smallvec::SmallVec;
 
 use super::gouraud::GouraudTable;
 use super::shading::{
-    diffuse_intensity, highlight_colour, metallic_tint, opacity, phong_intensity,
+    diffuse_intensity, highlight_colour, irid_factor, metallic_tint, opacity, phong_intensity,
     specular_intensity,
 };
 use super::spectral::SpectralBand;
@@ -355,7 +355,7 @@ impl<'s> Tracer<'s> {
         let mut tir = false;
         if trans > adc {
             let w = weight * fil.abs().max_element() as f64;
-            let (seen, total) = self.refraction(ctx, at, w, level);
+            let (seen, total) = self.refraction(ctx, at, finish, w, level);
             tir = total;
             let mut att = Vec3::splat(at.interior.old_refract);
             if ctx.interiors.iter().any(|i| i.id == at.interior.id) {
@@ -367,7 +367,7 @@ impl<'s> Tracer<'s> {
 
         // The reflection, skipped when total internal reflection already traced it.
         if !tir && reflec != Vec3::ZERO {
-            let seen = self.reflection(ctx, at.p, n, at.raw, reflect_weight, level);
+            let seen = self.reflection(ctx, at.p, n, at.raw, finish, reflect_weight, level);
             s += if finish.reflection_exponent != 1.0 {
                 let e = finish.reflection_exponent as f64;
                 let pw = |r: f32, c: f32| (r as f64 * (c as f64).powf(e)) as f32;
@@ -459,6 +459,9 @@ impl<'s> Tracer<'s> {
                     }
                 }
             }
+            if finish.irid > 0.0 {
+                from_light *= irid_factor(finish, &scene.settings, l, eye, n, p);
+            }
             s += from_light;
         }
 
@@ -511,13 +514,15 @@ impl<'s> Tracer<'s> {
 
     /// Colour seen in the mirror direction (POV-Ray `ComputeReflection`): the eye ray
     /// mirrored about the shading normal `n`, mended with the raw normal when bump
-    /// mapping would send it into the surface.
+    /// mapping would send it into the surface; tinted by the finish's `irid`.
+    #[allow(clippy::too_many_arguments)]
     fn reflection(
         &self,
         ctx: RayCtx<'_, 's>,
         p: DVec3,
         n: DVec3,
         raw: DVec3,
+        finish: &Finish,
         weight: f64,
         level: u32,
     ) -> Vec3 {
@@ -540,7 +545,12 @@ impl<'s> Tracer<'s> {
             kind: ctx.kind.reflected(),
             interiors: ctx.interiors,
         };
-        self.trace(next, weight, level, false)
+        let seen = self.trace(next, weight, level, false);
+        if finish.irid > 0.0 {
+            seen * irid_factor(finish, &self.scene.settings, ray.direction, d, n, p)
+        } else {
+            seen
+        }
     }
 
     /// Colour seen through the surface (POV-Ray `ComputeRefraction`): the ray enters
@@ -553,6 +563,7 @@ impl<'s> Tracer<'s> {
         &self,
         ctx: RayCtx<'_, 's>,
         at: &SurfacePoint<'s>,
+        finish: &Finish,
         weight: f64,
         level: u32,
     ) -> (Vec3, bool) {
@@ -614,7 +625,8 @@ impl<'s> Tracer<'s> {
             -normal
         };
         let bend = |ior: f64, kind: RayKind| {
-            self.refracted_ray(ctx, at, &inside, kind, (ior, cos, local), weight, level)
+            let bent = (ior, cos, local);
+            self.refracted_ray(ctx, at, &inside, kind, bent, finish, weight, level)
         };
         if no_dispersion {
             return bend(ior, kind);
@@ -648,13 +660,14 @@ impl<'s> Tracer<'s> {
         inside: &Interiors<'s>,
         kind: RayKind,
         (ior, cos, local): (f64, f64, DVec3),
+        finish: &Finish,
         weight: f64,
         level: u32,
     ) -> (Vec3, bool) {
         let t: f64 = 1.0 + ior * ior * (cos * cos - 1.0);
         if t < 0.0 {
             return (
-                self.reflection(ctx, at.p, at.n, at.raw, weight, level),
+                self.reflection(ctx, at.p, at.n, at.raw, finish, weight, level),
                 true,
             );
         }

@@ -89,6 +89,10 @@ pub struct GlobalSettings {
     pub max_trace_level: u32,
     /// `adc_bailout` (default 1/255).
     pub adc_bailout: f64,
+    /// `irid_wavelength` (default <0.70, 0.52, 0.48>).
+    pub irid_wavelength: Vec3,
+    /// `noise_generator` (default 2), for what uses noise outside patterns (`irid`).
+    pub noise_generator: crate::scene::noise::NoiseGenerator,
 }
 
 impl Default for GlobalSettings {
@@ -98,6 +102,8 @@ impl Default for GlobalSettings {
             ambient_light: Vec3::ONE,
             max_trace_level: 5,
             adc_bailout: 1.0 / 255.0,
+            irid_wavelength: Vec3::new(0.70, 0.52, 0.48),
+            noise_generator: crate::scene::noise::NoiseGenerator::default(),
         }
     }
 }

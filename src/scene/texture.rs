@@ -148,6 +148,12 @@ pub struct Finish {
     pub reflection_metallic: f32,
     /// `conserve_energy`: what is seen through the surface is dimmed by its reflectivity.
     pub conserve_energy: bool,
+    /// `irid` amount: thin-film interference on lit and reflected light (default 0).
+    pub irid: f32,
+    /// `irid { thickness }` of the film (default 0).
+    pub irid_thickness: f32,
+    /// `irid { turbulence }`: how much the thickness varies (default 0).
+    pub irid_turbulence: f32,
     /// The old `finish { ior }`, promoted to the interior; negative when not given.
     pub ior: f32,
     /// The old `finish { caustics }`, promoted to the interior; negative when not given.
@@ -177,6 +183,9 @@ impl Default for Finish {
             reflection_exponent: 1.0,
             reflection_metallic: 0.0,
             conserve_energy: false,
+            irid: 0.0,
+            irid_thickness: 0.0,
+            irid_turbulence: 0.0,
             ior: -1.0,
             caustics: -1.0,
             refraction: 1.0,

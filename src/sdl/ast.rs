@@ -568,6 +568,15 @@ pub enum FinishItem {
     Caustics(f64),
     /// `refraction F` (old form; scales what is seen through the object)
     Refraction(f64),
+    /// `irid { amount [thickness F] [turbulence V] }` (the x of the turbulence vector)
+    Irid {
+        /// The amount.
+        amount: f64,
+        /// `thickness`, if given.
+        thickness: Option<f64>,
+        /// `turbulence`, if given.
+        turbulence: Option<f64>,
+    },
 }
 
 /// `reflection { C1 [, C2] [fresnel [B]] [falloff F] [exponent F] [metallic [F]] }`:
@@ -655,6 +664,8 @@ pub enum GlobalSetting {
     AdcBailout(f64),
     /// `noise_generator N` (1, 2 or 3)
     NoiseGenerator(f64),
+    /// `irid_wavelength C`
+    IridWavelength([f64; 3]),
 }
 
 /// A pigment pattern as written.

@@ -373,6 +373,19 @@ pub(super) fn build_finish(f: &FinishNode, mut fin: Finish) -> Finish {
             FinishItem::Ior(v) => fin.ior = v as f32,
             FinishItem::Caustics(v) => fin.caustics = v as f32,
             FinishItem::Refraction(v) => fin.refraction = v as f32,
+            FinishItem::Irid {
+                amount,
+                thickness,
+                turbulence,
+            } => {
+                fin.irid = amount as f32;
+                if let Some(t) = thickness {
+                    fin.irid_thickness = t as f32;
+                }
+                if let Some(t) = turbulence {
+                    fin.irid_turbulence = t as f32;
+                }
+            }
         }
     }
     fin

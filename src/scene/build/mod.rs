@@ -126,6 +126,10 @@ pub fn build_scene_with(
                             noise_generator =
                                 NoiseGenerator::from_number(n as i64).unwrap_or_default()
                         }
+                        GlobalSetting::IridWavelength(c) => {
+                            settings.irid_wavelength =
+                                Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)
+                        }
                     }
                 }
             }
@@ -144,6 +148,7 @@ pub fn build_scene_with(
     }
 
     settings.gamma = gamma_mode;
+    settings.noise_generator = noise_generator;
     // Patterns without their own noise_generator use the scene's.
     for o in &mut objects {
         o.visit_textures(&mut |t| resolve_noise(t, noise_generator));

@@ -43,6 +43,10 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     GlobalSetting::AdcBailout(self.parse_float()?)
                 }
+                "irid_wavelength" => {
+                    self.next()?;
+                    GlobalSetting::IridWavelength(self.parse_rgb_or_float()?)
+                }
                 "charset" => {
                     self.next()?;
                     let t = self.next()?;

@@ -211,6 +211,39 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     FinishItem::Refraction(self.parse_float()?)
                 }
+                "irid" => {
+                    self.next()?;
+                    self.expect_punct('{', "after `irid`")?;
+                    let amount = self.parse_float()?;
+                    let (mut thickness, mut turbulence) = (None, None);
+                    loop {
+                        let t = self.peek()?;
+                        match self.peek_ident()? {
+                            Some("thickness") => {
+                                self.next()?;
+                                thickness = Some(self.parse_float()?);
+                            }
+                            Some("turbulence") => {
+                                self.next()?;
+                                turbulence = Some(self.parse_vector()?.x);
+                            }
+                            _ if t.kind.is_punct('}') => {
+                                self.next()?;
+                                break;
+                            }
+                            _ => {
+                                return Err(
+                                    self.expected(t, "`thickness`, `turbulence` or `}` in `irid`")
+                                );
+                            }
+                        }
+                    }
+                    FinishItem::Irid {
+                        amount,
+                        thickness,
+                        turbulence,
+                    }
+                }
                 _ => {
                     return Err(
                         self.expected(t, &format!("{} or `}}`", expected(Role::FinishItem)))
