@@ -377,6 +377,24 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "`fresnel` with a value other than 0 or 1",
+        file: "fresnel-not-boolean.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "fewer than 2 `dispersion_samples`",
+        file: "dispersion-samples.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a negative `ior` (POV-Ray renders it; so does povrs, identically)",
+        file: "negative-ior.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
         what: "a polynomial term of a degree above the order",
         file: "polynomial-term.pov",
         args: &[],

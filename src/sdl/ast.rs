@@ -470,6 +470,10 @@ pub enum ObjectModifier {
     BoundedBy(Vec<ObjectNode>, bool),
     /// `interior_texture { }`
     InteriorTexture(TextureNode),
+    /// `interior { }`
+    Interior(InteriorNode),
+    /// `material { }`
+    Material(MaterialNode),
     /// `sturm [on]`: roots by Sturm sequences (torus, poly, cubic, quartic).
     Sturm(bool),
     /// `hierarchy [on]`: a blob's or mesh's bounding hierarchy (accepted, no effect).
@@ -536,8 +540,8 @@ pub enum FinishItem {
     Ambient([f64; 3]),
     /// `emission C`
     Emission([f64; 3]),
-    /// `diffuse F`
-    Diffuse(f64),
+    /// `diffuse F [, B]`: the front amount and the backside one (0 when not given).
+    Diffuse(f64, f64),
     /// `brilliance F`
     Brilliance(f64),
     /// `phong F`
@@ -550,6 +554,101 @@ pub enum FinishItem {
     Roughness(f64),
     /// `metallic [F]` (alone: 1)
     Metallic(f64),
+    /// `reflection C`: the old form, one colour (a float is grey) for every angle.
+    Reflection([f64; 3]),
+    /// `reflection { C1 [, C2] modifiers }`.
+    ReflectionBlock(ReflectionBlock),
+    /// `reflection_exponent F`
+    ReflectionExponent(f64),
+    /// `conserve_energy`
+    ConserveEnergy,
+    /// `ior F` (old form; promoted to the object's interior)
+    Ior(f64),
+    /// `caustics F` (old form; promoted to the object's interior)
+    Caustics(f64),
+    /// `refraction F` (old form; scales what is seen through the object)
+    Refraction(f64),
+    /// `irid { amount [thickness F] [turbulence V] }` (the x of the turbulence vector)
+    Irid {
+        /// The amount.
+        amount: f64,
+        /// `thickness`, if given.
+        thickness: Option<f64>,
+        /// `turbulence`, if given.
+        turbulence: Option<f64>,
+    },
+}
+
+/// `reflection { C1 [, C2] [fresnel [B]] [falloff F] [exponent F] [metallic [F]] }`:
+/// the first colour is the minimum, the second (default: the first) the maximum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReflectionBlock {
+    /// The first colour.
+    pub min: [f64; 3],
+    /// The second colour, if given.
+    pub max: Option<[f64; 3]>,
+    /// `fresnel [B]`: the last value written (0 or 1).
+    pub fresnel: Option<bool>,
+    /// Whether a `fresnel on` without a second colour set the minimum to black.
+    pub clears_min: bool,
+    /// `falloff F`
+    pub falloff: Option<f64>,
+    /// `exponent F`
+    pub exponent: Option<f64>,
+    /// `metallic [F]`
+    pub metallic: Option<f64>,
+}
+
+/// `material { [MATERIAL_ID] items }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MaterialNode {
+    /// Whether it starts with a declared material, whose interior replaces the object's.
+    pub declared: bool,
+    /// Contents in source order (a leading identifier's items first).
+    pub items: Vec<Spanned<MaterialItem>>,
+}
+
+/// One statement inside `material { }`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MaterialItem {
+    /// `texture { }`
+    Texture(TextureNode),
+    /// `interior_texture { }`
+    InteriorTexture(TextureNode),
+    /// `interior { }`
+    Interior(InteriorNode),
+    /// A transform: of the texture (and the interior) so far.
+    Transform(TransformOp),
+}
+
+/// `interior { [INTERIOR_ID] items }`
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct InteriorNode {
+    /// Whether it starts with a declared interior, which replaces the object's.
+    pub declared: bool,
+    /// Contents in source order (a leading identifier's items first).
+    pub items: Vec<Spanned<InteriorItem>>,
+}
+
+/// One statement inside `interior { }`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum InteriorItem {
+    /// `ior F`
+    Ior(f64),
+    /// `dispersion F`
+    Dispersion(f64),
+    /// `dispersion_samples N` (at least 2)
+    DispersionSamples(f64),
+    /// `caustics F`
+    Caustics(f64),
+    /// `fade_colour C`
+    FadeColour([f64; 3]),
+    /// `fade_distance F`
+    FadeDistance(f64),
+    /// `fade_power F`
+    FadePower(f64),
+    /// `refraction F`
+    Refraction(f64),
 }
 
 /// One statement inside `global_settings { }`.
@@ -565,6 +664,8 @@ pub enum GlobalSetting {
     AdcBailout(f64),
     /// `noise_generator N` (1, 2 or 3)
     NoiseGenerator(f64),
+    /// `irid_wavelength C`
+    IridWavelength([f64; 3]),
 }
 
 /// A pigment pattern as written.

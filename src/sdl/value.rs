@@ -26,6 +26,10 @@ pub enum Value {
     Normal(NormalNode),
     /// `finish { }`
     Finish(FinishNode),
+    /// `interior { }`
+    Interior(InteriorNode),
+    /// `material { }`
+    Material(MaterialNode),
     /// `camera { }`
     Camera(Vec<Spanned<CameraItem>>),
     /// `light_source { }`
@@ -84,6 +88,8 @@ impl Value {
             Value::Pigment(_) => "a pigment",
             Value::Normal(_) => "a normal",
             Value::Finish(_) => "a finish",
+            Value::Interior(_) => "an interior",
+            Value::Material(_) => "a material",
             Value::Camera(_) => "a camera",
             Value::Light(_) => "a light source",
             Value::Transform(_) => "a transform",

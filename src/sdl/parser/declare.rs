@@ -110,6 +110,14 @@ impl<'a> Parser<'a> {
                 self.next()?;
                 Value::Finish(self.parse_finish()?)
             }
+            "interior" => {
+                self.next()?;
+                Value::Interior(self.parse_interior()?)
+            }
+            "material" => {
+                self.next()?;
+                Value::Material(self.parse_material()?)
+            }
             "camera" => {
                 self.next()?;
                 Value::Camera(self.parse_camera()?)

@@ -147,12 +147,21 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     FinishItem::Emission(self.parse_rgb_or_float()?)
                 }
-                "diffuse" | "brilliance" | "phong" | "phong_size" | "specular" | "roughness" => {
+                "diffuse" => {
+                    self.next()?;
+                    let front = self.parse_float()?;
+                    // POV-Ray `Parse_Comma` then `Allow_Float(0.0)`: an optional comma and
+                    // an optional backside amount, which resets to 0 when left out.
+                    if self.peek()?.kind.is_punct(',') {
+                        self.next()?;
+                    }
+                    FinishItem::Diffuse(front, self.allow_float(0.0)?)
+                }
+                "brilliance" | "phong" | "phong_size" | "specular" | "roughness" => {
                     self.next()?;
                     let v_start = self.peek()?.span;
                     let v = self.parse_float()?;
                     match word {
-                        "diffuse" => FinishItem::Diffuse(v),
                         "brilliance" => FinishItem::Brilliance(v),
                         "phong" => FinishItem::Phong(v),
                         "phong_size" => FinishItem::PhongSize(v),
@@ -174,6 +183,67 @@ impl<'a> Parser<'a> {
                     // `metallic` alone means 1; a following number sets the amount.
                     FinishItem::Metallic(self.allow_float(1.0)?)
                 }
+                "reflection" => {
+                    self.next()?;
+                    if self.peek()?.kind.is_punct('{') {
+                        FinishItem::ReflectionBlock(self.parse_reflection_block()?)
+                    } else {
+                        FinishItem::Reflection(self.parse_rgb_or_float()?)
+                    }
+                }
+                "reflection_exponent" => {
+                    self.next()?;
+                    FinishItem::ReflectionExponent(self.parse_float()?)
+                }
+                "conserve_energy" => {
+                    self.next()?;
+                    FinishItem::ConserveEnergy
+                }
+                "ior" => {
+                    self.next()?;
+                    FinishItem::Ior(self.parse_float()?)
+                }
+                "caustics" => {
+                    self.next()?;
+                    FinishItem::Caustics(self.parse_float()?)
+                }
+                "refraction" => {
+                    self.next()?;
+                    FinishItem::Refraction(self.parse_float()?)
+                }
+                "irid" => {
+                    self.next()?;
+                    self.expect_punct('{', "after `irid`")?;
+                    let amount = self.parse_float()?;
+                    let (mut thickness, mut turbulence) = (None, None);
+                    loop {
+                        let t = *self.peek()?;
+                        match self.peek_ident()? {
+                            Some("thickness") => {
+                                self.next()?;
+                                thickness = Some(self.parse_float()?);
+                            }
+                            Some("turbulence") => {
+                                self.next()?;
+                                turbulence = Some(self.parse_vector()?.x);
+                            }
+                            _ if t.kind.is_punct('}') => {
+                                self.next()?;
+                                break;
+                            }
+                            _ => {
+                                return Err(
+                                    self.expected(t, "`thickness`, `turbulence` or `}` in `irid`")
+                                );
+                            }
+                        }
+                    }
+                    FinishItem::Irid {
+                        amount,
+                        thickness,
+                        turbulence,
+                    }
+                }
                 _ => {
                     return Err(
                         self.expected(t, &format!("{} or `}}`", expected(Role::FinishItem)))
@@ -181,6 +251,183 @@ impl<'a> Parser<'a> {
                 }
             };
             fin.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+
+    /// `{ C1 [, C2] modifiers }` after `reflection` (POV-Ray `Parse_Finish`,
+    /// `REFLECTION_TOKEN`).
+    fn parse_reflection_block(&mut self) -> PResult<ReflectionBlock> {
+        self.expect_punct('{', "after `reflection`")?;
+        let min = self.parse_rgb_or_float()?;
+        if self.peek()?.kind.is_punct(',') {
+            self.next()?;
+        }
+        let mut r = ReflectionBlock {
+            min,
+            max: None,
+            fresnel: None,
+            clears_min: false,
+            falloff: None,
+            exponent: None,
+            metallic: None,
+        };
+        // Anything but a modifier or the closing brace starts the second colour.
+        let t = *self.peek()?;
+        let starts_colour = !t.kind.is_punct('}')
+            && !matches!(
+                self.peek_ident()?,
+                Some("fresnel" | "falloff" | "exponent" | "metallic")
+            );
+        if starts_colour {
+            r.max = Some(self.parse_rgb_or_float()?);
+        }
+        loop {
+            let t = *self.peek()?;
+            match self.peek_ident()? {
+                Some("fresnel") => {
+                    self.next()?;
+                    let v_start = self.peek()?.span;
+                    let v = self.allow_float(1.0)? as i64;
+                    if !(0..=1).contains(&v) {
+                        return Err(self.error(
+                            v_start.to(self.last_span),
+                            "fresnel must be true or false",
+                            "not 0 or 1",
+                        ));
+                    }
+                    r.fresnel = Some(v == 1);
+                    if r.max.is_none() && v == 1 {
+                        r.clears_min = true;
+                    }
+                }
+                Some("falloff") => {
+                    self.next()?;
+                    r.falloff = Some(self.parse_float()?);
+                }
+                Some("exponent") => {
+                    self.next()?;
+                    r.exponent = Some(self.parse_float()?);
+                }
+                Some("metallic") => {
+                    self.next()?;
+                    r.metallic = Some(self.allow_float(1.0)?);
+                }
+                _ => {
+                    if t.kind.is_punct('}') {
+                        self.next()?;
+                        return Ok(r);
+                    }
+                    return Err(self.expected(
+                        t,
+                        "`fresnel`, `falloff`, `exponent`, `metallic` or `}` in `reflection`",
+                    ));
+                }
+            }
+        }
+    }
+
+    /// `interior { [INTERIOR_ID] items }` after the word (POV-Ray `Parse_Interior`).
+    pub(super) fn parse_interior(&mut self) -> PResult<InteriorNode> {
+        self.expect_punct('{', "after `interior`")?;
+        let mut node = InteriorNode::default();
+        if let Some(Value::Interior(i)) =
+            self.leading_identifier(|v| matches!(v, Value::Interior(_)))?
+        {
+            node = i;
+            node.declared = true;
+        }
+        loop {
+            let t = *self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected("interior", || expected(Role::InteriorItem))?;
+                return Ok(node);
+            };
+            let item = match word {
+                "ior" | "dispersion" | "caustics" | "fade_distance" | "fade_power"
+                | "refraction" => {
+                    self.next()?;
+                    let v = self.parse_float()?;
+                    match word {
+                        "ior" => InteriorItem::Ior(v),
+                        "dispersion" => InteriorItem::Dispersion(v),
+                        "caustics" => InteriorItem::Caustics(v),
+                        "fade_distance" => InteriorItem::FadeDistance(v),
+                        "fade_power" => InteriorItem::FadePower(v),
+                        _ => InteriorItem::Refraction(v),
+                    }
+                }
+                "dispersion_samples" => {
+                    self.next()?;
+                    let v_start = self.peek()?.span;
+                    let v = self.parse_float()?;
+                    if (v as i64) < 2 {
+                        return Err(self.error(
+                            v_start.to(self.last_span),
+                            "Dispersion samples minimum is 2.",
+                            "fewer than 2",
+                        ));
+                    }
+                    InteriorItem::DispersionSamples(v)
+                }
+                "fade_color" | "fade_colour" => {
+                    self.next()?;
+                    InteriorItem::FadeColour(self.parse_rgb_or_float()?)
+                }
+                _ => {
+                    return Err(
+                        self.expected(t, &format!("{} or `}}`", expected(Role::InteriorItem)))
+                    );
+                }
+            };
+            node.items
+                .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+
+    /// `material { [MATERIAL_ID] texture interior_texture interior transforms }` after
+    /// the word (POV-Ray `Parse_Material`).
+    pub(super) fn parse_material(&mut self) -> PResult<MaterialNode> {
+        self.expect_punct('{', "after `material`")?;
+        let mut node = MaterialNode::default();
+        if let Some(Value::Material(m)) =
+            self.leading_identifier(|v| matches!(v, Value::Material(_)))?
+        {
+            node = m;
+            node.declared = true;
+        }
+        loop {
+            let t = *self.peek()?;
+            let Some(word) = self.peek_ident()? else {
+                self.close_or_expected("material", || {
+                    "`texture`, `interior_texture`, `interior` or a transform".to_string()
+                })?;
+                return Ok(node);
+            };
+            let item = match word {
+                "texture" => {
+                    self.next()?;
+                    MaterialItem::Texture(self.parse_texture()?)
+                }
+                "interior_texture" => {
+                    self.next()?;
+                    MaterialItem::InteriorTexture(self.parse_texture()?)
+                }
+                "interior" => {
+                    self.next()?;
+                    MaterialItem::Interior(self.parse_interior()?)
+                }
+                w => match self.parse_transform(w)? {
+                    Some(op) => MaterialItem::Transform(op),
+                    None => {
+                        return Err(self.expected(
+                            t,
+                            "`texture`, `interior_texture`, `interior`, a transform or `}` in `material`",
+                        ));
+                    }
+                },
+            };
+            node.items
                 .push(Spanned::new(item, t.span.to(self.last_span)));
         }
     }
