@@ -235,21 +235,23 @@ impl<'s> Tracer<'s> {
         // A blob whose components have textures blends them, each lit on its own and
         // weighted (POV-Ray `ComputeLightedTexture`: textures below `adc_bailout` are
         // skipped, the weighted colours summed in single precision).
+        // Bump mapping perturbs the normal after it has been turned to face the ray.
+        let surface = |texture: &crate::scene::texture::Texture, q| SurfacePoint {
+            p,
+            q,
+            n: texture.shading_normal(n, q),
+            raw: n,
+            depth: hit.t,
+            interior: &object.interior,
+            double_illuminate,
+        };
         if let Some(textures) = object.blended_textures(p) {
             let mut sum = Vec3::ZERO;
             for (w, texture, q) in textures {
                 if (w as f64) < self.scene.settings.adc_bailout {
                     continue;
                 }
-                let at = SurfacePoint {
-                    p,
-                    q,
-                    n: texture.shading_normal(n, q),
-                    raw: n,
-                    depth: hit.t,
-                    interior: &object.interior,
-                    double_illuminate,
-                };
+                let at = surface(texture, q);
                 sum += self.lit_texture(ctx, &at, texture, weight, level) * w;
             }
             return sum;
@@ -264,16 +266,7 @@ impl<'s> Tracer<'s> {
         {
             return colours.at(shape, hit.sub, p);
         }
-        // Bump mapping perturbs the normal after it has been turned to face the ray.
-        let at = SurfacePoint {
-            p,
-            q,
-            n: texture.shading_normal(n, q),
-            raw: n,
-            depth: hit.t,
-            interior: &object.interior,
-            double_illuminate,
-        };
+        let at = surface(texture, q);
         self.lit_texture(ctx, &at, texture, weight, level)
     }
 

@@ -34,33 +34,29 @@ pub struct Interior {
 
 static NEXT_ID: AtomicU32 = AtomicU32::new(1);
 
+/// An interior with POV-Ray's defaults (`Interior::Interior`), id `id` and index `ior`.
+const fn with_defaults(id: u32, ior: f32) -> Interior {
+    Interior {
+        id,
+        ior,
+        dispersion: 1.0,
+        dispersion_samples: 7,
+        caustics: 0.0,
+        old_refract: 1.0,
+        fade_distance: 0.0,
+        fade_power: 0.0,
+        fade_colour: Vec3::ZERO,
+    }
+}
+
 /// The interior of no object (id 0): the atmosphere's index of refraction, no fading.
-pub static OUTSIDE: Interior = Interior {
-    id: 0,
-    ior: 1.0,
-    dispersion: 1.0,
-    dispersion_samples: 7,
-    caustics: 0.0,
-    old_refract: 1.0,
-    fade_distance: 0.0,
-    fade_power: 0.0,
-    fade_colour: Vec3::ZERO,
-};
+pub static OUTSIDE: Interior = with_defaults(0, 1.0);
 
 impl Default for Interior {
-    /// A new interior with POV-Ray's defaults (`Interior::Interior`) and an id of its own.
+    /// A new interior with POV-Ray's defaults (`Interior::Interior`: no index of its own
+    /// yet) and an id of its own.
     fn default() -> Self {
-        Interior {
-            id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
-            ior: 0.0,
-            dispersion: 1.0,
-            dispersion_samples: 7,
-            caustics: 0.0,
-            old_refract: 1.0,
-            fade_distance: 0.0,
-            fade_power: 0.0,
-            fade_colour: Vec3::ZERO,
-        }
+        with_defaults(NEXT_ID.fetch_add(1, Ordering::Relaxed), 0.0)
     }
 }
 
