@@ -325,41 +325,46 @@ impl<'a> Parser<'a> {
                 self.expect_punct(')', "to close the parenthesis")?;
                 return Ok(());
             }
-            TokenKind::Punct('<') => {
-                // Up to five components are kept; more are counted for the message.
-                let mut v = [0.0; 5];
-                let mut n = 0;
-                loop {
-                    let c = self.parse_float_in_vector()?;
-                    if n < 5 {
-                        v[n] = c;
-                    }
-                    n += 1;
-                    if !self.eat_punct(',')? {
-                        break;
-                    }
-                }
-                let close = self.next()?;
-                if !close.kind.is_punct('>') {
-                    return Err(self.expected(close, "`,` or `>` in a vector"));
-                }
-                if !(2..=5).contains(&n) {
-                    return Err(self.error(
-                        t.span.to(close.span),
-                        format!("a vector has 2 to 5 components, this one has {n}"),
-                        "wrong number of components",
-                    ));
-                }
-                Numeric {
-                    n,
-                    v,
-                    colour: false,
-                }
-            }
+            TokenKind::Punct('<') => self.vector_literal(t)?,
             TokenKind::Ident(word) => return self.identifier_into(word, t, out),
             _ => return Err(self.expected(t, "a number, vector or identifier")),
         };
         Ok(())
+    }
+
+    /// The rest of a vector literal `<a, b, …>` after its `<` (token `t`), out of line so
+    /// that its frame does not weigh on every level of a nested expression.
+    #[inline(never)]
+    fn vector_literal(&mut self, t: Token<'a>) -> PResult<Numeric> {
+        // Up to five components are kept; more are counted for the message.
+        let mut v = [0.0; 5];
+        let mut n = 0;
+        loop {
+            let c = self.parse_float_in_vector()?;
+            if n < 5 {
+                v[n] = c;
+            }
+            n += 1;
+            if !self.eat_punct(',')? {
+                break;
+            }
+        }
+        let close = self.next()?;
+        if !close.kind.is_punct('>') {
+            return Err(self.expected(close, "`,` or `>` in a vector"));
+        }
+        if !(2..=5).contains(&n) {
+            return Err(self.error(
+                t.span.to(close.span),
+                format!("a vector has 2 to 5 components, this one has {n}"),
+                "wrong number of components",
+            ));
+        }
+        Ok(Numeric {
+            n,
+            v,
+            colour: false,
+        })
     }
 
     pub(super) fn parse_float_in_vector(&mut self) -> PResult<f64> {
@@ -396,7 +401,9 @@ impl<'a> Parser<'a> {
         Ok(())
     }
 
-    /// [`Parser::identifier_into`] for anything but a declared number.
+    /// [`Parser::identifier_into`] for anything but a declared number (out of line: its
+    /// frame would weigh on every level of a nested expression).
+    #[inline(never)]
     fn identifier_value_slow(&mut self, word: &'a str, t: Token<'a>) -> PResult<Numeric> {
         /// What a declared name holds, as far as an expression needs to know.
         enum Found {
