@@ -400,6 +400,18 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "a pattern modifier of another pattern (crackle's `solid` in a bozo)",
+        file: "modifier-wrong-pattern.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`facets` in a pigment (it is a normal pattern only)",
+        file: "facets-pigment.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

@@ -1,13 +1,38 @@
-//! `normal { }`: POV-Ray 3.7's normal perturbation (bump mapping) for `bumps`, `dents`,
-//! `wrinkles`, `ripples` and `waves`, with the pattern's transforms and turbulence.
-
-use std::sync::OnceLock;
+//! `normal { }`: POV-Ray 3.7's normal perturbation (bump mapping), as `Perturb_Normal` in
+//! normal.cpp: the patterns with their own perturbation (`bumps`, `dents`, `wrinkles`,
+//! `ripples`, `waves`, `quilted`, `facets`) and the generic slope of any other pattern, with
+//! the pattern's transforms and turbulence.
 
 use glam::DVec3;
 
 use super::noise::{NoiseGenerator, Turbulence, dnoise, noise};
-use super::pattern::{Pattern, PatternKind, cycloidal};
+use super::pattern::cellular::{knight_offsets, pick_in_cube};
+use super::pattern::geometric::quilted_vector;
+use super::pattern::waves::{DEFAULT_WAVES, wave_sources};
+use super::pattern::{Pattern, PatternKind, Wave, cycloidal};
 use super::transform::Transform;
+
+/// `facets` and its modifiers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Facets {
+    /// `size F` (default 0.1): the cell size.
+    pub size: f64,
+    /// `coords F` (default 0): 0 facets the normal itself; otherwise cells in space and
+    /// this much of the noise perturbation.
+    pub coords: f64,
+    /// `metric M` (default 2).
+    pub metric: f64,
+}
+
+impl Default for Facets {
+    fn default() -> Self {
+        Facets {
+            size: 0.1,
+            coords: 0.0,
+            metric: 2.0,
+        }
+    }
+}
 
 /// The perturbation function.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -18,13 +43,22 @@ pub enum NormalKind {
     Dents,
     /// `wrinkles`: `n += A·Σ_{i<10} |DNoise(2^i·T)|/2^i`.
     Wrinkles,
-    /// `ripples`: concentric sine waves around ten fixed centres.
+    /// `ripples`: concentric sine waves around the wave sources.
     Ripples,
-    /// A value pattern (`bozo`, `spotted`, `granite`, `marble`, `agate`) used as a height
-    /// field: its slope, sampled at four points around the pattern point.
-    Pattern(PatternKind),
     /// `waves`: like ripples with a frequency `f_i` per centre and amplitude `A/f_i`.
     Waves,
+    /// `quilted`: `n += A·quilted_vector(T)`.
+    Quilted {
+        /// `control0` (default 1).
+        c0: f64,
+        /// `control1` (default 1).
+        c1: f64,
+    },
+    /// `facets`: the normal replaced by (or perturbed towards) the nearest cell point.
+    Facets(Facets),
+    /// Any other pattern used as a height field: its slope, sampled at four points around
+    /// the pattern point.
+    Pattern(PatternKind),
 }
 
 /// A normal pattern with its amount, modifiers and transform.
@@ -36,12 +70,19 @@ pub struct Normal {
     pub amount: f64,
     /// `turbulence`, applied to the pattern point.
     pub turbulence: Option<Turbulence>,
-    /// `frequency` (ripples and waves; default 1).
+    /// `frequency` (ripples, waves and generic patterns; default 1).
     pub frequency: f64,
-    /// `phase` (ripples and waves; default 0).
+    /// `phase` (ripples, waves and generic patterns; default 0).
     pub phase: f64,
+    /// A wave form given to a generic pattern (else the pattern's default).
+    pub wave: Option<Wave>,
+    /// `accuracy` of a generic pattern: the sampling distance, kept in single precision
+    /// (default 0.02).
+    pub delta: f64,
     /// `noise_generator` of the pattern (dents), else the scene's.
     pub noise_generator: Option<NoiseGenerator>,
+    /// The scene's `number_of_waves` (resolved when the scene is built).
+    pub waves: u32,
     /// `no_bump_scale`: the normal is not renormalised in pattern space, so the bumps keep
     /// their size whatever the scale.
     pub no_bump_scale: bool,
@@ -58,7 +99,10 @@ impl Normal {
             turbulence: None,
             frequency: 1.0,
             phase: 0.0,
+            wave: None,
+            delta: 0.02f32 as f64,
             noise_generator: None,
+            waves: DEFAULT_WAVES,
             no_bump_scale: false,
             transform: Transform::IDENTITY,
         }
@@ -69,7 +113,7 @@ impl Normal {
     /// 1. `n = normalize(Mᵀ-map(n0))` into pattern space (`n_i = Σ_j n_j·M[i][j]` in
     ///    POV-Ray's row-vector form; for a scale S, `n_i·S_i`);
     /// 2. `T = P·M⁻¹`, then turbulence;
-    /// 3. `n += perturbation(T)`;
+    /// 3. `n = perturbation(n, T)`;
     /// 4. `n = normalize(n)`, mapped back with `M⁻¹` (`n_i = Σ_j n_j·M⁻¹[i][j]`), normalised.
     ///
     /// With `no_bump_scale` the normalisations of steps 1 and 4 are skipped; the result is
@@ -84,12 +128,12 @@ impl Normal {
         };
         let mut t = m.inverse_point(p);
         if let NormalKind::Pattern(kind) = self.kind {
-            // Marble uses its turbulence itself.
+            // Marble and wood use their turbulence themselves.
             t = self.value_pattern(kind).warp(t);
         } else if let Some(turb) = &self.turbulence {
             t = turb.warp(t);
         }
-        let n = n + self.offset(t);
+        let n = self.perturbed(n, t);
         if self.no_bump_scale {
             m.normal(n).normalize()
         } else {
@@ -103,18 +147,22 @@ impl Normal {
         pattern.turbulence = self.turbulence;
         pattern.frequency = self.frequency;
         pattern.phase = self.phase;
+        if let Some(w) = self.wave {
+            pattern.wave = w;
+        }
         pattern.noise_generator = self.noise_generator;
+        pattern.waves = self.waves;
         pattern
     }
 
-    /// What the pattern adds to the pattern-space normal at pattern point `t`.
-    fn offset(&self, t: DVec3) -> DVec3 {
+    /// The pattern-space normal `n` perturbed at pattern point `t`.
+    fn perturbed(&self, n: DVec3, t: DVec3) -> DVec3 {
         let a = self.amount;
         match self.kind {
-            NormalKind::Bumps => a * dnoise(t),
+            NormalKind::Bumps => n + a * dnoise(t),
             NormalKind::Dents => {
                 let v = noise(t, self.noise_generator.unwrap_or_default());
-                (v * v * v * a) * dnoise(t)
+                n + (v * v * v * a) * dnoise(t)
             }
             NormalKind::Wrinkles => {
                 let mut r = DVec3::ZERO;
@@ -124,33 +172,34 @@ impl Normal {
                     r += (d / scale).abs();
                     scale *= 2.0;
                 }
-                a * r
+                n + a * r
             }
+            NormalKind::Quilted { c0, c1 } => n + a * quilted_vector(t, c0, c1),
+            NormalKind::Facets(f) => facets(&f, n, t),
             NormalKind::Pattern(kind) => {
-                // Generic normal pattern: the slope of the pattern value sampled 0.02 away
-                // along the four directions d_k of a regular tetrahedron,
-                // Σ_k −5·A·value(T + 0.02·d_k)·d_k.
+                // Generic normal pattern: the slope of the pattern value sampled `delta`
+                // away along the four directions d_k of a regular tetrahedron,
+                // Σ_k −5·A·(0.02/δ)·value(T + δ·d_k)·d_k.
                 const PYRAMID: [DVec3; 4] = [
                     DVec3::new(0.942809041, -0.333333333, 0.0),
                     DVec3::new(-0.471404521, -0.333333333, 0.816496581),
                     DVec3::new(-0.471404521, -0.333333333, -0.816496581),
                     DVec3::new(0.0, 1.0, 0.0),
                 ];
-                const DELTA: f64 = 0.02;
                 let pattern = self.value_pattern(kind);
-                let amount = a * -5.0;
-                let mut r = DVec3::ZERO;
+                let mut amount = a * -5.0;
+                amount *= 0.02 / self.delta;
+                let mut r = n;
                 for d in PYRAMID {
-                    r += (pattern.value(t + DELTA * d) * amount) * d;
+                    r += (pattern.value(t + self.delta * d) * amount) * d;
                 }
                 r
             }
             NormalKind::Ripples | NormalKind::Waves => {
-                let waves = wave_sources();
-                let count = waves.len() as f64;
-                let mut r = DVec3::ZERO;
-                for (src, freq) in waves {
-                    let d = t - *src;
+                let count = self.waves as f64;
+                let mut r = n;
+                for (src, freq) in wave_sources(self.waves) {
+                    let d = t - src;
                     let mut len = d.length();
                     if len == 0.0 {
                         len = 1.0;
@@ -175,20 +224,44 @@ impl Normal {
     }
 }
 
-/// The ten wave centres of ripples and waves, `normalize(DNoise(<i, 0, 0>))`, and the
-/// per-centre frequencies of waves, `r/32767 + 0.01` with `r` drawn from POV-Ray's 15-bit
-/// LCG (seed −560851967); checked against POV-Ray renders.
-pub fn wave_sources() -> &'static [(DVec3, f64); 10] {
-    static WAVES: OnceLock<[(DVec3, f64); 10]> = OnceLock::new();
-    WAVES.get_or_init(|| {
-        let mut s: i32 = -560_851_967;
-        std::array::from_fn(|i| {
-            let src = dnoise(DVec3::new(i as f64, 0.0, 0.0)).normalize();
-            s = s.wrapping_mul(1_812_433_253).wrapping_add(12_345);
-            let r = (s >> 16) & 0x7FFF;
-            (src, r as f64 / 32767.0 + 0.01)
-        })
-    })
+/// Facets (`facets` in normal.cpp): with `tv` the pattern point (`coords` ≠ 0) or the unit
+/// normal (`coords` = 0), scaled by `1/size`, the nearest of the random points of the 81
+/// cubes around `tv` (by `metric`; metric 1 sums the signed components, as POV-Ray does)
+/// replaces the normal, or, with `coords`, the normal gets `coords` times the part of
+/// `DNoise(nearest)` across it.
+fn facets(f: &Facets, n: DVec3, t: DVec3) -> DVec3 {
+    let n = n.normalize();
+    let tv = if f.coords != 0.0 { t } else { n };
+    let scale = if f.size < 1e-6 { 1e6 } else { 1.0 / f.size };
+    let tv = tv * scale;
+    let measure = |d: DVec3| {
+        if f.metric == 2.0 {
+            d.x * d.x + d.y * d.y + d.z * d.z
+        } else if f.metric == 1.0 {
+            d.x + d.y + d.z
+        } else {
+            d.x.abs().powf(f.metric) + d.y.abs().powf(f.metric) + d.z.abs().powf(f.metric)
+        }
+    };
+    let mut best = DVec3::ZERO;
+    let mut min = f64::INFINITY;
+    for (i, o) in knight_offsets().iter().enumerate() {
+        let add = DVec3::new(o[0] as f64, o[1] as f64, o[2] as f64);
+        let (q, _) = pick_in_cube(tv + add);
+        let s = measure(q - tv);
+        if i == 0 || s < min {
+            min = s;
+            best = q;
+        }
+    }
+    if f.coords != 0.0 {
+        let pert = dnoise(best);
+        let along = pert.x * n.x + pert.y * n.y + pert.z * n.z;
+        let pert = pert - n * along;
+        n + f.coords * pert
+    } else {
+        best
+    }
 }
 
 #[cfg(test)]

@@ -565,6 +565,8 @@ pub enum GlobalSetting {
     AdcBailout(f64),
     /// `noise_generator N` (1, 2 or 3)
     NoiseGenerator(f64),
+    /// `number_of_waves N` (at least 1)
+    NumberOfWaves(f64),
 }
 
 /// A pigment pattern as written.
@@ -588,6 +590,44 @@ pub enum PatternNode {
     Agate,
     /// `gradient <v>`
     Gradient(DVec3),
+    /// `bumps` (as a value pattern)
+    Bumps,
+    /// `dents`
+    Dents,
+    /// `wrinkles`
+    Wrinkles,
+    /// `wood`
+    Wood,
+    /// `spiral1 N`
+    Spiral1(f64),
+    /// `spiral2 N`
+    Spiral2(f64),
+    /// `onion`
+    Onion,
+    /// `leopard`
+    Leopard,
+    /// `radial`
+    Radial,
+    /// `planar`
+    Planar,
+    /// `spherical`
+    Spherical,
+    /// `cylindrical`
+    Cylindrical,
+    /// `boxed`
+    Boxed,
+    /// `quilted`
+    Quilted,
+    /// `crackle`
+    Crackle,
+    /// `cells`
+    Cells,
+    /// `ripples`
+    Ripples,
+    /// `waves`
+    Waves,
+    /// `facets` (normals only)
+    Facets,
     /// `image_map { ... }`
     ImageMap(ImageMapNode),
 }
@@ -638,10 +678,28 @@ pub enum PatternModifier {
     Mortar(f64),
     /// `agate_turb F`
     AgateTurb(f64),
+    /// `form <a, b, c>` (crackle)
+    Form(DVec3),
+    /// `metric V` (crackle, facets; only x is used)
+    Metric(f64),
+    /// `offset F` (crackle)
+    Offset(f64),
+    /// `solid` (crackle)
+    Solid,
+    /// `control0 F` (quilted)
+    Control0(f64),
+    /// `control1 F` (quilted)
+    Control1(f64),
+    /// `size F` (facets)
+    Size(f64),
+    /// `coords F` (facets)
+    Coords(f64),
+    /// `accuracy F` (normals)
+    Accuracy(f64),
 }
 
 /// A wave form keyword.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum WaveNode {
     /// `ramp_wave`
     Ramp,
@@ -653,6 +711,8 @@ pub enum WaveNode {
     Scallop,
     /// `cubic_wave`
     Cubic,
+    /// `poly_wave [E]` (the exponent, else the pattern's current one, initially 1)
+    Poly(Option<f64>),
 }
 
 /// `normal { ... }`
@@ -675,8 +735,11 @@ pub enum NormalPatternNode {
     Ripples,
     /// `waves`
     Waves,
-    /// A value pattern used as a height field: `bozo`, `spotted`, `granite`, `marble`,
-    /// `agate`.
+    /// `quilted`
+    Quilted,
+    /// `facets`
+    Facets,
+    /// Any other pattern, used as a height field (`bozo`, `granite`, `wood`, `crackle`, …).
     Value(PatternNode),
 }
 

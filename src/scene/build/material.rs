@@ -8,8 +8,8 @@ use super::BuildContext;
 use crate::scene::colour::Colour;
 use crate::scene::image_map::{ImageOptions, Interpolation, MapType, decode_image};
 use crate::scene::noise::{NoiseGenerator, Turbulence};
-use crate::scene::normal::{Normal, NormalKind};
-use crate::scene::pattern::{ColourMap, MapEntry, Pattern, PatternKind, Wave};
+use crate::scene::normal::{Facets, Normal, NormalKind};
+use crate::scene::pattern::{ColourMap, Crackle, MapEntry, Pattern, PatternKind, Wave};
 use crate::scene::texture::{Finish, PatternPigment, Pigment, PigmentColours, Texture};
 use crate::scene::transform::Transform;
 use crate::sdl::ast::*;
@@ -32,7 +32,7 @@ pub(super) fn build_texture(
                 tex.uv_mapping |= uses_uv_mapping(p);
                 tex.pigment = build_pigment(ctx, p, tex.pigment, &mut tex.pigment_transform)?
             }
-            TextureItem::Normal(n) => tex.normal = Some(build_normal(n, tex.normal)),
+            TextureItem::Normal(n) => tex.normal = Some(build_normal(ctx, n, tex.normal)?),
             TextureItem::Finish(f) => tex.finish = build_finish(f, tex.finish),
             TextureItem::Transform(op) => tex.apply_transform(&Transform::from_op(op)),
             TextureItem::UvMapping => tex.uv_mapping = true,
@@ -60,6 +60,15 @@ struct Modifiers {
     brick_size: Option<DVec3>,
     mortar: Option<f64>,
     agate_turb: Option<f64>,
+    form: Option<DVec3>,
+    metric: Option<f64>,
+    offset: Option<f64>,
+    solid: bool,
+    control0: Option<f64>,
+    control1: Option<f64>,
+    size: Option<f64>,
+    coords: Option<f64>,
+    accuracy: Option<f64>,
 }
 
 impl Modifiers {
@@ -86,26 +95,57 @@ impl Modifiers {
                     WaveNode::Sine => Wave::Sine,
                     WaveNode::Scallop => Wave::Scallop,
                     WaveNode::Cubic => Wave::Cubic,
+                    // The exponent is a single-precision field kept across `poly_wave`s.
+                    WaveNode::Poly(e) => Wave::Poly(match (e, self.wave) {
+                        (Some(e), _) => single(e),
+                        (None, Some(Wave::Poly(prev))) => prev,
+                        (None, _) => 1.0,
+                    }),
                 })
             }
             PatternModifier::BrickSize(v) => self.brick_size = Some(v),
             PatternModifier::Mortar(v) => self.mortar = Some(single(v)),
             PatternModifier::AgateTurb(v) => self.agate_turb = Some(single(v)),
+            PatternModifier::Form(v) => self.form = Some(v),
+            PatternModifier::Metric(v) => self.metric = Some(v),
+            PatternModifier::Offset(v) => self.offset = Some(v),
+            PatternModifier::Solid => self.solid = true,
+            PatternModifier::Control0(v) => self.control0 = Some(single(v)),
+            PatternModifier::Control1(v) => self.control1 = Some(single(v)),
+            PatternModifier::Size(v) => self.size = Some(v),
+            PatternModifier::Coords(v) => self.coords = Some(v),
+            PatternModifier::Accuracy(v) => self.accuracy = Some(single(v)),
         }
     }
 
-    fn pattern(&self, mut kind: PatternKind) -> Pattern {
+    /// The kind with the pattern-specific modifiers applied.
+    fn specialise(&self, mut kind: PatternKind) -> PatternKind {
         match &mut kind {
             PatternKind::Brick { size, mortar } => {
                 *size = self.brick_size.unwrap_or(*size);
                 *mortar = self.mortar.unwrap_or(*mortar);
             }
             PatternKind::Agate { turb } => *turb = self.agate_turb.unwrap_or(*turb),
+            PatternKind::Quilted { c0, c1 } => {
+                *c0 = self.control0.unwrap_or(*c0);
+                *c1 = self.control1.unwrap_or(*c1);
+            }
+            PatternKind::Crackle(c) => {
+                c.form = self.form.unwrap_or(c.form);
+                c.metric = self.metric.unwrap_or(c.metric);
+                c.offset = self.offset.unwrap_or(c.offset);
+                c.solid |= self.solid;
+            }
             _ => {}
         }
+        kind
+    }
+
+    fn pattern(&self, kind: PatternKind) -> Pattern {
+        let kind = self.specialise(kind);
         let mut p = Pattern::new(kind);
         p.turbulence = self.turbulence;
-        p.frequency = self.frequency.unwrap_or(1.0);
+        p.frequency = self.frequency.unwrap_or(kind.default_frequency());
         p.phase = self.phase.unwrap_or(0.0);
         if let Some(w) = self.wave {
             p.wave = w;
@@ -133,6 +173,7 @@ pub(super) fn build_pigment(
         Pigment::Pattern(_) => None,
     };
     let mut pattern: Option<&PatternNode> = None;
+    let mut pattern_span = p.items.first().map(|i| i.span).unwrap_or_default();
     let mut map: Option<(&Vec<(f64, ColourValue)>, Span)> = None;
     let mut mods = Modifiers::default();
     let mut own = Transform::IDENTITY;
@@ -142,9 +183,22 @@ pub(super) fn build_pigment(
                 solid = Some(Colour::from_channels(c.0));
                 pattern = None;
             }
-            PigmentItem::Pattern(n) => pattern = Some(n),
+            PigmentItem::Pattern(n) => {
+                pattern = Some(n);
+                pattern_span = item.span;
+            }
             PigmentItem::ColourMap(m) => map = Some((m, item.span)),
-            PigmentItem::Modifier(m) => mods.apply(m),
+            PigmentItem::Modifier(m) => {
+                let owner = match pattern {
+                    Some(PatternNode::Crackle) => {
+                        Owner::Pattern(PatternKind::Crackle(Crackle::default()))
+                    }
+                    Some(PatternNode::Quilted) => Owner::Quilted,
+                    _ => Owner::Other,
+                };
+                check_modifier(ctx, owner, m, item.span)?;
+                mods.apply(m)
+            }
             // Recorded on the texture by the callers (`uses_uv_mapping`).
             PigmentItem::UvMapping => {}
             PigmentItem::Transform(op) => own = own.then(&Transform::from_op(op)),
@@ -233,17 +287,16 @@ pub(super) fn build_pigment(
             })?;
             (PatternKind::Image, PigmentColours::Image(Arc::new(img)))
         }
+        PatternNode::Facets => {
+            return Err(syntax(
+                ctx,
+                pattern_span,
+                "facets can only be used in a normal".into(),
+                "normal only",
+            ));
+        }
         other => {
-            let kind = match other {
-                PatternNode::Bozo => PatternKind::Bozo,
-                PatternNode::Spotted => PatternKind::Spotted,
-                PatternNode::Granite => PatternKind::Granite,
-                PatternNode::Marble => PatternKind::Marble,
-                PatternNode::Agate => PatternKind::Agate { turb: 1.0 },
-                // POV-Ray normalises the gradient vector.
-                PatternNode::Gradient(v) => PatternKind::Gradient(*v / v.length()),
-                _ => unreachable!("block patterns and image maps are handled above"),
-            };
+            let kind = value_kind(other);
             let m = match map {
                 Some((entries, _)) => ColourMap(
                     entries
@@ -275,11 +328,24 @@ pub(super) fn build_pigment(
     })))
 }
 
-pub(super) fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
+pub(super) fn build_normal(
+    ctx: &BuildContext,
+    n: &NormalNode,
+    prev: Option<Normal>,
+) -> Result<Normal, Box<SyntaxError>> {
     let mut normal = prev.unwrap_or_else(|| Normal::new(NormalKind::Bumps));
     let mut mods = Modifiers::default();
     let mut own = Transform::IDENTITY;
     for item in &n.items {
+        if let NormalItem::Modifier(m) = &item.value {
+            let owner = match normal.kind {
+                NormalKind::Pattern(k) => Owner::Pattern(k),
+                NormalKind::Quilted { .. } => Owner::Quilted,
+                NormalKind::Facets(_) => Owner::Facets,
+                _ => Owner::Other,
+            };
+            check_modifier(ctx, owner, m, item.span)?;
+        }
         match &item.value {
             NormalItem::Pattern(k, amount) => {
                 normal.kind = match k {
@@ -288,14 +354,15 @@ pub(super) fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
                     NormalPatternNode::Wrinkles => NormalKind::Wrinkles,
                     NormalPatternNode::Ripples => NormalKind::Ripples,
                     NormalPatternNode::Waves => NormalKind::Waves,
-                    NormalPatternNode::Value(v) => NormalKind::Pattern(match v {
-                        PatternNode::Bozo => PatternKind::Bozo,
-                        PatternNode::Spotted => PatternKind::Spotted,
-                        PatternNode::Granite => PatternKind::Granite,
-                        PatternNode::Marble => PatternKind::Marble,
-                        _ => PatternKind::Agate { turb: 1.0 },
-                    }),
+                    NormalPatternNode::Quilted => NormalKind::Quilted { c0: 1.0, c1: 1.0 },
+                    NormalPatternNode::Facets => NormalKind::Facets(Facets::default()),
+                    NormalPatternNode::Value(v) => NormalKind::Pattern(value_kind(v)),
                 };
+                // The pattern keyword resets the wave form to the pattern's own.
+                normal.wave = None;
+                if matches!(normal.kind, NormalKind::Quilted { .. }) {
+                    normal.frequency = 0.0;
+                }
                 if let Some(a) = amount {
                     normal.amount = single(*a);
                 }
@@ -318,8 +385,112 @@ pub(super) fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
     if mods.noise_generator.is_some() {
         normal.noise_generator = mods.noise_generator;
     }
+    if mods.wave.is_some() {
+        normal.wave = mods.wave;
+    }
+    if let Some(d) = mods.accuracy {
+        normal.delta = d;
+    }
+    normal.kind = match normal.kind {
+        NormalKind::Pattern(k) => NormalKind::Pattern(mods.specialise(k)),
+        NormalKind::Quilted { c0, c1 } => NormalKind::Quilted {
+            c0: mods.control0.unwrap_or(c0),
+            c1: mods.control1.unwrap_or(c1),
+        },
+        NormalKind::Facets(mut f) => {
+            f.size = mods.size.unwrap_or(f.size);
+            f.coords = mods.coords.unwrap_or(f.coords);
+            f.metric = mods.metric.unwrap_or(f.metric);
+            NormalKind::Facets(f)
+        }
+        k => k,
+    };
     normal.transform = normal.transform.then(&own);
-    normal
+    Ok(normal)
+}
+
+/// What a pattern-specific modifier is applied to.
+#[derive(Clone, Copy)]
+enum Owner {
+    Pattern(PatternKind),
+    Quilted,
+    Facets,
+    Other,
+}
+
+/// POV-Ray's `Only_In` / `Not_With` errors of `Parse_Pattern`: a pattern-specific
+/// modifier after another pattern (`solid` in a bozo, `control0` in a wood, …).
+fn check_modifier(
+    ctx: &BuildContext,
+    owner: Owner,
+    m: &PatternModifier,
+    span: Span,
+) -> Result<(), Box<SyntaxError>> {
+    let kind = match owner {
+        Owner::Pattern(k) => Some(k),
+        _ => None,
+    };
+    let crackle = matches!(kind, Some(PatternKind::Crackle(_)));
+    let quilted =
+        matches!(owner, Owner::Quilted) || matches!(kind, Some(PatternKind::Quilted { .. }));
+    let facets = matches!(owner, Owner::Facets);
+    let (word, ok, owners) = match m {
+        PatternModifier::Form(_) => ("form", crackle, "crackle"),
+        PatternModifier::Offset(_) => ("offset", crackle, "crackle"),
+        PatternModifier::Solid => ("solid", crackle, "crackle"),
+        PatternModifier::Metric(_) => ("metric", crackle || facets, "facets or crackle"),
+        PatternModifier::Control0(_) => ("control0", quilted, "quilted"),
+        PatternModifier::Control1(_) => ("control1", quilted, "quilted"),
+        PatternModifier::Size(_) => ("size", facets, "facets"),
+        PatternModifier::Coords(_) => ("coords", facets, "facets"),
+        _ => return Ok(()),
+    };
+    if ok {
+        return Ok(());
+    }
+    Err(syntax(
+        ctx,
+        span,
+        format!("`{word}` can only be used with {owners}"),
+        "not for this pattern",
+    ))
+}
+
+/// The pattern of a value-pattern node (any but the block patterns, image maps and
+/// facets), with its defaults.
+fn value_kind(node: &PatternNode) -> PatternKind {
+    match node {
+        PatternNode::Bozo => PatternKind::Bozo,
+        PatternNode::Spotted => PatternKind::Spotted,
+        PatternNode::Granite => PatternKind::Granite,
+        PatternNode::Marble => PatternKind::Marble,
+        PatternNode::Agate => PatternKind::Agate { turb: 1.0 },
+        // POV-Ray normalises the gradient vector.
+        PatternNode::Gradient(v) => PatternKind::Gradient(*v / v.length()),
+        PatternNode::Bumps => PatternKind::Bumps,
+        PatternNode::Dents => PatternKind::Dents,
+        PatternNode::Wrinkles => PatternKind::Wrinkles,
+        PatternNode::Wood => PatternKind::Wood,
+        PatternNode::Spiral1(arms) => PatternKind::Spiral1 { arms: *arms },
+        PatternNode::Spiral2(arms) => PatternKind::Spiral2 { arms: *arms },
+        PatternNode::Onion => PatternKind::Onion,
+        PatternNode::Leopard => PatternKind::Leopard,
+        PatternNode::Radial => PatternKind::Radial,
+        PatternNode::Planar => PatternKind::Planar,
+        PatternNode::Spherical => PatternKind::Spherical,
+        PatternNode::Cylindrical => PatternKind::Cylindrical,
+        PatternNode::Boxed => PatternKind::Boxed,
+        PatternNode::Quilted => PatternKind::Quilted { c0: 1.0, c1: 1.0 },
+        PatternNode::Crackle => PatternKind::Crackle(Crackle::default()),
+        PatternNode::Cells => PatternKind::Cells,
+        PatternNode::Ripples => PatternKind::Ripples,
+        PatternNode::Waves => PatternKind::Waves,
+        PatternNode::Checker(_)
+        | PatternNode::Hexagon(_)
+        | PatternNode::Brick(_)
+        | PatternNode::ImageMap(_)
+        | PatternNode::Facets => unreachable!("not a value pattern"),
+    }
 }
 
 fn rgb32(c: [f64; 3]) -> Vec3 {

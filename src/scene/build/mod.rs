@@ -13,6 +13,7 @@ use super::camera::{Camera, CameraWarning};
 use super::colour::Colour;
 use super::light::LightSource;
 use super::noise::NoiseGenerator;
+use super::pattern::waves::DEFAULT_WAVES;
 use super::settings::{GammaMode, GlobalSettings, WorkingGamma};
 use super::texture::{Pigment, Texture};
 use super::transform::Transform;
@@ -65,6 +66,7 @@ pub fn build_scene_with(
     let mut assumed_gamma: Option<f64> = None;
     let mut settings = GlobalSettings::default();
     let mut noise_generator = NoiseGenerator::default();
+    let mut number_of_waves = DEFAULT_WAVES;
     // Image maps are decoded for the gamma mode, which global_settings may set anywhere.
     for item in &ast.items {
         if let Item::GlobalSettings(list) = &item.value {
@@ -126,6 +128,9 @@ pub fn build_scene_with(
                             noise_generator =
                                 NoiseGenerator::from_number(n as i64).unwrap_or_default()
                         }
+                        GlobalSetting::NumberOfWaves(n) => {
+                            number_of_waves = n.clamp(1.0, i32::MAX as f64) as u32
+                        }
                     }
                 }
             }
@@ -144,9 +149,10 @@ pub fn build_scene_with(
     }
 
     settings.gamma = gamma_mode;
-    // Patterns without their own noise_generator use the scene's.
+    // Patterns without their own noise_generator use the scene's; ripples and waves the
+    // scene's number_of_waves.
     for o in &mut objects {
-        o.visit_textures(&mut |t| resolve_noise(t, noise_generator));
+        o.visit_textures(&mut |t| resolve_scene_settings(t, noise_generator, number_of_waves));
     }
 
     // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
@@ -212,12 +218,14 @@ fn gamma_mode(
     }
 }
 
-fn resolve_noise(t: &mut Texture, scene: NoiseGenerator) {
+fn resolve_scene_settings(t: &mut Texture, scene: NoiseGenerator, waves: u32) {
     if let Pigment::Pattern(pp) = &mut t.pigment {
         pp.pattern.noise_generator.get_or_insert(scene);
+        pp.pattern.waves = waves;
     }
     if let Some(n) = &mut t.normal {
         n.noise_generator.get_or_insert(scene);
+        n.waves = waves;
     }
 }
 

@@ -557,7 +557,7 @@ impl<'a> Parser<'a> {
     }
 
     /// True when the next token can start a float expression.
-    fn starts_float(&mut self) -> PResult<bool> {
+    pub(super) fn starts_float(&mut self) -> PResult<bool> {
         Ok(match self.peek()?.kind {
             TokenKind::Number(_) | TokenKind::Punct('-' | '+' | '(') => true,
             TokenKind::Ident(w) => self.is_float_symbol(w),

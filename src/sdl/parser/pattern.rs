@@ -14,6 +14,25 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "marble",
     "agate",
     "gradient",
+    "bumps",
+    "dents",
+    "wrinkles",
+    "wood",
+    "spiral1",
+    "spiral2",
+    "onion",
+    "leopard",
+    "radial",
+    "planar",
+    "spherical",
+    "cylindrical",
+    "boxed",
+    "quilted",
+    "crackle",
+    "cells",
+    "ripples",
+    "waves",
+    "facets",
     "image_map",
 ];
 
@@ -65,6 +84,26 @@ impl<'a> Parser<'a> {
             "granite" => PatternNode::Granite,
             "marble" => PatternNode::Marble,
             "agate" => PatternNode::Agate,
+            "bumps" => PatternNode::Bumps,
+            "dents" => PatternNode::Dents,
+            "wrinkles" => PatternNode::Wrinkles,
+            "wood" => PatternNode::Wood,
+            // POV-Ray keeps the arm count as a `short`.
+            "spiral1" => PatternNode::Spiral1((self.parse_float()?.trunc() as i16) as f64),
+            "spiral2" => PatternNode::Spiral2((self.parse_float()?.trunc() as i16) as f64),
+            "onion" => PatternNode::Onion,
+            "leopard" => PatternNode::Leopard,
+            "radial" => PatternNode::Radial,
+            "planar" => PatternNode::Planar,
+            "spherical" => PatternNode::Spherical,
+            "cylindrical" => PatternNode::Cylindrical,
+            "boxed" => PatternNode::Boxed,
+            "quilted" => PatternNode::Quilted,
+            "crackle" => PatternNode::Crackle,
+            "cells" => PatternNode::Cells,
+            "ripples" => PatternNode::Ripples,
+            "waves" => PatternNode::Waves,
+            "facets" => PatternNode::Facets,
             "gradient" => {
                 let start = self.peek()?.span;
                 let v = self.parse_vector()?;
@@ -98,6 +137,19 @@ impl<'a> Parser<'a> {
             self.next()?;
             return Ok(Some(PatternModifier::Wave(w)));
         }
+        if word == "poly_wave" {
+            self.next()?;
+            let e = if self.starts_float()? {
+                Some(self.parse_float()?)
+            } else {
+                None
+            };
+            return Ok(Some(PatternModifier::Wave(WaveNode::Poly(e))));
+        }
+        if word == "solid" {
+            self.next()?;
+            return Ok(Some(PatternModifier::Solid));
+        }
         let m = match word {
             "turbulence" => {
                 self.next()?;
@@ -107,8 +159,18 @@ impl<'a> Parser<'a> {
                 self.next()?;
                 PatternModifier::BrickSize(self.parse_vector()?)
             }
+            "form" => {
+                self.next()?;
+                PatternModifier::Form(self.parse_vector()?)
+            }
+            "metric" => {
+                // A vector for compatibility; only its x is used.
+                self.next()?;
+                PatternModifier::Metric(self.parse_vector()?.x)
+            }
             "octaves" | "omega" | "lambda" | "frequency" | "phase" | "noise_generator"
-            | "mortar" | "agate_turb" => {
+            | "mortar" | "agate_turb" | "offset" | "control0" | "control1" | "size" | "coords"
+            | "accuracy" => {
                 self.next()?;
                 let start = self.peek()?.span;
                 let v = self.parse_float()?;
@@ -126,6 +188,12 @@ impl<'a> Parser<'a> {
                     "phase" => PatternModifier::Phase(v),
                     "mortar" => PatternModifier::Mortar(v),
                     "agate_turb" => PatternModifier::AgateTurb(v),
+                    "offset" => PatternModifier::Offset(v),
+                    "control0" => PatternModifier::Control0(v),
+                    "control1" => PatternModifier::Control1(v),
+                    "size" => PatternModifier::Size(v),
+                    "coords" => PatternModifier::Coords(v),
+                    "accuracy" => PatternModifier::Accuracy(v),
                     _ => {
                         if !(1.0..=3.0).contains(&v.trunc()) {
                             return Err(self.error(
@@ -330,29 +398,30 @@ impl<'a> Parser<'a> {
                 self.close_or_expected("normal", || expected(Role::NormalItem))?;
                 return Ok(node);
             };
-            let kind = match word {
+            let special = match word {
                 "bumps" => Some(NormalPatternNode::Bumps),
                 "dents" => Some(NormalPatternNode::Dents),
                 "wrinkles" => Some(NormalPatternNode::Wrinkles),
                 "ripples" => Some(NormalPatternNode::Ripples),
                 "waves" => Some(NormalPatternNode::Waves),
-                "bozo" => Some(NormalPatternNode::Value(PatternNode::Bozo)),
-                "spotted" => Some(NormalPatternNode::Value(PatternNode::Spotted)),
-                "granite" => Some(NormalPatternNode::Value(PatternNode::Granite)),
-                "marble" => Some(NormalPatternNode::Value(PatternNode::Marble)),
-                "agate" => Some(NormalPatternNode::Value(PatternNode::Agate)),
+                "quilted" => Some(NormalPatternNode::Quilted),
+                "facets" => Some(NormalPatternNode::Facets),
                 _ => None,
             };
-            let item = if let Some(k) = kind {
+            // Block patterns need a normal list and image_map is a pigment.
+            let generic = !matches!(word, "checker" | "hexagon" | "brick" | "image_map")
+                && PIGMENT_PATTERNS.contains(&word);
+            let item = if let Some(k) = special {
                 self.next()?;
-                let amount = match self.peek()?.kind {
-                    TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => {
-                        Some(self.parse_float()?)
-                    }
-                    TokenKind::Ident(w) if self.is_float_symbol(w) => Some(self.parse_float()?),
-                    _ => None,
+                NormalItem::Pattern(k, self.parse_normal_amount()?)
+            } else if generic {
+                let Some(pattern) = self.parse_pigment_pattern(word)? else {
+                    unreachable!("a pigment pattern word")
                 };
-                NormalItem::Pattern(k, amount)
+                NormalItem::Pattern(
+                    NormalPatternNode::Value(pattern),
+                    self.parse_normal_amount()?,
+                )
             } else if word == "no_bump_scale" {
                 self.next()?;
                 NormalItem::NoBumpScale
@@ -369,5 +438,18 @@ impl<'a> Parser<'a> {
             node.items
                 .push(Spanned::new(item, t.span.to(self.last_span)));
         }
+    }
+
+    /// The optional bump amount after a normal pattern (`Parse_Comma` then `Allow_Float`:
+    /// `bumps 0.3`, `gradient x, 5.6`).
+    fn parse_normal_amount(&mut self) -> PResult<Option<f64>> {
+        if self.peek()?.kind.is_punct(',') {
+            self.next()?;
+        }
+        Ok(if self.starts_float()? {
+            Some(self.parse_float()?)
+        } else {
+            None
+        })
     }
 }

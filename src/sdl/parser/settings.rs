@@ -66,6 +66,20 @@ impl<'a> Parser<'a> {
                     }
                     GlobalSetting::NoiseGenerator(v)
                 }
+                "number_of_waves" => {
+                    self.next()?;
+                    let start = self.peek()?.span;
+                    let mut v = self.parse_float()?.trunc();
+                    if v <= 0.0 {
+                        // As POV-Ray's parser: a warning, and 1 wave.
+                        self.warn(
+                            start.to(self.last_span),
+                            "number_of_waves must be greater than 0; changed to 1",
+                        );
+                        v = 1.0;
+                    }
+                    GlobalSetting::NumberOfWaves(v)
+                }
                 _ => {
                     return Err(
                         self.expected(t, &format!("{} or `}}`", expected(Role::GlobalSetting)))

@@ -3,7 +3,14 @@
 //! A pattern is evaluated at the *pattern point*: the hit point mapped through the inverse
 //! of the pattern's total transform, then displaced by turbulence. Geometric (block)
 //! patterns give a colour index; the others a value in [0, 1] that frequency, phase and the
-//! wave form shape before the colour map turns it into a colour.
+//! wave form shape before the colour map turns it into a colour (`Evaluate_TPat` in
+//! pattern.cpp). The pattern functions live in modules by kind.
+
+pub mod block;
+pub mod cellular;
+pub mod geometric;
+pub mod noise_based;
+pub mod waves;
 
 use std::f64::consts::PI;
 
@@ -11,6 +18,8 @@ use glam::DVec3;
 
 use super::colour::Colour;
 use super::noise::{NoiseGenerator, Turbulence, noise};
+pub use block::{brick, checker, hexagon};
+pub use cellular::Crackle;
 
 /// What a pattern computes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,23 +39,93 @@ pub enum PatternKind {
     Bozo,
     /// `spotted`: the scalar noise (its own default colour map).
     Spotted,
+    /// `bumps` as a value: the scalar noise.
+    Bumps,
+    /// `dents` as a value: the cube of the scalar noise.
+    Dents,
     /// `granite`: six octaves of absolute noise.
     Granite,
+    /// `wrinkles` as a value: ten octaves of noise.
+    Wrinkles,
     /// `marble`: x plus scalar turbulence, triangle wave by default.
     Marble,
+    /// `wood`: distance from the z axis after a turbulent sine displacement, triangle
+    /// wave by default.
+    Wood,
     /// `agate`: a sine of z and scalar turbulence (on top of the turbulence warp).
     Agate {
         /// `agate_turb` (default 1).
         turb: f64,
     },
+    /// `spiral1 N`: a spiral of N arms around z (triangle wave by default).
+    Spiral1 {
+        /// The number of arms (POV-Ray keeps it as a `short`).
+        arms: f64,
+    },
+    /// `spiral2 N`: two spirals crossing (triangle wave by default).
+    Spiral2 {
+        /// The number of arms.
+        arms: f64,
+    },
     /// `gradient <v>`: `P·v̂` (v normalised), wrapped to [0, 1) when above 1.
     Gradient(DVec3),
+    /// `onion`: concentric spheres.
+    Onion,
+    /// `leopard`: `((sin x + sin y + sin z)/3)²`.
+    Leopard,
+    /// `radial`: the angle around y.
+    Radial,
+    /// `planar`, `spherical`, `cylindrical`, `boxed`: `1 − distance` within distance 1.
+    Planar,
+    /// `spherical`.
+    Spherical,
+    /// `cylindrical`.
+    Cylindrical,
+    /// `boxed`.
+    Boxed,
+    /// `quilted` with `control0`, `control1` (default 1, 1).
+    Quilted {
+        /// `control0`.
+        c0: f64,
+        /// `control1`.
+        c1: f64,
+    },
+    /// `crackle` and its modifiers.
+    Crackle(Crackle),
+    /// `cells`: one random value per unit cube.
+    Cells,
+    /// `ripples` as a value.
+    Ripples,
+    /// `waves` as a value.
+    Waves,
     /// An `image_map` (the colour comes from the image, not from a value).
     Image,
 }
 
+impl PatternKind {
+    /// The wave form the pattern starts with: triangle for marble, wood and the spirals
+    /// (`Parse_Pattern` sets it), ramp for the others.
+    pub fn default_wave(self) -> Wave {
+        match self {
+            PatternKind::Marble
+            | PatternKind::Wood
+            | PatternKind::Spiral1 { .. }
+            | PatternKind::Spiral2 { .. } => Wave::Triangle,
+            _ => Wave::Ramp,
+        }
+    }
+
+    /// The default frequency: 0 for quilted (as POV-Ray's parser sets it), else 1.
+    pub fn default_frequency(self) -> f64 {
+        match self {
+            PatternKind::Quilted { .. } => 0.0,
+            _ => 1.0,
+        }
+    }
+}
+
 /// How a value in [0, 1] is shaped after frequency and phase.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Wave {
     /// `ramp_wave`: unchanged (the default of most patterns).
     #[default]
@@ -59,11 +138,34 @@ pub enum Wave {
     Scallop,
     /// `cubic_wave`: `v²(3 − 2v)`.
     Cubic,
+    /// `poly_wave E`: `v^E` (default exponent 1).
+    Poly(f64),
 }
 
-/// `cycloidal(v) = sin(2πv)`.
+/// POV-Ray's `cycloidal(v)`: `sin(2π·frac(v))`, the fraction taken as
+/// `((v − ⌊v⌋)·50000)/50000` (mirrored for negative `v`).
 pub fn cycloidal(v: f64) -> f64 {
-    (v * (2.0 * PI)).sin()
+    const TWO_PI: f64 = 2.0 * PI;
+    if v >= 0.0 {
+        ((v - v.floor()) * 50000.0 / 50000.0 * TWO_PI).sin()
+    } else {
+        0.0 - ((0.0 - (v + (0.0 - v).floor())) * 50000.0 / 50000.0 * TWO_PI).sin()
+    }
+}
+
+/// POV-Ray's `Triangle_Wave(v)`: with `o` the fraction of `v`, `2o` below 0.5, else
+/// `2(1 − o)`.
+pub fn triangle_wave(v: f64) -> f64 {
+    let offset = if v >= 0.0 {
+        v - v.floor()
+    } else {
+        v + 1.0 + v.abs().floor()
+    };
+    if offset >= 0.5 {
+        2.0 * (1.0 - offset)
+    } else {
+        2.0 * offset
+    }
 }
 
 /// A pattern with its modifiers.
@@ -81,22 +183,22 @@ pub struct Pattern {
     pub wave: Wave,
     /// `noise_generator` of the pattern, else the scene's (resolved when the scene is built).
     pub noise_generator: Option<NoiseGenerator>,
+    /// The scene's `number_of_waves` (ripples and waves; resolved when the scene is built).
+    pub waves: u32,
 }
 
 impl Pattern {
-    /// A pattern with default modifiers (marble gets its triangle wave).
+    /// A pattern with default modifiers (marble, wood and the spirals get their triangle
+    /// wave).
     pub fn new(kind: PatternKind) -> Self {
         Pattern {
             kind,
             turbulence: None,
-            frequency: 1.0,
+            frequency: kind.default_frequency(),
             phase: 0.0,
-            wave: if kind == PatternKind::Marble {
-                Wave::Triangle
-            } else {
-                Wave::Ramp
-            },
+            wave: kind.default_wave(),
             noise_generator: None,
+            waves: waves::DEFAULT_WAVES,
         }
     }
 
@@ -120,11 +222,12 @@ impl Pattern {
         self.noise_generator.unwrap_or_default()
     }
 
-    /// Applies the turbulence warp, except for marble, which uses its turbulence itself
-    /// (agate gets both the warp and its own turbulence, as POV-Ray renders it).
+    /// Applies the turbulence warp, except for marble and wood, which use their
+    /// turbulence themselves (`Warp_EPoint` skips the classic turbulence for them; agate
+    /// and the spirals get both the warp and their own turbulence).
     pub fn warp(&self, p: DVec3) -> DVec3 {
         match (&self.turbulence, self.kind) {
-            (_, PatternKind::Marble) => p,
+            (_, PatternKind::Marble | PatternKind::Wood) => p,
             (Some(t), _) => t.warp(p),
             (None, _) => p,
         }
@@ -133,33 +236,37 @@ impl Pattern {
     /// The raw pattern value at pattern point `p` (already warped).
     pub fn raw(&self, p: DVec3) -> f64 {
         let generator = self.generator();
+        let turb = self.turbulence.as_ref();
         match self.kind {
             PatternKind::Checker => checker(p),
             PatternKind::Hexagon => hexagon(p),
             PatternKind::Brick { size, mortar } => brick(p, size, mortar),
-            PatternKind::Bozo | PatternKind::Spotted => noise(p, generator),
-            PatternKind::Granite => granite(p, generator),
-            PatternKind::Marble => {
-                let turb = match &self.turbulence {
-                    Some(t) => t.amount.x * t.scalar(p, generator),
-                    None => 0.0,
-                };
-                p.x + turb
-            }
+            PatternKind::Bozo | PatternKind::Spotted | PatternKind::Bumps => noise(p, generator),
+            PatternKind::Dents => noise_based::dents(p, generator),
+            PatternKind::Granite => noise_based::granite(p, generator),
+            PatternKind::Wrinkles => noise_based::wrinkles(p, generator),
+            PatternKind::Marble => noise_based::marble(p, turb, generator),
+            PatternKind::Wood => noise_based::wood(p, turb),
             PatternKind::Agate { turb } => {
                 // Agate always has turbulence octaves (POV-Ray adds a default turbulence).
                 let t = self.turbulence.unwrap_or_default();
-                let tv = turb * t.scalar(p, generator);
-                let v = 0.5 * (cycloidal(1.3 * tv + 1.1 * p.z) + 1.0);
-                if v < 0.0 { 0.0 } else { v.min(1.0).powf(0.77) }
+                noise_based::agate(p, turb, &t, generator)
             }
-            PatternKind::Gradient(g) => {
-                // Values above 1 wrap with period 1 before frequency and phase (measured:
-                // just above x = 1 POV-Ray gives x − 1, not x − 1.00001); negative values
-                // are left to the frequency step.
-                let v = p.x * g.x + p.y * g.y + p.z * g.z;
-                if v > 1.0 { v % 1.0 } else { v }
-            }
+            PatternKind::Spiral1 { arms } => noise_based::spiral1(p, arms, turb, generator),
+            PatternKind::Spiral2 { arms } => noise_based::spiral2(p, arms, turb, generator),
+            PatternKind::Gradient(g) => geometric::gradient(p, g),
+            PatternKind::Onion => geometric::onion(p),
+            PatternKind::Leopard => geometric::leopard(p),
+            PatternKind::Radial => geometric::radial(p),
+            PatternKind::Planar => geometric::planar(p),
+            PatternKind::Spherical => geometric::spherical(p),
+            PatternKind::Cylindrical => geometric::cylindrical(p),
+            PatternKind::Boxed => geometric::boxed(p),
+            PatternKind::Quilted { c0, c1 } => geometric::quilted(p, c0, c1),
+            PatternKind::Crackle(c) => c.value(p, generator),
+            PatternKind::Cells => cellular::cells(p),
+            PatternKind::Ripples => waves::ripples(p, self.waves, self.frequency, self.phase),
+            PatternKind::Waves => waves::waves(p, self.waves, self.frequency, self.phase),
             PatternKind::Image => 0.0,
         }
     }
@@ -177,106 +284,13 @@ impl Pattern {
         }
         match self.wave {
             Wave::Ramp => v,
-            Wave::Triangle => {
-                let off = v - v.floor();
-                if off >= 0.5 {
-                    2.0 * (1.0 - off)
-                } else {
-                    2.0 * off
-                }
-            }
+            Wave::Triangle => triangle_wave(v),
             Wave::Sine => (1.0 + cycloidal(v)) * 0.5,
             Wave::Scallop => cycloidal(v * 0.5).abs(),
-            Wave::Cubic => v * v * (3.0 - 2.0 * v),
+            Wave::Cubic => v * v * ((-2.0 * v) + 3.0),
+            Wave::Poly(e) => v.powf(e),
         }
     }
-}
-
-/// Checker: 1 when `⌊x+1e-10⌋ + ⌊y+1e-10⌋ + ⌊z+1e-10⌋` is odd, else 0.
-pub fn checker(p: DVec3) -> f64 {
-    let s = (p.x + 1e-10).floor() + (p.y + 1e-10).floor() + (p.z + 1e-10).floor();
-    if (s as i64).rem_euclid(2) == 1 {
-        1.0
-    } else {
-        0.0
-    }
-}
-
-/// Hexagon: flat-sided hexagonal cells of side 1 in the x-z plane (vertices on ±x), centred
-/// on the lattice `i·(1.5, √3/2) + j·(0, √3)`; the cell takes colour `(2i + j) mod 3`, so the
-/// cell around the origin has colour 0, the one above it (+z) colour 1, the ones at
-/// (±1.5, +√3/2) colour 2. Derived from POV-Ray renders.
-pub fn hexagon(p: DVec3) -> f64 {
-    const H: f64 = 0.866_025_403_784_438_6;
-    let fi = p.x / 1.5;
-    let fj = p.z / (2.0 * H) - fi * 0.5;
-    let (i0, j0) = (fi.floor(), fj.floor());
-    let mut best = (f64::INFINITY, 0i64, 0i64);
-    for (di, dj) in [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0), (1.0, 1.0)] {
-        let (i, j) = (i0 + di, j0 + dj);
-        let cx = 1.5 * i;
-        let cz = H * i + 2.0 * H * j;
-        let d = (p.x - cx).powi(2) + (p.z - cz).powi(2);
-        if d < best.0 {
-            best = (d, i as i64, j as i64);
-        }
-    }
-    (2 * best.1 + best.2).rem_euclid(3) as f64
-}
-
-/// Fraction of `v` in [0, 1), computed as POV-Ray does (`v − (int)v`, plus 1 if negative).
-fn frac_trunc(v: f64) -> f64 {
-    let mut f = v - v.trunc();
-    if f < 0.0 {
-        f += 1.0;
-    }
-    f
-}
-
-/// Brick: 0 in the mortar, 1 in a brick. Courses of height `size.y`; odd courses have
-/// their vertical joints offset by half a brick in x and z. The point is first shifted by
-/// `mortar + 1e-10` on every axis (the tolerance measured on POV-Ray renders).
-pub fn brick(p: DVec3, size: DVec3, mortar: f64) -> f64 {
-    let shift = 1e-10 + mortar;
-    let (x, y, z) = (p.x + shift, p.y + shift, p.z + shift);
-    let (mw, mh, md) = (mortar / size.x, mortar / size.y, mortar / size.z);
-    if frac_trunc(y / size.y) <= mh {
-        return 0.0;
-    }
-    let course = frac_trunc((y / size.y) * 0.5);
-    let lower = course <= 0.5;
-    if frac_trunc(x / size.x) <= mw && lower {
-        return 0.0;
-    }
-    if frac_trunc(x / size.x + 0.5) <= mw && !lower {
-        return 0.0;
-    }
-    if frac_trunc(z / size.z) <= md && !lower {
-        return 0.0;
-    }
-    if frac_trunc(z / size.z + 0.5) <= md && lower {
-        return 0.0;
-    }
-    1.0
-}
-
-/// Granite: with `q_i = 2^i·4·T`, `Σ_{i=0..5} a_i / 2^i` where `a_i = |0.5 − Noise(q_i)|`
-/// for generator 1 and `min(|1 − 2·Noise(q_i)|, 0.5)` otherwise.
-pub fn granite(p: DVec3, generator: NoiseGenerator) -> f64 {
-    let t4 = p * 4.0;
-    let mut sum = 0.0;
-    let mut freq = 1.0;
-    for _ in 0..6 {
-        let n = noise(t4 * freq, generator);
-        let a = if generator == NoiseGenerator::Original {
-            (0.5 - n).abs()
-        } else {
-            (1.0 - 2.0 * n).abs().min(0.5)
-        };
-        sum += a / freq;
-        freq *= 2.0;
-    }
-    sum
 }
 
 /// `a + f·(b − a)` per channel as POV-Ray's `Compute_Pigment` blends two map entries: the
@@ -317,9 +331,10 @@ fn entry(v: f32, r: f32, g: f32, b: f32) -> MapEntry {
 }
 
 impl ColourMap {
-    /// The map used when a pattern has none: black at 0 to white at 1, except bozo (white,
-    /// green, blue, red bands), marble (pink to red, black above 0.9) and agate (white to
-    /// brown). Values from POV-Ray renders of the patterns without a map.
+    /// The map used when a pattern has none (pigment.cpp's default maps): black at 0 to
+    /// white at 1, except bozo (white, green, blue, red bands), marble (pink to red, black
+    /// above 0.9), agate (white to brown), wood (two browns switching at 0.6) and radial
+    /// (cyan, yellow, magenta, cyan).
     pub fn default_for(kind: PatternKind) -> ColourMap {
         ColourMap(match kind {
             PatternKind::Bozo => vec![
@@ -334,6 +349,16 @@ impl ColourMap {
                 entry(0.0, 0.9, 0.8, 0.8),
                 entry(0.9, 0.9, 0.08, 0.08),
                 entry(0.9, 0.0, 0.0, 0.0),
+            ],
+            PatternKind::Wood => vec![
+                entry(0.6, 0.666, 0.312, 0.2),
+                entry(0.6, 0.4, 0.1333, 0.066),
+            ],
+            PatternKind::Radial => vec![
+                entry(0.0, 0.0, 1.0, 1.0),
+                entry(0.333, 1.0, 1.0, 0.0),
+                entry(0.666, 1.0, 0.0, 1.0),
+                entry(1.0, 0.0, 1.0, 1.0),
             ],
             PatternKind::Agate { .. } => vec![
                 entry(0.0, 1.0, 1.0, 1.0),
@@ -381,40 +406,6 @@ impl ColourMap {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn checker_cells() {
-        assert_eq!(checker(DVec3::new(0.5, 0.5, 0.5)), 0.0);
-        assert_eq!(checker(DVec3::new(1.5, 0.5, 0.5)), 1.0);
-        assert_eq!(checker(DVec3::new(-0.5, 0.5, 0.5)), 1.0);
-        assert_eq!(checker(DVec3::new(-0.5, -0.5, 0.5)), 0.0);
-        assert_eq!(checker(DVec3::new(1.5, 1.5, 1.5)), 1.0);
-        // Boundaries belong to the upper cell.
-        assert_eq!(checker(DVec3::new(1.0, 0.5, 0.5)), 1.0);
-        assert_eq!(checker(DVec3::new(1.0 - 1e-11, 0.5, 0.5)), 1.0);
-    }
-
-    #[test]
-    fn brick_cells() {
-        let (size, mortar) = (DVec3::new(8.0, 3.0, 4.5), 0.5);
-        // Inside a brick, in the horizontal mortar, in a vertical joint of the first
-        // course and of the second course (offset by half a brick).
-        assert_eq!(brick(DVec3::new(2.0, 1.5, 1.0), size, mortar), 1.0);
-        assert_eq!(brick(DVec3::new(2.0, -0.3, 1.0), size, mortar), 0.0);
-        assert_eq!(brick(DVec3::new(-0.2, 1.5, 1.0), size, mortar), 0.0);
-        assert_eq!(brick(DVec3::new(3.8, 4.5, 1.0), size, mortar), 0.0);
-        assert_eq!(brick(DVec3::new(-0.2, 4.5, 1.0), size, mortar), 1.0);
-    }
-
-    #[test]
-    fn hexagon_cells() {
-        assert_eq!(hexagon(DVec3::ZERO), 0.0);
-        assert_eq!(hexagon(DVec3::new(0.0, 0.0, 1.732)), 1.0);
-        assert_eq!(hexagon(DVec3::new(1.5, 0.0, 0.866)), 2.0);
-        assert_eq!(hexagon(DVec3::new(1.5, 0.0, -0.866)), 1.0);
-        assert_eq!(hexagon(DVec3::new(0.0, 0.0, -1.732)), 2.0);
-        assert_eq!(hexagon(DVec3::new(0.95, 0.0, 0.0)), 0.0);
-    }
 
     #[test]
     fn colour_map_lookup() {
