@@ -59,8 +59,8 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
-        what: "missing comma",
-        file: "missing-comma.pov",
+        what: "a vector with six components (its commas are optional, as in POV-Ray)",
+        file: "vector-six-components.pov",
         args: &[],
         fails: true,
     },

@@ -59,6 +59,18 @@ fn vector(expr: &str) -> DVec3 {
 }
 
 #[test]
+fn vector_commas_are_optional() {
+    assert_eq!(vector("< -1 0 0 >"), DVec3::new(-1.0, 0.0, 0.0));
+    assert_eq!(vector("<1 2, 3>"), DVec3::new(1.0, 2.0, 3.0));
+    assert_eq!(
+        vector("<pi (2) sqrt(4)>"),
+        DVec3::new(std::f64::consts::PI, 2.0, 2.0)
+    );
+    // A minus after a component is a subtraction, as in POV-Ray.
+    assert_eq!(vector("<1 -1, 2, 3>"), DVec3::new(0.0, 2.0, 3.0));
+}
+
+#[test]
 fn version_and_global_settings() {
     let s = parse(
         "#version 3.7;\nglobal_settings { assumed_gamma 1.0 ambient_light rgb <0.5,0.6,0.7> }",
@@ -313,9 +325,9 @@ fn errors_name_line_column_and_expectation() {
     assert_eq!(c, 10);
     assert!(m.contains("undeclared identifier `Centre`"), "{m}");
 
-    // Missing comma inside a vector.
-    let (_, c, m) = error("sphere { <1 2, 3>, 1 }");
-    assert_eq!(c, 13);
+    // A sixth vector component (the commas are optional, the count is not).
+    let (_, c, m) = error("sphere { <1, 2, 3, 4, 5 6>, 1 }");
+    assert_eq!(c, 25);
     assert!(m.contains("`,` or `>`"), "{m}");
 
     // Missing semicolon after #declare.

@@ -295,8 +295,23 @@ impl<'a> Parser<'a> {
                 Ok(v)
             }
             TokenKind::Punct('<') => {
+                // The commas between components are optional, as POV-Ray's `Parse_Comma`
+                // makes them (`translate < -1 0 0 >` in woods.inc): after a component comes
+                // `,`, `>` or the next component, up to five.
                 let mut comps = vec![self.parse_float_in_vector()?];
-                while self.eat_punct(',')? {
+                loop {
+                    if self.eat_punct(',')? {
+                        comps.push(self.parse_float_in_vector()?);
+                        continue;
+                    }
+                    let starts_component = match self.peek()?.kind {
+                        TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+' | '!') => true,
+                        TokenKind::Ident(w) => starts_component_word(w),
+                        _ => false,
+                    };
+                    if comps.len() >= 5 || !starts_component {
+                        break;
+                    }
                     comps.push(self.parse_float_in_vector()?);
                 }
                 let close = self.next()?;
@@ -499,4 +514,38 @@ impl<'a> Parser<'a> {
 /// 1.0 for true, 0.0 for false.
 pub(super) fn bool_f(b: bool) -> f64 {
     if b { 1.0 } else { 0.0 }
+}
+
+/// True when the word can start a float expression inside a vector (a declared name or
+/// macro, a function, or a constant such as `pi` or `x`).
+fn starts_component_word(w: &str) -> bool {
+    const CONSTANTS: &[&str] = &[
+        "pi",
+        "tau",
+        "x",
+        "y",
+        "z",
+        "t",
+        "u",
+        "v",
+        "clock",
+        "clock_delta",
+        "clock_on",
+        "true",
+        "false",
+        "yes",
+        "no",
+        "on",
+        "off",
+        "version",
+        "frame_number",
+        "initial_clock",
+        "final_clock",
+        "initial_frame",
+        "final_frame",
+        "image_width",
+        "image_height",
+        "now",
+    ];
+    !is_reserved(w) || super::functions::is_function(w) || CONSTANTS.contains(&w)
 }

@@ -1,3 +1,3 @@
 #version 3.7;
 global_settings { assumed_gamma 1 }
-sphere { <0, 0 0>, 1 }
+sphere { <0, 0, 0, 0, 0 0>, 1 }
