@@ -360,7 +360,14 @@ pub(super) fn build_normal(
                 };
                 // The pattern keyword resets the wave form to the pattern's own.
                 normal.wave = None;
-                if matches!(normal.kind, NormalKind::Quilted { .. }) {
+                // Quilted and the block patterns start with frequency 0 (their raw value).
+                if matches!(
+                    normal.kind,
+                    NormalKind::Quilted { .. }
+                        | NormalKind::Pattern(
+                            PatternKind::Checker | PatternKind::Hexagon | PatternKind::Brick { .. }
+                        )
+                ) {
                     normal.frequency = 0.0;
                 }
                 if let Some(a) = amount {
@@ -485,11 +492,17 @@ fn value_kind(node: &PatternNode) -> PatternKind {
         PatternNode::Cells => PatternKind::Cells,
         PatternNode::Ripples => PatternKind::Ripples,
         PatternNode::Waves => PatternKind::Waves,
-        PatternNode::Checker(_)
-        | PatternNode::Hexagon(_)
-        | PatternNode::Brick(_)
-        | PatternNode::ImageMap(_)
-        | PatternNode::Facets => unreachable!("not a value pattern"),
+        PatternNode::Checker(_) => PatternKind::Checker,
+        PatternNode::Hexagon(_) => PatternKind::Hexagon,
+        // POV-Ray's brick default mortar is 0.5 less twice its epsilon; the tolerance is
+        // part of `brick`.
+        PatternNode::Brick(_) => PatternKind::Brick {
+            size: DVec3::new(8.0, 3.0, 4.5),
+            mortar: 0.5,
+        },
+        PatternNode::ImageMap(_) | PatternNode::Facets => {
+            unreachable!("not a value pattern")
+        }
     }
 }
 

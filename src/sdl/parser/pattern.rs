@@ -408,12 +408,33 @@ impl<'a> Parser<'a> {
                 "facets" => Some(NormalPatternNode::Facets),
                 _ => None,
             };
-            // Block patterns need a normal list and image_map is a pigment.
-            let generic = !matches!(word, "checker" | "hexagon" | "brick" | "image_map")
-                && PIGMENT_PATTERNS.contains(&word);
+            // image_map is a pigment.
+            let block = matches!(word, "checker" | "hexagon" | "brick");
+            let generic = !block && word != "image_map" && PIGMENT_PATTERNS.contains(&word);
             let item = if let Some(k) = special {
                 self.next()?;
                 NormalItem::Pattern(k, self.parse_normal_amount()?)
+            } else if block {
+                // Without a list of normals a block pattern is a height field of its colour
+                // index (`Parse_Blend_List` gives no map); with one it is a normal map.
+                self.next()?;
+                let n = self.peek()?;
+                if n.kind == TokenKind::Ident("normal") {
+                    return Err(self.error(
+                        n.span,
+                        format!("a list of normals after `{word}` is a POV-Ray feature that povrs does not support yet"),
+                        "normal list",
+                    ));
+                }
+                let pattern = match word {
+                    "checker" => PatternNode::Checker(Vec::new()),
+                    "hexagon" => PatternNode::Hexagon(Vec::new()),
+                    _ => PatternNode::Brick(Vec::new()),
+                };
+                NormalItem::Pattern(
+                    NormalPatternNode::Value(pattern),
+                    self.parse_normal_amount()?,
+                )
             } else if generic {
                 let Some(pattern) = self.parse_pigment_pattern(word)? else {
                     unreachable!("a pigment pattern word")
