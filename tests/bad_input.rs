@@ -412,6 +412,12 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "`warp { repeat }` along two axes",
+        file: "warp-repeat-two-axes.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

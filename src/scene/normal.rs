@@ -8,6 +8,7 @@ use glam::DVec3;
 use super::noise::{NoiseGenerator, Turbulence, dnoise, noise};
 use super::pattern::cellular::{knight_offsets, pick_in_cube};
 use super::pattern::geometric::quilted_vector;
+use super::pattern::warp::Warp;
 use super::pattern::waves::{DEFAULT_WAVES, wave_sources};
 use super::pattern::{Pattern, PatternKind, Wave, cycloidal};
 use super::transform::Transform;
@@ -62,7 +63,7 @@ pub enum NormalKind {
 }
 
 /// A normal pattern with its amount, modifiers and transform.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Normal {
     /// The perturbation.
     pub kind: NormalKind,
@@ -86,8 +87,11 @@ pub struct Normal {
     /// `no_bump_scale`: the normal is not renormalised in pattern space, so the bumps keep
     /// their size whatever the scale.
     pub no_bump_scale: bool,
-    /// Pattern space → world: the normal's transforms, then the texture's and the object's.
+    /// Pattern space → world: the normal's transforms after its last warp, then the
+    /// texture's and the object's.
     pub transform: Transform,
+    /// The warps (and the transforms between them), applied after `transform`.
+    pub warps: Vec<Warp>,
 }
 
 impl Normal {
@@ -105,6 +109,7 @@ impl Normal {
             waves: DEFAULT_WAVES,
             no_bump_scale: false,
             transform: Transform::IDENTITY,
+            warps: Vec::new(),
         }
     }
 
@@ -120,25 +125,40 @@ impl Normal {
     /// normalised once at the end.
     pub fn perturb(&self, n0: DVec3, p: DVec3) -> DVec3 {
         let m = &self.transform;
-        let into = m.matrix.transpose().transform_vector3(n0.normalize());
+        // Into pattern space (`Warp_Normal`): the front transform, then the transforms
+        // between warps.
+        let mut into = m.matrix.transpose().transform_vector3(n0.normalize());
+        for w in &self.warps {
+            if let Warp::Transform(tr) = w {
+                into = tr.matrix.transpose().transform_vector3(into);
+            }
+        }
         let n = if self.no_bump_scale {
             into
         } else {
             into.normalize()
         };
         let mut t = m.inverse_point(p);
+        for w in &self.warps {
+            t = w.apply(t);
+        }
         if let NormalKind::Pattern(kind) = self.kind {
             // Marble and wood use their turbulence themselves.
             t = self.value_pattern(kind).warp(t);
         } else if let Some(turb) = &self.turbulence {
             t = turb.warp(t);
         }
-        let n = self.perturbed(n, t);
-        if self.no_bump_scale {
-            m.normal(n).normalize()
-        } else {
-            m.normal(n.normalize()).normalize()
+        let mut n = self.perturbed(n, t);
+        if !self.no_bump_scale {
+            n = n.normalize();
         }
+        // Back to world space (`UnWarp_Normal`): the list from its end.
+        for w in self.warps.iter().rev() {
+            if let Warp::Transform(tr) = w {
+                n = tr.normal(n);
+            }
+        }
+        m.normal(n).normalize()
     }
 
     /// The value pattern of a generic normal, with this normal's modifiers.

@@ -8,6 +8,7 @@ use glam::{DVec3, Vec3};
 use super::colour::Colour;
 use super::image_map::ImageMap;
 use super::normal::Normal;
+use super::pattern::warp::Warp;
 use super::pattern::{ColourMap, Pattern};
 use super::transform::Transform;
 
@@ -38,9 +39,12 @@ pub struct PatternPigment {
     pub pattern: Pattern,
     /// Its colours.
     pub colours: PigmentColours,
-    /// Pattern space → world: every transform applied to the pigment, in order (set by
-    /// [`Texture::finalize`]).
+    /// Pattern space → world: every transform applied to the pigment after its last
+    /// warp, in order (set by [`Texture::finalize`]).
     pub transform: Transform,
+    /// The warps (and the transforms between them), applied after `transform` in this
+    /// order.
+    pub warps: Vec<Warp>,
 }
 
 impl PatternPigment {
@@ -48,14 +52,23 @@ impl PatternPigment {
     /// phase and wave form), as a pattern function gives it (POV-Ray's `f_pattern`:
     /// `Warp_EPoint` then `Evaluate_TPat`).
     pub fn pattern_value(&self, p: DVec3) -> f64 {
-        self.pattern
-            .value(self.pattern.warp(self.transform.inverse_point(p)))
+        self.pattern.value(self.pattern_point(p))
+    }
+
+    /// The pattern point of world point `p` (POV-Ray's `Warp_EPoint`): the inverse
+    /// transform, the warps, then the classic turbulence.
+    pub fn pattern_point(&self, p: DVec3) -> DVec3 {
+        let mut t = self.transform.inverse_point(p);
+        for w in &self.warps {
+            t = w.apply(t);
+        }
+        self.pattern.warp(t)
     }
 
     /// The colour at world point `p`: pattern point `T = P·M⁻¹`, turbulence, then the
     /// image, the block colour `list[raw value]`, or `map(value)`.
     pub fn colour_at(&self, p: DVec3) -> Colour {
-        let t = self.pattern.warp(self.transform.inverse_point(p));
+        let t = self.pattern_point(p);
         match &self.colours {
             PigmentColours::Image(img) => img.colour_at(t),
             PigmentColours::List(list) => {

@@ -696,6 +696,85 @@ pub enum PatternModifier {
     Coords(f64),
     /// `accuracy F` (normals)
     Accuracy(f64),
+    /// `warp { … }`
+    Warp(WarpNode),
+}
+
+/// The mapping warps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MappingWarp {
+    /// `cylindrical`
+    Cylindrical,
+    /// `spherical`
+    Spherical,
+    /// `toroidal`
+    Toroidal,
+}
+
+/// `warp { … }` as written.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WarpNode {
+    /// `turbulence V [octaves N] [omega F] [lambda F]`
+    Turbulence {
+        /// The amount.
+        amount: DVec3,
+        /// `octaves`
+        octaves: Option<f64>,
+        /// `omega`
+        omega: Option<f64>,
+        /// `lambda`
+        lambda: Option<f64>,
+    },
+    /// `repeat V [offset V] [flip V]`
+    Repeat {
+        /// The repeat vector (one non-zero component).
+        vector: DVec3,
+        /// `offset`
+        offset: DVec3,
+        /// `flip`
+        flip: DVec3,
+    },
+    /// `black_hole C, R [strength F] [falloff F] [inverse] [type N] [repeat V]
+    /// [turbulence V]`
+    BlackHole {
+        /// The centre.
+        centre: DVec3,
+        /// The radius.
+        radius: f64,
+        /// `strength`
+        strength: f64,
+        /// `falloff`
+        falloff: f64,
+        /// `inverse`
+        inverse: bool,
+        /// `type`
+        kind: f64,
+        /// `repeat`
+        repeat: Option<DVec3>,
+        /// `turbulence`
+        turbulence: Option<DVec3>,
+    },
+    /// `cylindrical`, `spherical` or `toroidal` with `orientation`, `dist_exp` and (toroidal)
+    /// `major_radius`.
+    Mapping {
+        /// `cylindrical`, `spherical` or `toroidal`.
+        kind: MappingWarp,
+        /// `orientation` (normalised)
+        orientation: DVec3,
+        /// `dist_exp`
+        dist_exp: f64,
+        /// `major_radius`
+        major_radius: f64,
+    },
+    /// `planar [V, F]`
+    Planar {
+        /// The orientation (normalised).
+        orientation: DVec3,
+        /// The offset.
+        offset: f64,
+    },
+    /// `cubic`
+    Cubic,
 }
 
 /// A wave form keyword.

@@ -9,6 +9,7 @@ use crate::scene::colour::Colour;
 use crate::scene::image_map::{ImageOptions, Interpolation, MapType, decode_image};
 use crate::scene::noise::{NoiseGenerator, Turbulence};
 use crate::scene::normal::{Facets, Normal, NormalKind};
+use crate::scene::pattern::warp::{BlackHole, Warp};
 use crate::scene::pattern::{ColourMap, Crackle, MapEntry, Pattern, PatternKind, Wave};
 use crate::scene::texture::{Finish, PatternPigment, Pigment, PigmentColours, Texture};
 use crate::scene::transform::Transform;
@@ -32,7 +33,7 @@ pub(super) fn build_texture(
                 tex.uv_mapping |= uses_uv_mapping(p);
                 tex.pigment = build_pigment(ctx, p, tex.pigment, &mut tex.pigment_transform)?
             }
-            TextureItem::Normal(n) => tex.normal = Some(build_normal(ctx, n, tex.normal)?),
+            TextureItem::Normal(n) => tex.normal = Some(build_normal(ctx, n, tex.normal.take())?),
             TextureItem::Finish(f) => tex.finish = build_finish(f, tex.finish),
             TextureItem::Transform(op) => tex.apply_transform(&Transform::from_op(op)),
             TextureItem::UvMapping => tex.uv_mapping = true,
@@ -115,6 +116,8 @@ impl Modifiers {
             PatternModifier::Size(v) => self.size = Some(v),
             PatternModifier::Coords(v) => self.coords = Some(v),
             PatternModifier::Accuracy(v) => self.accuracy = Some(single(v)),
+            // Warps are placed by the pigment and normal builders, in order.
+            PatternModifier::Warp(_) => {}
         }
     }
 
@@ -177,7 +180,17 @@ pub(super) fn build_pigment(
     let mut map: Option<(&Vec<(f64, ColourValue)>, Span)> = None;
     let mut mods = Modifiers::default();
     let mut own = Transform::IDENTITY;
+    let mut warps = match &pig {
+        Pigment::Pattern(pp) => pp.warps.clone(),
+        Pigment::Solid(_) => Vec::new(),
+    };
     for item in &p.items {
+        if let PigmentItem::Modifier(PatternModifier::Warp(w)) = &item.value {
+            *transform = transform.then(&own);
+            own = Transform::IDENTITY;
+            push_warp(&mut warps, transform, w);
+            continue;
+        }
         match &item.value {
             PigmentItem::Colour(c) => {
                 solid = Some(Colour::from_channels(c.0));
@@ -325,6 +338,7 @@ pub(super) fn build_pigment(
         pattern: mods.pattern(kind),
         colours,
         transform: *transform,
+        warps,
     })))
 }
 
@@ -337,6 +351,12 @@ pub(super) fn build_normal(
     let mut mods = Modifiers::default();
     let mut own = Transform::IDENTITY;
     for item in &n.items {
+        if let NormalItem::Modifier(PatternModifier::Warp(w)) = &item.value {
+            normal.transform = normal.transform.then(&own);
+            own = Transform::IDENTITY;
+            push_warp(&mut normal.warps, &mut normal.transform, w);
+            continue;
+        }
         if let NormalItem::Modifier(m) = &item.value {
             let owner = match normal.kind {
                 NormalKind::Pattern(k) => Owner::Pattern(k),
@@ -414,6 +434,136 @@ pub(super) fn build_normal(
     };
     normal.transform = normal.transform.then(&own);
     Ok(normal)
+}
+
+/// Adds a warp as POV-Ray's `Parse_Warp` does: to the front of the pattern's list, so the
+/// front transform (`front`, every transform so far) becomes the entry after it.
+fn push_warp(warps: &mut Vec<Warp>, front: &mut Transform, w: &WarpNode) {
+    if front.matrix != glam::DMat4::IDENTITY {
+        warps.insert(0, Warp::Transform(*front));
+    }
+    *front = Transform::IDENTITY;
+    warps.insert(0, build_warp(w));
+}
+
+/// The scene warp of a `warp { }` node.
+fn build_warp(w: &WarpNode) -> Warp {
+    match *w {
+        WarpNode::Turbulence {
+            amount,
+            octaves,
+            omega,
+            lambda,
+        } => {
+            let mut t = Turbulence {
+                amount,
+                ..Turbulence::default()
+            };
+            if let Some(o) = octaves {
+                t.octaves = (o as i64).clamp(1, 10) as u32;
+            }
+            if let Some(o) = omega {
+                t.omega = o;
+            }
+            if let Some(l) = lambda {
+                t.lambda = l;
+            }
+            Warp::Turbulence(t)
+        }
+        WarpNode::Repeat {
+            vector,
+            offset,
+            flip,
+        } => {
+            let axis = if vector.x != 0.0 {
+                0
+            } else if vector.y != 0.0 {
+                1
+            } else {
+                2
+            };
+            let sign = |c: f64| if c != 0.0 { -1.0 } else { 1.0 };
+            Warp::Repeat {
+                axis,
+                width: vector[axis],
+                offset,
+                flip: DVec3::new(sign(flip.x), sign(flip.y), sign(flip.z)),
+            }
+        }
+        WarpNode::BlackHole {
+            centre,
+            radius,
+            strength,
+            falloff,
+            inverse,
+            kind,
+            repeat,
+            turbulence,
+        } => {
+            let mut b = BlackHole {
+                centre,
+                radius,
+                strength,
+                falloff,
+                inverted: inverse,
+                kind: kind as i32,
+                repeat: None,
+                uncertainty: turbulence,
+            };
+            if let Some(mut rv) = repeat {
+                // POV-Ray's `Check_BH_Parameters`: the centre at least a radius in, the
+                // repeat at least the hole's extent; components below epsilon do not
+                // repeat.
+                let u = turbulence.unwrap_or(DVec3::ZERO);
+                for i in 0..3 {
+                    if rv[i] > 0.0 {
+                        if b.centre[i] < radius {
+                            b.centre[i] = radius;
+                        }
+                        if rv[i] < b.centre[i] + radius + u[i] {
+                            rv[i] = b.centre[i] + radius + u[i];
+                        }
+                        if rv[i] < 1e-10 {
+                            rv[i] = 0.0;
+                        }
+                    }
+                }
+                b.repeat = Some(rv);
+            } else {
+                // The jitter only moves repeated holes.
+                b.uncertainty = None;
+            }
+            Warp::BlackHole(b)
+        }
+        WarpNode::Mapping {
+            kind,
+            orientation,
+            dist_exp,
+            major_radius,
+        } => match kind {
+            MappingWarp::Cylindrical => Warp::Cylindrical {
+                orientation,
+                dist_exp,
+            },
+            MappingWarp::Spherical => Warp::Spherical {
+                orientation,
+                dist_exp,
+            },
+            MappingWarp::Toroidal => Warp::Toroidal {
+                orientation,
+                dist_exp,
+                major_radius,
+            },
+        },
+        WarpNode::Planar {
+            orientation,
+            offset,
+        } => Warp::Planar {
+            orientation,
+            offset,
+        },
+        WarpNode::Cubic => Warp::Cubic,
+    }
 }
 
 /// What a pattern-specific modifier is applied to.

@@ -422,7 +422,7 @@ fn apply_material(
                 &mut texture.pigment_transform,
             )?;
         }
-        Material::Normal(n) => texture.normal = Some(build_normal(ctx, n, texture.normal)?),
+        Material::Normal(n) => texture.normal = Some(build_normal(ctx, n, texture.normal.take())?),
         Material::Finish(f) => texture.finish = build_finish(f, texture.finish),
     }
     Ok(())

@@ -51,15 +51,15 @@ fn pattern_rands() -> &'static [f64] {
     })
 }
 
-/// `PatternRands(i)`.
-fn rand(i: usize) -> f64 {
+/// `PatternRands(i)` (also `WarpRands(i)`, the same sequence).
+pub(super) fn rand(i: usize) -> f64 {
     let r = pattern_rands();
     r[i % r.len()]
 }
 
 /// POV-Ray's `Hash3d(a, b, c)`: the texture hash table applied three times to the low
 /// 12 bits of each integer.
-fn hash3d(a: i32, b: i32, c: i32) -> usize {
+pub(super) fn hash3d(a: i32, b: i32, c: i32) -> usize {
     let ht = hash_table();
     let h = ht[(a & 0xFFF) as usize] as usize;
     let h = ht[h ^ (b & 0xFFF) as usize] as usize;

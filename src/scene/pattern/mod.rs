@@ -10,6 +10,7 @@ pub mod block;
 pub mod cellular;
 pub mod geometric;
 pub mod noise_based;
+pub mod warp;
 pub mod waves;
 
 use std::f64::consts::PI;

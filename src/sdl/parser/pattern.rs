@@ -150,6 +150,10 @@ impl<'a> Parser<'a> {
             self.next()?;
             return Ok(Some(PatternModifier::Solid));
         }
+        if word == "warp" {
+            self.next()?;
+            return Ok(Some(PatternModifier::Warp(self.parse_warp()?)));
+        }
         let m = match word {
             "turbulence" => {
                 self.next()?;
@@ -472,5 +476,191 @@ impl<'a> Parser<'a> {
         } else {
             None
         })
+    }
+
+    /// `warp { … }` after the keyword (POV-Ray's `Parse_Warp`).
+    fn parse_warp(&mut self) -> PResult<WarpNode> {
+        self.expect_punct('{', "after `warp`")?;
+        let t = self.next()?;
+        let word = match t.kind {
+            TokenKind::Ident(w) => w,
+            _ => return Err(self.expected(t, "a warp type (turbulence, repeat, black_hole, cylindrical, spherical, toroidal, planar, cubic)")),
+        };
+        let node = match word {
+            "turbulence" => {
+                let amount = self.parse_vector()?;
+                let (mut octaves, mut omega, mut lambda) = (None, None, None);
+                loop {
+                    match self.peek_ident()? {
+                        Some("octaves") => {
+                            self.next()?;
+                            octaves = Some(self.parse_float()?);
+                        }
+                        Some("omega") => {
+                            self.next()?;
+                            omega = Some(self.parse_float()?);
+                        }
+                        Some("lambda") => {
+                            self.next()?;
+                            lambda = Some(self.parse_float()?);
+                        }
+                        _ => break,
+                    }
+                }
+                WarpNode::Turbulence {
+                    amount,
+                    octaves,
+                    omega,
+                    lambda,
+                }
+            }
+            "repeat" => {
+                let start = self.peek()?.span;
+                let vector = self.parse_vector()?;
+                let span = start.to(self.last_span);
+                let axes = [vector.x, vector.y, vector.z]
+                    .iter()
+                    .filter(|c| **c != 0.0)
+                    .count();
+                if axes == 0 {
+                    return Err(self.error(span, "No axis specified in repeat.", "zero vector"));
+                }
+                if axes > 1 {
+                    return Err(self.error(
+                        span,
+                        "Can only repeat along 1 axis.",
+                        "more than one axis",
+                    ));
+                }
+                let (mut offset, mut flip) = (glam::DVec3::ZERO, glam::DVec3::ZERO);
+                loop {
+                    match self.peek_ident()? {
+                        Some("offset") => {
+                            self.next()?;
+                            offset = self.parse_vector()?;
+                        }
+                        Some("flip") => {
+                            self.next()?;
+                            flip = self.parse_vector()?;
+                        }
+                        _ => break,
+                    }
+                }
+                WarpNode::Repeat {
+                    vector,
+                    offset,
+                    flip,
+                }
+            }
+            "black_hole" => {
+                let centre = self.parse_vector()?;
+                self.eat_punct(',')?;
+                let radius = self.parse_float()?;
+                let mut node = WarpNode::BlackHole {
+                    centre,
+                    radius,
+                    strength: 1.0,
+                    falloff: 2.0,
+                    inverse: false,
+                    kind: 0.0,
+                    repeat: None,
+                    turbulence: None,
+                };
+                let WarpNode::BlackHole {
+                    strength,
+                    falloff,
+                    inverse,
+                    kind,
+                    repeat,
+                    turbulence,
+                    ..
+                } = &mut node
+                else {
+                    unreachable!()
+                };
+                loop {
+                    match self.peek_ident()? {
+                        Some("strength") => {
+                            self.next()?;
+                            *strength = self.parse_float()?;
+                        }
+                        Some("falloff") => {
+                            self.next()?;
+                            *falloff = self.parse_float()?;
+                        }
+                        Some("inverse") => {
+                            self.next()?;
+                            *inverse = true;
+                        }
+                        Some("type") => {
+                            self.next()?;
+                            *kind = self.parse_float()?;
+                        }
+                        Some("repeat") => {
+                            self.next()?;
+                            *repeat = Some(self.parse_vector()?);
+                        }
+                        Some("turbulence") => {
+                            self.next()?;
+                            *turbulence = Some(self.parse_vector()?);
+                        }
+                        _ => break,
+                    }
+                }
+                node
+            }
+            "cylindrical" | "spherical" | "toroidal" => {
+                let kind = match word {
+                    "cylindrical" => MappingWarp::Cylindrical,
+                    "spherical" => MappingWarp::Spherical,
+                    _ => MappingWarp::Toroidal,
+                };
+                let (mut orientation, mut dist_exp, mut major_radius) = (glam::DVec3::Z, 0.0, 1.0);
+                loop {
+                    match self.peek_ident()? {
+                        Some("orientation") => {
+                            self.next()?;
+                            orientation = self.parse_vector()?.normalize();
+                        }
+                        Some("dist_exp") => {
+                            self.next()?;
+                            dist_exp = self.parse_float()?;
+                        }
+                        Some("major_radius") if kind == MappingWarp::Toroidal => {
+                            self.next()?;
+                            major_radius = self.parse_float()?;
+                        }
+                        _ => break,
+                    }
+                }
+                WarpNode::Mapping {
+                    kind,
+                    orientation,
+                    dist_exp,
+                    major_radius,
+                }
+            }
+            "planar" => {
+                let (mut orientation, mut offset) = (glam::DVec3::Z, 0.0);
+                if !self.peek()?.kind.is_punct('}') {
+                    orientation = self.parse_vector()?.normalize();
+                    self.eat_punct(',')?;
+                    offset = self.parse_float()?;
+                }
+                WarpNode::Planar {
+                    orientation,
+                    offset,
+                }
+            }
+            "cubic" => WarpNode::Cubic,
+            _ => {
+                return Err(self.expected(
+                    t,
+                    "a warp type (turbulence, repeat, black_hole, cylindrical, spherical, toroidal, planar, cubic)",
+                ));
+            }
+        };
+        self.expect_punct('}', "to close `warp`")?;
+        Ok(node)
     }
 }
