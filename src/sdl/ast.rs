@@ -628,6 +628,19 @@ pub enum PatternNode {
     Waves,
     /// `facets` (normals only)
     Facets,
+    /// `mandel N`: the iteration count.
+    Mandel(f64),
+    /// `julia <c>, N`
+    Julia([f64; 2], f64),
+    /// `magnet 1|2 mandel N` or `magnet 1|2 julia <c>, N`
+    Magnet {
+        /// 1 or 2.
+        kind: f64,
+        /// The julia constant, for `julia`.
+        julia: Option<[f64; 2]>,
+        /// The iteration count.
+        iterations: f64,
+    },
     /// `image_map { ... }`
     ImageMap(ImageMapNode),
 }
@@ -698,6 +711,12 @@ pub enum PatternModifier {
     Accuracy(f64),
     /// `warp { … }`
     Warp(WarpNode),
+    /// `exterior TYPE, FACTOR` (fractals)
+    Exterior(f64, f64),
+    /// `interior TYPE, FACTOR` (fractals)
+    Interior(f64, f64),
+    /// `exponent N` (fractals)
+    Exponent(f64),
 }
 
 /// The mapping warps.

@@ -250,9 +250,9 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("evaluate", true, &[]),
     kw("exp", true, &[]),
     kw("expand_thresholds", false, &[]),
-    kw("exponent", false, &[]),
+    kw("exponent", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("exr", false, &[]),
-    kw("exterior", false, &[]),
+    kw("exterior", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("extinction", false, &[]),
     kw("face_indices", true, &[]),
     kw("facets", true, &[Role::NormalItem]),
@@ -327,7 +327,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("isosurface", true, &[Role::Statement, Role::Shape]),
     kw("jitter", false, &[]),
     kw("jpeg", true, &[]),
-    kw("julia", false, &[]),
+    kw("julia", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("julia_fractal", true, &[Role::Statement, Role::Shape]),
     kw("keyword", false, &[]),
     kw("lambda", true, &[Role::PigmentItem, Role::NormalItem]),
@@ -347,9 +347,9 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("looks_like", false, &[]),
     kw("low_error_factor", false, &[]),
     kw("macro", true, &[Role::Directive]),
-    kw("magnet", false, &[]),
+    kw("magnet", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("major_radius", true, &[]),
-    kw("mandel", false, &[]),
+    kw("mandel", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("map", false, &[]),
     kw("map_type", true, &[]),
     kw("marble", true, &[Role::PigmentItem, Role::NormalItem]),
@@ -761,7 +761,7 @@ mod tests {
 
     #[test]
     fn lookups() {
-        assert!(is_unsupported_keyword("mandel"));
+        assert!(is_unsupported_keyword("tiling"));
         assert!(is_unsupported_keyword("rainbow"));
         assert!(!is_unsupported_keyword("sphere"));
         assert!(is_reserved("sphere") && is_reserved("rainbow"));

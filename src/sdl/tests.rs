@@ -308,8 +308,8 @@ fn errors_name_line_column_and_expectation() {
     let (_, c, m) = error("poly { 1, <1, 2, 3, 4> }");
     assert_eq!(c, 8);
     assert!(m.contains("order of a poly must be 2 to 35"), "{m}");
-    let (_, _, m) = error("sphere { 0, 1 pigment { mandel 30 } }");
-    assert!(m.contains("`mandel`"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { tiling 1 } }");
+    assert!(m.contains("`tiling`"), "{m}");
     let (_, _, m) = error("#include \"no-such-file.inc\"");
     assert!(m.contains("cannot open include file"), "{m}");
     let (_, _, m) = error("#fopen F \"no-such-data-file.txt\" read");
@@ -653,11 +653,11 @@ fn texture_normals() {
 #[test]
 fn texture_errors_are_located() {
     // An unsupported pattern or normal is named.
-    let (_, c, m) = error("sphere { 0, 1 pigment { mandel 20 } }");
+    let (_, c, m) = error("sphere { 0, 1 pigment { tiling 1 } }");
     assert_eq!(c, 25);
-    assert!(m.contains("`mandel` is a POV-Ray keyword"), "{m}");
-    let (_, _, m) = error("sphere { 0, 1 normal { tiling 1 } }");
-    assert!(m.contains("`tiling`"), "{m}");
+    assert!(m.contains("`tiling` is a POV-Ray keyword"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 normal { pavement } }");
+    assert!(m.contains("`pavement`"), "{m}");
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" map_type 3 } } }");
     assert!(m.contains("map_type 3"), "{m}");
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" filter 3, 0.5 } } }");
@@ -722,7 +722,7 @@ fn uv_mapping_in_texture_and_pigment() {
 fn independent_errors_are_reported_together_without_cascades() {
     let f = SourceFile::new(
         "m.pov",
-        "sphere { 0, 1 shiny }\nsphere { <0, 1, 0>, 1 pigment { mandel 30 } }\nfoo 3;\nsphere { 0, 1 }\n",
+        "sphere { 0, 1 shiny }\nsphere { <0, 1, 0>, 1 pigment { tiling 1 } }\nfoo 3;\nsphere { 0, 1 }\n",
     );
     let e = parse_scene(&f, ParseContext::default()).unwrap_err();
     assert_eq!(e.headline().split(':').nth(1), Some("1"));

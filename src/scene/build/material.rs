@@ -10,7 +10,9 @@ use crate::scene::image_map::{ImageOptions, Interpolation, MapType, decode_image
 use crate::scene::noise::{NoiseGenerator, Turbulence};
 use crate::scene::normal::{Facets, Normal, NormalKind};
 use crate::scene::pattern::warp::{BlackHole, Warp};
-use crate::scene::pattern::{ColourMap, Crackle, MapEntry, Pattern, PatternKind, Wave};
+use crate::scene::pattern::{
+    ColourMap, Crackle, Fractal, FractalKind, MapEntry, Pattern, PatternKind, Wave,
+};
 use crate::scene::texture::{Finish, PatternPigment, Pigment, PigmentColours, Texture};
 use crate::scene::transform::Transform;
 use crate::sdl::ast::*;
@@ -70,6 +72,9 @@ struct Modifiers {
     size: Option<f64>,
     coords: Option<f64>,
     accuracy: Option<f64>,
+    exterior: Option<(f64, f64)>,
+    interior: Option<(f64, f64)>,
+    exponent: Option<f64>,
 }
 
 impl Modifiers {
@@ -118,6 +123,9 @@ impl Modifiers {
             PatternModifier::Accuracy(v) => self.accuracy = Some(single(v)),
             // Warps are placed by the pigment and normal builders, in order.
             PatternModifier::Warp(_) => {}
+            PatternModifier::Exterior(k, f) => self.exterior = Some((k, f)),
+            PatternModifier::Interior(k, f) => self.interior = Some((k, f)),
+            PatternModifier::Exponent(e) => self.exponent = Some(e),
         }
     }
 
@@ -132,6 +140,22 @@ impl Modifiers {
             PatternKind::Quilted { c0, c1 } => {
                 *c0 = self.control0.unwrap_or(*c0);
                 *c1 = self.control1.unwrap_or(*c1);
+            }
+            PatternKind::Fractal(f) => {
+                if let Some((k, v)) = self.exterior {
+                    f.exterior = (k as u8, v);
+                }
+                if let Some((k, v)) = self.interior {
+                    f.interior = (k as u8, v);
+                }
+                // Exponents 2 to 33 (POV-Ray warns and uses 2 for others); magnets have
+                // none.
+                if let Some(e) = self.exponent
+                    && matches!(f.kind, FractalKind::Mandel | FractalKind::Julia(_))
+                {
+                    let e = e as i32;
+                    f.exponent = if (2..=33).contains(&e) { e } else { 2 };
+                }
             }
             PatternKind::Crackle(c) => {
                 c.form = self.form.unwrap_or(c.form);
@@ -320,7 +344,8 @@ pub(super) fn build_pigment(
                         })
                         .collect(),
                 ),
-                None => ColourMap::default_for(kind),
+                // Chosen for the final pattern (`Post_Pigment`), after its modifiers.
+                None => ColourMap::default_for(mods.specialise(kind)),
             };
             (kind, PigmentColours::Map(m))
         }
@@ -613,6 +638,11 @@ fn check_modifier(
     ))
 }
 
+/// A fractal's iteration count (`(int)Parse_Float()`; negative counts iterate none).
+fn iterations(n: f64) -> u32 {
+    n.max(0.0).min(u32::MAX as f64) as u32
+}
+
 /// The pattern of a value-pattern node (any but the block patterns, image maps and
 /// facets), with its defaults.
 fn value_kind(node: &PatternNode) -> PatternKind {
@@ -642,6 +672,25 @@ fn value_kind(node: &PatternNode) -> PatternKind {
         PatternNode::Cells => PatternKind::Cells,
         PatternNode::Ripples => PatternKind::Ripples,
         PatternNode::Waves => PatternKind::Waves,
+        PatternNode::Mandel(n) => {
+            PatternKind::Fractal(Fractal::new(FractalKind::Mandel, iterations(*n)))
+        }
+        PatternNode::Julia(c, n) => {
+            PatternKind::Fractal(Fractal::new(FractalKind::Julia(*c), iterations(*n)))
+        }
+        PatternNode::Magnet {
+            kind,
+            julia,
+            iterations: n,
+        } => {
+            let k = match (*kind == 2.0, julia) {
+                (false, None) => FractalKind::Magnet1Mandel,
+                (false, Some(c)) => FractalKind::Magnet1Julia(*c),
+                (true, None) => FractalKind::Magnet2Mandel,
+                (true, Some(c)) => FractalKind::Magnet2Julia(*c),
+            };
+            PatternKind::Fractal(Fractal::new(k, iterations(*n)))
+        }
         PatternNode::Checker(_) => PatternKind::Checker,
         PatternNode::Hexagon(_) => PatternKind::Hexagon,
         // POV-Ray's brick default mortar is 0.5 less twice its epsilon; the tolerance is

@@ -8,6 +8,7 @@
 
 pub mod block;
 pub mod cellular;
+pub mod fractal;
 pub mod geometric;
 pub mod noise_based;
 pub mod warp;
@@ -21,6 +22,7 @@ use super::colour::Colour;
 use super::noise::{NoiseGenerator, Turbulence, noise};
 pub use block::{brick, checker, hexagon};
 pub use cellular::Crackle;
+pub use fractal::{Fractal, FractalKind};
 
 /// What a pattern computes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -99,6 +101,8 @@ pub enum PatternKind {
     Ripples,
     /// `waves` as a value.
     Waves,
+    /// `mandel`, `julia`, `magnet`.
+    Fractal(Fractal),
     /// An `image_map` (the colour comes from the image, not from a value).
     Image,
 }
@@ -268,6 +272,7 @@ impl Pattern {
             PatternKind::Cells => cellular::cells(p),
             PatternKind::Ripples => waves::ripples(p, self.waves, self.frequency, self.phase),
             PatternKind::Waves => waves::waves(p, self.waves, self.frequency, self.phase),
+            PatternKind::Fractal(f) => f.value(p.x, p.y),
             PatternKind::Image => 0.0,
         }
     }
@@ -334,8 +339,9 @@ fn entry(v: f32, r: f32, g: f32, b: f32) -> MapEntry {
 impl ColourMap {
     /// The map used when a pattern has none (pigment.cpp's default maps): black at 0 to
     /// white at 1, except bozo (white, green, blue, red bands), marble (pink to red, black
-    /// above 0.9), agate (white to brown), wood (two browns switching at 0.6) and radial
-    /// (cyan, yellow, magenta, cyan).
+    /// above 0.9), agate (white to brown), wood (two browns switching at 0.6), radial
+    /// (cyan, yellow, magenta, cyan) and mandel of exponent 2 (black inside, then cyan,
+    /// yellow, magenta, cyan bands).
     pub fn default_for(kind: PatternKind) -> ColourMap {
         ColourMap(match kind {
             PatternKind::Bozo => vec![
@@ -350,6 +356,17 @@ impl ColourMap {
                 entry(0.0, 0.9, 0.8, 0.8),
                 entry(0.9, 0.9, 0.08, 0.08),
                 entry(0.9, 0.0, 0.0, 0.0),
+            ],
+            PatternKind::Fractal(Fractal {
+                kind: FractalKind::Mandel,
+                exponent: 2,
+                ..
+            }) => vec![
+                entry(0.001, 0.0, 0.0, 0.0),
+                entry(0.001, 0.0, 1.0, 1.0),
+                entry(0.012, 1.0, 1.0, 0.0),
+                entry(0.015, 1.0, 0.0, 1.0),
+                entry(0.1, 0.0, 1.0, 1.0),
             ],
             PatternKind::Wood => vec![
                 entry(0.6, 0.666, 0.312, 0.2),

@@ -33,6 +33,9 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "ripples",
     "waves",
     "facets",
+    "mandel",
+    "julia",
+    "magnet",
     "image_map",
 ];
 
@@ -104,6 +107,45 @@ impl<'a> Parser<'a> {
             "ripples" => PatternNode::Ripples,
             "waves" => PatternNode::Waves,
             "facets" => PatternNode::Facets,
+            "mandel" => PatternNode::Mandel(self.parse_float()?),
+            "julia" => {
+                let c = self.parse_uv()?;
+                self.eat_punct(',')?;
+                PatternNode::Julia([c.x, c.y], self.parse_float()?)
+            }
+            "magnet" => {
+                let start = self.peek()?.span;
+                let kind = self.parse_float()?.trunc();
+                let kind_span = start.to(self.last_span);
+                let t = self.next()?;
+                let julia = match t.kind {
+                    TokenKind::Ident("mandel") => None,
+                    TokenKind::Ident("julia") => {
+                        let c = self.parse_uv()?;
+                        self.eat_punct(',')?;
+                        Some([c.x, c.y])
+                    }
+                    _ => {
+                        return Err(self.error(
+                            t.span,
+                            "Invalid magnet pattern found. Valid types are 'mandel' and 'julia'.",
+                            "expected mandel or julia",
+                        ));
+                    }
+                };
+                if kind != 1.0 && kind != 2.0 {
+                    return Err(self.error(
+                        kind_span,
+                        format!("Invalid magnet pattern type {kind}. Valid types are 1 and 2."),
+                        "1 or 2",
+                    ));
+                }
+                PatternNode::Magnet {
+                    kind,
+                    julia,
+                    iterations: self.parse_float()?,
+                }
+            }
             "gradient" => {
                 let start = self.peek()?.span;
                 let v = self.parse_vector()?;
@@ -149,6 +191,31 @@ impl<'a> Parser<'a> {
         if word == "solid" {
             self.next()?;
             return Ok(Some(PatternModifier::Solid));
+        }
+        if word == "exterior" || word == "interior" {
+            self.next()?;
+            let start = self.peek()?.span;
+            let kind = self.parse_float()?.trunc();
+            let span = start.to(self.last_span);
+            let max = if word == "exterior" { 8.0 } else { 6.0 };
+            if !(0.0..=max).contains(&kind) {
+                return Err(self.error(
+                    span,
+                    format!("Invalid fractal pattern {word} type. Valid types are 0 to {max}."),
+                    "out of range",
+                ));
+            }
+            self.eat_punct(',')?;
+            let factor = self.parse_float()?;
+            return Ok(Some(if word == "exterior" {
+                PatternModifier::Exterior(kind, factor)
+            } else {
+                PatternModifier::Interior(kind, factor)
+            }));
+        }
+        if word == "exponent" {
+            self.next()?;
+            return Ok(Some(PatternModifier::Exponent(self.parse_float()?)));
         }
         if word == "warp" {
             self.next()?;
