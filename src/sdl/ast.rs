@@ -578,6 +578,12 @@ pub enum PatternNode {
     Hexagon(Vec<ColourValue>),
     /// `brick [C1 [, C2]]` (mortar, brick)
     Brick(Vec<ColourValue>),
+    /// `square [C1 … C4]`
+    Square(Vec<ColourValue>),
+    /// `triangular [C1 … C6]`
+    Triangular(Vec<ColourValue>),
+    /// `cubic [C1 … C6]`
+    Cubic(Vec<ColourValue>),
     /// `bozo`
     Bozo,
     /// `spotted`

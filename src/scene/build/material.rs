@@ -279,6 +279,20 @@ pub(super) fn build_pigment(
                 &[[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]],
             )),
         ),
+        // Square, triangular and cubic take their defaults from POV-Ray's cubic map: red,
+        // green, blue, yellow, cyan, magenta.
+        PatternNode::Square(c) => (
+            PatternKind::Square,
+            PigmentColours::List(list(c, &CUBIC_COLOURS[..4])),
+        ),
+        PatternNode::Triangular(c) => (
+            PatternKind::Triangular,
+            PigmentColours::List(list(c, &CUBIC_COLOURS)),
+        ),
+        PatternNode::Cubic(c) => (
+            PatternKind::Cubic,
+            PigmentColours::List(list(c, &CUBIC_COLOURS)),
+        ),
         PatternNode::Brick(c) => (
             PatternKind::Brick {
                 size: DVec3::new(8.0, 3.0, 4.5),
@@ -355,7 +369,7 @@ pub(super) fn build_pigment(
         return Err(syntax(
             ctx,
             mspan,
-            "a color_map cannot be used with checker, hexagon, brick or image_map".into(),
+            "a color_map cannot be used with checker, hexagon, brick, square, triangular, cubic or image_map".into(),
             "not allowed here",
         ));
     }
@@ -406,13 +420,12 @@ pub(super) fn build_normal(
                 // The pattern keyword resets the wave form to the pattern's own.
                 normal.wave = None;
                 // Quilted and the block patterns start with frequency 0 (their raw value).
-                if matches!(
-                    normal.kind,
-                    NormalKind::Quilted { .. }
-                        | NormalKind::Pattern(
-                            PatternKind::Checker | PatternKind::Hexagon | PatternKind::Brick { .. }
-                        )
-                ) {
+                let starts_at_zero = match normal.kind {
+                    NormalKind::Quilted { .. } => true,
+                    NormalKind::Pattern(k) => k.is_block(),
+                    _ => false,
+                };
+                if starts_at_zero {
                     normal.frequency = 0.0;
                 }
                 if let Some(a) = amount {
@@ -638,6 +651,16 @@ fn check_modifier(
     ))
 }
 
+/// The colours of POV-Ray's `Cubic_Entries`, the defaults of square, triangular and cubic.
+const CUBIC_COLOURS: [[f32; 3]; 6] = [
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [1.0, 1.0, 0.0],
+    [0.0, 1.0, 1.0],
+    [1.0, 0.0, 1.0],
+];
+
 /// A fractal's iteration count (`(int)Parse_Float()`; negative counts iterate none).
 fn iterations(n: f64) -> u32 {
     n.max(0.0).min(u32::MAX as f64) as u32
@@ -692,6 +715,9 @@ fn value_kind(node: &PatternNode) -> PatternKind {
             PatternKind::Fractal(Fractal::new(k, iterations(*n)))
         }
         PatternNode::Checker(_) => PatternKind::Checker,
+        PatternNode::Square(_) => PatternKind::Square,
+        PatternNode::Triangular(_) => PatternKind::Triangular,
+        PatternNode::Cubic(_) => PatternKind::Cubic,
         PatternNode::Hexagon(_) => PatternKind::Hexagon,
         // POV-Ray's brick default mortar is 0.5 less twice its epsilon; the tolerance is
         // part of `brick`.

@@ -1,4 +1,5 @@
-//! The block patterns, which pick one colour of a list: `checker`, `hexagon`, `brick`.
+//! The block patterns, which pick one colour of a list: `checker`, `hexagon`, `brick`,
+//! `square`, `triangular`, `cubic`.
 
 use glam::DVec3;
 
@@ -68,6 +69,79 @@ pub fn brick(p: DVec3, size: DVec3, mortar: f64) -> f64 {
         return 0.0;
     }
     1.0
+}
+
+/// Square (`square_pattern`): four colours on the unit squares of the x-z plane, by the
+/// parity of `⌊x⌋` and `⌊z⌋`.
+pub fn square(p: DVec3) -> f64 {
+    let x = p.x.floor() as i32;
+    let z = p.z.floor() as i32;
+    match (x & 1 != 0, z & 1 != 0) {
+        (true, true) => 2.0,
+        (true, false) => 3.0,
+        (false, true) => 1.0,
+        (false, false) => 0.0,
+    }
+}
+
+/// Triangular (`triangular_pattern`): six colours on the equilateral triangles of side 1
+/// in the x-z plane.
+pub fn triangular(p: DVec3) -> f64 {
+    const SQRT3: f64 = 1.732_050_807_568_877_2;
+    const SQRT3_2: f64 = 0.866_025_403_784_438_6;
+    let (x, z) = (p.x, p.z);
+    let mut xs = x - 3.0 * (x / 3.0).floor();
+    let mut zs = z - SQRT3 * (z / SQRT3).floor();
+    let a = xs.floor() as i32;
+    xs -= a as f64;
+    let b = zs >= SQRT3_2;
+    if b {
+        zs = SQRT3 - zs;
+    }
+    let k = 1.0 - xs;
+    let mut answer = if xs != 0.0 && k != 0.0 {
+        let slop1 = zs / xs;
+        let slop2 = zs / k;
+        match (slop1 < SQRT3) as u8 + 2 * (slop2 < SQRT3) as u8 {
+            3 => 0.0,
+            2 => 1.0,
+            1 => 3.0,
+            // Not reached for a point of the folded cell.
+            _ => 0.0,
+        }
+    } else {
+        1.0
+    };
+    let mask = answer as i32;
+    answer = if mask & 1 != 0 {
+        (answer + 2.0 * a as f64) % 6.0
+    } else {
+        (6.0 + answer - 2.0 * a as f64) % 6.0
+    };
+    if b {
+        answer = 5.0 - answer;
+    }
+    answer
+}
+
+/// Cubic (`cubic_pattern`): six colours on the six pyramids around the axes (+x, +y, +z,
+/// −x, −y, −z).
+pub fn cubic(p: DVec3) -> f64 {
+    let (x, y, z) = (p.x, p.y, p.z);
+    let (ax, ay, az) = (x.abs(), y.abs(), z.abs());
+    if x >= 0.0 && x >= ay && x >= az {
+        0.0
+    } else if y >= 0.0 && y >= ax && y >= az {
+        1.0
+    } else if z >= 0.0 && z >= ax && z >= ay {
+        2.0
+    } else if x < 0.0 && x <= -ay && x <= -az {
+        3.0
+    } else if y < 0.0 && y <= -ax && y <= -az {
+        4.0
+    } else {
+        5.0
+    }
 }
 
 #[cfg(test)]

@@ -20,7 +20,7 @@ use glam::DVec3;
 
 use super::colour::Colour;
 use super::noise::{NoiseGenerator, Turbulence, noise};
-pub use block::{brick, checker, hexagon};
+pub use block::{brick, checker, cubic, hexagon, square, triangular};
 pub use cellular::Crackle;
 pub use fractal::{Fractal, FractalKind};
 
@@ -38,6 +38,12 @@ pub enum PatternKind {
         /// `mortar` (default 0.5).
         mortar: f64,
     },
+    /// `square`: four colours on the unit squares of the x-z plane.
+    Square,
+    /// `triangular`: six colours on equilateral triangles in the x-z plane.
+    Triangular,
+    /// `cubic`: six colours on the pyramids around the six half axes.
+    Cubic,
     /// `bozo`: the scalar noise.
     Bozo,
     /// `spotted`: the scalar noise (its own default colour map).
@@ -118,6 +124,20 @@ impl PatternKind {
             | PatternKind::Spiral2 { .. } => Wave::Triangle,
             _ => Wave::Ramp,
         }
+    }
+
+    /// True for the patterns that pick one of a list (checker, hexagon, brick, square,
+    /// triangular, cubic).
+    pub fn is_block(self) -> bool {
+        matches!(
+            self,
+            PatternKind::Checker
+                | PatternKind::Hexagon
+                | PatternKind::Brick { .. }
+                | PatternKind::Square
+                | PatternKind::Triangular
+                | PatternKind::Cubic
+        )
     }
 
     /// The default frequency: 0 for quilted (as POV-Ray's parser sets it), else 1.
@@ -207,18 +227,18 @@ impl Pattern {
         }
     }
 
-    /// True for the patterns that pick one of a list of colours (checker, hexagon, brick).
+    /// True for the patterns that pick one of a list of colours (checker, hexagon, brick,
+    /// square, triangular, cubic).
     pub fn is_block(&self) -> bool {
-        matches!(
-            self.kind,
-            PatternKind::Checker | PatternKind::Hexagon | PatternKind::Brick { .. }
-        )
+        self.kind.is_block()
     }
 
     /// Number of colours of a block pattern.
     pub fn block_colours(&self) -> usize {
         match self.kind {
             PatternKind::Hexagon => 3,
+            PatternKind::Square => 4,
+            PatternKind::Triangular | PatternKind::Cubic => 6,
             _ => 2,
         }
     }
@@ -246,6 +266,9 @@ impl Pattern {
             PatternKind::Checker => checker(p),
             PatternKind::Hexagon => hexagon(p),
             PatternKind::Brick { size, mortar } => brick(p, size, mortar),
+            PatternKind::Square => square(p),
+            PatternKind::Triangular => triangular(p),
+            PatternKind::Cubic => cubic(p),
             PatternKind::Bozo | PatternKind::Spotted | PatternKind::Bumps => noise(p, generator),
             PatternKind::Dents => noise_based::dents(p, generator),
             PatternKind::Granite => noise_based::granite(p, generator),

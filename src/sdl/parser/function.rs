@@ -30,7 +30,6 @@ impl Compiler {
 const UNSUPPORTED_PATTERNS: &[&str] = &[
     "aoi",
     "average",
-    "cubic",
     "density_file",
     "facets",
     "function",
@@ -39,9 +38,7 @@ const UNSUPPORTED_PATTERNS: &[&str] = &[
     "pavement",
     "pigment_pattern",
     "slope",
-    "square",
     "tiling",
-    "triangular",
 ];
 
 /// One-argument functions of the function language.

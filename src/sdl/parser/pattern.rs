@@ -8,6 +8,9 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "checker",
     "hexagon",
     "brick",
+    "square",
+    "triangular",
+    "cubic",
     "bozo",
     "spotted",
     "granite",
@@ -82,6 +85,9 @@ impl<'a> Parser<'a> {
             "checker" => PatternNode::Checker(self.parse_colour_list(2)?),
             "hexagon" => PatternNode::Hexagon(self.parse_colour_list(3)?),
             "brick" => PatternNode::Brick(self.parse_colour_list(2)?),
+            "square" => PatternNode::Square(self.parse_colour_list(4)?),
+            "triangular" => PatternNode::Triangular(self.parse_colour_list(6)?),
+            "cubic" => PatternNode::Cubic(self.parse_colour_list(6)?),
             "bozo" => PatternNode::Bozo,
             "spotted" => PatternNode::Spotted,
             "granite" => PatternNode::Granite,
@@ -480,7 +486,10 @@ impl<'a> Parser<'a> {
                 _ => None,
             };
             // image_map is a pigment.
-            let block = matches!(word, "checker" | "hexagon" | "brick");
+            let block = matches!(
+                word,
+                "checker" | "hexagon" | "brick" | "square" | "triangular" | "cubic"
+            );
             let generic = !block && word != "image_map" && PIGMENT_PATTERNS.contains(&word);
             let item = if let Some(k) = special {
                 self.next()?;
@@ -500,6 +509,9 @@ impl<'a> Parser<'a> {
                 let pattern = match word {
                     "checker" => PatternNode::Checker(Vec::new()),
                     "hexagon" => PatternNode::Hexagon(Vec::new()),
+                    "square" => PatternNode::Square(Vec::new()),
+                    "triangular" => PatternNode::Triangular(Vec::new()),
+                    "cubic" => PatternNode::Cubic(Vec::new()),
                     _ => PatternNode::Brick(Vec::new()),
                 };
                 NormalItem::Pattern(
