@@ -92,6 +92,9 @@ pub struct Normal {
     pub transform: Transform,
     /// The warps (and the transforms between them), applied after `transform`.
     pub warps: Vec<Warp>,
+    /// `slope_map`: `(value, <height, slope>)` entries (values in single precision, as
+    /// POV-Ray stores them) that reshape a generic pattern's value; empty for none.
+    pub slope_map: Vec<(f32, [f64; 2])>,
 }
 
 impl Normal {
@@ -110,6 +113,7 @@ impl Normal {
             no_bump_scale: false,
             transform: Transform::IDENTITY,
             warps: Vec::new(),
+            slope_map: Vec::new(),
         }
     }
 
@@ -211,7 +215,8 @@ impl Normal {
                 amount *= 0.02 / self.delta;
                 let mut r = n;
                 for d in PYRAMID {
-                    r += (pattern.value(t + self.delta * d) * amount) * d;
+                    let v = self.slope(pattern.value(t + self.delta * d));
+                    r += (v * amount) * d;
                 }
                 r
             }
@@ -242,6 +247,49 @@ impl Normal {
             }
         }
     }
+}
+
+impl Normal {
+    /// `Do_Slope_Map`: the value unchanged without a slope map; else the height of the
+    /// map's entry at or around `v`, a Hermite cubic between two entries' heights and
+    /// slopes.
+    fn slope(&self, v: f64) -> f64 {
+        let m = &self.slope_map;
+        let Some(last) = m.last() else {
+            return v;
+        };
+        // `Search_Blend_Map`.
+        let (prev, cur) = if v >= last.0 as f64 {
+            (last, last)
+        } else {
+            let mut i = 0;
+            while v > m[i].0 as f64 {
+                i += 1;
+            }
+            let p = if i == 0 || v == m[i].0 as f64 {
+                i
+            } else {
+                i - 1
+            };
+            (&m[p], &m[i])
+        };
+        if std::ptr::eq(prev, cur) {
+            return cur.1[0];
+        }
+        let t = (v - prev.0 as f64) / (cur.0 as f64 - prev.0 as f64);
+        hermite_cubic(t, prev.1, cur.1)
+    }
+}
+
+/// `Hermite_Cubic`: the cubic from height `a[0]` with slope `a[1]` to `b[0]` with slope
+/// `b[1]` over [0, 1], summed as POV-Ray writes it.
+fn hermite_cubic(t: f64, a: [f64; 2], b: [f64; 2]) -> f64 {
+    let tt = t * t;
+    let ttt = tt * t;
+    let mut rv = ttt * (a[1] + b[1] + 2.0 * (a[0] - b[0]));
+    rv += -tt * (2.0 * a[1] + b[1] + 3.0 * (a[0] - b[0]));
+    rv += t * a[1] + a[0];
+    rv
 }
 
 /// Facets (`facets` in normal.cpp): with `tv` the pattern point (`coords` ≠ 0) or the unit

@@ -856,6 +856,8 @@ pub enum NormalItem {
     BumpSize(f64),
     /// `no_bump_scale`: the bump amount is not scaled with the normal's transforms.
     NoBumpScale,
+    /// `slope_map { [v <height, slope>] … }`
+    SlopeMap(Vec<(f64, [f64; 2])>),
     /// A pattern modifier.
     Modifier(PatternModifier),
     /// A transform of the normal.

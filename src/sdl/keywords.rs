@@ -552,7 +552,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("sky_sphere", false, &[]),
     kw("slice", true, &[]),
     kw("slope", false, &[]),
-    kw("slope_map", false, &[]),
+    kw("slope_map", true, &[Role::NormalItem]),
     kw("smooth", true, &[]),
     kw("smooth_triangle", true, &[Role::Statement, Role::Shape]),
     kw("solid", true, &[Role::PigmentItem, Role::NormalItem]),

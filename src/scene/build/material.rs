@@ -434,6 +434,9 @@ pub(super) fn build_normal(
             }
             NormalItem::BumpSize(a) => normal.amount = single(*a),
             NormalItem::NoBumpScale => normal.no_bump_scale = true,
+            NormalItem::SlopeMap(m) => {
+                normal.slope_map = m.iter().map(|(v, ps)| (*v as f32, *ps)).collect()
+            }
             NormalItem::Modifier(m) => mods.apply(m),
             NormalItem::Transform(op) => own = own.then(&Transform::from_op(op)),
         }

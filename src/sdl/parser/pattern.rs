@@ -526,6 +526,9 @@ impl<'a> Parser<'a> {
                     NormalPatternNode::Value(pattern),
                     self.parse_normal_amount()?,
                 )
+            } else if word == "slope_map" {
+                self.next()?;
+                NormalItem::SlopeMap(self.parse_slope_map()?)
             } else if word == "no_bump_scale" {
                 self.next()?;
                 NormalItem::NoBumpScale
@@ -741,5 +744,39 @@ impl<'a> Parser<'a> {
         };
         self.expect_punct('}', "to close `warp`")?;
         Ok(node)
+    }
+
+    /// `slope_map { [v <height, slope>] … }` after the keyword (`Parse_Blend_Map` of
+    /// `SLOPE_TYPE`).
+    fn parse_slope_map(&mut self) -> PResult<Vec<(f64, [f64; 2])>> {
+        self.expect_punct('{', "after `slope_map`")?;
+        let mut out: Vec<(f64, [f64; 2])> = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct('}') => {
+                    if out.is_empty() {
+                        return Err(self.error(
+                            t.span,
+                            "Must have at least one entry in map.",
+                            "empty map",
+                        ));
+                    }
+                    return Ok(out);
+                }
+                TokenKind::Punct('[') => {
+                    let v = self.parse_float()?;
+                    self.eat_punct(',')?;
+                    let ps = self.parse_uv()?;
+                    self.expect_punct(']', "to close the slope map entry")?;
+                    out.push((v, [ps.x, ps.y]));
+                }
+                _ => {
+                    return Err(
+                        self.expected(t, "a slope map entry `[value <height, slope>]` or `}`")
+                    );
+                }
+            }
+        }
     }
 }
