@@ -30,6 +30,9 @@ pub enum PigmentColours {
     List(Vec<Colour>),
     /// An image.
     Image(Arc<ImageMap>),
+    /// A `pigment_map`, or the pigments of a block pattern (entries at 0, 1, 2, …): the
+    /// pigments around the pattern value, evaluated at the pattern point and blended.
+    Pigments(Vec<(f32, Pigment)>),
 }
 
 /// `pigment { PATTERN ... }`.
@@ -89,8 +92,47 @@ impl PatternPigment {
                 super::pattern::blend(list[i], list[i + 1], v - i as f64)
             }
             PigmentColours::Map(map) => map.lookup(self.pattern.value(t)),
+            PigmentColours::Pigments(entries) => {
+                let pat = &self.pattern;
+                let v = if pat.is_block() && pat.frequency == 1.0 {
+                    pat.raw(t)
+                } else {
+                    pat.value(t)
+                };
+                pigment_map_colour(entries, v, t)
+            }
         }
     }
+}
+
+/// `Compute_Pigment` over a map of pigments: with the entries around `v` found as
+/// `Search_Blend_Map` finds them, the pigment at or below `v`, or the blend of the two
+/// around it, each evaluated at the pattern point `t`.
+fn pigment_map_colour(entries: &[(f32, Pigment)], v: f64, t: DVec3) -> Colour {
+    let Some(last) = entries.last() else {
+        return Colour::default();
+    };
+    let (prev, cur) = if v >= last.0 as f64 {
+        (entries.len() - 1, entries.len() - 1)
+    } else {
+        let mut i = 0;
+        while v > entries[i].0 as f64 {
+            i += 1;
+        }
+        let p = if i == 0 || v == entries[i].0 as f64 {
+            i
+        } else {
+            i - 1
+        };
+        (p, i)
+    };
+    let c = entries[cur].1.colour_at(t);
+    if prev == cur {
+        return c;
+    }
+    let pc = entries[prev].1.colour_at(t);
+    let f = (v - entries[prev].0 as f64) / (entries[cur].0 as f64 - entries[prev].0 as f64);
+    super::pattern::blend(pc, c, f)
 }
 
 impl Default for Pigment {
@@ -117,6 +159,7 @@ impl Pigment {
                 PigmentColours::Map(m) => m.is_opaque(),
                 PigmentColours::List(l) => l.iter().all(|c| c.is_opaque()),
                 PigmentColours::Image(i) => i.is_opaque(),
+                PigmentColours::Pigments(e) => e.iter().all(|(_, p)| p.is_opaque()),
             },
         }
     }

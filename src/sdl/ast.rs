@@ -514,6 +514,10 @@ pub enum PigmentItem {
     Pattern(PatternNode),
     /// `color_map { [v colour] ... }` (also `colour_map`).
     ColourMap(Vec<(f64, ColourValue)>),
+    /// `pigment_map { [v PIGMENT_BODY] ... }`.
+    PigmentMap(Vec<(f64, PigmentNode)>),
+    /// The pigments after a block pattern (`checker pigment { … }, pigment { … }`).
+    PigmentList(Vec<PigmentNode>),
     /// A pattern modifier (`turbulence`, `frequency`, ...).
     Modifier(PatternModifier),
     /// `uv_mapping`: the pattern uses the surface's (u, v) instead of the point in space.

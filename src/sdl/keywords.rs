@@ -452,7 +452,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("photons", false, &[]),
     kw("pi", true, &[]),
     kw("pigment", true, &[Role::ObjectModifier, Role::TextureItem]),
-    kw("pigment_map", false, &[]),
+    kw("pigment_map", true, &[Role::PigmentItem]),
     kw("pigment_pattern", false, &[]),
     kw("planar", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("plane", true, &[Role::Statement, Role::Shape]),

@@ -202,6 +202,8 @@ pub(super) fn build_pigment(
     let mut pattern: Option<&PatternNode> = None;
     let mut pattern_span = p.items.first().map(|i| i.span).unwrap_or_default();
     let mut map: Option<(&Vec<(f64, ColourValue)>, Span)> = None;
+    let mut pigment_map: Option<(&Vec<(f64, PigmentNode)>, Span)> = None;
+    let mut pigment_list: Option<&Vec<PigmentNode>> = None;
     let mut mods = Modifiers::default();
     let mut own = Transform::IDENTITY;
     let mut warps = match &pig {
@@ -223,8 +225,17 @@ pub(super) fn build_pigment(
             PigmentItem::Pattern(n) => {
                 pattern = Some(n);
                 pattern_span = item.span;
+                pigment_list = None;
             }
-            PigmentItem::ColourMap(m) => map = Some((m, item.span)),
+            PigmentItem::ColourMap(m) => {
+                map = Some((m, item.span));
+                pigment_map = None;
+            }
+            PigmentItem::PigmentMap(m) => {
+                pigment_map = Some((m, item.span));
+                map = None;
+            }
+            PigmentItem::PigmentList(l) => pigment_list = Some(l),
             PigmentItem::Modifier(m) => {
                 let owner = match pattern {
                     Some(PatternNode::Crackle) => {
@@ -363,6 +374,40 @@ pub(super) fn build_pigment(
             };
             (kind, PigmentColours::Map(m))
         }
+    };
+    // A pigment map or list in place of the colours.
+    let sub = |node: &PigmentNode| -> Result<Pigment, Box<SyntaxError>> {
+        let mut own = Transform::IDENTITY;
+        build_pigment(ctx, node, Pigment::default(), &mut own)
+    };
+    let colours = match (colours, pigment_map, pigment_list) {
+        (PigmentColours::Map(_), Some((entries, _)), _) => PigmentColours::Pigments(
+            entries
+                .iter()
+                .map(|(v, n)| Ok((*v as f32, sub(n)?)))
+                .collect::<Result<_, Box<SyntaxError>>>()?,
+        ),
+        (PigmentColours::List(defaults), None, Some(list)) => {
+            // Entries not given are the default pigment (`Parse_Blend_List`).
+            let mut entries = Vec::new();
+            for i in 0..defaults.len() {
+                let p = match list.get(i) {
+                    Some(n) => sub(n)?,
+                    None => Pigment::default(),
+                };
+                entries.push((i as f32, p));
+            }
+            PigmentColours::Pigments(entries)
+        }
+        (PigmentColours::List(_) | PigmentColours::Image(_), Some((_, span)), _) => {
+            return Err(syntax(
+                ctx,
+                span,
+                "a pigment_map cannot be used with checker, hexagon, brick, square, triangular, cubic or image_map".into(),
+                "not allowed here",
+            ));
+        }
+        (c, _, _) => c,
     };
     if let (Some((_, mspan)), PigmentColours::List(_) | PigmentColours::Image(_)) = (map, &colours)
     {

@@ -219,13 +219,23 @@ fn gamma_mode(
 }
 
 fn resolve_scene_settings(t: &mut Texture, scene: NoiseGenerator, waves: u32) {
-    if let Pigment::Pattern(pp) = &mut t.pigment {
-        pp.pattern.noise_generator.get_or_insert(scene);
-        pp.pattern.waves = waves;
-    }
+    resolve_pigment(&mut t.pigment, scene, waves);
     if let Some(n) = &mut t.normal {
         n.noise_generator.get_or_insert(scene);
         n.waves = waves;
+    }
+}
+
+/// The scene's noise generator and wave count for a pigment and the pigments of its map.
+fn resolve_pigment(p: &mut Pigment, scene: NoiseGenerator, waves: u32) {
+    if let Pigment::Pattern(pp) = p {
+        pp.pattern.noise_generator.get_or_insert(scene);
+        pp.pattern.waves = waves;
+        if let super::texture::PigmentColours::Pigments(entries) = &mut pp.colours {
+            for (_, sub) in entries {
+                resolve_pigment(sub, scene, waves);
+            }
+        }
     }
 }
 

@@ -66,6 +66,12 @@ impl<'a> Parser<'a> {
 
     /// The inside of `pigment { … }` after its `{`, up to and with its `}`.
     pub(super) fn parse_pigment_body(&mut self) -> PResult<PigmentNode> {
+        self.parse_pigment_items('}')
+    }
+
+    /// Pigment items up to and with `close` (`}` for a block, `]` for a pigment map
+    /// entry, which holds a pigment's body without braces).
+    fn parse_pigment_items(&mut self, close: char) -> PResult<PigmentNode> {
         let mut pig = PigmentNode::default();
         if let Some(Value::Pigment(p)) =
             self.leading_identifier(|v| matches!(v, Value::Pigment(_)))?
@@ -75,7 +81,7 @@ impl<'a> Parser<'a> {
         loop {
             let t = self.peek()?;
             let item = match t.kind {
-                TokenKind::Punct('}') => {
+                TokenKind::Punct(c) if c == close => {
                     self.next()?;
                     return Ok(pig);
                 }
@@ -93,8 +99,38 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     PigmentItem::UvMapping
                 }
+                TokenKind::Ident("pigment_map") => {
+                    self.next()?;
+                    PigmentItem::PigmentMap(self.parse_pigment_map()?)
+                }
                 TokenKind::Ident(w) => {
                     if let Some(pat) = self.parse_pigment_pattern(w)? {
+                        let count = match pat {
+                            PatternNode::Checker(_) | PatternNode::Brick(_) => 2,
+                            PatternNode::Hexagon(_) => 3,
+                            PatternNode::Square(_) => 4,
+                            PatternNode::Triangular(_) | PatternNode::Cubic(_) => 6,
+                            _ => 0,
+                        };
+                        if count > 0 && self.peek_ident()? == Some("pigment") {
+                            // A list of pigments instead of colours (`Parse_Blend_List`).
+                            pig.items.push(Spanned::new(
+                                PigmentItem::Pattern(pat),
+                                t.span.to(self.last_span),
+                            ));
+                            let start = self.peek()?.span;
+                            let mut list = Vec::new();
+                            while list.len() < count && self.peek_ident()? == Some("pigment") {
+                                self.next()?;
+                                list.push(self.parse_pigment()?);
+                                self.eat_punct(',')?;
+                            }
+                            pig.items.push(Spanned::new(
+                                PigmentItem::PigmentList(list),
+                                start.to(self.last_span),
+                            ));
+                            continue;
+                        }
                         PigmentItem::Pattern(pat)
                     } else if let Some(m) = self.parse_pattern_modifier(w)? {
                         PigmentItem::Modifier(m)
@@ -121,6 +157,37 @@ impl<'a> Parser<'a> {
             };
             pig.items
                 .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+
+    /// `pigment_map { [v PIGMENT_BODY] … }` after the keyword.
+    fn parse_pigment_map(&mut self) -> PResult<Vec<(f64, PigmentNode)>> {
+        self.expect_punct('{', "after `pigment_map`")?;
+        let mut out = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct('}') => {
+                    if out.is_empty() {
+                        return Err(self.error(
+                            t.span,
+                            "Must have at least one entry in map.",
+                            "empty map",
+                        ));
+                    }
+                    return Ok(out);
+                }
+                TokenKind::Punct('[') => {
+                    let v = self.parse_float()?;
+                    self.eat_punct(',')?;
+                    out.push((v, self.parse_pigment_items(']')?));
+                }
+                _ => {
+                    return Err(
+                        self.expected(t, "a pigment map entry `[value pigment body]` or `}`")
+                    );
+                }
+            }
         }
     }
 
