@@ -9,7 +9,7 @@ use super::colour::Colour;
 use super::image_map::ImageMap;
 use super::normal::Normal;
 use super::pattern::warp::Warp;
-use super::pattern::{ColourMap, Pattern};
+use super::pattern::{ColourMap, Pattern, PatternKind};
 use super::transform::Transform;
 
 /// Colour of a surface as a function of position.
@@ -92,6 +92,9 @@ impl PatternPigment {
                 super::pattern::blend(list[i], list[i + 1], v - i as f64)
             }
             PigmentColours::Map(map) => map.lookup(self.pattern.value(t)),
+            PigmentColours::Pigments(entries) if self.pattern.kind == PatternKind::Average => {
+                average_colour(entries, t)
+            }
             PigmentColours::Pigments(entries) => {
                 let pat = &self.pattern;
                 let v = if pat.is_block() && pat.frequency == 1.0 {
@@ -103,6 +106,24 @@ impl PatternPigment {
             }
         }
     }
+}
+
+/// `Do_Average_Pigments`: `Σ w_i·colour_i / Σ w_i` over the map's entries (weights and
+/// sums in single precision), each pigment evaluated at the pattern point `t`.
+fn average_colour(entries: &[(f32, Pigment)], t: DVec3) -> Colour {
+    let mut sum = Colour::default();
+    let mut total = 0.0f32;
+    for (w, p) in entries {
+        let c = p.colour_at(t);
+        sum.rgb += c.rgb * *w;
+        sum.filter += c.filter * *w;
+        sum.transmit += c.transmit * *w;
+        total += *w;
+    }
+    sum.rgb /= total;
+    sum.filter /= total;
+    sum.transmit /= total;
+    sum
 }
 
 /// `Compute_Pigment` over a map of pigments: with the entries around `v` found as

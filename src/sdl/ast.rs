@@ -638,6 +638,8 @@ pub enum PatternNode {
     Waves,
     /// `facets` (normals only)
     Facets,
+    /// `average` (with a `pigment_map`)
+    Average,
     /// `mandel N`: the iteration count.
     Mandel(f64),
     /// `julia <c>, N`

@@ -145,7 +145,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("atan2", true, &[]),
     kw("atanh", true, &[]),
     kw("autostop", false, &[]),
-    kw("average", false, &[]),
+    kw("average", true, &[Role::PigmentItem]),
     kw("b_spline", true, &[]),
     kw("background", true, &[Role::Statement]),
     kw("bezier_spline", true, &[]),

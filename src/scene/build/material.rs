@@ -349,6 +349,14 @@ pub(super) fn build_pigment(
             })?;
             (PatternKind::Image, PigmentColours::Image(Arc::new(img)))
         }
+        PatternNode::Average if pigment_map.is_none() => {
+            return Err(syntax(
+                ctx,
+                pattern_span,
+                "Average must have map.".into(),
+                "no pigment_map",
+            ));
+        }
         PatternNode::Facets => {
             return Err(syntax(
                 ctx,
@@ -743,6 +751,7 @@ fn value_kind(node: &PatternNode) -> PatternKind {
         PatternNode::Cells => PatternKind::Cells,
         PatternNode::Ripples => PatternKind::Ripples,
         PatternNode::Waves => PatternKind::Waves,
+        PatternNode::Average => PatternKind::Average,
         PatternNode::Mandel(n) => {
             PatternKind::Fractal(Fractal::new(FractalKind::Mandel, iterations(*n)))
         }

@@ -109,6 +109,8 @@ pub enum PatternKind {
     Waves,
     /// `mandel`, `julia`, `magnet`.
     Fractal(Fractal),
+    /// `average`: the weighted mean of the pigments of its map (no value of its own).
+    Average,
     /// An `image_map` (the colour comes from the image, not from a value).
     Image,
 }
@@ -296,7 +298,7 @@ impl Pattern {
             PatternKind::Ripples => waves::ripples(p, self.waves, self.frequency, self.phase),
             PatternKind::Waves => waves::waves(p, self.waves, self.frequency, self.phase),
             PatternKind::Fractal(f) => f.value(p.x, p.y),
-            PatternKind::Image => 0.0,
+            PatternKind::Average | PatternKind::Image => 0.0,
         }
     }
 

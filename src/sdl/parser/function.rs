@@ -29,7 +29,6 @@ impl Compiler {
 /// of one of them can be declared but not called.
 const UNSUPPORTED_PATTERNS: &[&str] = &[
     "aoi",
-    "average",
     "density_file",
     "facets",
     "function",

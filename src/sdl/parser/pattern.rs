@@ -36,6 +36,7 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "ripples",
     "waves",
     "facets",
+    "average",
     "mandel",
     "julia",
     "magnet",
@@ -113,6 +114,7 @@ impl<'a> Parser<'a> {
             "ripples" => PatternNode::Ripples,
             "waves" => PatternNode::Waves,
             "facets" => PatternNode::Facets,
+            "average" => PatternNode::Average,
             "mandel" => PatternNode::Mandel(self.parse_float()?),
             "julia" => {
                 let c = self.parse_uv()?;
@@ -490,6 +492,13 @@ impl<'a> Parser<'a> {
                 word,
                 "checker" | "hexagon" | "brick" | "square" | "triangular" | "cubic"
             );
+            if word == "average" {
+                return Err(self.error(
+                    t.span,
+                    "`average` in a normal needs a normal_map, which povrs does not support yet",
+                    "not supported here yet",
+                ));
+            }
             let generic = !block && word != "image_map" && PIGMENT_PATTERNS.contains(&word);
             let item = if let Some(k) = special {
                 self.next()?;
