@@ -101,7 +101,16 @@ impl<'a> Parser<'a> {
                 }
                 TokenKind::Ident("pigment_map") => {
                     self.next()?;
-                    PigmentItem::PigmentMap(self.parse_pigment_map()?)
+                    let average = pig
+                        .items
+                        .iter()
+                        .rev()
+                        .find_map(|i| match &i.value {
+                            PigmentItem::Pattern(p) => Some(*p == PatternNode::Average),
+                            _ => None,
+                        })
+                        .unwrap_or(false);
+                    PigmentItem::PigmentMap(self.parse_pigment_map(average)?)
                 }
                 TokenKind::Ident(w) => {
                     if let Some(pat) = self.parse_pigment_pattern(w)? {
@@ -160,8 +169,9 @@ impl<'a> Parser<'a> {
         }
     }
 
-    /// `pigment_map { [v PIGMENT_BODY] … }` after the keyword.
-    fn parse_pigment_map(&mut self) -> PResult<Vec<(f64, PigmentNode)>> {
+    /// `pigment_map { [v PIGMENT_BODY] … }` after the keyword; in an `average` the weight
+    /// `v` may be left out (1).
+    fn parse_pigment_map(&mut self, average: bool) -> PResult<Vec<(f64, PigmentNode)>> {
         self.expect_punct('{', "after `pigment_map`")?;
         let mut out = Vec::new();
         loop {
@@ -178,7 +188,11 @@ impl<'a> Parser<'a> {
                     return Ok(out);
                 }
                 TokenKind::Punct('[') => {
-                    let v = self.parse_float()?;
+                    let v = if average && !self.starts_float()? {
+                        1.0
+                    } else {
+                        self.parse_float()?
+                    };
                     self.eat_punct(',')?;
                     out.push((v, self.parse_pigment_items(']')?));
                 }
