@@ -36,7 +36,7 @@ impl Default for Facets {
 }
 
 /// The perturbation function.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum NormalKind {
     /// `bumps`: `n += A·DNoise(T)`.
     Bumps,
@@ -146,7 +146,7 @@ impl Normal {
         for w in &self.warps {
             t = w.apply(t);
         }
-        if let NormalKind::Pattern(kind) = self.kind {
+        if let NormalKind::Pattern(kind) = &self.kind {
             // Marble and wood use their turbulence themselves.
             t = self.value_pattern(kind).warp(t);
         } else if let Some(turb) = &self.turbulence {
@@ -166,8 +166,8 @@ impl Normal {
     }
 
     /// The value pattern of a generic normal, with this normal's modifiers.
-    fn value_pattern(&self, kind: PatternKind) -> Pattern {
-        let mut pattern = Pattern::new(kind);
+    fn value_pattern(&self, kind: &PatternKind) -> Pattern {
+        let mut pattern = Pattern::new(kind.clone());
         pattern.turbulence = self.turbulence;
         pattern.frequency = self.frequency;
         pattern.phase = self.phase;
@@ -182,7 +182,7 @@ impl Normal {
     /// The pattern-space normal `n` perturbed at pattern point `t`.
     fn perturbed(&self, n: DVec3, t: DVec3) -> DVec3 {
         let a = self.amount;
-        match self.kind {
+        match &self.kind {
             NormalKind::Bumps => n + a * dnoise(t),
             NormalKind::Dents => {
                 let v = noise(t, self.noise_generator.unwrap_or_default());
@@ -198,8 +198,8 @@ impl Normal {
                 }
                 n + a * r
             }
-            NormalKind::Quilted { c0, c1 } => n + a * quilted_vector(t, c0, c1),
-            NormalKind::Facets(f) => facets(&f, n, t),
+            NormalKind::Quilted { c0, c1 } => n + a * quilted_vector(t, *c0, *c1),
+            NormalKind::Facets(f) => facets(f, n, t),
             NormalKind::Pattern(kind) => {
                 // Generic normal pattern: the slope of the pattern value sampled `delta`
                 // away along the four directions d_k of a regular tetrahedron,

@@ -640,6 +640,8 @@ pub enum PatternNode {
     Facets,
     /// `average` (with a `pigment_map`)
     Average,
+    /// `function { … }`: the function's value at the pattern point.
+    Function(std::sync::Arc<crate::vm::Function>),
     /// `mandel N`: the iteration count.
     Mandel(f64),
     /// `julia <c>, N`

@@ -292,7 +292,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("form", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("frequency", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("fresnel", false, &[]),
-    kw("function", true, &[]),
+    kw("function", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("gamma", false, &[]),
     kw("gather", false, &[]),
     kw("gif", true, &[]),

@@ -172,7 +172,7 @@ impl Modifiers {
         let kind = self.specialise(kind);
         let mut p = Pattern::new(kind);
         p.turbulence = self.turbulence;
-        p.frequency = self.frequency.unwrap_or(kind.default_frequency());
+        p.frequency = self.frequency.unwrap_or(p.kind.default_frequency());
         p.phase = self.phase.unwrap_or(0.0);
         if let Some(w) = self.wave {
             p.wave = w;
@@ -378,7 +378,7 @@ pub(super) fn build_pigment(
                         .collect(),
                 ),
                 // Chosen for the final pattern (`Post_Pigment`), after its modifiers.
-                None => ColourMap::default_for(mods.specialise(kind)),
+                None => ColourMap::default_for(mods.specialise(kind.clone())),
             };
             (kind, PigmentColours::Map(m))
         }
@@ -450,8 +450,8 @@ pub(super) fn build_normal(
             continue;
         }
         if let NormalItem::Modifier(m) = &item.value {
-            let owner = match normal.kind {
-                NormalKind::Pattern(k) => Owner::Pattern(k),
+            let owner = match &normal.kind {
+                NormalKind::Pattern(k) => Owner::Pattern(k.clone()),
                 NormalKind::Quilted { .. } => Owner::Quilted,
                 NormalKind::Facets(_) => Owner::Facets,
                 _ => Owner::Other,
@@ -473,7 +473,7 @@ pub(super) fn build_normal(
                 // The pattern keyword resets the wave form to the pattern's own.
                 normal.wave = None;
                 // Quilted and the block patterns start with frequency 0 (their raw value).
-                let starts_at_zero = match normal.kind {
+                let starts_at_zero = match &normal.kind {
                     NormalKind::Quilted { .. } => true,
                     NormalKind::Pattern(k) => k.is_block(),
                     _ => false,
@@ -512,7 +512,7 @@ pub(super) fn build_normal(
     if let Some(d) = mods.accuracy {
         normal.delta = d;
     }
-    normal.kind = match normal.kind {
+    normal.kind = match std::mem::replace(&mut normal.kind, NormalKind::Bumps) {
         NormalKind::Pattern(k) => NormalKind::Pattern(mods.specialise(k)),
         NormalKind::Quilted { c0, c1 } => NormalKind::Quilted {
             c0: mods.control0.unwrap_or(c0),
@@ -661,7 +661,7 @@ fn build_warp(w: &WarpNode) -> Warp {
 }
 
 /// What a pattern-specific modifier is applied to.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 enum Owner {
     Pattern(PatternKind),
     Quilted,
@@ -677,7 +677,7 @@ fn check_modifier(
     m: &PatternModifier,
     span: Span,
 ) -> Result<(), Box<SyntaxError>> {
-    let kind = match owner {
+    let kind = match &owner {
         Owner::Pattern(k) => Some(k),
         _ => None,
     };
@@ -752,6 +752,7 @@ fn value_kind(node: &PatternNode) -> PatternKind {
         PatternNode::Ripples => PatternKind::Ripples,
         PatternNode::Waves => PatternKind::Waves,
         PatternNode::Average => PatternKind::Average,
+        PatternNode::Function(f) => PatternKind::Function(f.clone()),
         PatternNode::Mandel(n) => {
             PatternKind::Fractal(Fractal::new(FractalKind::Mandel, iterations(*n)))
         }

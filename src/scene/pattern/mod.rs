@@ -25,7 +25,7 @@ pub use cellular::Crackle;
 pub use fractal::{Fractal, FractalKind};
 
 /// What a pattern computes.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum PatternKind {
     /// `checker`: unit cubes alternating between colour 0 and 1.
     Checker,
@@ -111,6 +111,9 @@ pub enum PatternKind {
     Fractal(Fractal),
     /// `average`: the weighted mean of the pigments of its map (no value of its own).
     Average,
+    /// `function { … }`: the function of the pattern point, wrapped with `fmod(v, 1)`
+    /// above 1 (`function_pattern`).
+    Function(std::sync::Arc<crate::vm::Function>),
     /// An `image_map` (the colour comes from the image, not from a value).
     Image,
 }
@@ -118,7 +121,7 @@ pub enum PatternKind {
 impl PatternKind {
     /// The wave form the pattern starts with: triangle for marble, wood and the spirals
     /// (`Parse_Pattern` sets it), ramp for the others.
-    pub fn default_wave(self) -> Wave {
+    pub fn default_wave(&self) -> Wave {
         match self {
             PatternKind::Marble
             | PatternKind::Wood
@@ -130,7 +133,7 @@ impl PatternKind {
 
     /// True for the patterns that pick one of a list (checker, hexagon, brick, square,
     /// triangular, cubic).
-    pub fn is_block(self) -> bool {
+    pub fn is_block(&self) -> bool {
         matches!(
             self,
             PatternKind::Checker
@@ -143,7 +146,7 @@ impl PatternKind {
     }
 
     /// The default frequency: 0 for quilted (as POV-Ray's parser sets it), else 1.
-    pub fn default_frequency(self) -> f64 {
+    pub fn default_frequency(&self) -> f64 {
         match self {
             PatternKind::Quilted { .. } => 0.0,
             _ => 1.0,
@@ -196,7 +199,7 @@ pub fn triangle_wave(v: f64) -> f64 {
 }
 
 /// A pattern with its modifiers.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Pattern {
     /// The pattern function.
     pub kind: PatternKind,
@@ -219,11 +222,11 @@ impl Pattern {
     /// wave).
     pub fn new(kind: PatternKind) -> Self {
         Pattern {
+            frequency: kind.default_frequency(),
+            wave: kind.default_wave(),
             kind,
             turbulence: None,
-            frequency: kind.default_frequency(),
             phase: 0.0,
-            wave: kind.default_wave(),
             noise_generator: None,
             waves: waves::DEFAULT_WAVES,
         }
@@ -253,7 +256,7 @@ impl Pattern {
     /// turbulence themselves (`Warp_EPoint` skips the classic turbulence for them; agate
     /// and the spirals get both the warp and their own turbulence).
     pub fn warp(&self, p: DVec3) -> DVec3 {
-        match (&self.turbulence, self.kind) {
+        match (&self.turbulence, &self.kind) {
             (_, PatternKind::Marble | PatternKind::Wood) => p,
             (Some(t), _) => t.warp(p),
             (None, _) => p,
@@ -264,10 +267,10 @@ impl Pattern {
     pub fn raw(&self, p: DVec3) -> f64 {
         let generator = self.generator();
         let turb = self.turbulence.as_ref();
-        match self.kind {
+        match &self.kind {
             PatternKind::Checker => checker(p),
             PatternKind::Hexagon => hexagon(p),
-            PatternKind::Brick { size, mortar } => brick(p, size, mortar),
+            PatternKind::Brick { size, mortar } => brick(p, *size, *mortar),
             PatternKind::Square => square(p),
             PatternKind::Triangular => triangular(p),
             PatternKind::Cubic => cubic(p),
@@ -280,11 +283,11 @@ impl Pattern {
             PatternKind::Agate { turb } => {
                 // Agate always has turbulence octaves (POV-Ray adds a default turbulence).
                 let t = self.turbulence.unwrap_or_default();
-                noise_based::agate(p, turb, &t, generator)
+                noise_based::agate(p, *turb, &t, generator)
             }
-            PatternKind::Spiral1 { arms } => noise_based::spiral1(p, arms, turb, generator),
-            PatternKind::Spiral2 { arms } => noise_based::spiral2(p, arms, turb, generator),
-            PatternKind::Gradient(g) => geometric::gradient(p, g),
+            PatternKind::Spiral1 { arms } => noise_based::spiral1(p, *arms, turb, generator),
+            PatternKind::Spiral2 { arms } => noise_based::spiral2(p, *arms, turb, generator),
+            PatternKind::Gradient(g) => geometric::gradient(p, *g),
             PatternKind::Onion => geometric::onion(p),
             PatternKind::Leopard => geometric::leopard(p),
             PatternKind::Radial => geometric::radial(p),
@@ -292,12 +295,17 @@ impl Pattern {
             PatternKind::Spherical => geometric::spherical(p),
             PatternKind::Cylindrical => geometric::cylindrical(p),
             PatternKind::Boxed => geometric::boxed(p),
-            PatternKind::Quilted { c0, c1 } => geometric::quilted(p, c0, c1),
+            PatternKind::Quilted { c0, c1 } => geometric::quilted(p, *c0, *c1),
             PatternKind::Crackle(c) => c.value(p, generator),
             PatternKind::Cells => cellular::cells(p),
             PatternKind::Ripples => waves::ripples(p, self.waves, self.frequency, self.phase),
             PatternKind::Waves => waves::waves(p, self.waves, self.frequency, self.phase),
             PatternKind::Fractal(f) => f.value(p.x, p.y),
+            PatternKind::Function(f) => {
+                // A failing call (a function povrs cannot evaluate) gives 0.
+                let v = f.eval(&[p.x, p.y, p.z]).unwrap_or(0.0);
+                if v > 1.0 { v % 1.0 } else { v }
+            }
             PatternKind::Average | PatternKind::Image => 0.0,
         }
     }

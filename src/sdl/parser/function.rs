@@ -31,7 +31,6 @@ const UNSUPPORTED_PATTERNS: &[&str] = &[
     "aoi",
     "density_file",
     "facets",
-    "function",
     "image_pattern",
     "object",
     "pavement",

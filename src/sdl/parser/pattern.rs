@@ -37,6 +37,7 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "waves",
     "facets",
     "average",
+    "function",
     "mandel",
     "julia",
     "magnet",
@@ -81,7 +82,7 @@ impl<'a> Parser<'a> {
         if !PIGMENT_PATTERNS.contains(&word) {
             return Ok(None);
         }
-        self.next()?;
+        let keyword = self.next()?;
         Ok(Some(match word {
             "checker" => PatternNode::Checker(self.parse_colour_list(2)?),
             "hexagon" => PatternNode::Hexagon(self.parse_colour_list(3)?),
@@ -115,6 +116,18 @@ impl<'a> Parser<'a> {
             "waves" => PatternNode::Waves,
             "facets" => PatternNode::Facets,
             "average" => PatternNode::Average,
+            "function" => {
+                let t = keyword;
+                let f = self.parse_evaluable_function(t)?;
+                if f.is_vector() {
+                    return Err(self.error(
+                        t.span.to(self.last_span),
+                        "a function pattern needs a float function, not a pigment or transform function",
+                        "vector function",
+                    ));
+                }
+                PatternNode::Function(f)
+            }
             "mandel" => PatternNode::Mandel(self.parse_float()?),
             "julia" => {
                 let c = self.parse_uv()?;
