@@ -642,6 +642,8 @@ pub enum PatternNode {
     Average,
     /// `function { … }`: the function's value at the pattern point.
     Function(std::sync::Arc<crate::vm::Function>),
+    /// `pigment_pattern { PIGMENT_BODY }`: the grey of a pigment.
+    PigmentPattern(Box<PigmentNode>),
     /// `mandel N`: the iteration count.
     Mandel(f64),
     /// `julia <c>, N`

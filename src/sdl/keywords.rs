@@ -453,7 +453,11 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("pi", true, &[]),
     kw("pigment", true, &[Role::ObjectModifier, Role::TextureItem]),
     kw("pigment_map", true, &[Role::PigmentItem]),
-    kw("pigment_pattern", false, &[]),
+    kw(
+        "pigment_pattern",
+        true,
+        &[Role::PigmentItem, Role::NormalItem],
+    ),
     kw("planar", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("plane", true, &[Role::Statement, Role::Shape]),
     kw("png", true, &[]),

@@ -366,7 +366,7 @@ pub(super) fn build_pigment(
             ));
         }
         other => {
-            let kind = value_kind(other);
+            let kind = pattern_kind(ctx, other)?;
             let m = match map {
                 Some((entries, _)) => ColourMap(
                     entries
@@ -468,7 +468,7 @@ pub(super) fn build_normal(
                     NormalPatternNode::Waves => NormalKind::Waves,
                     NormalPatternNode::Quilted => NormalKind::Quilted { c0: 1.0, c1: 1.0 },
                     NormalPatternNode::Facets => NormalKind::Facets(Facets::default()),
-                    NormalPatternNode::Value(v) => NormalKind::Pattern(value_kind(v)),
+                    NormalPatternNode::Value(v) => NormalKind::Pattern(pattern_kind(ctx, v)?),
                 };
                 // The pattern keyword resets the wave form to the pattern's own.
                 normal.wave = None;
@@ -722,6 +722,16 @@ fn iterations(n: f64) -> u32 {
     n.max(0.0).min(u32::MAX as f64) as u32
 }
 
+/// [`value_kind`], with the pigment of a `pigment_pattern` built.
+fn pattern_kind(ctx: &BuildContext, node: &PatternNode) -> Result<PatternKind, Box<SyntaxError>> {
+    if let PatternNode::PigmentPattern(p) = node {
+        let mut own = Transform::IDENTITY;
+        let pig = build_pigment(ctx, p, Pigment::default(), &mut own)?;
+        return Ok(PatternKind::PigmentPattern(Arc::new(pig)));
+    }
+    Ok(value_kind(node))
+}
+
 /// The pattern of a value-pattern node (any but the block patterns, image maps and
 /// facets), with its defaults.
 fn value_kind(node: &PatternNode) -> PatternKind {
@@ -753,6 +763,7 @@ fn value_kind(node: &PatternNode) -> PatternKind {
         PatternNode::Waves => PatternKind::Waves,
         PatternNode::Average => PatternKind::Average,
         PatternNode::Function(f) => PatternKind::Function(f.clone()),
+        PatternNode::PigmentPattern(_) => unreachable!("built by pattern_kind"),
         PatternNode::Mandel(n) => {
             PatternKind::Fractal(Fractal::new(FractalKind::Mandel, iterations(*n)))
         }

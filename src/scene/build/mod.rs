@@ -236,6 +236,9 @@ fn resolve_pigment(p: &mut Pigment, scene: NoiseGenerator, waves: u32) {
                 resolve_pigment(sub, scene, waves);
             }
         }
+        if let super::pattern::PatternKind::PigmentPattern(sub) = &mut pp.pattern.kind {
+            resolve_pigment(std::sync::Arc::make_mut(sub), scene, waves);
+        }
     }
 }
 

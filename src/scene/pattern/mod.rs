@@ -111,6 +111,9 @@ pub enum PatternKind {
     Fractal(Fractal),
     /// `average`: the weighted mean of the pigments of its map (no value of its own).
     Average,
+    /// `pigment_pattern { … }`: the grey of a pigment at the pattern point
+    /// (`pigment_pattern` in pattern.cpp).
+    PigmentPattern(std::sync::Arc<crate::scene::texture::Pigment>),
     /// `function { … }`: the function of the pattern point, wrapped with `fmod(v, 1)`
     /// above 1 (`function_pattern`).
     Function(std::sync::Arc<crate::vm::Function>),
@@ -305,6 +308,11 @@ impl Pattern {
                 // A failing call (a function povrs cannot evaluate) gives 0.
                 let v = f.eval(&[p.x, p.y, p.z]).unwrap_or(0.0);
                 if v > 1.0 { v % 1.0 } else { v }
+            }
+            PatternKind::PigmentPattern(pig) => {
+                // `Colour::greyscale`: double-precision weights, a single-precision result.
+                let c = pig.colour_at(p).rgb;
+                (0.297 * c.x as f64 + 0.589 * c.y as f64 + 0.114 * c.z as f64) as f32 as f64
             }
             PatternKind::Average | PatternKind::Image => 0.0,
         }

@@ -34,7 +34,6 @@ const UNSUPPORTED_PATTERNS: &[&str] = &[
     "image_pattern",
     "object",
     "pavement",
-    "pigment_pattern",
     "slope",
     "tiling",
 ];

@@ -38,6 +38,7 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "facets",
     "average",
     "function",
+    "pigment_pattern",
     "mandel",
     "julia",
     "magnet",
@@ -116,6 +117,10 @@ impl<'a> Parser<'a> {
             "waves" => PatternNode::Waves,
             "facets" => PatternNode::Facets,
             "average" => PatternNode::Average,
+            "pigment_pattern" => {
+                self.expect_punct('{', "after `pigment_pattern`")?;
+                PatternNode::PigmentPattern(Box::new(self.parse_pigment_body()?))
+            }
             "function" => {
                 let t = keyword;
                 let f = self.parse_evaluable_function(t)?;
