@@ -59,8 +59,8 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
-        what: "missing comma",
-        file: "missing-comma.pov",
+        what: "a vector with six components (its commas are optional, as in POV-Ray)",
+        file: "vector-six-components.pov",
         args: &[],
         fails: true,
     },
@@ -421,6 +421,30 @@ const CASES: &[Case] = &[
     Case {
         what: "missing scene file",
         file: "missing.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a pattern modifier of another pattern (crackle's `solid` in a bozo)",
+        file: "modifier-wrong-pattern.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`facets` in a pigment (it is a normal pattern only)",
+        file: "facets-pigment.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`warp { repeat }` along two axes",
+        file: "warp-repeat-two-axes.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`average` without a `pigment_map`",
+        file: "average-without-map.pov",
         args: &[],
         fails: true,
     },

@@ -8,7 +8,8 @@ use glam::{DVec3, Vec3};
 use super::colour::Colour;
 use super::image_map::ImageMap;
 use super::normal::Normal;
-use super::pattern::{ColourMap, Pattern};
+use super::pattern::warp::Warp;
+use super::pattern::{ColourMap, Pattern, PatternKind};
 use super::transform::Transform;
 
 /// Colour of a surface as a function of position.
@@ -29,6 +30,9 @@ pub enum PigmentColours {
     List(Vec<Colour>),
     /// An image.
     Image(Arc<ImageMap>),
+    /// A `pigment_map`, or the pigments of a block pattern (entries at 0, 1, 2, …): the
+    /// pigments around the pattern value, evaluated at the pattern point and blended.
+    Pigments(Vec<(f32, Pigment)>),
 }
 
 /// `pigment { PATTERN ... }`.
@@ -38,9 +42,12 @@ pub struct PatternPigment {
     pub pattern: Pattern,
     /// Its colours.
     pub colours: PigmentColours,
-    /// Pattern space → world: every transform applied to the pigment, in order (set by
-    /// [`Texture::finalize`]).
+    /// Pattern space → world: every transform applied to the pigment after its last
+    /// warp, in order (set by [`Texture::finalize`]).
     pub transform: Transform,
+    /// The warps (and the transforms between them), applied after `transform` in this
+    /// order.
+    pub warps: Vec<Warp>,
 }
 
 impl PatternPigment {
@@ -48,14 +55,23 @@ impl PatternPigment {
     /// phase and wave form), as a pattern function gives it (POV-Ray's `f_pattern`:
     /// `Warp_EPoint` then `Evaluate_TPat`).
     pub fn pattern_value(&self, p: DVec3) -> f64 {
-        self.pattern
-            .value(self.pattern.warp(self.transform.inverse_point(p)))
+        self.pattern.value(self.pattern_point(p))
+    }
+
+    /// The pattern point of world point `p` (POV-Ray's `Warp_EPoint`): the inverse
+    /// transform, the warps, then the classic turbulence.
+    pub fn pattern_point(&self, p: DVec3) -> DVec3 {
+        let mut t = self.transform.inverse_point(p);
+        for w in &self.warps {
+            t = w.apply(t);
+        }
+        self.pattern.warp(t)
     }
 
     /// The colour at world point `p`: pattern point `T = P·M⁻¹`, turbulence, then the
     /// image, the block colour `list[raw value]`, or `map(value)`.
     pub fn colour_at(&self, p: DVec3) -> Colour {
-        let t = self.pattern.warp(self.transform.inverse_point(p));
+        let t = self.pattern_point(p);
         match &self.colours {
             PigmentColours::Image(img) => img.colour_at(t),
             PigmentColours::List(list) => {
@@ -76,8 +92,68 @@ impl PatternPigment {
                 super::pattern::blend(list[i], list[i + 1], v - i as f64)
             }
             PigmentColours::Map(map) => map.lookup(self.pattern.value(t)),
+            PigmentColours::Pigments(entries) if self.pattern.kind == PatternKind::Average => {
+                average_colour(entries, t)
+            }
+            PigmentColours::Pigments(entries) => {
+                let pat = &self.pattern;
+                let v = if pat.is_block() && pat.frequency == 1.0 {
+                    pat.raw(t)
+                } else {
+                    pat.value(t)
+                };
+                pigment_map_colour(entries, v, t)
+            }
         }
     }
+}
+
+/// `Do_Average_Pigments`: `Σ w_i·colour_i / Σ w_i` over the map's entries (weights and
+/// sums in single precision), each pigment evaluated at the pattern point `t`.
+fn average_colour(entries: &[(f32, Pigment)], t: DVec3) -> Colour {
+    let mut sum = Colour::default();
+    let mut total = 0.0f32;
+    for (w, p) in entries {
+        let c = p.colour_at(t);
+        sum.rgb += c.rgb * *w;
+        sum.filter += c.filter * *w;
+        sum.transmit += c.transmit * *w;
+        total += *w;
+    }
+    sum.rgb /= total;
+    sum.filter /= total;
+    sum.transmit /= total;
+    sum
+}
+
+/// `Compute_Pigment` over a map of pigments: with the entries around `v` found as
+/// `Search_Blend_Map` finds them, the pigment at or below `v`, or the blend of the two
+/// around it, each evaluated at the pattern point `t`.
+fn pigment_map_colour(entries: &[(f32, Pigment)], v: f64, t: DVec3) -> Colour {
+    let Some(last) = entries.last() else {
+        return Colour::default();
+    };
+    let (prev, cur) = if v >= last.0 as f64 {
+        (entries.len() - 1, entries.len() - 1)
+    } else {
+        let mut i = 0;
+        while v > entries[i].0 as f64 {
+            i += 1;
+        }
+        let p = if i == 0 || v == entries[i].0 as f64 {
+            i
+        } else {
+            i - 1
+        };
+        (p, i)
+    };
+    let c = entries[cur].1.colour_at(t);
+    if prev == cur {
+        return c;
+    }
+    let pc = entries[prev].1.colour_at(t);
+    let f = (v - entries[prev].0 as f64) / (entries[cur].0 as f64 - entries[prev].0 as f64);
+    super::pattern::blend(pc, c, f)
 }
 
 impl Default for Pigment {
@@ -104,6 +180,7 @@ impl Pigment {
                 PigmentColours::Map(m) => m.is_opaque(),
                 PigmentColours::List(l) => l.iter().all(|c| c.is_opaque()),
                 PigmentColours::Image(i) => i.is_opaque(),
+                PigmentColours::Pigments(e) => e.iter().all(|(_, p)| p.is_opaque()),
             },
         }
     }

@@ -518,6 +518,10 @@ pub enum PigmentItem {
     Pattern(PatternNode),
     /// `color_map { [v colour] ... }` (also `colour_map`).
     ColourMap(Vec<(f64, ColourValue)>),
+    /// `pigment_map { [v PIGMENT_BODY] ... }`.
+    PigmentMap(Vec<(f64, PigmentNode)>),
+    /// The pigments after a block pattern (`checker pigment { … }, pigment { … }`).
+    PigmentList(Vec<PigmentNode>),
     /// A pattern modifier (`turbulence`, `frequency`, ...).
     Modifier(PatternModifier),
     /// `uv_mapping`: the pattern uses the surface's (u, v) instead of the point in space.
@@ -666,6 +670,8 @@ pub enum GlobalSetting {
     NoiseGenerator(f64),
     /// `irid_wavelength C`
     IridWavelength([f64; 3]),
+    /// `number_of_waves N` (at least 1)
+    NumberOfWaves(f64),
 }
 
 /// A pigment pattern as written.
@@ -677,6 +683,12 @@ pub enum PatternNode {
     Hexagon(Vec<ColourValue>),
     /// `brick [C1 [, C2]]` (mortar, brick)
     Brick(Vec<ColourValue>),
+    /// `square [C1 … C4]`
+    Square(Vec<ColourValue>),
+    /// `triangular [C1 … C6]`
+    Triangular(Vec<ColourValue>),
+    /// `cubic [C1 … C6]`
+    Cubic(Vec<ColourValue>),
     /// `bozo`
     Bozo,
     /// `spotted`
@@ -689,6 +701,63 @@ pub enum PatternNode {
     Agate,
     /// `gradient <v>`
     Gradient(DVec3),
+    /// `bumps` (as a value pattern)
+    Bumps,
+    /// `dents`
+    Dents,
+    /// `wrinkles`
+    Wrinkles,
+    /// `wood`
+    Wood,
+    /// `spiral1 N`
+    Spiral1(f64),
+    /// `spiral2 N`
+    Spiral2(f64),
+    /// `onion`
+    Onion,
+    /// `leopard`
+    Leopard,
+    /// `radial`
+    Radial,
+    /// `planar`
+    Planar,
+    /// `spherical`
+    Spherical,
+    /// `cylindrical`
+    Cylindrical,
+    /// `boxed`
+    Boxed,
+    /// `quilted`
+    Quilted,
+    /// `crackle`
+    Crackle,
+    /// `cells`
+    Cells,
+    /// `ripples`
+    Ripples,
+    /// `waves`
+    Waves,
+    /// `facets` (normals only)
+    Facets,
+    /// `average` (with a `pigment_map`)
+    Average,
+    /// `function { … }`: the function's value at the pattern point.
+    Function(std::sync::Arc<crate::vm::Function>),
+    /// `pigment_pattern { PIGMENT_BODY }`: the grey of a pigment.
+    PigmentPattern(Box<PigmentNode>),
+    /// `mandel N`: the iteration count.
+    Mandel(f64),
+    /// `julia <c>, N`
+    Julia([f64; 2], f64),
+    /// `magnet 1|2 mandel N` or `magnet 1|2 julia <c>, N`
+    Magnet {
+        /// 1 or 2.
+        kind: f64,
+        /// The julia constant, for `julia`.
+        julia: Option<[f64; 2]>,
+        /// The iteration count.
+        iterations: f64,
+    },
     /// `image_map { ... }`
     ImageMap(ImageMapNode),
 }
@@ -739,10 +808,113 @@ pub enum PatternModifier {
     Mortar(f64),
     /// `agate_turb F`
     AgateTurb(f64),
+    /// `form <a, b, c>` (crackle)
+    Form(DVec3),
+    /// `metric V` (crackle, facets; only x is used)
+    Metric(f64),
+    /// `offset F` (crackle)
+    Offset(f64),
+    /// `solid` (crackle)
+    Solid,
+    /// `control0 F` (quilted)
+    Control0(f64),
+    /// `control1 F` (quilted)
+    Control1(f64),
+    /// `size F` (facets)
+    Size(f64),
+    /// `coords F` (facets)
+    Coords(f64),
+    /// `accuracy F` (normals)
+    Accuracy(f64),
+    /// `warp { … }`
+    Warp(WarpNode),
+    /// `exterior TYPE, FACTOR` (fractals)
+    Exterior(f64, f64),
+    /// `interior TYPE, FACTOR` (fractals)
+    Interior(f64, f64),
+    /// `exponent N` (fractals)
+    Exponent(f64),
+}
+
+/// The mapping warps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MappingWarp {
+    /// `cylindrical`
+    Cylindrical,
+    /// `spherical`
+    Spherical,
+    /// `toroidal`
+    Toroidal,
+}
+
+/// `warp { … }` as written.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WarpNode {
+    /// `turbulence V [octaves N] [omega F] [lambda F]`
+    Turbulence {
+        /// The amount.
+        amount: DVec3,
+        /// `octaves`
+        octaves: Option<f64>,
+        /// `omega`
+        omega: Option<f64>,
+        /// `lambda`
+        lambda: Option<f64>,
+    },
+    /// `repeat V [offset V] [flip V]`
+    Repeat {
+        /// The repeat vector (one non-zero component).
+        vector: DVec3,
+        /// `offset`
+        offset: DVec3,
+        /// `flip`
+        flip: DVec3,
+    },
+    /// `black_hole C, R [strength F] [falloff F] [inverse] [type N] [repeat V]
+    /// [turbulence V]`
+    BlackHole {
+        /// The centre.
+        centre: DVec3,
+        /// The radius.
+        radius: f64,
+        /// `strength`
+        strength: f64,
+        /// `falloff`
+        falloff: f64,
+        /// `inverse`
+        inverse: bool,
+        /// `type`
+        kind: f64,
+        /// `repeat`
+        repeat: Option<DVec3>,
+        /// `turbulence`
+        turbulence: Option<DVec3>,
+    },
+    /// `cylindrical`, `spherical` or `toroidal` with `orientation`, `dist_exp` and (toroidal)
+    /// `major_radius`.
+    Mapping {
+        /// `cylindrical`, `spherical` or `toroidal`.
+        kind: MappingWarp,
+        /// `orientation` (normalised)
+        orientation: DVec3,
+        /// `dist_exp`
+        dist_exp: f64,
+        /// `major_radius`
+        major_radius: f64,
+    },
+    /// `planar [V, F]`
+    Planar {
+        /// The orientation (normalised).
+        orientation: DVec3,
+        /// The offset.
+        offset: f64,
+    },
+    /// `cubic`
+    Cubic,
 }
 
 /// A wave form keyword.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum WaveNode {
     /// `ramp_wave`
     Ramp,
@@ -754,6 +926,8 @@ pub enum WaveNode {
     Scallop,
     /// `cubic_wave`
     Cubic,
+    /// `poly_wave [E]` (the exponent, else the pattern's current one, initially 1)
+    Poly(Option<f64>),
 }
 
 /// `normal { ... }`
@@ -776,8 +950,11 @@ pub enum NormalPatternNode {
     Ripples,
     /// `waves`
     Waves,
-    /// A value pattern used as a height field: `bozo`, `spotted`, `granite`, `marble`,
-    /// `agate`.
+    /// `quilted`
+    Quilted,
+    /// `facets`
+    Facets,
+    /// Any other pattern, used as a height field (`bozo`, `granite`, `wood`, `crackle`, …).
     Value(PatternNode),
 }
 
@@ -790,6 +967,8 @@ pub enum NormalItem {
     BumpSize(f64),
     /// `no_bump_scale`: the bump amount is not scaled with the normal's transforms.
     NoBumpScale,
+    /// `slope_map { [v <height, slope>] … }`
+    SlopeMap(Vec<(f64, [f64; 2])>),
     /// A pattern modifier.
     Modifier(PatternModifier),
     /// A transform of the normal.

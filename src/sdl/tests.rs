@@ -59,6 +59,18 @@ fn vector(expr: &str) -> DVec3 {
 }
 
 #[test]
+fn vector_commas_are_optional() {
+    assert_eq!(vector("< -1 0 0 >"), DVec3::new(-1.0, 0.0, 0.0));
+    assert_eq!(vector("<1 2, 3>"), DVec3::new(1.0, 2.0, 3.0));
+    assert_eq!(
+        vector("<pi (2) sqrt(4)>"),
+        DVec3::new(std::f64::consts::PI, 2.0, 2.0)
+    );
+    // A minus after a component is a subtraction, as in POV-Ray.
+    assert_eq!(vector("<1 -1, 2, 3>"), DVec3::new(0.0, 2.0, 3.0));
+}
+
+#[test]
 fn version_and_global_settings() {
     let s = parse(
         "#version 3.7;\nglobal_settings { assumed_gamma 1.0 ambient_light rgb <0.5,0.6,0.7> }",
@@ -296,8 +308,8 @@ fn errors_name_line_column_and_expectation() {
     let (_, c, m) = error("poly { 1, <1, 2, 3, 4> }");
     assert_eq!(c, 8);
     assert!(m.contains("order of a poly must be 2 to 35"), "{m}");
-    let (_, _, m) = error("sphere { 0, 1 pigment { wood } }");
-    assert!(m.contains("`wood`"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { tiling 1 } }");
+    assert!(m.contains("`tiling`"), "{m}");
     let (_, _, m) = error("#include \"no-such-file.inc\"");
     assert!(m.contains("cannot open include file"), "{m}");
     let (_, _, m) = error("#fopen F \"no-such-data-file.txt\" read");
@@ -313,9 +325,9 @@ fn errors_name_line_column_and_expectation() {
     assert_eq!(c, 10);
     assert!(m.contains("undeclared identifier `Centre`"), "{m}");
 
-    // Missing comma inside a vector.
-    let (_, c, m) = error("sphere { <1 2, 3>, 1 }");
-    assert_eq!(c, 13);
+    // A sixth vector component (the commas are optional, the count is not).
+    let (_, c, m) = error("sphere { <1, 2, 3, 4, 5 6>, 1 }");
+    assert_eq!(c, 25);
     assert!(m.contains("`,` or `>`"), "{m}");
 
     // Missing semicolon after #declare.
@@ -641,11 +653,11 @@ fn texture_normals() {
 #[test]
 fn texture_errors_are_located() {
     // An unsupported pattern or normal is named.
-    let (_, c, m) = error("sphere { 0, 1 pigment { leopard } }");
+    let (_, c, m) = error("sphere { 0, 1 pigment { tiling 1 } }");
     assert_eq!(c, 25);
-    assert!(m.contains("`leopard` is a POV-Ray keyword"), "{m}");
-    let (_, _, m) = error("sphere { 0, 1 normal { quilted } }");
-    assert!(m.contains("`quilted`"), "{m}");
+    assert!(m.contains("`tiling` is a POV-Ray keyword"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 normal { pavement } }");
+    assert!(m.contains("`pavement`"), "{m}");
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" map_type 3 } } }");
     assert!(m.contains("map_type 3"), "{m}");
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" filter 3, 0.5 } } }");
@@ -710,7 +722,7 @@ fn uv_mapping_in_texture_and_pigment() {
 fn independent_errors_are_reported_together_without_cascades() {
     let f = SourceFile::new(
         "m.pov",
-        "sphere { 0, 1 shiny }\nsphere { <0, 1, 0>, 1 pigment { wood } }\nfoo 3;\nsphere { 0, 1 }\n",
+        "sphere { 0, 1 shiny }\nsphere { <0, 1, 0>, 1 pigment { tiling 1 } }\nfoo 3;\nsphere { 0, 1 }\n",
     );
     let e = parse_scene(&f, ParseContext::default()).unwrap_err();
     assert_eq!(e.headline().split(':').nth(1), Some("1"));

@@ -9,8 +9,11 @@ use crate::scene::colour::Colour;
 use crate::scene::image_map::{ImageOptions, Interpolation, MapType, decode_image};
 use crate::scene::interior::Interior;
 use crate::scene::noise::{NoiseGenerator, Turbulence};
-use crate::scene::normal::{Normal, NormalKind};
-use crate::scene::pattern::{ColourMap, MapEntry, Pattern, PatternKind, Wave};
+use crate::scene::normal::{Facets, Normal, NormalKind};
+use crate::scene::pattern::warp::{BlackHole, Warp};
+use crate::scene::pattern::{
+    ColourMap, Crackle, Fractal, FractalKind, MapEntry, Pattern, PatternKind, Wave,
+};
 use crate::scene::texture::{Finish, PatternPigment, Pigment, PigmentColours, Texture};
 use crate::scene::transform::Transform;
 use crate::sdl::ast::*;
@@ -33,7 +36,7 @@ pub(super) fn build_texture(
                 tex.uv_mapping |= uses_uv_mapping(p);
                 tex.pigment = build_pigment(ctx, p, tex.pigment, &mut tex.pigment_transform)?
             }
-            TextureItem::Normal(n) => tex.normal = Some(build_normal(n, tex.normal)),
+            TextureItem::Normal(n) => tex.normal = Some(build_normal(ctx, n, tex.normal.take())?),
             TextureItem::Finish(f) => tex.finish = build_finish(f, tex.finish),
             TextureItem::Transform(op) => tex.apply_transform(&Transform::from_op(op)),
             TextureItem::UvMapping => tex.uv_mapping = true,
@@ -61,6 +64,18 @@ struct Modifiers {
     brick_size: Option<DVec3>,
     mortar: Option<f64>,
     agate_turb: Option<f64>,
+    form: Option<DVec3>,
+    metric: Option<f64>,
+    offset: Option<f64>,
+    solid: bool,
+    control0: Option<f64>,
+    control1: Option<f64>,
+    size: Option<f64>,
+    coords: Option<f64>,
+    accuracy: Option<f64>,
+    exterior: Option<(f64, f64)>,
+    interior: Option<(f64, f64)>,
+    exponent: Option<f64>,
 }
 
 impl Modifiers {
@@ -87,26 +102,78 @@ impl Modifiers {
                     WaveNode::Sine => Wave::Sine,
                     WaveNode::Scallop => Wave::Scallop,
                     WaveNode::Cubic => Wave::Cubic,
+                    // The exponent is a single-precision field kept across `poly_wave`s.
+                    WaveNode::Poly(e) => Wave::Poly(match (e, self.wave) {
+                        (Some(e), _) => single(e),
+                        (None, Some(Wave::Poly(prev))) => prev,
+                        (None, _) => 1.0,
+                    }),
                 })
             }
             PatternModifier::BrickSize(v) => self.brick_size = Some(v),
             PatternModifier::Mortar(v) => self.mortar = Some(single(v)),
             PatternModifier::AgateTurb(v) => self.agate_turb = Some(single(v)),
+            PatternModifier::Form(v) => self.form = Some(v),
+            PatternModifier::Metric(v) => self.metric = Some(v),
+            PatternModifier::Offset(v) => self.offset = Some(v),
+            PatternModifier::Solid => self.solid = true,
+            PatternModifier::Control0(v) => self.control0 = Some(single(v)),
+            PatternModifier::Control1(v) => self.control1 = Some(single(v)),
+            PatternModifier::Size(v) => self.size = Some(v),
+            PatternModifier::Coords(v) => self.coords = Some(v),
+            PatternModifier::Accuracy(v) => self.accuracy = Some(single(v)),
+            // Warps are placed by the pigment and normal builders, in order.
+            PatternModifier::Warp(_) => {}
+            PatternModifier::Exterior(k, f) => self.exterior = Some((k, f)),
+            PatternModifier::Interior(k, f) => self.interior = Some((k, f)),
+            PatternModifier::Exponent(e) => self.exponent = Some(e),
         }
     }
 
-    fn pattern(&self, mut kind: PatternKind) -> Pattern {
+    /// The kind with the pattern-specific modifiers applied.
+    fn specialise(&self, mut kind: PatternKind) -> PatternKind {
         match &mut kind {
             PatternKind::Brick { size, mortar } => {
                 *size = self.brick_size.unwrap_or(*size);
                 *mortar = self.mortar.unwrap_or(*mortar);
             }
             PatternKind::Agate { turb } => *turb = self.agate_turb.unwrap_or(*turb),
+            PatternKind::Quilted { c0, c1 } => {
+                *c0 = self.control0.unwrap_or(*c0);
+                *c1 = self.control1.unwrap_or(*c1);
+            }
+            PatternKind::Fractal(f) => {
+                if let Some((k, v)) = self.exterior {
+                    f.exterior = (k as u8, v);
+                }
+                if let Some((k, v)) = self.interior {
+                    f.interior = (k as u8, v);
+                }
+                // Exponents 2 to 33 (POV-Ray warns and uses 2 for others); magnets have
+                // none.
+                if let Some(e) = self.exponent
+                    && matches!(f.kind, FractalKind::Mandel | FractalKind::Julia(_))
+                {
+                    let e = e as i32;
+                    f.exponent = if (2..=33).contains(&e) { e } else { 2 };
+                }
+            }
+            PatternKind::Crackle(c) => {
+                c.form = self.form.unwrap_or(c.form);
+                c.metric = self.metric.unwrap_or(c.metric);
+                c.offset = self.offset.unwrap_or(c.offset);
+                c.solid |= self.solid;
+            }
             _ => {}
         }
+        kind
+    }
+
+    fn pattern(&self, kind: PatternKind) -> Pattern {
+        let kind = self.specialise(kind);
         let mut p = Pattern::new(kind);
         p.turbulence = self.turbulence;
-        p.frequency = self.frequency.unwrap_or(1.0);
+        p.frequency = self.frequency.unwrap_or(p.kind.default_frequency());
         p.phase = self.phase.unwrap_or(0.0);
         if let Some(w) = self.wave {
             p.wave = w;
@@ -134,18 +201,53 @@ pub(super) fn build_pigment(
         Pigment::Pattern(_) => None,
     };
     let mut pattern: Option<&PatternNode> = None;
+    let mut pattern_span = p.items.first().map(|i| i.span).unwrap_or_default();
     let mut map: Option<(&Vec<(f64, ColourValue)>, Span)> = None;
+    let mut pigment_map: Option<(&Vec<(f64, PigmentNode)>, Span)> = None;
+    let mut pigment_list: Option<&Vec<PigmentNode>> = None;
     let mut mods = Modifiers::default();
     let mut own = Transform::IDENTITY;
+    let mut warps = match &pig {
+        Pigment::Pattern(pp) => pp.warps.clone(),
+        Pigment::Solid(_) => Vec::new(),
+    };
     for item in &p.items {
+        if let PigmentItem::Modifier(PatternModifier::Warp(w)) = &item.value {
+            *transform = transform.then(&own);
+            own = Transform::IDENTITY;
+            push_warp(&mut warps, transform, w);
+            continue;
+        }
         match &item.value {
             PigmentItem::Colour(c) => {
                 solid = Some(Colour::from_channels(c.0));
                 pattern = None;
             }
-            PigmentItem::Pattern(n) => pattern = Some(n),
-            PigmentItem::ColourMap(m) => map = Some((m, item.span)),
-            PigmentItem::Modifier(m) => mods.apply(m),
+            PigmentItem::Pattern(n) => {
+                pattern = Some(n);
+                pattern_span = item.span;
+                pigment_list = None;
+            }
+            PigmentItem::ColourMap(m) => {
+                map = Some((m, item.span));
+                pigment_map = None;
+            }
+            PigmentItem::PigmentMap(m) => {
+                pigment_map = Some((m, item.span));
+                map = None;
+            }
+            PigmentItem::PigmentList(l) => pigment_list = Some(l),
+            PigmentItem::Modifier(m) => {
+                let owner = match pattern {
+                    Some(PatternNode::Crackle) => {
+                        Owner::Pattern(PatternKind::Crackle(Crackle::default()))
+                    }
+                    Some(PatternNode::Quilted) => Owner::Quilted,
+                    _ => Owner::Other,
+                };
+                check_modifier(ctx, owner, m, item.span)?;
+                mods.apply(m)
+            }
             // Recorded on the texture by the callers (`uses_uv_mapping`).
             PigmentItem::UvMapping => {}
             PigmentItem::Transform(op) => own = own.then(&Transform::from_op(op)),
@@ -188,6 +290,20 @@ pub(super) fn build_pigment(
                 c,
                 &[[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]],
             )),
+        ),
+        // Square, triangular and cubic take their defaults from POV-Ray's cubic map: red,
+        // green, blue, yellow, cyan, magenta.
+        PatternNode::Square(c) => (
+            PatternKind::Square,
+            PigmentColours::List(list(c, &CUBIC_COLOURS[..4])),
+        ),
+        PatternNode::Triangular(c) => (
+            PatternKind::Triangular,
+            PigmentColours::List(list(c, &CUBIC_COLOURS)),
+        ),
+        PatternNode::Cubic(c) => (
+            PatternKind::Cubic,
+            PigmentColours::List(list(c, &CUBIC_COLOURS)),
         ),
         PatternNode::Brick(c) => (
             PatternKind::Brick {
@@ -234,17 +350,24 @@ pub(super) fn build_pigment(
             })?;
             (PatternKind::Image, PigmentColours::Image(Arc::new(img)))
         }
+        PatternNode::Average if pigment_map.is_none() => {
+            return Err(syntax(
+                ctx,
+                pattern_span,
+                "Average must have map.".into(),
+                "no pigment_map",
+            ));
+        }
+        PatternNode::Facets => {
+            return Err(syntax(
+                ctx,
+                pattern_span,
+                "facets can only be used in a normal".into(),
+                "normal only",
+            ));
+        }
         other => {
-            let kind = match other {
-                PatternNode::Bozo => PatternKind::Bozo,
-                PatternNode::Spotted => PatternKind::Spotted,
-                PatternNode::Granite => PatternKind::Granite,
-                PatternNode::Marble => PatternKind::Marble,
-                PatternNode::Agate => PatternKind::Agate { turb: 1.0 },
-                // POV-Ray normalises the gradient vector.
-                PatternNode::Gradient(v) => PatternKind::Gradient(*v / v.length()),
-                _ => unreachable!("block patterns and image maps are handled above"),
-            };
+            let kind = pattern_kind(ctx, other)?;
             let m = match map {
                 Some((entries, _)) => ColourMap(
                     entries
@@ -255,17 +378,52 @@ pub(super) fn build_pigment(
                         })
                         .collect(),
                 ),
-                None => ColourMap::default_for(kind),
+                // Chosen for the final pattern (`Post_Pigment`), after its modifiers.
+                None => ColourMap::default_for(mods.specialise(kind.clone())),
             };
             (kind, PigmentColours::Map(m))
         }
+    };
+    // A pigment map or list in place of the colours.
+    let sub = |node: &PigmentNode| -> Result<Pigment, Box<SyntaxError>> {
+        let mut own = Transform::IDENTITY;
+        build_pigment(ctx, node, Pigment::default(), &mut own)
+    };
+    let colours = match (colours, pigment_map, pigment_list) {
+        (PigmentColours::Map(_), Some((entries, _)), _) => PigmentColours::Pigments(
+            entries
+                .iter()
+                .map(|(v, n)| Ok((*v as f32, sub(n)?)))
+                .collect::<Result<_, Box<SyntaxError>>>()?,
+        ),
+        (PigmentColours::List(defaults), None, Some(list)) => {
+            // Entries not given are the default pigment (`Parse_Blend_List`).
+            let mut entries = Vec::new();
+            for i in 0..defaults.len() {
+                let p = match list.get(i) {
+                    Some(n) => sub(n)?,
+                    None => Pigment::default(),
+                };
+                entries.push((i as f32, p));
+            }
+            PigmentColours::Pigments(entries)
+        }
+        (PigmentColours::List(_) | PigmentColours::Image(_), Some((_, span)), _) => {
+            return Err(syntax(
+                ctx,
+                span,
+                "a pigment_map cannot be used with checker, hexagon, brick, square, triangular, cubic or image_map".into(),
+                "not allowed here",
+            ));
+        }
+        (c, _, _) => c,
     };
     if let (Some((_, mspan)), PigmentColours::List(_) | PigmentColours::Image(_)) = (map, &colours)
     {
         return Err(syntax(
             ctx,
             mspan,
-            "a color_map cannot be used with checker, hexagon, brick or image_map".into(),
+            "a color_map cannot be used with checker, hexagon, brick, square, triangular, cubic or image_map".into(),
             "not allowed here",
         ));
     }
@@ -273,14 +431,34 @@ pub(super) fn build_pigment(
         pattern: mods.pattern(kind),
         colours,
         transform: *transform,
+        warps,
     })))
 }
 
-pub(super) fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
+pub(super) fn build_normal(
+    ctx: &BuildContext,
+    n: &NormalNode,
+    prev: Option<Normal>,
+) -> Result<Normal, Box<SyntaxError>> {
     let mut normal = prev.unwrap_or_else(|| Normal::new(NormalKind::Bumps));
     let mut mods = Modifiers::default();
     let mut own = Transform::IDENTITY;
     for item in &n.items {
+        if let NormalItem::Modifier(PatternModifier::Warp(w)) = &item.value {
+            normal.transform = normal.transform.then(&own);
+            own = Transform::IDENTITY;
+            push_warp(&mut normal.warps, &mut normal.transform, w);
+            continue;
+        }
+        if let NormalItem::Modifier(m) = &item.value {
+            let owner = match &normal.kind {
+                NormalKind::Pattern(k) => Owner::Pattern(k.clone()),
+                NormalKind::Quilted { .. } => Owner::Quilted,
+                NormalKind::Facets(_) => Owner::Facets,
+                _ => Owner::Other,
+            };
+            check_modifier(ctx, owner, m, item.span)?;
+        }
         match &item.value {
             NormalItem::Pattern(k, amount) => {
                 normal.kind = match k {
@@ -289,20 +467,30 @@ pub(super) fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
                     NormalPatternNode::Wrinkles => NormalKind::Wrinkles,
                     NormalPatternNode::Ripples => NormalKind::Ripples,
                     NormalPatternNode::Waves => NormalKind::Waves,
-                    NormalPatternNode::Value(v) => NormalKind::Pattern(match v {
-                        PatternNode::Bozo => PatternKind::Bozo,
-                        PatternNode::Spotted => PatternKind::Spotted,
-                        PatternNode::Granite => PatternKind::Granite,
-                        PatternNode::Marble => PatternKind::Marble,
-                        _ => PatternKind::Agate { turb: 1.0 },
-                    }),
+                    NormalPatternNode::Quilted => NormalKind::Quilted { c0: 1.0, c1: 1.0 },
+                    NormalPatternNode::Facets => NormalKind::Facets(Facets::default()),
+                    NormalPatternNode::Value(v) => NormalKind::Pattern(pattern_kind(ctx, v)?),
                 };
+                // The pattern keyword resets the wave form to the pattern's own.
+                normal.wave = None;
+                // Quilted and the block patterns start with frequency 0 (their raw value).
+                let starts_at_zero = match &normal.kind {
+                    NormalKind::Quilted { .. } => true,
+                    NormalKind::Pattern(k) => k.is_block(),
+                    _ => false,
+                };
+                if starts_at_zero {
+                    normal.frequency = 0.0;
+                }
                 if let Some(a) = amount {
                     normal.amount = single(*a);
                 }
             }
             NormalItem::BumpSize(a) => normal.amount = single(*a),
             NormalItem::NoBumpScale => normal.no_bump_scale = true,
+            NormalItem::SlopeMap(m) => {
+                normal.slope_map = m.iter().map(|(v, ps)| (*v as f32, *ps)).collect()
+            }
             NormalItem::Modifier(m) => mods.apply(m),
             NormalItem::Transform(op) => own = own.then(&Transform::from_op(op)),
         }
@@ -319,8 +507,298 @@ pub(super) fn build_normal(n: &NormalNode, prev: Option<Normal>) -> Normal {
     if mods.noise_generator.is_some() {
         normal.noise_generator = mods.noise_generator;
     }
+    if mods.wave.is_some() {
+        normal.wave = mods.wave;
+    }
+    if let Some(d) = mods.accuracy {
+        normal.delta = d;
+    }
+    normal.kind = match std::mem::replace(&mut normal.kind, NormalKind::Bumps) {
+        NormalKind::Pattern(k) => NormalKind::Pattern(mods.specialise(k)),
+        NormalKind::Quilted { c0, c1 } => NormalKind::Quilted {
+            c0: mods.control0.unwrap_or(c0),
+            c1: mods.control1.unwrap_or(c1),
+        },
+        NormalKind::Facets(mut f) => {
+            f.size = mods.size.unwrap_or(f.size);
+            f.coords = mods.coords.unwrap_or(f.coords);
+            f.metric = mods.metric.unwrap_or(f.metric);
+            NormalKind::Facets(f)
+        }
+        k => k,
+    };
     normal.transform = normal.transform.then(&own);
-    normal
+    Ok(normal)
+}
+
+/// Adds a warp as POV-Ray's `Parse_Warp` does: to the front of the pattern's list, so the
+/// front transform (`front`, every transform so far) becomes the entry after it.
+fn push_warp(warps: &mut Vec<Warp>, front: &mut Transform, w: &WarpNode) {
+    if front.matrix != glam::DMat4::IDENTITY {
+        warps.insert(0, Warp::Transform(*front));
+    }
+    *front = Transform::IDENTITY;
+    warps.insert(0, build_warp(w));
+}
+
+/// The scene warp of a `warp { }` node.
+fn build_warp(w: &WarpNode) -> Warp {
+    match *w {
+        WarpNode::Turbulence {
+            amount,
+            octaves,
+            omega,
+            lambda,
+        } => {
+            let mut t = Turbulence {
+                amount,
+                ..Turbulence::default()
+            };
+            if let Some(o) = octaves {
+                t.octaves = (o as i64).clamp(1, 10) as u32;
+            }
+            if let Some(o) = omega {
+                t.omega = o;
+            }
+            if let Some(l) = lambda {
+                t.lambda = l;
+            }
+            Warp::Turbulence(t)
+        }
+        WarpNode::Repeat {
+            vector,
+            offset,
+            flip,
+        } => {
+            let axis = if vector.x != 0.0 {
+                0
+            } else if vector.y != 0.0 {
+                1
+            } else {
+                2
+            };
+            let sign = |c: f64| if c != 0.0 { -1.0 } else { 1.0 };
+            Warp::Repeat {
+                axis,
+                width: vector[axis],
+                offset,
+                flip: DVec3::new(sign(flip.x), sign(flip.y), sign(flip.z)),
+            }
+        }
+        WarpNode::BlackHole {
+            centre,
+            radius,
+            strength,
+            falloff,
+            inverse,
+            kind,
+            repeat,
+            turbulence,
+        } => {
+            let mut b = BlackHole {
+                centre,
+                radius,
+                strength,
+                falloff,
+                inverted: inverse,
+                kind: kind as i32,
+                repeat: None,
+                uncertainty: turbulence,
+            };
+            if let Some(mut rv) = repeat {
+                // POV-Ray's `Check_BH_Parameters`: the centre at least a radius in, the
+                // repeat at least the hole's extent; components below epsilon do not
+                // repeat.
+                let u = turbulence.unwrap_or(DVec3::ZERO);
+                for i in 0..3 {
+                    if rv[i] > 0.0 {
+                        if b.centre[i] < radius {
+                            b.centre[i] = radius;
+                        }
+                        if rv[i] < b.centre[i] + radius + u[i] {
+                            rv[i] = b.centre[i] + radius + u[i];
+                        }
+                        if rv[i] < 1e-10 {
+                            rv[i] = 0.0;
+                        }
+                    }
+                }
+                b.repeat = Some(rv);
+            } else {
+                // The jitter only moves repeated holes.
+                b.uncertainty = None;
+            }
+            Warp::BlackHole(b)
+        }
+        WarpNode::Mapping {
+            kind,
+            orientation,
+            dist_exp,
+            major_radius,
+        } => match kind {
+            MappingWarp::Cylindrical => Warp::Cylindrical {
+                orientation,
+                dist_exp,
+            },
+            MappingWarp::Spherical => Warp::Spherical {
+                orientation,
+                dist_exp,
+            },
+            MappingWarp::Toroidal => Warp::Toroidal {
+                orientation,
+                dist_exp,
+                major_radius,
+            },
+        },
+        WarpNode::Planar {
+            orientation,
+            offset,
+        } => Warp::Planar {
+            orientation,
+            offset,
+        },
+        WarpNode::Cubic => Warp::Cubic,
+    }
+}
+
+/// What a pattern-specific modifier is applied to.
+#[derive(Clone)]
+enum Owner {
+    Pattern(PatternKind),
+    Quilted,
+    Facets,
+    Other,
+}
+
+/// POV-Ray's `Only_In` / `Not_With` errors of `Parse_Pattern`: a pattern-specific
+/// modifier after another pattern (`solid` in a bozo, `control0` in a wood, …).
+fn check_modifier(
+    ctx: &BuildContext,
+    owner: Owner,
+    m: &PatternModifier,
+    span: Span,
+) -> Result<(), Box<SyntaxError>> {
+    let kind = match &owner {
+        Owner::Pattern(k) => Some(k),
+        _ => None,
+    };
+    let crackle = matches!(kind, Some(PatternKind::Crackle(_)));
+    let quilted =
+        matches!(owner, Owner::Quilted) || matches!(kind, Some(PatternKind::Quilted { .. }));
+    let facets = matches!(owner, Owner::Facets);
+    let (word, ok, owners) = match m {
+        PatternModifier::Form(_) => ("form", crackle, "crackle"),
+        PatternModifier::Offset(_) => ("offset", crackle, "crackle"),
+        PatternModifier::Solid => ("solid", crackle, "crackle"),
+        PatternModifier::Metric(_) => ("metric", crackle || facets, "facets or crackle"),
+        PatternModifier::Control0(_) => ("control0", quilted, "quilted"),
+        PatternModifier::Control1(_) => ("control1", quilted, "quilted"),
+        PatternModifier::Size(_) => ("size", facets, "facets"),
+        PatternModifier::Coords(_) => ("coords", facets, "facets"),
+        _ => return Ok(()),
+    };
+    if ok {
+        return Ok(());
+    }
+    Err(syntax(
+        ctx,
+        span,
+        format!("`{word}` can only be used with {owners}"),
+        "not for this pattern",
+    ))
+}
+
+/// The colours of POV-Ray's `Cubic_Entries`, the defaults of square, triangular and cubic.
+const CUBIC_COLOURS: [[f32; 3]; 6] = [
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [1.0, 1.0, 0.0],
+    [0.0, 1.0, 1.0],
+    [1.0, 0.0, 1.0],
+];
+
+/// A fractal's iteration count (`(int)Parse_Float()`; negative counts iterate none).
+fn iterations(n: f64) -> u32 {
+    n.max(0.0).min(u32::MAX as f64) as u32
+}
+
+/// [`value_kind`], with the pigment of a `pigment_pattern` built.
+fn pattern_kind(ctx: &BuildContext, node: &PatternNode) -> Result<PatternKind, Box<SyntaxError>> {
+    if let PatternNode::PigmentPattern(p) = node {
+        let mut own = Transform::IDENTITY;
+        let pig = build_pigment(ctx, p, Pigment::default(), &mut own)?;
+        return Ok(PatternKind::PigmentPattern(Arc::new(pig)));
+    }
+    Ok(value_kind(node))
+}
+
+/// The pattern of a value-pattern node (any but the block patterns, image maps and
+/// facets), with its defaults.
+fn value_kind(node: &PatternNode) -> PatternKind {
+    match node {
+        PatternNode::Bozo => PatternKind::Bozo,
+        PatternNode::Spotted => PatternKind::Spotted,
+        PatternNode::Granite => PatternKind::Granite,
+        PatternNode::Marble => PatternKind::Marble,
+        PatternNode::Agate => PatternKind::Agate { turb: 1.0 },
+        // POV-Ray normalises the gradient vector.
+        PatternNode::Gradient(v) => PatternKind::Gradient(*v / v.length()),
+        PatternNode::Bumps => PatternKind::Bumps,
+        PatternNode::Dents => PatternKind::Dents,
+        PatternNode::Wrinkles => PatternKind::Wrinkles,
+        PatternNode::Wood => PatternKind::Wood,
+        PatternNode::Spiral1(arms) => PatternKind::Spiral1 { arms: *arms },
+        PatternNode::Spiral2(arms) => PatternKind::Spiral2 { arms: *arms },
+        PatternNode::Onion => PatternKind::Onion,
+        PatternNode::Leopard => PatternKind::Leopard,
+        PatternNode::Radial => PatternKind::Radial,
+        PatternNode::Planar => PatternKind::Planar,
+        PatternNode::Spherical => PatternKind::Spherical,
+        PatternNode::Cylindrical => PatternKind::Cylindrical,
+        PatternNode::Boxed => PatternKind::Boxed,
+        PatternNode::Quilted => PatternKind::Quilted { c0: 1.0, c1: 1.0 },
+        PatternNode::Crackle => PatternKind::Crackle(Crackle::default()),
+        PatternNode::Cells => PatternKind::Cells,
+        PatternNode::Ripples => PatternKind::Ripples,
+        PatternNode::Waves => PatternKind::Waves,
+        PatternNode::Average => PatternKind::Average,
+        PatternNode::Function(f) => PatternKind::Function(f.clone()),
+        PatternNode::PigmentPattern(_) => unreachable!("built by pattern_kind"),
+        PatternNode::Mandel(n) => {
+            PatternKind::Fractal(Fractal::new(FractalKind::Mandel, iterations(*n)))
+        }
+        PatternNode::Julia(c, n) => {
+            PatternKind::Fractal(Fractal::new(FractalKind::Julia(*c), iterations(*n)))
+        }
+        PatternNode::Magnet {
+            kind,
+            julia,
+            iterations: n,
+        } => {
+            let k = match (*kind == 2.0, julia) {
+                (false, None) => FractalKind::Magnet1Mandel,
+                (false, Some(c)) => FractalKind::Magnet1Julia(*c),
+                (true, None) => FractalKind::Magnet2Mandel,
+                (true, Some(c)) => FractalKind::Magnet2Julia(*c),
+            };
+            PatternKind::Fractal(Fractal::new(k, iterations(*n)))
+        }
+        PatternNode::Checker(_) => PatternKind::Checker,
+        PatternNode::Square(_) => PatternKind::Square,
+        PatternNode::Triangular(_) => PatternKind::Triangular,
+        PatternNode::Cubic(_) => PatternKind::Cubic,
+        PatternNode::Hexagon(_) => PatternKind::Hexagon,
+        // POV-Ray's brick default mortar is 0.5 less twice its epsilon; the tolerance is
+        // part of `brick`.
+        PatternNode::Brick(_) => PatternKind::Brick {
+            size: DVec3::new(8.0, 3.0, 4.5),
+            mortar: 0.5,
+        },
+        PatternNode::ImageMap(_) | PatternNode::Facets => {
+            unreachable!("not a value pattern")
+        }
+    }
 }
 
 fn rgb32(c: [f64; 3]) -> Vec3 {

@@ -13,6 +13,7 @@ use super::camera::{Camera, CameraWarning};
 use super::colour::Colour;
 use super::light::LightSource;
 use super::noise::NoiseGenerator;
+use super::pattern::waves::DEFAULT_WAVES;
 use super::settings::{GammaMode, GlobalSettings, WorkingGamma};
 use super::texture::{Pigment, Texture};
 use super::transform::Transform;
@@ -65,6 +66,7 @@ pub fn build_scene_with(
     let mut assumed_gamma: Option<f64> = None;
     let mut settings = GlobalSettings::default();
     let mut noise_generator = NoiseGenerator::default();
+    let mut number_of_waves = DEFAULT_WAVES;
     // Image maps are decoded for the gamma mode, which global_settings may set anywhere.
     for item in &ast.items {
         if let Item::GlobalSettings(list) = &item.value {
@@ -130,6 +132,9 @@ pub fn build_scene_with(
                             settings.irid_wavelength =
                                 Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32)
                         }
+                        GlobalSetting::NumberOfWaves(n) => {
+                            number_of_waves = n.clamp(1.0, i32::MAX as f64) as u32
+                        }
                     }
                 }
             }
@@ -149,9 +154,10 @@ pub fn build_scene_with(
 
     settings.gamma = gamma_mode;
     settings.noise_generator = noise_generator;
-    // Patterns without their own noise_generator use the scene's.
+    // Patterns without their own noise_generator use the scene's; ripples and waves the
+    // scene's number_of_waves.
     for o in &mut objects {
-        o.visit_textures(&mut |t| resolve_noise(t, noise_generator));
+        o.visit_textures(&mut |t| resolve_scene_settings(t, noise_generator, number_of_waves));
     }
 
     // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
@@ -217,12 +223,27 @@ fn gamma_mode(
     }
 }
 
-fn resolve_noise(t: &mut Texture, scene: NoiseGenerator) {
-    if let Pigment::Pattern(pp) = &mut t.pigment {
-        pp.pattern.noise_generator.get_or_insert(scene);
-    }
+fn resolve_scene_settings(t: &mut Texture, scene: NoiseGenerator, waves: u32) {
+    resolve_pigment(&mut t.pigment, scene, waves);
     if let Some(n) = &mut t.normal {
         n.noise_generator.get_or_insert(scene);
+        n.waves = waves;
+    }
+}
+
+/// The scene's noise generator and wave count for a pigment and the pigments of its map.
+fn resolve_pigment(p: &mut Pigment, scene: NoiseGenerator, waves: u32) {
+    if let Pigment::Pattern(pp) = p {
+        pp.pattern.noise_generator.get_or_insert(scene);
+        pp.pattern.waves = waves;
+        if let super::texture::PigmentColours::Pigments(entries) = &mut pp.colours {
+            for (_, sub) in entries {
+                resolve_pigment(sub, scene, waves);
+            }
+        }
+        if let super::pattern::PatternKind::PigmentPattern(sub) = &mut pp.pattern.kind {
+            resolve_pigment(std::sync::Arc::make_mut(sub), scene, waves);
+        }
     }
 }
 

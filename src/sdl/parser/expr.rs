@@ -333,10 +333,13 @@ impl<'a> Parser<'a> {
     }
 
     /// The rest of a vector literal `<a, b, …>` after its `<` (token `t`), out of line so
-    /// that its frame does not weigh on every level of a nested expression.
+    /// that its frame does not weigh on every level of a nested expression. The commas
+    /// between components are optional, as POV-Ray's `Parse_Comma` makes them
+    /// (`translate < -1 0 0 >` in woods.inc): after a component comes `,`, `>` or the
+    /// next component, up to five.
     #[inline(never)]
     fn vector_literal(&mut self, t: Token<'a>) -> PResult<Numeric> {
-        // Up to five components are kept; more are counted for the message.
+        // Up to five components are kept; more (after commas) are counted for the message.
         let mut v = [0.0; 5];
         let mut n = 0;
         loop {
@@ -345,7 +348,15 @@ impl<'a> Parser<'a> {
                 v[n] = c;
             }
             n += 1;
-            if !self.eat_punct(',')? {
+            if self.eat_punct(',')? {
+                continue;
+            }
+            let starts_component = match self.peek()?.kind {
+                TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+' | '!') => true,
+                TokenKind::Ident(w) => starts_component_word(w),
+                _ => false,
+            };
+            if n >= 5 || !starts_component {
                 break;
             }
         }
@@ -573,4 +584,38 @@ enum Infix {
 /// 1.0 for true, 0.0 for false.
 pub(super) fn bool_f(b: bool) -> f64 {
     if b { 1.0 } else { 0.0 }
+}
+
+/// True when the word can start a float expression inside a vector (a declared name or
+/// macro, a function, or a constant such as `pi` or `x`).
+fn starts_component_word(w: &str) -> bool {
+    const CONSTANTS: &[&str] = &[
+        "pi",
+        "tau",
+        "x",
+        "y",
+        "z",
+        "t",
+        "u",
+        "v",
+        "clock",
+        "clock_delta",
+        "clock_on",
+        "true",
+        "false",
+        "yes",
+        "no",
+        "on",
+        "off",
+        "version",
+        "frame_number",
+        "initial_clock",
+        "final_clock",
+        "initial_frame",
+        "final_frame",
+        "image_width",
+        "image_height",
+        "now",
+    ];
+    !is_reserved(w) || super::functions::is_function(w) || CONSTANTS.contains(&w)
 }

@@ -8,12 +8,40 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "checker",
     "hexagon",
     "brick",
+    "square",
+    "triangular",
+    "cubic",
     "bozo",
     "spotted",
     "granite",
     "marble",
     "agate",
     "gradient",
+    "bumps",
+    "dents",
+    "wrinkles",
+    "wood",
+    "spiral1",
+    "spiral2",
+    "onion",
+    "leopard",
+    "radial",
+    "planar",
+    "spherical",
+    "cylindrical",
+    "boxed",
+    "quilted",
+    "crackle",
+    "cells",
+    "ripples",
+    "waves",
+    "facets",
+    "average",
+    "function",
+    "pigment_pattern",
+    "mandel",
+    "julia",
+    "magnet",
     "image_map",
 ];
 
@@ -55,16 +83,95 @@ impl<'a> Parser<'a> {
         if !PIGMENT_PATTERNS.contains(&word) {
             return Ok(None);
         }
-        self.next()?;
+        let keyword = self.next()?;
         Ok(Some(match word {
             "checker" => PatternNode::Checker(self.parse_colour_list(2)?),
             "hexagon" => PatternNode::Hexagon(self.parse_colour_list(3)?),
             "brick" => PatternNode::Brick(self.parse_colour_list(2)?),
+            "square" => PatternNode::Square(self.parse_colour_list(4)?),
+            "triangular" => PatternNode::Triangular(self.parse_colour_list(6)?),
+            "cubic" => PatternNode::Cubic(self.parse_colour_list(6)?),
             "bozo" => PatternNode::Bozo,
             "spotted" => PatternNode::Spotted,
             "granite" => PatternNode::Granite,
             "marble" => PatternNode::Marble,
             "agate" => PatternNode::Agate,
+            "bumps" => PatternNode::Bumps,
+            "dents" => PatternNode::Dents,
+            "wrinkles" => PatternNode::Wrinkles,
+            "wood" => PatternNode::Wood,
+            // POV-Ray keeps the arm count as a `short`.
+            "spiral1" => PatternNode::Spiral1((self.parse_float()?.trunc() as i16) as f64),
+            "spiral2" => PatternNode::Spiral2((self.parse_float()?.trunc() as i16) as f64),
+            "onion" => PatternNode::Onion,
+            "leopard" => PatternNode::Leopard,
+            "radial" => PatternNode::Radial,
+            "planar" => PatternNode::Planar,
+            "spherical" => PatternNode::Spherical,
+            "cylindrical" => PatternNode::Cylindrical,
+            "boxed" => PatternNode::Boxed,
+            "quilted" => PatternNode::Quilted,
+            "crackle" => PatternNode::Crackle,
+            "cells" => PatternNode::Cells,
+            "ripples" => PatternNode::Ripples,
+            "waves" => PatternNode::Waves,
+            "facets" => PatternNode::Facets,
+            "average" => PatternNode::Average,
+            "pigment_pattern" => {
+                self.expect_punct('{', "after `pigment_pattern`")?;
+                PatternNode::PigmentPattern(Box::new(self.parse_pigment_body()?))
+            }
+            "function" => {
+                let t = keyword;
+                let f = self.parse_evaluable_function(t)?;
+                if f.is_vector() {
+                    return Err(self.error(
+                        t.span.to(self.last_span),
+                        "a function pattern needs a float function, not a pigment or transform function",
+                        "vector function",
+                    ));
+                }
+                PatternNode::Function(f)
+            }
+            "mandel" => PatternNode::Mandel(self.parse_float()?),
+            "julia" => {
+                let c = self.parse_uv()?;
+                self.eat_punct(',')?;
+                PatternNode::Julia([c.x, c.y], self.parse_float()?)
+            }
+            "magnet" => {
+                let start = self.peek()?.span;
+                let kind = self.parse_float()?.trunc();
+                let kind_span = start.to(self.last_span);
+                let t = self.next()?;
+                let julia = match t.kind {
+                    TokenKind::Ident("mandel") => None,
+                    TokenKind::Ident("julia") => {
+                        let c = self.parse_uv()?;
+                        self.eat_punct(',')?;
+                        Some([c.x, c.y])
+                    }
+                    _ => {
+                        return Err(self.error(
+                            t.span,
+                            "Invalid magnet pattern found. Valid types are 'mandel' and 'julia'.",
+                            "expected mandel or julia",
+                        ));
+                    }
+                };
+                if kind != 1.0 && kind != 2.0 {
+                    return Err(self.error(
+                        kind_span,
+                        format!("Invalid magnet pattern type {kind}. Valid types are 1 and 2."),
+                        "1 or 2",
+                    ));
+                }
+                PatternNode::Magnet {
+                    kind,
+                    julia,
+                    iterations: self.parse_float()?,
+                }
+            }
             "gradient" => {
                 let start = self.peek()?.span;
                 let v = self.parse_vector()?;
@@ -98,6 +205,48 @@ impl<'a> Parser<'a> {
             self.next()?;
             return Ok(Some(PatternModifier::Wave(w)));
         }
+        if word == "poly_wave" {
+            self.next()?;
+            let e = if self.starts_float()? {
+                Some(self.parse_float()?)
+            } else {
+                None
+            };
+            return Ok(Some(PatternModifier::Wave(WaveNode::Poly(e))));
+        }
+        if word == "solid" {
+            self.next()?;
+            return Ok(Some(PatternModifier::Solid));
+        }
+        if word == "exterior" || word == "interior" {
+            self.next()?;
+            let start = self.peek()?.span;
+            let kind = self.parse_float()?.trunc();
+            let span = start.to(self.last_span);
+            let max = if word == "exterior" { 8.0 } else { 6.0 };
+            if !(0.0..=max).contains(&kind) {
+                return Err(self.error(
+                    span,
+                    format!("Invalid fractal pattern {word} type. Valid types are 0 to {max}."),
+                    "out of range",
+                ));
+            }
+            self.eat_punct(',')?;
+            let factor = self.parse_float()?;
+            return Ok(Some(if word == "exterior" {
+                PatternModifier::Exterior(kind, factor)
+            } else {
+                PatternModifier::Interior(kind, factor)
+            }));
+        }
+        if word == "exponent" {
+            self.next()?;
+            return Ok(Some(PatternModifier::Exponent(self.parse_float()?)));
+        }
+        if word == "warp" {
+            self.next()?;
+            return Ok(Some(PatternModifier::Warp(self.parse_warp()?)));
+        }
         let m = match word {
             "turbulence" => {
                 self.next()?;
@@ -107,8 +256,18 @@ impl<'a> Parser<'a> {
                 self.next()?;
                 PatternModifier::BrickSize(self.parse_vector()?)
             }
+            "form" => {
+                self.next()?;
+                PatternModifier::Form(self.parse_vector()?)
+            }
+            "metric" => {
+                // A vector for compatibility; only its x is used.
+                self.next()?;
+                PatternModifier::Metric(self.parse_vector()?.x)
+            }
             "octaves" | "omega" | "lambda" | "frequency" | "phase" | "noise_generator"
-            | "mortar" | "agate_turb" => {
+            | "mortar" | "agate_turb" | "offset" | "control0" | "control1" | "size" | "coords"
+            | "accuracy" => {
                 self.next()?;
                 let start = self.peek()?.span;
                 let v = self.parse_float()?;
@@ -126,6 +285,12 @@ impl<'a> Parser<'a> {
                     "phase" => PatternModifier::Phase(v),
                     "mortar" => PatternModifier::Mortar(v),
                     "agate_turb" => PatternModifier::AgateTurb(v),
+                    "offset" => PatternModifier::Offset(v),
+                    "control0" => PatternModifier::Control0(v),
+                    "control1" => PatternModifier::Control1(v),
+                    "size" => PatternModifier::Size(v),
+                    "coords" => PatternModifier::Coords(v),
+                    "accuracy" => PatternModifier::Accuracy(v),
                     _ => {
                         if !(1.0..=3.0).contains(&v.trunc()) {
                             return Err(self.error(
@@ -330,30 +495,67 @@ impl<'a> Parser<'a> {
                 self.close_or_expected("normal", || expected(Role::NormalItem))?;
                 return Ok(node);
             };
-            let kind = match word {
+            let special = match word {
                 "bumps" => Some(NormalPatternNode::Bumps),
                 "dents" => Some(NormalPatternNode::Dents),
                 "wrinkles" => Some(NormalPatternNode::Wrinkles),
                 "ripples" => Some(NormalPatternNode::Ripples),
                 "waves" => Some(NormalPatternNode::Waves),
-                "bozo" => Some(NormalPatternNode::Value(PatternNode::Bozo)),
-                "spotted" => Some(NormalPatternNode::Value(PatternNode::Spotted)),
-                "granite" => Some(NormalPatternNode::Value(PatternNode::Granite)),
-                "marble" => Some(NormalPatternNode::Value(PatternNode::Marble)),
-                "agate" => Some(NormalPatternNode::Value(PatternNode::Agate)),
+                "quilted" => Some(NormalPatternNode::Quilted),
+                "facets" => Some(NormalPatternNode::Facets),
                 _ => None,
             };
-            let item = if let Some(k) = kind {
+            // image_map is a pigment.
+            let block = matches!(
+                word,
+                "checker" | "hexagon" | "brick" | "square" | "triangular" | "cubic"
+            );
+            if word == "average" {
+                return Err(self.error(
+                    t.span,
+                    "`average` in a normal needs a normal_map, which povrs does not support yet",
+                    "not supported here yet",
+                ));
+            }
+            let generic = !block && word != "image_map" && PIGMENT_PATTERNS.contains(&word);
+            let item = if let Some(k) = special {
                 self.next()?;
-                let next = self.peek()?.kind;
-                let amount = match next {
-                    TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') => {
-                        Some(self.parse_float()?)
-                    }
-                    TokenKind::Ident(w) if self.is_float_symbol(w) => Some(self.parse_float()?),
-                    _ => None,
+                NormalItem::Pattern(k, self.parse_normal_amount()?)
+            } else if block {
+                // Without a list of normals a block pattern is a height field of its colour
+                // index (`Parse_Blend_List` gives no map); with one it is a normal map.
+                self.next()?;
+                let n = *self.peek()?;
+                if n.kind == TokenKind::Ident("normal") {
+                    return Err(self.error(
+                        n.span,
+                        format!("a list of normals after `{word}` is a POV-Ray feature that povrs does not support yet"),
+                        "normal list",
+                    ));
+                }
+                let pattern = match word {
+                    "checker" => PatternNode::Checker(Vec::new()),
+                    "hexagon" => PatternNode::Hexagon(Vec::new()),
+                    "square" => PatternNode::Square(Vec::new()),
+                    "triangular" => PatternNode::Triangular(Vec::new()),
+                    "cubic" => PatternNode::Cubic(Vec::new()),
+                    _ => PatternNode::Brick(Vec::new()),
                 };
-                NormalItem::Pattern(k, amount)
+                NormalItem::Pattern(
+                    NormalPatternNode::Value(pattern),
+                    self.parse_normal_amount()?,
+                )
+            } else if generic {
+                let Some(pattern) = self.parse_pigment_pattern(word)? else {
+                    unreachable!("a pigment pattern word")
+                };
+                NormalItem::Pattern(
+                    NormalPatternNode::Value(pattern),
+                    self.parse_normal_amount()?,
+                )
+            } else if word == "slope_map" {
+                self.next()?;
+                NormalItem::SlopeMap(self.parse_slope_map()?)
             } else if word == "no_bump_scale" {
                 self.next()?;
                 NormalItem::NoBumpScale
@@ -369,6 +571,239 @@ impl<'a> Parser<'a> {
             };
             node.items
                 .push(Spanned::new(item, t.span.to(self.last_span)));
+        }
+    }
+
+    /// The optional bump amount after a normal pattern (`Parse_Comma` then `Allow_Float`:
+    /// `bumps 0.3`, `gradient x, 5.6`).
+    fn parse_normal_amount(&mut self) -> PResult<Option<f64>> {
+        if self.peek()?.kind.is_punct(',') {
+            self.next()?;
+        }
+        Ok(if self.starts_float()? {
+            Some(self.parse_float()?)
+        } else {
+            None
+        })
+    }
+
+    /// `warp { … }` after the keyword (POV-Ray's `Parse_Warp`).
+    fn parse_warp(&mut self) -> PResult<WarpNode> {
+        self.expect_punct('{', "after `warp`")?;
+        let t = self.next()?;
+        let word = match t.kind {
+            TokenKind::Ident(w) => w,
+            _ => return Err(self.expected(t, "a warp type (turbulence, repeat, black_hole, cylindrical, spherical, toroidal, planar, cubic)")),
+        };
+        let node = match word {
+            "turbulence" => {
+                let amount = self.parse_vector()?;
+                let (mut octaves, mut omega, mut lambda) = (None, None, None);
+                loop {
+                    match self.peek_ident()? {
+                        Some("octaves") => {
+                            self.next()?;
+                            octaves = Some(self.parse_float()?);
+                        }
+                        Some("omega") => {
+                            self.next()?;
+                            omega = Some(self.parse_float()?);
+                        }
+                        Some("lambda") => {
+                            self.next()?;
+                            lambda = Some(self.parse_float()?);
+                        }
+                        _ => break,
+                    }
+                }
+                WarpNode::Turbulence {
+                    amount,
+                    octaves,
+                    omega,
+                    lambda,
+                }
+            }
+            "repeat" => {
+                let start = self.peek()?.span;
+                let vector = self.parse_vector()?;
+                let span = start.to(self.last_span);
+                let axes = [vector.x, vector.y, vector.z]
+                    .iter()
+                    .filter(|c| **c != 0.0)
+                    .count();
+                if axes == 0 {
+                    return Err(self.error(span, "No axis specified in repeat.", "zero vector"));
+                }
+                if axes > 1 {
+                    return Err(self.error(
+                        span,
+                        "Can only repeat along 1 axis.",
+                        "more than one axis",
+                    ));
+                }
+                let (mut offset, mut flip) = (glam::DVec3::ZERO, glam::DVec3::ZERO);
+                loop {
+                    match self.peek_ident()? {
+                        Some("offset") => {
+                            self.next()?;
+                            offset = self.parse_vector()?;
+                        }
+                        Some("flip") => {
+                            self.next()?;
+                            flip = self.parse_vector()?;
+                        }
+                        _ => break,
+                    }
+                }
+                WarpNode::Repeat {
+                    vector,
+                    offset,
+                    flip,
+                }
+            }
+            "black_hole" => {
+                let centre = self.parse_vector()?;
+                self.eat_punct(',')?;
+                let radius = self.parse_float()?;
+                let mut node = WarpNode::BlackHole {
+                    centre,
+                    radius,
+                    strength: 1.0,
+                    falloff: 2.0,
+                    inverse: false,
+                    kind: 0.0,
+                    repeat: None,
+                    turbulence: None,
+                };
+                let WarpNode::BlackHole {
+                    strength,
+                    falloff,
+                    inverse,
+                    kind,
+                    repeat,
+                    turbulence,
+                    ..
+                } = &mut node
+                else {
+                    unreachable!()
+                };
+                loop {
+                    match self.peek_ident()? {
+                        Some("strength") => {
+                            self.next()?;
+                            *strength = self.parse_float()?;
+                        }
+                        Some("falloff") => {
+                            self.next()?;
+                            *falloff = self.parse_float()?;
+                        }
+                        Some("inverse") => {
+                            self.next()?;
+                            *inverse = true;
+                        }
+                        Some("type") => {
+                            self.next()?;
+                            *kind = self.parse_float()?;
+                        }
+                        Some("repeat") => {
+                            self.next()?;
+                            *repeat = Some(self.parse_vector()?);
+                        }
+                        Some("turbulence") => {
+                            self.next()?;
+                            *turbulence = Some(self.parse_vector()?);
+                        }
+                        _ => break,
+                    }
+                }
+                node
+            }
+            "cylindrical" | "spherical" | "toroidal" => {
+                let kind = match word {
+                    "cylindrical" => MappingWarp::Cylindrical,
+                    "spherical" => MappingWarp::Spherical,
+                    _ => MappingWarp::Toroidal,
+                };
+                let (mut orientation, mut dist_exp, mut major_radius) = (glam::DVec3::Z, 0.0, 1.0);
+                loop {
+                    match self.peek_ident()? {
+                        Some("orientation") => {
+                            self.next()?;
+                            orientation = self.parse_vector()?.normalize();
+                        }
+                        Some("dist_exp") => {
+                            self.next()?;
+                            dist_exp = self.parse_float()?;
+                        }
+                        Some("major_radius") if kind == MappingWarp::Toroidal => {
+                            self.next()?;
+                            major_radius = self.parse_float()?;
+                        }
+                        _ => break,
+                    }
+                }
+                WarpNode::Mapping {
+                    kind,
+                    orientation,
+                    dist_exp,
+                    major_radius,
+                }
+            }
+            "planar" => {
+                let (mut orientation, mut offset) = (glam::DVec3::Z, 0.0);
+                if !self.peek()?.kind.is_punct('}') {
+                    orientation = self.parse_vector()?.normalize();
+                    self.eat_punct(',')?;
+                    offset = self.parse_float()?;
+                }
+                WarpNode::Planar {
+                    orientation,
+                    offset,
+                }
+            }
+            "cubic" => WarpNode::Cubic,
+            _ => {
+                return Err(self.expected(
+                    t,
+                    "a warp type (turbulence, repeat, black_hole, cylindrical, spherical, toroidal, planar, cubic)",
+                ));
+            }
+        };
+        self.expect_punct('}', "to close `warp`")?;
+        Ok(node)
+    }
+
+    /// `slope_map { [v <height, slope>] … }` after the keyword (`Parse_Blend_Map` of
+    /// `SLOPE_TYPE`).
+    fn parse_slope_map(&mut self) -> PResult<Vec<(f64, [f64; 2])>> {
+        self.expect_punct('{', "after `slope_map`")?;
+        let mut out: Vec<(f64, [f64; 2])> = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct('}') => {
+                    if out.is_empty() {
+                        return Err(self.error(
+                            t.span,
+                            "Must have at least one entry in map.",
+                            "empty map",
+                        ));
+                    }
+                    return Ok(out);
+                }
+                TokenKind::Punct('[') => {
+                    let v = self.parse_float()?;
+                    self.eat_punct(',')?;
+                    let ps = self.parse_uv()?;
+                    self.expect_punct(']', "to close the slope map entry")?;
+                    out.push((v, [ps.x, ps.y]));
+                }
+                _ => {
+                    return Err(
+                        self.expected(t, "a slope map entry `[value <height, slope>]` or `}`")
+                    );
+                }
+            }
         }
     }
 }
