@@ -171,43 +171,48 @@ impl Fractal {
 
     /// Magnet type 1: `z ← ((z² + c − 1)/(2z + c − 2))²`.
     fn magnet1(&self, a0: f64, b0: f64, cr: f64, ci: f64, mindist0: f64) -> f64 {
-        let (mut a, mut b) = (a0, b0);
-        let (mut a2, mut b2) = (a * a, b * b);
-        let mut mindist2 = mindist0;
-        for col in 0..self.iterations {
-            let tmp1r = a2 - b2 + cr - 1.0;
-            let tmp1i = 2.0 * a * b + ci;
-            let tmp2r = 2.0 * a + cr - 2.0;
-            let tmp2i = 2.0 * b + ci;
-            (a, b) = Self::magnet_step(tmp1r, tmp1i, tmp2r, tmp2i);
-            a2 = a * a;
-            b2 = b * b;
-            let dist2 = a2 + b2;
-            if dist2 < mindist2 {
-                mindist2 = dist2;
-            }
-            let t = a - 1.0;
-            if dist2 > 10000.0 || t * t + b2 < 1.0 / 10000.0 {
-                return self.exterior(col, a, b);
-            }
-        }
-        self.interior(a, b, mindist2)
+        self.magnet_orbit(a0, b0, mindist0, |a, b, a2, b2| {
+            (
+                a2 - b2 + cr - 1.0,
+                2.0 * a * b + ci,
+                2.0 * a + cr - 2.0,
+                2.0 * b + ci,
+            )
+        })
     }
 
     /// Magnet type 2: `z ← ((z³ + 3(c−1)z + (c−1)(c−2)) / (3z² + 3(c−2)z + (c−1)(c−2) + 1))²`.
     fn magnet2(&self, a0: f64, b0: f64, cr: f64, ci: f64, mindist0: f64) -> f64 {
-        let (mut a, mut b) = (a0, b0);
-        let (mut a2, mut b2) = (a * a, b * b);
-        let mut mindist2 = mindist0;
         let c1r = cr - 1.0;
         let c2r = cr - 2.0;
         let c1c2r = c1r * c2r - ci * ci;
         let c1c2i = (c1r + c2r) * ci;
+        self.magnet_orbit(a0, b0, mindist0, |a, b, a2, b2| {
+            (
+                a2 * a - 3.0 * a * b2 + 3.0 * (a * c1r - b * ci) + c1c2r,
+                3.0 * a2 * b - b2 * b + 3.0 * (a * ci + b * c1r) + c1c2i,
+                3.0 * (a2 - b2) + 3.0 * (a * c2r - b * ci) + c1c2r + 1.0,
+                6.0 * a * b + 3.0 * (a * ci + b * c2r) + c1c2i,
+            )
+        })
+    }
+
+    /// The orbit of a magnet fractal from `z = a0 + b0 i`: `terms(a, b, a², b²)` gives the
+    /// numerator and denominator of the step (real and imaginary parts), [`Self::magnet_step`]
+    /// squares their quotient; the orbit escapes far out or near 1.
+    #[inline]
+    fn magnet_orbit(
+        &self,
+        a0: f64,
+        b0: f64,
+        mindist0: f64,
+        terms: impl Fn(f64, f64, f64, f64) -> (f64, f64, f64, f64),
+    ) -> f64 {
+        let (mut a, mut b) = (a0, b0);
+        let (mut a2, mut b2) = (a * a, b * b);
+        let mut mindist2 = mindist0;
         for col in 0..self.iterations {
-            let tmp1r = a2 * a - 3.0 * a * b2 + 3.0 * (a * c1r - b * ci) + c1c2r;
-            let tmp1i = 3.0 * a2 * b - b2 * b + 3.0 * (a * ci + b * c1r) + c1c2i;
-            let tmp2r = 3.0 * (a2 - b2) + 3.0 * (a * c2r - b * ci) + c1c2r + 1.0;
-            let tmp2i = 6.0 * a * b + 3.0 * (a * ci + b * c2r) + c1c2i;
+            let (tmp1r, tmp1i, tmp2r, tmp2i) = terms(a, b, a2, b2);
             (a, b) = Self::magnet_step(tmp1r, tmp1i, tmp2r, tmp2i);
             a2 = a * a;
             b2 = b * b;

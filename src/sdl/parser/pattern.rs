@@ -776,8 +776,29 @@ impl<'a> Parser<'a> {
     /// `slope_map { [v <height, slope>] … }` after the keyword (`Parse_Blend_Map` of
     /// `SLOPE_TYPE`).
     fn parse_slope_map(&mut self) -> PResult<Vec<(f64, [f64; 2])>> {
-        self.expect_punct('{', "after `slope_map`")?;
-        let mut out: Vec<(f64, [f64; 2])> = Vec::new();
+        self.parse_map_entries(
+            "slope_map",
+            "a slope map entry `[value <height, slope>]`",
+            |p| {
+                let v = p.parse_float()?;
+                p.eat_punct(',')?;
+                let ps = p.parse_uv()?;
+                p.expect_punct(']', "to close the slope map entry")?;
+                Ok((v, [ps.x, ps.y]))
+            },
+        )
+    }
+
+    /// The `{ [ … ] … }` of a map after its keyword `keyword` (POV-Ray's `Parse_Blend_Map`):
+    /// `entry` reads what follows each `[`, its `]` included; at least one entry.
+    pub(super) fn parse_map_entries<T>(
+        &mut self,
+        keyword: &str,
+        what: &str,
+        mut entry: impl FnMut(&mut Self) -> PResult<T>,
+    ) -> PResult<Vec<T>> {
+        self.expect_punct_with('{', || format!("after `{keyword}`"))?;
+        let mut out = Vec::new();
         loop {
             let t = self.next()?;
             match t.kind {
@@ -791,18 +812,8 @@ impl<'a> Parser<'a> {
                     }
                     return Ok(out);
                 }
-                TokenKind::Punct('[') => {
-                    let v = self.parse_float()?;
-                    self.eat_punct(',')?;
-                    let ps = self.parse_uv()?;
-                    self.expect_punct(']', "to close the slope map entry")?;
-                    out.push((v, [ps.x, ps.y]));
-                }
-                _ => {
-                    return Err(
-                        self.expected(t, "a slope map entry `[value <height, slope>]` or `}`")
-                    );
-                }
+                TokenKind::Punct('[') => out.push(entry(self)?),
+                _ => return Err(self.expected(t, &format!("{what} or `}}`"))),
             }
         }
     }

@@ -172,37 +172,19 @@ impl<'a> Parser<'a> {
     /// `pigment_map { [v PIGMENT_BODY] … }` after the keyword; in an `average` the weight
     /// `v` may be left out (1).
     fn parse_pigment_map(&mut self, average: bool) -> PResult<Vec<(f64, PigmentNode)>> {
-        self.expect_punct('{', "after `pigment_map`")?;
-        let mut out = Vec::new();
-        loop {
-            let t = self.next()?;
-            match t.kind {
-                TokenKind::Punct('}') => {
-                    if out.is_empty() {
-                        return Err(self.error(
-                            t.span,
-                            "Must have at least one entry in map.",
-                            "empty map",
-                        ));
-                    }
-                    return Ok(out);
-                }
-                TokenKind::Punct('[') => {
-                    let v = if average && !self.starts_float()? {
-                        1.0
-                    } else {
-                        self.parse_float()?
-                    };
-                    self.eat_punct(',')?;
-                    out.push((v, self.parse_pigment_items(']')?));
-                }
-                _ => {
-                    return Err(
-                        self.expected(t, "a pigment map entry `[value pigment body]` or `}`")
-                    );
-                }
-            }
-        }
+        self.parse_map_entries(
+            "pigment_map",
+            "a pigment map entry `[value pigment body]`",
+            |p| {
+                let v = if average && !p.starts_float()? {
+                    1.0
+                } else {
+                    p.parse_float()?
+                };
+                p.eat_punct(',')?;
+                Ok((v, p.parse_pigment_items(']')?))
+            },
+        )
     }
 
     pub(super) fn parse_finish(&mut self) -> PResult<FinishNode> {
