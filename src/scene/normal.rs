@@ -255,25 +255,12 @@ impl Normal {
     /// slopes.
     fn slope(&self, v: f64) -> f64 {
         let m = &self.slope_map;
-        let Some(last) = m.last() else {
+        // `Search_Blend_Map`.
+        let Some((p, i)) = crate::scene::texture::search_blend_map(m, v) else {
             return v;
         };
-        // `Search_Blend_Map`.
-        let (prev, cur) = if v >= last.0 as f64 {
-            (last, last)
-        } else {
-            let mut i = 0;
-            while v > m[i].0 as f64 {
-                i += 1;
-            }
-            let p = if i == 0 || v == m[i].0 as f64 {
-                i
-            } else {
-                i - 1
-            };
-            (&m[p], &m[i])
-        };
-        if std::ptr::eq(prev, cur) {
+        let (prev, cur) = (&m[p], &m[i]);
+        if p == i {
             return cur.1[0];
         }
         let t = (v - prev.0 as f64) / (cur.0 as f64 - prev.0 as f64);

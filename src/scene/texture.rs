@@ -126,26 +126,32 @@ fn average_colour(entries: &[(f32, Pigment)], t: DVec3) -> Colour {
     sum
 }
 
+/// POV-Ray's `Search_Blend_Map`: the indices of the entries of `entries` (sorted by their
+/// value) at or around `v`, the same twice past the last entry or on an entry's value;
+/// `None` for an empty map.
+pub(crate) fn search_blend_map<T>(entries: &[(f32, T)], v: f64) -> Option<(usize, usize)> {
+    let last = entries.len().checked_sub(1)?;
+    if v >= entries[last].0 as f64 {
+        return Some((last, last));
+    }
+    let mut i = 0;
+    while v > entries[i].0 as f64 {
+        i += 1;
+    }
+    let p = if i == 0 || v == entries[i].0 as f64 {
+        i
+    } else {
+        i - 1
+    };
+    Some((p, i))
+}
+
 /// `Compute_Pigment` over a map of pigments: with the entries around `v` found as
 /// `Search_Blend_Map` finds them, the pigment at or below `v`, or the blend of the two
 /// around it, each evaluated at the pattern point `t`.
 fn pigment_map_colour(entries: &[(f32, Pigment)], v: f64, t: DVec3) -> Colour {
-    let Some(last) = entries.last() else {
+    let Some((prev, cur)) = search_blend_map(entries, v) else {
         return Colour::default();
-    };
-    let (prev, cur) = if v >= last.0 as f64 {
-        (entries.len() - 1, entries.len() - 1)
-    } else {
-        let mut i = 0;
-        while v > entries[i].0 as f64 {
-            i += 1;
-        }
-        let p = if i == 0 || v == entries[i].0 as f64 {
-            i
-        } else {
-            i - 1
-        };
-        (p, i)
     };
     let c = entries[cur].1.colour_at(t);
     if prev == cur {
