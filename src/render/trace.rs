@@ -433,7 +433,12 @@ impl<'s> Tracer<'s> {
                 finish.diffuse
             };
             if diffuse > 0.0 {
-                let i = diffuse_intensity(cos_nl, finish.brilliance, diffuse, att as f64);
+                let mut i = diffuse_intensity(cos_nl, finish.brilliance, diffuse, att as f64);
+                // `intensity -= POV_rand(crandRandomNumberGenerator) · Crand`
+                // (`Trace::ComputeDiffuseColour`): one number per light and layer.
+                if finish.crand > 0.0 {
+                    i -= crate::scene::random::next_crand() * f64::from(finish.crand);
+                }
                 // `intensity · C · Lc` = `(intensity · C) · Lc`.
                 from_light += scale(c, i) * lc;
             }

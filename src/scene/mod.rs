@@ -13,6 +13,7 @@ pub mod normal;
 pub mod object;
 pub mod pattern;
 pub mod polysolve;
+pub mod random;
 pub mod settings;
 pub mod shape;
 pub mod spline;
@@ -42,4 +43,15 @@ pub struct Scene {
     pub background: Colour,
     /// Scene-wide settings.
     pub settings: GlobalSettings,
+}
+
+impl Scene {
+    /// Whether some surface has `crand`: its pixels then depend on every diffuse term
+    /// traced before them in POV-Ray's order (one `crand` stream per tracer), so the
+    /// image must be traced block after block on one thread.
+    pub fn uses_crand(&self) -> bool {
+        self.objects
+            .iter()
+            .any(|o| o.any_texture(&|t| t.finish.crand > 0.0))
+    }
 }

@@ -308,6 +308,17 @@ impl Object {
         }
     }
 
+    /// Whether any texture of the object or of its parts satisfies `pred`.
+    pub fn any_texture(&self, pred: &dyn Fn(&Texture) -> bool) -> bool {
+        pred(&self.texture)
+            || self.interior_texture.as_ref().is_some_and(pred)
+            || self.texture_list.iter().any(pred)
+            || match &self.kind {
+                ObjectKind::Shape(_) => false,
+                ObjectKind::Csg(_, children) => children.iter().any(|c| c.any_texture(pred)),
+            }
+    }
+
     /// Whether `p` is inside every clipping object.
     #[inline]
     fn in_clip(&self, p: DVec3) -> bool {

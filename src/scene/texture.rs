@@ -206,6 +206,9 @@ pub struct Finish {
     pub diffuse_back: f32,
     /// Exponent on the diffuse cosine (default 1).
     pub brilliance: f32,
+    /// `crand`: each light's diffuse intensity is lowered by this times a number drawn
+    /// from the tracer's sequence (default 0).
+    pub crand: f32,
     /// Phong highlight amount (default 0).
     pub phong: f32,
     /// Phong exponent (default 40).
@@ -254,6 +257,7 @@ impl Default for Finish {
             diffuse: 0.6,
             diffuse_back: 0.0,
             brilliance: 1.0,
+            crand: 0.0,
             phong: 0.0,
             phong_size: 40.0,
             specular: 0.0,

@@ -548,6 +548,8 @@ pub enum FinishItem {
     Diffuse(f64, f64),
     /// `brilliance F`
     Brilliance(f64),
+    /// `crand`: the amount of random graininess taken off each light's diffuse term.
+    Crand(f64),
     /// `phong F`
     Phong(f64),
     /// `phong_size F`

@@ -207,7 +207,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("cosh", true, &[]),
     kw("count", false, &[]),
     kw("crackle", true, &[Role::PigmentItem, Role::NormalItem]),
-    kw("crand", false, &[]),
+    kw("crand", true, &[Role::FinishItem]),
     kw("cube", true, &[]),
     kw(
         "cubic",

@@ -815,6 +815,7 @@ pub(super) fn build_finish(f: &FinishNode, mut fin: Finish) -> Finish {
                 fin.diffuse_back = back as f32;
             }
             FinishItem::Brilliance(v) => fin.brilliance = v as f32,
+            FinishItem::Crand(v) => fin.crand = v as f32,
             FinishItem::Phong(v) => fin.phong = v as f32,
             FinishItem::PhongSize(v) => fin.phong_size = v as f32,
             FinishItem::Specular(v) => fin.specular = v as f32,

@@ -2,6 +2,7 @@
 //! with POV-Ray's domain rules and its random number streams.
 
 use glam::DVec3;
+use crate::scene::random::pov_rand;
 
 use super::expr::bool_f;
 use super::*;
@@ -79,12 +80,6 @@ fn extent(bbox: Option<(DVec3, DVec3)>, upper: bool) -> DVec3 {
         return low.as_dvec3();
     }
     (low + (hi - lo).as_vec3()).as_dvec3()
-}
-
-/// POV-Ray's `POV_rand`: a linear congruential step of a 32-bit stream, scaled to [0, 1].
-pub fn pov_rand(state: &mut u32) -> f64 {
-    *state = state.wrapping_mul(1_812_433_253).wrapping_add(12345);
-    f64::from(*state) / f64::from(u32::MAX)
 }
 
 impl<'a> Parser<'a> {
@@ -474,18 +469,6 @@ fn axis_rotate(v: DVec3, axis: DVec3, degrees: f64) -> DVec3 {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn rand_follows_povrays_sequence() {
-        // state' = state * 1812433253 + 12345 (mod 2^32), value = state' / (2^32 - 1).
-        let mut s = 0u32;
-        let a = pov_rand(&mut s);
-        assert_eq!(s, 12345);
-        assert_eq!(a, 12345.0 / 4294967295.0);
-        let b = pov_rand(&mut s);
-        assert_eq!(s, 12345u32.wrapping_mul(1812433253).wrapping_add(12345));
-        assert!((0.0..=1.0).contains(&b));
-    }
 
     #[test]
     fn atof_reads_a_prefix() {

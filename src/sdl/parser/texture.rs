@@ -220,12 +220,13 @@ impl<'a> Parser<'a> {
                     }
                     FinishItem::Diffuse(front, self.allow_float(0.0)?)
                 }
-                "brilliance" | "phong" | "phong_size" | "specular" | "roughness" => {
+                "brilliance" | "crand" | "phong" | "phong_size" | "specular" | "roughness" => {
                     self.next()?;
                     let v_start = self.peek()?.span;
                     let v = self.parse_float()?;
                     match word {
                         "brilliance" => FinishItem::Brilliance(v),
+                        "crand" => FinishItem::Crand(v),
                         "phong" => FinishItem::Phong(v),
                         "phong_size" => FinishItem::PhongSize(v),
                         "specular" => FinishItem::Specular(v),
