@@ -448,6 +448,12 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "a layered texture as the `#default` texture",
+        file: "default-layered.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

@@ -14,11 +14,11 @@ use super::shading::{
 };
 use super::spectral::SpectralBand;
 use crate::accel::{Aggregate, Hit};
-use crate::scene::Scene;
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::interior::Interior;
 use crate::scene::texture::{Finish, Texture};
+use crate::scene::{Object, Scene};
 
 /// The interiors a ray is inside, innermost (last entered) last (POV-Ray's
 /// `Ray::interiors`).
@@ -91,6 +91,18 @@ struct SurfacePoint<'s> {
     depth: f64,
     interior: &'s Interior,
     double_illuminate: bool,
+    /// The object hit and its part, for the pattern points of lower texture layers.
+    hit: Option<(&'s Object, u32)>,
+}
+
+impl SurfacePoint<'_> {
+    /// Where `layer`, a lower layer of the texture at this point, evaluates its patterns.
+    fn layer_point(&self, layer: &Texture) -> DVec3 {
+        match self.hit {
+            Some((object, sub)) => object.pattern_point(layer, sub, self.p),
+            None => self.p,
+        }
+    }
 }
 
 /// Traces rays through one scene.
@@ -244,6 +256,7 @@ impl<'s> Tracer<'s> {
             depth: hit.t,
             interior: &object.interior,
             double_illuminate,
+            hit: Some((object, hit.sub)),
         };
         if let Some(textures) = object.blended_textures(p) {
             let mut sum = Vec3::ZERO;
@@ -301,13 +314,15 @@ impl<'s> Tracer<'s> {
             depth: 1.0,
             interior: &crate::scene::interior::OUTSIDE,
             double_illuminate,
+            hit: None,
         };
         self.lit_texture(ctx, &at, texture, weight, 1)
     }
 
-    /// One texture lit at a surface point (POV-Ray `ComputeLightedTexture` for a
-    /// texture of one layer): the layer's own colour, then what is seen through it
-    /// (refracted or transmitted), then its reflection.
+    /// A texture lit at a surface point (POV-Ray `ComputeLightedTexture`): each layer,
+    /// top first, adds its own colour filtered by the layers above it, until too little
+    /// shows through; then what is seen through all of them (refracted or transmitted,
+    /// along the top layer's normal) and each layer's reflection.
     fn lit_texture(
         &self,
         ctx: RayCtx<'_, 's>,
@@ -318,37 +333,57 @@ impl<'s> Tracer<'s> {
     ) -> Vec3 {
         let scene = self.scene;
         let adc = scene.settings.adc_bailout;
-        let pigment = texture.pigment.colour_at(at.q);
-        let finish = &texture.finish;
-        let c = pigment.rgb;
         let eye = ctx.ray.direction;
-        let n = at.n;
-
-        // Reflectivity of the layer and the weight of its reflected ray
-        // (`ComputeReflectivity`, then the metallic tint).
-        let mut reflect_weight = weight;
-        let mut reflec = Vec3::ZERO;
-        if finish.reflects() {
-            let cos_i = -eye.dot(n);
-            reflec = self.reflectivity(finish, cos_i, ctx, at.interior, &mut reflect_weight);
-            if finish.reflection_metallic != 0.0 {
-                reflec = metallic_tint(reflec, c, finish.reflection_metallic, cos_i);
+        // Per layer: the weight of its reflected ray, its normal, its reflectivity and
+        // its reflection exponent (POV-Ray's `WNRX` list).
+        let mut reflections: SmallVec<[(f64, DVec3, Vec3, f32); 2]> = SmallVec::new();
+        let mut s = Vec3::ZERO;
+        // What the layers so far let through (`filCol`) and its grey level (`trans`).
+        let mut fil = Vec3::ONE;
+        let mut trans = 1.0f64;
+        for (k, layer) in texture.layers().enumerate() {
+            if trans <= adc {
+                break;
             }
+            let (q, n) = if k == 0 {
+                (at.q, at.n)
+            } else {
+                let q = at.layer_point(layer);
+                (q, layer.shading_normal(at.raw, q))
+            };
+            let pigment = layer.pigment.colour_at(q);
+            let finish = &layer.finish;
+            let c = pigment.rgb;
+
+            // Reflectivity of the layer and the weight of its reflected ray
+            // (`ComputeReflectivity`, then the metallic tint).
+            let mut reflect_weight = weight * trans;
+            let mut reflec = Vec3::ZERO;
+            if finish.reflects() {
+                let cos_i = -eye.dot(n);
+                reflec = self.reflectivity(finish, cos_i, ctx, at.interior, &mut reflect_weight);
+                if finish.reflection_metallic != 0.0 {
+                    reflec = metallic_tint(reflec, c, finish.reflection_metallic, cos_i);
+                }
+            }
+            reflections.push((reflect_weight, n, reflec, finish.reflection_exponent));
+
+            let layer_at = SurfacePoint { q, n, ..*at };
+            s += self.local_light(&layer_at, eye, c, &pigment, finish, ctx.interiors) * fil;
+
+            // What shows through: the filter colour `C·f + t`, dimmed by the reflectivity
+            // with `conserve_energy`.
+            fil *= pigment.filter_colour();
+            if finish.conserve_energy {
+                fil *= (Vec3::ONE - reflec).min(Vec3::ONE);
+            }
+            trans = greyscale(fil).abs().min(1.0) as f64;
         }
 
-        let mut s = self.local_light(at, eye, c, &pigment, finish, ctx.interiors);
-
-        // What shows through: the filter colour `C·f + t`, dimmed by the reflectivity
-        // with `conserve_energy`.
-        let mut fil = pigment.filter_colour();
-        if finish.conserve_energy {
-            fil *= (Vec3::ONE - reflec).min(Vec3::ONE);
-        }
-        let trans = greyscale(fil).abs().min(1.0) as f64;
         let mut tir = false;
         if trans > adc {
             let w = weight * fil.abs().max_element() as f64;
-            let (seen, total) = self.refraction(ctx, at, finish, w, level);
+            let (seen, total) = self.refraction(ctx, at, &texture.finish, w, level);
             tir = total;
             let mut att = Vec3::splat(at.interior.old_refract);
             if ctx.interiors.iter().any(|i| i.id == at.interior.id) {
@@ -358,11 +393,18 @@ impl<'s> Tracer<'s> {
             s += if tir { att * seen } else { att * seen * fil };
         }
 
-        // The reflection, skipped when total internal reflection already traced it.
-        if !tir && reflec != Vec3::ZERO {
-            let seen = self.reflection(ctx, at.p, n, at.raw, finish, reflect_weight, level);
-            s += if finish.reflection_exponent != 1.0 {
-                let e = finish.reflection_exponent as f64;
+        // The reflections; after total internal reflection those along the top layer's
+        // normal were traced already. Every reflection is traced with the top layer's
+        // finish, as POV-Ray does.
+        for (reflect_weight, n, reflec, exponent) in reflections {
+            let same_normal = (n - at.n).abs().max_element() <= EPSILON;
+            if (tir && same_normal) || reflec == Vec3::ZERO {
+                continue;
+            }
+            let seen =
+                self.reflection(ctx, at.p, n, at.raw, &texture.finish, reflect_weight, level);
+            s += if exponent != 1.0 {
+                let e = exponent as f64;
                 let pw = |r: f32, c: f32| (r as f64 * (c as f64).powf(e)) as f32;
                 Vec3::new(
                     pw(reflec.x, seen.x),
@@ -735,7 +777,12 @@ impl<'s> Tracer<'s> {
                     if (w as f64) < self.scene.settings.adc_bailout {
                         continue;
                     }
-                    f += tex.pigment.colour_at(q).filter_colour() * w;
+                    let mut layers_f = tex.pigment.colour_at(q).filter_colour();
+                    for layer in &tex.under {
+                        let q = leaf.pattern_point(layer, sub, hit);
+                        layers_f *= layer.pigment.colour_at(q).filter_colour();
+                    }
+                    f += layers_f * w;
                 }
                 lc *= f;
             } else {
@@ -753,12 +800,17 @@ impl<'s> Tracer<'s> {
                     (Some(t), true) => t,
                     _ => leaf.texture_for(sub),
                 };
-                let q = leaf.pattern_point(tex, sub, hit);
-                let mut f = tex.pigment.colour_at(q).filter_colour();
+                // Each layer filters in turn, and with fake caustics each brightens by
+                // its own normal (POV-Ray `ComputeShadowTexture`).
                 let interior = &leaf.interior;
-                if interior.caustics != 0.0 {
-                    let n = tex.shading_normal(n, q);
-                    f = scale(f, 1.0 + n.dot(l).abs().powf(interior.caustics as f64));
+                let mut f = Vec3::ONE;
+                for layer in tex.layers() {
+                    let q = leaf.pattern_point(layer, sub, hit);
+                    f *= layer.pigment.colour_at(q).filter_colour();
+                    if interior.caustics != 0.0 {
+                        let n = layer.shading_normal(n, q);
+                        f = scale(f, 1.0 + n.dot(l).abs().powf(interior.caustics as f64));
+                    }
                 }
                 if interior.fade_power > 0.0 && inside.iter().any(|i| i.id == interior.id) {
                     f *= interior.fade(t);

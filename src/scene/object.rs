@@ -284,22 +284,25 @@ impl Object {
 
     /// True when no texture of the object, or of its parts, lets light through.
     pub fn is_opaque(&self) -> bool {
-        let own = self.texture.pigment.is_opaque()
-            && self.texture_list.iter().all(|t| t.pigment.is_opaque());
+        let own = self.texture.is_opaque() && self.texture_list.iter().all(Texture::is_opaque);
         match &self.kind {
             ObjectKind::Shape(_) => own,
             ObjectKind::Csg(_, children) => children.iter().all(Object::is_opaque),
         }
     }
 
-    /// Calls `f` on every texture of the object and its parts.
+    /// Calls `f` on every texture layer of the object and its parts.
     pub fn visit_textures(&mut self, f: &mut dyn FnMut(&mut Texture)) {
-        f(&mut self.texture);
-        if let Some(t) = self.interior_texture.as_mut() {
+        let mut each = |t: &mut Texture| {
             f(t);
+            t.under.iter_mut().for_each(&mut *f);
+        };
+        each(&mut self.texture);
+        if let Some(t) = self.interior_texture.as_mut() {
+            each(t);
         }
         for t in &mut self.texture_list {
-            f(t);
+            each(t);
         }
         if let ObjectKind::Csg(_, children) = &mut self.kind {
             for c in children {
@@ -308,11 +311,12 @@ impl Object {
         }
     }
 
-    /// Whether any texture of the object or of its parts satisfies `pred`.
+    /// Whether any texture layer of the object or of its parts satisfies `pred`.
     pub fn any_texture(&self, pred: &dyn Fn(&Texture) -> bool) -> bool {
-        pred(&self.texture)
-            || self.interior_texture.as_ref().is_some_and(pred)
-            || self.texture_list.iter().any(pred)
+        let layered = |t: &Texture| t.layers().any(pred);
+        layered(&self.texture)
+            || self.interior_texture.as_ref().is_some_and(layered)
+            || self.texture_list.iter().any(layered)
             || match &self.kind {
                 ObjectKind::Shape(_) => false,
                 ObjectKind::Csg(_, children) => children.iter().any(|c| c.any_texture(pred)),

@@ -307,9 +307,31 @@ pub struct Texture {
     /// `uv_mapping`: patterns are evaluated at the surface's `(u, v, 0)`; object
     /// transforms do not move such a texture.
     pub uv_mapping: bool,
+    /// The layers under this one, from the one just below down to the bottom (POV-Ray's
+    /// `Next` chain: `texture { A } texture { B }` lays B over A). Each has none of its own.
+    pub under: Vec<Texture>,
 }
 
 impl Texture {
+    /// This layer and those under it, top first.
+    pub fn layers(&self) -> impl Iterator<Item = &Texture> {
+        std::iter::once(self).chain(self.under.iter())
+    }
+
+    /// Lays this texture over `below` (POV-Ray `Link_Textures`): `below` and its own
+    /// layers go under this texture's.
+    pub fn lay_over(&mut self, mut below: Texture) {
+        let rest = std::mem::take(&mut below.under);
+        self.under.push(below);
+        self.under.extend(rest);
+    }
+
+    /// Whether no light passes any layer: some layer is opaque (the filter colours of
+    /// the layers multiply).
+    pub fn is_opaque(&self) -> bool {
+        self.layers().any(|l| l.pigment.is_opaque())
+    }
+
     /// Applies a transform to the texture as POV-Ray does: to its pigment and to its normal
     /// as they are now (a normal added later starts untransformed, a pigment changed later
     /// in place keeps the transform).
@@ -319,13 +341,34 @@ impl Texture {
         if let Some(n) = &mut self.normal {
             n.transform = n.transform.then(t);
         }
+        for layer in &mut self.under {
+            layer.apply_transform(t);
+        }
     }
 
-    /// Gives the pattern pigment its accumulated transform, so that it maps pattern space
-    /// straight to world space.
+    /// Moves the texture with its object: every layer that is not `uv_mapping` (such a
+    /// layer stays on the surface's uv coordinates).
+    pub fn move_with_object(&mut self, t: &Transform) {
+        if !self.uv_mapping {
+            self.transform = self.transform.then(t);
+            self.pigment_transform = self.pigment_transform.then(t);
+            if let Some(n) = &mut self.normal {
+                n.transform = n.transform.then(t);
+            }
+        }
+        for layer in &mut self.under {
+            layer.move_with_object(t);
+        }
+    }
+
+    /// Gives the pattern pigment of every layer its accumulated transform, so that it maps
+    /// pattern space straight to world space.
     pub fn finalize(&mut self) {
         if let Pigment::Pattern(pp) = &mut self.pigment {
             pp.transform = self.pigment_transform;
+        }
+        for layer in &mut self.under {
+            layer.finalize();
         }
     }
 

@@ -485,6 +485,10 @@ pub enum ObjectModifier {
 pub struct TextureNode {
     /// Contents in source order.
     pub items: Vec<Spanned<TextureItem>>,
+    /// The layers under this one when it starts from a layered texture identifier, from
+    /// the one just below down to the bottom (each may have layers of its own). The
+    /// transforms of `items` apply to them too.
+    pub under: Vec<TextureNode>,
 }
 
 /// One statement inside `texture { }`.

@@ -796,7 +796,9 @@ mod tests {
     fn expected_lists_come_from_the_table() {
         let e = expected(Role::FinishItem);
         assert!(
-            e.starts_with("a finish item (ambient, brilliance, caustics, conserve_energy, diffuse"),
+            e.starts_with(
+                "a finish item (ambient, brilliance, caustics, conserve_energy, crand, diffuse"
+            ),
             "{e}"
         );
         assert!(e.contains("reflection"), "{e}");

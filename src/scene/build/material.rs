@@ -30,6 +30,15 @@ pub(super) fn build_texture(
     t: &TextureNode,
     mut tex: Texture,
 ) -> Result<Texture, Box<SyntaxError>> {
+    // Every layer starts from the texture it is built on (POV-Ray copies the default
+    // texture for each `texture { }`).
+    let base = tex.clone();
+    for layer in &t.under {
+        let mut built = build_texture(ctx, layer, base.clone())?;
+        let rest = std::mem::take(&mut built.under);
+        tex.under.push(built);
+        tex.under.extend(rest);
+    }
     for item in &t.items {
         match &item.value {
             TextureItem::Pigment(p) => {

@@ -118,9 +118,8 @@ impl Pending {
             .iter_mut()
             .chain(self.interior_texture.iter_mut())
             .chain(self.texture_list.iter_mut())
-            .filter(|t| !t.uv_mapping)
         {
-            tex.apply_transform(t);
+            tex.move_with_object(t);
         }
         for c in self.clip.iter_mut().chain(self.bound.iter_mut()) {
             c.transform(t, op);
@@ -390,30 +389,22 @@ enum Material<'n> {
 }
 
 /// Applies `item` to the texture in `slot` (POV-Ray `Parse_Object_Mods` and
-/// `Parse_Blob_Element_Mods`): a `texture` fills an empty slot from the default `base`,
-/// a second one is refused (layered textures); a `pigment`, `normal` or `finish` changes
-/// the texture there, made from `base` when there is none yet. `owner` names what the
-/// texture belongs to in the message.
+/// `Parse_Blob_Element_Mods`): a `texture`, made from the default `base`, fills an empty
+/// slot or is laid over the texture there; a `pigment`, `normal` or `finish` changes the
+/// texture there (its top layer), made from `base` when there is none yet.
 fn apply_material(
     ctx: &BuildContext,
     slot: &mut Option<Texture>,
     base: &Texture,
     item: Material<'_>,
-    span: Span,
-    owner: &str,
 ) -> BuildResult<()> {
     if let Material::Texture(t) = item {
-        if slot.is_some() {
-            return Err(Box::new(SyntaxError::new(
-                ctx.file,
-                span,
-                format!(
-                    "layered textures (a second `texture` in one {owner}) are not supported yet"
-                ),
-                "second texture",
-            )));
+        // A second `texture` is laid over the first (POV-Ray `Link_Textures`).
+        let mut top = build_texture(ctx, t, base.clone())?;
+        if let Some(below) = slot.take() {
+            top.lay_over(below);
         }
-        *slot = Some(build_texture(ctx, t, base.clone())?);
+        *slot = Some(top);
         return Ok(());
     }
     let texture = slot.get_or_insert_with(|| base.clone());
@@ -448,13 +439,11 @@ fn blob_textures(
     for c in &node.components {
         let mut tex: Option<Texture> = None;
         for m in &c.modifiers {
-            let mat = |slot: &mut Option<Texture>, item| {
-                apply_material(ctx, slot, base, item, m.span, "blob component")
-            };
+            let mat = |slot: &mut Option<Texture>, item| apply_material(ctx, slot, base, item);
             match &m.value {
                 BlobComponentModifier::Transform(op) => {
-                    if let Some(t) = tex.as_mut().filter(|t| !t.uv_mapping) {
-                        t.apply_transform(&Transform::from_op(op));
+                    if let Some(t) = tex.as_mut() {
+                        t.move_with_object(&Transform::from_op(op));
                     }
                 }
                 BlobComponentModifier::Texture(t) => mat(&mut tex, Material::Texture(t))?,
@@ -587,13 +576,11 @@ fn build_pending(
             continue;
         }
         let span = m.span;
-        let mat = |slot: &mut Option<Texture>, item| {
-            apply_material(ctx, slot, &base, item, span, "object")
-        };
+        let mat = |slot: &mut Option<Texture>, item| apply_material(ctx, slot, &base, item);
         match m.value {
             ObjectModifier::Texture(t) => mat(&mut p.texture, Material::Texture(&t))?,
             ObjectModifier::InteriorTexture(t) => {
-                p.interior_texture = Some(build_texture(ctx, &t, base.clone())?);
+                mat(&mut p.interior_texture, Material::Texture(&t))?
             }
             ObjectModifier::Pigment(pig) => mat(&mut p.texture, Material::Pigment(&pig))?,
             ObjectModifier::Normal(n) => mat(&mut p.texture, Material::Normal(&n))?,
@@ -616,27 +603,16 @@ fn build_pending(
                     p.interior = None;
                 }
                 for item in &material.items {
-                    let span = item.span;
                     match &item.value {
-                        MaterialItem::Texture(t) => apply_material(
+                        MaterialItem::Texture(t) => {
+                            apply_material(ctx, &mut p.texture, &base, Material::Texture(t))?
+                        }
+                        MaterialItem::InteriorTexture(t) => apply_material(
                             ctx,
-                            &mut p.texture,
+                            &mut p.interior_texture,
                             &base,
                             Material::Texture(t),
-                            span,
-                            "object",
                         )?,
-                        MaterialItem::InteriorTexture(t) => {
-                            if p.interior_texture.is_some() {
-                                return Err(Box::new(SyntaxError::new(
-                                    file,
-                                    span,
-                                    "layered textures (a second `interior_texture` in one object) are not supported yet",
-                                    "second interior texture",
-                                )));
-                            }
-                            p.interior_texture = Some(build_texture(ctx, t, base.clone())?);
-                        }
                         MaterialItem::Interior(node) => {
                             let current = p.interior.take().unwrap_or_default();
                             p.interior = Some(build_interior(node, current));

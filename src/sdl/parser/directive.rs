@@ -781,6 +781,14 @@ impl<'a> Parser<'a> {
                 TokenKind::Punct('}') => break,
                 TokenKind::Ident("texture") => {
                     tex = self.parse_texture()?;
+                    if !tex.under.is_empty() {
+                        // POV-Ray `Parse_Default`: "Default texture cannot be layered."
+                        return Err(self.error(
+                            t.span.to(self.last_span),
+                            "the default texture cannot be layered",
+                            "layered texture",
+                        ));
+                    }
                     continue;
                 }
                 TokenKind::Ident("pigment") => TextureItem::Pigment(self.parse_pigment()?),

@@ -1,8 +1,8 @@
 //! Built-in float and vector functions of expressions (POV-Ray's `Parse_Num_Factor`),
 //! with POV-Ray's domain rules and its random number streams.
 
-use glam::DVec3;
 use crate::scene::random::pov_rand;
+use glam::DVec3;
 
 use super::expr::bool_f;
 use super::*;

@@ -2,25 +2,23 @@
 
 use super::*;
 
+/// One texture from layers written bottom first (`texture { A } texture { B }`): the top
+/// layer, holding the others under it, top down.
+pub(super) fn stack_layers(mut layers: Vec<TextureNode>) -> TextureNode {
+    let mut top = layers.pop().unwrap_or_default();
+    layers.reverse();
+    top.under.extend(layers);
+    top
+}
+
 impl<'a> Parser<'a> {
     pub(super) fn parse_texture(&mut self) -> PResult<TextureNode> {
         self.expect_punct('{', "after `texture`")?;
         let mut tex = TextureNode::default();
-        let start = self.peek()?.span;
         if let Some(Value::Texture(layers)) =
             self.leading_identifier(|v| matches!(v, Value::Texture(_)))?
         {
-            if layers.len() > 1 {
-                return Err(self.error(
-                    start.to(self.last_span),
-                    format!(
-                        "this texture has {} layers: layered `texture` is a POV-Ray feature that povrs does not support yet",
-                        layers.len()
-                    ),
-                    "layered texture",
-                ));
-            }
-            tex = layers.into_iter().next().unwrap_or_default();
+            tex = stack_layers(layers);
         }
         loop {
             let t = *self.peek()?;

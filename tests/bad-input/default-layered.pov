@@ -1,0 +1,6 @@
+#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 0, -3> look_at 0 }
+#declare Two = texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }
+#default { texture { Two } }
+sphere { 0, 1 }
