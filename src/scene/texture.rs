@@ -332,17 +332,22 @@ impl Texture {
         self.layers().any(|l| l.pigment.is_opaque())
     }
 
-    /// Applies a transform to the texture as POV-Ray does: to its pigment and to its normal
-    /// as they are now (a normal added later starts untransformed, a pigment changed later
-    /// in place keeps the transform).
+    /// Applies a transform to every layer of the texture as POV-Ray does: to its pigment
+    /// and to its normal as they are now (a normal added later starts untransformed, a
+    /// pigment changed later in place keeps the transform).
     pub fn apply_transform(&mut self, t: &Transform) {
+        self.transform_layer(t);
+        for layer in &mut self.under {
+            layer.apply_transform(t);
+        }
+    }
+
+    /// [`Texture::apply_transform`] on this layer alone.
+    pub fn transform_layer(&mut self, t: &Transform) {
         self.transform = self.transform.then(t);
         self.pigment_transform = self.pigment_transform.then(t);
         if let Some(n) = &mut self.normal {
             n.transform = n.transform.then(t);
-        }
-        for layer in &mut self.under {
-            layer.apply_transform(t);
         }
     }
 
@@ -350,11 +355,7 @@ impl Texture {
     /// layer stays on the surface's uv coordinates).
     pub fn move_with_object(&mut self, t: &Transform) {
         if !self.uv_mapping {
-            self.transform = self.transform.then(t);
-            self.pigment_transform = self.pigment_transform.then(t);
-            if let Some(n) = &mut self.normal {
-                n.transform = n.transform.then(t);
-            }
+            self.transform_layer(t);
         }
         for layer in &mut self.under {
             layer.move_with_object(t);

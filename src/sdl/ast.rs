@@ -486,9 +486,12 @@ pub struct TextureNode {
     /// Contents in source order.
     pub items: Vec<Spanned<TextureItem>>,
     /// The layers under this one when it starts from a layered texture identifier, from
-    /// the one just below down to the bottom (each may have layers of its own). The
-    /// transforms of `items` apply to them too.
+    /// the one just below down to the bottom (each may have layers of its own). Each
+    /// holds a copy of the transforms written in this block after the identifier.
     pub under: Vec<TextureNode>,
+    /// The `#default` texture in effect where the block was written, which it starts
+    /// from (POV-Ray copies `Default_Texture` then); none for POV-Ray's built-in default.
+    pub default: Option<std::sync::Arc<TextureNode>>,
 }
 
 /// One statement inside `texture { }`.

@@ -28,13 +28,14 @@ pub(super) fn uses_uv_mapping(p: &PigmentNode) -> bool {
 pub(super) fn build_texture(
     ctx: &BuildContext,
     t: &TextureNode,
-    mut tex: Texture,
 ) -> Result<Texture, Box<SyntaxError>> {
-    // Every layer starts from the texture it is built on (POV-Ray copies the default
-    // texture for each `texture { }`).
-    let base = tex.clone();
+    // A block starts from the default texture where it was written.
+    let mut tex = match &t.default {
+        Some(d) => build_texture(ctx, d)?,
+        None => Texture::default(),
+    };
     for layer in &t.under {
-        let mut built = build_texture(ctx, layer, base.clone())?;
+        let mut built = build_texture(ctx, layer)?;
         let rest = std::mem::take(&mut built.under);
         tex.under.push(built);
         tex.under.extend(rest);
@@ -47,7 +48,8 @@ pub(super) fn build_texture(
             }
             TextureItem::Normal(n) => tex.normal = Some(build_normal(ctx, n, tex.normal.take())?),
             TextureItem::Finish(f) => tex.finish = build_finish(f, tex.finish),
-            TextureItem::Transform(op) => tex.apply_transform(&Transform::from_op(op)),
+            // The layers under this one hold their own copy of the transform.
+            TextureItem::Transform(op) => tex.transform_layer(&Transform::from_op(op)),
             TextureItem::UvMapping => tex.uv_mapping = true,
         }
     }

@@ -235,7 +235,7 @@ fn build_shape(
                     .textures
                     .iter()
                     .map(|t| {
-                        build_texture(ctx, t, base.clone()).map(|mut tex| {
+                        build_texture(ctx, t).map(|mut tex| {
                             tex.finalize();
                             tex
                         })
@@ -400,7 +400,7 @@ fn apply_material(
 ) -> BuildResult<()> {
     if let Material::Texture(t) = item {
         // A second `texture` is laid over the first (POV-Ray `Link_Textures`).
-        let mut top = build_texture(ctx, t, base.clone())?;
+        let mut top = build_texture(ctx, t)?;
         if let Some(below) = slot.take() {
             top.lay_over(below);
         }
@@ -529,7 +529,7 @@ fn build_pending(
     let file = ctx.file;
     // What textures start from: the `#default` in effect where the object was written.
     let base = match &o.default_texture {
-        Some(d) if !ctx.geometry_only => build_texture(ctx, d, Texture::default())?,
+        Some(d) if !ctx.geometry_only => build_texture(ctx, d)?,
         _ => Texture::default(),
     };
     let mut texture_list = Vec::new();
@@ -984,7 +984,7 @@ pub(super) fn build_object(
     warnings: &mut Vec<Warning>,
 ) -> BuildResult<()> {
     let default = match &o.linked_default {
-        Some(d) => build_texture(ctx, d, Texture::default())?,
+        Some(d) => build_texture(ctx, d)?,
         None => Texture::default(),
     };
     let Some(p) = build_pending(ctx, o, span, warnings)? else {

@@ -11,10 +11,21 @@ pub(super) fn stack_layers(mut layers: Vec<TextureNode>) -> TextureNode {
     top
 }
 
+/// Appends the transform `item` to `layer` and to every layer under it.
+fn transform_every_layer(layer: &mut TextureNode, item: &Spanned<TextureItem>) {
+    layer.items.push(item.clone());
+    for below in &mut layer.under {
+        transform_every_layer(below, item);
+    }
+}
+
 impl<'a> Parser<'a> {
     pub(super) fn parse_texture(&mut self) -> PResult<TextureNode> {
         self.expect_punct('{', "after `texture`")?;
-        let mut tex = TextureNode::default();
+        let mut tex = TextureNode {
+            default: self.default_texture.clone(),
+            ..TextureNode::default()
+        };
         if let Some(Value::Texture(layers)) =
             self.leading_identifier(|v| matches!(v, Value::Texture(_)))?
         {
@@ -52,8 +63,15 @@ impl<'a> Parser<'a> {
                     }
                 },
             };
-            tex.items
-                .push(Spanned::new(item, t.span.to(self.last_span)));
+            let item = Spanned::new(item, t.span.to(self.last_span));
+            // A transform moves every layer (POV-Ray `Transform_Textures`); the layers
+            // under this one take a copy.
+            if matches!(item.value, TextureItem::Transform(_)) {
+                for layer in &mut tex.under {
+                    transform_every_layer(layer, &item);
+                }
+            }
+            tex.items.push(item);
         }
     }
 
