@@ -217,6 +217,21 @@ pub(super) fn build_pigment(
     let mut pigment_map: Option<(&Vec<(f64, PigmentNode)>, Span)> = None;
     let mut pigment_list: Option<&Vec<PigmentNode>> = None;
     let mut mods = Modifiers::default();
+    // A block without a pattern changes the pattern there in place (POV-Ray's
+    // `Parse_Pattern` on the existing pigment): its modifiers start from the pattern's.
+    if let Pigment::Pattern(pp) = &pig
+        && !p
+            .items
+            .iter()
+            .any(|i| matches!(i.value, PigmentItem::Pattern(_)))
+    {
+        let old = &pp.pattern;
+        mods.turbulence = old.turbulence;
+        mods.frequency = Some(old.frequency);
+        mods.phase = Some(old.phase);
+        mods.wave = Some(old.wave);
+        mods.noise_generator = old.noise_generator;
+    }
     let mut own = Transform::IDENTITY;
     let mut warps = match &pig {
         Pigment::Pattern(pp) => pp.warps.clone(),
@@ -266,7 +281,9 @@ pub(super) fn build_pigment(
     }
     *transform = transform.then(&own);
     let Some(node) = pattern else {
-        if let Some((_, span)) = map {
+        if let Some((_, span)) = map
+            && !matches!(pig, Pigment::Pattern(_))
+        {
             return Err(syntax(
                 ctx,
                 span,
@@ -275,9 +292,27 @@ pub(super) fn build_pigment(
             ));
         }
         // A solid colour looks the same however it is moved or warped.
-        return Ok(match solid {
-            Some(c) => Pigment::Solid(c),
-            None => pig,
+        return Ok(match (solid, pig) {
+            (Some(c), _) => Pigment::Solid(c),
+            // The pattern there with this block's modifiers, colour map and warps.
+            (None, Pigment::Pattern(pp)) => {
+                let PatternPigment {
+                    pattern, colours, ..
+                } = *pp;
+                let colours = match (map, colours) {
+                    (Some((entries, _)), PigmentColours::Map(_)) => {
+                        PigmentColours::Map(colour_map(entries))
+                    }
+                    (_, c) => c,
+                };
+                Pigment::Pattern(Box::new(PatternPigment {
+                    pattern: mods.pattern(pattern.kind),
+                    colours,
+                    transform: *transform,
+                    warps,
+                }))
+            }
+            (None, pig) => pig,
         });
     };
     let list = |given: &Vec<ColourValue>, defaults: &[[f32; 3]]| -> Vec<Colour> {
@@ -380,15 +415,7 @@ pub(super) fn build_pigment(
         other => {
             let kind = pattern_kind(ctx, other)?;
             let m = match map {
-                Some((entries, _)) => ColourMap(
-                    entries
-                        .iter()
-                        .map(|(v, c)| MapEntry {
-                            value: *v as f32,
-                            colour: Colour::from_channels(c.0),
-                        })
-                        .collect(),
-                ),
+                Some((entries, _)) => colour_map(entries),
                 // Chosen for the final pattern (`Post_Pigment`), after its modifiers.
                 None => ColourMap::default_for(mods.specialise(kind.clone())),
             };
@@ -444,6 +471,19 @@ pub(super) fn build_pigment(
         transform: *transform,
         warps,
     })))
+}
+
+/// A `color_map`'s entries as the scene model keeps them.
+fn colour_map(entries: &[(f64, ColourValue)]) -> ColourMap {
+    ColourMap(
+        entries
+            .iter()
+            .map(|(v, c)| MapEntry {
+                value: *v as f32,
+                colour: Colour::from_channels(c.0),
+            })
+            .collect(),
+    )
 }
 
 pub(super) fn build_normal(
