@@ -57,6 +57,17 @@ impl<'a> Parser<'a> {
                     };
                     continue;
                 }
+                "hf_gray_16" => {
+                    // POV-Ray 3.7 reads it (with an optional on/off) and ignores it with
+                    // a warning: grey output is chosen by `+FNg` / `Grayscale_Output`.
+                    self.next()?;
+                    self.allow_float(1.0)?;
+                    self.warn(
+                        t.span.to(self.last_span),
+                        "`hf_gray_16` is ignored: since POV-Ray 3.7 grey output is an output option (`+FNg`, `Grayscale_Output=true`)",
+                    );
+                    continue;
+                }
                 "noise_generator" => {
                     self.next()?;
                     let start = self.peek()?.span;

@@ -115,6 +115,13 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     PigmentItem::UvMapping
                 }
+                TokenKind::Ident("quick_color" | "quick_colour") => {
+                    // The colour POV-Ray shows at render quality 5 and below (`+Q5`);
+                    // povrs renders at POV-Ray's default quality 9, which ignores it.
+                    self.next()?;
+                    self.parse_colour()?;
+                    continue;
+                }
                 TokenKind::Ident("pigment_map") => {
                     self.next()?;
                     let average = pig
