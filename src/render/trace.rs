@@ -15,6 +15,7 @@ use super::shading::{
 use super::spectral::SpectralBand;
 use crate::accel::{Aggregate, Hit};
 use crate::scene::Scene;
+use crate::scene::atmosphere::{NO_HIT_DEPTH, apply_fogs, apply_rainbows, rainbow_jitter};
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::interior::Interior;
@@ -202,15 +203,42 @@ impl<'s> Tracer<'s> {
         // ones (POV-Ray's `NoSomethingFlagRayObjectCondition`).
         let image = ctx.kind.image();
         let reflection = ctx.kind.reflection;
-        match self
+        let hit = self
             .aggregate
             .closest(objects, ctx.ray, MIN_ISECT_DEPTH, f64::INFINITY, |i| {
                 let f = &objects[i].flags;
                 !((image && f.no_image) || (reflection && f.no_reflection))
-            }) {
-            None => self.scene.background.rgb,
-            Some(hit) => self.shade(ctx, &hit, weight, level),
+            });
+        let atmosphere = &self.scene.atmosphere;
+        let (c, depth) = match hit {
+            None => {
+                let bg = self.scene.background.rgb;
+                let c = match &atmosphere.sky_sphere {
+                    Some(sky) => sky.colour(ctx.ray.direction, bg),
+                    None => bg,
+                };
+                (c, NO_HIT_DEPTH)
+            }
+            Some(hit) => (self.shade(ctx, &hit, weight, level), hit.t),
+        };
+        // Rainbows, then fogs, along the ray's length when it runs through the
+        // atmosphere or hollow objects only (`Trace::TraceRay`: `IsHollowRay`).
+        if atmosphere.rainbows.is_empty() && atmosphere.fogs.is_empty()
+            || !ctx.interiors.iter().all(|i| i.hollow)
+        {
+            return c;
         }
+        let d = ctx.ray.direction;
+        let c = if atmosphere.rainbows.is_empty() {
+            c
+        } else {
+            apply_rainbows(&atmosphere.rainbows, d, depth, c, |i| rainbow_jitter(d, i))
+        };
+        if atmosphere.fogs.is_empty() {
+            return c;
+        }
+        let noise = self.scene.settings.noise_generator;
+        apply_fogs(&atmosphere.fogs, ctx.ray, depth, c, noise)
     }
 
     /// Surface colour at the hit of a ray (POV-Ray `ComputeTextureColour`).

@@ -30,6 +30,8 @@ pub struct Interior {
     pub fade_power: f32,
     /// `fade_colour` (default black).
     pub fade_colour: Vec3,
+    /// Whether the object is `hollow`: fog and rainbows are seen inside it.
+    pub hollow: bool,
 }
 
 static NEXT_ID: AtomicU32 = AtomicU32::new(1);
@@ -46,6 +48,7 @@ const fn with_defaults(id: u32, ior: f32) -> Interior {
         fade_distance: 0.0,
         fade_power: 0.0,
         fade_colour: Vec3::ZERO,
+        hollow: false,
     }
 }
 

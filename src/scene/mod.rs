@@ -1,6 +1,7 @@
 //! The scene stage: resolved camera, lights, objects and materials, with every transform
 //! applied and every default filled in. Built from the syntax tree by [`build::build_scene`].
 
+pub mod atmosphere;
 pub mod build;
 pub mod camera;
 pub mod colour;
@@ -40,6 +41,8 @@ pub struct Scene {
     pub objects: Vec<Object>,
     /// Colour of rays that hit nothing, as POV-Ray stores it for this gamma mode.
     pub background: Colour,
+    /// The sky sphere, fogs and rainbows.
+    pub atmosphere: atmosphere::Atmosphere,
     /// Scene-wide settings.
     pub settings: GlobalSettings,
 }

@@ -64,6 +64,139 @@ pub enum Item {
     GlobalSettings(Vec<Spanned<GlobalSetting>>),
     /// `background { colour }`
     Background(ColourValue),
+    /// `sky_sphere { }`
+    SkySphere(SkySphereNode),
+    /// `fog { }`
+    Fog(FogNode),
+    /// `rainbow { }`
+    Rainbow(RainbowNode),
+}
+
+/// `sky_sphere { pigment { } … emission C transforms }` (POV-Ray `Parse_Skysphere`).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct SkySphereNode {
+    /// The layers, bottom first.
+    pub pigments: Vec<Spanned<PigmentNode>>,
+    /// `emission C` (red, green, blue), default white.
+    pub emission: Option<[f64; 3]>,
+    /// Transforms of the whole sky, in order.
+    pub transforms: Vec<TransformOp>,
+}
+
+/// `fog { }` (POV-Ray `Parse_Fog`), with its defaults filled in (`Create_Fog`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FogNode {
+    /// `fog_type`: 1 constant, 2 ground fog (anything else behaves as 1).
+    pub fog_type: i64,
+    /// `distance` (default 0: the fog has no effect).
+    pub distance: f64,
+    /// `color` with filter and transmit.
+    pub colour: ColourValue,
+    /// `fog_alt`.
+    pub alt: f64,
+    /// `fog_offset`.
+    pub offset: f64,
+    /// `turb_depth` (default 0.5).
+    pub turb_depth: f64,
+    /// `up`, already transformed (normalised when the fog is built).
+    pub up: DVec3,
+    /// `turbulence`, `octaves`, `omega`, `lambda`: the turbulence, once any is given.
+    pub turbulence: Option<FogTurbulence>,
+}
+
+impl Default for FogNode {
+    fn default() -> Self {
+        FogNode {
+            fog_type: 1,
+            distance: 0.0,
+            colour: ColourValue::default(),
+            alt: 0.0,
+            offset: 0.0,
+            turb_depth: 0.5,
+            up: DVec3::Y,
+            turbulence: None,
+        }
+    }
+}
+
+/// A fog's turbulence (POV-Ray's classic turbulence warp, defaults 6, 0.5, 2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FogTurbulence {
+    /// `turbulence V`.
+    pub amount: DVec3,
+    /// `octaves N`, clamped to 1..=10.
+    pub octaves: i64,
+    /// `omega W`.
+    pub omega: f64,
+    /// `lambda L`.
+    pub lambda: f64,
+}
+
+impl Default for FogTurbulence {
+    fn default() -> Self {
+        FogTurbulence {
+            amount: DVec3::ZERO,
+            octaves: 6,
+            omega: 0.5,
+            lambda: 2.0,
+        }
+    }
+}
+
+/// `rainbow { }` (POV-Ray `Parse_Rainbow`), with the values as written: angles in
+/// degrees, vectors not yet normalised.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RainbowNode {
+    /// `angle` in degrees.
+    pub angle: f64,
+    /// `width` in degrees.
+    pub width: f64,
+    /// `distance` (default 1e7).
+    pub distance: f64,
+    /// `jitter`.
+    pub jitter: f64,
+    /// `direction`: the antisolar vector.
+    pub direction: DVec3,
+    /// `up`.
+    pub up: DVec3,
+    /// `arc_angle` in degrees (default 180), if given.
+    pub arc_angle: Option<f64>,
+    /// `falloff_angle` in degrees (default 180), if given.
+    pub falloff_angle: Option<f64>,
+    /// `color_map`.
+    pub colour_map: Option<Vec<(f64, ColourValue)>>,
+}
+
+impl RainbowNode {
+    /// The arc and falloff angles as POV-Ray stores them (`Parse_Rainbow`): half the
+    /// angle in radians; an arc angle not given keeps the raw default 180, a falloff
+    /// angle not given is the arc angle (or that default).
+    pub fn arc_and_falloff(&self) -> (f64, f64) {
+        const HALF_DEGREE: f64 = 0.008_726_646_259_971_648; // M_PI_360
+        let arc = self.arc_angle.map_or(180.0, |a| a * HALF_DEGREE);
+        let falloff = match (self.falloff_angle, self.arc_angle) {
+            (Some(f), _) => f * HALF_DEGREE,
+            (None, Some(_)) => arc,
+            (None, None) => 180.0,
+        };
+        (arc, falloff)
+    }
+}
+
+impl Default for RainbowNode {
+    fn default() -> Self {
+        RainbowNode {
+            angle: 0.0,
+            width: 0.0,
+            distance: 1.0e7,
+            jitter: 0.0,
+            direction: DVec3::ZERO,
+            up: DVec3::Y,
+            arc_angle: None,
+            falloff_angle: None,
+            colour_map: None,
+        }
+    }
 }
 
 /// One statement inside `camera { }`.

@@ -34,6 +34,12 @@ pub enum Value {
     Camera(Vec<Spanned<CameraItem>>),
     /// `light_source { }`
     Light(LightSourceNode),
+    /// `sky_sphere { }`
+    SkySphere(SkySphereNode),
+    /// `fog { }`
+    Fog(FogNode),
+    /// `rainbow { }`
+    Rainbow(RainbowNode),
     /// `transform { }`: the elementary transforms in order.
     Transform(Vec<TransformOp>),
     /// `color_map { }`
@@ -92,6 +98,9 @@ impl Value {
             Value::Material(_) => "a material",
             Value::Camera(_) => "a camera",
             Value::Light(_) => "a light source",
+            Value::SkySphere(_) => "a sky_sphere",
+            Value::Fog(_) => "a fog",
+            Value::Rainbow(_) => "a rainbow",
             Value::Transform(_) => "a transform",
             Value::ColourMap(_) => "a color_map",
             Value::Macro(_) => "a macro",

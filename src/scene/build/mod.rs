@@ -2,6 +2,7 @@
 
 use glam::Vec3;
 
+mod atmosphere;
 mod files;
 mod material;
 mod object;
@@ -63,6 +64,7 @@ pub fn build_scene_with(
     let mut lights = Vec::new();
     let mut objects = Vec::new();
     let mut background = ColourValue::default();
+    let mut atmosphere = super::atmosphere::Atmosphere::default();
     let mut assumed_gamma: Option<f64> = None;
     let mut settings = GlobalSettings::default();
     let mut noise_generator = NoiseGenerator::default();
@@ -112,6 +114,19 @@ pub fn build_scene_with(
                 object::build_object(&ctx, o, item.span, &mut objects, &mut warnings)?
             }
             Item::Background(c) => background = c,
+            Item::SkySphere(node) => {
+                if atmosphere.sky_sphere.is_some() {
+                    // POV-Ray: "Only one sky-sphere allowed (last one will be used)."
+                    warnings.push(warning(
+                        located,
+                        item.span,
+                        "only one sky_sphere is allowed; the last one is used",
+                    ));
+                }
+                atmosphere.sky_sphere = Some(atmosphere::build_sky_sphere(&ctx, &node)?);
+            }
+            Item::Fog(node) => atmosphere.fogs.push(atmosphere::build_fog(&node)),
+            Item::Rainbow(node) => atmosphere.rainbows.push(atmosphere::build_rainbow(&node)),
             Item::GlobalSettings(list) => {
                 for s in &list {
                     match s.value {
@@ -159,6 +174,11 @@ pub fn build_scene_with(
     for o in &mut objects {
         o.visit_textures(&mut |t| resolve_scene_settings(t, noise_generator, number_of_waves));
     }
+    if let Some(sky) = &mut atmosphere.sky_sphere {
+        for p in &mut sky.pigments {
+            resolve_pigment(p, noise_generator, number_of_waves);
+        }
+    }
 
     // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
     // earlier modes drop filter and transmit.
@@ -175,6 +195,7 @@ pub fn build_scene_with(
             lights,
             objects,
             background: bg,
+            atmosphere,
             settings,
         },
         warnings,

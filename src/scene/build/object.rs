@@ -861,6 +861,8 @@ fn finish(p: Pending, parent: Option<&Inherited>, default: &Texture) -> Object {
         flags.double_illuminate |= up.flags.double_illuminate;
         flags.hollow |= up.flags.hollow;
     }
+    // The object's hollow flag goes to its interior (POV-Ray `Post_Process`).
+    interior.hollow = flags.hollow;
     let clip: Vec<Object> = p
         .clip
         .into_iter()

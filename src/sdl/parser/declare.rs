@@ -130,6 +130,18 @@ impl<'a> Parser<'a> {
                 self.next()?;
                 Value::Transform(self.parse_transform_block()?)
             }
+            "sky_sphere" => {
+                self.next()?;
+                Value::SkySphere(self.parse_sky_sphere(t.span)?)
+            }
+            "fog" => {
+                self.next()?;
+                Value::Fog(self.parse_fog()?)
+            }
+            "rainbow" => {
+                self.next()?;
+                Value::Rainbow(self.parse_rainbow(t.span)?)
+            }
             "color_map" | "colour_map" => {
                 self.next()?;
                 Value::ColourMap(self.parse_colour_map()?)

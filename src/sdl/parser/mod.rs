@@ -3,6 +3,7 @@
 //! tokenizer does), evaluates expressions and declarations as it goes, and builds the
 //! syntax tree.
 
+mod atmosphere;
 mod bicubic;
 mod blob;
 mod camera;
@@ -696,6 +697,9 @@ impl<'a> Parser<'a> {
                 self.expect_punct('}', "to close `background`")?;
                 Item::Background(c)
             }
+            TokenKind::Ident("sky_sphere") => Item::SkySphere(self.parse_sky_sphere(start)?),
+            TokenKind::Ident("fog") => Item::Fog(self.parse_fog()?),
+            TokenKind::Ident("rainbow") => Item::Rainbow(self.parse_rainbow(start)?),
             TokenKind::Ident(word) if self.symbols.contains(word) => {
                 let kind = self.symbol_value(word).expect("declared").kind_name();
                 let hint = if kind == "an object" {

@@ -1,0 +1,316 @@
+//! What rays meet outside the objects: the sky sphere behind everything, fogs along each
+//! ray and rainbows in front of the sky (POV-Ray's `SKYSPHERE`, `FOG` and `RAINBOW` of
+//! atmosph.cpp, applied as `Trace::ComputeSky`, `Trace::ComputeFog` and
+//! `Trace::ComputeRainbow` in trace.cpp).
+
+use glam::{DVec3, Vec3};
+
+use super::colour::Colour;
+use super::geometry::{EPSILON, Ray};
+use super::noise::{NoiseGenerator, Turbulence};
+use super::pattern::ColourMap;
+use super::texture::Pigment;
+use super::transform::Transform;
+
+/// Depth of a ray that hits nothing (POV-Ray's `BOUND_HUGE`, an `Intersection`'s
+/// initial depth): what fogs and rainbows see for it.
+pub const NO_HIT_DEPTH: f64 = 2.0e10;
+
+/// `sky_sphere { }`: layered pigments looked up by the ray direction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SkySphere {
+    /// The layers, bottom (first written) first.
+    pub pigments: Vec<Pigment>,
+    /// `emission` (default white).
+    pub emission: Vec3,
+    /// The sky's transform: directions are taken back through it as points.
+    pub transform: Transform,
+    /// Composed by the rules of language versions before 3.7.
+    pub legacy: bool,
+}
+
+impl SkySphere {
+    /// The sky seen along unit direction `d` over the background `background`, as
+    /// POV-Ray 3.7 composes it (`Trace::ComputeSky`, language version ≥ 3.7): from the
+    /// top layer down, each layer adds its colour times its opacity, times the light
+    /// its upper layers let through (`C·f + t`), times the emission; the background is
+    /// the bottom layer, opaque.
+    pub fn colour(&self, d: DVec3, background: Vec3) -> Vec3 {
+        let p = self.transform.inverse_point(d);
+        if self.legacy {
+            return self.legacy_colour(p, background);
+        }
+        let mut col = Vec3::ZERO;
+        let mut through = Vec3::ONE;
+        for pigment in self.pigments.iter().rev() {
+            let c = pigment.colour_at(p);
+            let opacity = (1.0 - c.filter as f64 - c.transmit as f64) as f32;
+            col += c.rgb * opacity * through * self.emission;
+            through *= c.filter_colour();
+        }
+        col + background * through
+    }
+
+    /// The sky at pattern point `p` by the pre-3.7 rules (`Trace::ComputeSky`, language
+    /// version < 3.7): each layer adds its colour times its opacity times what the
+    /// layers above let through, `|f| + |t|` of the product of their colours; the
+    /// emission scales the sum, and the background shows through by `C·f + t` of that
+    /// product.
+    fn legacy_colour(&self, p: DVec3, background: Vec3) -> Vec3 {
+        let mut col = Vec3::ZERO;
+        let mut product = Colour {
+            rgb: Vec3::ONE,
+            filter: 1.0,
+            transmit: 1.0,
+        };
+        let mut trans = 1.0f64;
+        for pigment in self.pigments.iter().rev() {
+            let c = pigment.colour_at(p);
+            let att = trans * (1.0 - c.filter as f64 - c.transmit as f64);
+            col += super::colour::scale(c.rgb, att);
+            product.rgb *= c.rgb;
+            product.filter *= c.filter;
+            product.transmit *= c.transmit;
+            trans = product.filter.abs() as f64 + product.transmit.abs() as f64;
+        }
+        col *= self.emission;
+        col + background * (product.rgb * product.filter + Vec3::splat(product.transmit))
+    }
+}
+
+/// How a fog's density varies.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FogKind {
+    /// `fog_type 1` (and any unknown type): the same everywhere.
+    Constant,
+    /// `fog_type 2`: dense below `fog_offset`, thinning above as `1 / (1 + y²)` with
+    /// `y = (height − offset) / alt`.
+    Ground,
+}
+
+/// `fog { }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fog {
+    /// Constant or ground fog.
+    pub kind: FogKind,
+    /// `distance`: the depth at which the fog lets `1/e` through.
+    pub distance: f64,
+    /// `color`, with filter and transmit (the least the fog lets through).
+    pub colour: Colour,
+    /// `fog_alt`.
+    pub alt: f64,
+    /// `fog_offset`.
+    pub offset: f64,
+    /// `turb_depth`, single precision as POV-Ray keeps it.
+    pub turb_depth: f64,
+    /// `up`, unit length.
+    pub up: DVec3,
+    /// `turbulence`, `octaves`, `omega`, `lambda`.
+    pub turbulence: Option<Turbulence>,
+}
+
+impl Fog {
+    /// How much of the light the fog lets through along `width` of `ray` from its origin
+    /// (POV-Ray `ComputeConstantFogColour` and `ComputeGroundFogColour`).
+    fn transmittance(&self, ray: &Ray, width: f64, noise: NoiseGenerator) -> f64 {
+        let (o, d) = (ray.origin, ray.direction);
+        let mut width = width;
+        match self.kind {
+            FogKind::Constant => {
+                if let Some(turb) = &self.turbulence {
+                    let p = (o + d * (width / 2.0)) * turb.amount;
+                    width *= self.turbulence_thinning(turb, p, width, noise);
+                }
+                (-width / self.distance).exp()
+            }
+            FogKind::Ground => {
+                let p1 = o;
+                let p2 = p1 + d * width;
+                let start = (p1.dot(self.up) - self.offset) / self.alt;
+                let end = (p2.dot(self.up) - self.offset) / self.alt;
+                // The mean density between the two heights: the integral of the
+                // density (atan above 0, linear below) over the height difference.
+                let density = if start <= 0.0 {
+                    if end <= 0.0 {
+                        1.0
+                    } else {
+                        (end.atan() - start) / (end - start)
+                    }
+                } else if end <= 0.0 {
+                    (start.atan() - end) / (start - end)
+                } else {
+                    let delta = start - end;
+                    if delta.abs() > EPSILON {
+                        (start.atan() - end.atan()) / delta
+                    } else {
+                        1.0 / (start * start + 1.0)
+                    }
+                };
+                if let Some(turb) = &self.turbulence {
+                    let p = (p1 + p2) * 0.5 * turb.amount;
+                    width *= self.turbulence_thinning(turb, p, width, noise);
+                }
+                (-width * density / self.distance).exp()
+            }
+        }
+    }
+
+    /// The factor turbulence scales a fog's depth by: `1 − k·min(1, turb·turb_depth)`
+    /// with `k = exp(−width / distance)`, so far fog is less turbulent.
+    fn turbulence_thinning(
+        &self,
+        turb: &Turbulence,
+        p: DVec3,
+        width: f64,
+        noise: NoiseGenerator,
+    ) -> f64 {
+        let k = (-width / self.distance).exp();
+        1.0 - k * (turb.scalar(p, noise) * self.turb_depth).min(1.0)
+    }
+}
+
+/// Every fog over the `depth` of `ray`, applied to the colour `c` seen at its end
+/// (POV-Ray `Trace::ComputeFog`): each fog lets through `max(exp(−depth/distance),
+/// transmit)` of the light, filtered by its colour by `filter`, and adds its colour for
+/// what it holds back. `fogs` are in scene order; POV-Ray sums them last first.
+pub fn apply_fogs(fogs: &[Fog], ray: &Ray, depth: f64, c: Vec3, noise: NoiseGenerator) -> Vec3 {
+    let mut sum_att = Vec3::ONE;
+    let mut sum_col = Vec3::ZERO;
+    for fog in fogs.iter().rev() {
+        if fog.distance.abs() <= EPSILON {
+            continue;
+        }
+        let mut att = fog.transmittance(ray, depth, noise);
+        let fc = fog.colour;
+        if att < fc.transmit as f64 {
+            att = fc.transmit as f64;
+        }
+        let f = fc.filter as f64;
+        let scale = |a: f32, c: f32| (a as f64 * (att * ((1.0 - f) + f * c as f64))) as f32;
+        sum_att = Vec3::new(
+            scale(sum_att.x, fc.rgb.x),
+            scale(sum_att.y, fc.rgb.y),
+            scale(sum_att.z, fc.rgb.z),
+        );
+        sum_col += super::colour::scale(fc.rgb, 1.0 - att);
+    }
+    sum_col + sum_att * c
+}
+
+/// `rainbow { }`, with POV-Ray's derived values (`Parse_Rainbow`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rainbow {
+    /// `distance`.
+    pub distance: f64,
+    /// `jitter`.
+    pub jitter: f64,
+    /// Angle of the bow's inner edge in radians (`angle − width/2`).
+    pub angle: f64,
+    /// `width` in radians.
+    pub width: f64,
+    /// Half the `arc_angle` in radians (or the raw default 180).
+    pub arc_angle: f64,
+    /// Half the `falloff_angle` in radians (or as the arc angle).
+    pub falloff_angle: f64,
+    /// `arc_angle − falloff_angle`.
+    pub falloff_width: f64,
+    /// The unit antisolar vector (`direction`).
+    pub antisolar: DVec3,
+    /// The unit up vector, made perpendicular to the antisolar one.
+    pub up: DVec3,
+    /// `up × antisolar`, unit.
+    pub right: DVec3,
+    /// The colours across the bow, inner edge at 0 (a gradient along x in POV-Ray).
+    pub map: Option<ColourMap>,
+}
+
+/// Every rainbow seen along unit direction `d` of a ray of `depth`, over the colour `c`
+/// (POV-Ray `Trace::ComputeRainbow`): the rainbows the direction falls in are averaged.
+/// `jitter` gives the number in [0, 1) that jitters a bow's colour index.
+pub fn apply_rainbows(
+    rainbows: &[Rainbow],
+    d: DVec3,
+    depth: f64,
+    c: Vec3,
+    jitter: impl Fn(usize) -> f64,
+) -> Vec3 {
+    let mut sum = Vec3::ZERO;
+    let mut n = 0u32;
+    for (i, r) in rainbows.iter().enumerate().rev() {
+        let Some(map) = &r.map else { continue };
+        if r.distance == 0.0 || r.width == 0.0 {
+            continue;
+        }
+        let x = d.dot(r.right);
+        let mut y = d.dot(r.up);
+        let l = x * x + y * y;
+        if l > 0.0 {
+            y /= l.sqrt();
+        }
+        let angle = y.acos().abs();
+        if !(angle <= r.arc_angle) {
+            continue;
+        }
+        let dot = d.dot(r.antisolar);
+        if !(dot >= 0.0) {
+            continue;
+        }
+        let mut index = (dot.acos() - r.angle) / r.width;
+        if r.jitter > 0.0 {
+            index += (2.0 * jitter(i) - 1.0) * r.jitter;
+        }
+        if !(index >= 0.0 && index <= 1.0 - EPSILON) {
+            continue;
+        }
+        let cr = map.lookup(index);
+        let fade = if r.falloff_width > 0.0 && angle > r.falloff_angle {
+            let f = (angle - r.falloff_angle) / r.falloff_width;
+            (3.0 - 2.0 * f) * f * f
+        } else {
+            0.0
+        };
+        let t = cr.transmit as f64;
+        let k = (-depth / r.distance).exp().max(fade * (1.0 - t) + t);
+        let ki = 1.0 - k;
+        let f = cr.filter as f64 * ki;
+        let add = |s: f32, c: f32, r: f32| {
+            (s as f64 + (k * c as f64 * ((1.0 - f) + f * r as f64) + ki * r as f64)) as f32
+        };
+        sum = Vec3::new(
+            add(sum.x, c.x, cr.rgb.x),
+            add(sum.y, c.y, cr.rgb.y),
+            add(sum.z, c.z, cr.rgb.z),
+        );
+        n += 1;
+    }
+    if n == 0 {
+        return c;
+    }
+    sum * (1.0 / n as f32)
+}
+
+/// A number in [0, 1) for jittering rainbow `i` along direction `d`: a hash of the
+/// direction, so that a pixel's jitter does not depend on the order pixels are traced
+/// in. (POV-Ray draws from one pseudo-random sequence per render thread instead.)
+pub fn rainbow_jitter(d: DVec3, i: usize) -> f64 {
+    let mut h = (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    for v in [d.x, d.y, d.z] {
+        h ^= v.to_bits();
+        // splitmix64's finaliser.
+        h = (h ^ (h >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        h = (h ^ (h >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        h ^= h >> 31;
+    }
+    (h >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// Everything outside the objects.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Atmosphere {
+    /// The last `sky_sphere`, if any.
+    pub sky_sphere: Option<SkySphere>,
+    /// Fogs in scene order.
+    pub fogs: Vec<Fog>,
+    /// Rainbows in scene order.
+    pub rainbows: Vec<Rainbow>,
+}
