@@ -89,21 +89,25 @@ fn render_in_current_pool(
         .as_ref()
         .map(|aa| Difference::new(aa, scene.settings.gamma));
     let work = blocks(w, h, BLOCK_SIZE);
-    let run = || -> Vec<(Vec<Vec3>, RayCounts)> {
-        work.par_iter()
-            .map(|b| {
-                let before = stats::thread_counts();
-                let px = match (&options.antialias, &diff) {
-                    (Some(aa), Some(d)) => render_block_aa(*b, aa, d, &sample),
-                    _ => render_block_plain(*b, &sample),
-                };
-                let counts = stats::thread_counts() - before;
-                progress(u64::from(b.width * b.height));
-                (px, counts)
-            })
-            .collect()
+    let one_block = |b: &sampling::Block| {
+        let before = stats::thread_counts();
+        let px = match (&options.antialias, &diff) {
+            (Some(aa), Some(d)) => render_block_aa(*b, aa, d, &sample),
+            _ => render_block_plain(*b, &sample),
+        };
+        let counts = stats::thread_counts() - before;
+        progress(u64::from(b.width * b.height));
+        (px, counts)
     };
-    let results = run();
+    // A scene that draws from POV-Ray's random sequence (rainbow jitter) is rendered
+    // block after block on one thread, as POV-Ray renders with one thread, so that each
+    // ray draws the number POV-Ray's does, whatever the thread count.
+    let results: Vec<(Vec<Vec3>, RayCounts)> = if scene.atmosphere.draws_random_numbers() {
+        trace::restart_random_sequence();
+        work.iter().map(one_block).collect()
+    } else {
+        work.par_iter().map(one_block).collect()
+    };
     let mut pixels = vec![Vec3::ZERO; (w * h) as usize];
     let mut rays = RayCounts::default();
     for (b, (px, counts)) in work.iter().zip(results) {

@@ -15,7 +15,9 @@ use super::shading::{
 use super::spectral::SpectralBand;
 use crate::accel::{Aggregate, Hit};
 use crate::scene::Scene;
-use crate::scene::atmosphere::{NO_HIT_DEPTH, apply_fogs, apply_rainbows, rainbow_jitter};
+use crate::scene::atmosphere::{
+    NO_HIT_DEPTH, RANDOM_TABLE_LEN, apply_fogs, apply_rainbows, random_table,
+};
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::interior::Interior;
@@ -116,6 +118,22 @@ pub const MAX_RAY_DEPTH: u32 = 256;
 thread_local! {
     /// Nesting depth of [`Tracer::trace`] on this thread.
     static RAY_DEPTH: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+    /// Where this thread is in POV-Ray's random sequence (a `Trace`'s
+    /// `randomNumberGenerator`): the index of the number drawn last.
+    static RANDOM_INDEX: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// Restarts this thread's random sequence, as a new POV-Ray `Trace` starts it.
+pub fn restart_random_sequence() {
+    RANDOM_INDEX.set(0);
+}
+
+/// The next number of this thread's random sequence
+/// (`RandomDoubleSequence::Generator::operator()`: the index moves on, then is read).
+fn next_random() -> f64 {
+    let i = (RANDOM_INDEX.get() + 1) % RANDOM_TABLE_LEN;
+    RANDOM_INDEX.set(i);
+    random_table()[i]
 }
 
 impl<'s> Tracer<'s> {
@@ -232,7 +250,7 @@ impl<'s> Tracer<'s> {
         let c = if atmosphere.rainbows.is_empty() {
             c
         } else {
-            apply_rainbows(&atmosphere.rainbows, d, depth, c, |i| rainbow_jitter(d, i))
+            apply_rainbows(&atmosphere.rainbows, d, depth, c, next_random)
         };
         if atmosphere.fogs.is_empty() {
             return c;

@@ -226,17 +226,18 @@ pub struct Rainbow {
 
 /// Every rainbow seen along unit direction `d` of a ray of `depth`, over the colour `c`
 /// (POV-Ray `Trace::ComputeRainbow`): the rainbows the direction falls in are averaged.
-/// `jitter` gives the number in [0, 1) that jitters a bow's colour index.
+/// `jitter` draws the next number in [0, 1) of the sequence that jitters a bow's colour
+/// index, once for each jittered rainbow the direction falls in.
 pub fn apply_rainbows(
     rainbows: &[Rainbow],
     d: DVec3,
     depth: f64,
     c: Vec3,
-    jitter: impl Fn(usize) -> f64,
+    mut jitter: impl FnMut() -> f64,
 ) -> Vec3 {
     let mut sum = Vec3::ZERO;
     let mut n = 0u32;
-    for (i, r) in rainbows.iter().enumerate().rev() {
+    for r in rainbows.iter().rev() {
         let Some(map) = &r.map else { continue };
         if r.distance == 0.0 || r.width == 0.0 {
             continue;
@@ -257,7 +258,7 @@ pub fn apply_rainbows(
         }
         let mut index = (dot.acos() - r.angle) / r.width;
         if r.jitter > 0.0 {
-            index += (2.0 * jitter(i) - 1.0) * r.jitter;
+            index += (2.0 * jitter() - 1.0) * r.jitter;
         }
         if !(index >= 0.0 && index <= 1.0 - EPSILON) {
             continue;
@@ -289,19 +290,62 @@ pub fn apply_rainbows(
     sum * (1.0 / n as f32)
 }
 
-/// A number in [0, 1) for jittering rainbow `i` along direction `d`: a hash of the
-/// direction, so that a pixel's jitter does not depend on the order pixels are traced
-/// in. (POV-Ray draws from one pseudo-random sequence per render thread instead.)
-pub fn rainbow_jitter(d: DVec3, i: usize) -> f64 {
-    let mut h = (i as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    for v in [d.x, d.y, d.z] {
-        h ^= v.to_bits();
-        // splitmix64's finaliser.
-        h = (h ^ (h >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        h = (h ^ (h >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        h ^= h >> 31;
+/// Length of POV-Ray's table of pseudo-random numbers (`RandomDoubleSequence(0, 1,
+/// 32768)` of a `Trace`).
+pub const RANDOM_TABLE_LEN: usize = 32768;
+
+/// POV-Ray's table of pseudo-random numbers in [0, 1) that a `Trace` draws from for
+/// rainbow jitter (`RandomDoubles` in randomsequences.cpp): the outputs of a Mersenne
+/// Twister (MT19937, default seed 5489) divided by 2³².
+pub fn random_table() -> &'static [f64] {
+    static TABLE: std::sync::OnceLock<Vec<f64>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut mt = Mt19937::new(5489);
+        (0..RANDOM_TABLE_LEN)
+            .map(|_| mt.next() as f64 / 4_294_967_296.0)
+            .collect()
+    })
+}
+
+/// The 32-bit Mersenne Twister MT19937 (Matsumoto and Nishimura).
+struct Mt19937 {
+    state: [u32; 624],
+    index: usize,
+}
+
+impl Mt19937 {
+    fn new(seed: u32) -> Self {
+        let mut state = [0u32; 624];
+        state[0] = seed;
+        for i in 1..624 {
+            let prev = state[i - 1];
+            state[i] = 1_812_433_253u32
+                .wrapping_mul(prev ^ (prev >> 30))
+                .wrapping_add(i as u32);
+        }
+        Mt19937 { state, index: 624 }
     }
-    (h >> 11) as f64 / (1u64 << 53) as f64
+
+    fn next(&mut self) -> u32 {
+        if self.index >= 624 {
+            for i in 0..624 {
+                let y = (self.state[i] & 0x8000_0000) | (self.state[(i + 1) % 624] & 0x7FFF_FFFF);
+                let mut v = self.state[(i + 397) % 624] ^ (y >> 1);
+                if y & 1 != 0 {
+                    v ^= 0x9908_B0DF;
+                }
+                self.state[i] = v;
+            }
+            self.index = 0;
+        }
+        let mut y = self.state[self.index];
+        self.index += 1;
+        y ^= y >> 11;
+        y ^= (y << 7) & 0x9D2C_5680;
+        y ^= (y << 15) & 0xEFC6_0000;
+        y ^= y >> 18;
+        y
+    }
 }
 
 /// Everything outside the objects.
@@ -313,4 +357,26 @@ pub struct Atmosphere {
     pub fogs: Vec<Fog>,
     /// Rainbows in scene order.
     pub rainbows: Vec<Rainbow>,
+}
+
+impl Atmosphere {
+    /// Whether a rainbow draws random numbers: then POV-Ray's image depends on the order
+    /// rays are traced in, and blocks are rendered one after the other.
+    pub fn draws_random_numbers(&self) -> bool {
+        self.rainbows.iter().any(|r| r.jitter > 0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mersenne_twister_matches_its_reference_output() {
+        // The C++ standard's check: the 10000th output of a default-seeded mt19937.
+        let mut mt = Mt19937::new(5489);
+        let v = (0..10000).map(|_| mt.next()).last();
+        assert_eq!(v, Some(4_123_659_995));
+        assert_eq!(random_table()[0], 3_499_211_612.0 / 4_294_967_296.0);
+    }
 }

@@ -23,7 +23,8 @@ impl<'a> Parser<'a> {
                 "pigment" => {
                     self.next()?;
                     let p = self.parse_pigment()?;
-                    sky.pigments.push(Spanned::new(p, t.span.to(self.last_span)));
+                    sky.pigments
+                        .push(Spanned::new(p, t.span.to(self.last_span)));
                 }
                 "emission" => {
                     self.next()?;
@@ -34,10 +35,9 @@ impl<'a> Parser<'a> {
                     Some(op) => sky.transforms.push(op),
                     None => {
                         let t = *self.peek()?;
-                        return Err(self.expected(
-                            t,
-                            &format!("{} or `}}`", expected(Role::SkySphereItem)),
-                        ));
+                        return Err(
+                            self.expected(t, &format!("{} or `}}`", expected(Role::SkySphereItem)))
+                        );
                     }
                 },
             }
@@ -65,7 +65,10 @@ impl<'a> Parser<'a> {
             let t = *self.peek()?;
             if let TokenKind::Number(_) | TokenKind::Punct('(' | '-' | '+') = t.kind {
                 fog.distance = self.parse_float()?;
-                self.warn(t.span.to(self.last_span), "should use the `distance` keyword");
+                self.warn(
+                    t.span.to(self.last_span),
+                    "should use the `distance` keyword",
+                );
                 continue;
             }
             let Some(word) = self.peek_ident()? else {
@@ -80,7 +83,10 @@ impl<'a> Parser<'a> {
                 }
                 w if self.is_float_symbol(w) => {
                     fog.distance = self.parse_float()?;
-                    self.warn(t.span.to(self.last_span), "should use the `distance` keyword");
+                    self.warn(
+                        t.span.to(self.last_span),
+                        "should use the `distance` keyword",
+                    );
                 }
                 "distance" => {
                     self.next()?;
@@ -130,7 +136,10 @@ impl<'a> Parser<'a> {
                 "translate" => {
                     self.next()?;
                     self.parse_vector()?;
-                    self.warn(t.span.to(self.last_span), "a fog's up vector can't be translated");
+                    self.warn(
+                        t.span.to(self.last_span),
+                        "a fog's up vector can't be translated",
+                    );
                 }
                 w => match self.parse_transform(w)? {
                     // The up vector is turned as a direction (`MTransDirection`).
