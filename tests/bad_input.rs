@@ -448,6 +448,48 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "a sky_sphere without a pigment (POV-Ray: \"Empty sky_sphere statement.\")",
+        file: "sky-sphere-empty.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a rainbow without a `direction`",
+        file: "rainbow-zero-direction.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a rainbow whose direction is along its `up` vector",
+        file: "rainbow-parallel-up.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a rainbow `arc_angle` above 360",
+        file: "rainbow-arc-angle.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a rainbow `arc_angle` smaller than its `falloff_angle`",
+        file: "rainbow-arc-below-falloff.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a pigment in a fog",
+        file: "fog-pigment.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a fog's bare distance, unknown `fog_type`, `translate`; two sky_spheres: POV-Ray's warnings",
+        file: "fog-warnings.pov",
+        args: &[],
+        fails: false,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

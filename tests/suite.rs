@@ -165,7 +165,7 @@ impl Fixture {
         );
         write(
             "b/exotic.pov",
-            &format!("{head}rainbow {{ angle 42.5 width 5 distance 1000 direction <0, 0, 1> }}\n"),
+            &format!("{head}media {{ absorption rgb 0.1 }}\n"),
         );
         write(
             "b/syntax.pov",
@@ -274,7 +274,7 @@ fn suite_runs_classifies_caches_and_gates() {
     );
     let exotic = get("b/exotic.pov");
     assert_eq!(exotic.status, Status::Unsupported, "{results}");
-    assert_eq!(exotic.reason, "`rainbow` keyword");
+    assert_eq!(exotic.reason, "`media` keyword");
     assert!(
         exotic.message.starts_with("exotic.pov:3:1: "),
         "{}",
@@ -317,7 +317,7 @@ fn suite_runs_classifies_caches_and_gates() {
         summary.starts_with("Of the 4 example scenes POV-Ray renders, povrs renders 2"),
         "{summary}"
     );
-    assert!(summary.contains("`rainbow` keyword"), "{summary}");
+    assert!(summary.contains("`media` keyword"), "{summary}");
     let page = read(&f.root.join("out/report/index.html"));
     assert!(page.contains("<table id=\"summary\">") && page.contains("<table id=\"causes\">"));
     assert_eq!(
@@ -438,7 +438,7 @@ fn suite_runs_classifies_caches_and_gates() {
     assert!(o.status.success(), "{}", text(&o));
     let new = read(&readme);
     assert!(new.contains("| 4 | 2 (50.0 %) | 1 | 1 | 1 |"), "{new}");
-    assert!(new.contains("`rainbow` keyword"), "{new}");
+    assert!(new.contains("`media` keyword"), "{new}");
     assert!(!new.contains("\nold\n"));
 }
 

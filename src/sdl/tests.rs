@@ -295,10 +295,10 @@ fn errors_name_line_column_and_expectation() {
     assert!(m.contains("missing `}`"), "{m}");
 
     // A known POV-Ray keyword that is not implemented says so by name.
-    let (l, c, m) = error("rainbow { angle 42.5 width 5 distance 1000 direction <0, 0, 1> }");
+    let (l, c, m) = error("media { absorption rgb 0.1 }");
     assert_eq!((l, c), (1, 1));
     assert!(
-        m.contains("`rainbow` is a POV-Ray keyword that povrs does not support yet"),
+        m.contains("`media` is a POV-Ray keyword that povrs does not support yet"),
         "{m}"
     );
     // Polynomial shapes: a wrong coefficient count or order is located.
@@ -963,4 +963,42 @@ fn pattern_and_pigment_function_errors() {
     let (_, _, m) =
         error("#declare P = function { pigment { bozo } }\n#declare G = function { P(x, y, z).q }");
     assert!(m.contains("member"), "{m}");
+}
+
+#[test]
+fn sky_sphere_fog_and_rainbow_declared_and_extended() {
+    let s = parse(
+        "#declare S = sky_sphere { pigment { rgb 1 } emission rgb 0.5 }\n\
+         sky_sphere { S pigment { rgbt <0, 0, 1, 0.5> } rotate y * 90 }\n\
+         #declare F = fog { fog_type 2 distance 5 fog_alt 2 turbulence 0.5 octaves 12 }\n\
+         fog { F rotate z * 90 color rgbf <1, 1, 1, 0.5> }\n\
+         #declare R = rainbow { angle 40 width 4 direction z }\n\
+         rainbow { R jitter 0.1 arc_angle 90 }",
+    );
+    let Item::SkySphere(sky) = &s.items[0].value else {
+        panic!("{:?}", s.items[0].value)
+    };
+    assert_eq!(sky.pigments.len(), 2);
+    assert_eq!(sky.emission, Some([0.5, 0.5, 0.5]));
+    assert_eq!(sky.transforms.len(), 1);
+    let Item::Fog(fog) = &s.items[1].value else {
+        panic!()
+    };
+    assert_eq!((fog.fog_type, fog.distance, fog.alt), (2, 5.0, 2.0));
+    assert_eq!(fog.colour.0, [1.0, 1.0, 1.0, 0.5, 0.0]);
+    // The up vector is turned by the rotation as it is read.
+    assert!(
+        (fog.up - DVec3::new(-1.0, 0.0, 0.0)).length() < 1e-12,
+        "{}",
+        fog.up
+    );
+    let turb = fog.turbulence.unwrap();
+    assert_eq!((turb.amount, turb.octaves), (DVec3::splat(0.5), 10));
+    let Item::Rainbow(r) = &s.items[2].value else {
+        panic!()
+    };
+    assert_eq!((r.angle, r.width, r.jitter), (40.0, 4.0, 0.1));
+    assert_eq!((r.direction, r.arc_angle), (DVec3::Z, Some(90.0)));
+    // Only one of each statement made it into the scene; the declarations are not.
+    assert_eq!(s.items.len(), 3);
 }

@@ -1,3 +1,3 @@
 #version 3.7;
 global_settings { assumed_gamma 1 }
-rainbow { angle 42.5 width 5 distance 1000 direction <0, 0, 1> }
+media { absorption rgb 0.1 }

@@ -1,0 +1,3 @@
+#version 3.7;
+global_settings { assumed_gamma 1 }
+rainbow { angle 42.5 width 5 direction z arc_angle 400 }
