@@ -242,27 +242,9 @@ pub fn apply_rainbows(
         if r.distance == 0.0 || r.width == 0.0 {
             continue;
         }
-        let x = d.dot(r.right);
-        let mut y = d.dot(r.up);
-        let l = x * x + y * y;
-        if l > 0.0 {
-            y /= l.sqrt();
-        }
-        let angle = y.acos().abs();
-        if !(angle <= r.arc_angle) {
+        let Some((angle, index)) = bow_position(r, d, &mut jitter) else {
             continue;
-        }
-        let dot = d.dot(r.antisolar);
-        if !(dot >= 0.0) {
-            continue;
-        }
-        let mut index = (dot.acos() - r.angle) / r.width;
-        if r.jitter > 0.0 {
-            index += (2.0 * jitter() - 1.0) * r.jitter;
-        }
-        if !(index >= 0.0 && index <= 1.0 - EPSILON) {
-            continue;
-        }
+        };
         let cr = map.lookup(index);
         let fade = if r.falloff_width > 0.0 && angle > r.falloff_angle {
             let f = (angle - r.falloff_angle) / r.falloff_width;
@@ -288,6 +270,32 @@ pub fn apply_rainbows(
         return c;
     }
     sum * (1.0 / n as f32)
+}
+
+/// Where unit direction `d` falls in rainbow `r`: its angle from the bow's up vector
+/// about the antisolar one, and its index across the bow (jittered), when it is inside
+/// the arc, in front, and in the bow.
+fn bow_position(r: &Rainbow, d: DVec3, jitter: &mut impl FnMut() -> f64) -> Option<(f64, f64)> {
+    let x = d.dot(r.right);
+    let mut y = d.dot(r.up);
+    let l = x * x + y * y;
+    if l > 0.0 {
+        y /= l.sqrt();
+    }
+    let angle = y.acos().abs();
+    if angle <= r.arc_angle {
+        let dot = d.dot(r.antisolar);
+        if dot >= 0.0 {
+            let mut index = (dot.acos() - r.angle) / r.width;
+            if r.jitter > 0.0 {
+                index += (2.0 * jitter() - 1.0) * r.jitter;
+            }
+            if (0.0..=1.0 - EPSILON).contains(&index) {
+                return Some((angle, index));
+            }
+        }
+    }
+    None
 }
 
 /// Length of POV-Ray's table of pseudo-random numbers (`RandomDoubleSequence(0, 1,
