@@ -1,8 +1,9 @@
 //! Tracing one ray: nearest hit through the BVH, POV-Ray's lighting at the hit (ambient,
 //! diffuse, phong, specular, hard shadows, fade), reflection, and refraction through the
-//! objects' interiors, with POV-Ray's trace-level and `adc_bailout` rules
-//! (`Trace::TraceRay`, `ComputeLightedTexture`, `ComputeReflection`, `ComputeRefraction`
-//! in trace.cpp).
+//! objects' interiors, with POV-Ray's trace-level and `adc_bailout` rules, and the sky,
+//! rainbows and fogs along each ray (`Trace::TraceRay`, `ComputeLightedTexture`,
+//! `ComputeReflection`, `ComputeRefraction`, `ComputeSky`, `ComputeRainbow`,
+//! `ComputeFog` in trace.cpp).
 
 use glam::{DVec3, Vec3};
 use smallvec::SmallVec;
