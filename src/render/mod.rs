@@ -99,14 +99,17 @@ fn render_in_current_pool(
         progress(u64::from(b.width * b.height));
         (px, counts)
     };
-    let results: Vec<(Vec<Vec3>, RayCounts)> = if scene.uses_crand() {
-        // POV-Ray's one-thread order (`+WT1`, blocks in sequence), the order in which
-        // its tracer draws the `crand` stream, on any number of threads.
-        crate::scene::random::reset_crand();
-        work.iter().map(one_block).collect()
-    } else {
-        work.par_iter().map(one_block).collect()
-    };
+    // A scene that draws from POV-Ray's random sequences (`crand`, rainbow jitter) is
+    // rendered block after block on one thread, in POV-Ray's one-thread order (`+WT1`),
+    // so that each draw gets the number POV-Ray's does, whatever the thread count.
+    let results: Vec<(Vec<Vec3>, RayCounts)> =
+        if scene.uses_crand() || scene.atmosphere.draws_random_numbers() {
+            crate::scene::random::reset_crand();
+            trace::restart_random_sequence();
+            work.iter().map(one_block).collect()
+        } else {
+            work.par_iter().map(one_block).collect()
+        };
     let mut pixels = vec![Vec3::ZERO; (w * h) as usize];
     let mut rays = RayCounts::default();
     for (b, (px, counts)) in work.iter().zip(results) {

@@ -1,8 +1,9 @@
 //! Tracing one ray: nearest hit through the BVH, POV-Ray's lighting at the hit (ambient,
 //! diffuse, phong, specular, hard shadows, fade), reflection, and refraction through the
-//! objects' interiors, with POV-Ray's trace-level and `adc_bailout` rules
-//! (`Trace::TraceRay`, `ComputeLightedTexture`, `ComputeReflection`, `ComputeRefraction`
-//! in trace.cpp).
+//! objects' interiors, with POV-Ray's trace-level and `adc_bailout` rules, and the sky,
+//! rainbows and fogs along each ray (`Trace::TraceRay`, `ComputeLightedTexture`,
+//! `ComputeReflection`, `ComputeRefraction`, `ComputeSky`, `ComputeRainbow`,
+//! `ComputeFog` in trace.cpp).
 
 use glam::{DVec3, Vec3};
 use smallvec::SmallVec;
@@ -14,6 +15,9 @@ use super::shading::{
 };
 use super::spectral::SpectralBand;
 use crate::accel::{Aggregate, Hit};
+use crate::scene::atmosphere::{
+    NO_HIT_DEPTH, RANDOM_TABLE_LEN, apply_fogs, apply_rainbows, random_table,
+};
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::interior::Interior;
@@ -127,6 +131,22 @@ pub const MAX_RAY_DEPTH: u32 = 256;
 thread_local! {
     /// Nesting depth of [`Tracer::trace`] on this thread.
     static RAY_DEPTH: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+    /// Where this thread is in POV-Ray's random sequence (a `Trace`'s
+    /// `randomNumberGenerator`): the index of the number drawn last.
+    static RANDOM_INDEX: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// Restarts this thread's random sequence, as a new POV-Ray `Trace` starts it.
+pub fn restart_random_sequence() {
+    RANDOM_INDEX.set(0);
+}
+
+/// The next number of this thread's random sequence
+/// (`RandomDoubleSequence::Generator::operator()`: the index moves on, then is read).
+fn next_random() -> f64 {
+    let i = (RANDOM_INDEX.get() + 1) % RANDOM_TABLE_LEN;
+    RANDOM_INDEX.set(i);
+    random_table()[i]
 }
 
 impl<'s> Tracer<'s> {
@@ -214,15 +234,42 @@ impl<'s> Tracer<'s> {
         // ones (POV-Ray's `NoSomethingFlagRayObjectCondition`).
         let image = ctx.kind.image();
         let reflection = ctx.kind.reflection;
-        match self
+        let hit = self
             .aggregate
             .closest(objects, ctx.ray, MIN_ISECT_DEPTH, f64::INFINITY, |i| {
                 let f = &objects[i].flags;
                 !((image && f.no_image) || (reflection && f.no_reflection))
-            }) {
-            None => self.scene.background.rgb,
-            Some(hit) => self.shade(ctx, &hit, weight, level),
+            });
+        let atmosphere = &self.scene.atmosphere;
+        let (c, depth) = match hit {
+            None => {
+                let bg = self.scene.background.rgb;
+                let c = match &atmosphere.sky_sphere {
+                    Some(sky) => sky.colour(ctx.ray.direction, bg),
+                    None => bg,
+                };
+                (c, NO_HIT_DEPTH)
+            }
+            Some(hit) => (self.shade(ctx, &hit, weight, level), hit.t),
+        };
+        // Rainbows, then fogs, along the ray's length when it runs through the
+        // atmosphere or hollow objects only (`Trace::TraceRay`: `IsHollowRay`).
+        if atmosphere.rainbows.is_empty() && atmosphere.fogs.is_empty()
+            || !ctx.interiors.iter().all(|i| i.hollow)
+        {
+            return c;
         }
+        let d = ctx.ray.direction;
+        let c = if atmosphere.rainbows.is_empty() {
+            c
+        } else {
+            apply_rainbows(&atmosphere.rainbows, d, depth, c, next_random)
+        };
+        if atmosphere.fogs.is_empty() {
+            return c;
+        }
+        let noise = self.scene.settings.noise_generator;
+        apply_fogs(&atmosphere.fogs, ctx.ray, depth, c, noise)
     }
 
     /// Surface colour at the hit of a ray (POV-Ray `ComputeTextureColour`).

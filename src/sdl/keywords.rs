@@ -33,6 +33,12 @@ pub enum Role {
     LightItem,
     /// Inside `global_settings { }`.
     GlobalSetting,
+    /// Inside `sky_sphere { }`.
+    SkySphereItem,
+    /// Inside `fog { }`.
+    FogItem,
+    /// Inside `rainbow { }`.
+    RainbowItem,
     /// After `#`.
     Directive,
 }
@@ -52,6 +58,9 @@ impl Role {
             Role::CameraItem => "a camera item",
             Role::LightItem => "a light modifier",
             Role::GlobalSetting => "a global setting",
+            Role::SkySphereItem => "a sky_sphere item",
+            Role::FogItem => "a fog item",
+            Role::RainbowItem => "a rainbow item",
             Role::Directive => "a directive",
         }
     }
@@ -130,12 +139,12 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("always_sample", false, &[]),
     kw("ambient", true, &[Role::FinishItem]),
     kw("ambient_light", true, &[Role::GlobalSetting]),
-    kw("angle", true, &[Role::CameraItem]),
+    kw("angle", true, &[Role::CameraItem, Role::RainbowItem]),
     kw("anisotropy", false, &[]),
     kw("aoi", false, &[]),
     kw("aperture", false, &[]),
     kw("append", true, &[Role::Directive]),
-    kw("arc_angle", false, &[]),
+    kw("arc_angle", true, &[Role::RainbowItem]),
     kw("area_illumination", false, &[]),
     kw("area_light", false, &[]),
     kw("array", true, &[]),
@@ -187,10 +196,18 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("clock", true, &[]),
     kw("clock_on", true, &[]),
     kw("collect", false, &[]),
-    kw("color", true, &[Role::PigmentItem, Role::LightItem]),
-    kw("color_map", true, &[Role::PigmentItem]),
-    kw("colour", true, &[Role::PigmentItem, Role::LightItem]),
-    kw("colour_map", true, &[Role::PigmentItem]),
+    kw(
+        "color",
+        true,
+        &[Role::PigmentItem, Role::LightItem, Role::FogItem],
+    ),
+    kw("color_map", true, &[Role::PigmentItem, Role::RainbowItem]),
+    kw(
+        "colour",
+        true,
+        &[Role::PigmentItem, Role::LightItem, Role::FogItem],
+    ),
+    kw("colour_map", true, &[Role::PigmentItem, Role::RainbowItem]),
     kw("component", true, &[]),
     kw("composite", false, &[]),
     kw("concat", true, &[]),
@@ -241,12 +258,12 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("diffuse", true, &[Role::FinishItem]),
     kw("dimension_size", true, &[]),
     kw("dimensions", true, &[]),
-    kw("direction", true, &[Role::CameraItem]),
+    kw("direction", true, &[Role::CameraItem, Role::RainbowItem]),
     kw("disc", true, &[Role::Statement, Role::Shape]),
     kw("dispersion", true, &[Role::InteriorItem]),
     kw("dispersion_samples", true, &[Role::InteriorItem]),
     kw("dist_exp", true, &[]),
-    kw("distance", false, &[]),
+    kw("distance", true, &[Role::FogItem, Role::RainbowItem]),
     kw("distance_maximum", false, &[]),
     kw("div", true, &[]),
     kw("double_illuminate", true, &[Role::ObjectModifier]),
@@ -254,7 +271,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("eccentricity", false, &[]),
     kw("else", true, &[Role::Directive]),
     kw("elseif", true, &[Role::Directive]),
-    kw("emission", true, &[Role::FinishItem]),
+    kw("emission", true, &[Role::FinishItem, Role::SkySphereItem]),
     kw("empty", false, &[]),
     kw("end", true, &[Role::Directive]),
     kw("error", true, &[Role::Directive]),
@@ -277,7 +294,7 @@ pub const KEYWORDS: &[Keyword] = &[
     ),
     kw("fade_power", true, &[Role::LightItem, Role::InteriorItem]),
     kw("falloff", true, &[]),
-    kw("falloff_angle", false, &[]),
+    kw("falloff_angle", true, &[Role::RainbowItem]),
     kw("false", true, &[]),
     kw("fclose", true, &[Role::Directive]),
     kw("file", false, &[]),
@@ -290,10 +307,10 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("float", false, &[]),
     kw("floor", true, &[]),
     kw("focal_point", false, &[]),
-    kw("fog", false, &[]),
-    kw("fog_alt", false, &[]),
-    kw("fog_offset", false, &[]),
-    kw("fog_type", false, &[]),
+    kw("fog", true, &[Role::Statement]),
+    kw("fog_alt", true, &[Role::FogItem]),
+    kw("fog_offset", true, &[Role::FogItem]),
+    kw("fog_type", true, &[Role::FogItem]),
     kw("fopen", true, &[Role::Directive]),
     kw("for", true, &[Role::Directive]),
     kw("form", true, &[Role::PigmentItem, Role::NormalItem]),
@@ -341,12 +358,16 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("irid", true, &[Role::FinishItem]),
     kw("irid_wavelength", true, &[Role::GlobalSetting]),
     kw("isosurface", true, &[Role::Statement, Role::Shape]),
-    kw("jitter", false, &[]),
+    kw("jitter", true, &[Role::RainbowItem]),
     kw("jpeg", true, &[]),
     kw("julia", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("julia_fractal", true, &[Role::Statement, Role::Shape]),
     kw("keyword", false, &[]),
-    kw("lambda", true, &[Role::PigmentItem, Role::NormalItem]),
+    kw(
+        "lambda",
+        true,
+        &[Role::PigmentItem, Role::NormalItem, Role::FogItem],
+    ),
     kw("lathe", true, &[Role::Statement, Role::Shape]),
     kw("leopard", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("light_group", false, &[]),
@@ -381,6 +402,8 @@ pub const KEYWORDS: &[Keyword] = &[
             Role::NormalItem,
             Role::CameraItem,
             Role::LightItem,
+            Role::SkySphereItem,
+            Role::FogItem,
         ],
     ),
     kw("max", true, &[]),
@@ -430,11 +453,19 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("number_of_tiles", false, &[]),
     kw("number_of_waves", true, &[Role::GlobalSetting]),
     kw("object", true, &[Role::Statement, Role::Shape]),
-    kw("octaves", true, &[Role::PigmentItem, Role::NormalItem]),
+    kw(
+        "octaves",
+        true,
+        &[Role::PigmentItem, Role::NormalItem, Role::FogItem],
+    ),
     kw("of", false, &[]),
     kw("off", true, &[]),
     kw("offset", true, &[Role::PigmentItem, Role::NormalItem]),
-    kw("omega", true, &[Role::PigmentItem, Role::NormalItem]),
+    kw(
+        "omega",
+        true,
+        &[Role::PigmentItem, Role::NormalItem, Role::FogItem],
+    ),
     kw("omnimax", false, &[]),
     kw("on", true, &[]),
     kw("once", true, &[]),
@@ -458,7 +489,11 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("phong_size", true, &[Role::FinishItem]),
     kw("photons", false, &[]),
     kw("pi", true, &[]),
-    kw("pigment", true, &[Role::ObjectModifier, Role::TextureItem]),
+    kw(
+        "pigment",
+        true,
+        &[Role::ObjectModifier, Role::TextureItem, Role::SkySphereItem],
+    ),
     kw("pigment_map", true, &[Role::PigmentItem]),
     kw(
         "pigment_pattern",
@@ -496,7 +531,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("radians", true, &[]),
     kw("radiosity", false, &[]),
     kw("radius", false, &[]),
-    kw("rainbow", false, &[]),
+    kw("rainbow", true, &[Role::Statement]),
     kw("ramp_wave", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("rand", true, &[]),
     kw("range", true, &[Role::Directive]),
@@ -510,10 +545,26 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("refraction", true, &[Role::FinishItem, Role::InteriorItem]),
     kw("render", true, &[Role::Directive]),
     kw("repeat", true, &[]),
-    kw("rgb", true, &[Role::PigmentItem, Role::LightItem]),
-    kw("rgbf", true, &[Role::PigmentItem, Role::LightItem]),
-    kw("rgbft", true, &[Role::PigmentItem, Role::LightItem]),
-    kw("rgbt", true, &[Role::PigmentItem, Role::LightItem]),
+    kw(
+        "rgb",
+        true,
+        &[Role::PigmentItem, Role::LightItem, Role::FogItem],
+    ),
+    kw(
+        "rgbf",
+        true,
+        &[Role::PigmentItem, Role::LightItem, Role::FogItem],
+    ),
+    kw(
+        "rgbft",
+        true,
+        &[Role::PigmentItem, Role::LightItem, Role::FogItem],
+    ),
+    kw(
+        "rgbt",
+        true,
+        &[Role::PigmentItem, Role::LightItem, Role::FogItem],
+    ),
     kw("right", true, &[Role::CameraItem]),
     kw("ripples", true, &[Role::PigmentItem, Role::NormalItem]),
     kw(
@@ -526,6 +577,8 @@ pub const KEYWORDS: &[Keyword] = &[
             Role::NormalItem,
             Role::CameraItem,
             Role::LightItem,
+            Role::SkySphereItem,
+            Role::FogItem,
         ],
     ),
     kw("roughness", true, &[Role::FinishItem]),
@@ -542,6 +595,8 @@ pub const KEYWORDS: &[Keyword] = &[
             Role::NormalItem,
             Role::CameraItem,
             Role::LightItem,
+            Role::SkySphereItem,
+            Role::FogItem,
         ],
     ),
     kw("scallop_wave", true, &[Role::PigmentItem, Role::NormalItem]),
@@ -560,7 +615,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("sint8", true, &[]),
     kw("size", true, &[Role::NormalItem]),
     kw("sky", true, &[Role::CameraItem]),
-    kw("sky_sphere", false, &[]),
+    kw("sky_sphere", true, &[Role::Statement]),
     kw("slice", true, &[]),
     kw("slope", false, &[]),
     kw("slope_map", true, &[Role::NormalItem]),
@@ -633,6 +688,8 @@ pub const KEYWORDS: &[Keyword] = &[
             Role::NormalItem,
             Role::CameraItem,
             Role::LightItem,
+            Role::SkySphereItem,
+            Role::FogItem,
         ],
     ),
     kw(
@@ -645,6 +702,8 @@ pub const KEYWORDS: &[Keyword] = &[
             Role::NormalItem,
             Role::CameraItem,
             Role::LightItem,
+            Role::SkySphereItem,
+            Role::FogItem,
         ],
     ),
     kw("translucency", false, &[]),
@@ -658,8 +717,12 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("triangular", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("true", true, &[]),
     kw("ttf", true, &[]),
-    kw("turb_depth", false, &[]),
-    kw("turbulence", true, &[Role::PigmentItem, Role::NormalItem]),
+    kw("turb_depth", true, &[Role::FogItem]),
+    kw(
+        "turbulence",
+        true,
+        &[Role::PigmentItem, Role::NormalItem, Role::FogItem],
+    ),
     kw("type", true, &[]),
     kw("u", true, &[]),
     kw("u_steps", true, &[]),
@@ -671,7 +734,11 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("undef", true, &[Role::Directive]),
     kw("unfinished", false, &[]),
     kw("union", true, &[Role::Statement, Role::Shape]),
-    kw("up", true, &[Role::CameraItem]),
+    kw(
+        "up",
+        true,
+        &[Role::CameraItem, Role::FogItem, Role::RainbowItem],
+    ),
     kw("use_alpha", false, &[]),
     kw("use_color", false, &[]),
     kw("use_colour", false, &[]),
@@ -701,7 +768,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("water_level", true, &[]),
     kw("waves", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("while", true, &[Role::Directive]),
-    kw("width", false, &[]),
+    kw("width", true, &[Role::RainbowItem]),
     kw("wood", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("wrinkles", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("write", true, &[Role::Directive]),
@@ -782,14 +849,14 @@ mod tests {
     #[test]
     fn lookups() {
         assert!(is_unsupported_keyword("tiling"));
-        assert!(is_unsupported_keyword("rainbow"));
+        assert!(is_unsupported_keyword("photons"));
         assert!(!is_unsupported_keyword("sphere"));
-        assert!(is_reserved("sphere") && is_reserved("rainbow"));
+        assert!(is_reserved("sphere") && is_reserved("photons"));
         assert!(!is_reserved("Sphere"));
         assert!(!is_unsupported_directive("include"));
         assert!(is_directive("while") && !is_directive("sphere"));
         assert!(has_role("object", Role::Statement));
-        assert!(has_role("plane", Role::Shape) && !has_role("rainbow", Role::Shape));
+        assert!(has_role("plane", Role::Shape) && !has_role("photons", Role::Shape));
     }
 
     #[test]
