@@ -449,6 +449,18 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a patterned texture without a `texture_map`",
+        file: "texture-pattern-no-map.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a texture layered over a patterned texture",
+        file: "layer-over-pattern.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a layered texture as the `#default` texture",
         file: "default-layered.pov",
         args: &[],

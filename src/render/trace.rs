@@ -21,7 +21,7 @@ use crate::scene::atmosphere::{
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::interior::Interior;
-use crate::scene::texture::{Finish, Texture};
+use crate::scene::texture::{Finish, Texture, TextureBlend, TexturePattern};
 use crate::scene::{Object, Scene};
 
 /// The interiors a ray is inside, innermost (last entered) last (POV-Ray's
@@ -97,11 +97,62 @@ struct SurfacePoint<'s> {
     double_illuminate: bool,
     /// The object hit and its part, for the pattern points of lower texture layers.
     hit: Option<(&'s Object, u32)>,
+    /// The texture patterns the texture here is an entry of.
+    frames: Frames<'s>,
+}
+
+/// How deep texture patterns nest with their normals warped through each (POV-Ray keeps
+/// every one in its `warps` list); deeper ones are evaluated at their point all the same.
+const MAX_FRAMES: usize = 4;
+
+/// The texture patterns a texture is an entry of, outermost first.
+type Frames<'s> = [Option<&'s TexturePattern>; MAX_FRAMES];
+
+/// `frames` with `tp` added inside them.
+fn push_frame<'s>(mut frames: Frames<'s>, tp: &'s TexturePattern) -> Frames<'s> {
+    if let Some(slot) = frames.iter_mut().find(|f| f.is_none()) {
+        *slot = Some(tp);
+    }
+    frames
+}
+
+/// The shading normal of texture layer `layer` at pattern point `q` for the raw normal
+/// `raw`: perturbed by the layer's normal pattern, taken into and back out of the space
+/// of each texture pattern it sits in (POV-Ray `Warp_Normal`, `Perturb_Normal`,
+/// `UnWarp_Normal`).
+fn layer_normal(frames: &Frames<'_>, layer: &Texture, raw: DVec3, q: DVec3) -> DVec3 {
+    if layer.normal.is_none() {
+        return raw;
+    }
+    if frames[0].is_none() {
+        return layer.shading_normal(raw, q);
+    }
+    let mut n = raw;
+    for f in frames.iter().flatten() {
+        n = f.warp_normal(n);
+    }
+    n = layer.shading_normal(n, q);
+    for f in frames.iter().rev().flatten() {
+        n = f.unwarp_normal(n);
+    }
+    n
+}
+
+/// `f·a + (1 − f)·b` channel by channel, each product rounded to single precision as
+/// POV-Ray's colours are (`value1 * resultcolour + value2 * c2`).
+fn blend_two(a: Vec3, b: Vec3, f: f64) -> Vec3 {
+    let g = 1.0 - f;
+    let mix = |x: f32, y: f32| (x as f64 * f) as f32 + (y as f64 * g) as f32;
+    Vec3::new(mix(a.x, b.x), mix(a.y, b.y), mix(a.z, b.z))
 }
 
 impl SurfacePoint<'_> {
-    /// Where `layer`, a lower layer of the texture at this point, evaluates its patterns.
+    /// Where `layer`, a lower layer of the texture at this point, evaluates its patterns:
+    /// inside a texture pattern, at the pattern's point like the top layer.
     fn layer_point(&self, layer: &Texture) -> DVec3 {
+        if self.frames[0].is_some() {
+            return self.q;
+        }
         match self.hit {
             Some((object, sub)) => object.pattern_point(layer, sub, self.p),
             None => self.p,
@@ -295,7 +346,7 @@ impl<'s> Tracer<'s> {
         // weighted (POV-Ray `ComputeLightedTexture`: textures below `adc_bailout` are
         // skipped, the weighted colours summed in single precision).
         // Bump mapping perturbs the normal after it has been turned to face the ray.
-        let surface = |texture: &crate::scene::texture::Texture, q| SurfacePoint {
+        let surface = |texture: &Texture, q| SurfacePoint {
             p,
             q,
             n: texture.shading_normal(n, q),
@@ -304,6 +355,7 @@ impl<'s> Tracer<'s> {
             interior: &object.interior,
             double_illuminate,
             hit: Some((object, hit.sub)),
+            frames: [None; MAX_FRAMES],
         };
         if let Some(textures) = object.blended_textures(p) {
             let mut sum = Vec3::ZERO;
@@ -312,7 +364,7 @@ impl<'s> Tracer<'s> {
                     continue;
                 }
                 let at = surface(texture, q);
-                sum += self.lit_texture(ctx, &at, texture, weight, level) * w;
+                sum += self.texture_colour(ctx, &at, texture, weight, level) * w;
             }
             return sum;
         }
@@ -327,7 +379,54 @@ impl<'s> Tracer<'s> {
             return colours.at(shape, hit.sub, p);
         }
         let at = surface(texture, q);
-        self.lit_texture(ctx, &at, texture, weight, level)
+        self.texture_colour(ctx, &at, texture, weight, level)
+    }
+
+    /// A texture's colour at a surface point (POV-Ray `ComputeOneTextureColour`): a plain
+    /// texture lit, or the entries a texture pattern picks there, each lit on its own at
+    /// the pattern's point and blended.
+    fn texture_colour(
+        &self,
+        ctx: RayCtx<'_, 's>,
+        at: &SurfacePoint<'s>,
+        texture: &'s Texture,
+        weight: f64,
+        level: u32,
+    ) -> Vec3 {
+        let Some(tp) = texture.pattern.as_deref() else {
+            return self.lit_texture(ctx, at, texture, weight, level);
+        };
+        let t = tp.point(at.q);
+        let frames = push_frame(at.frames, tp);
+        let entry = |tex: &'s Texture| {
+            let entry_at = SurfacePoint {
+                q: t,
+                n: layer_normal(&frames, tex, at.raw, t),
+                frames,
+                ..*at
+            };
+            self.texture_colour(ctx, &entry_at, tex, weight, level)
+        };
+        match tp.blend(t) {
+            TextureBlend::Map { cur, prev: None } => entry(cur),
+            // The entry above is lit first, then the one below.
+            TextureBlend::Map {
+                cur,
+                prev: Some((prev, f)),
+            } => {
+                let c = entry(cur);
+                blend_two(c, entry(prev), f)
+            }
+            TextureBlend::Average(entries) => {
+                let mut sum = Vec3::ZERO;
+                let mut total = 0.0f32;
+                for (w, tex) in entries {
+                    sum += entry(tex) * *w;
+                    total += *w;
+                }
+                sum / total
+            }
+        }
     }
 
     /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
@@ -362,6 +461,7 @@ impl<'s> Tracer<'s> {
             interior: &crate::scene::interior::OUTSIDE,
             double_illuminate,
             hit: None,
+            frames: [None; MAX_FRAMES],
         };
         self.lit_texture(ctx, &at, texture, weight, 1)
     }
@@ -396,7 +496,7 @@ impl<'s> Tracer<'s> {
                 (at.q, at.n)
             } else {
                 let q = at.layer_point(layer);
-                (q, layer.shading_normal(at.raw, q))
+                (q, layer_normal(&at.frames, layer, at.raw, q))
             };
             let pigment = layer.pigment.colour_at(q);
             let finish = &layer.finish;
@@ -816,54 +916,47 @@ impl<'s> Tracer<'s> {
                 return lc;
             };
             let hit = seg.at(t);
+            // The normal turned to face the shadow ray; hit from inside, the interior
+            // texture filters (POV-Ray `ComputeShadowColour`).
+            let mut n = leaf.normal(hit, sub);
+            if leaf.flags.inverted {
+                n = -n;
+            }
+            let from_inside = n.dot(l) > 0.0;
+            if from_inside {
+                n = -n;
+            }
+            let shadow = ShadowPoint {
+                leaf,
+                sub,
+                p: hit,
+                raw: n,
+                l,
+            };
             // A blob blending its components' textures filters by the weighted sum of
-            // their filter colours (POV-Ray `ComputeShadowColour`).
-            if let Some(textures) = leaf.blended_textures(hit) {
+            // their filter colours.
+            let mut f = if let Some(textures) = leaf.blended_textures(hit) {
                 let mut f = Vec3::ZERO;
                 for (w, tex, q) in textures {
                     if (w as f64) < self.scene.settings.adc_bailout {
                         continue;
                     }
-                    let mut layers_f = tex.pigment.colour_at(q).filter_colour();
-                    for layer in &tex.under {
-                        let q = leaf.pattern_point(layer, sub, hit);
-                        layers_f *= layer.pigment.colour_at(q).filter_colour();
-                    }
-                    f += layers_f * w;
+                    f += shadow.filter(tex, q, [None; MAX_FRAMES]) * w;
                 }
-                lc *= f;
+                f
             } else {
-                // The normal turned to face the shadow ray; hit from inside, the
-                // interior texture filters (POV-Ray `ComputeShadowColour`).
-                let mut n = leaf.normal(hit, sub);
-                if leaf.flags.inverted {
-                    n = -n;
-                }
-                let from_inside = n.dot(l) > 0.0;
-                if from_inside {
-                    n = -n;
-                }
                 let tex = match (&leaf.interior_texture, from_inside) {
                     (Some(t), true) => t,
                     _ => leaf.texture_for(sub),
                 };
-                // Each layer filters in turn, and with fake caustics each brightens by
-                // its own normal (POV-Ray `ComputeShadowTexture`).
-                let interior = &leaf.interior;
-                let mut f = Vec3::ONE;
-                for layer in tex.layers() {
-                    let q = leaf.pattern_point(layer, sub, hit);
-                    f *= layer.pigment.colour_at(q).filter_colour();
-                    if interior.caustics != 0.0 {
-                        let n = layer.shading_normal(n, q);
-                        f = scale(f, 1.0 + n.dot(l).abs().powf(interior.caustics as f64));
-                    }
-                }
-                if interior.fade_power > 0.0 && inside.iter().any(|i| i.id == interior.id) {
-                    f *= interior.fade(t);
-                }
-                lc *= f;
+                let q = leaf.pattern_point(tex, sub, hit);
+                shadow.filter(tex, q, [None; MAX_FRAMES])
+            };
+            let interior = &leaf.interior;
+            if interior.fade_power > 0.0 && inside.iter().any(|i| i.id == interior.id) {
+                f *= interior.fade(t);
             }
+            lc *= f;
             // The shadow ray enters the blocker's interior, or leaves it if it was inside
             // (POV-Ray `ComputeShadowMedia`).
             if !remove_interior(&mut inside, &leaf.interior) {
@@ -875,6 +968,63 @@ impl<'s> Tracer<'s> {
             origin = hit;
             remaining -= t;
         }
+    }
+}
+
+/// Where a shadow ray crosses a transparent object: the object, its part, the point, the
+/// raw normal facing the shadow ray and the ray's direction.
+struct ShadowPoint<'s> {
+    leaf: &'s Object,
+    sub: u32,
+    p: DVec3,
+    raw: DVec3,
+    l: DVec3,
+}
+
+impl<'s> ShadowPoint<'s> {
+    /// How `texture` filters the light at pattern point `q` (POV-Ray
+    /// `ComputeShadowTexture`): the product of its layers' filter colours, each layer with
+    /// fake caustics brightening it by its own normal; a texture pattern blends the
+    /// filters of the entries it picks, as it blends their colours.
+    fn filter(&self, texture: &'s Texture, q: DVec3, frames: Frames<'s>) -> Vec3 {
+        if let Some(tp) = texture.pattern.as_deref() {
+            let t = tp.point(q);
+            let frames = push_frame(frames, tp);
+            return match tp.blend(t) {
+                TextureBlend::Map { cur, prev: None } => self.filter(cur, t, frames),
+                TextureBlend::Map {
+                    cur,
+                    prev: Some((prev, f)),
+                } => {
+                    let c = self.filter(cur, t, frames);
+                    blend_two(c, self.filter(prev, t, frames), f)
+                }
+                TextureBlend::Average(entries) => {
+                    let mut sum = Vec3::ZERO;
+                    let mut total = 0.0f32;
+                    for (w, tex) in entries {
+                        sum += self.filter(tex, t, frames) * *w;
+                        total += *w;
+                    }
+                    sum / total
+                }
+            };
+        }
+        let caustics = self.leaf.interior.caustics;
+        let mut f = Vec3::ONE;
+        for (k, layer) in texture.layers().enumerate() {
+            let q = if k == 0 || frames[0].is_some() {
+                q
+            } else {
+                self.leaf.pattern_point(layer, self.sub, self.p)
+            };
+            f *= layer.pigment.colour_at(q).filter_colour();
+            if caustics != 0.0 {
+                let n = layer_normal(&frames, layer, self.raw, q);
+                f = scale(f, 1.0 + n.dot(self.l).abs().powf(caustics as f64));
+            }
+        }
+        f
     }
 }
 

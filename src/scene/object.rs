@@ -293,10 +293,7 @@ impl Object {
 
     /// Calls `f` on every texture layer of the object and its parts.
     pub fn visit_textures(&mut self, f: &mut dyn FnMut(&mut Texture)) {
-        let mut each = |t: &mut Texture| {
-            f(t);
-            t.under.iter_mut().for_each(&mut *f);
-        };
+        let mut each = |t: &mut Texture| t.visit(f);
         each(&mut self.texture);
         if let Some(t) = self.interior_texture.as_mut() {
             each(t);
@@ -313,7 +310,7 @@ impl Object {
 
     /// Whether any texture layer of the object or of its parts satisfies `pred`.
     pub fn any_texture(&self, pred: &dyn Fn(&Texture) -> bool) -> bool {
-        let layered = |t: &Texture| t.layers().any(pred);
+        let layered = |t: &Texture| t.any(pred);
         layered(&self.texture)
             || self.interior_texture.as_ref().is_some_and(layered)
             || self.texture_list.iter().any(layered)

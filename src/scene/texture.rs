@@ -61,11 +61,7 @@ impl PatternPigment {
     /// The pattern point of world point `p` (POV-Ray's `Warp_EPoint`): the inverse
     /// transform, the warps, then the classic turbulence.
     pub fn pattern_point(&self, p: DVec3) -> DVec3 {
-        let mut t = self.transform.inverse_point(p);
-        for w in &self.warps {
-            t = w.apply(t);
-        }
-        self.pattern.warp(t)
+        warp_point(&self.pattern, &self.transform, &self.warps, p)
     }
 
     /// The colour at world point `p`: pattern point `T = P·M⁻¹`, turbulence, then the
@@ -96,15 +92,117 @@ impl PatternPigment {
                 average_colour(entries, t)
             }
             PigmentColours::Pigments(entries) => {
-                let pat = &self.pattern;
-                let v = if pat.is_block() && pat.frequency == 1.0 {
-                    pat.raw(t)
-                } else {
-                    pat.value(t)
-                };
-                pigment_map_colour(entries, v, t)
+                pigment_map_colour(entries, map_value(&self.pattern, t), t)
             }
         }
+    }
+}
+
+/// POV-Ray's `Warp_EPoint`: world point `p` taken into the pattern's space by the inverse
+/// of `transform`, the `warps` in order, then the classic turbulence.
+fn warp_point(pattern: &Pattern, transform: &Transform, warps: &[Warp], p: DVec3) -> DVec3 {
+    let mut t = transform.inverse_point(p);
+    for w in warps {
+        t = w.apply(t);
+    }
+    pattern.warp(t)
+}
+
+/// The value that picks among the entries of a map or list of pigments or textures at
+/// pattern point `t`: a block pattern's raw value at frequency 1 (its list entries sit at
+/// 0, 1, 2, …), else the pattern value.
+fn map_value(pattern: &Pattern, t: DVec3) -> f64 {
+    if pattern.is_block() && pattern.frequency == 1.0 {
+        pattern.raw(t)
+    } else {
+        pattern.value(t)
+    }
+}
+
+/// A texture made of other textures by a pattern (`texture { checker texture {…}
+/// texture {…} }`, a `texture_map`, `tiles`, an `average` of textures). The entries are
+/// evaluated at the pattern's point, so they move with it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TexturePattern {
+    /// The pattern and its modifiers.
+    pub pattern: Pattern,
+    /// Pattern space → world: the transforms after the last warp.
+    pub transform: Transform,
+    /// The warps and the transforms between them, applied after `transform`.
+    pub warps: Vec<Warp>,
+    /// The textures with their map values (0, 1, 2, … for a block pattern's list) or,
+    /// for `average`, their weights.
+    pub entries: Vec<(f32, Texture)>,
+}
+
+/// The entries of a [`TexturePattern`] that make its colour at a point.
+pub enum TextureBlend<'a> {
+    /// `cur` alone, or blended with `prev` as `f·cur + (1 − f)·prev`
+    /// (POV-Ray `ComputeOneTextureColour`).
+    Map {
+        /// The entry at or above the value.
+        cur: &'a Texture,
+        /// The entry below it and the weight `f` of `cur`.
+        prev: Option<(&'a Texture, f64)>,
+    },
+    /// `Σ wᵢ·cᵢ / Σ wᵢ` over all entries (`ComputeAverageTextureColours`).
+    Average(&'a [(f32, Texture)]),
+}
+
+impl TexturePattern {
+    /// The pattern point of `p` (POV-Ray `Warp_EPoint`), where the entries are evaluated.
+    pub fn point(&self, p: DVec3) -> DVec3 {
+        warp_point(&self.pattern, &self.transform, &self.warps, p)
+    }
+
+    /// The entries that make the colour at pattern point `t`.
+    pub fn blend(&self, t: DVec3) -> TextureBlend<'_> {
+        if self.pattern.kind == PatternKind::Average {
+            return TextureBlend::Average(&self.entries);
+        }
+        let v = map_value(&self.pattern, t);
+        // A texture pattern always has entries (the parser and the builder see to it).
+        let (prev, cur) = search_blend_map(&self.entries, v).unwrap_or((0, 0));
+        let cur_entry = &self.entries[cur];
+        if prev == cur {
+            return TextureBlend::Map {
+                cur: &cur_entry.1,
+                prev: None,
+            };
+        }
+        let prev_entry = &self.entries[prev];
+        let f = (v - prev_entry.0 as f64) / (cur_entry.0 as f64 - prev_entry.0 as f64);
+        TextureBlend::Map {
+            cur: &cur_entry.1,
+            prev: Some((&prev_entry.1, f)),
+        }
+    }
+
+    /// A normal into the pattern's space (POV-Ray `Warp_Normal`: each transform of the
+    /// warp list, normalised before and after).
+    pub fn warp_normal(&self, n: DVec3) -> DVec3 {
+        let mut into = self
+            .transform
+            .matrix
+            .transpose()
+            .transform_vector3(n.normalize());
+        for w in &self.warps {
+            if let Warp::Transform(tr) = w {
+                into = tr.matrix.transpose().transform_vector3(into);
+            }
+        }
+        into.normalize()
+    }
+
+    /// A normal back out of the pattern's space (POV-Ray `UnWarp_Normal`).
+    pub fn unwarp_normal(&self, n: DVec3) -> DVec3 {
+        let mut out = n.normalize();
+        for w in self.warps.iter().rev() {
+            if let Warp::Transform(tr) = w {
+                out = tr.normal(out);
+            }
+        }
+        self.transform.normal(out).normalize()
     }
 }
 
@@ -310,6 +408,9 @@ pub struct Texture {
     /// The layers under this one, from the one just below down to the bottom (POV-Ray's
     /// `Next` chain: `texture { A } texture { B }` lays B over A). Each has none of its own.
     pub under: Vec<Texture>,
+    /// A patterned texture: its pattern and entries (the pigment, normal and finish above
+    /// are then unused and it has no layers).
+    pub pattern: Option<Box<TexturePattern>>,
 }
 
 impl Texture {
@@ -327,9 +428,37 @@ impl Texture {
     }
 
     /// Whether no light passes any layer: some layer is opaque (the filter colours of
-    /// the layers multiply).
+    /// the layers multiply); for a patterned texture, every entry is opaque.
     pub fn is_opaque(&self) -> bool {
-        self.layers().any(|l| l.pigment.is_opaque())
+        match &self.pattern {
+            Some(tp) => tp.entries.iter().all(|(_, t)| t.is_opaque()),
+            None => self.layers().any(|l| l.pigment.is_opaque()),
+        }
+    }
+
+    /// Calls `f` on this texture, its layers and the textures of its pattern, all the
+    /// way down.
+    pub fn visit(&mut self, f: &mut dyn FnMut(&mut Texture)) {
+        f(self);
+        for layer in &mut self.under {
+            layer.visit(f);
+        }
+        if let Some(tp) = &mut self.pattern {
+            for (_, t) in &mut tp.entries {
+                t.visit(f);
+            }
+        }
+    }
+
+    /// Whether this texture, one of its layers or a texture of its pattern, all the way
+    /// down, satisfies `pred`.
+    pub fn any(&self, pred: &dyn Fn(&Texture) -> bool) -> bool {
+        pred(self)
+            || self.under.iter().any(|l| l.any(pred))
+            || self
+                .pattern
+                .as_ref()
+                .is_some_and(|tp| tp.entries.iter().any(|(_, t)| t.any(pred)))
     }
 
     /// Applies a transform to every layer of the texture as POV-Ray does: to its pigment
@@ -342,8 +471,13 @@ impl Texture {
         }
     }
 
-    /// [`Texture::apply_transform`] on this layer alone.
+    /// [`Texture::apply_transform`] on this layer alone; a patterned texture moves its
+    /// pattern, and its entries with it (POV-Ray `Transform_Textures`).
     pub fn transform_layer(&mut self, t: &Transform) {
+        if let Some(tp) = &mut self.pattern {
+            tp.transform = tp.transform.then(t);
+            return;
+        }
         self.transform = self.transform.then(t);
         self.pigment_transform = self.pigment_transform.then(t);
         if let Some(n) = &mut self.normal {
@@ -370,6 +504,11 @@ impl Texture {
         }
         for layer in &mut self.under {
             layer.finalize();
+        }
+        if let Some(tp) = &mut self.pattern {
+            for (_, t) in &mut tp.entries {
+                t.finalize();
+            }
         }
     }
 

@@ -640,6 +640,16 @@ pub enum TextureItem {
     UvMapping,
     /// A transform of the texture.
     Transform(TransformOp),
+    /// A pattern that makes it a patterned texture (`checker`, `gradient`, `average`, …).
+    Pattern(PatternNode),
+    /// A modifier of that pattern (`turbulence`, `frequency`, a warp, …).
+    Modifier(PatternModifier),
+    /// `texture_map { [v TEXTURE_BODY] … }`.
+    TextureMap(Vec<(f64, TextureNode)>),
+    /// The textures after a block pattern (`checker texture { … } texture { … }`).
+    TextureList(Vec<TextureNode>),
+    /// `tiles { TEXTURES tile2 TEXTURES }`: the first tiles and the second (`tile2`).
+    Tiles(Box<(TextureNode, TextureNode)>),
 }
 
 /// `pigment { ... }`
@@ -902,6 +912,20 @@ pub enum PatternNode {
     },
     /// `image_map { ... }`
     ImageMap(ImageMapNode),
+}
+
+impl PatternNode {
+    /// How many pigments, normals or textures a block pattern takes in a list (0 for a
+    /// pattern that takes a map).
+    pub fn list_len(&self) -> usize {
+        match self {
+            PatternNode::Checker(_) | PatternNode::Brick(_) => 2,
+            PatternNode::Hexagon(_) => 3,
+            PatternNode::Square(_) => 4,
+            PatternNode::Triangular(_) | PatternNode::Cubic(_) => 6,
+            _ => 0,
+        }
+    }
 }
 
 /// `image_map { TYPE "file" [map_type N] [interpolate N] [once] [filter all F] [transmit all T] }`

@@ -14,6 +14,7 @@ use crate::scene::pattern::warp::{BlackHole, Warp};
 use crate::scene::pattern::{
     ColourMap, Crackle, Fractal, FractalKind, MapEntry, Pattern, PatternKind, Wave,
 };
+use crate::scene::texture::TexturePattern;
 use crate::scene::texture::{Finish, PatternPigment, Pigment, PigmentColours, Texture};
 use crate::scene::transform::Transform;
 use crate::sdl::ast::*;
@@ -34,8 +35,31 @@ pub(super) fn build_texture(
         Some(d) => build_texture(ctx, d)?,
         None => Texture::default(),
     };
+    if let Some(first) = t
+        .items
+        .iter()
+        .find(|i| matches!(i.value, TextureItem::Pattern(_) | TextureItem::Tiles(_)))
+    {
+        if !t.under.is_empty() {
+            return Err(syntax(
+                ctx,
+                first.span,
+                "a patterned texture cannot be layered over another texture (POV-Ray: \"Cannot layer a patterned texture over another.\")".into(),
+                "patterned texture",
+            ));
+        }
+        return build_texture_pattern(ctx, t, &tex);
+    }
     for layer in &t.under {
         let mut built = build_texture(ctx, layer)?;
+        if built.pattern.is_some() {
+            return Err(syntax(
+                ctx,
+                t.items.first().map(|i| i.span).unwrap_or_default(),
+                "a texture cannot be layered over a patterned texture (POV-Ray: \"Cannot layer over a patterned texture.\")".into(),
+                "layered texture",
+            ));
+        }
         let rest = std::mem::take(&mut built.under);
         tex.under.push(built);
         tex.under.extend(rest);
@@ -51,9 +75,139 @@ pub(super) fn build_texture(
             // The layers under this one hold their own copy of the transform.
             TextureItem::Transform(op) => tex.transform_layer(&Transform::from_op(op)),
             TextureItem::UvMapping => tex.uv_mapping = true,
+            TextureItem::Modifier(_) | TextureItem::TextureMap(_) | TextureItem::TextureList(_) => {
+                return Err(syntax(
+                    ctx,
+                    item.span,
+                    "a pattern modifier or texture_map needs a texture pattern such as checker, gradient or bozo".into(),
+                    "no pattern",
+                ));
+            }
+            TextureItem::Pattern(_) | TextureItem::Tiles(_) => unreachable!("built above"),
         }
     }
     Ok(tex)
+}
+
+/// A patterned texture (POV-Ray `Parse_Pattern` for a texture, `Parse_Tiles`): the
+/// pattern with its modifiers, warps and transforms, and its textures from a
+/// `texture_map`, a block pattern's list (the default texture `default` for those left
+/// out) or `tiles`.
+fn build_texture_pattern(
+    ctx: &BuildContext,
+    t: &TextureNode,
+    default: &Texture,
+) -> Result<Texture, Box<SyntaxError>> {
+    let mut node: Option<(&PatternNode, Span)> = None;
+    let mut entries: Option<Vec<(f32, Texture)>> = None;
+    let mut mods = Modifiers::default();
+    let mut own = Transform::IDENTITY;
+    let mut warps = Vec::new();
+    let mut uv_mapping = false;
+    let mut kind: Option<PatternKind> = None;
+    for item in &t.items {
+        match &item.value {
+            TextureItem::Pattern(n) => {
+                if matches!(n, PatternNode::ImageMap(_) | PatternNode::Facets) {
+                    return Err(syntax(
+                        ctx,
+                        item.span,
+                        "this pattern cannot make a patterned texture (a texture takes `material_map` for an image)".into(),
+                        "not a texture pattern",
+                    ));
+                }
+                node = Some((n, item.span));
+                kind = Some(pattern_kind(ctx, n)?);
+                entries = None;
+            }
+            TextureItem::Tiles(pair) => {
+                // The first tiles are the checker's second entry (POV-Ray keeps the
+                // order of the old `tiles`).
+                kind = Some(PatternKind::Checker);
+                entries = Some(vec![
+                    (0.0, build_texture(ctx, &pair.1)?),
+                    (1.0, build_texture(ctx, &pair.0)?),
+                ]);
+            }
+            TextureItem::TextureMap(m) => {
+                if let Some((n, _)) = node
+                    && n.list_len() > 0
+                {
+                    return Err(syntax(
+                        ctx,
+                        item.span,
+                        "a texture_map cannot be used with checker, hexagon, brick, square, triangular or cubic".into(),
+                        "not allowed here",
+                    ));
+                }
+                entries = Some(
+                    m.iter()
+                        .map(|(v, n)| Ok((*v as f32, build_texture(ctx, n)?)))
+                        .collect::<Result<_, Box<SyntaxError>>>()?,
+                );
+            }
+            TextureItem::TextureList(list) => {
+                let count = node.map_or(list.len(), |(n, _)| n.list_len());
+                let mut built = Vec::with_capacity(count);
+                for i in 0..count {
+                    let tex = match list.get(i) {
+                        Some(n) => build_texture(ctx, n)?,
+                        None => default.clone(),
+                    };
+                    built.push((i as f32, tex));
+                }
+                entries = Some(built);
+            }
+            TextureItem::Modifier(PatternModifier::Warp(w)) => push_warp(&mut warps, &mut own, w),
+            TextureItem::Modifier(m) => {
+                let owner = match &kind {
+                    Some(k) => Owner::Pattern(k.clone()),
+                    None => Owner::Other,
+                };
+                check_modifier(ctx, owner, m, item.span)?;
+                mods.apply(m)
+            }
+            TextureItem::Transform(op) => own = own.then(&Transform::from_op(op)),
+            TextureItem::UvMapping => uv_mapping = true,
+            TextureItem::Pigment(_) | TextureItem::Normal(_) | TextureItem::Finish(_) => {
+                return Err(syntax(
+                    ctx,
+                    item.span,
+                    "a patterned texture has no pigment, normal or finish of its own: give them to the textures of its map".into(),
+                    "in a patterned texture",
+                ));
+            }
+        }
+    }
+    let Some(kind) = kind else {
+        unreachable!("a patterned texture has a pattern")
+    };
+    let entries = match (entries, node) {
+        (Some(e), _) => e,
+        // A block pattern without a list: the default texture in every entry.
+        (None, Some((n, _))) if n.list_len() > 0 => (0..n.list_len())
+            .map(|i| (i as f32, default.clone()))
+            .collect(),
+        (None, Some((n, span))) => {
+            let message = if *n == PatternNode::Average {
+                "Average must have map."
+            } else {
+                "a patterned texture needs a texture_map (POV-Ray: \"Patterned texture must have texture_map.\")"
+            };
+            return Err(syntax(ctx, span, message.into(), "no texture_map"));
+        }
+        (None, None) => unreachable!("tiles always have entries"),
+    };
+    Ok(Texture {
+        pattern: Some(Box::new(TexturePattern {
+            pattern: mods.pattern(kind),
+            transform: own,
+            warps,
+            entries,
+        })),
+        uv_mapping,
+        ..Texture::default()
+    })
 }
 
 /// A parsed number kept in single precision, as POV-Ray 3.7 stores it (`SNGL` fields:

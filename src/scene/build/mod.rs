@@ -245,6 +245,10 @@ fn gamma_mode(
 }
 
 fn resolve_scene_settings(t: &mut Texture, scene: NoiseGenerator, waves: u32) {
+    if let Some(tp) = &mut t.pattern {
+        tp.pattern.noise_generator.get_or_insert(scene);
+        tp.pattern.waves = waves;
+    }
     resolve_pigment(&mut t.pigment, scene, waves);
     if let Some(n) = &mut t.normal {
         n.noise_generator.get_or_insert(scene);

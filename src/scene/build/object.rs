@@ -397,17 +397,36 @@ fn apply_material(
     slot: &mut Option<Texture>,
     base: &Texture,
     item: Material<'_>,
+    span: Span,
 ) -> BuildResult<()> {
     if let Material::Texture(t) = item {
-        // A second `texture` is laid over the first (POV-Ray `Link_Textures`).
+        // A second `texture` is laid over the first (POV-Ray `Link_Textures`), which
+        // neither may be a patterned texture.
         let mut top = build_texture(ctx, t)?;
         if let Some(below) = slot.take() {
+            if below.pattern.is_some() || top.pattern.is_some() {
+                return Err(Box::new(SyntaxError::new(
+                    ctx.file,
+                    span,
+                    "a patterned texture cannot be layered (POV-Ray: \"Cannot layer over a patterned texture.\")",
+                    "second texture",
+                )));
+            }
             top.lay_over(below);
         }
         *slot = Some(top);
         return Ok(());
     }
     let texture = slot.get_or_insert_with(|| base.clone());
+    if texture.pattern.is_some() {
+        // POV-Ray lays a default texture over it for the pigment, and refuses.
+        return Err(Box::new(SyntaxError::new(
+            ctx.file,
+            span,
+            "a pigment, normal or finish cannot be added to an object with a patterned texture (POV-Ray: \"Cannot layer over a patterned texture.\")",
+            "patterned texture",
+        )));
+    }
     match item {
         Material::Texture(_) => unreachable!("handled above"),
         Material::Pigment(pig) => {
@@ -439,7 +458,8 @@ fn blob_textures(
     for c in &node.components {
         let mut tex: Option<Texture> = None;
         for m in &c.modifiers {
-            let mat = |slot: &mut Option<Texture>, item| apply_material(ctx, slot, base, item);
+            let mat =
+                |slot: &mut Option<Texture>, item| apply_material(ctx, slot, base, item, m.span);
             match &m.value {
                 BlobComponentModifier::Transform(op) => {
                     if let Some(t) = tex.as_mut() {
@@ -576,7 +596,7 @@ fn build_pending(
             continue;
         }
         let span = m.span;
-        let mat = |slot: &mut Option<Texture>, item| apply_material(ctx, slot, &base, item);
+        let mat = |slot: &mut Option<Texture>, item| apply_material(ctx, slot, &base, item, span);
         match m.value {
             ObjectModifier::Texture(t) => mat(&mut p.texture, Material::Texture(&t))?,
             ObjectModifier::InteriorTexture(t) => {
@@ -604,14 +624,19 @@ fn build_pending(
                 }
                 for item in &material.items {
                     match &item.value {
-                        MaterialItem::Texture(t) => {
-                            apply_material(ctx, &mut p.texture, &base, Material::Texture(t))?
-                        }
+                        MaterialItem::Texture(t) => apply_material(
+                            ctx,
+                            &mut p.texture,
+                            &base,
+                            Material::Texture(t),
+                            item.span,
+                        )?,
                         MaterialItem::InteriorTexture(t) => apply_material(
                             ctx,
                             &mut p.interior_texture,
                             &base,
                             Material::Texture(t),
+                            item.span,
                         )?,
                         MaterialItem::Interior(node) => {
                             let current = p.interior.take().unwrap_or_default();

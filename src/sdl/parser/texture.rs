@@ -22,6 +22,12 @@ fn transform_every_layer(layer: &mut TextureNode, item: &Spanned<TextureItem>) {
 impl<'a> Parser<'a> {
     pub(super) fn parse_texture(&mut self) -> PResult<TextureNode> {
         self.expect_punct('{', "after `texture`")?;
+        self.parse_texture_items('}')
+    }
+
+    /// Texture items up to and with `close` (`}` for a block, `]` for a texture map
+    /// entry, which holds a texture's body without braces).
+    fn parse_texture_items(&mut self, close: char) -> PResult<TextureNode> {
         let mut tex = TextureNode {
             default: self.default_texture.clone(),
             ..TextureNode::default()
@@ -33,9 +39,18 @@ impl<'a> Parser<'a> {
         }
         loop {
             let t = *self.peek()?;
-            let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("texture", || expected(Role::TextureItem))?;
+            if close != '}' && t.kind.is_punct(close) {
+                self.next()?;
                 return Ok(tex);
+            }
+            let Some(word) = self.peek_ident()? else {
+                if close == '}' {
+                    self.close_or_expected("texture", || expected(Role::TextureItem))?;
+                    return Ok(tex);
+                }
+                return Err(
+                    self.expected(t, &format!("{} or `{close}`", expected(Role::TextureItem)))
+                );
             };
             let item = match word {
                 "pigment" => {
@@ -54,14 +69,57 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     TextureItem::UvMapping
                 }
-                w => match self.parse_transform(w)? {
-                    Some(op) => TextureItem::Transform(op),
-                    None => {
-                        return Err(
-                            self.expected(t, &format!("{} or `}}`", expected(Role::TextureItem)))
-                        );
+                "texture_map" => {
+                    self.next()?;
+                    let average = tex
+                        .items
+                        .iter()
+                        .rev()
+                        .find_map(|i| match &i.value {
+                            TextureItem::Pattern(p) => Some(*p == PatternNode::Average),
+                            _ => None,
+                        })
+                        .unwrap_or(false);
+                    TextureItem::TextureMap(self.parse_texture_map(average)?)
+                }
+                "tiles" => {
+                    self.next()?;
+                    self.parse_tiles()?
+                }
+                w => {
+                    if let Some(op) = self.parse_transform(w)? {
+                        TextureItem::Transform(op)
+                    } else if let Some(pat) = self.parse_pigment_pattern(w)? {
+                        let count = pat.list_len();
+                        tex.items.push(Spanned::new(
+                            TextureItem::Pattern(pat),
+                            t.span.to(self.last_span),
+                        ));
+                        if count > 0 && self.peek_ident()? == Some("texture") {
+                            // A list of textures (`Parse_Blend_List`); missing ones are
+                            // the default texture.
+                            let start = self.peek()?.span;
+                            let mut list = Vec::new();
+                            while list.len() < count && self.peek_ident()? == Some("texture") {
+                                self.next()?;
+                                list.push(self.parse_texture()?);
+                                self.eat_punct(',')?;
+                            }
+                            tex.items.push(Spanned::new(
+                                TextureItem::TextureList(list),
+                                start.to(self.last_span),
+                            ));
+                        }
+                        continue;
+                    } else if let Some(m) = self.parse_pattern_modifier(w)? {
+                        TextureItem::Modifier(m)
+                    } else {
+                        return Err(self.expected(
+                            t,
+                            &format!("{} or `{close}`", expected(Role::TextureItem)),
+                        ));
                     }
-                },
+                }
             };
             let item = Spanned::new(item, t.span.to(self.last_span));
             // A transform moves every layer (POV-Ray `Transform_Textures`); the layers
@@ -73,6 +131,63 @@ impl<'a> Parser<'a> {
             }
             tex.items.push(item);
         }
+    }
+
+    /// `texture_map { [v TEXTURE_BODY] … }` after the keyword; in an `average` the
+    /// weight `v` may be left out (1).
+    fn parse_texture_map(&mut self, average: bool) -> PResult<Vec<(f64, TextureNode)>> {
+        self.parse_map_entries(
+            "texture_map",
+            "a texture map entry `[value texture body]`",
+            |p| {
+                let v = if average && !p.starts_float()? {
+                    1.0
+                } else {
+                    p.parse_float()?
+                };
+                p.eat_punct(',')?;
+                Ok((v, p.parse_texture_items(']')?))
+            },
+        )
+    }
+
+    /// `tiles { texture { … } … tile2 texture { … } … }` after the keyword (POV-Ray
+    /// `Parse_Tiles`): several textures on one side are layers.
+    fn parse_tiles(&mut self) -> PResult<TextureItem> {
+        self.expect_punct('{', "after `tiles`")?;
+        let mut first = Vec::new();
+        while self.peek_ident()? == Some("texture") {
+            self.next()?;
+            first.push(self.parse_texture()?);
+        }
+        let t = self.next()?;
+        if t.kind != TokenKind::Ident("tile2") {
+            return Err(self.expected(t, "`texture` or `tile2` in `tiles`"));
+        }
+        let mut second = Vec::new();
+        while self.peek_ident()? == Some("texture") {
+            self.next()?;
+            second.push(self.parse_texture()?);
+        }
+        self.expect_punct('}', "to close `tiles`")?;
+        if first.is_empty() {
+            // POV-Ray: "First texture missing from tiles".
+            return Err(self.error(
+                t.span,
+                "the first texture is missing from `tiles`",
+                "no texture before",
+            ));
+        }
+        let default = || TextureNode {
+            default: self.default_texture.clone(),
+            ..TextureNode::default()
+        };
+        let second = if second.is_empty() {
+            default()
+        } else {
+            stack_layers(second)
+        };
+        Ok(TextureItem::Tiles(Box::new((stack_layers(first), second))))
     }
 
     pub(super) fn parse_pigment(&mut self) -> PResult<PigmentNode> {
@@ -137,13 +252,7 @@ impl<'a> Parser<'a> {
                 }
                 TokenKind::Ident(w) => {
                     if let Some(pat) = self.parse_pigment_pattern(w)? {
-                        let count = match pat {
-                            PatternNode::Checker(_) | PatternNode::Brick(_) => 2,
-                            PatternNode::Hexagon(_) => 3,
-                            PatternNode::Square(_) => 4,
-                            PatternNode::Triangular(_) | PatternNode::Cubic(_) => 6,
-                            _ => 0,
-                        };
+                        let count = pat.list_len();
                         if count > 0 && self.peek_ident()? == Some("pigment") {
                             // A list of pigments instead of colours (`Parse_Blend_List`).
                             pig.items.push(Spanned::new(

@@ -1,0 +1,7 @@
+#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 0, -3> look_at 0 }
+sphere { 0, 1
+  texture { checker texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }
+  texture { pigment { rgbt <1, 0, 0, 0.5> } }
+}
