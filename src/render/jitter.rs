@@ -2,8 +2,6 @@
 //! the noise hash table and a 256-entry offset table, so jittered anti-aliasing is
 //! deterministic (POV-Ray 3.7 behaves the same way).
 
-use std::sync::OnceLock;
-
 /// Jitter offsets in `[-0.5, 0.5)` (POV-Ray's jitter table, as single precision).
 #[rustfmt::skip]
 const JITTER_TABLE: [f32; 256] = [
@@ -45,23 +43,35 @@ const JITTER_TABLE: [f32; 256] = [
 /// `0..4096` shuffled by the LCG `s ← s·1812433253 + 12345` (32-bit, from `s = 0`), swapping
 /// entry `i` (from 4095 down) with `((s >> 16) & 0x7FFF) mod 4096`, then repeated once.
 pub fn hash_table() -> &'static [u16; 8192] {
-    static TABLE: OnceLock<Box<[u16; 8192]>> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        let mut t = Box::new([0u16; 8192]);
-        for (i, v) in t.iter_mut().take(4096).enumerate() {
-            *v = i as u16;
-        }
-        let mut s: i32 = 0;
-        for i in (0..4096usize).rev() {
-            s = s.wrapping_mul(1_812_433_253).wrapping_add(12_345);
-            let j = (((s >> 16) & 0x7FFF) % 4096) as usize;
-            t.swap(i, j);
-        }
-        for i in 0..4096 {
-            t[4096 + i] = t[i];
-        }
-        t
-    })
+    &HASH_TABLE
+}
+
+/// [`hash_table`], made when the program is compiled.
+static HASH_TABLE: [u16; 8192] = make_hash_table();
+
+const fn make_hash_table() -> [u16; 8192] {
+    let mut t = [0u16; 8192];
+    let mut i = 0;
+    while i < 4096 {
+        t[i] = i as u16;
+        i += 1;
+    }
+    let mut s: i32 = 0;
+    let mut i = 4096;
+    while i > 0 {
+        i -= 1;
+        s = s.wrapping_mul(1_812_433_253).wrapping_add(12_345);
+        let j = (((s >> 16) & 0x7FFF) % 4096) as usize;
+        let v = t[i];
+        t[i] = t[j];
+        t[j] = v;
+    }
+    let mut i = 0;
+    while i < 4096 {
+        t[4096 + i] = t[i];
+        i += 1;
+    }
+    t
 }
 
 /// Jitter offsets `(jx, jy)` for the sample at trace coordinates `(x, y)`:

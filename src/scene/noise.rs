@@ -53,15 +53,21 @@ const R_VALUES: [f64; 267] = [
 
 /// `RT[2k] = R[k]`, `RT[2k+1] = 0.5·R[k]` (534 entries).
 fn r_table() -> &'static [f64; 534] {
-    static TABLE: OnceLock<Box<[f64; 534]>> = OnceLock::new();
-    TABLE.get_or_init(|| {
-        let mut t = Box::new([0.0; 534]);
-        for (k, &r) in R_VALUES.iter().enumerate() {
-            t[2 * k] = r;
-            t[2 * k + 1] = 0.5 * r;
-        }
-        t
-    })
+    &R_TABLE
+}
+
+/// [`r_table`], made when the program is compiled.
+static R_TABLE: [f64; 534] = make_r_table();
+
+const fn make_r_table() -> [f64; 534] {
+    let mut t = [0.0; 534];
+    let mut k = 0;
+    while k < 267 {
+        t[2 * k] = R_VALUES[k];
+        t[2 * k + 1] = 0.5 * R_VALUES[k];
+        k += 1;
+    }
+    t
 }
 
 /// Which scalar noise a pattern uses (`noise_generator 1|2|3`).
@@ -121,9 +127,12 @@ fn axis(c: f64) -> Axis {
     }
 }
 
-/// `term(m, w, X, Y, Z) = w·(RT[m+1] + RT[m+2]·X + RT[m+4]·Y + RT[m+6]·Z)`, left to right.
+/// `term(m, w, X, Y, Z) = w·(RT[m+1] + RT[m+2]·X + RT[m+4]·Y + RT[m+6]·Z)`, left to right,
+/// with `m` the corner's index plus `OFF` (0, 8 or 16). Corner indices are at most 510, so
+/// masking with 511 changes nothing and lets the compiler drop the bounds checks.
 #[inline]
-fn term(rt: &[f64; 534], m: usize, w: f64, x: f64, y: f64, z: f64) -> f64 {
+fn term<const OFF: usize>(rt: &[f64; 534], m: usize, w: f64, x: f64, y: f64, z: f64) -> f64 {
+    let m = (m & 511) + OFF;
     w * (rt[m + 1] + rt[m + 2] * x + rt[m + 4] * y + rt[m + 6] * z)
 }
 
@@ -141,8 +150,10 @@ struct Lattice {
 fn lattice(p: DVec3) -> Lattice {
     let ht = hash_table();
     let (ax, ay, az) = (axis(p.x), axis(p.y), axis(p.z));
-    let hash2 = |a: usize, b: usize| ht[(ht[a] as usize) ^ b] as usize;
-    let r_idx = |h: usize, z: usize| ((ht[h ^ z] & 0xFF) as usize) * 2;
+    // Indices are below 8192 (entries below 4096, axis indices at most 4096): masking
+    // changes nothing and drops the bounds checks.
+    let hash2 = |a: usize, b: usize| ht[((ht[a & 8191] as usize) ^ b) & 8191] as usize;
+    let r_idx = |h: usize, z: usize| ((ht[(h ^ z) & 8191] & 0xFF) as usize) * 2;
     let h00 = hash2(ax.i, ay.i);
     let h10 = hash2(ax.i + 1, ay.i);
     let h01 = hash2(ax.i, ay.i + 1);
@@ -188,9 +199,9 @@ pub fn noise(p: DVec3, generator: NoiseGenerator) -> f64 {
     }
     let rt = r_table();
     let l = lattice(p);
-    let mut sum = term(rt, l.m[0], l.w[0], l.x[0], l.y[0], l.z[0]);
+    let mut sum = term::<0>(rt, l.m[0], l.w[0], l.x[0], l.y[0], l.z[0]);
     for k in 1..8 {
-        sum += term(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
+        sum += term::<0>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
     }
     let v = match generator {
         NoiseGenerator::Original => sum + 0.5,
@@ -209,14 +220,14 @@ pub fn dnoise(p: DVec3) -> DVec3 {
     let l = lattice(p);
     let k = ORDER[0];
     let (mut x, mut y, mut z) = (
-        term(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]),
-        term(rt, l.m[k] + 8, l.w[k], l.x[k], l.y[k], l.z[k]),
-        term(rt, l.m[k] + 16, l.w[k], l.x[k], l.y[k], l.z[k]),
+        term::<0>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]),
+        term::<8>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]),
+        term::<16>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]),
     );
     for &k in &ORDER[1..] {
-        x += term(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
-        y += term(rt, l.m[k] + 8, l.w[k], l.x[k], l.y[k], l.z[k]);
-        z += term(rt, l.m[k] + 16, l.w[k], l.x[k], l.y[k], l.z[k]);
+        x += term::<0>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
+        y += term::<8>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
+        z += term::<16>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
     }
     DVec3::new(x, y, z)
 }
