@@ -146,7 +146,7 @@ struct Lattice {
     z: [f64; 8],
 }
 
-#[inline]
+#[inline(always)]
 fn lattice(p: DVec3) -> Lattice {
     let ht = hash_table();
     let (ax, ay, az) = (axis(p.x), axis(p.y), axis(p.z));
