@@ -22,7 +22,7 @@ fn load(text: &str) -> Scene {
 fn camera_rays(scene: &Scene, w: u32, h: u32) -> Vec<Ray> {
     (0..h)
         .flat_map(|y| (0..w).map(move |x| (x, y)))
-        .map(|(x, y)| scene.camera.ray(x as f64, y as f64, w as f64, h as f64))
+        .filter_map(|(x, y)| scene.camera.ray(x as f64, y as f64, w as f64, h as f64))
         .collect()
 }
 

@@ -105,7 +105,7 @@ proptest! {
         let tracer = Tracer::new(scene);
         // Camera rays (the camera's direction may be zero) and rays in any direction.
         for (sx, sy) in [(0.0, 0.0), (7.5, 5.5), (15.0, 11.0), (3.25, 9.75)] {
-            let ray = scene.camera.ray(sx, sy, 16.0, 12.0);
+            let Some(ray) = scene.camera.ray(sx, sy, 16.0, 12.0) else { continue };
             let c = tracer.trace_primary(&ray);
             prop_assert!(c.is_finite(), "camera ray {ray:?} gave {c:?}");
         }

@@ -66,6 +66,106 @@ pub fn in_pool<R: Send>(options: &RenderOptions, f: impl FnOnce() -> R + Send) -
     }
 }
 
+/// The colour of the sample at trace coordinates `(sx, sy)` (POV-Ray
+/// `TracePixel::operator()`): the camera ray's colour, black where the projection sends
+/// no ray, and with focal blur the mean of lens samples.
+fn camera_sample(tracer: &Tracer, sx: f64, sy: f64, width: f64, height: f64) -> Vec3 {
+    let camera = &tracer.scene().camera;
+    if let Some(lens) = &camera.focal_blur {
+        return focal_blur_sample(tracer, lens, sx, sy, width, height);
+    }
+    match camera.camera_ray(sx, sy, width, height, None) {
+        Some(ray) => {
+            stats::count_primary();
+            tracer.trace_camera_ray(&ray)
+        }
+        None => Vec3::ZERO,
+    }
+}
+
+/// Size of the sub-pixel grid focal blur samples are placed on.
+const SUB_PIXEL_GRID_SIZE: i32 = 16;
+
+/// A focal-blurred sample (POV-Ray `TracePixel::TraceRayWithFocalBlur`): lens samples in
+/// batches (a hexagonal grid's rings, else 4), each at a jittered sub-pixel position
+/// chosen from the noise hash table by the sample position, until the colour variance
+/// passes the confidence test (after the minimum) or the maximum is reached. A lens
+/// sample that sends no ray counts as transparent black.
+fn focal_blur_sample(
+    tracer: &Tracer,
+    lens: &crate::scene::focal_blur::Lens,
+    x: f64,
+    y: f64,
+    width: f64,
+    height: f64,
+) -> Vec3 {
+    let camera = &tracer.scene().camera;
+    let ht = jitter::hash_table();
+    let pseudo_random = |v: i32| i32::from(ht[(v & 0x0fff) as usize]);
+    let seed = ((x * 313.0 + 11.0) as i32).wrapping_add((y * 311.0 + 17.0) as i32);
+    let max = lens.settings.samples as usize;
+    let min = lens.settings.min_samples as usize;
+    // POV-Ray sums colours in single precision.
+    let mut colour = Vec3::ZERO;
+    // Sums and sums of squares of red, green, blue and transmit.
+    let mut s1 = [0.0f32; 4];
+    let mut s2 = [0.0f32; 4];
+    let mut nr = 0usize;
+    let mut level = 0usize;
+    loop {
+        let mut batch = 4;
+        if let Some(&k) = lens.steps.get(level)
+            && k > 0
+        {
+            batch = k as usize;
+            level += 1;
+        }
+        let mut i = 0;
+        while i < batch && nr < max {
+            let n = nr as i32;
+            let dxi = pseudo_random(seed.wrapping_add(n)) % SUB_PIXEL_GRID_SIZE;
+            let dyi = pseudo_random(seed.wrapping_add(n).wrapping_add(1)) % SUB_PIXEL_GRID_SIZE;
+            let g = f64::from(SUB_PIXEL_GRID_SIZE);
+            let mut dx = f64::from(2 * dxi + 1) / (2.0 * g) - 0.5;
+            let mut dy = f64::from(2 * dyi + 1) / (2.0 * g) - 0.5;
+            let (rx, ry) = jitter::jitter(dx, dy);
+            dx += (f64::from(rx) - 0.5) / g;
+            dy += (f64::from(ry) - 0.5) / g;
+            let c = match camera.camera_ray(x + dx, y + dy, width, height, Some(nr)) {
+                Some(ray) => {
+                    stats::count_primary();
+                    let c = tracer.trace_camera_ray(&ray);
+                    colour += c;
+                    [c.x, c.y, c.z, 0.0]
+                }
+                None => [0.0, 0.0, 0.0, 1.0],
+            };
+            for k in 0..4 {
+                s1[k] += c[k];
+                s2[k] += c[k] * c[k];
+            }
+            nr += 1;
+            i += 1;
+        }
+        let n = nr as f64;
+        let threshold = lens.threshold[nr - 1];
+        let settled = (0..4).all(|k| {
+            let mean = f64::from(s1[k]) / n;
+            let variance = ((f64::from(s2[k]) / n - mean * mean) / n) as f32;
+            f64::from(variance) < threshold
+        });
+        if (nr >= min && settled) || nr >= max {
+            break;
+        }
+    }
+    let n = nr as f64;
+    Vec3::new(
+        (f64::from(colour.x) / n) as f32,
+        (f64::from(colour.y) / n) as f32,
+        (f64::from(colour.z) / n) as f32,
+    )
+}
+
 fn render_in_current_pool(
     scene: &Scene,
     options: &RenderOptions,
@@ -80,10 +180,7 @@ fn render_in_current_pool(
     let trace_start = Instant::now();
     let (w, h) = (options.width, options.height);
     let (wf, hf) = (w as f64, h as f64);
-    let sample = |sx: f64, sy: f64| {
-        stats::count_primary();
-        tracer.trace_primary(&scene.camera.ray(sx, sy, wf, hf))
-    };
+    let sample = |sx: f64, sy: f64| camera_sample(&tracer, sx, sy, wf, hf);
     let diff = options
         .antialias
         .as_ref()

@@ -161,6 +161,29 @@ impl<'s> Tracer<'s> {
         self.scene
     }
 
+    /// Colour seen along a camera ray. A ray that leaves from elsewhere than the eye
+    /// (orthographic, cylinder 3 and 4, focal blur) starts in the interiors of the
+    /// objects containing its own origin (POV-Ray `InitRayContainerState(ray, true)`).
+    pub fn trace_camera_ray(&self, ray: &crate::scene::camera::CameraRay) -> Vec3 {
+        if !ray.moved_origin {
+            return self.trace_primary(&ray.ray);
+        }
+        let origin = ray.ray.origin;
+        let interiors: Interiors<'s> = self
+            .scene
+            .objects
+            .iter()
+            .filter(|o| o.inside(origin))
+            .map(|o| &o.interior)
+            .collect();
+        let ctx = RayCtx {
+            ray: &ray.ray,
+            kind: RayKind::PRIMARY,
+            interiors: &interiors,
+        };
+        self.trace(ctx, 1.0, 0, false)
+    }
+
     /// Colour seen along a primary ray.
     pub fn trace_primary(&self, ray: &Ray) -> Vec3 {
         let ctx = RayCtx {

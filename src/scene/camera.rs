@@ -1,16 +1,53 @@
-//! The perspective camera: POV-Ray's vectors, the order in which `angle`, `look_at` and
-//! transforms are applied, and the primary ray of each sample.
+//! The camera: POV-Ray's vectors, the order in which `angle`, `look_at` and transforms are
+//! applied (`Parser::Parse_Camera` in parse.cpp), and the primary ray of each sample for
+//! every projection (`TracePixel::CreateCameraRay` in tracepixel.cpp).
 
 use glam::DVec3;
 
+use super::focal_blur::Lens;
 use super::geometry::Ray;
-use super::transform::Transform;
-use crate::sdl::ast::{CameraItem, TransformOp};
+use super::normal::Normal;
+use super::transform::{Transform, axis_rotation};
+use crate::sdl::ast::{CameraItem, CameraType, TransformOp};
 
-/// A resolved camera: the final location and the direction/right/up vectors that span the
-/// image plane (`u, v ∈ [−0.5, 0.5]`).
+/// POV-Ray's `EPSILON` (frame.h), used by the camera's tests.
+const EPSILON: f64 = 1.0e-10;
+
+/// POV-Ray's `BOUND_HUGE`: the panoramic camera's slope at the poles.
+const BOUND_HUGE: f64 = 2.0e10;
+
+/// POV-Ray's `M_PI_180` literal (degrees to radians).
+#[allow(clippy::excessive_precision)]
+const M_PI_180: f64 = 0.01745329251994329576;
+
+/// POV-Ray's `M_PI_360` literal (half degrees to radians).
+#[allow(clippy::excessive_precision)]
+const M_PI_360: f64 = 0.00872664625997164788;
+
+/// Focal blur settings (`aperture`, `blur_samples`, `confidence`, `variance`,
+/// `focal_point`), as POV-Ray keeps them after parsing.
 #[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FocalBlur {
+    /// `aperture`: the diameter of the lens.
+    pub aperture: f64,
+    /// Most samples per pixel (`blur_samples`' last number).
+    pub samples: u32,
+    /// Samples taken before the confidence test may stop (0 without a minimum).
+    pub min_samples: u32,
+    /// `confidence` (default 0.9).
+    pub confidence: f64,
+    /// `variance` (default 1/10000).
+    pub variance: f64,
+    /// Distance from the eye to the plane in focus, before the camera's transforms.
+    pub focal_distance: f64,
+}
+
+/// A resolved camera: its type, the final location and the direction/right/up vectors
+/// that span the image plane (`u, v ∈ [−0.5, 0.5]`), after every transform.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Camera {
+    /// The projection.
+    pub kind: CameraType,
     /// Eye point.
     pub location: DVec3,
     /// From the eye to the centre of the image plane.
@@ -19,6 +56,17 @@ pub struct Camera {
     pub right: DVec3,
     /// Full height of the image plane.
     pub up: DVec3,
+    /// `angle` in degrees (90 when not given; the perspective and orthographic cameras
+    /// have already turned it into the direction's length).
+    pub angle: f64,
+    /// A spherical camera's horizontal angle (default 360).
+    pub h_angle: f64,
+    /// A spherical camera's vertical angle (default 180).
+    pub v_angle: f64,
+    /// `normal { }`: perturbs each ray direction at the point `(x0, y0, 0)`.
+    pub normal: Option<Normal>,
+    /// Focal blur's lens, when `aperture` is not 0 and `blur_samples` were given.
+    pub focal_blur: Option<Lens>,
 }
 
 /// Non-fatal remarks made while resolving a camera.
@@ -29,62 +77,115 @@ pub enum CameraWarning {
 }
 
 impl Default for Camera {
-    /// POV-Ray's default camera: at the origin looking along +z, `right <1.33,0,0>`,
-    /// `up <0,1,0>`, `direction <0,0,1>`.
+    /// POV-Ray's default camera: perspective, at the origin looking along +z,
+    /// `right <1.33,0,0>`, `up <0,1,0>`, `direction <0,0,1>`.
     fn default() -> Self {
         Camera {
+            kind: CameraType::Perspective,
             location: DVec3::ZERO,
             direction: DVec3::Z,
             right: DVec3::new(1.33, 0.0, 0.0),
             up: DVec3::Y,
+            angle: 90.0,
+            h_angle: 360.0,
+            v_angle: 180.0,
+            normal: None,
+            focal_blur: None,
         }
     }
 }
 
+/// A primary ray and whether its origin differs from the eye, so that the interiors
+/// containing it must be found again (POV-Ray `InitRayContainerState(ray, true)`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CameraRay {
+    /// The ray, direction normalised.
+    pub ray: Ray,
+    /// The origin is not the camera location.
+    pub moved_origin: bool,
+    /// The image-plane coordinates `(x0, y0)` the camera `normal` is evaluated at.
+    pub plane: (f64, f64),
+}
+
 impl Camera {
-    /// Resolves `camera { ... }` items as POV-Ray does after the closing brace: last value
-    /// of each vector wins; then `angle`, then `look_at`, then the transforms in order.
+    /// Resolves `camera { ... }` items as POV-Ray 3.5+ does after the closing brace: last
+    /// value of each vector wins; then `angle`, `look_at`, the orthographic resizing,
+    /// `focal_point` and finally the transforms in order. `normal` items are left to the
+    /// caller (they need the scene's build context).
     pub fn from_items<'a>(
         items: impl IntoIterator<Item = &'a CameraItem>,
     ) -> (Camera, Vec<CameraWarning>) {
         let d = Camera::default();
         let (mut location, mut direction, mut right, mut up) =
             (d.location, d.direction, d.right, d.up);
+        let mut kind = CameraType::Perspective;
         let mut sky = DVec3::Y;
         let mut look_at = None;
         let mut angle = None;
+        let (mut h_angle, mut v_angle) = (d.h_angle, d.v_angle);
+        let (mut had_up, mut had_right) = (false, false);
+        let mut focal_point = None;
+        let mut aperture = 0.0;
+        let (mut min_samples, mut samples) = (0, 0);
+        let (mut confidence, mut variance) = (0.9, 1.0 / 10000.0);
         let mut transforms: Vec<TransformOp> = Vec::new();
         for item in items {
             match *item {
-                CameraItem::Perspective => {}
+                CameraItem::Type(k) => kind = k,
                 CameraItem::Location(v) => location = v,
                 CameraItem::LookAt(v) => look_at = Some(v),
                 CameraItem::Direction(v) => direction = v,
-                CameraItem::Up(v) => up = v,
-                CameraItem::Right(v) => right = v,
+                CameraItem::Up(v) => {
+                    up = v;
+                    had_up = true;
+                }
+                CameraItem::Right(v) => {
+                    right = v;
+                    had_right = true;
+                }
                 CameraItem::Sky(v) => sky = v,
                 CameraItem::Angle(a) => angle = Some(a),
+                CameraItem::SphericalAngle(h, v) => {
+                    h_angle = h;
+                    v_angle = v;
+                }
+                CameraItem::Normal(_) => {}
+                CameraItem::Aperture(a) => aperture = a,
+                CameraItem::BlurSamples(lo, hi) => {
+                    min_samples = lo;
+                    samples = hi;
+                }
+                CameraItem::FocalPoint(v) => focal_point = Some(v),
+                CameraItem::Confidence(c) => confidence = c,
+                CameraItem::Variance(v) => variance = v,
                 CameraItem::Transform(op) => transforms.push(op),
             }
         }
         let mut warnings = Vec::new();
-        // angle: direction length so that the image plane's width subtends `angle`:
-        // |direction| = (|right| / 2) / tan(angle / 2).
-        if let Some(a) = angle
-            && a > 0.0
-        {
-            let half = (a * 0.5).to_radians();
-            direction = direction.normalize() * (0.5 * right.length() / half.tan());
+        // POV-Ray's `Direction_Length`: 1 unless `angle` or `look_at` measured it; the
+        // focal distance defaults to it.
+        let mut direction_length = 1.0;
+        // angle (perspective and orthographic only): direction length so that the image
+        // plane's width subtends `angle`: |direction| = |right| / tan(angle / 2) / 2.
+        let fov = matches!(kind, CameraType::Perspective | CameraType::Orthographic);
+        let mut camera_angle = d.angle;
+        if let Some(a) = angle {
+            if fov && a > 0.0 {
+                direction_length = right.length() / (a * M_PI_360).tan() / 2.0;
+                direction = direction.normalize() * direction_length;
+            }
+            camera_angle = a;
         }
         // look_at: keep the three lengths and the handedness, rebuild the frame from sky.
         if let Some(target) = look_at {
             let dl = direction.length();
+            direction_length = dl;
             let ul = up.length();
             let rl = right.length();
             let handedness = up.cross(direction).dot(right);
             let dir = (target - location).normalize();
             let mut r = sky.cross(dir);
-            if r.length() < 1e-10 {
+            if r.x.abs() < EPSILON && r.y.abs() < EPSILON && r.z.abs() < EPSILON {
                 warnings.push(CameraWarning::SkyParallelToView);
                 r = right;
             }
@@ -94,27 +195,242 @@ impl Camera {
             right = if handedness > 0.0 { r * rl } else { -r * rl };
             up = u * ul;
         }
+        // orthographic: without up and right given, or with an angle, the image plane is
+        // resized to what a perspective camera sees at the look_at distance (the default
+        // look_at is <0,0,1>).
+        if kind == CameraType::Orthographic && ((!had_up && !had_right) || angle.is_some()) {
+            let k1 = (look_at.unwrap_or(DVec3::Z) - location).length();
+            let k2 = direction.length();
+            if k1 > EPSILON && k2 > EPSILON {
+                right *= k1 / k2;
+                up *= k1 / k2;
+            }
+        }
+        let focal_distance = match focal_point {
+            Some(p) => (p - location).length(),
+            None => direction_length,
+        };
+        let focal_distance = if focal_distance == 0.0 {
+            1.0
+        } else {
+            focal_distance
+        };
         let t = transforms.iter().fold(Transform::IDENTITY, |acc, op| {
             acc.then(&Transform::from_op(op))
         });
+        let (direction, up) = (t.vector(direction), t.vector(up));
+        let focal_blur = (aperture != 0.0 && samples > 0).then(|| {
+            let settings = FocalBlur {
+                aperture,
+                samples: samples as u32,
+                min_samples: min_samples.max(0) as u32,
+                confidence,
+                variance,
+                focal_distance,
+            };
+            Lens::new(settings, direction, up)
+        });
         let camera = Camera {
+            kind,
             location: t.point(location),
-            direction: t.vector(direction),
+            direction,
             right: t.vector(right),
-            up: t.vector(up),
+            up,
+            angle: camera_angle,
+            h_angle,
+            v_angle,
+            normal: None,
+            focal_blur,
         };
         (camera, warnings)
     }
 
     /// The primary ray through trace coordinates `(sx, sy)` of a `width × height` image:
     /// `(column, row)` for a pixel centre, fractional for anti-aliasing sub-samples; row 0
-    /// is the top row. `u = (sx + 0.5)/W − 0.5`, `v = ((H − 1) − (sy − 0.5))/H − 0.5`,
-    /// direction `normalize(D + u·R + v·U)`.
-    pub fn ray(&self, sx: f64, sy: f64, width: f64, height: f64) -> Ray {
-        let u = (sx + 0.5) / width - 0.5;
-        let v = ((height - 1.0) - (sy - 0.5)) / height - 0.5;
-        let d = self.direction + u * self.right + v * self.up;
-        Ray::new(self.location, d.normalize())
+    /// is the top row. `None` where the projection sends no ray (outside a fisheye's
+    /// circle, below an omnimax's horizon). The focal blur's lens offset is not applied.
+    pub fn ray(&self, sx: f64, sy: f64, width: f64, height: f64) -> Option<Ray> {
+        self.camera_ray(sx, sy, width, height, None).map(|r| r.ray)
+    }
+
+    /// Like [`Camera::ray`], with the eye moved to focal blur lens sample `blur` when
+    /// given (and the camera has a lens).
+    pub fn camera_ray(
+        &self,
+        sx: f64,
+        sy: f64,
+        width: f64,
+        height: f64,
+        blur: Option<usize>,
+    ) -> Option<CameraRay> {
+        // Move to the centre of the pixel.
+        let x = sx + 0.5;
+        let y = sy - 0.5;
+        let pi = std::f64::consts::PI;
+        let rl = self.right.length();
+        let ul = self.up.length();
+        // Unit vectors for the projections that only use directions (SetupCamera's
+        // `normalise`).
+        let unit = !matches!(
+            self.kind,
+            CameraType::Perspective
+                | CameraType::Orthographic
+                | CameraType::Panoramic
+                | CameraType::Spherical
+        );
+        let (d, r, u) = if unit {
+            (
+                self.direction.normalize(),
+                self.right.normalize(),
+                self.up.normalize(),
+            )
+        } else {
+            (self.direction, self.right, self.up)
+        };
+        let aspect = match self.kind {
+            CameraType::Cylinder(1 | 3) => ul,
+            CameraType::Cylinder(_) => rl,
+            CameraType::UltraWideAngle => ul / rl,
+            _ => rl / ul,
+        };
+        // `x0, y0 ∈ [−0.5, 0.5]` for most projections.
+        let half_x = x / width - 0.5;
+        let half_y = ((height - 1.0) - y) / height - 0.5;
+        let mut origin = self.location;
+        let mut moved_origin = false;
+        let (x0, y0, dir) = match self.kind {
+            CameraType::Perspective => {
+                moved_origin = blur.is_some() && self.focal_blur.is_some();
+                (half_x, half_y, d + half_x * r + half_y * u)
+            }
+            CameraType::Orthographic => {
+                origin = self.location + half_x * r + half_y * u;
+                moved_origin = true;
+                (half_x, half_y, d)
+            }
+            CameraType::Fisheye => {
+                let x0 = (2.0 * x / width - 1.0) * rl;
+                let y0 = (2.0 * ((height - 1.0) - y) / height - 1.0) * ul;
+                let rad = (x0 * x0 + y0 * y0).sqrt();
+                if rad > 1.0 {
+                    return None;
+                }
+                let phi = polar_angle(x0, y0, rad);
+                let theta = rad * self.angle * M_PI_360;
+                let (sx, cx) = phi.sin_cos();
+                let (sy, cy) = theta.sin_cos();
+                (phi, theta, (cx * sy) * r + (sx * sy) * u + cy * d)
+            }
+            CameraType::Omnimax => {
+                let mut x0 = 2.0 * x / width - 1.0;
+                let mut y0 = 2.0 * ((height - 1.0) - y) / height - 1.0;
+                if aspect > 1.0 {
+                    if aspect > 1.283458 {
+                        x0 *= aspect / 1.283458;
+                        y0 = (y0 - 1.0) / 1.283458 + 1.0;
+                    } else {
+                        y0 = (y0 - 1.0) / aspect + 1.0;
+                    }
+                } else {
+                    y0 /= aspect;
+                }
+                let rad = (x0 * x0 + y0 * y0).sqrt();
+                if rad > 1.0 {
+                    return None;
+                }
+                let phi = polar_angle(x0, y0, rad);
+                let theta = 1.411269 * rad - 0.09439 * rad * rad * rad
+                    + 0.25674 * rad * rad * rad * rad * rad;
+                let (sx, cx) = phi.sin_cos();
+                let (sy, cy) = theta.sin_cos();
+                // Nothing below 45° under the projection axis.
+                if sx * sy < (135.0 * M_PI_180).tan() * cy {
+                    return None;
+                }
+                (phi, theta, (cx * sy) * r + (sx * sy) * u + cy * d)
+            }
+            CameraType::Panoramic => {
+                let x0 = (1.0 - x / width) * pi;
+                let y0 = std::f64::consts::FRAC_PI_2 * (2.0 * ((height - 1.0) - y) / height - 1.0);
+                let (sx, cx) = x0.sin_cos();
+                let ty = if (std::f64::consts::FRAC_PI_2 - y0.abs()).abs() < EPSILON {
+                    if y0 > 0.0 { BOUND_HUGE } else { -BOUND_HUGE }
+                } else {
+                    y0.tan()
+                };
+                (x0, y0, cx * r + ty * u + sx * d)
+            }
+            CameraType::UltraWideAngle => {
+                let x0 = half_x * (self.angle * M_PI_180);
+                let y0 = half_y * (self.angle * aspect * M_PI_180);
+                let (sx, cx) = x0.sin_cos();
+                let (sy, cy) = y0.sin_cos();
+                (x0, y0, sx * r + sy * u + (cx * cy) * d)
+            }
+            CameraType::Cylinder(n) => {
+                let along_up = n == 1 || n == 3;
+                let (x0, y0) = if along_up {
+                    (half_x * (self.angle * M_PI_180), half_y * aspect)
+                } else {
+                    (half_x * aspect, half_y * (self.angle * M_PI_180))
+                };
+                match n {
+                    1 => {
+                        let (sx, cx) = x0.sin_cos();
+                        (x0, y0, sx * r + y0 * u + cx * d)
+                    }
+                    2 => {
+                        let (sy, cy) = y0.sin_cos();
+                        (x0, y0, x0 * r + sy * u + cy * d)
+                    }
+                    3 => {
+                        let (sx, cx) = x0.sin_cos();
+                        origin = self.location + y0 * u;
+                        moved_origin = true;
+                        (x0, y0, sx * r + cx * d)
+                    }
+                    _ => {
+                        let (sy, cy) = y0.sin_cos();
+                        origin = self.location + x0 * r;
+                        moved_origin = true;
+                        (x0, y0, sy * u + cy * d)
+                    }
+                }
+            }
+            CameraType::Spherical => {
+                let y0 = half_y * ((self.v_angle / 360.0) * 2.0 * pi);
+                let x0 = half_x * ((self.h_angle / 360.0) * 2.0 * pi);
+                // Latitude about right, then longitude about up.
+                let v1 = axis_rotation(r, -y0).point(d);
+                (x0, y0, axis_rotation(u, x0).point(v1))
+            }
+        };
+        let mut ray = Ray::new(origin, dir);
+        if let (Some(n), Some(lens)) = (blur, &self.focal_blur) {
+            lens.jitter(&mut ray, self.location, x, y, n);
+        }
+        let mut direction = ray.direction;
+        if let Some(normal) = &self.normal {
+            direction = normal.perturb(direction.normalize(), DVec3::new(x0, y0, 0.0));
+        }
+        ray.direction = direction.normalize();
+        Some(CameraRay {
+            ray,
+            moved_origin,
+            plane: (x0, y0),
+        })
+    }
+}
+
+/// The angle of `(x0, y0)` at distance `rad` from the centre, as the fisheye and omnimax
+/// projections measure it: `asin(y0/rad)`, mirrored for `x0 < 0`, 0 at the centre.
+fn polar_angle(x0: f64, y0: f64, rad: f64) -> f64 {
+    if rad == 0.0 {
+        0.0
+    } else if x0 < 0.0 {
+        std::f64::consts::PI - (y0 / rad).asin()
+    } else {
+        (y0 / rad).asin()
     }
 }
 
@@ -130,10 +446,10 @@ mod tests {
     fn default_camera_centre_ray_looks_along_z() {
         let c = Camera::default();
         // Centre of a 3x3 image: pixel (1,1).
-        let r = c.ray(1.0, 1.0, 3.0, 3.0);
+        let r = c.ray(1.0, 1.0, 3.0, 3.0).unwrap();
         assert!(close(r.direction, DVec3::Z));
         // Top-left pixel of a 2x2 image: u = -0.25, v = +0.25.
-        let r = c.ray(0.0, 0.0, 2.0, 2.0);
+        let r = c.ray(0.0, 0.0, 2.0, 2.0).unwrap();
         let expected = DVec3::new(-0.25 * 1.33, 0.25, 1.0).normalize();
         assert!(close(r.direction, expected));
     }

@@ -4,6 +4,7 @@
 pub mod build;
 pub mod camera;
 pub mod colour;
+pub mod focal_blur;
 pub mod geometry;
 pub mod image_map;
 pub mod interior;

@@ -66,11 +66,48 @@ pub enum Item {
     Background(ColourValue),
 }
 
+/// A camera's projection (POV-Ray's camera types).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CameraType {
+    /// `perspective` (the default).
+    Perspective,
+    /// `orthographic`
+    Orthographic,
+    /// `fisheye`
+    Fisheye,
+    /// `ultra_wide_angle`
+    UltraWideAngle,
+    /// `omnimax`
+    Omnimax,
+    /// `panoramic`
+    Panoramic,
+    /// `cylinder N` with N in 1..=4.
+    Cylinder(u8),
+    /// `spherical`
+    Spherical,
+}
+
+impl CameraType {
+    /// The keyword that selects this type.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            CameraType::Perspective => "perspective",
+            CameraType::Orthographic => "orthographic",
+            CameraType::Fisheye => "fisheye",
+            CameraType::UltraWideAngle => "ultra_wide_angle",
+            CameraType::Omnimax => "omnimax",
+            CameraType::Panoramic => "panoramic",
+            CameraType::Cylinder(_) => "cylinder",
+            CameraType::Spherical => "spherical",
+        }
+    }
+}
+
 /// One statement inside `camera { }`.
 #[derive(Debug, Clone, PartialEq)]
 pub enum CameraItem {
-    /// `perspective` (the only projection supported so far).
-    Perspective,
+    /// The camera type (only as the first item).
+    Type(CameraType),
     /// `location <v>`
     Location(DVec3),
     /// `look_at <v>`
@@ -83,8 +120,23 @@ pub enum CameraItem {
     Right(DVec3),
     /// `sky <v>`
     Sky(DVec3),
-    /// `angle F` (horizontal field of view in degrees)
+    /// `angle F` (the field of view in degrees; `angle` alone in an orthographic camera
+    /// is 0).
     Angle(f64),
+    /// A spherical camera's `angle H [, V]` (V defaults to H/2).
+    SphericalAngle(f64, f64),
+    /// `normal { ... }`: perturbs the ray directions.
+    Normal(NormalNode),
+    /// `aperture F` (focal blur when not 0).
+    Aperture(f64),
+    /// `blur_samples [MIN,] MAX`: `(min, max)`, min 0 when only one number is given.
+    BlurSamples(i32, i32),
+    /// `focal_point <v>`
+    FocalPoint(DVec3),
+    /// `confidence F` (ignored with a warning outside `(0, 1)`).
+    Confidence(f64),
+    /// `variance F` (ignored with a warning outside `[0, 1]`).
+    Variance(f64),
     /// `scale`, `rotate`, `translate` applied to the finished camera.
     Transform(TransformOp),
 }

@@ -100,7 +100,7 @@ fn background_and_camera() {
     assert_eq!(
         items,
         vec![
-            CameraItem::Perspective,
+            CameraItem::Type(CameraType::Perspective),
             CameraItem::Location(DVec3::new(0.0, 0.0, -3.0)),
             CameraItem::LookAt(DVec3::ZERO),
             CameraItem::Direction(DVec3::Z),

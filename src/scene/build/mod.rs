@@ -95,7 +95,13 @@ pub fn build_scene_with(
         match item.value {
             Item::Camera(items) => {
                 check_look_at(file, &items)?;
-                let (c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
+                let (mut c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
+                // `normal { }` blocks add to the one before, as in a texture.
+                for i in &items {
+                    if let CameraItem::Normal(n) = &i.value {
+                        c.normal = Some(material::build_normal(&ctx, n, c.normal.take())?);
+                    }
+                }
                 camera = c;
                 for w in ws {
                     match w {
@@ -158,6 +164,10 @@ pub fn build_scene_with(
     // scene's number_of_waves.
     for o in &mut objects {
         o.visit_textures(&mut |t| resolve_scene_settings(t, noise_generator, number_of_waves));
+    }
+    if let Some(n) = &mut camera.normal {
+        n.noise_generator.get_or_insert(noise_generator);
+        n.waves = number_of_waves;
     }
 
     // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
@@ -355,7 +365,7 @@ fn check_look_at(
         }
     }
     match look_at {
-        Some((target, span)) if target == location => Err(Box::new(
+        Some((target, span)) if (target - location).length_squared() < 1.0e-10 => Err(Box::new(
             SyntaxError::new(
                 file,
                 span,

@@ -1,6 +1,20 @@
-//! `camera { }`.
+//! `camera { }`, with POV-Ray 3.5+'s rules (`Parser::Parse_Camera` and
+//! `Parser::Parse_Camera_Mods` in parse.cpp): the camera type comes first, `angle` is read
+//! as the type wants it, everything else may follow in any order.
 
 use super::*;
+
+/// The words that select a camera type; only the first item may be one of them.
+const TYPE_WORDS: &[&str] = &[
+    "perspective",
+    "orthographic",
+    "fisheye",
+    "ultra_wide_angle",
+    "omnimax",
+    "panoramic",
+    "cylinder",
+    "spherical",
+];
 
 impl<'a> Parser<'a> {
     pub(super) fn parse_camera(&mut self) -> PResult<Vec<Spanned<CameraItem>>> {
@@ -13,6 +27,14 @@ impl<'a> Parser<'a> {
             items = c;
             first = false;
         }
+        // The type so far: a declared camera's, else perspective.
+        let mut kind = items
+            .iter()
+            .find_map(|i: &Spanned<CameraItem>| match i.value {
+                CameraItem::Type(k) => Some(k),
+                _ => None,
+            })
+            .unwrap_or(CameraType::Perspective);
         loop {
             let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
@@ -20,18 +42,45 @@ impl<'a> Parser<'a> {
                 return Ok(items);
             };
             let item = match word {
-                "perspective" => {
+                w if TYPE_WORDS.contains(&w) => {
                     if !first {
                         return Err(self.error(
                             t.span,
-                            "the camera type `perspective` must come first inside `camera { }`",
+                            format!(
+                                "the camera type `{w}` must come first inside `camera {{ }}`, \
+                                 and only once"
+                            ),
                             "must be first",
                         ));
                     }
                     self.next()?;
-                    CameraItem::Perspective
+                    kind = match w {
+                        "perspective" => CameraType::Perspective,
+                        "orthographic" => CameraType::Orthographic,
+                        "fisheye" => CameraType::Fisheye,
+                        "ultra_wide_angle" => CameraType::UltraWideAngle,
+                        "omnimax" => CameraType::Omnimax,
+                        "panoramic" => CameraType::Panoramic,
+                        "spherical" => CameraType::Spherical,
+                        _ => {
+                            let start = self.peek()?.span;
+                            let n = self.parse_float()?.trunc();
+                            if !(1.0..=4.0).contains(&n) {
+                                return Err(self.error(
+                                    start.to(self.last_span),
+                                    format!(
+                                        "invalid cylinder camera type {n}: the valid types are \
+                                         1 to 4"
+                                    ),
+                                    "not 1, 2, 3 or 4",
+                                ));
+                            }
+                            CameraType::Cylinder(n as u8)
+                        }
+                    };
+                    CameraItem::Type(kind)
                 }
-                "location" | "look_at" | "direction" | "up" | "right" | "sky" => {
+                "location" | "look_at" | "direction" | "up" | "right" | "sky" | "focal_point" => {
                     self.next()?;
                     let v = self.parse_vector()?;
                     match word {
@@ -40,21 +89,48 @@ impl<'a> Parser<'a> {
                         "direction" => CameraItem::Direction(v),
                         "up" => CameraItem::Up(v),
                         "right" => CameraItem::Right(v),
+                        "focal_point" => CameraItem::FocalPoint(v),
                         _ => CameraItem::Sky(v),
                     }
                 }
                 "angle" => {
                     self.next()?;
-                    let start = self.peek()?.span;
-                    let a = self.parse_float()?;
-                    if !(0.0..180.0).contains(&a) {
-                        return Err(self.error(
-                            start.to(self.last_span),
-                            format!("camera angle must be at least 0 and less than 180 degrees, found {a}"),
-                            "out of range",
-                        ));
+                    self.parse_camera_angle(kind)?
+                }
+                "normal" => {
+                    self.next()?;
+                    CameraItem::Normal(self.parse_normal()?)
+                }
+                "aperture" => {
+                    self.next()?;
+                    CameraItem::Aperture(self.parse_float()?)
+                }
+                "confidence" | "variance" => {
+                    self.next()?;
+                    let v = self.parse_float()?;
+                    // POV-Ray keeps its default for a value out of range, with a warning.
+                    let ok = if word == "confidence" {
+                        v > 0.0 && v < 1.0
+                    } else {
+                        (0.0..=1.0).contains(&v)
+                    };
+                    if !ok {
+                        self.warn(
+                            t.span.to(self.last_span),
+                            format!("illegal {word} value {v}; the default is used"),
+                        );
+                        first = false;
+                        continue;
                     }
-                    CameraItem::Angle(a)
+                    if word == "confidence" {
+                        CameraItem::Confidence(v)
+                    } else {
+                        CameraItem::Variance(v)
+                    }
+                }
+                "blur_samples" => {
+                    self.next()?;
+                    self.parse_blur_samples()?
                 }
                 w => match self.parse_transform(w)? {
                     Some(op) => CameraItem::Transform(op),
@@ -69,5 +145,95 @@ impl<'a> Parser<'a> {
             first = false;
             items.push(Spanned::new(item, t.span.to(self.last_span)));
         }
+    }
+
+    /// The numbers after `angle`, as the camera type reads them: an orthographic camera's
+    /// number is optional (0 when left out), a spherical camera's is `H [, V]`. A negative
+    /// angle is an error; so is one of 180 or more for the perspective and orthographic
+    /// projections (POV-Ray checks that when the camera is finished).
+    fn parse_camera_angle(&mut self, kind: CameraType) -> PResult<CameraItem> {
+        let start = self.peek()?.span;
+        let negative = |p: &mut Self, a: f64, what: &str| -> PResult<()> {
+            if a < 0.0 {
+                return Err(p.error(
+                    start.to(p.last_span),
+                    format!("negative {what}angle {a}: a camera angle must be at least 0"),
+                    "negative",
+                ));
+            }
+            Ok(())
+        };
+        match kind {
+            CameraType::Spherical => {
+                let h = self.parse_float()?;
+                negative(self, h, "horizontal ")?;
+                if self.peek()?.kind.is_punct(',') {
+                    self.next()?;
+                }
+                let v = if self.starts_float()? {
+                    self.parse_float()?
+                } else {
+                    h * 0.5
+                };
+                negative(self, v, "vertical ")?;
+                Ok(CameraItem::SphericalAngle(h, v))
+            }
+            _ => {
+                let a = if kind == CameraType::Orthographic && !self.starts_float()? {
+                    0.0
+                } else {
+                    self.parse_float()?
+                };
+                negative(self, a, "")?;
+                if matches!(kind, CameraType::Perspective | CameraType::Orthographic) && a >= 180.0
+                {
+                    return Err(self.error(
+                        start.to(self.last_span),
+                        format!(
+                            "a {} camera's angle must be less than 180 degrees, found {a}",
+                            kind.keyword()
+                        ),
+                        "180 or more",
+                    ));
+                }
+                Ok(CameraItem::Angle(a))
+            }
+        }
+    }
+
+    /// `blur_samples MIN, MAX` or `blur_samples MAX` after the keyword (POV-Ray truncates
+    /// both to integers; the first must be at least 1 and not above the second).
+    fn parse_blur_samples(&mut self) -> PResult<CameraItem> {
+        let start = self.peek()?.span;
+        let first = self.parse_float()?;
+        let min = first.clamp(i32::MIN as f64, i32::MAX as f64) as i32;
+        if min <= 0 {
+            return Err(self.error(
+                start.to(self.last_span),
+                format!("illegal number of focal blur samples {first}: at least 1 is needed"),
+                "not at least 1",
+            ));
+        }
+        if self.peek()?.kind.is_punct(',') {
+            self.next()?;
+        }
+        let max = if self.starts_float()? {
+            self.parse_float()?.clamp(i32::MIN as f64, i32::MAX as f64) as i32
+        } else {
+            0
+        };
+        if max == 0 {
+            return Ok(CameraItem::BlurSamples(0, min));
+        }
+        if min > max {
+            return Err(self.error(
+                start.to(self.last_span),
+                format!(
+                    "the focal blur samples minimum {min} must not be larger than the maximum {max}"
+                ),
+                "minimum above maximum",
+            ));
+        }
+        Ok(CameraItem::BlurSamples(min, max))
     }
 }
