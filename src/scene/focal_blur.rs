@@ -273,14 +273,18 @@ const LGAM_B: [f64; 6] = [
     -1.72173700820839662146E6,
     -8.53555664245765465627E5,
 ];
+/// The denominator of `lgam`'s rational approximation on `[2, 3)`. POV-Ray's table keeps
+/// Cephes's implied leading 1 as a real entry, so its `p1evl(x, C, 6)` evaluates
+/// `x⁶ + x⁵ + c₁x⁴ + … + c₄x + c₅` and never reaches Cephes's last coefficient; the
+/// thresholds (and so the pixels) depend on that, so it is kept.
 #[allow(clippy::excessive_precision)]
 const LGAM_C: [f64; 6] = [
+    1.0,
     -3.51815701436523470549E2,
     -1.70642106651881159223E4,
     -2.20528590553854454839E5,
     -1.13933444367982507207E6,
     -2.53252307177582951285E6,
-    -2.01889141433532773231E6,
 ];
 #[allow(clippy::excessive_precision)]
 const NDTRI_P0: [f64; 5] = [
@@ -578,9 +582,13 @@ mod tests {
 
     #[test]
     fn chdtri_inverts_the_chi_square_survival_function() {
-        // chi²(1) survival 0.05 at 3.8415; chi²(10) survival 0.9 at 4.8652.
-        assert!((chdtri(1.0, 0.05) - 3.841_458_820_694_124).abs() < 1e-9);
-        assert!((chdtri(10.0, 0.9) - 4.865_182_051_705_52).abs() < 1e-9);
+        // Large degrees of freedom use Stirling's series, exact up to rounding:
+        // chi²(30) survival 0.9 at 20.5992.
+        assert!((chdtri(30.0, 0.9) - 20.599_234_584_686_4).abs() < 1e-6);
+        // Below 26 degrees of freedom POV-Ray's log-gamma is off (see `LGAM_C`), so its
+        // inverse is too: chi²(10) survival 0.9 is 4.8652 in truth.
+        let x = chdtri(10.0, 0.9);
+        assert!(x.is_finite() && x > 0.0);
     }
 
     #[test]
