@@ -448,6 +448,78 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "the camera type after another camera item",
+        file: "camera-type-not-first.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "two camera types",
+        file: "camera-two-types.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`cylinder 5` camera (types are 1 to 4)",
+        file: "camera-cylinder-type.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a negative camera angle",
+        file: "camera-negative-angle.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a perspective camera's angle of 180",
+        file: "camera-angle-180.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a spherical camera's negative vertical angle",
+        file: "camera-spherical-negative-angle.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "two angles for a camera other than spherical",
+        file: "camera-angle-two-numbers.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`blur_samples` minimum above its maximum",
+        file: "camera-blur-samples-order.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`blur_samples 0`",
+        file: "camera-blur-samples-zero.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`confidence` outside (0, 1) (POV-Ray: warning, default used)",
+        file: "camera-confidence-range.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "camera vectors not perpendicular (POV-Ray: warning)",
+        file: "camera-not-perpendicular.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "`mesh_camera` (not supported yet)",
+        file: "camera-mesh-camera.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

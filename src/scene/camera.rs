@@ -74,6 +74,9 @@ pub struct Camera {
 pub enum CameraWarning {
     /// `look_at` along `sky`: the right vector could not be computed.
     SkyParallelToView,
+    /// Two of direction, right and up are not perpendicular (POV-Ray warns and renders
+    /// the skewed camera).
+    NotPerpendicular,
 }
 
 impl Default for Camera {
@@ -230,11 +233,19 @@ impl Camera {
             };
             Lens::new(settings, direction, up)
         });
+        let right = t.vector(right);
+        let location = t.point(location);
+        if right.dot(up).abs() > EPSILON
+            || right.dot(direction).abs() > EPSILON
+            || up.dot(direction).abs() > EPSILON
+        {
+            warnings.push(CameraWarning::NotPerpendicular);
+        }
         let camera = Camera {
             kind,
-            location: t.point(location),
+            location,
             direction,
-            right: t.vector(right),
+            right,
             up,
             angle: camera_angle,
             h_angle,

@@ -110,6 +110,12 @@ pub fn build_scene_with(
                             item.span,
                             "camera looks along its sky vector; the right vector was kept",
                         )),
+                        CameraWarning::NotPerpendicular => warnings.push(warning(
+                            located,
+                            item.span,
+                            "camera vectors are not perpendicular; making look_at the last \
+                             statement may help",
+                        )),
                     }
                 }
             }
