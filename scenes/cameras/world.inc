@@ -1,6 +1,6 @@
 // The shared set of the camera scenes: a checkered floor, a ring of coloured spheres and
 // boxes round the origin, a tall column on the -z side, a striped sphere and a sky of two
-// colours (a sphere round everything), so that every direction shows something.
+// colours (a shell round everything), so that every direction shows something.
 global_settings { assumed_gamma 1 }
 
 light_source { <-6, 10, -8> color rgb 1 }
@@ -10,9 +10,12 @@ plane { y, 0
   pigment { checker color rgb 0.85 color rgb 0.35 scale 0.75 }
   finish { diffuse 0.8 ambient 0.12 } }
 
-sphere { 0, 60
+// The sky is a shell, so that no camera is inside it.
+difference {
+  sphere { 0, 60 }
+  sphere { 0, 59 }
   pigment { gradient y color_map { [0 color rgb <0.9, 0.8, 0.6>] [0.3 color rgb <0.3, 0.5, 0.9>] } scale 60 }
-  finish { ambient 1 diffuse 0 } hollow }
+  finish { ambient 1 diffuse 0 } }
 
 #declare Ring = 8;
 #declare I = 0;

@@ -12,7 +12,7 @@ pub mod trace;
 
 use std::time::Instant;
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
 use crate::options::{RenderOptions, Shading};
@@ -66,20 +66,20 @@ pub fn in_pool<R: Send>(options: &RenderOptions, f: impl FnOnce() -> R + Send) -
     }
 }
 
-/// The colour of the sample at trace coordinates `(sx, sy)` (POV-Ray
-/// `TracePixel::operator()`): the camera ray's colour, black where the projection sends
-/// no ray, and with focal blur the mean of lens samples.
-fn camera_sample(tracer: &Tracer, sx: f64, sy: f64, width: f64, height: f64) -> Vec3 {
+/// The colour and transmit of the sample at trace coordinates `(sx, sy)` (POV-Ray
+/// `TracePixel::operator()`): the camera ray's colour, transparent black where the
+/// projection sends no ray, and with focal blur the mean of lens samples.
+fn camera_sample(tracer: &Tracer, sx: f64, sy: f64, width: f64, height: f64) -> Vec4 {
     let camera = &tracer.scene().camera;
     if let Some(lens) = &camera.focal_blur {
-        return focal_blur_sample(tracer, lens, sx, sy, width, height);
+        return focal_blur_sample(tracer, lens, sx, sy, width, height).extend(0.0);
     }
     match camera.camera_ray(sx, sy, width, height, None) {
         Some(ray) => {
             stats::count_primary();
-            tracer.trace_camera_ray(&ray)
+            tracer.trace_camera_ray(&ray).extend(0.0)
         }
-        None => Vec3::ZERO,
+        None => Vec4::new(0.0, 0.0, 0.0, 1.0),
     }
 }
 

@@ -2,7 +2,7 @@
 //! (non-adaptive supersampling of the pixels whose colour differs from a neighbour's),
 //! reproduced block by block so the output matches POV-Ray's sample for sample.
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
 use super::jitter::jitter;
 use crate::options::AntialiasOptions;
@@ -40,7 +40,9 @@ pub fn blocks(width: u32, height: u32, size: u32) -> Vec<Block> {
 
 /// The anti-aliasing difference test: colours are mapped by `g(x) = max(decode(x),0)^(1/γ)`
 /// (γ = anti-aliasing gamma, 2.5 by default) and compared by the sum of absolute channel
-/// differences against the threshold.
+/// differences, transmit included, against the threshold (POV-Ray
+/// `Colour_Distance_RGBT`). Samples are `(r, g, b, transmit)`: a sample where the camera
+/// sends no ray is transparent black.
 #[derive(Debug, Clone, Copy)]
 pub struct Difference {
     threshold: f32,
@@ -59,30 +61,30 @@ impl Difference {
     }
 
     /// `g` of each channel: the form in which colours are compared.
-    pub fn map(&self, c: Vec3) -> Vec3 {
+    pub fn map(&self, c: Vec4) -> Vec4 {
         let g = |x: f32| self.gamma.decode(x).max(0.0).powf(self.inv_gamma);
-        Vec3::new(g(c.x), g(c.y), g(c.z))
+        Vec4::new(g(c.x), g(c.y), g(c.z), c.w)
     }
 
     /// True when `a` and `b` differ enough to supersample.
-    pub fn differs(&self, a: Vec3, b: Vec3) -> bool {
+    pub fn differs(&self, a: Vec4, b: Vec4) -> bool {
         self.mapped_differ(self.map(a), self.map(b))
     }
 
     /// [`Difference::differs`] for colours already passed through [`Difference::map`].
     #[inline]
-    pub fn mapped_differ(&self, a: Vec3, b: Vec3) -> bool {
+    pub fn mapped_differ(&self, a: Vec4, b: Vec4) -> bool {
         let d = (a - b).abs();
-        d.x + d.y + d.z >= self.threshold
+        d.x + d.y + d.z + d.w >= self.threshold
     }
 }
 
 /// Renders one block without anti-aliasing: the centre sample of each pixel, row-major.
-pub fn render_block_plain(block: Block, sample: &impl Fn(f64, f64) -> Vec3) -> Vec<Vec3> {
+pub fn render_block_plain(block: Block, sample: &impl Fn(f64, f64) -> Vec4) -> Vec<Vec3> {
     let mut out = Vec::with_capacity((block.width * block.height) as usize);
     for y in block.top..block.top + block.height {
         for x in block.left..block.left + block.width {
-            out.push(sample(x as f64, y as f64));
+            out.push(sample(x as f64, y as f64).truncate());
         }
     }
     out
@@ -100,15 +102,15 @@ pub fn render_block_aa(
     block: Block,
     aa: &AntialiasOptions,
     diff: &Difference,
-    sample: &impl Fn(f64, f64) -> Vec3,
+    sample: &impl Fn(f64, f64) -> Vec4,
 ) -> Vec<Vec3> {
     let bw = block.width as usize + 1;
     let bh = block.height as usize + 1;
     // Buffer index (i, j): column left-1+i, row top-1+j.
-    let mut colour = vec![Vec3::ZERO; bw * bh];
+    let mut colour = vec![Vec4::ZERO; bw * bh];
     // `diff.map` of each colour, kept beside it: every colour is compared up to four
     // times, and mapping costs two or more `powf` per channel.
-    let mut mapped = vec![Vec3::ZERO; bw * bh];
+    let mut mapped = vec![Vec4::ZERO; bw * bh];
     let mut refined = vec![false; bw * bh];
     let col = |i: usize| block.left as f64 - 1.0 + i as f64;
     let row = |j: usize| block.top as f64 - 1.0 + j as f64;
@@ -118,7 +120,7 @@ pub fn render_block_aa(
         mapped[i] = diff.map(colour[i]);
         refined[i] = true;
     }
-    let refine = |i: usize, j: usize, c0: Vec3| supersample(col(i), row(j), c0, aa, sample);
+    let refine = |i: usize, j: usize, c0: Vec4| supersample(col(i), row(j), c0, aa, sample);
     for j in 1..bh {
         colour[j * bw] = sample(col(0), row(j));
         mapped[j * bw] = diff.map(colour[j * bw]);
@@ -151,7 +153,11 @@ pub fn render_block_aa(
     }
     let mut out = Vec::with_capacity((block.width * block.height) as usize);
     for j in 1..bh {
-        out.extend_from_slice(&colour[j * bw + 1..(j + 1) * bw]);
+        out.extend(
+            colour[j * bw + 1..(j + 1) * bw]
+                .iter()
+                .map(|c| c.truncate()),
+        );
     }
     out
 }
@@ -160,10 +166,10 @@ pub fn render_block_aa(
 fn supersample(
     px: f64,
     py: f64,
-    c0: Vec3,
+    c0: Vec4,
     aa: &AntialiasOptions,
-    sample: &impl Fn(f64, f64) -> Vec3,
-) -> Vec3 {
+    sample: &impl Fn(f64, f64) -> Vec4,
+) -> Vec4 {
     let d = aa.depth as f64;
     let step = 1.0 / d;
     let range = 0.5 - step / 2.0;
@@ -215,7 +221,7 @@ mod tests {
         let calls = std::cell::Cell::new(0);
         let sample = |_x: f64, _y: f64| {
             calls.set(calls.get() + 1);
-            Vec3::splat(0.5)
+            Vec4::splat(0.5)
         };
         let b = Block {
             left: 0,
@@ -237,7 +243,7 @@ mod tests {
         };
         let diff = Difference::new(&aa, GammaMode::Legacy);
         // Left half black, right half white at x >= 1.5 (between pixel 1 and 2).
-        let sample = |x: f64, _y: f64| if x >= 1.5 { Vec3::ONE } else { Vec3::ZERO };
+        let sample = |x: f64, _y: f64| if x >= 1.5 { Vec4::ONE } else { Vec4::ZERO };
         let b = Block {
             left: 0,
             top: 0,
@@ -255,7 +261,7 @@ mod tests {
             width: 4,
             height: 1,
         };
-        let edge = |x: f64, _y: f64| if x >= 1.9 { Vec3::ONE } else { Vec3::ZERO };
+        let edge = |x: f64, _y: f64| if x >= 1.9 { Vec4::ONE } else { Vec4::ZERO };
         let px = render_block_aa(b, &aa, &diff, &edge);
         // Pixel 2: centre (2.0) white, sub-columns 5/3 black, 2 and 7/3 white: (1 + 6)/10.
         assert!((px[2].x - 0.7).abs() < 1e-6);
@@ -265,9 +271,11 @@ mod tests {
     fn difference_uses_gamma_mapped_channels() {
         let aa = AntialiasOptions::default();
         let diff = Difference::new(&aa, GammaMode::Legacy);
-        assert!(!diff.differs(Vec3::splat(0.5), Vec3::splat(0.5)));
-        assert!(diff.differs(Vec3::ZERO, Vec3::new(0.1, 0.0, 0.0)));
+        assert!(!diff.differs(Vec4::splat(0.5), Vec4::splat(0.5)));
+        assert!(diff.differs(Vec4::ZERO, Vec4::new(0.1, 0.0, 0.0, 0.0)));
+        // An untraced sample (transparent black) differs from a traced black one.
+        assert!(diff.differs(Vec4::ZERO, Vec4::new(0.0, 0.0, 0.0, 1.0)));
         // 0.1^(1/2.5) = 0.398 > 0.3, but 0.02^(0.4) = 0.209 < 0.3.
-        assert!(!diff.differs(Vec3::ZERO, Vec3::new(0.02, 0.0, 0.0)));
+        assert!(!diff.differs(Vec4::ZERO, Vec4::new(0.02, 0.0, 0.0, 0.0)));
     }
 }
