@@ -520,6 +520,12 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "a camera item other than a transform after a declared camera",
+        file: "camera-declared-then-item.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

@@ -21,11 +21,15 @@ impl<'a> Parser<'a> {
         self.expect_punct('{', "after `camera`")?;
         let mut items = Vec::new();
         let mut first = true;
+        // After a declared camera only transforms may follow (POV-Ray 3.5+ copies the
+        // finished camera and moves it).
+        let mut declared = false;
         if let Some(Value::Camera(c)) =
             self.leading_identifier(|v| matches!(v, Value::Camera(_)))?
         {
             items = c;
             first = false;
+            declared = true;
         }
         // The type so far: a declared camera's, else perspective.
         let mut kind = items
@@ -41,6 +45,21 @@ impl<'a> Parser<'a> {
                 self.close_or_expected("camera", || expected(Role::CameraItem))?;
                 return Ok(items);
             };
+            if declared
+                && !matches!(
+                    word,
+                    "translate" | "rotate" | "scale" | "transform" | "matrix"
+                )
+            {
+                return Err(self.error(
+                    t.span,
+                    format!(
+                        "`{word}` after a declared camera: only translate, rotate, scale, \
+                         transform and matrix may follow it"
+                    ),
+                    "only transforms here",
+                ));
+            }
             let item = match word {
                 w if TYPE_WORDS.contains(&w) => {
                     if !first {
