@@ -106,8 +106,6 @@ pub struct CameraRay {
     pub ray: Ray,
     /// The origin is not the camera location.
     pub moved_origin: bool,
-    /// The image-plane coordinates `(x0, y0)` the camera `normal` is evaluated at.
-    pub plane: (f64, f64),
 }
 
 impl Camera {
@@ -425,11 +423,7 @@ impl Camera {
             direction = normal.perturb(direction.normalize(), DVec3::new(x0, y0, 0.0));
         }
         ray.direction = direction.normalize();
-        Some(CameraRay {
-            ray,
-            moved_origin,
-            plane: (x0, y0),
-        })
+        Some(CameraRay { ray, moved_origin })
     }
 }
 
