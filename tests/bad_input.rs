@@ -515,7 +515,7 @@ const CASES: &[Case] = &[
         fails: false,
     },
     Case {
-        what: "`mesh_camera` (not supported yet)",
+        what: "a mesh camera's method 2 with 2 rays per pixel",
         file: "camera-mesh-camera.pov",
         args: &[],
         fails: true,
@@ -523,6 +523,24 @@ const CASES: &[Case] = &[
     Case {
         what: "a camera item other than a transform after a declared camera",
         file: "camera-declared-then-item.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a mesh camera's distribution method 4",
+        file: "camera-mesh-method.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`smooth` in a mesh camera of method 0",
+        file: "camera-mesh-smooth.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`angle` in a mesh camera",
+        file: "camera-mesh-angle.pov",
         args: &[],
         fails: true,
     },

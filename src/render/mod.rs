@@ -74,6 +74,30 @@ fn camera_sample(tracer: &Tracer, sx: f64, sy: f64, width: f64, height: f64) -> 
     if let Some(lens) = &camera.focal_blur {
         return focal_blur_sample(tracer, lens, sx, sy, width, height).extend(0.0);
     }
+    if let Some(mesh) = &camera.mesh {
+        // POV-Ray averages the rays a mesh camera traces for the pixel (the colours in
+        // single precision); without any, the sample is transparent black.
+        let mut sum = Vec3::ZERO;
+        let mut traced = 0u32;
+        for n in 0..mesh.rays as usize {
+            if let Some(ray) = camera.mesh_ray(sx + 0.5, sy - 0.5, width, height, n) {
+                stats::count_primary();
+                sum += tracer.trace_camera_ray(&ray);
+                traced += 1;
+            }
+        }
+        return if traced == 0 {
+            Vec4::new(0.0, 0.0, 0.0, 1.0)
+        } else {
+            let n = f64::from(traced);
+            Vec4::new(
+                (f64::from(sum.x) / n) as f32,
+                (f64::from(sum.y) / n) as f32,
+                (f64::from(sum.z) / n) as f32,
+                0.0,
+            )
+        };
+    }
     match camera.camera_ray(sx, sy, width, height, None) {
         Some(ray) => {
             stats::count_primary();

@@ -78,6 +78,9 @@ struct RayCtx<'a, 's> {
     ray: &'a Ray,
     kind: RayKind,
     interiors: &'a Interiors<'s>,
+    /// Hits at this distance or beyond are not seen (a mesh camera's longest distance;
+    /// infinite for every other ray).
+    limit: f64,
 }
 
 /// Where a texture is lit: the point, the pattern point, the shading normal (facing the
@@ -180,6 +183,7 @@ impl<'s> Tracer<'s> {
             ray: &ray.ray,
             kind: RayKind::PRIMARY,
             interiors: &interiors,
+            limit: ray.max_distance,
         };
         self.trace(ctx, 1.0, 0, false)
     }
@@ -190,6 +194,7 @@ impl<'s> Tracer<'s> {
             ray,
             kind: RayKind::PRIMARY,
             interiors: &self.camera_interiors,
+            limit: f64::INFINITY,
         };
         self.trace(ctx, 1.0, 0, false)
     }
@@ -227,7 +232,7 @@ impl<'s> Tracer<'s> {
         let reflection = ctx.kind.reflection;
         match self
             .aggregate
-            .closest(objects, ctx.ray, MIN_ISECT_DEPTH, f64::INFINITY, |i| {
+            .closest(objects, ctx.ray, MIN_ISECT_DEPTH, ctx.limit, |i| {
                 let f = &objects[i].flags;
                 !((image && f.no_image) || (reflection && f.no_reflection))
             }) {
@@ -315,6 +320,7 @@ impl<'s> Tracer<'s> {
             ray: &ray,
             kind: RayKind::PRIMARY,
             interiors: &none,
+            limit: f64::INFINITY,
         };
         let at = SurfacePoint {
             p,
@@ -560,6 +566,7 @@ impl<'s> Tracer<'s> {
             ray: &ray,
             kind: ctx.kind.reflected(),
             interiors: ctx.interiors,
+            limit: f64::INFINITY,
         };
         let seen = self.trace(next, weight, level, false);
         if finish.irid > 0.0 {
@@ -629,6 +636,7 @@ impl<'s> Tracer<'s> {
                 ray: &ray,
                 kind,
                 interiors: &inside,
+                limit: f64::INFINITY,
             };
             return (self.trace(next, weight, level, true), false);
         }
@@ -694,6 +702,7 @@ impl<'s> Tracer<'s> {
             ray: &ray,
             kind,
             interiors: inside,
+            limit: f64::INFINITY,
         };
         (self.trace(next, weight, level, false), false)
     }

@@ -7,6 +7,7 @@ use glam::DVec3;
 use super::focal_blur::Lens;
 use super::geometry::Ray;
 use super::normal::Normal;
+use super::shape::Mesh;
 use super::transform::{Transform, axis_rotation};
 use crate::sdl::ast::{CameraItem, CameraType, TransformOp};
 
@@ -67,6 +68,24 @@ pub struct Camera {
     pub normal: Option<Normal>,
     /// Focal blur's lens, when `aperture` is not 0 and `blur_samples` were given.
     pub focal_blur: Option<Lens>,
+    /// A mesh camera's meshes and settings (set by the scene builder).
+    pub mesh: Option<MeshCamera>,
+}
+
+/// `mesh_camera { }`: rays leave from mesh faces along their normals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshCamera {
+    /// Rays per pixel.
+    pub rays: u32,
+    /// Distribution method: 0 one mesh per ray, 1 the faces of all meshes in turn, 2 the
+    /// meshes side by side, 3 by uv coordinates.
+    pub method: u32,
+    /// Longest distance a ray looks along (0: no limit).
+    pub max_distance: f64,
+    /// Interpolated normals (method 3).
+    pub smooth: bool,
+    /// The meshes, each with its transform.
+    pub meshes: Vec<Mesh>,
 }
 
 /// Non-fatal remarks made while resolving a camera.
@@ -94,6 +113,7 @@ impl Default for Camera {
             v_angle: 180.0,
             normal: None,
             focal_blur: None,
+            mesh: None,
         }
     }
 }
@@ -106,6 +126,8 @@ pub struct CameraRay {
     pub ray: Ray,
     /// The origin is not the camera location.
     pub moved_origin: bool,
+    /// Longest distance to look along the ray (a mesh camera's; infinite otherwise).
+    pub max_distance: f64,
 }
 
 impl Camera {
@@ -150,7 +172,7 @@ impl Camera {
                     h_angle = h;
                     v_angle = v;
                 }
-                CameraItem::Normal(_) => {}
+                CameraItem::Normal(_) | CameraItem::MeshCamera(_) => {}
                 CameraItem::Aperture(a) => aperture = a,
                 CameraItem::BlurSamples(lo, hi) => {
                     min_samples = lo;
@@ -250,6 +272,7 @@ impl Camera {
             v_angle,
             normal: None,
             focal_blur,
+            mesh: None,
         };
         (camera, warnings)
     }
@@ -406,6 +429,7 @@ impl Camera {
                     }
                 }
             }
+            CameraType::Mesh => return self.mesh_ray(x, y, width, height, 0),
             CameraType::Spherical => {
                 let y0 = half_y * ((self.v_angle / 360.0) * 2.0 * pi);
                 let x0 = half_x * ((self.h_angle / 360.0) * 2.0 * pi);
@@ -423,8 +447,145 @@ impl Camera {
             direction = normal.perturb(direction.normalize(), DVec3::new(x0, y0, 0.0));
         }
         ray.direction = direction.normalize();
-        Some(CameraRay { ray, moved_origin })
+        Some(CameraRay {
+            ray,
+            moved_origin,
+            max_distance: f64::INFINITY,
+        })
     }
+}
+
+impl Camera {
+    /// Ray `ray_number` of a mesh camera at the (centre-moved) trace coordinates `(x, y)`
+    /// (POV-Ray `TracePixel::CreateCameraRay`, `MESH_CAMERA`): the coordinates are clipped
+    /// to the image and truncated to a face index; the ray leaves the face's centroid (or,
+    /// for method 3, the point with those uv coordinates) along its normal, moved by the
+    /// camera location's z along it and turned round when the direction's z is negative.
+    /// `None` where no face answers.
+    pub fn mesh_ray(
+        &self,
+        x: f64,
+        y: f64,
+        width: f64,
+        height: f64,
+        ray_number: usize,
+    ) -> Option<CameraRay> {
+        let mc = self.mesh.as_ref()?;
+        let x = x.min(width - 1.0).max(0.0);
+        let y = y.min(height - 1.0).max(0.0);
+        let pixel = (y as u32 as usize) * (width as u32 as usize) + x as u32 as usize;
+        let (mesh, origin, normal) = match mc.method {
+            0 => {
+                let mesh = mc.meshes.get(ray_number)?;
+                let (o, n) = centroid_ray(mesh, pixel)?;
+                (mesh, o, n)
+            }
+            1 => {
+                let total: usize = mc.meshes.iter().map(|m| m.triangles.len()).sum();
+                // POV-Ray offsets the index by whole face counts per ray, so only the
+                // first ray of a pixel can find a face.
+                let mut index = pixel + ray_number * total;
+                if index >= total {
+                    return None;
+                }
+                let mut found = None;
+                for m in &mc.meshes {
+                    if index < m.triangles.len() {
+                        found = Some(m);
+                        break;
+                    }
+                    index -= m.triangles.len();
+                }
+                let mesh = found?;
+                let (o, n) = centroid_ray(mesh, index)?;
+                (mesh, o, n)
+            }
+            2 => {
+                let n = mc.meshes.len();
+                let k = (x / (width / n as f64)) as usize;
+                let mesh = mc.meshes.get(k)?;
+                let index = (y as u32 as usize) * ((width as u32 as usize) / n) + x as u32 as usize;
+                let (o, nrm) = centroid_ray(mesh, index)?;
+                (mesh, o, nrm)
+            }
+            _ => {
+                let mesh = mc.meshes.first()?;
+                let u = (x - 0.5) / width;
+                let v = 1.0 - (y + 0.5) / height;
+                let (o, n) = uv_ray(mesh, u, v, mc.smooth)?;
+                (mesh, o, n)
+            }
+        };
+        let mut direction = normal;
+        let mut origin = origin + self.location.z * direction;
+        if self.direction.z < -EPSILON {
+            direction = -direction;
+        }
+        if let Some(t) = &mesh.transform {
+            origin = t.point(origin);
+            direction = t.normal(direction);
+        }
+        if let Some(n) = &self.normal {
+            direction = n.perturb(direction.normalize(), DVec3::ZERO);
+        }
+        Some(CameraRay {
+            ray: Ray::new(origin, direction.normalize()),
+            moved_origin: true,
+            max_distance: if mc.max_distance >= EPSILON {
+                mc.max_distance
+            } else {
+                f64::INFINITY
+            },
+        })
+    }
+}
+
+/// The centroid of face `index` (summed in single precision, as POV-Ray stores the
+/// vertices) and its face normal, in mesh space.
+fn centroid_ray(mesh: &Mesh, index: usize) -> Option<(DVec3, DVec3)> {
+    let tri = mesh.triangles.get(index)?;
+    let [a, b, c] = tri.vertices.map(|k| mesh.vertices[k as usize]);
+    let centroid = (a + b + c) / 3.0;
+    Some((centroid.as_dvec3(), tri.normal.as_dvec3()))
+}
+
+/// The first face (in order) whose uv triangle holds `(u, v)`, within the 10 × 10 uv
+/// bins POV-Ray indexes the faces by: the point with those uv coordinates and its normal
+/// (interpolated with `smooth`), in mesh space.
+fn uv_ray(mesh: &Mesh, u: f64, v: f64, smooth: bool) -> Option<(DVec3, DVec3)> {
+    let bin = |w: f64| -> i64 { ((w * 10.0) as u32).min(9) as i64 };
+    let (ub, vb) = (bin(u), bin(v));
+    let face_bin = |w: f64| -> i64 { (((w * 10.0) as i32) as i64).min(9) };
+    for (i, tri) in mesh.triangles.iter().enumerate() {
+        let uv = match mesh.uv_indices.get(i) {
+            Some(idx) => idx.map(|k| mesh.uvs[k as usize].as_dvec2()),
+            None => [mesh.uvs[0].as_dvec2(); 3],
+        };
+        let us = uv.map(|p| face_bin(p.x));
+        let vs = uv.map(|p| face_bin(p.y));
+        let (umin, umax) = (*us.iter().min()?, *us.iter().max()?);
+        let (vmin, vmax) = (*vs.iter().min()?, *vs.iter().max()?);
+        if ub < umin || ub > umax || vb < vmin || vb > vmax {
+            continue;
+        }
+        let [p1, p2, p3] = uv;
+        let scale = (p2.x - p1.x) * (p3.y - p1.y) - (p3.x - p1.x) * (p2.y - p1.y);
+        let b1 = ((p2.x - u) * (p3.y - v) - (p3.x - u) * (p2.y - v)) / scale;
+        let b2 = ((p3.x - u) * (p1.y - v) - (p1.x - u) * (p3.y - v)) / scale;
+        let b3 = ((p1.x - u) * (p2.y - v) - (p2.x - u) * (p1.y - v)) / scale;
+        if b1 < 0.0 || b2 < 0.0 || b3 < 0.0 {
+            continue;
+        }
+        let [a, b, c] = tri.vertices.map(|k| mesh.vertices[k as usize].as_dvec3());
+        let origin = a * b1 + b * b2 + c * b3;
+        let normal = if smooth {
+            mesh.local_normal(i, origin)
+        } else {
+            tri.normal.as_dvec3()
+        };
+        return Some((origin, normal));
+    }
+    None
 }
 
 /// The angle of `(x0, y0)` at distance `rad` from the centre, as the fisheye and omnimax

@@ -85,6 +85,8 @@ pub enum CameraType {
     Cylinder(u8),
     /// `spherical`
     Spherical,
+    /// `mesh_camera { }`
+    Mesh,
 }
 
 impl CameraType {
@@ -99,8 +101,24 @@ impl CameraType {
             CameraType::Panoramic => "panoramic",
             CameraType::Cylinder(_) => "cylinder",
             CameraType::Spherical => "spherical",
+            CameraType::Mesh => "mesh_camera",
         }
     }
+}
+
+/// `mesh_camera { rays distribution [max_distance] mesh { } … [smooth] }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshCameraNode {
+    /// Rays per pixel (at least 1).
+    pub rays: u32,
+    /// Distribution method 0 to 3.
+    pub method: u32,
+    /// Longest distance a ray looks along (0: no limit).
+    pub max_distance: f64,
+    /// The `mesh` and `mesh2` objects, with their spans.
+    pub meshes: Vec<Spanned<ObjectNode>>,
+    /// `smooth`: interpolated normals (method 3 only).
+    pub smooth: bool,
 }
 
 /// One statement inside `camera { }`.
@@ -127,6 +145,8 @@ pub enum CameraItem {
     SphericalAngle(f64, f64),
     /// `normal { ... }`: perturbs the ray directions.
     Normal(NormalNode),
+    /// The block of `mesh_camera { }` (after the `Type(Mesh)` item).
+    MeshCamera(MeshCameraNode),
     /// `aperture F` (focal blur when not 0).
     Aperture(f64),
     /// `blur_samples [MIN,] MAX`: `(min, max)`, min 0 when only one number is given.

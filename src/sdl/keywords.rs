@@ -402,7 +402,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("merge", true, &[Role::Statement, Role::Shape]),
     kw("mesh", true, &[Role::Statement, Role::Shape]),
     kw("mesh2", true, &[Role::Statement, Role::Shape]),
-    kw("mesh_camera", false, &[]),
+    kw("mesh_camera", true, &[Role::CameraItem]),
     kw("metallic", true, &[Role::FinishItem]),
     kw("method", false, &[]),
     kw("metric", true, &[Role::PigmentItem, Role::NormalItem]),

@@ -98,8 +98,12 @@ pub fn build_scene_with(
                 let (mut c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
                 // `normal { }` blocks add to the one before, as in a texture.
                 for i in &items {
-                    if let CameraItem::Normal(n) = &i.value {
-                        c.normal = Some(material::build_normal(&ctx, n, c.normal.take())?);
+                    match &i.value {
+                        CameraItem::Normal(n) => {
+                            c.normal = Some(material::build_normal(&ctx, n, c.normal.take())?)
+                        }
+                        CameraItem::MeshCamera(m) => c.mesh = Some(build_mesh_camera(&ctx, m)?),
+                        _ => {}
                     }
                 }
                 camera = c;
@@ -382,6 +386,35 @@ fn check_look_at(
         )),
         _ => Ok(()),
     }
+}
+
+/// A mesh camera's meshes, each with its transform (POV-Ray keeps them as objects).
+fn build_mesh_camera(
+    ctx: &BuildContext,
+    node: &MeshCameraNode,
+) -> Result<super::camera::MeshCamera, Box<SyntaxError>> {
+    let mut meshes = Vec::new();
+    for m in &node.meshes {
+        let object = object::geometry(ctx, m.value.clone())?;
+        match object.kind {
+            super::object::ObjectKind::Shape(super::shape::Shape::Mesh(mesh)) => meshes.push(*mesh),
+            _ => {
+                return Err(Box::new(SyntaxError::new(
+                    ctx.file,
+                    m.span,
+                    "a mesh camera needs a mesh or mesh2 here",
+                    "not a mesh",
+                )));
+            }
+        }
+    }
+    Ok(super::camera::MeshCamera {
+        rays: node.rays,
+        method: node.method,
+        max_distance: node.max_distance,
+        smooth: node.smooth,
+        meshes,
+    })
 }
 
 fn warning(file: &dyn Locate, span: Span, message: &str) -> Warning {

@@ -308,6 +308,22 @@ impl Mesh {
         )
     }
 
+    /// The interpolated (not normalised) normal of smooth triangle `i` at mesh-space point
+    /// `q` (POV-Ray `Mesh::Smooth_Mesh_Normal`); the face normal of a flat triangle.
+    pub fn local_normal(&self, i: usize, q: DVec3) -> DVec3 {
+        let tri = &self.triangles[i];
+        if !tri.smooth {
+            return tri.normal.as_dvec3();
+        }
+        let ns = tri.normals.map(|k| self.normals[k as usize].as_dvec3());
+        let corners = self.corners(i);
+        let (perp, v_axis) = match self.smooth_setup.get(i) {
+            Some(&(perp, v_axis)) => (perp, v_axis as usize),
+            None => stored_perp(corners[0], corners[1], corners[2]),
+        };
+        interpolate_normal(corners, ns, perp.as_dvec3(), v_axis, q)
+    }
+
     /// Unit world-space normal of triangle `i` at world point `p`.
     pub fn normal_at(&self, i: usize, p: DVec3) -> DVec3 {
         let tri = &self.triangles[i];

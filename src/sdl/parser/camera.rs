@@ -14,6 +14,7 @@ const TYPE_WORDS: &[&str] = &[
     "panoramic",
     "cylinder",
     "spherical",
+    "mesh_camera",
 ];
 
 impl<'a> Parser<'a> {
@@ -73,6 +74,20 @@ impl<'a> Parser<'a> {
                         ));
                     }
                     self.next()?;
+                    if w == "mesh_camera" {
+                        let node = self.parse_mesh_camera()?;
+                        items.push(Spanned::new(
+                            CameraItem::Type(CameraType::Mesh),
+                            t.span.to(self.last_span),
+                        ));
+                        kind = CameraType::Mesh;
+                        first = false;
+                        items.push(Spanned::new(
+                            CameraItem::MeshCamera(node),
+                            t.span.to(self.last_span),
+                        ));
+                        continue;
+                    }
                     kind = match w {
                         "perspective" => CameraType::Perspective,
                         "orthographic" => CameraType::Orthographic,
@@ -111,6 +126,13 @@ impl<'a> Parser<'a> {
                         "focal_point" => CameraItem::FocalPoint(v),
                         _ => CameraItem::Sky(v),
                     }
+                }
+                "angle" if kind == CameraType::Mesh => {
+                    return Err(self.error(
+                        t.span,
+                        "a mesh camera has no angle",
+                        "not a mesh camera item",
+                    ));
                 }
                 "angle" => {
                     self.next()?;
@@ -218,6 +240,105 @@ impl<'a> Parser<'a> {
                 Ok(CameraItem::Angle(a))
             }
         }
+    }
+
+    /// The block after `mesh_camera` (POV-Ray `Parser::Parse_Mesh_Camera`): rays per
+    /// pixel, the distribution method, an optional longest ray distance, the meshes and an
+    /// optional `smooth`, with POV-Ray's checks.
+    fn parse_mesh_camera(&mut self) -> PResult<MeshCameraNode> {
+        self.expect_punct('{', "after `mesh_camera`")?;
+        let integer = |p: &mut Self| -> PResult<(f64, Span)> {
+            let start = p.peek()?.span;
+            let v = p.parse_float()?.trunc();
+            Ok((v, start.to(p.last_span)))
+        };
+        let (rays, rays_span) = integer(self)?;
+        if rays < 1.0 {
+            return Err(self.error(
+                rays_span,
+                format!("a mesh camera needs at least 1 ray per pixel, found {rays}"),
+                "rays per pixel",
+            ));
+        }
+        if self.peek()?.kind.is_punct(',') {
+            self.next()?;
+        }
+        let (method, method_span) = integer(self)?;
+        if !(0.0..=3.0).contains(&method) {
+            return Err(self.error(
+                method_span,
+                format!("unrecognized mesh camera distribution method {method}: 0 to 3"),
+                "not 0, 1, 2 or 3",
+            ));
+        }
+        if method >= 2.0 && rays != 1.0 {
+            return Err(self.error(
+                rays_span,
+                format!("distribution method {method} takes 1 ray per pixel, found {rays}"),
+                "must be 1",
+            ));
+        }
+        if self.peek()?.kind.is_punct(',') {
+            self.next()?;
+        }
+        let max_distance = if self.starts_float()? {
+            self.parse_float()?
+        } else {
+            0.0
+        };
+        let mut meshes = Vec::new();
+        loop {
+            let t = *self.peek()?;
+            match t.kind {
+                TokenKind::Ident("mesh") => {
+                    self.next()?;
+                    let m = self.parse_mesh()?;
+                    meshes.push(Spanned::new(m, t.span.to(self.last_span)));
+                }
+                // POV-Ray reads a `mesh2` here with the `mesh` syntax too; a mesh2 is
+                // given as `mesh { Declared_Mesh2 }`.
+                TokenKind::Ident("mesh2") => {
+                    self.next()?;
+                    let m = self.parse_mesh()?;
+                    meshes.push(Spanned::new(m, t.span.to(self.last_span)));
+                }
+                _ => break,
+            }
+        }
+        let t = *self.peek()?;
+        let smooth = t.kind == TokenKind::Ident("smooth");
+        if smooth {
+            self.next()?;
+            if method != 3.0 {
+                return Err(self.error(
+                    t.span,
+                    "`smooth` can only be used with mesh camera distribution method 3",
+                    "not method 3",
+                ));
+            }
+        }
+        let close = *self.peek()?;
+        if meshes.is_empty() {
+            return Err(self.expected(close, "a mesh or mesh2 in `mesh_camera`"));
+        }
+        if method == 0.0 && rays > meshes.len() as f64 {
+            return Err(self.error(
+                rays_span,
+                format!(
+                    "distribution method 0 takes at most as many rays per pixel as meshes ({})",
+                    meshes.len()
+                ),
+                "more rays than meshes",
+            ));
+        }
+        self.expect_punct('}', "to close `mesh_camera`")?;
+        Ok(MeshCameraNode {
+            rays: rays.min(u32::MAX as f64) as u32,
+            method: method as u32,
+            max_distance,
+            meshes,
+            smooth,
+        })
     }
 
     /// `blur_samples MIN, MAX` or `blur_samples MAX` after the keyword (POV-Ray truncates

@@ -49,6 +49,16 @@ impl<'a> Parser<'a> {
     /// `mesh { triangle { } smooth_triangle { } ... [inside_vector V] [modifiers] }`.
     pub(super) fn parse_mesh(&mut self) -> PResult<ObjectNode> {
         self.expect_punct('{', "after `mesh`")?;
+        // `mesh { Declared_Object modifiers }` is a copy of the object, as POV-Ray's
+        // `Parse_Mesh` reads it (`Parse_Object_Id`).
+        if let Some(Value::Object(o)) =
+            self.leading_identifier(|v| matches!(v, Value::Object(_)))?
+        {
+            let mut base = std::sync::Arc::unwrap_or_clone(o);
+            let more = self.parse_object_modifiers("mesh")?;
+            base.modifiers.extend(more);
+            return Ok(base);
+        }
         let mut mesh = MeshNode::default();
         loop {
             let t = *self.peek()?;

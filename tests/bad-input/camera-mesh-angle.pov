@@ -1,0 +1,4 @@
+#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { mesh_camera { 1 0 mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } } } angle 60 }
+sphere { 0, 1 pigment { rgb 1 } }
