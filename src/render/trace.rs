@@ -82,6 +82,9 @@ struct RayCtx<'a, 's> {
     ray: &'a Ray,
     kind: RayKind,
     interiors: &'a Interiors<'s>,
+    /// Hits at this distance or beyond are not seen (a mesh camera's longest distance;
+    /// infinite for every other ray).
+    limit: f64,
 }
 
 /// Where a texture is lit: the point, the pattern point, the shading normal (facing the
@@ -244,12 +247,37 @@ impl<'s> Tracer<'s> {
         self.scene
     }
 
+    /// Colour seen along a camera ray. A ray that leaves from elsewhere than the eye
+    /// (orthographic, cylinder 3 and 4, focal blur) starts in the interiors of the
+    /// objects containing its own origin (POV-Ray `InitRayContainerState(ray, true)`).
+    pub fn trace_camera_ray(&self, ray: &crate::scene::camera::CameraRay) -> Vec3 {
+        if !ray.moved_origin {
+            return self.trace_primary(&ray.ray);
+        }
+        let origin = ray.ray.origin;
+        let interiors: Interiors<'s> = self
+            .scene
+            .objects
+            .iter()
+            .filter(|o| o.inside(origin))
+            .map(|o| &o.interior)
+            .collect();
+        let ctx = RayCtx {
+            ray: &ray.ray,
+            kind: RayKind::PRIMARY,
+            interiors: &interiors,
+            limit: ray.max_distance,
+        };
+        self.trace(ctx, 1.0, 0, false)
+    }
+
     /// Colour seen along a primary ray.
     pub fn trace_primary(&self, ray: &Ray) -> Vec3 {
         let ctx = RayCtx {
             ray,
             kind: RayKind::PRIMARY,
             interiors: &self.camera_interiors,
+            limit: f64::INFINITY,
         };
         self.trace(ctx, 1.0, 0, false)
     }
@@ -287,7 +315,7 @@ impl<'s> Tracer<'s> {
         let reflection = ctx.kind.reflection;
         let hit = self
             .aggregate
-            .closest(objects, ctx.ray, MIN_ISECT_DEPTH, f64::INFINITY, |i| {
+            .closest(objects, ctx.ray, MIN_ISECT_DEPTH, ctx.limit, |i| {
                 let f = &objects[i].flags;
                 !((image && f.no_image) || (reflection && f.no_reflection))
             });
@@ -451,6 +479,7 @@ impl<'s> Tracer<'s> {
             ray: &ray,
             kind: RayKind::PRIMARY,
             interiors: &none,
+            limit: f64::INFINITY,
         };
         let at = SurfacePoint {
             p,
@@ -731,6 +760,7 @@ impl<'s> Tracer<'s> {
             ray: &ray,
             kind: ctx.kind.reflected(),
             interiors: ctx.interiors,
+            limit: f64::INFINITY,
         };
         let seen = self.trace(next, weight, level, false);
         if finish.irid > 0.0 {
@@ -800,6 +830,7 @@ impl<'s> Tracer<'s> {
                 ray: &ray,
                 kind,
                 interiors: &inside,
+                limit: f64::INFINITY,
             };
             return (self.trace(next, weight, level, true), false);
         }
@@ -865,6 +896,7 @@ impl<'s> Tracer<'s> {
             ray: &ray,
             kind,
             interiors: inside,
+            limit: f64::INFINITY,
         };
         (self.trace(next, weight, level, false), false)
     }

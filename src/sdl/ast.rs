@@ -199,11 +199,66 @@ impl Default for RainbowNode {
     }
 }
 
+/// A camera's projection (POV-Ray's camera types).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CameraType {
+    /// `perspective` (the default).
+    Perspective,
+    /// `orthographic`
+    Orthographic,
+    /// `fisheye`
+    Fisheye,
+    /// `ultra_wide_angle`
+    UltraWideAngle,
+    /// `omnimax`
+    Omnimax,
+    /// `panoramic`
+    Panoramic,
+    /// `cylinder N` with N in 1..=4.
+    Cylinder(u8),
+    /// `spherical`
+    Spherical,
+    /// `mesh_camera { }`
+    Mesh,
+}
+
+impl CameraType {
+    /// The keyword that selects this type.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            CameraType::Perspective => "perspective",
+            CameraType::Orthographic => "orthographic",
+            CameraType::Fisheye => "fisheye",
+            CameraType::UltraWideAngle => "ultra_wide_angle",
+            CameraType::Omnimax => "omnimax",
+            CameraType::Panoramic => "panoramic",
+            CameraType::Cylinder(_) => "cylinder",
+            CameraType::Spherical => "spherical",
+            CameraType::Mesh => "mesh_camera",
+        }
+    }
+}
+
+/// `mesh_camera { rays distribution [max_distance] mesh { } … [smooth] }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshCameraNode {
+    /// Rays per pixel (at least 1).
+    pub rays: u32,
+    /// Distribution method 0 to 3.
+    pub method: u32,
+    /// Longest distance a ray looks along (0: no limit).
+    pub max_distance: f64,
+    /// The `mesh` and `mesh2` objects, with their spans.
+    pub meshes: Vec<Spanned<ObjectNode>>,
+    /// `smooth`: interpolated normals (method 3 only).
+    pub smooth: bool,
+}
+
 /// One statement inside `camera { }`.
 #[derive(Debug, Clone, PartialEq)]
 pub enum CameraItem {
-    /// `perspective` (the only projection supported so far).
-    Perspective,
+    /// The camera type (only as the first item).
+    Type(CameraType),
     /// `location <v>`
     Location(DVec3),
     /// `look_at <v>`
@@ -216,8 +271,25 @@ pub enum CameraItem {
     Right(DVec3),
     /// `sky <v>`
     Sky(DVec3),
-    /// `angle F` (horizontal field of view in degrees)
+    /// `angle F` (the field of view in degrees; `angle` alone in an orthographic camera
+    /// is 0).
     Angle(f64),
+    /// A spherical camera's `angle H [, V]` (V defaults to H/2).
+    SphericalAngle(f64, f64),
+    /// `normal { ... }`: perturbs the ray directions.
+    Normal(NormalNode),
+    /// The block of `mesh_camera { }` (after the `Type(Mesh)` item).
+    MeshCamera(MeshCameraNode),
+    /// `aperture F` (focal blur when not 0).
+    Aperture(f64),
+    /// `blur_samples [MIN,] MAX`: `(min, max)`, min 0 when only one number is given.
+    BlurSamples(i32, i32),
+    /// `focal_point <v>`
+    FocalPoint(DVec3),
+    /// `confidence F` (ignored with a warning outside `(0, 1)`).
+    Confidence(f64),
+    /// `variance F` (ignored with a warning outside `[0, 1]`).
+    Variance(f64),
     /// `scale`, `rotate`, `translate` applied to the finished camera.
     Transform(TransformOp),
 }

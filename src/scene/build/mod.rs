@@ -97,7 +97,17 @@ pub fn build_scene_with(
         match item.value {
             Item::Camera(items) => {
                 check_look_at(file, &items)?;
-                let (c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
+                let (mut c, ws) = Camera::from_items(items.iter().map(|i| &i.value));
+                // `normal { }` blocks add to the one before, as in a texture.
+                for i in &items {
+                    match &i.value {
+                        CameraItem::Normal(n) => {
+                            c.normal = Some(material::build_normal(&ctx, n, c.normal.take())?)
+                        }
+                        CameraItem::MeshCamera(m) => c.mesh = Some(build_mesh_camera(&ctx, m)?),
+                        _ => {}
+                    }
+                }
                 camera = c;
                 for w in ws {
                     match w {
@@ -105,6 +115,12 @@ pub fn build_scene_with(
                             located,
                             item.span,
                             "camera looks along its sky vector; the right vector was kept",
+                        )),
+                        CameraWarning::NotPerpendicular => warnings.push(warning(
+                            located,
+                            item.span,
+                            "camera vectors are not perpendicular; making look_at the last \
+                             statement may help",
                         )),
                     }
                 }
@@ -178,6 +194,10 @@ pub fn build_scene_with(
         for p in &mut sky.pigments {
             resolve_pigment(p, noise_generator, number_of_waves);
         }
+    }
+    if let Some(n) = &mut camera.normal {
+        n.noise_generator.get_or_insert(noise_generator);
+        n.waves = number_of_waves;
     }
 
     // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
@@ -380,7 +400,7 @@ fn check_look_at(
         }
     }
     match look_at {
-        Some((target, span)) if target == location => Err(Box::new(
+        Some((target, span)) if (target - location).length_squared() < 1.0e-10 => Err(Box::new(
             SyntaxError::new(
                 file,
                 span,
@@ -391,6 +411,35 @@ fn check_look_at(
         )),
         _ => Ok(()),
     }
+}
+
+/// A mesh camera's meshes, each with its transform (POV-Ray keeps them as objects).
+fn build_mesh_camera(
+    ctx: &BuildContext,
+    node: &MeshCameraNode,
+) -> Result<super::camera::MeshCamera, Box<SyntaxError>> {
+    let mut meshes = Vec::new();
+    for m in &node.meshes {
+        let object = object::geometry(ctx, m.value.clone())?;
+        match object.kind {
+            super::object::ObjectKind::Shape(super::shape::Shape::Mesh(mesh)) => meshes.push(*mesh),
+            _ => {
+                return Err(Box::new(SyntaxError::new(
+                    ctx.file,
+                    m.span,
+                    "a mesh camera needs a mesh or mesh2 here",
+                    "not a mesh",
+                )));
+            }
+        }
+    }
+    Ok(super::camera::MeshCamera {
+        rays: node.rays,
+        method: node.method,
+        max_distance: node.max_distance,
+        smooth: node.smooth,
+        meshes,
+    })
 }
 
 fn warning(file: &dyn Locate, span: Span, message: &str) -> Warning {
