@@ -448,6 +448,48 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "`radius` on a light before `spotlight`",
+        file: "light-radius-before-spotlight.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`point_at` on a point light",
+        file: "light-point-at-point-light.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "an area light with zero cells along an axis",
+        file: "area-light-zero-size.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a circular area light one light wide",
+        file: "area-light-circular-one-row.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "two `looks_like` in one light",
+        file: "light-two-looks-like.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`orient` on a light that is not an area light",
+        file: "orient-without-area-light.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "a texture on a `light_group`",
+        file: "light-group-texture.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

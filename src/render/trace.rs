@@ -18,6 +18,7 @@ use crate::scene::Scene;
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::interior::Interior;
+use crate::scene::light::{AreaLight, LightKind, LightSource};
 use crate::scene::texture::{Finish, Texture};
 
 /// The interiors a ray is inside, innermost (last entered) last (POV-Ray's
@@ -91,6 +92,8 @@ struct SurfacePoint<'s> {
     depth: f64,
     interior: &'s Interior,
     double_illuminate: bool,
+    /// The object's light group and whether the scene's lights light it.
+    lights: (Option<u32>, bool),
 }
 
 /// Traces rays through one scene.
@@ -244,6 +247,7 @@ impl<'s> Tracer<'s> {
             depth: hit.t,
             interior: &object.interior,
             double_illuminate,
+            lights: (object.flags.light_group, object.flags.no_global_lights),
         };
         if let Some(textures) = object.blended_textures(p) {
             let mut sum = Vec3::ZERO;
@@ -301,6 +305,7 @@ impl<'s> Tracer<'s> {
             depth: 1.0,
             interior: &crate::scene::interior::OUTSIDE,
             double_illuminate,
+            lights: (None, false),
         };
         self.lit_texture(ctx, &at, texture, weight, 1)
     }
@@ -387,78 +392,300 @@ impl<'s> Tracer<'s> {
         interiors: &Interiors<'s>,
     ) -> Vec3 {
         let scene = self.scene;
-        let (p, n) = (at.p, at.n);
         let pre_37 = scene.settings.gamma.pre_37();
         let att = opacity(c, pigment.filter, pigment.transmit, pre_37);
 
         // Ambient and emission: C·ambient·ambient_light·att + C·emission·att.
         let mut s =
             c * finish.ambient * scene.settings.ambient_light * att + c * finish.emission * att;
-        for light in &scene.lights {
-            let to_light = light.location - p;
-            let dist = to_light.length();
-            // `VInverseScaleEq(L, dist)`: multiplied by the reciprocal, not divided.
-            let l = to_light * (1.0 / dist);
-            // Light colour times its distance attenuation, `float(double(Lc) · fade)`.
-            let mut lc = scale(light.colour, light.fade(dist));
-            if lc.max_element() < 1e-10 {
-                continue;
-            }
-            let cos_nl = n.dot(l);
-            // Lights behind the surface (as seen from the ray's side) contribute nothing,
-            // unless the object is `double_illuminate`, or only the backside diffuse
-            // amount and no highlights (POV-Ray `ComputeOneDiffuseLight`).
-            let mut backside = false;
-            if cos_nl < 1e-10 && !at.double_illuminate {
-                if finish.diffuse_back == 0.0 {
-                    continue;
-                }
-                backside = true;
-            }
-            if !light.shadowless {
-                super::stats::count_shadow();
-                lc = self.shadow_filter(p, l, dist, lc, interiors);
-                if lc.max_element() <= 0.0 {
-                    continue;
-                }
-            }
-            // One light's diffuse, phong and specular terms are summed on their own and the
-            // sum is then added to the surface colour (POV-Ray `ComputeOneDiffuseLight`
-            // gathers them in a fresh colour before `colour += tmpCol`). Each term scales
-            // an f32 colour by an f64 intensity, rounding once: `float(double(C) · i)`.
-            let mut from_light = Vec3::ZERO;
-            let diffuse = if backside {
-                finish.diffuse_back
-            } else {
-                finish.diffuse
-            };
-            if diffuse > 0.0 {
-                let i = diffuse_intensity(cos_nl, finish.brilliance, diffuse, att as f64);
-                // `intensity · C · Lc` = `(intensity · C) · Lc`.
-                from_light += scale(c, i) * lc;
-            }
-            if !light.shadowless && !backside {
-                if finish.phong > 0.0 {
-                    let i = phong_intensity(eye, n, l, finish.phong, finish.phong_size);
-                    if i > 0.0 {
-                        from_light += scale(highlight_colour(lc, c, finish.metallic, cos_nl), i);
-                    }
-                }
-                if finish.specular > 0.0 {
-                    let i =
-                        specular_intensity(eye, n, l, finish.specular, finish.specular_exponent);
-                    if i > 0.0 {
-                        from_light += scale(highlight_colour(lc, c, finish.metallic, cos_nl), i);
-                    }
-                }
-            }
-            if finish.irid > 0.0 {
-                from_light *= irid_factor(finish, &scene.settings, l, eye, n, p);
-            }
-            s += from_light;
+        // The scene's lights unless the object is in a light group without
+        // `global_lights`, then its group's (POV-Ray `ComputeDiffuseLight`).
+        let (group, no_global) = at.lights;
+        let global: &[LightSource] = if no_global { &[] } else { &scene.lights };
+        let local: &[LightSource] = match group {
+            Some(g) => &scene.light_groups[g as usize],
+            None => &[],
+        };
+        for light in global.iter().chain(local) {
+            s += self.one_light(light, at, eye, c, finish, att, interiors);
         }
-
         s
+    }
+
+    /// One light's diffuse and highlights at a surface point (POV-Ray
+    /// `ComputeOneDiffuseLight`): the light's colour attenuated by its cone or cylinder
+    /// and its fading, nothing from behind the surface (or the backside diffuse only),
+    /// then shadowed, and lit from the light's direction or, with
+    /// `area_illumination`, from each of its grid lights.
+    #[allow(clippy::too_many_arguments)]
+    fn one_light(
+        &self,
+        light: &LightSource,
+        at: &SurfacePoint<'s>,
+        eye: DVec3,
+        c: Vec3,
+        finish: &Finish,
+        att: f32,
+        interiors: &Interiors<'s>,
+    ) -> Vec3 {
+        let (p, n) = (at.p, at.n);
+        let (l, dist) = light_ray(light, p, DVec3::ZERO);
+        let full = light.area.is_some_and(|a| a.full);
+        // `ComputeOneLightRay`: a full area light is attenuated grid light by grid light.
+        let mut lc = if full {
+            light.colour
+        } else {
+            scale(light.colour, light.attenuation(p, l, dist))
+        };
+        if is_black(lc) {
+            return Vec3::ZERO;
+        }
+        // Lights behind the surface (as seen from the ray's side) contribute nothing,
+        // unless the object is `double_illuminate`, or only the backside diffuse
+        // amount and no highlights.
+        let mut backside = false;
+        if !at.double_illuminate && !full && n.dot(l) < EPSILON {
+            if finish.diffuse_back == 0.0 {
+                return Vec3::ZERO;
+            }
+            backside = true;
+        }
+        if !light.shadowless || light.projected_through.is_some() {
+            super::stats::count_shadow();
+            lc = self.light_shadow(light, p, l, dist, lc, interiors);
+        }
+        if !(lc.abs().max_element() > EPSILON as f32) {
+            return Vec3::ZERO;
+        }
+        if let Some(area) = light.area.filter(|a| a.full) {
+            return self.full_area_light(light, &area, at, eye, c, finish, att, l, lc);
+        }
+        self.light_terms(light, at, eye, c, finish, att, l, lc, backside, l)
+    }
+
+    /// The diffuse, phong and specular terms of light of colour `lc` arriving along
+    /// unit `l`, summed on their own (POV-Ray gathers them in a fresh colour before
+    /// `colour += tmpCol`); `irid_l` is the direction the iridescence is computed for.
+    /// Each term scales an f32 colour by an f64 intensity, rounding once:
+    /// `float(double(C) · i)`.
+    #[allow(clippy::too_many_arguments)]
+    fn light_terms(
+        &self,
+        light: &LightSource,
+        at: &SurfacePoint<'s>,
+        eye: DVec3,
+        c: Vec3,
+        finish: &Finish,
+        att: f32,
+        l: DVec3,
+        lc: Vec3,
+        backside: bool,
+        irid_l: DVec3,
+    ) -> Vec3 {
+        let n = at.n;
+        let cos_nl = n.dot(l);
+        let mut from_light = Vec3::ZERO;
+        let diffuse = if backside {
+            finish.diffuse_back
+        } else {
+            finish.diffuse
+        };
+        if diffuse > 0.0 {
+            let i = diffuse_intensity(cos_nl, finish.brilliance, diffuse, att as f64);
+            // `intensity · C · Lc` = `(intensity · C) · Lc`.
+            from_light += scale(c, i) * lc;
+        }
+        if !light.shadowless && !backside {
+            if finish.phong > 0.0 {
+                let i = phong_intensity(eye, n, l, finish.phong, finish.phong_size);
+                if i > 0.0 {
+                    from_light += scale(highlight_colour(lc, c, finish.metallic, cos_nl), i);
+                }
+            }
+            if finish.specular > 0.0 {
+                let i = specular_intensity(eye, n, l, finish.specular, finish.specular_exponent);
+                if i > 0.0 {
+                    from_light += scale(highlight_colour(lc, c, finish.metallic, cos_nl), i);
+                }
+            }
+        }
+        if finish.irid > 0.0 {
+            from_light *= irid_factor(finish, &self.scene.settings, irid_l, eye, n, at.p);
+        }
+        from_light
+    }
+
+    /// An area light with `area_illumination`: each grid light (jittered, bent into a
+    /// disc, turned to face the point as the light asks) lights the point from its own
+    /// direction with its share of the shadowed colour `lc`, attenuated on its own
+    /// (POV-Ray `ComputeFullAreaDiffuseLight`).
+    #[allow(clippy::too_many_arguments)]
+    fn full_area_light(
+        &self,
+        light: &LightSource,
+        area: &AreaLight,
+        at: &SurfacePoint<'s>,
+        eye: DVec3,
+        c: Vec3,
+        finish: &Finish,
+        att: f32,
+        l: DVec3,
+        lc: Vec3,
+    ) -> Vec3 {
+        let p = at.p;
+        // POV-Ray turns the grid round `(0, 0, 0.1)` here, not `(0, 0, 1)`.
+        let (axis1, axis2) = area_axes(area, l, DVec3::new(0.0, 0.0, 0.1));
+        let share = lc / (area.size1 * area.size2) as f32;
+        let mut s = Vec3::ZERO;
+        for v in 0..area.size2 {
+            for u in 0..area.size1 {
+                let offset = grid_offset(area, u, v, axis1, axis2);
+                let (ls, d) = light_ray(light, p, offset);
+                let lc = scale(share, light.attenuation(p, ls, d));
+                let mut backside = false;
+                if !at.double_illuminate && at.n.dot(ls) < EPSILON {
+                    if finish.diffuse_back == 0.0 {
+                        continue;
+                    }
+                    backside = true;
+                }
+                s += self.light_terms(light, at, eye, c, finish, att, ls, lc, backside, l);
+            }
+        }
+        s
+    }
+
+    /// The light of colour `lc` that reaches `p` from `light` (POV-Ray `TraceShadowRay`):
+    /// through one shadow ray, or for an area light the average over its grid.
+    fn light_shadow(
+        &self,
+        light: &LightSource,
+        p: DVec3,
+        l: DVec3,
+        dist: f64,
+        lc: Vec3,
+        interiors: &Interiors<'s>,
+    ) -> Vec3 {
+        match &light.area {
+            Some(area) => {
+                let (axis1, axis2) = area_axes(area, l, DVec3::Z);
+                let mut grid: SmallVec<[Option<Vec3>; 64]> =
+                    SmallVec::from_elem(None, area.size1 * area.size2);
+                let corners = (0, 0, area.size1 - 1, area.size2 - 1);
+                let axes = (axis1, axis2);
+                self.area_shadow(light, area, p, lc, corners, 0, axes, &mut grid, interiors)
+            }
+            None => self.point_shadow(light, p, l, dist, lc, interiors),
+        }
+    }
+
+    /// The light through the grid region `(u1, v1)`–`(u2, v2)` of an area light (POV-Ray
+    /// `TraceAreaLightSubsetShadowRay`): its four corners are shadow-tested (each grid
+    /// light once, kept in `grid`), and the region is split in four while the level is
+    /// below `adaptive` or two neighbouring corners differ by more than 0.1; the
+    /// average of the four.
+    #[allow(clippy::too_many_arguments)]
+    fn area_shadow(
+        &self,
+        light: &LightSource,
+        area: &AreaLight,
+        p: DVec3,
+        lc: Vec3,
+        (u1, v1, u2, v2): (usize, usize, usize, usize),
+        level: i32,
+        (axis1, axis2): (DVec3, DVec3),
+        grid: &mut [Option<Vec3>],
+        interiors: &Interiors<'s>,
+    ) -> Vec3 {
+        let mut sample = [Vec3::ZERO; 4];
+        for (i, (u, v)) in [(u1, v1), (u2, v1), (u1, v2), (u2, v2)]
+            .into_iter()
+            .enumerate()
+        {
+            let cell = u * area.size2 + v;
+            sample[i] = match grid[cell] {
+                Some(c) => c,
+                None => {
+                    let offset = grid_offset(area, u, v, axis1, axis2);
+                    let (ls, d) = light_ray(light, p, offset);
+                    let c = self.point_shadow(light, p, ls, d, lc, interiors);
+                    grid[cell] = Some(c);
+                    c
+                }
+            };
+        }
+        if u2 - u1 > 1 || v2 - v1 > 1 {
+            let far = |a: Vec3, b: Vec3| {
+                (a - b)
+                    .abs()
+                    .to_array()
+                    .iter()
+                    .map(|&x| x as f64)
+                    .sum::<f64>()
+                    > 0.1
+            };
+            if level < area.adaptive
+                || far(sample[0], sample[1])
+                || far(sample[1], sample[3])
+                || far(sample[3], sample[2])
+                || far(sample[2], sample[0])
+            {
+                let (um, vm) = ((u1 + u2) as f64 / 2.0, (v1 + v2) as f64 / 2.0);
+                let (ul, uh) = (um.floor() as usize, um.ceil() as usize);
+                let (vl, vh) = (vm.floor() as usize, vm.ceil() as usize);
+                let regions = [
+                    (u1, v1, ul, vl),
+                    (uh, v1, u2, vl),
+                    (u1, vh, ul, v2),
+                    (uh, vh, u2, v2),
+                ];
+                for (i, r) in regions.into_iter().enumerate() {
+                    sample[i] = self.area_shadow(
+                        light,
+                        area,
+                        p,
+                        lc,
+                        r,
+                        level + 1,
+                        (axis1, axis2),
+                        grid,
+                        interiors,
+                    );
+                }
+            }
+        }
+        (sample[0] + sample[1] + sample[2] + sample[3]) * 0.25
+    }
+
+    /// The light of colour `lc` reaching `p` along one shadow ray to a light at distance
+    /// `dist` along unit `l` (POV-Ray `TracePointLightShadowRay`): with
+    /// `projected_through`, none unless the ray meets that object before the light, and
+    /// only what lies before the object can shadow; a shadowless light is not
+    /// shadowed further.
+    fn point_shadow(
+        &self,
+        light: &LightSource,
+        p: DVec3,
+        l: DVec3,
+        dist: f64,
+        lc: Vec3,
+        interiors: &Interiors<'s>,
+    ) -> Vec3 {
+        let mut cut = SHADOW_TOLERANCE;
+        if let Some(through) = &light.projected_through {
+            let ray = Ray::new(p, l);
+            match through.nearest(&ray, MIN_ISECT_DEPTH, f64::INFINITY) {
+                Some(hit) if hit.t < dist => {
+                    // `SMALL_TOLERANCE` (0.001) past the object.
+                    cut = cut.max(dist - hit.t + 1e-3);
+                }
+                _ => return Vec3::ZERO,
+            }
+            if light.shadowless {
+                return lc;
+            }
+        }
+        self.shadow_filter(p, l, dist, cut, lc, interiors)
     }
 
     /// Reflectivity at cosine of incidence `cos_i` (POV-Ray `ComputeReflectivity`):
@@ -690,6 +917,7 @@ impl<'s> Tracer<'s> {
         p: DVec3,
         l: DVec3,
         dist: f64,
+        cut: f64,
         mut lc: Vec3,
         interiors: &Interiors<'s>,
     ) -> Vec3 {
@@ -697,10 +925,7 @@ impl<'s> Tracer<'s> {
         let ray = Ray::new(p, l);
         let t_min = MIN_ISECT_DEPTH;
         let opaque = |i: usize| self.opaque_blocker[i];
-        if self
-            .aggregate
-            .any(objects, &ray, t_min, dist - SHADOW_TOLERANCE, opaque)
-        {
+        if self.aggregate.any(objects, &ray, t_min, dist - cut, opaque) {
             return Vec3::ZERO;
         }
         if !self.any_transparent {
@@ -716,7 +941,7 @@ impl<'s> Tracer<'s> {
                 objects,
                 &seg,
                 SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH),
-                remaining - SHADOW_TOLERANCE,
+                remaining - cut,
                 transparent,
             ) else {
                 return lc;
@@ -772,6 +997,83 @@ impl<'s> Tracer<'s> {
             remaining -= t;
         }
     }
+}
+
+/// Whether every channel is within `EPSILON` of zero (POV-Ray's test for a light that
+/// does not reach a point).
+fn is_black(c: Vec3) -> bool {
+    c.abs().max_element() < EPSILON as f32
+}
+
+/// The unit direction from `p` to `light` moved by `offset` (a grid light of an area
+/// light), and the distance to it along that direction (POV-Ray
+/// `ComputeOneWhiteLightRay`): a cylinder light measures the distance along its axis,
+/// and a parallel light sends its rays along `location − point_at`.
+fn light_ray(light: &LightSource, p: DVec3, offset: DVec3) -> (DVec3, f64) {
+    let centre = light.location + offset;
+    let (mut l, mut dist) = if light.kind == LightKind::Cylinder {
+        let d = centre - light.point_at;
+        let len = d.length();
+        let depth = (centre - p).dot(d) / len;
+        (d * (1.0 / len), depth)
+    } else {
+        let d = centre - p;
+        let len = d.length();
+        // `VInverseScaleEq`: multiplied by the reciprocal, not divided.
+        (d * (1.0 / len), len)
+    };
+    if light.parallel {
+        if light.area.is_some() {
+            let v = centre - light.point_at;
+            let v = v / v.length();
+            dist *= v.dot(l);
+            l = v;
+        } else {
+            dist *= -light.direction.dot(l);
+            l = -light.direction;
+        }
+    }
+    (l, dist)
+}
+
+/// An area light's axes, turned with `orient` to face along the unit light direction
+/// `l` round the helper axis `up` (used unless `l` is nearly vertical in z), both as
+/// long as the first (POV-Ray `TraceAreaLightShadowRay`).
+fn area_axes(area: &AreaLight, l: DVec3, up: DVec3) -> (DVec3, DVec3) {
+    if !area.orient {
+        return (area.axis1, area.axis2);
+    }
+    let len = area.axis1.length();
+    let up = if (l.z.abs() - 1.0).abs() < 0.01 {
+        DVec3::Y
+    } else {
+        up
+    };
+    let normalized = |v: DVec3| v / v.length();
+    let a1 = normalized(l.cross(up));
+    let a2 = normalized(l.cross(a1));
+    (a1 * len, a2 * len)
+}
+
+/// Where grid light `(u, v)` of an area light is from its centre: spread evenly along
+/// the axes, or bent into a disc with `circular` (POV-Ray
+/// `TraceAreaLightSubsetShadowRay`).
+fn grid_offset(area: &AreaLight, u: usize, v: usize, axis1: DVec3, axis2: DVec3) -> DVec3 {
+    let (ju, jv) = (u as f64, v as f64);
+    if area.circular {
+        let ju = ju / (area.size1 - 1) as f64 - 0.5 + 0.001;
+        let jv = jv / (area.size2 - 1) as f64 - 0.5 + 0.001;
+        let k = ju.abs().max(jv.abs()) / (ju * ju + jv * jv).sqrt();
+        return axis1 * (ju * k) + axis2 * (jv * k);
+    }
+    let along = |j: f64, n: usize, axis: DVec3| {
+        if n > 1 {
+            axis * (j / (n - 1) as f64 - 0.5)
+        } else {
+            DVec3::ZERO
+        }
+    };
+    along(ju, area.size1, axis1) + along(jv, area.size2, axis2)
 }
 
 /// Removes the first occurrence of `interior` from the list (POV-Ray

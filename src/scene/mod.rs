@@ -33,8 +33,11 @@ pub use texture::{Finish, Pigment, Texture};
 pub struct Scene {
     /// The camera.
     pub camera: Camera,
-    /// Light sources in scene order.
+    /// Light sources in scene order (those of light groups left out).
     pub lights: Vec<LightSource>,
+    /// The lights of each `light_group`, lighting only the objects whose
+    /// [`ObjectFlags::light_group`](object::ObjectFlags::light_group) names the group.
+    pub light_groups: Vec<Vec<LightSource>>,
     /// Objects in scene order, as POV-Ray links them to its frame: a union split into its
     /// children.
     pub objects: Vec<Object>,

@@ -26,6 +26,11 @@ pub struct ObjectFlags {
     /// on a CSG, whose kind was morphed, it only keeps the CSG out of bounding-box
     /// overlaps, as in POV-Ray.
     pub inverted: bool,
+    /// The `light_group` whose lights light the object (the innermost one), an index
+    /// into [`Scene::light_groups`](super::Scene::light_groups).
+    pub light_group: Option<u32>,
+    /// In a `light_group` without `global_lights`: the scene's lights do not light it.
+    pub no_global_lights: bool,
 }
 
 /// The kind of a CSG.

@@ -103,21 +103,101 @@ pub enum TransformOp {
     Matrix([f64; 12]),
 }
 
-/// `light_source { <location> colour [modifiers] }`
+/// `light_source { <location> colour [modifiers] }`, with POV-Ray's defaults filled in
+/// (`LightSource::LightSource` and `Parse_Light_Source` in point.cpp and parse.cpp).
 #[derive(Debug, Clone, PartialEq)]
 pub struct LightSourceNode {
-    /// Position of the point light.
+    /// Position of the light.
     pub location: DVec3,
     /// Light colour (filter and transmit are ignored by POV-Ray).
     pub colour: ColourValue,
+    /// Point, spot or cylinder light.
+    pub kind: LightKind,
+    /// `parallel` (set by `cylinder` too): rays parallel to `point_at − location`.
+    pub parallel: bool,
+    /// `point_at <v>` (`<0, 0, 1>` unless given).
+    pub point_at: DVec3,
+    /// `radius`: for a spotlight the cosine of the angle, for a cylinder the radius.
+    pub radius: f64,
+    /// `falloff`: for a spotlight the cosine of the angle, for a cylinder the radius.
+    pub falloff: f64,
+    /// `tightness`.
+    pub tightness: f64,
+    /// `area_light <axis1>, <axis2>, size1, size2`.
+    pub area: Option<AreaLightNode>,
+    /// `jitter`.
+    pub jitter: bool,
+    /// `adaptive N` (100 unless given).
+    pub adaptive: i32,
+    /// `circular`.
+    pub circular: bool,
+    /// `orient`.
+    pub orient: bool,
+    /// `area_illumination [on]`.
+    pub area_illumination: bool,
+    /// `media_interaction [on]` (on unless given).
+    pub media_interaction: bool,
+    /// `media_attenuation [on]`.
+    pub media_attenuation: bool,
     /// `fade_distance F`
     pub fade_distance: Option<f64>,
     /// `fade_power F`
     pub fade_power: Option<f64>,
     /// `shadowless`
     pub shadowless: bool,
+    /// `looks_like { object }`: moved to the location as it was when the block was
+    /// read, and then by the light's later transforms.
+    pub looks_like: Option<LightObject>,
+    /// `projected_through { object }`, moved by the light's later transforms.
+    pub projected_through: Option<LightObject>,
     /// Transforms applied to the light, in order.
     pub transforms: Vec<TransformOp>,
+}
+
+/// The object of a light's `looks_like { }` or `projected_through { }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LightObject {
+    /// The object, with the modifiers written after it in the block.
+    pub object: Box<ObjectNode>,
+    /// How many of the object's modifiers were written inside the object itself.
+    pub own_modifiers: usize,
+    /// How many of the light's transforms came before the block.
+    pub after_transforms: usize,
+}
+
+/// The kinds of light source.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LightKind {
+    /// A point light (POV-Ray `POINT_SOURCE`).
+    Point,
+    /// `spotlight`
+    Spot,
+    /// `cylinder`
+    Cylinder,
+}
+
+/// `area_light <axis1>, <axis2>, size1, size2`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AreaLightNode {
+    /// The first axis.
+    pub axis1: DVec3,
+    /// The second axis.
+    pub axis2: DVec3,
+    /// Lights along the first axis (at least 1).
+    pub size1: i32,
+    /// Lights along the second axis (at least 1).
+    pub size2: i32,
+}
+
+/// `light_group { objects and lights… [global_lights] }`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LightGroupNode {
+    /// The objects lit by the group's lights.
+    pub children: Vec<ObjectNode>,
+    /// The lights, which light only the group's objects.
+    pub lights: Vec<LightSourceNode>,
+    /// `global_lights [on]`: the scene's lights light the objects too.
+    pub global_lights: bool,
 }
 
 /// The geometric primitive of an object.
@@ -284,6 +364,8 @@ pub enum ShapeNode {
         /// The objects in the order written.
         children: Vec<ObjectNode>,
     },
+    /// `light_group { … }`: a union whose lights light only its objects.
+    LightGroup(std::sync::Arc<LightGroupNode>),
 }
 
 /// The parameters of a `bicubic_patch`, POV-Ray's defaults filled in.

@@ -89,6 +89,7 @@ pub fn build_scene_with(
         files,
         gamma: gamma_mode,
         geometry_only: false,
+        light_groups: Default::default(),
     };
 
     for item in ast.items {
@@ -107,7 +108,13 @@ pub fn build_scene_with(
                     }
                 }
             }
-            Item::LightSource(l) => lights.push(build_light(&l)),
+            Item::LightSource(l) => {
+                if let Some(o) = &l.looks_like {
+                    let node = object::looks_like_node(&l, o, item.span);
+                    object::build_object(&ctx, node, item.span, &mut objects, &mut warnings)?;
+                }
+                lights.push(object::build_light(&ctx, &l, item.span, &mut warnings)?);
+            }
             Item::Object(o) => {
                 object::build_object(&ctx, o, item.span, &mut objects, &mut warnings)?
             }
@@ -173,6 +180,7 @@ pub fn build_scene_with(
         scene: Scene {
             camera,
             lights,
+            light_groups: ctx.light_groups.take(),
             objects,
             background: bg,
             settings,
@@ -254,6 +262,8 @@ struct BuildContext<'a> {
     gamma: GammaMode,
     /// Build shapes only, leaving textures out (the language's object queries).
     geometry_only: bool,
+    /// The lights of the `light_group`s built so far.
+    light_groups: std::cell::RefCell<Vec<Vec<LightSource>>>,
 }
 
 /// The pigment of a pigment function (`function { pigment { … } }`), built while the scene
@@ -269,6 +279,7 @@ pub fn function_pigment(
         files: &files,
         gamma: GammaMode::Legacy,
         geometry_only: false,
+        light_groups: Default::default(),
     };
     let mut transform = Transform::IDENTITY;
     material::build_pigment(&ctx, node, Pigment::default(), &mut transform)
@@ -335,6 +346,7 @@ pub fn object_geometry(
         files: &files,
         gamma: GammaMode::Legacy,
         geometry_only: true,
+        light_groups: Default::default(),
     };
     object::geometry(&ctx, node.clone())
 }
@@ -372,19 +384,7 @@ fn warning(file: &dyn Locate, span: Span, message: &str) -> Warning {
     Warning::new(file, span, message, "here")
 }
 
-fn build_light(l: &LightSourceNode) -> LightSource {
-    let t = compose(&l.transforms);
-    let c = l.colour.0;
-    LightSource {
-        location: t.point(l.location),
-        colour: Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32),
-        fade_distance: l.fade_distance.unwrap_or(0.0),
-        fade_power: l.fade_power.unwrap_or(0.0),
-        shadowless: l.shadowless,
-    }
-}
-
-fn compose(ops: &[TransformOp]) -> Transform {
+pub(super) fn compose(ops: &[TransformOp]) -> Transform {
     ops.iter().fold(Transform::IDENTITY, |acc, op| {
         acc.then(&Transform::from_op(op))
     })

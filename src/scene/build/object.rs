@@ -11,6 +11,7 @@ use super::material::{
 use super::{BuildContext, warning};
 use crate::scene::Object;
 use crate::scene::interior::Interior;
+use crate::scene::light::{AreaLight, LightSource};
 use crate::scene::object::{CsgKind, ObjectFlags, ObjectKind, history_of};
 use crate::scene::shape::cone::DegenerateCone;
 use crate::scene::shape::triangle::Degenerate;
@@ -43,7 +44,17 @@ struct Pending {
     /// (`Recompute_BBox`), and narrowed by bounding and clipping objects; `None` when
     /// infinite.
     bbox: Option<Bounds>,
+    /// A `light_group`'s lights, moved by the group's transforms until the group's
+    /// objects are linked.
+    group: Option<Box<GroupPending>>,
     span: Span,
+}
+
+/// The lights of a `light_group` being built.
+#[derive(Clone)]
+struct GroupPending {
+    lights: Vec<LightSourceNode>,
+    global_lights: bool,
 }
 
 #[allow(clippy::large_enum_variant)]
@@ -67,6 +78,7 @@ impl Pending {
             bound: Vec::new(),
             split_union: true,
             bbox: None,
+            group: None,
             span,
         }
     }
@@ -124,6 +136,13 @@ impl Pending {
         }
         for c in self.clip.iter_mut().chain(self.bound.iter_mut()) {
             c.transform(t, op);
+        }
+        // A light group's lights move with it (POV-Ray transforms the group's children,
+        // its lights among them).
+        if let Some(g) = &mut self.group {
+            for l in &mut g.lights {
+                l.transforms.push(*op);
+            }
         }
     }
 
@@ -377,7 +396,9 @@ fn build_shape(
             crate::scene::shape::text::build(ctx.files, &n)
                 .map_err(|e| Box::new(SyntaxError::new(ctx.file, n.font_span, e, "font file")))?,
         )),
-        ShapeNode::Csg { .. } => unreachable!("CSG nodes are built by build_pending"),
+        ShapeNode::Csg { .. } | ShapeNode::LightGroup(_) => {
+            unreachable!("CSG nodes are built by build_pending")
+        }
     }))
 }
 
@@ -567,6 +588,33 @@ fn build_pending(
             p.bbox = bbox;
             p
         }
+        // POV-Ray `Parse_Light_Group`: a union of the objects (the lights' `looks_like`
+        // objects among them) whose lights light only them.
+        ShapeNode::LightGroup(g) => {
+            let g = Arc::unwrap_or_clone(g);
+            let mut children = g.children;
+            let mut lights = g.lights;
+            for l in &mut lights {
+                if let Some(o) = &l.looks_like {
+                    children.push(looks_like_node(l, o, span));
+                }
+                l.looks_like = None;
+            }
+            let mut built = Vec::new();
+            for child in children {
+                if let Some(c) = build_pending(ctx, child, span, warnings)? {
+                    built.push(c);
+                }
+            }
+            let bbox = csg_box(CsgKind::Union, &built);
+            let mut p = Pending::new(PendingKind::Csg(CsgKind::Union, built), span);
+            p.bbox = bbox;
+            p.group = Some(Box::new(GroupPending {
+                lights,
+                global_lights: g.global_lights,
+            }));
+            p
+        }
         node => match build_shape(ctx, node, &base, &mut texture_list, span, warnings)? {
             Some(s) => Pending::new(PendingKind::Shape(s), span),
             None => return Ok(None),
@@ -749,6 +797,7 @@ fn copy_pending(p: &Pending) -> Pending {
         bound: p.bound.iter().map(copy_pending).collect(),
         split_union: p.split_union,
         bbox: p.bbox,
+        group: p.group.clone(),
         span: p.span,
     }
 }
@@ -1011,13 +1060,149 @@ pub(super) fn build_object(
         Some(d) => build_texture(ctx, d, Texture::default())?,
         None => Texture::default(),
     };
-    let Some(p) = build_pending(ctx, o, span, warnings)? else {
+    let Some(mut p) = build_pending(ctx, o, span, warnings)? else {
         return Ok(());
     };
+    register_light_groups(ctx, &mut p, span, warnings)?;
     let split = p.split_union;
     let object = finish(p, None, &default);
     link(object, split, objects, warnings, ctx, span);
     Ok(())
+}
+
+/// Builds the lights of the light groups in `p`, innermost first, and marks each object
+/// with the innermost group it is in (POV-Ray `Promote_Local_Lights`: a nested group's
+/// objects keep their own group's lights).
+fn register_light_groups(
+    ctx: &BuildContext,
+    p: &mut Pending,
+    span: Span,
+    warnings: &mut Vec<Warning>,
+) -> BuildResult<()> {
+    if let PendingKind::Csg(_, children) = &mut p.kind {
+        for c in children {
+            register_light_groups(ctx, c, span, warnings)?;
+        }
+    }
+    let Some(group) = p.group.take() else {
+        return Ok(());
+    };
+    let mut lights = Vec::with_capacity(group.lights.len());
+    for l in &group.lights {
+        lights.push(build_light(ctx, l, span, warnings)?);
+    }
+    let id = {
+        let mut groups = ctx.light_groups.borrow_mut();
+        groups.push(lights);
+        (groups.len() - 1) as u32
+    };
+    mark_group(p, id, !group.global_lights);
+    Ok(())
+}
+
+/// Gives `p` and its parts not yet in a group the light group `id`.
+fn mark_group(p: &mut Pending, id: u32, no_global_lights: bool) {
+    if p.flags.light_group.is_some() {
+        return;
+    }
+    p.flags.light_group = Some(id);
+    p.flags.no_global_lights = no_global_lights;
+    if let PendingKind::Csg(_, children) = &mut p.kind {
+        for c in children {
+            mark_group(c, id, no_global_lights);
+        }
+    }
+}
+
+/// The `looks_like` object of light `l` as an object statement: moved to the light's
+/// location as it was when the block was read, between the object's own modifiers and
+/// those after it, then by the light's later transforms; it casts no shadow (POV-Ray
+/// `Parse_Light_Source`).
+pub(super) fn looks_like_node(l: &LightSourceNode, o: &LightObject, span: Span) -> ObjectNode {
+    let centre = super::compose(&l.transforms[..o.after_transforms]).point(l.location);
+    let mut node = light_object_node(l, o, span);
+    node.modifiers.insert(
+        o.own_modifiers,
+        Spanned::new(
+            ObjectModifier::Transform(TransformOp::Translate(centre)),
+            span,
+        ),
+    );
+    node.modifiers
+        .push(Spanned::new(ObjectModifier::NoShadow, span));
+    node
+}
+
+/// The object of a light's `looks_like` or `projected_through` with the light's
+/// transforms written after the block.
+fn light_object_node(l: &LightSourceNode, o: &LightObject, span: Span) -> ObjectNode {
+    let mut node = (*o.object).clone();
+    for op in &l.transforms[o.after_transforms..] {
+        node.modifiers
+            .push(Spanned::new(ObjectModifier::Transform(*op), span));
+    }
+    node
+}
+
+/// A light source of the scene: its points and axes moved by its transforms, its
+/// direction the unit vector to `point_at` (POV-Ray `Parse_Light_Source`,
+/// `LightSource::Transform`), its `projected_through` object built.
+pub(super) fn build_light(
+    ctx: &BuildContext,
+    l: &LightSourceNode,
+    span: Span,
+    warnings: &mut Vec<Warning>,
+) -> BuildResult<LightSource> {
+    let t = super::compose(&l.transforms);
+    let c = l.colour.0;
+    let location = t.point(l.location);
+    let point_at = t.point(l.point_at);
+    let mut direction = point_at - location;
+    let len = direction.length();
+    if len > crate::scene::geometry::EPSILON {
+        direction *= 1.0 / len;
+    }
+    let area = l.area.map(|a| AreaLight {
+        axis1: t.vector(a.axis1),
+        axis2: t.vector(a.axis2),
+        size1: a.size1 as usize,
+        size2: a.size2 as usize,
+        jitter: l.jitter,
+        adaptive: l.adaptive,
+        circular: l.circular,
+        orient: l.orient,
+        full: l.area_illumination,
+    });
+    let projected_through = match &l.projected_through {
+        Some(o) => {
+            let node = light_object_node(l, o, span);
+            let default = Texture::default();
+            build_pending(ctx, node, span, warnings)?.map(|p| Box::new(finish(p, None, &default)))
+        }
+        None => None,
+    };
+    Ok(LightSource {
+        location,
+        colour: glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32),
+        kind: match l.kind {
+            LightKind::Point => crate::scene::light::LightKind::Point,
+            LightKind::Spot => crate::scene::light::LightKind::Spot,
+            LightKind::Cylinder => crate::scene::light::LightKind::Cylinder,
+        },
+        parallel: l.parallel,
+        point_at,
+        direction,
+        radius: l.radius,
+        falloff: l.falloff,
+        tightness: l.tightness,
+        area,
+        fade_distance: l.fade_distance.unwrap_or(0.0),
+        fade_power: l.fade_power.unwrap_or(0.0),
+        shadowless: l.shadowless,
+        media_interaction: l.media_interaction,
+        media_attenuation: l.media_attenuation,
+        projected_through,
+    })
 }
 
 #[cfg(test)]

@@ -320,6 +320,7 @@ impl<'a> Parser<'a> {
                 Some(self.parse_csg(CsgOp::Intersection, "intersection"))
             }
             TokenKind::Ident("difference") => Some(self.parse_csg(CsgOp::Difference, "difference")),
+            TokenKind::Ident("light_group") => Some(self.parse_light_group()),
             _ => None,
         };
         if let Some(o) = shape {
@@ -328,6 +329,19 @@ impl<'a> Parser<'a> {
             return Ok(o);
         }
         self.expect_punct('{', "after `object`")?;
+        self.parse_object_body("object")
+    }
+
+    /// The inside of `object { }` (or `looks_like { }`, `projected_through { }`) after
+    /// its `{`: an object identifier or a shape, then modifiers up to `}` (POV-Ray
+    /// `Parse_Object` then `Parse_Object_Mods`).
+    pub(super) fn parse_object_body(&mut self, block: &str) -> PResult<ObjectNode> {
+        Ok(self.parse_object_body_split(block)?.0)
+    }
+
+    /// [`Parser::parse_object_body`], with how many of the object's modifiers were
+    /// written inside the object itself (before the ones following it in the block).
+    pub(super) fn parse_object_body_split(&mut self, block: &str) -> PResult<(ObjectNode, usize)> {
         let inner = self.next()?;
         let mut base = match inner.kind {
             TokenKind::Ident(w) if object_word(w) => self.parse_object_after(inner)?,
@@ -338,7 +352,7 @@ impl<'a> Parser<'a> {
                         return Err(self.error(
                             inner.span,
                             format!(
-                                "expected an object identifier or shape in `object {{ }}`, found `{w}`, which is {}",
+                                "expected an object identifier or shape in `{block} {{ }}`, found `{w}`, which is {}",
                                 other.kind_name()
                             ),
                             "not an object",
@@ -347,12 +361,16 @@ impl<'a> Parser<'a> {
                 }
             }
             _ => {
-                return Err(self.expected(inner, "an object identifier or shape in `object { }`"));
+                return Err(self.expected(
+                    inner,
+                    &format!("an object identifier or shape in `{block} {{ }}`"),
+                ));
             }
         };
-        let more = self.parse_object_modifiers("object")?;
+        let own = base.modifiers.len();
+        let more = self.parse_object_modifiers(block)?;
         base.modifiers.extend(more);
-        Ok(base)
+        Ok((base, own))
     }
 
     /// `transform { Name | transforms… [inverse] }`.

@@ -1,0 +1,4 @@
+#version 3.7;
+camera { location <0, 1, -4> look_at 0 }
+light_source { <2, 4, -3> color rgb 1 point_at 0 }
+sphere { 0, 1 pigment { rgb 1 } }
