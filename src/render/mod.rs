@@ -1,9 +1,11 @@
 //! The integration stage: camera rays, sampling and anti-aliasing, in POV-Ray's 32-pixel
 //! blocks rendered in parallel by rayon. Blocks are independent, so the image is the same
-//! for any number of threads.
+//! for any number of threads; a scene that draws from POV-Ray's random sequence (jittered
+//! area lights) is rendered block after block in POV-Ray's order instead.
 
 pub mod gouraud;
 pub mod jitter;
+pub mod random;
 pub mod sampling;
 pub mod shading;
 pub mod spectral;
@@ -33,6 +35,15 @@ pub struct Framebuffer {
     pub height: u32,
     /// `width × height` colours.
     pub pixels: Vec<Vec3>,
+}
+
+/// Whether tracing `scene` draws from POV-Ray's random sequence: a jittered area light.
+fn uses_random_sequence(scene: &Scene) -> bool {
+    scene
+        .lights
+        .iter()
+        .chain(scene.light_groups.iter().flatten())
+        .any(|l| l.area.is_some_and(|a| a.jitter))
 }
 
 /// Renders `scene` at the size and sampling of `options`.
@@ -89,19 +100,22 @@ fn render_in_current_pool(
         .as_ref()
         .map(|aa| Difference::new(aa, scene.settings.gamma));
     let work = blocks(w, h, BLOCK_SIZE);
+    let one_block = |b: &sampling::Block| {
+        let before = stats::thread_counts();
+        let px = match (&options.antialias, &diff) {
+            (Some(aa), Some(d)) => render_block_aa(*b, aa, d, &sample),
+            _ => render_block_plain(*b, &sample),
+        };
+        let counts = stats::thread_counts() - before;
+        progress(u64::from(b.width * b.height));
+        (px, counts)
+    };
     let run = || -> Vec<(Vec<Vec3>, RayCounts)> {
-        work.par_iter()
-            .map(|b| {
-                let before = stats::thread_counts();
-                let px = match (&options.antialias, &diff) {
-                    (Some(aa), Some(d)) => render_block_aa(*b, aa, d, &sample),
-                    _ => render_block_plain(*b, &sample),
-                };
-                let counts = stats::thread_counts() - before;
-                progress(u64::from(b.width * b.height));
-                (px, counts)
-            })
-            .collect()
+        if uses_random_sequence(scene) {
+            random::reset();
+            return work.iter().map(one_block).collect();
+        }
+        work.par_iter().map(one_block).collect()
     };
     let results = run();
     let mut pixels = vec![Vec3::ZERO; (w * h) as usize];

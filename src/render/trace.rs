@@ -539,7 +539,7 @@ impl<'s> Tracer<'s> {
         let mut s = Vec3::ZERO;
         for v in 0..area.size2 {
             for u in 0..area.size1 {
-                let offset = grid_offset(area, u, v, axis1, axis2);
+                let offset = grid_offset(area, jittered(area, u, v), axis1, axis2);
                 let (ls, d) = light_ray(light, p, offset);
                 let lc = scale(share, light.attenuation(p, ls, d));
                 let mut backside = false;
@@ -606,7 +606,7 @@ impl<'s> Tracer<'s> {
             sample[i] = match grid[cell] {
                 Some(c) => c,
                 None => {
-                    let offset = grid_offset(area, u, v, axis1, axis2);
+                    let offset = grid_offset(area, jittered(area, u, v), axis1, axis2);
                     let (ls, d) = light_ray(light, p, offset);
                     let c = self.point_shadow(light, p, ls, d, lc, interiors);
                     grid[cell] = Some(c);
@@ -1055,11 +1055,21 @@ fn area_axes(area: &AreaLight, l: DVec3, up: DVec3) -> (DVec3, DVec3) {
     (a1 * len, a2 * len)
 }
 
-/// Where grid light `(u, v)` of an area light is from its centre: spread evenly along
-/// the axes, or bent into a disc with `circular` (POV-Ray
+/// The grid coordinates of grid light `(u, v)`, moved at random within its cell by
+/// POV-Ray's sequence with `jitter` (the u offset drawn first).
+fn jittered(area: &AreaLight, u: usize, v: usize) -> (f64, f64) {
+    let (mut ju, mut jv) = (u as f64, v as f64);
+    if area.jitter {
+        ju += super::random::next() - 0.5;
+        jv += super::random::next() - 0.5;
+    }
+    (ju, jv)
+}
+
+/// Where the grid light at grid coordinates `(ju, jv)` of an area light is from its
+/// centre: spread evenly along the axes, or bent into a disc with `circular` (POV-Ray
 /// `TraceAreaLightSubsetShadowRay`).
-fn grid_offset(area: &AreaLight, u: usize, v: usize, axis1: DVec3, axis2: DVec3) -> DVec3 {
-    let (ju, jv) = (u as f64, v as f64);
+fn grid_offset(area: &AreaLight, (ju, jv): (f64, f64), axis1: DVec3, axis2: DVec3) -> DVec3 {
     if area.circular {
         let ju = ju / (area.size1 - 1) as f64 - 0.5 + 0.001;
         let jv = jv / (area.size2 - 1) as f64 - 0.5 + 0.001;
