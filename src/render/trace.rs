@@ -454,7 +454,7 @@ impl<'s> Tracer<'s> {
             super::stats::count_shadow();
             lc = self.light_shadow(light, p, l, dist, lc, interiors);
         }
-        if !(lc.abs().max_element() > EPSILON as f32) {
+        if lc.abs().max_element() <= EPSILON as f32 {
             return Vec3::ZERO;
         }
         if let Some(area) = light.area.filter(|a| a.full) {

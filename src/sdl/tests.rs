@@ -135,6 +135,58 @@ fn light_source_with_modifiers() {
 }
 
 #[test]
+fn spotlight_defaults_and_order_rules() {
+    let light = |src: &str| {
+        let s = parse(src);
+        let Item::LightSource(l) = &s.items[0].value else {
+            panic!()
+        };
+        l.clone()
+    };
+    // `spotlight` sets radius 30 and falloff 45 (as cosines) and tightness 0.
+    let l = light("light_source { 0 spotlight }");
+    assert_eq!(l.kind, LightKind::Spot);
+    assert_eq!(l.radius, (30f64 * 0.017_453_292_519_943_295).cos());
+    assert_eq!(l.falloff, (45f64 * 0.017_453_292_519_943_295).cos());
+    assert_eq!(l.point_at, DVec3::Z);
+    let l = light("light_source { 0 spotlight radius 10 falloff 20 tightness 5 point_at y }");
+    assert_eq!(l.radius, (10f64 * 0.017_453_292_519_943_295).cos());
+    assert_eq!((l.tightness, l.point_at), (5.0, DVec3::Y));
+    // A cylinder keeps its radii as they are and is parallel.
+    let l = light("light_source { 0 cylinder radius 2 }");
+    assert_eq!(
+        (l.kind, l.radius, l.falloff, l.parallel),
+        (LightKind::Cylinder, 2.0, 1.0, true)
+    );
+    // `shadowless` is a light type: it replaces a spotlight, and a later one replaces it.
+    let l = light("light_source { 0 spotlight shadowless }");
+    assert_eq!((l.kind, l.shadowless), (LightKind::Point, true));
+    let l = light("light_source { 0 shadowless spotlight }");
+    assert_eq!((l.kind, l.shadowless), (LightKind::Spot, false));
+    let l = light("light_source { 0 area_light x, z, 3, 2 adaptive 1 jitter circular orient }");
+    let a = l.area.unwrap();
+    assert_eq!((a.size1, a.size2, l.adaptive), (3, 2, 1));
+    assert!(l.jitter && l.circular && l.orient && !l.area_illumination);
+    assert!(l.media_interaction && !l.media_attenuation);
+}
+
+#[test]
+fn light_group_holds_objects_lights_and_global_lights() {
+    let s = parse(
+        "light_group { sphere { 0, 1 } light_source { y } light_source { x } global_lights translate x }",
+    );
+    let Item::Object(o) = &s.items[0].value else {
+        panic!()
+    };
+    let ShapeNode::LightGroup(g) = &o.shape else {
+        panic!()
+    };
+    assert_eq!((g.children.len(), g.lights.len()), (1, 2));
+    assert!(g.global_lights);
+    assert_eq!(o.modifiers.len(), 1);
+}
+
+#[test]
 fn every_colour_form() {
     assert_eq!(
         pigment_colour("rgb <0.1,0.2,0.3>"),

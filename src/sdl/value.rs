@@ -33,7 +33,7 @@ pub enum Value {
     /// `camera { }`
     Camera(Vec<Spanned<CameraItem>>),
     /// `light_source { }`
-    Light(LightSourceNode),
+    Light(Box<LightSourceNode>),
     /// `transform { }`: the elementary transforms in order.
     Transform(Vec<TransformOp>),
     /// `color_map { }`

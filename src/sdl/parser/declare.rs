@@ -124,7 +124,7 @@ impl<'a> Parser<'a> {
             }
             "light_source" => {
                 self.next()?;
-                Value::Light(self.parse_light()?)
+                Value::Light(Box::new(self.parse_light()?))
             }
             "transform" => {
                 self.next()?;

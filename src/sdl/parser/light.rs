@@ -4,6 +4,9 @@
 use super::*;
 use glam::DVec3;
 
+/// POV-Ray's `M_PI_180` (degrees to radians), as its headers spell it.
+const M_PI_180: f64 = 0.017_453_292_519_943_295;
+
 /// A point light at `location` with colour `colour` and POV-Ray's defaults
 /// (`LightSource::LightSource` in point.cpp).
 fn point_light(location: DVec3, colour: ColourValue) -> LightSourceNode {
@@ -37,7 +40,7 @@ impl<'a> Parser<'a> {
     pub(super) fn parse_light(&mut self) -> PResult<LightSourceNode> {
         self.expect_punct('{', "after `light_source`")?;
         let mut light = match self.leading_identifier(|v| matches!(v, Value::Light(_)))? {
-            Some(Value::Light(l)) => l,
+            Some(Value::Light(l)) => *l,
             _ => {
                 let location = self.parse_vector()?;
                 self.eat_punct(',')?;
@@ -91,8 +94,8 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     light.shadowless = false;
                     light.kind = LightKind::Spot;
-                    light.radius = (30.0 * std::f64::consts::PI / 180.0).cos();
-                    light.falloff = (45.0 * std::f64::consts::PI / 180.0).cos();
+                    light.radius = (30.0 * M_PI_180).cos();
+                    light.falloff = (45.0 * M_PI_180).cos();
                     light.tightness = 0.0;
                 }
                 "cylinder" => {
@@ -123,7 +126,7 @@ impl<'a> Parser<'a> {
                     let v = self.parse_float()?;
                     // A spotlight keeps the cosines of its angles.
                     let angle = |v: f64| match light.kind {
-                        LightKind::Spot => (v * std::f64::consts::PI / 180.0).cos(),
+                        LightKind::Spot => (v * M_PI_180).cos(),
                         _ => v,
                     };
                     match word {
@@ -280,10 +283,15 @@ impl<'a> Parser<'a> {
                     start.to(self.last_span),
                 )),
                 None => {
+                    // POV-Ray stops with "No matching } in light_group".
                     let t = *self.peek()?;
-                    return Err(self.expected(
-                        t,
-                        "an object, a light_source, a transform, `global_lights` or `}`",
+                    return Err(self.error(
+                        t.span,
+                        format!(
+                            "`{word}` cannot follow the contents of a light_group: only \
+                             transforms and `global_lights` can (expected `}}`)"
+                        ),
+                        "not a light_group modifier",
                     ));
                 }
             }
