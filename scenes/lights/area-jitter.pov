@@ -11,3 +11,9 @@ light_source { <-5, 7, -4> color rgb 0.5 area_light <3, 0, 0>, <0, 0, 3>, 4, 4 j
 light_source { <5, 6, -3> color rgb 0.35 area_light <2, 0, 0>, <0, 2, 0>, 5, 5 adaptive 1 jitter }
 light_source { <0, 8, 3> color rgb 0.3 area_light <2, 0, 0>, <0, 0, 2>, 3, 3 circular orient jitter }
 light_source { <2, 3, -3> color rgb 0.2 area_light <1, 0, 0>, <0, 1, 0>, 2, 2 jitter area_illumination }
+// A blob whose components have textures of their own: each point is lit once per
+// texture, and each light shadow-tested once per point.
+blob { threshold 0.5
+  sphere { <-0.4, 0, 0>, 0.9, 1 pigment { rgb <1, 0.8, 0.2> } }
+  sphere { <0.4, 0, 0>, 0.9, 1 pigment { rgb <0.2, 0.8, 1> } }
+  translate <0, 0.6, -2.5> }

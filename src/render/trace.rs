@@ -84,7 +84,7 @@ struct RayCtx<'a, 's> {
 /// Where a texture is lit: the point, the pattern point, the shading normal (facing the
 /// ray, perturbed), the raw normal (facing the ray), the hit distance and the object's
 /// interior.
-struct SurfacePoint<'s> {
+struct SurfacePoint<'c, 's> {
     p: DVec3,
     q: DVec3,
     n: DVec3,
@@ -94,6 +94,23 @@ struct SurfacePoint<'s> {
     double_illuminate: bool,
     /// The object's light group and whether the scene's lights light it.
     lights: (Option<u32>, bool),
+    /// The shadow tests of the scene's lights already made at this point.
+    shadows: &'c ShadowCache,
+}
+
+/// What each of the scene's lights sends to one hit point once shadowed, kept while the
+/// point's textures are lit so that a light is shadow-tested once per point (POV-Ray's
+/// `lightColorCache`, reset in `ComputeTextureColour`; a light group's lights are not
+/// kept). It decides how many values jittered area lights draw.
+type ShadowCache = SmallVec<[std::cell::Cell<Option<Vec3>>; 8]>;
+
+/// An empty [`ShadowCache`] for the scene's lights.
+fn shadow_cache(scene: &Scene) -> ShadowCache {
+    scene
+        .lights
+        .iter()
+        .map(|_| std::cell::Cell::new(None))
+        .collect()
 }
 
 /// Traces rays through one scene.
@@ -235,6 +252,7 @@ impl<'s> Tracer<'s> {
             n = -n;
         }
         let double_illuminate = object.flags.double_illuminate;
+        let shadows = shadow_cache(self.scene);
         // A blob whose components have textures blends them, each lit on its own and
         // weighted (POV-Ray `ComputeLightedTexture`: textures below `adc_bailout` are
         // skipped, the weighted colours summed in single precision).
@@ -248,6 +266,7 @@ impl<'s> Tracer<'s> {
             interior: &object.interior,
             double_illuminate,
             lights: (object.flags.light_group, object.flags.no_global_lights),
+            shadows: &shadows,
         };
         if let Some(textures) = object.blended_textures(p) {
             let mut sum = Vec3::ZERO;
@@ -292,6 +311,7 @@ impl<'s> Tracer<'s> {
     ) -> Vec3 {
         let ray = Ray::new(p - eye, eye);
         let none = Interiors::new();
+        let shadows = shadow_cache(self.scene);
         let ctx = RayCtx {
             ray: &ray,
             kind: RayKind::PRIMARY,
@@ -306,6 +326,7 @@ impl<'s> Tracer<'s> {
             interior: &crate::scene::interior::OUTSIDE,
             double_illuminate,
             lights: (None, false),
+            shadows: &shadows,
         };
         self.lit_texture(ctx, &at, texture, weight, 1)
     }
@@ -316,7 +337,7 @@ impl<'s> Tracer<'s> {
     fn lit_texture(
         &self,
         ctx: RayCtx<'_, 's>,
-        at: &SurfacePoint<'s>,
+        at: &SurfacePoint<'_, 's>,
         texture: &Texture,
         weight: f64,
         level: u32,
@@ -384,7 +405,7 @@ impl<'s> Tracer<'s> {
     /// Ambient, emission and every light's diffuse and highlights.
     fn local_light(
         &self,
-        at: &SurfacePoint<'s>,
+        at: &SurfacePoint<'_, 's>,
         eye: DVec3,
         c: Vec3,
         pigment: &crate::scene::colour::Colour,
@@ -406,8 +427,9 @@ impl<'s> Tracer<'s> {
             Some(g) => &scene.light_groups[g as usize],
             None => &[],
         };
-        for light in global.iter().chain(local) {
-            s += self.one_light(light, at, eye, c, finish, att, interiors);
+        let lights = global.iter().enumerate().map(|(i, l)| (Some(i), l));
+        for (index, light) in lights.chain(local.iter().map(|l| (None, l))) {
+            s += self.one_light(light, index, at, eye, c, finish, att, interiors);
         }
         s
     }
@@ -421,7 +443,8 @@ impl<'s> Tracer<'s> {
     fn one_light(
         &self,
         light: &LightSource,
-        at: &SurfacePoint<'s>,
+        index: Option<usize>,
+        at: &SurfacePoint<'_, 's>,
         eye: DVec3,
         c: Vec3,
         finish: &Finish,
@@ -451,8 +474,18 @@ impl<'s> Tracer<'s> {
             backside = true;
         }
         if !light.shadowless || light.projected_through.is_some() {
-            super::stats::count_shadow();
-            lc = self.light_shadow(light, p, l, dist, lc, interiors);
+            let cached = index.and_then(|i| at.shadows.get(i));
+            lc = match cached.and_then(|c| c.get()) {
+                Some(c) => c,
+                None => {
+                    super::stats::count_shadow();
+                    let c = self.light_shadow(light, p, l, dist, lc, interiors);
+                    if let Some(cell) = cached {
+                        cell.set(Some(c));
+                    }
+                    c
+                }
+            };
         }
         if lc.abs().max_element() <= EPSILON as f32 {
             return Vec3::ZERO;
@@ -472,7 +505,7 @@ impl<'s> Tracer<'s> {
     fn light_terms(
         &self,
         light: &LightSource,
-        at: &SurfacePoint<'s>,
+        at: &SurfacePoint<'_, 's>,
         eye: DVec3,
         c: Vec3,
         finish: &Finish,
@@ -524,7 +557,7 @@ impl<'s> Tracer<'s> {
         &self,
         light: &LightSource,
         area: &AreaLight,
-        at: &SurfacePoint<'s>,
+        at: &SurfacePoint<'_, 's>,
         eye: DVec3,
         c: Vec3,
         finish: &Finish,
@@ -782,7 +815,7 @@ impl<'s> Tracer<'s> {
     fn refraction(
         &self,
         ctx: RayCtx<'_, 's>,
-        at: &SurfacePoint<'s>,
+        at: &SurfacePoint<'_, 's>,
         finish: &Finish,
         weight: f64,
         level: u32,
@@ -876,7 +909,7 @@ impl<'s> Tracer<'s> {
     fn refracted_ray(
         &self,
         ctx: RayCtx<'_, 's>,
-        at: &SurfacePoint<'s>,
+        at: &SurfacePoint<'_, 's>,
         inside: &Interiors<'s>,
         kind: RayKind,
         (ior, cos, local): (f64, f64, DVec3),
