@@ -366,6 +366,8 @@ pub enum ShapeNode {
     },
     /// `light_group { … }`: a union whose lights light only its objects.
     LightGroup(std::sync::Arc<LightGroupNode>),
+    /// A `light_source` inside a CSG: it lights the scene and moves with the CSG.
+    Light(Box<LightSourceNode>),
 }
 
 /// The parameters of a `bicubic_patch`, POV-Ray's defaults filled in.

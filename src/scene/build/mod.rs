@@ -90,6 +90,7 @@ pub fn build_scene_with(
         gamma: gamma_mode,
         geometry_only: false,
         light_groups: Default::default(),
+        scene_lights: Default::default(),
     };
 
     for item in ast.items {
@@ -116,7 +117,8 @@ pub fn build_scene_with(
                 lights.push(object::build_light(&ctx, &l, item.span, &mut warnings)?);
             }
             Item::Object(o) => {
-                object::build_object(&ctx, o, item.span, &mut objects, &mut warnings)?
+                object::build_object(&ctx, o, item.span, &mut objects, &mut warnings)?;
+                lights.append(&mut ctx.scene_lights.borrow_mut());
             }
             Item::Background(c) => background = c,
             Item::GlobalSettings(list) => {
@@ -264,6 +266,8 @@ struct BuildContext<'a> {
     geometry_only: bool,
     /// The lights of the `light_group`s built so far.
     light_groups: std::cell::RefCell<Vec<Vec<LightSource>>>,
+    /// Lights written inside CSGs, not yet added to the scene's.
+    scene_lights: std::cell::RefCell<Vec<LightSource>>,
 }
 
 /// The pigment of a pigment function (`function { pigment { … } }`), built while the scene
@@ -280,6 +284,7 @@ pub fn function_pigment(
         gamma: GammaMode::Legacy,
         geometry_only: false,
         light_groups: Default::default(),
+        scene_lights: Default::default(),
     };
     let mut transform = Transform::IDENTITY;
     material::build_pigment(&ctx, node, Pigment::default(), &mut transform)
@@ -347,6 +352,7 @@ pub fn object_geometry(
         gamma: GammaMode::Legacy,
         geometry_only: true,
         light_groups: Default::default(),
+        scene_lights: Default::default(),
     };
     object::geometry(&ctx, node.clone())
 }

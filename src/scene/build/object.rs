@@ -55,6 +55,8 @@ struct Pending {
 struct GroupPending {
     lights: Vec<LightSourceNode>,
     global_lights: bool,
+    /// A light written in a CSG: it joins the scene's lights instead of a group.
+    scene_lights: bool,
 }
 
 #[allow(clippy::large_enum_variant)]
@@ -396,7 +398,7 @@ fn build_shape(
             crate::scene::shape::text::build(ctx.files, &n)
                 .map_err(|e| Box::new(SyntaxError::new(ctx.file, n.font_span, e, "font file")))?,
         )),
-        ShapeNode::Csg { .. } | ShapeNode::LightGroup(_) => {
+        ShapeNode::Csg { .. } | ShapeNode::LightGroup(_) | ShapeNode::Light(_) => {
             unreachable!("CSG nodes are built by build_pending")
         }
     }))
@@ -583,9 +585,29 @@ fn build_pending(
                     built.push(c);
                 }
             }
+            // Lights without a `looks_like` object take no part in the CSG's surfaces
+            // or inside tests (POV-Ray's CSG skips them); the CSG carries them.
+            let mut lights = Vec::new();
+            built.retain_mut(|c| {
+                let bare = matches!(&c.kind, PendingKind::Csg(_, k) if k.is_empty());
+                match &mut c.group {
+                    Some(g) if g.scene_lights && bare => {
+                        lights.append(&mut g.lights);
+                        false
+                    }
+                    _ => true,
+                }
+            });
             let bbox = csg_box(kind, &built);
             let mut p = Pending::new(PendingKind::Csg(kind, built), span);
             p.bbox = bbox;
+            if !lights.is_empty() {
+                p.group = Some(Box::new(GroupPending {
+                    lights,
+                    global_lights: true,
+                    scene_lights: true,
+                }));
+            }
             p
         }
         // POV-Ray `Parse_Light_Group`: a union of the objects (the lights' `looks_like`
@@ -612,6 +634,28 @@ fn build_pending(
             p.group = Some(Box::new(GroupPending {
                 lights,
                 global_lights: g.global_lights,
+                scene_lights: false,
+            }));
+            p
+        }
+        // A light in a CSG: an empty union (holding its `looks_like` object) that carries
+        // the light until the CSG is linked, when it joins the scene's lights.
+        ShapeNode::Light(l) => {
+            let mut l = *l;
+            let mut built = Vec::new();
+            if let Some(o) = l.looks_like.take() {
+                let node = looks_like_node(&l, &o, span);
+                if let Some(c) = build_pending(ctx, node, span, warnings)? {
+                    built.push(c);
+                }
+            }
+            let bbox = csg_box(CsgKind::Union, &built);
+            let mut p = Pending::new(PendingKind::Csg(CsgKind::Union, built), span);
+            p.bbox = bbox;
+            p.group = Some(Box::new(GroupPending {
+                lights: vec![l],
+                global_lights: true,
+                scene_lights: true,
             }));
             p
         }
@@ -1090,6 +1134,10 @@ fn register_light_groups(
     let mut lights = Vec::with_capacity(group.lights.len());
     for l in &group.lights {
         lights.push(build_light(ctx, l, span, warnings)?);
+    }
+    if group.scene_lights {
+        ctx.scene_lights.borrow_mut().extend(lights);
+        return Ok(());
     }
     let id = {
         let mut groups = ctx.light_groups.borrow_mut();

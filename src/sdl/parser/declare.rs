@@ -348,6 +348,13 @@ impl<'a> Parser<'a> {
             TokenKind::Ident(w) if self.symbols.contains(w) => {
                 match self.identifier_value(w)?.expect("declared") {
                     Value::Object(o) => Arc::unwrap_or_clone(o),
+                    // A light source is an object too (POV-Ray `Parse_Object`).
+                    Value::Light(l) if block == "object" => ObjectNode {
+                        shape: ShapeNode::Light(l),
+                        modifiers: Vec::new(),
+                        default_texture: None,
+                        linked_default: None,
+                    },
                     other => {
                         return Err(self.error(
                             inner.span,

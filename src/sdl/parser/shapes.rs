@@ -170,7 +170,26 @@ impl<'a> Parser<'a> {
     /// warns below two objects.
     pub(super) fn parse_csg(&mut self, op: CsgOp, word: &str) -> PResult<ObjectNode> {
         let open = self.expect_punct_with('{', || format!("after `{word}`"))?;
-        let children = self.parse_objects()?;
+        // A CSG may hold light sources: they light the scene and move with it (POV-Ray
+        // `Parse_CSG` reads them as objects).
+        let mut children = Vec::new();
+        while let Some(w) = self.peek_ident()? {
+            if w == "light_source" {
+                self.next()?;
+                let light = self.parse_light()?;
+                children.push(ObjectNode {
+                    shape: ShapeNode::Light(Box::new(light)),
+                    modifiers: Vec::new(),
+                    default_texture: None,
+                    linked_default: None,
+                });
+            } else if object_word(w) {
+                let t = self.next()?;
+                children.push(self.parse_object_after(t)?);
+            } else {
+                break;
+            }
+        }
         if children.len() < 2 {
             self.warn(open, format!("`{word}` should have at least 2 objects"));
         }
