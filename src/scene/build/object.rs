@@ -5,6 +5,8 @@
 
 use std::sync::Arc;
 
+use glam::DVec3;
+
 use super::material::{
     build_finish, build_interior, build_normal, build_pigment, build_texture, uses_uv_mapping,
 };
@@ -1210,14 +1212,54 @@ pub(super) fn build_light(
     if len > crate::scene::geometry::EPSILON {
         direction *= 1.0 / len;
     }
+    // POV-Ray `Post_Process`: `orient` makes the light circular, and a circular light
+    // one sample wide (an oriented light that is not an area light among them) is not.
+    let (axis1, axis2) = match l.area {
+        Some(a) => (t.vector(a.axis1), t.vector(a.axis2)),
+        None => (t.vector(DVec3::Z), t.vector(DVec3::Y)),
+    };
+    let (size1, size2) = l.area.map_or((0, 0), |a| (a.size1, a.size2));
+    let mut circular = l.circular;
+    if l.orient {
+        if !circular {
+            circular = true;
+            warnings.push(warning(
+                ctx.file,
+                span,
+                "orient can only be used with circular area lights; this area light is now circular",
+            ));
+        }
+        if (axis1.length() - axis2.length()).abs() > crate::scene::geometry::EPSILON {
+            warnings.push(warning(
+                ctx.file,
+                span,
+                "with orient the two axes of an area light must be of equal length; only the first one's length is used",
+            ));
+        }
+        if size1 != size2 {
+            warnings.push(warning(
+                ctx.file,
+                span,
+                "with orient the two sample sizes of an area light should be equal",
+            ));
+        }
+    }
+    if circular && (size1 <= 1 || size2 <= 1) {
+        warnings.push(warning(
+            ctx.file,
+            span,
+            "circular area lights must have more than one sample along each axis; this one is not circular",
+        ));
+        circular = false;
+    }
     let area = l.area.map(|a| AreaLight {
-        axis1: t.vector(a.axis1),
-        axis2: t.vector(a.axis2),
+        axis1,
+        axis2,
         size1: a.size1 as usize,
         size2: a.size2 as usize,
         jitter: l.jitter,
         adaptive: l.adaptive,
-        circular: l.circular,
+        circular,
         orient: l.orient,
         full: l.area_illumination,
     });
