@@ -467,6 +467,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "an area light of 100000×100000 lights",
+        file: "area-light-too-many.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a circular area light one light wide",
         file: "area-light-circular-one-row.pov",
         args: &[],

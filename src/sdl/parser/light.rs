@@ -7,6 +7,9 @@ use glam::DVec3;
 /// POV-Ray's `M_PI_180` (degrees to radians), as its headers spell it.
 const M_PI_180: f64 = 0.017_453_292_519_943_295;
 
+/// The most lights an area light may have (its grid is kept for each shadow test).
+const MAX_AREA_LIGHTS: i64 = 1 << 20;
+
 /// A point light at `location` with colour `colour` and POV-Ray's defaults
 /// (`LightSource::LightSource` in point.cpp).
 fn point_light(location: DVec3, colour: ColourValue) -> LightSourceNode {
@@ -144,6 +147,17 @@ impl<'a> Parser<'a> {
                     let size1 = self.area_size()?;
                     self.eat_punct(',')?;
                     let size2 = self.area_size()?;
+                    // Each shadow test keeps the grid's colours: a grid past this many
+                    // lights would exhaust memory rather than render.
+                    if size1 as i64 * size2 as i64 > MAX_AREA_LIGHTS {
+                        return Err(self.error(
+                            t.span.to(self.last_span),
+                            format!(
+                                "an area light of {size1}×{size2} lights is more than povrs renders (at most {MAX_AREA_LIGHTS} lights)"
+                            ),
+                            "too many lights",
+                        ));
+                    }
                     light.area = Some(AreaLightNode {
                         axis1,
                         axis2,
