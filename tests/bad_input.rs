@@ -473,6 +473,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a light source in `clipped_by`",
+        file: "light-in-clipped-by.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a circular area light one light wide",
         file: "area-light-circular-one-row.pov",
         args: &[],

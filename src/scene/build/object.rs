@@ -775,8 +775,8 @@ fn build_pending(
                     p.clip = p.bound.iter().map(copy_pending).collect();
                 } else {
                     for c in list {
-                        let c_span = span;
-                        if let Some(c) = build_pending(ctx, c, c_span, warnings)? {
+                        no_light_in(ctx, &c, span, "clipped_by")?;
+                        if let Some(c) = build_pending(ctx, c, span, warnings)? {
                             p.clip.push(c);
                         }
                     }
@@ -787,6 +787,7 @@ fn build_pending(
                     p.bound = p.clip.iter().map(copy_pending).collect();
                 } else {
                     for b in list {
+                        no_light_in(ctx, &b, span, "bounded_by")?;
                         if let Some(b) = build_pending(ctx, b, span, warnings)? {
                             p.bound.push(b);
                         }
@@ -1113,6 +1114,27 @@ pub(super) fn build_object(
     let split = p.split_union;
     let object = finish(p, None, &default);
     link(object, split, objects, warnings, ctx, span);
+    Ok(())
+}
+
+/// POV-Ray stops at a light source in a clipping or bounding object ("Illegal texture or
+/// patch in clip, bound or object pattern").
+fn no_light_in(ctx: &BuildContext, o: &ObjectNode, span: Span, block: &str) -> BuildResult<()> {
+    fn has_light(o: &ObjectNode) -> bool {
+        match &o.shape {
+            ShapeNode::Light(_) | ShapeNode::LightGroup(_) => true,
+            ShapeNode::Csg { children, .. } => children.iter().any(has_light),
+            _ => false,
+        }
+    }
+    if has_light(o) {
+        return Err(Box::new(SyntaxError::new(
+            ctx.file,
+            span,
+            format!("a light source cannot be part of `{block}`"),
+            "has a light source",
+        )));
+    }
     Ok(())
 }
 
