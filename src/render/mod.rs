@@ -1,9 +1,11 @@
 //! The integration stage: camera rays, sampling and anti-aliasing, in POV-Ray's 32-pixel
 //! blocks rendered in parallel by rayon. Blocks are independent, so the image is the same
-//! for any number of threads.
+//! for any number of threads; a scene that draws from POV-Ray's random sequence (jittered
+//! area lights) is rendered block after block in POV-Ray's order instead.
 
 pub mod gouraud;
 pub mod jitter;
+pub mod random;
 pub mod sampling;
 pub mod shading;
 pub mod spectral;
@@ -33,6 +35,17 @@ pub struct Framebuffer {
     pub height: u32,
     /// `width × height` colours.
     pub pixels: Vec<Vec3>,
+}
+
+/// Whether tracing `scene` draws from POV-Ray's random sequence: a jittered area light
+/// or a jittered rainbow.
+fn uses_random_sequence(scene: &Scene) -> bool {
+    scene
+        .lights
+        .iter()
+        .chain(scene.light_groups.iter().flatten())
+        .any(|l| l.area.is_some_and(|a| a.jitter))
+        || scene.atmosphere.draws_random_numbers()
 }
 
 /// Renders `scene` at the size and sampling of `options`.
@@ -220,17 +233,17 @@ fn render_in_current_pool(
         progress(u64::from(b.width * b.height));
         (px, counts)
     };
-    // A scene that draws from POV-Ray's random sequences (`crand`, rainbow jitter) is
+    // A scene that draws from POV-Ray's random sequences (`crand`, jittered area lights,
+    // rainbow jitter) is
     // rendered block after block on one thread, in POV-Ray's one-thread order (`+WT1`),
     // so that each draw gets the number POV-Ray's does, whatever the thread count.
-    let results: Vec<(Vec<Vec3>, RayCounts)> =
-        if scene.uses_crand() || scene.atmosphere.draws_random_numbers() {
-            crate::scene::random::reset_crand();
-            trace::restart_random_sequence();
-            work.iter().map(one_block).collect()
-        } else {
-            work.par_iter().map(one_block).collect()
-        };
+    let results: Vec<(Vec<Vec3>, RayCounts)> = if uses_random_sequence(scene) || scene.uses_crand()
+    {
+        random::reset();
+        work.iter().map(one_block).collect()
+    } else {
+        work.par_iter().map(one_block).collect()
+    };
     let mut pixels = vec![Vec3::ZERO; (w * h) as usize];
     let mut rays = RayCounts::default();
     for (b, (px, counts)) in work.iter().zip(results) {

@@ -298,64 +298,6 @@ fn bow_position(r: &Rainbow, d: DVec3, jitter: &mut impl FnMut() -> f64) -> Opti
     None
 }
 
-/// Length of POV-Ray's table of pseudo-random numbers (`RandomDoubleSequence(0, 1,
-/// 32768)` of a `Trace`).
-pub const RANDOM_TABLE_LEN: usize = 32768;
-
-/// POV-Ray's table of pseudo-random numbers in [0, 1) that a `Trace` draws from for
-/// rainbow jitter (`RandomDoubles` in randomsequences.cpp): the outputs of a Mersenne
-/// Twister (MT19937, default seed 5489) divided by 2³².
-pub fn random_table() -> &'static [f64] {
-    static TABLE: std::sync::OnceLock<Vec<f64>> = std::sync::OnceLock::new();
-    TABLE.get_or_init(|| {
-        let mut mt = Mt19937::new(5489);
-        (0..RANDOM_TABLE_LEN)
-            .map(|_| mt.next() as f64 / 4_294_967_296.0)
-            .collect()
-    })
-}
-
-/// The 32-bit Mersenne Twister MT19937 (Matsumoto and Nishimura).
-struct Mt19937 {
-    state: [u32; 624],
-    index: usize,
-}
-
-impl Mt19937 {
-    fn new(seed: u32) -> Self {
-        let mut state = [0u32; 624];
-        state[0] = seed;
-        for i in 1..624 {
-            let prev = state[i - 1];
-            state[i] = 1_812_433_253u32
-                .wrapping_mul(prev ^ (prev >> 30))
-                .wrapping_add(i as u32);
-        }
-        Mt19937 { state, index: 624 }
-    }
-
-    fn next(&mut self) -> u32 {
-        if self.index >= 624 {
-            for i in 0..624 {
-                let y = (self.state[i] & 0x8000_0000) | (self.state[(i + 1) % 624] & 0x7FFF_FFFF);
-                let mut v = self.state[(i + 397) % 624] ^ (y >> 1);
-                if y & 1 != 0 {
-                    v ^= 0x9908_B0DF;
-                }
-                self.state[i] = v;
-            }
-            self.index = 0;
-        }
-        let mut y = self.state[self.index];
-        self.index += 1;
-        y ^= y >> 11;
-        y ^= (y << 7) & 0x9D2C_5680;
-        y ^= (y << 15) & 0xEFC6_0000;
-        y ^= y >> 18;
-        y
-    }
-}
-
 /// Everything outside the objects.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Atmosphere {
@@ -372,19 +314,5 @@ impl Atmosphere {
     /// rays are traced in, and blocks are rendered one after the other.
     pub fn draws_random_numbers(&self) -> bool {
         self.rainbows.iter().any(|r| r.jitter > 0.0)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn mersenne_twister_matches_its_reference_output() {
-        // The C++ standard's check: the 10000th output of a default-seeded mt19937.
-        let mut mt = Mt19937::new(5489);
-        let v = (0..10000).map(|_| mt.next()).last();
-        assert_eq!(v, Some(4_123_659_995));
-        assert_eq!(random_table()[0], 3_499_211_612.0 / 4_294_967_296.0);
     }
 }

@@ -33,7 +33,7 @@ pub enum Value {
     /// `camera { }`
     Camera(Vec<Spanned<CameraItem>>),
     /// `light_source { }`
-    Light(LightSourceNode),
+    Light(Box<LightSourceNode>),
     /// `sky_sphere { }`
     SkySphere(SkySphereNode),
     /// `fog { }`
