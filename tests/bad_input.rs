@@ -449,6 +449,24 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "`average` without a `normal_map`",
+        file: "average-normal-without-map.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a `normal_map` on a block pattern (POV-Ray: \"Keyword 'normal_map' cannot be used with this normal type.\")",
+        file: "normal-map-checker.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a short list of normals after `brick` (POV-Ray 3.7.0.10 crashes)",
+        file: "normal-list-short.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a layered texture as the `#default` texture",
         file: "default-layered.pov",
         args: &[],

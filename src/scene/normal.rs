@@ -95,6 +95,11 @@ pub struct Normal {
     /// `slope_map`: `(value, <height, slope>)` entries (values in single precision, as
     /// POV-Ray stores them) that reshape a generic pattern's value; empty for none.
     pub slope_map: Vec<(f32, [f64; 2])>,
+    /// `normal_map`, the normals of a block pattern (entries at 0, 1, 2, …) or the
+    /// weighted normals of an `average`: the normals around the pattern value perturb the
+    /// normal at the pattern point and are blended; empty for none. Each keeps only its own
+    /// transforms (POV-Ray moves the outer normal alone with its texture).
+    pub map: Vec<(f32, Normal)>,
 }
 
 impl Normal {
@@ -114,6 +119,7 @@ impl Normal {
             transform: Transform::IDENTITY,
             warps: Vec::new(),
             slope_map: Vec::new(),
+            map: Vec::new(),
         }
     }
 
@@ -152,7 +158,11 @@ impl Normal {
         } else if let Some(turb) = &self.turbulence {
             t = turb.warp(t);
         }
-        let mut n = self.perturbed(n, t);
+        let mut n = if self.map.is_empty() {
+            self.perturbed(n, t)
+        } else {
+            self.perturbed_by_map(n, t)
+        };
         if !self.no_bump_scale {
             n = n.normalize();
         }
@@ -163,6 +173,37 @@ impl Normal {
             }
         }
         m.normal(n).normalize()
+    }
+
+    /// The pattern-space normal `n` perturbed at pattern point `t` by the normals of the
+    /// map: for `average`, `Σ w_i·n_i / Σ w_i` with every entry's perturbation (weights and
+    /// sums in single precision, as `Do_Average_Normals`); otherwise the entry at or below
+    /// the pattern value, or the linear blend `(1 − f)·n_prev + f·n_cur` of the two around
+    /// it (the `normal_map` branch of `Perturb_Normal`).
+    fn perturbed_by_map(&self, n: DVec3, t: DVec3) -> DVec3 {
+        let NormalKind::Pattern(kind) = &self.kind else {
+            return self.perturbed(n, t);
+        };
+        if *kind == PatternKind::Average {
+            let mut sum = DVec3::ZERO;
+            let mut total = 0.0f32;
+            for (w, sub) in &self.map {
+                sum += *w as f64 * sub.perturb(n, t);
+                total += *w;
+            }
+            return sum / total as f64;
+        }
+        let v = self.value_pattern(kind).value(t);
+        let Some((prev, cur)) = crate::scene::texture::search_blend_map(&self.map, v) else {
+            return n;
+        };
+        let c = self.map[cur].1.perturb(n, t);
+        if prev == cur {
+            return c;
+        }
+        let p = self.map[prev].1.perturb(n, t);
+        let f = (v - self.map[prev].0 as f64) / (self.map[cur].0 as f64 - self.map[prev].0 as f64);
+        (1.0 - f) * p + f * c
     }
 
     /// The value pattern of a generic normal, with this normal's modifiers.

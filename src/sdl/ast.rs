@@ -1077,6 +1077,10 @@ pub enum WaveNode {
 pub struct NormalNode {
     /// Contents in source order.
     pub items: Vec<Spanned<NormalItem>>,
+    /// The `#default` texture in effect where the block was written when it does not
+    /// start from a declared normal: a normal of a map or list starts from its normal
+    /// (POV-Ray copies `Default_Texture->Tnormal`).
+    pub default: Option<std::sync::Arc<TextureNode>>,
 }
 
 /// A normal pattern keyword.
@@ -1111,6 +1115,10 @@ pub enum NormalItem {
     NoBumpScale,
     /// `slope_map { [v <height, slope>] … }`
     SlopeMap(Vec<(f64, [f64; 2])>),
+    /// `normal_map { [v NORMAL_BODY] … }` (in an `average` the weight defaults to 1).
+    NormalMap(Vec<(f64, NormalNode)>),
+    /// The normals of a block pattern (`checker normal { … }, normal { … }`).
+    NormalList(Vec<NormalNode>),
     /// A pattern modifier.
     Modifier(PatternModifier),
     /// A transform of the normal.

@@ -533,9 +533,71 @@ pub(super) fn build_normal(
                 if starts_at_zero {
                     normal.frequency = 0.0;
                 }
+                // A block pattern starts without normals (`Parse_Blend_List` gives none
+                // unless a list follows).
+                if matches!(&normal.kind, NormalKind::Pattern(k) if k.is_block()) {
+                    normal.map.clear();
+                }
                 if let Some(a) = amount {
                     normal.amount = single(*a);
                 }
+            }
+            NormalItem::NormalMap(entries) => {
+                // `Not_With` in `Parse_Pattern`: the block patterns take a list instead,
+                // facets has no value to index a map with.
+                let allowed = match &normal.kind {
+                    NormalKind::Pattern(k) => !k.is_block(),
+                    NormalKind::Facets(_) => false,
+                    _ => true,
+                };
+                if !allowed {
+                    return Err(syntax(
+                        ctx,
+                        item.span,
+                        "Keyword 'normal_map' cannot be used with this normal type.".into(),
+                        "not allowed here",
+                    ));
+                }
+                normal.map = entries
+                    .iter()
+                    .map(|(v, sub)| Ok((*v as f32, build_entry_normal(ctx, sub)?)))
+                    .collect::<Result<_, Box<SyntaxError>>>()?;
+            }
+            NormalItem::NormalList(list) => {
+                // `Parse_Blend_List`: entries at 0, 1, 2, ….
+                let count = match &normal.kind {
+                    NormalKind::Pattern(PatternKind::Hexagon) => 3,
+                    NormalKind::Pattern(PatternKind::Square) => 4,
+                    NormalKind::Pattern(PatternKind::Triangular | PatternKind::Cubic) => 6,
+                    _ => 2,
+                };
+                // POV-Ray fills a short list with the default texture's normal; without
+                // one it crashes in `Post_Tnormal` on the empty entry: an error here.
+                let fill = match &n.default {
+                    Some(d) => build_texture(ctx, d)?.normal,
+                    None => None,
+                };
+                if list.len() < count && fill.is_none() {
+                    return Err(syntax(
+                        ctx,
+                        item.span,
+                        format!(
+                            "this pattern needs a list of {count} normals, found {}",
+                            list.len()
+                        ),
+                        "too few normals",
+                    ));
+                }
+                let mut map = Vec::with_capacity(count);
+                for i in 0..count.max(list.len()) {
+                    let sub = match (list.get(i), &fill) {
+                        (Some(sub), _) => build_entry_normal(ctx, sub)?,
+                        (None, Some(f)) => f.clone(),
+                        (None, None) => unreachable!("a short list has a default normal"),
+                    };
+                    map.push((i as f32, sub));
+                }
+                normal.map = map;
             }
             NormalItem::BumpSize(a) => normal.amount = single(*a),
             NormalItem::NoBumpScale => normal.no_bump_scale = true,
@@ -578,8 +640,45 @@ pub(super) fn build_normal(
         }
         k => k,
     };
+    if matches!(&normal.kind, NormalKind::Pattern(PatternKind::Average)) && normal.map.is_empty() {
+        return Err(syntax(
+            ctx,
+            n.items
+                .iter()
+                .rev()
+                .find(|i| matches!(i.value, NormalItem::Pattern(..)))
+                .map(|i| i.span)
+                .unwrap_or_default(),
+            "Average must have map.".into(),
+            "no normal_map",
+        ));
+    }
+    // `Post_Tnormal`: the normals of the map share the outer `no_bump_scale`.
+    if normal.no_bump_scale {
+        for (_, sub) in &mut normal.map {
+            set_no_bump_scale(sub);
+        }
+    }
     normal.transform = normal.transform.then(&own);
     Ok(normal)
+}
+
+/// A normal of a map or list: it starts from the `#default` texture's normal, if any
+/// (`Parse_Blend_Map` and `Parse_Blend_List` copy `Default_Texture->Tnormal`).
+fn build_entry_normal(ctx: &BuildContext, n: &NormalNode) -> Result<Normal, Box<SyntaxError>> {
+    let prev = match &n.default {
+        Some(d) => build_texture(ctx, d)?.normal,
+        None => None,
+    };
+    build_normal(ctx, n, prev)
+}
+
+/// Sets `no_bump_scale` on a normal and the normals of its map.
+fn set_no_bump_scale(n: &mut Normal) {
+    n.no_bump_scale = true;
+    for (_, sub) in &mut n.map {
+        set_no_bump_scale(sub);
+    }
 }
 
 /// Adds a warp as POV-Ray's `Parse_Warp` does: to the front of the pattern's list, so the

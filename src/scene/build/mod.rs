@@ -247,8 +247,16 @@ fn gamma_mode(
 fn resolve_scene_settings(t: &mut Texture, scene: NoiseGenerator, waves: u32) {
     resolve_pigment(&mut t.pigment, scene, waves);
     if let Some(n) = &mut t.normal {
-        n.noise_generator.get_or_insert(scene);
-        n.waves = waves;
+        resolve_normal(n, scene, waves);
+    }
+}
+
+/// The scene's noise generator and wave count for a normal and the normals of its map.
+fn resolve_normal(n: &mut super::normal::Normal, scene: NoiseGenerator, waves: u32) {
+    n.noise_generator.get_or_insert(scene);
+    n.waves = waves;
+    for (_, sub) in &mut n.map {
+        resolve_normal(sub, scene, waves);
     }
 }
 

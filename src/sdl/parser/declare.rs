@@ -363,6 +363,22 @@ impl<'a> Parser<'a> {
             }
         };
         let more = self.parse_object_modifiers("object")?;
+        // A copied object without a texture of its own gets one from the `#default` in
+        // effect at its first material modifier (`Parse_Object_Mods` copies
+        // `Default_Texture` then).
+        let material = |m: &Spanned<ObjectModifier>| {
+            matches!(
+                m.value,
+                ObjectModifier::Texture(_)
+                    | ObjectModifier::Pigment(_)
+                    | ObjectModifier::Normal(_)
+                    | ObjectModifier::Finish(_)
+                    | ObjectModifier::Material(_)
+            )
+        };
+        if !base.modifiers.iter().any(material) && more.iter().any(material) {
+            base.default_texture = self.default_texture.clone();
+        }
         base.modifiers.extend(more);
         Ok(base)
     }

@@ -483,7 +483,16 @@ impl<'a> Parser<'a> {
     /// `normal { ... }` after the keyword.
     pub(super) fn parse_normal(&mut self) -> PResult<NormalNode> {
         self.expect_punct('{', "after `normal`")?;
-        let mut node = NormalNode::default();
+        self.parse_normal_items('}')
+    }
+
+    /// Normal items up to and with `close` (`}` for a block, `]` for a normal map entry,
+    /// which holds a normal's body without braces; POV-Ray's `Parse_Tnormal`).
+    fn parse_normal_items(&mut self, close: char) -> PResult<NormalNode> {
+        let mut node = NormalNode {
+            default: self.default_texture.clone(),
+            ..NormalNode::default()
+        };
         if let Some(Value::Normal(n)) =
             self.leading_identifier(|v| matches!(v, Value::Normal(_)))?
         {
@@ -492,7 +501,11 @@ impl<'a> Parser<'a> {
         loop {
             let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("normal", || expected(Role::NormalItem))?;
+                if close == ']' {
+                    self.expect_punct(']', "to close the normal map entry")?;
+                } else {
+                    self.close_or_expected("normal", || expected(Role::NormalItem))?;
+                }
                 return Ok(node);
             };
             let special = match word {
@@ -510,13 +523,6 @@ impl<'a> Parser<'a> {
                 word,
                 "checker" | "hexagon" | "brick" | "square" | "triangular" | "cubic"
             );
-            if word == "average" {
-                return Err(self.error(
-                    t.span,
-                    "`average` in a normal needs a normal_map, which povrs does not support yet",
-                    "not supported here yet",
-                ));
-            }
             let generic = !block && word != "image_map" && PIGMENT_PATTERNS.contains(&word);
             let item = if let Some(k) = special {
                 self.next()?;
@@ -525,14 +531,6 @@ impl<'a> Parser<'a> {
                 // Without a list of normals a block pattern is a height field of its colour
                 // index (`Parse_Blend_List` gives no map); with one it is a normal map.
                 self.next()?;
-                let n = *self.peek()?;
-                if n.kind == TokenKind::Ident("normal") {
-                    return Err(self.error(
-                        n.span,
-                        format!("a list of normals after `{word}` is a POV-Ray feature that povrs does not support yet"),
-                        "normal list",
-                    ));
-                }
                 let pattern = match word {
                     "checker" => PatternNode::Checker(Vec::new()),
                     "hexagon" => PatternNode::Hexagon(Vec::new()),
@@ -541,6 +539,38 @@ impl<'a> Parser<'a> {
                     "cubic" => PatternNode::Cubic(Vec::new()),
                     _ => PatternNode::Brick(Vec::new()),
                 };
+                let count = match word {
+                    "hexagon" => 3,
+                    "square" => 4,
+                    "triangular" | "cubic" => 6,
+                    _ => 2,
+                };
+                if self.peek_ident()? == Some("normal") {
+                    // A list of normals (`Parse_Blend_List` of `NORMAL_TYPE`): each
+                    // `normal { … }` and an optional comma, at most `count`.
+                    node.items.push(Spanned::new(
+                        NormalItem::Pattern(NormalPatternNode::Value(pattern), None),
+                        t.span.to(self.last_span),
+                    ));
+                    let start = self.peek()?.span;
+                    let mut list = Vec::new();
+                    while list.len() < count && self.peek_ident()? == Some("normal") {
+                        self.next()?;
+                        list.push(self.parse_normal()?);
+                        self.eat_punct(',')?;
+                    }
+                    node.items.push(Spanned::new(
+                        NormalItem::NormalList(list),
+                        start.to(self.last_span),
+                    ));
+                    // The bump amount may still follow the list.
+                    let s = self.peek()?.span;
+                    if let Some(a) = self.parse_normal_amount()? {
+                        node.items
+                            .push(Spanned::new(NormalItem::BumpSize(a), s.to(self.last_span)));
+                    }
+                    continue;
+                }
                 NormalItem::Pattern(
                     NormalPatternNode::Value(pattern),
                     self.parse_normal_amount()?,
@@ -553,6 +583,20 @@ impl<'a> Parser<'a> {
                     NormalPatternNode::Value(pattern),
                     self.parse_normal_amount()?,
                 )
+            } else if word == "normal_map" {
+                self.next()?;
+                let average = node
+                    .items
+                    .iter()
+                    .rev()
+                    .find_map(|i| match &i.value {
+                        NormalItem::Pattern(p, _) => {
+                            Some(*p == NormalPatternNode::Value(PatternNode::Average))
+                        }
+                        _ => None,
+                    })
+                    .unwrap_or(false);
+                NormalItem::NormalMap(self.parse_normal_map(average)?)
             } else if word == "slope_map" {
                 self.next()?;
                 NormalItem::SlopeMap(self.parse_slope_map()?)
@@ -771,6 +815,24 @@ impl<'a> Parser<'a> {
         };
         self.expect_punct('}', "to close `warp`")?;
         Ok(node)
+    }
+
+    /// `normal_map { [v NORMAL_BODY] … }` after the keyword (`Parse_Blend_Map` of
+    /// `NORMAL_TYPE`); in an `average` the weight `v` may be left out (1).
+    fn parse_normal_map(&mut self, average: bool) -> PResult<Vec<(f64, NormalNode)>> {
+        self.parse_map_entries(
+            "normal_map",
+            "a normal map entry `[value normal body]`",
+            |p| {
+                let v = if average && !p.starts_float()? {
+                    1.0
+                } else {
+                    p.parse_float()?
+                };
+                p.eat_punct(',')?;
+                Ok((v, p.parse_normal_items(']')?))
+            },
+        )
     }
 
     /// `slope_map { [v <height, slope>] … }` after the keyword (`Parse_Blend_Map` of
