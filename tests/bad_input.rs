@@ -467,6 +467,18 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a missing `bump_map` file (POV-Ray: \"Cannot find image file.\")",
+        file: "bump-map-missing.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a `gamma` of an image file that is not positive",
+        file: "image-gamma-negative.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a layered texture as the `#default` texture",
         file: "default-layered.pov",
         args: &[],

@@ -45,6 +45,8 @@ pub enum FileGamma {
     Srgb,
     /// The file is encoded with this gamma (PNG `gAMA`): linear = v^(1/γ).
     Power(f64),
+    /// `gamma G` written after the file name: linear = v^G (`GetByDecodingGamma`).
+    Decode(f64),
 }
 
 /// Which decoding applies to an image file in a scene's gamma mode (POV-Ray 3.7):
@@ -79,6 +81,7 @@ pub fn decode_texel(v: f32, file: FileGamma, mode: GammaMode) -> f32 {
         FileGamma::None => return v,
         FileGamma::Srgb => srgb_decode(v),
         FileGamma::Power(g) => v.max(0.0).powf((1.0 / g) as f32),
+        FileGamma::Decode(g) => v.max(0.0).powf(g as f32),
     };
     match mode {
         GammaMode::Legacy => linear,
@@ -108,6 +111,9 @@ pub struct ImageMap {
     /// True when no texel lets light through and `once` cannot leave holes (computed once:
     /// shadow rays ask for every object they meet).
     pub opaque: bool,
+    /// The palette index of every texel (top row first) of an image POV-Ray keeps as a
+    /// palette (GIF, palette PNG); empty for the others.
+    pub indices: Vec<u16>,
 }
 
 /// Angle around y from +x towards +z as a fraction of a turn (0 at the poles and for z = 0,
@@ -192,29 +198,36 @@ impl ImageMap {
         self.texels[(r * w + c) as usize]
     }
 
-    /// The colour at pattern point `p`. Texel space: `X = wrap(U + 1e-10, w)`,
-    /// `Y = wrap(−(V + 1e-10), h)` (rows run downwards); nearest takes texel `(⌊X⌋, ⌊Y⌋)`;
-    /// the interpolations use the four texels around `(X + 0.5, Y + 0.5)`. Where `once`
-    /// leaves no image the colour is white with transmit 1.
+    /// The texel-space point of pattern point `p` (`map_pos` in imageutil.cpp):
+    /// `X = wrap(U + 1e-10, w)`, `Y = wrap(−(V + 1e-10), h)` (rows run downwards), or
+    /// `None` where `once` leaves no image.
+    pub fn map_pos(&self, p: DVec3) -> Option<(f64, f64)> {
+        let (u, v) = self.uv(p)?;
+        let (w, h) = (self.width as f64, self.height as f64);
+        let (u, v) = (u + 1e-10, v + 1e-10);
+        if self.once && (u >= w || v >= h || u < 0.0 || v < 0.0) {
+            return None;
+        }
+        Some((wrap(u, w), wrap(-v, h)))
+    }
+
+    /// The colour at pattern point `p` ([`ImageMap::map_pos`], then
+    /// [`ImageMap::colour_at_texel`]); where `once` leaves no image, white with transmit 1.
     pub fn colour_at(&self, p: DVec3) -> Colour {
         const NONE: Colour = Colour {
             rgb: glam::Vec3::ONE,
             filter: 0.0,
             transmit: 1.0,
         };
-        let Some((u, v)) = self.uv(p) else {
-            return NONE;
-        };
-        let (w, h) = (self.width as f64, self.height as f64);
-        let (u, v) = (u + 1e-10, v + 1e-10);
-        if self.once && (u >= w || v >= h || u < 0.0 || v < 0.0) {
-            return NONE;
+        match self.map_pos(p) {
+            Some((x, y)) => self.colour_at_texel(x, y),
+            None => NONE,
         }
-        let x = wrap(u, w);
-        let y = wrap(-v, h);
-        if self.interpolation == Interpolation::Nearest {
-            return self.texel(x as i64, y as i64);
-        }
+    }
+
+    /// The weights of the four texels around `(x + 0.5, y + 0.5)` for the interpolation,
+    /// with the texel of the first (`Interp`: the others are one column and/or row back).
+    fn corners(&self, x: f64, y: f64) -> ([f64; 4], i64, i64) {
         let (x, y) = (x + 0.5, y + 0.5);
         let (ix, iy) = (x as i64, y as i64);
         let (p, q) = (x - ix as f64, y - iy as f64);
@@ -235,6 +248,16 @@ impl ImageMap {
                 [ws[0] / s, ws[1] / s, ws[2] / s, ws[3] / s]
             }
         };
+        (weights, ix, iy)
+    }
+
+    /// The colour at texel-space point `(x, y)` (`image_colour_at`): nearest takes texel
+    /// `(⌊x⌋, ⌊y⌋)`; the interpolations weigh the four texels around `(x + 0.5, y + 0.5)`.
+    pub fn colour_at_texel(&self, x: f64, y: f64) -> Colour {
+        if self.interpolation == Interpolation::Nearest {
+            return self.texel(x as i64, y as i64);
+        }
+        let (weights, ix, iy) = self.corners(x, y);
         let corners = [(ix, iy), (ix - 1, iy), (ix, iy - 1), (ix - 1, iy - 1)];
         let mut acc = [0.0f64; 5];
         for (k, &(c, r)) in corners.iter().enumerate() {
@@ -251,6 +274,34 @@ impl ImageMap {
             }
         }
         Colour::from_channels(acc)
+    }
+
+    /// The palette index at texel-space point `(x, y)`, `None` for an image without a
+    /// palette: the texel's index, or with interpolation the weighted sum of the four
+    /// indices truncated (`Interp`).
+    pub fn index_at_texel(&self, x: f64, y: f64) -> Option<f64> {
+        if self.indices.is_empty() {
+            return None;
+        }
+        let index = |col: i64, row: i64| {
+            let (w, h) = (self.width as i64, self.height as i64);
+            let (c, r) = if self.once {
+                (col.clamp(0, w - 1), row.clamp(0, h - 1))
+            } else {
+                (col.rem_euclid(w), row.rem_euclid(h))
+            };
+            self.indices[(r * w + c) as usize] as f64
+        };
+        if self.interpolation == Interpolation::Nearest {
+            return Some(index(x as i64, y as i64));
+        }
+        let (weights, ix, iy) = self.corners(x, y);
+        let corners = [(ix, iy), (ix - 1, iy), (ix, iy - 1), (ix - 1, iy - 1)];
+        let mut sum = 0.0;
+        for (k, &(c, r)) in corners.iter().enumerate() {
+            sum += index(c, r) * weights[k];
+        }
+        Some(sum.trunc())
     }
 
     /// True when no texel lets light through and `once` cannot leave holes.
@@ -298,6 +349,11 @@ pub struct ImageOptions {
     pub filter_all: Option<f32>,
     /// `transmit all T`.
     pub transmit_all: Option<f32>,
+    /// `gamma G` after the file name: how the file is decoded, whatever it says.
+    pub gamma: Option<FileGamma>,
+    /// True for the images POV-Ray reads without gamma handling (`bump_map`,
+    /// `image_pattern`): file values as they are, or only decoded by a `gamma` given.
+    pub raw: bool,
 }
 
 /// Decodes an image file (`format` as the `image_map` keyword: gif, png, jpeg, tga, ppm,
@@ -330,7 +386,14 @@ pub fn decode_image(
         ImageFormat::Png => "png",
         _ => "other",
     };
-    let fg = file_gamma(mode, kind, png_srgb, png_gama);
+    // `Parse_Image`: a `gamma` written overrides the file's; without gamma correction
+    // the values are only decoded by that gamma, not encoded for the working gamma.
+    let (fg, mode) = match (options.gamma, options.raw) {
+        (Some(g), true) => (g, GammaMode::Legacy),
+        (None, true) => (FileGamma::None, mode),
+        (Some(g), false) => (g, mode),
+        _ => (file_gamma(mode, kind, png_srgb, png_gama), mode),
+    };
     let (w, h) = (img.width() as usize, img.height() as usize);
     if w == 0 || h == 0 {
         return Err("the image is empty".into());
@@ -347,10 +410,21 @@ pub fn decode_image(
             .map(|p| p.0.map(|v| v as f32 / 255.0))
             .collect()
     };
+    // POV-Ray reads a grey PNG of up to 8 bits through a grey colour table into an 8-bit
+    // grey image: each decoded level stored back as `(u8)(grey · 255)` of its weighted grey.
+    let grey_table =
+        fmt == ImageFormat::Png && !img.color().has_color() && !sixteen && !img.color().has_alpha();
     let texels = raw
         .iter()
         .map(|p| {
-            let d = |v: f32| decode_texel(v, fg, mode);
+            let d = |v: f32| {
+                let d = decode_texel(v, fg, mode);
+                if grey_table {
+                    ((d * 0.297 + d * 0.589 + d * 0.114) * 255.0) as u8 as f32 / 255.0
+                } else {
+                    d
+                }
+            };
             Colour {
                 rgb: glam::Vec3::new(d(p[0]), d(p[1]), d(p[2])),
                 filter: options.filter_all.unwrap_or(0.0),
@@ -359,6 +433,7 @@ pub fn decode_image(
         })
         .collect::<Vec<Colour>>();
     Ok(ImageMap {
+        indices: palette_indices(bytes, fmt, w * h).unwrap_or_default(),
         width: w,
         height: h,
         opaque: !options.once && texels.iter().all(|t| t.is_opaque()),
@@ -367,6 +442,45 @@ pub fn decode_image(
         interpolation: options.interpolation,
         once: options.once,
     })
+}
+
+/// The palette index of every pixel (top row first) of the images POV-Ray keeps as a
+/// palette: GIF and palette PNG; `None` for the others.
+fn palette_indices(bytes: &[u8], fmt: image::ImageFormat, count: usize) -> Option<Vec<u16>> {
+    match fmt {
+        image::ImageFormat::Gif => {
+            let mut options = gif::DecodeOptions::new();
+            options.set_color_output(gif::ColorOutput::Indexed);
+            let mut decoder = options.read_info(std::io::Cursor::new(bytes)).ok()?;
+            let frame = decoder.read_next_frame().ok()??;
+            let v: Vec<u16> = frame.buffer.iter().map(|&i| i as u16).collect();
+            (v.len() == count).then_some(v)
+        }
+        image::ImageFormat::Png => {
+            let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+            decoder.set_transformations(png::Transformations::IDENTITY);
+            let mut reader = decoder.read_info().ok()?;
+            let mut buf = vec![0; reader.output_buffer_size()?];
+            let info = reader.next_frame(&mut buf).ok()?;
+            let bits = info.bit_depth as usize;
+            if info.color_type != png::ColorType::Indexed {
+                return None;
+            }
+            let (w, h) = (info.width as usize, info.height as usize);
+            let per = 8 / bits;
+            let mut v = Vec::with_capacity(w * h);
+            for y in 0..h {
+                let row = &buf[y * info.line_size..(y + 1) * info.line_size];
+                for x in 0..w {
+                    let byte = row[x / per];
+                    let shift = 8 - bits * (x % per + 1);
+                    v.push(((byte >> shift) & ((1u16 << bits) - 1) as u8) as u16);
+                }
+            }
+            (v.len() == count).then_some(v)
+        }
+        _ => None,
+    }
 }
 
 #[cfg(test)]
@@ -382,6 +496,7 @@ mod tests {
             interpolation: Interpolation::Nearest,
             once: false,
             opaque: true,
+            indices: Vec::new(),
         }
     }
 

@@ -5,6 +5,7 @@
 
 use glam::DVec3;
 
+use super::image_map::ImageMap;
 use super::noise::{NoiseGenerator, Turbulence, dnoise, noise};
 use super::pattern::cellular::{knight_offsets, pick_in_cube};
 use super::pattern::geometric::quilted_vector;
@@ -57,6 +58,13 @@ pub enum NormalKind {
     },
     /// `facets`: the normal replaced by (or perturbed towards) the nearest cell point.
     Facets(Facets),
+    /// `bump_map`: the slope of an image's grey (or palette index) under three texels.
+    BumpMap {
+        /// The image, read without gamma handling unless a `gamma` is given.
+        image: std::sync::Arc<ImageMap>,
+        /// `use_index`: heights from the palette indices of a palette image.
+        use_index: bool,
+    },
     /// Any other pattern used as a height field: its slope, sampled at four points around
     /// the pattern point.
     Pattern(PatternKind),
@@ -241,6 +249,7 @@ impl Normal {
             }
             NormalKind::Quilted { c0, c1 } => n + a * quilted_vector(t, *c0, *c1),
             NormalKind::Facets(f) => facets(f, n, t),
+            NormalKind::BumpMap { image, use_index } => bump_map(image, *use_index, a, n, t),
             NormalKind::Pattern(kind) => {
                 // Generic normal pattern: the slope of the pattern value sampled `delta`
                 // away along the four directions d_k of a regular tetrahedron,
@@ -318,6 +327,70 @@ fn hermite_cubic(t: f64, a: [f64; 2], b: [f64; 2]) -> f64 {
     rv += -tt * (2.0 * a[1] + b[1] + 3.0 * (a[0] - b[0]));
     rv += t * a[1] + a[0];
     rv
+}
+
+/// `bump_map` (imageutil.cpp): with the texel point `(x, y)` of `t` and the two texels
+/// `(x − 1, y + 1)`, `(x + 1, y + 1)` (wrapped once), heights `h = A·grey` (or `A·index`
+/// with `use_index` on a palette image) make the triangle `(0, h₁, 0)`, `(−1, h₂, 1)`,
+/// `(1, h₃, 1)`; its unit normal `b` is carried onto the frame `x' = n × ŷ / |n × ŷ|`,
+/// `y' = n`, `z' = normalize(x' × y')` as `b.x·x' + b.y·y' − b.z·z'`. Off a `once`
+/// image the normal is left as it is.
+fn bump_map(image: &ImageMap, use_index: bool, a: f64, n: DVec3, t: DVec3) -> DVec3 {
+    const EPSILON: f64 = 1e-10;
+    let Some((mut x, mut y)) = image.map_pos(t) else {
+        return n;
+    };
+    let (w, h) = (image.width as f64, image.height as f64);
+    let wrap_once = |v: f64, m: f64| {
+        if v < 0.0 {
+            v + m
+        } else if v >= m {
+            v - m
+        } else {
+            v
+        }
+    };
+    let mut samples = [(0.0, None); 3];
+    let grey = |c: super::colour::Colour| {
+        (0.297 * c.rgb.x as f64 + 0.589 * c.rgb.y as f64 + 0.114 * c.rgb.z as f64) as f32 as f64
+    };
+    let sample = |x: f64, y: f64| {
+        let c = image.colour_at_texel(x, y);
+        (grey(c), image.index_at_texel(x, y))
+    };
+    samples[0] = sample(x, y);
+    x = wrap_once(x - 1.0, w);
+    y = wrap_once(y + 1.0, h);
+    samples[1] = sample(x, y);
+    x = wrap_once(x + 2.0, w);
+    samples[2] = sample(x, y);
+    let by_index = use_index && samples.iter().all(|s| s.1.is_some());
+    let height = |k: usize| {
+        if by_index {
+            a * samples[k].1.unwrap_or(0.0)
+        } else {
+            a * samples[k].0
+        }
+    };
+    let p1 = DVec3::new(0.0, height(0), 0.0);
+    let p2 = DVec3::new(-1.0, height(1), 1.0);
+    let p3 = DVec3::new(1.0, height(2), 1.0);
+    let bump = (p3 - p2).cross(p1 - p2).normalize();
+    let mut yp = n;
+    let mut xp = yp.cross(DVec3::Y);
+    let mut len = xp.length();
+    if len < EPSILON {
+        yp = if (n.y - 1.0).abs() < EPSILON {
+            DVec3::Y
+        } else {
+            -DVec3::Y
+        };
+        xp = DVec3::X;
+        len = 1.0;
+    }
+    xp *= 1.0 / len;
+    let zp = xp.cross(yp).normalize();
+    (xp * bump.x + yp * bump.y) + -(zp * bump.z)
 }
 
 /// Facets (`facets` in normal.cpp): with `tv` the pattern point (`coords` ≠ 0) or the unit

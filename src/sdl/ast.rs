@@ -923,6 +923,12 @@ pub struct ImageMapNode {
     pub filter_all: Option<f64>,
     /// `transmit all T`
     pub transmit_all: Option<f64>,
+    /// `gamma G` or `gamma srgb` after the file name (`None` inside for `srgb`).
+    pub gamma: Option<Option<f64>>,
+    /// `use_index` (a bump map's heights from palette indices), else `use_colour`.
+    pub use_index: bool,
+    /// `bump_size F` inside a `bump_map`.
+    pub bump_size: Option<f64>,
 }
 
 /// A modifier of a pattern (pigment or normal).
@@ -1100,6 +1106,8 @@ pub enum NormalPatternNode {
     Quilted,
     /// `facets`
     Facets,
+    /// `bump_map { … }`
+    BumpMap(ImageMapNode),
     /// Any other pattern, used as a height field (`bozo`, `granite`, `wood`, `crackle`, …).
     Value(PatternNode),
 }

@@ -6,7 +6,9 @@ use glam::{DVec3, Vec3};
 
 use super::BuildContext;
 use crate::scene::colour::Colour;
-use crate::scene::image_map::{ImageOptions, Interpolation, MapType, decode_image};
+use crate::scene::image_map::{
+    FileGamma, ImageMap, ImageOptions, Interpolation, MapType, decode_image,
+};
 use crate::scene::interior::Interior;
 use crate::scene::noise::{NoiseGenerator, Turbulence};
 use crate::scene::normal::{Facets, Normal, NormalKind};
@@ -359,41 +361,7 @@ pub(super) fn build_pigment(
             PigmentColours::List(list(c, &[[0.5, 0.5, 0.5], [0.6, 0.15, 0.15]])),
         ),
         PatternNode::ImageMap(im) => {
-            let bytes = ctx.files.read(&im.file).map_err(|e| {
-                syntax(
-                    ctx,
-                    im.file_span,
-                    format!("cannot read image file \"{}\": {e}", im.file),
-                    "image file",
-                )
-            })?;
-            let options = ImageOptions {
-                map_type: match im.map_type.map(|v| v as i64) {
-                    Some(1) => MapType::Spherical,
-                    Some(2) => MapType::Cylindrical,
-                    Some(5) => MapType::Torus,
-                    _ => MapType::Planar,
-                },
-                interpolation: match im.interpolate.map(|v| v as i64) {
-                    Some(2) => Interpolation::Bilinear,
-                    Some(4) => Interpolation::NormalisedDistance,
-                    _ => Interpolation::Nearest,
-                },
-                once: im.once,
-                filter_all: im.filter_all.map(|v| v as f32),
-                transmit_all: im.transmit_all.map(|v| v as f32),
-            };
-            let img = decode_image(&bytes, &im.format, ctx.gamma, options).map_err(|e| {
-                syntax(
-                    ctx,
-                    im.file_span,
-                    format!(
-                        "cannot decode image file \"{}\" as {}: {e}",
-                        im.file, im.format
-                    ),
-                    "image file",
-                )
-            })?;
+            let img = build_image(ctx, im, false)?;
             (PatternKind::Image, PigmentColours::Image(Arc::new(img)))
         }
         PatternNode::Average if pigment_map.is_none() => {
@@ -486,6 +454,55 @@ fn colour_map(entries: &[(f64, ColourValue)]) -> ColourMap {
     )
 }
 
+/// Reads and decodes the image of an `image_map` or (`raw`, no gamma handling unless a
+/// `gamma` is given) a `bump_map`.
+pub(super) fn build_image(
+    ctx: &BuildContext,
+    im: &ImageMapNode,
+    raw: bool,
+) -> Result<ImageMap, Box<SyntaxError>> {
+    let bytes = ctx.files.read(&im.file).map_err(|e| {
+        syntax(
+            ctx,
+            im.file_span,
+            format!("cannot read image file \"{}\": {e}", im.file),
+            "image file",
+        )
+    })?;
+    let options = ImageOptions {
+        map_type: match im.map_type.map(|v| v as i64) {
+            Some(1) => MapType::Spherical,
+            Some(2) => MapType::Cylindrical,
+            Some(5) => MapType::Torus,
+            _ => MapType::Planar,
+        },
+        interpolation: match im.interpolate.map(|v| v as i64) {
+            Some(2) => Interpolation::Bilinear,
+            Some(4) => Interpolation::NormalisedDistance,
+            _ => Interpolation::Nearest,
+        },
+        once: im.once,
+        filter_all: im.filter_all.map(|v| v as f32),
+        transmit_all: im.transmit_all.map(|v| v as f32),
+        gamma: im.gamma.map(|g| match g {
+            Some(g) => FileGamma::Decode(g),
+            None => FileGamma::Srgb,
+        }),
+        raw,
+    };
+    decode_image(&bytes, &im.format, ctx.gamma, options).map_err(|e| {
+        syntax(
+            ctx,
+            im.file_span,
+            format!(
+                "cannot decode image file \"{}\" as {}: {e}",
+                im.file, im.format
+            ),
+            "image file",
+        )
+    })
+}
+
 pub(super) fn build_normal(
     ctx: &BuildContext,
     n: &NormalNode,
@@ -520,6 +537,15 @@ pub(super) fn build_normal(
                     NormalPatternNode::Waves => NormalKind::Waves,
                     NormalPatternNode::Quilted => NormalKind::Quilted { c0: 1.0, c1: 1.0 },
                     NormalPatternNode::Facets => NormalKind::Facets(Facets::default()),
+                    NormalPatternNode::BumpMap(im) => {
+                        if let Some(a) = im.bump_size {
+                            normal.amount = single(a);
+                        }
+                        NormalKind::BumpMap {
+                            image: Arc::new(build_image(ctx, im, true)?),
+                            use_index: im.use_index,
+                        }
+                    }
                     NormalPatternNode::Value(v) => NormalKind::Pattern(pattern_kind(ctx, v)?),
                 };
                 // The pattern keyword resets the wave form to the pattern's own.

@@ -377,7 +377,14 @@ impl<'a> Parser<'a> {
 
     /// `image_map { ... }` after the keyword.
     fn parse_image_map(&mut self) -> PResult<ImageMapNode> {
-        self.expect_punct('{', "after `image_map`")?;
+        self.parse_image_block("image_map")
+    }
+
+    /// `image_map { … }` or `bump_map { … }` after the keyword `keyword` (`Parse_Image`,
+    /// then `Parse_Image_Map` or `Parse_Bump_Map`).
+    fn parse_image_block(&mut self, keyword: &str) -> PResult<ImageMapNode> {
+        let bump = keyword == "bump_map";
+        self.expect_punct_with('{', || format!("after `{keyword}`"))?;
         let t = *self.peek()?;
         let format = match t.kind {
             TokenKind::Ident(w) if IMAGE_FORMATS.contains(&w) => {
@@ -412,17 +419,49 @@ impl<'a> Parser<'a> {
             once: false,
             filter_all: None,
             transmit_all: None,
+            gamma: None,
+            use_index: false,
+            bump_size: None,
+        };
+        // `Parse_Image`: `gamma` (and `premultiplied`) right after the file name.
+        if self.peek_ident()? == Some("gamma") {
+            self.next()?;
+            if self.peek_ident()? == Some("srgb") {
+                self.next()?;
+                node.gamma = Some(None);
+            } else {
+                let start = self.peek()?.span;
+                let g = self.parse_float()?;
+                if g <= 0.0 {
+                    return Err(self.error(
+                        start.to(self.last_span),
+                        "gamma value must be positive.",
+                        "not positive",
+                    ));
+                }
+                node.gamma = Some(Some(g));
+            }
+        }
+        let items = if bump {
+            "a bump_map item (map_type, interpolate, once, bump_size, use_colour, use_index)"
+        } else {
+            "an image_map item (map_type, interpolate, once, filter all, transmit all)"
         };
         loop {
             let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("image_map", || {
-                    "an image_map item (map_type, interpolate, once, filter all, transmit all)"
-                        .to_string()
-                })?;
+                self.close_or_expected(keyword, || items.to_string())?;
                 return Ok(node);
             };
             match word {
+                "bump_size" if bump => {
+                    self.next()?;
+                    node.bump_size = Some(self.parse_float()?);
+                }
+                "use_index" | "use_colour" | "use_color" if bump => {
+                    self.next()?;
+                    node.use_index = word == "use_index";
+                }
                 "map_type" | "interpolate" => {
                     self.next()?;
                     let start = self.peek()?.span;
@@ -452,7 +491,7 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     node.once = true;
                 }
-                "filter" | "transmit" => {
+                "filter" | "transmit" if !bump => {
                     self.next()?;
                     let a = *self.peek()?;
                     if self.peek_ident()? != Some("all") {
@@ -471,10 +510,7 @@ impl<'a> Parser<'a> {
                     }
                 }
                 _ => {
-                    return Err(self.expected(
-                        t,
-                        "an image_map item (map_type, interpolate, once, filter all, transmit all) or `}`",
-                    ));
+                    return Err(self.expected(t, &format!("{items} or `}}`")));
                 }
             }
         }
@@ -518,6 +554,17 @@ impl<'a> Parser<'a> {
                 "facets" => Some(NormalPatternNode::Facets),
                 _ => None,
             };
+            if word == "bump_map" {
+                self.next()?;
+                let image = self.parse_image_block("bump_map")?;
+                let item = NormalItem::Pattern(
+                    NormalPatternNode::BumpMap(image),
+                    self.parse_normal_amount()?,
+                );
+                node.items
+                    .push(Spanned::new(item, t.span.to(self.last_span)));
+                continue;
+            }
             // image_map is a pigment.
             let block = matches!(
                 word,
