@@ -479,6 +479,24 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a missing `density_file` (POV-Ray: \"Cannot read media density file.\")",
+        file: "density-file-missing.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a missing `image_pattern` file (POV-Ray: \"Cannot find image file.\")",
+        file: "image-pattern-missing.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`interpolate` on a pattern other than `density_file`",
+        file: "interpolate-not-density.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a layered texture as the `#default` texture",
         file: "default-layered.pov",
         args: &[],

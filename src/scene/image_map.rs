@@ -114,6 +114,8 @@ pub struct ImageMap {
     /// The palette index of every texel (top row first) of an image POV-Ray keeps as a
     /// palette (GIF, palette PNG); empty for the others.
     pub indices: Vec<u16>,
+    /// True when the file has an alpha channel (POV-Ray's `HasTransparency`).
+    pub has_alpha: bool,
 }
 
 /// Angle around y from +x towards +z as a fraction of a turn (0 at the poles and for z = 0,
@@ -434,6 +436,7 @@ pub fn decode_image(
         .collect::<Vec<Colour>>();
     Ok(ImageMap {
         indices: palette_indices(bytes, fmt, w * h).unwrap_or_default(),
+        has_alpha: img.color().has_alpha(),
         width: w,
         height: h,
         opaque: !options.once && texels.iter().all(|t| t.is_opaque()),
@@ -497,6 +500,7 @@ mod tests {
             once: false,
             opaque: true,
             indices: Vec::new(),
+            has_alpha: false,
         }
     }
 

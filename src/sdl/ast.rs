@@ -902,6 +902,15 @@ pub enum PatternNode {
     },
     /// `image_map { ... }`
     ImageMap(ImageMapNode),
+    /// `image_pattern { ... }`
+    ImagePattern(ImageMapNode),
+    /// `density_file df3 "file"`
+    DensityFile {
+        /// File name as written.
+        file: String,
+        /// Where the file name was written.
+        file_span: Span,
+    },
 }
 
 /// `image_map { TYPE "file" [map_type N] [interpolate N] [once] [filter all F] [transmit all T] }`
@@ -927,6 +936,8 @@ pub struct ImageMapNode {
     pub gamma: Option<Option<f64>>,
     /// `use_index` (a bump map's heights from palette indices), else `use_colour`.
     pub use_index: bool,
+    /// `use_alpha` (an image pattern's value from the alpha channel).
+    pub use_alpha: bool,
     /// `bump_size F` inside a `bump_map`.
     pub bump_size: Option<f64>,
 }
@@ -982,6 +993,8 @@ pub enum PatternModifier {
     Interior(f64, f64),
     /// `exponent N` (fractals)
     Exponent(f64),
+    /// `interpolate N` of a `density_file`
+    Interpolate(f64),
 }
 
 /// The mapping warps.

@@ -12,6 +12,7 @@ use crate::scene::image_map::{
 use crate::scene::interior::Interior;
 use crate::scene::noise::{NoiseGenerator, Turbulence};
 use crate::scene::normal::{Facets, Normal, NormalKind};
+use crate::scene::pattern::density::DensityData;
 use crate::scene::pattern::warp::{BlackHole, Warp};
 use crate::scene::pattern::{
     ColourMap, Crackle, Fractal, FractalKind, MapEntry, Pattern, PatternKind, Wave,
@@ -86,6 +87,8 @@ struct Modifiers {
     size: Option<f64>,
     coords: Option<f64>,
     accuracy: Option<f64>,
+    /// `interpolate` of a density file.
+    interpolate: Option<f64>,
     exterior: Option<(f64, f64)>,
     interior: Option<(f64, f64)>,
     exponent: Option<f64>,
@@ -135,6 +138,7 @@ impl Modifiers {
             PatternModifier::Size(v) => self.size = Some(v),
             PatternModifier::Coords(v) => self.coords = Some(v),
             PatternModifier::Accuracy(v) => self.accuracy = Some(single(v)),
+            PatternModifier::Interpolate(v) => self.interpolate = Some(v),
             // Warps are placed by the pigment and normal builders, in order.
             PatternModifier::Warp(_) => {}
             PatternModifier::Exterior(k, f) => self.exterior = Some((k, f)),
@@ -151,6 +155,9 @@ impl Modifiers {
                 *mortar = self.mortar.unwrap_or(*mortar);
             }
             PatternKind::Agate { turb } => *turb = self.agate_turb.unwrap_or(*turb),
+            PatternKind::DensityFile { interpolation, .. } => {
+                *interpolation = self.interpolate.map(|v| v as i32).unwrap_or(*interpolation)
+            }
             PatternKind::Quilted { c0, c1 } => {
                 *c0 = self.control0.unwrap_or(*c0);
                 *c1 = self.control1.unwrap_or(*c1);
@@ -271,6 +278,7 @@ pub(super) fn build_pigment(
                         Owner::Pattern(PatternKind::Crackle(Crackle::default()))
                     }
                     Some(PatternNode::Quilted) => Owner::Quilted,
+                    Some(PatternNode::DensityFile { .. }) => Owner::Density,
                     _ => Owner::Other,
                 };
                 check_modifier(ctx, owner, m, item.span)?;
@@ -553,7 +561,9 @@ pub(super) fn build_normal(
                 // Quilted and the block patterns start with frequency 0 (their raw value).
                 let starts_at_zero = match &normal.kind {
                     NormalKind::Quilted { .. } => true,
-                    NormalKind::Pattern(k) => k.is_block(),
+                    NormalKind::Pattern(k) => {
+                        k.is_block() || matches!(k, PatternKind::ImagePattern { .. })
+                    }
                     _ => false,
                 };
                 if starts_at_zero {
@@ -843,6 +853,7 @@ enum Owner {
     Pattern(PatternKind),
     Quilted,
     Facets,
+    Density,
     Other,
 }
 
@@ -871,6 +882,12 @@ fn check_modifier(
         PatternModifier::Control1(_) => ("control1", quilted, "quilted"),
         PatternModifier::Size(_) => ("size", facets, "facets"),
         PatternModifier::Coords(_) => ("coords", facets, "facets"),
+        PatternModifier::Interpolate(_) => (
+            "interpolate",
+            matches!(owner, Owner::Density)
+                || matches!(kind, Some(PatternKind::DensityFile { .. })),
+            "density_file",
+        ),
         _ => return Ok(()),
     };
     if ok {
@@ -905,6 +922,28 @@ fn pattern_kind(ctx: &BuildContext, node: &PatternNode) -> Result<PatternKind, B
         let mut own = Transform::IDENTITY;
         let pig = build_pigment(ctx, p, Pigment::default(), &mut own)?;
         return Ok(PatternKind::PigmentPattern(Arc::new(pig)));
+    }
+    if let PatternNode::DensityFile { file, file_span } = node {
+        let bytes = ctx.files.read(file).map_err(|e| {
+            syntax(
+                ctx,
+                *file_span,
+                format!("Cannot read media density file \"{file}\": {e}"),
+                "density file",
+            )
+        })?;
+        let data = DensityData::parse(&bytes)
+            .map_err(|e| syntax(ctx, *file_span, format!("{e}: \"{file}\""), "density file"))?;
+        return Ok(PatternKind::DensityFile {
+            data: Arc::new(data),
+            interpolation: 0,
+        });
+    }
+    if let PatternNode::ImagePattern(im) = node {
+        return Ok(PatternKind::ImagePattern {
+            image: Arc::new(build_image(ctx, im, true)?),
+            alpha: im.use_alpha,
+        });
     }
     Ok(value_kind(node))
 }
@@ -971,7 +1010,10 @@ fn value_kind(node: &PatternNode) -> PatternKind {
             size: DVec3::new(8.0, 3.0, 4.5),
             mortar: 0.5,
         },
-        PatternNode::ImageMap(_) | PatternNode::Facets => {
+        PatternNode::ImageMap(_)
+        | PatternNode::ImagePattern(_)
+        | PatternNode::DensityFile { .. }
+        | PatternNode::Facets => {
             unreachable!("not a value pattern")
         }
     }

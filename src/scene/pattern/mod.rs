@@ -8,6 +8,7 @@
 
 pub mod block;
 pub mod cellular;
+pub mod density;
 pub mod fractal;
 pub mod geometric;
 pub mod noise_based;
@@ -119,6 +120,20 @@ pub enum PatternKind {
     Function(std::sync::Arc<crate::vm::Function>),
     /// An `image_map` (the colour comes from the image, not from a value).
     Image,
+    /// `density_file df3 "file"` with its `interpolate` (0 none, 1 trilinear, 2 tricubic).
+    DensityFile {
+        /// The voxels.
+        data: std::sync::Arc<density::DensityData>,
+        /// `interpolate N` (default 0).
+        interpolation: i32,
+    },
+    /// `image_pattern { … }`: the grey of the image (or its alpha) at the pattern point.
+    ImagePattern {
+        /// The image, read without gamma handling unless a `gamma` is given.
+        image: std::sync::Arc<crate::scene::image_map::ImageMap>,
+        /// `use_alpha`.
+        alpha: bool,
+    },
 }
 
 impl PatternKind {
@@ -151,7 +166,7 @@ impl PatternKind {
     /// The default frequency: 0 for quilted (as POV-Ray's parser sets it), else 1.
     pub fn default_frequency(&self) -> f64 {
         match self {
-            PatternKind::Quilted { .. } => 0.0,
+            PatternKind::Quilted { .. } | PatternKind::ImagePattern { .. } => 0.0,
             _ => 1.0,
         }
     }
@@ -314,6 +329,11 @@ impl Pattern {
                 let c = pig.colour_at(p).rgb;
                 (0.297 * c.x as f64 + 0.589 * c.y as f64 + 0.114 * c.z as f64) as f32 as f64
             }
+            PatternKind::ImagePattern { image, alpha } => image_pattern(image, *alpha, p),
+            PatternKind::DensityFile {
+                data,
+                interpolation,
+            } => data.value(p, *interpolation),
             PatternKind::Average | PatternKind::Image => 0.0,
         }
     }
@@ -338,6 +358,27 @@ impl Pattern {
             Wave::Poly(e) => v.powf(e),
         }
     }
+}
+
+/// `image_pattern` (imageutil.cpp): 0 off a `once` image; the image's transmit with
+/// `use_alpha` when it has an alpha channel (else its red), otherwise its grey
+/// `0.297 r + 0.589 g + 0.114 b`; clipped to [0, 1]. POV-Ray's test for the palette index
+/// never holds for an image pattern, so `use_index` reads the grey too.
+fn image_pattern(image: &crate::scene::image_map::ImageMap, alpha: bool, p: DVec3) -> f64 {
+    let Some((x, y)) = image.map_pos(p) else {
+        return 0.0;
+    };
+    let c = image.colour_at_texel(x, y);
+    let v = if alpha {
+        if image.has_alpha {
+            c.transmit as f64
+        } else {
+            c.rgb.x as f64
+        }
+    } else {
+        (0.297 * c.rgb.x as f64 + 0.589 * c.rgb.y as f64 + 0.114 * c.rgb.z as f64) as f32 as f64
+    };
+    v.clamp(0.0, 1.0)
 }
 
 /// `a + f·(b − a)` per channel as POV-Ray's `Compute_Pigment` blends two map entries: the

@@ -43,6 +43,8 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "julia",
     "magnet",
     "image_map",
+    "image_pattern",
+    "density_file",
 ];
 
 /// Image file type keywords of `image_map`.
@@ -184,6 +186,15 @@ impl<'a> Parser<'a> {
                 }
                 PatternNode::Gradient(v)
             }
+            "image_pattern" => PatternNode::ImagePattern(self.parse_image_block("image_pattern")?),
+            "density_file" => {
+                let t = self.next()?;
+                if t.kind != TokenKind::Ident("df3") {
+                    return Err(self.expected(t, "`df3` after `density_file`"));
+                }
+                let (file, file_span) = self.parse_string_spanned()?;
+                PatternNode::DensityFile { file, file_span }
+            }
             _ => PatternNode::ImageMap(self.parse_image_map()?),
         }))
     }
@@ -267,7 +278,7 @@ impl<'a> Parser<'a> {
             }
             "octaves" | "omega" | "lambda" | "frequency" | "phase" | "noise_generator"
             | "mortar" | "agate_turb" | "offset" | "control0" | "control1" | "size" | "coords"
-            | "accuracy" => {
+            | "accuracy" | "interpolate" => {
                 self.next()?;
                 let start = self.peek()?.span;
                 let v = self.parse_float()?;
@@ -291,6 +302,7 @@ impl<'a> Parser<'a> {
                     "size" => PatternModifier::Size(v),
                     "coords" => PatternModifier::Coords(v),
                     "accuracy" => PatternModifier::Accuracy(v),
+                    "interpolate" => PatternModifier::Interpolate(v.trunc()),
                     _ => {
                         if !(1.0..=3.0).contains(&v.trunc()) {
                             return Err(self.error(
@@ -384,6 +396,7 @@ impl<'a> Parser<'a> {
     /// then `Parse_Image_Map` or `Parse_Bump_Map`).
     fn parse_image_block(&mut self, keyword: &str) -> PResult<ImageMapNode> {
         let bump = keyword == "bump_map";
+        let pattern = keyword == "image_pattern";
         self.expect_punct_with('{', || format!("after `{keyword}`"))?;
         let t = *self.peek()?;
         let format = match t.kind {
@@ -421,6 +434,7 @@ impl<'a> Parser<'a> {
             transmit_all: None,
             gamma: None,
             use_index: false,
+            use_alpha: false,
             bump_size: None,
         };
         // `Parse_Image`: `gamma` (and `premultiplied`) right after the file name.
@@ -442,7 +456,9 @@ impl<'a> Parser<'a> {
                 node.gamma = Some(Some(g));
             }
         }
-        let items = if bump {
+        let items = if pattern {
+            "an image_pattern item (map_type, interpolate, once, use_colour, use_index, use_alpha)"
+        } else if bump {
             "a bump_map item (map_type, interpolate, once, bump_size, use_colour, use_index)"
         } else {
             "an image_map item (map_type, interpolate, once, filter all, transmit all)"
@@ -458,9 +474,15 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     node.bump_size = Some(self.parse_float()?);
                 }
-                "use_index" | "use_colour" | "use_color" if bump => {
+                "use_index" | "use_colour" | "use_color" if bump || pattern => {
                     self.next()?;
                     node.use_index = word == "use_index";
+                    node.use_alpha = false;
+                }
+                "use_alpha" if pattern => {
+                    self.next()?;
+                    node.use_alpha = true;
+                    node.use_index = false;
                 }
                 "map_type" | "interpolate" => {
                     self.next()?;
@@ -491,7 +513,7 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     node.once = true;
                 }
-                "filter" | "transmit" if !bump => {
+                "filter" | "transmit" if !bump && !pattern => {
                     self.next()?;
                     let a = *self.peek()?;
                     if self.peek_ident()? != Some("all") {
