@@ -105,11 +105,10 @@ impl DensityData {
                         *cell = intp3(zz as f32, v[0], v[1], v[2], v[3]);
                     }
                 }
-                // POV-Ray writes the y blends into the first row as it goes.
-                for i in 0..4 {
-                    grid[0][i] = intp3(yy as f32, grid[i][0], grid[i][1], grid[i][2], grid[i][3]);
-                }
-                intp3(xx as f32, grid[0][0], grid[0][1], grid[0][2], grid[0][3]) as f64
+                // The y blends (POV-Ray writes them over the first row, which it has read
+                // by then).
+                let ys = grid.map(|r| intp3(yy as f32, r[0], r[1], r[2], r[3]));
+                intp3(xx as f32, ys[0], ys[1], ys[2], ys[3]) as f64
             }
         };
         density.max(0.0)
