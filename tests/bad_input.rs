@@ -658,6 +658,54 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "`average` without a `normal_map`",
+        file: "average-normal-without-map.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a `normal_map` on a block pattern (POV-Ray: \"Keyword 'normal_map' cannot be used with this normal type.\")",
+        file: "normal-map-checker.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a short list of normals after `brick` (POV-Ray 3.7.0.10 crashes)",
+        file: "normal-list-short.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a missing `bump_map` file (POV-Ray: \"Cannot find image file.\")",
+        file: "bump-map-missing.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a `gamma` of an image file that is not positive",
+        file: "image-gamma-negative.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a missing `density_file` (POV-Ray: \"Cannot read media density file.\")",
+        file: "density-file-missing.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a missing `image_pattern` file (POV-Ray: \"Cannot find image file.\")",
+        file: "image-pattern-missing.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`interpolate` on a pattern other than `density_file`",
+        file: "interpolate-not-density.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

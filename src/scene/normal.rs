@@ -5,6 +5,7 @@
 
 use glam::DVec3;
 
+use super::image_map::ImageMap;
 use super::noise::{NoiseGenerator, Turbulence, dnoise, noise};
 use super::pattern::cellular::{knight_offsets, pick_in_cube};
 use super::pattern::geometric::quilted_vector;
@@ -57,6 +58,13 @@ pub enum NormalKind {
     },
     /// `facets`: the normal replaced by (or perturbed towards) the nearest cell point.
     Facets(Facets),
+    /// `bump_map`: the slope of an image's grey (or palette index) under three texels.
+    BumpMap {
+        /// The image, read without gamma handling unless a `gamma` is given.
+        image: std::sync::Arc<ImageMap>,
+        /// `use_index`: heights from the palette indices of a palette image.
+        use_index: bool,
+    },
     /// Any other pattern used as a height field: its slope, sampled at four points around
     /// the pattern point.
     Pattern(PatternKind),
@@ -95,6 +103,11 @@ pub struct Normal {
     /// `slope_map`: `(value, <height, slope>)` entries (values in single precision, as
     /// POV-Ray stores them) that reshape a generic pattern's value; empty for none.
     pub slope_map: Vec<(f32, [f64; 2])>,
+    /// `normal_map`, the normals of a block pattern (entries at 0, 1, 2, …) or the
+    /// weighted normals of an `average`: the normals around the pattern value perturb the
+    /// normal at the pattern point and are blended; empty for none. Each keeps only its own
+    /// transforms (POV-Ray moves the outer normal alone with its texture).
+    pub map: Vec<(f32, Normal)>,
 }
 
 impl Normal {
@@ -114,6 +127,7 @@ impl Normal {
             transform: Transform::IDENTITY,
             warps: Vec::new(),
             slope_map: Vec::new(),
+            map: Vec::new(),
         }
     }
 
@@ -152,7 +166,11 @@ impl Normal {
         } else if let Some(turb) = &self.turbulence {
             t = turb.warp(t);
         }
-        let mut n = self.perturbed(n, t);
+        let mut n = if self.map.is_empty() {
+            self.perturbed(n, t)
+        } else {
+            self.perturbed_by_map(n, t)
+        };
         if !self.no_bump_scale {
             n = n.normalize();
         }
@@ -163,6 +181,37 @@ impl Normal {
             }
         }
         m.normal(n).normalize()
+    }
+
+    /// The pattern-space normal `n` perturbed at pattern point `t` by the normals of the
+    /// map: for `average`, `Σ w_i·n_i / Σ w_i` with every entry's perturbation (weights and
+    /// sums in single precision, as `Do_Average_Normals`); otherwise the entry at or below
+    /// the pattern value, or the linear blend `(1 − f)·n_prev + f·n_cur` of the two around
+    /// it (the `normal_map` branch of `Perturb_Normal`).
+    fn perturbed_by_map(&self, n: DVec3, t: DVec3) -> DVec3 {
+        let NormalKind::Pattern(kind) = &self.kind else {
+            return self.perturbed(n, t);
+        };
+        if *kind == PatternKind::Average {
+            let mut sum = DVec3::ZERO;
+            let mut total = 0.0f32;
+            for (w, sub) in &self.map {
+                sum += *w as f64 * sub.perturb(n, t);
+                total += *w;
+            }
+            return sum / total as f64;
+        }
+        let v = self.value_pattern(kind).value(t);
+        let Some((prev, cur)) = crate::scene::texture::search_blend_map(&self.map, v) else {
+            return n;
+        };
+        let c = self.map[cur].1.perturb(n, t);
+        if prev == cur {
+            return c;
+        }
+        let p = self.map[prev].1.perturb(n, t);
+        let f = (v - self.map[prev].0 as f64) / (self.map[cur].0 as f64 - self.map[prev].0 as f64);
+        (1.0 - f) * p + f * c
     }
 
     /// The value pattern of a generic normal, with this normal's modifiers.
@@ -200,6 +249,7 @@ impl Normal {
             }
             NormalKind::Quilted { c0, c1 } => n + a * quilted_vector(t, *c0, *c1),
             NormalKind::Facets(f) => facets(f, n, t),
+            NormalKind::BumpMap { image, use_index } => bump_map(image, *use_index, a, n, t),
             NormalKind::Pattern(kind) => {
                 // Generic normal pattern: the slope of the pattern value sampled `delta`
                 // away along the four directions d_k of a regular tetrahedron,
@@ -277,6 +327,70 @@ fn hermite_cubic(t: f64, a: [f64; 2], b: [f64; 2]) -> f64 {
     rv += -tt * (2.0 * a[1] + b[1] + 3.0 * (a[0] - b[0]));
     rv += t * a[1] + a[0];
     rv
+}
+
+/// `bump_map` (imageutil.cpp): with the texel point `(x, y)` of `t` and the two texels
+/// `(x − 1, y + 1)`, `(x + 1, y + 1)` (wrapped once), heights `h = A·grey` (or `A·index`
+/// with `use_index` on a palette image) make the triangle `(0, h₁, 0)`, `(−1, h₂, 1)`,
+/// `(1, h₃, 1)`; its unit normal `b` is carried onto the frame `x' = n × ŷ / |n × ŷ|`,
+/// `y' = n`, `z' = normalize(x' × y')` as `b.x·x' + b.y·y' − b.z·z'`. Off a `once`
+/// image the normal is left as it is.
+fn bump_map(image: &ImageMap, use_index: bool, a: f64, n: DVec3, t: DVec3) -> DVec3 {
+    const EPSILON: f64 = 1e-10;
+    let Some((mut x, mut y)) = image.map_pos(t) else {
+        return n;
+    };
+    let (w, h) = (image.width as f64, image.height as f64);
+    let wrap_once = |v: f64, m: f64| {
+        if v < 0.0 {
+            v + m
+        } else if v >= m {
+            v - m
+        } else {
+            v
+        }
+    };
+    let mut samples = [(0.0, None); 3];
+    let grey = |c: super::colour::Colour| {
+        (0.297 * c.rgb.x as f64 + 0.589 * c.rgb.y as f64 + 0.114 * c.rgb.z as f64) as f32 as f64
+    };
+    let sample = |x: f64, y: f64| {
+        let c = image.colour_at_texel(x, y);
+        (grey(c), image.index_at_texel(x, y))
+    };
+    samples[0] = sample(x, y);
+    x = wrap_once(x - 1.0, w);
+    y = wrap_once(y + 1.0, h);
+    samples[1] = sample(x, y);
+    x = wrap_once(x + 2.0, w);
+    samples[2] = sample(x, y);
+    let by_index = use_index && samples.iter().all(|s| s.1.is_some());
+    let height = |k: usize| {
+        if by_index {
+            a * samples[k].1.unwrap_or(0.0)
+        } else {
+            a * samples[k].0
+        }
+    };
+    let p1 = DVec3::new(0.0, height(0), 0.0);
+    let p2 = DVec3::new(-1.0, height(1), 1.0);
+    let p3 = DVec3::new(1.0, height(2), 1.0);
+    let bump = (p3 - p2).cross(p1 - p2).normalize();
+    let mut yp = n;
+    let mut xp = yp.cross(DVec3::Y);
+    let mut len = xp.length();
+    if len < EPSILON {
+        yp = if (n.y - 1.0).abs() < EPSILON {
+            DVec3::Y
+        } else {
+            -DVec3::Y
+        };
+        xp = DVec3::X;
+        len = 1.0;
+    }
+    xp *= 1.0 / len;
+    let zp = xp.cross(yp).normalize();
+    (xp * bump.x + yp * bump.y) + -(zp * bump.z)
 }
 
 /// Facets (`facets` in normal.cpp): with `tv` the pattern point (`coords` ≠ 0) or the unit

@@ -1068,6 +1068,15 @@ pub enum PatternNode {
     },
     /// `image_map { ... }`
     ImageMap(ImageMapNode),
+    /// `image_pattern { ... }`
+    ImagePattern(ImageMapNode),
+    /// `density_file df3 "file"`
+    DensityFile {
+        /// File name as written.
+        file: String,
+        /// Where the file name was written.
+        file_span: Span,
+    },
 }
 
 impl PatternNode {
@@ -1103,6 +1112,14 @@ pub struct ImageMapNode {
     pub filter_all: Option<f64>,
     /// `transmit all T`
     pub transmit_all: Option<f64>,
+    /// `gamma G` or `gamma srgb` after the file name (`None` inside for `srgb`).
+    pub gamma: Option<Option<f64>>,
+    /// `use_index` (a bump map's heights from palette indices), else `use_colour`.
+    pub use_index: bool,
+    /// `use_alpha` (an image pattern's value from the alpha channel).
+    pub use_alpha: bool,
+    /// `bump_size F` inside a `bump_map`.
+    pub bump_size: Option<f64>,
 }
 
 /// A modifier of a pattern (pigment or normal).
@@ -1156,6 +1173,8 @@ pub enum PatternModifier {
     Interior(f64, f64),
     /// `exponent N` (fractals)
     Exponent(f64),
+    /// `interpolate N` of a `density_file`
+    Interpolate(f64),
 }
 
 /// The mapping warps.
@@ -1257,6 +1276,10 @@ pub enum WaveNode {
 pub struct NormalNode {
     /// Contents in source order.
     pub items: Vec<Spanned<NormalItem>>,
+    /// The `#default` texture in effect where the block was written when it does not
+    /// start from a declared normal: a normal of a map or list starts from its normal
+    /// (POV-Ray copies `Default_Texture->Tnormal`).
+    pub default: Option<std::sync::Arc<TextureNode>>,
 }
 
 /// A normal pattern keyword.
@@ -1276,6 +1299,8 @@ pub enum NormalPatternNode {
     Quilted,
     /// `facets`
     Facets,
+    /// `bump_map { … }`
+    BumpMap(ImageMapNode),
     /// Any other pattern, used as a height field (`bozo`, `granite`, `wood`, `crackle`, …).
     Value(PatternNode),
 }
@@ -1291,6 +1316,10 @@ pub enum NormalItem {
     NoBumpScale,
     /// `slope_map { [v <height, slope>] … }`
     SlopeMap(Vec<(f64, [f64; 2])>),
+    /// `normal_map { [v NORMAL_BODY] … }` (in an `average` the weight defaults to 1).
+    NormalMap(Vec<(f64, NormalNode)>),
+    /// The normals of a block pattern (`checker normal { … }, normal { … }`).
+    NormalList(Vec<NormalNode>),
     /// A pattern modifier.
     Modifier(PatternModifier),
     /// A transform of the normal.

@@ -6,10 +6,13 @@ use glam::{DVec3, Vec3};
 
 use super::BuildContext;
 use crate::scene::colour::Colour;
-use crate::scene::image_map::{ImageOptions, Interpolation, MapType, decode_image};
+use crate::scene::image_map::{
+    FileGamma, ImageMap, ImageOptions, Interpolation, MapType, decode_image,
+};
 use crate::scene::interior::Interior;
 use crate::scene::noise::{NoiseGenerator, Turbulence};
 use crate::scene::normal::{Facets, Normal, NormalKind};
+use crate::scene::pattern::density::DensityData;
 use crate::scene::pattern::warp::{BlackHole, Warp};
 use crate::scene::pattern::{
     ColourMap, Crackle, Fractal, FractalKind, MapEntry, Pattern, PatternKind, Wave,
@@ -238,6 +241,8 @@ struct Modifiers {
     size: Option<f64>,
     coords: Option<f64>,
     accuracy: Option<f64>,
+    /// `interpolate` of a density file.
+    interpolate: Option<f64>,
     exterior: Option<(f64, f64)>,
     interior: Option<(f64, f64)>,
     exponent: Option<f64>,
@@ -287,6 +292,7 @@ impl Modifiers {
             PatternModifier::Size(v) => self.size = Some(v),
             PatternModifier::Coords(v) => self.coords = Some(v),
             PatternModifier::Accuracy(v) => self.accuracy = Some(single(v)),
+            PatternModifier::Interpolate(v) => self.interpolate = Some(v),
             // Warps are placed by the pigment and normal builders, in order.
             PatternModifier::Warp(_) => {}
             PatternModifier::Exterior(k, f) => self.exterior = Some((k, f)),
@@ -303,6 +309,9 @@ impl Modifiers {
                 *mortar = self.mortar.unwrap_or(*mortar);
             }
             PatternKind::Agate { turb } => *turb = self.agate_turb.unwrap_or(*turb),
+            PatternKind::DensityFile { interpolation, .. } => {
+                *interpolation = self.interpolate.map(|v| v as i32).unwrap_or(*interpolation)
+            }
             PatternKind::Quilted { c0, c1 } => {
                 *c0 = self.control0.unwrap_or(*c0);
                 *c1 = self.control1.unwrap_or(*c1);
@@ -423,6 +432,7 @@ pub(super) fn build_pigment(
                         Owner::Pattern(PatternKind::Crackle(Crackle::default()))
                     }
                     Some(PatternNode::Quilted) => Owner::Quilted,
+                    Some(PatternNode::DensityFile { .. }) => Owner::Density,
                     _ => Owner::Other,
                 };
                 check_modifier(ctx, owner, m, item.span)?;
@@ -513,41 +523,7 @@ pub(super) fn build_pigment(
             PigmentColours::List(list(c, &[[0.5, 0.5, 0.5], [0.6, 0.15, 0.15]])),
         ),
         PatternNode::ImageMap(im) => {
-            let bytes = ctx.files.read(&im.file).map_err(|e| {
-                syntax(
-                    ctx,
-                    im.file_span,
-                    format!("cannot read image file \"{}\": {e}", im.file),
-                    "image file",
-                )
-            })?;
-            let options = ImageOptions {
-                map_type: match im.map_type.map(|v| v as i64) {
-                    Some(1) => MapType::Spherical,
-                    Some(2) => MapType::Cylindrical,
-                    Some(5) => MapType::Torus,
-                    _ => MapType::Planar,
-                },
-                interpolation: match im.interpolate.map(|v| v as i64) {
-                    Some(2) => Interpolation::Bilinear,
-                    Some(4) => Interpolation::NormalisedDistance,
-                    _ => Interpolation::Nearest,
-                },
-                once: im.once,
-                filter_all: im.filter_all.map(|v| v as f32),
-                transmit_all: im.transmit_all.map(|v| v as f32),
-            };
-            let img = decode_image(&bytes, &im.format, ctx.gamma, options).map_err(|e| {
-                syntax(
-                    ctx,
-                    im.file_span,
-                    format!(
-                        "cannot decode image file \"{}\" as {}: {e}",
-                        im.file, im.format
-                    ),
-                    "image file",
-                )
-            })?;
+            let img = build_image(ctx, im, false)?;
             (PatternKind::Image, PigmentColours::Image(Arc::new(img)))
         }
         PatternNode::Average if pigment_map.is_none() => {
@@ -640,6 +616,55 @@ fn colour_map(entries: &[(f64, ColourValue)]) -> ColourMap {
     )
 }
 
+/// Reads and decodes the image of an `image_map` or (`raw`, no gamma handling unless a
+/// `gamma` is given) a `bump_map`.
+pub(super) fn build_image(
+    ctx: &BuildContext,
+    im: &ImageMapNode,
+    raw: bool,
+) -> Result<ImageMap, Box<SyntaxError>> {
+    let bytes = ctx.files.read(&im.file).map_err(|e| {
+        syntax(
+            ctx,
+            im.file_span,
+            format!("cannot read image file \"{}\": {e}", im.file),
+            "image file",
+        )
+    })?;
+    let options = ImageOptions {
+        map_type: match im.map_type.map(|v| v as i64) {
+            Some(1) => MapType::Spherical,
+            Some(2) => MapType::Cylindrical,
+            Some(5) => MapType::Torus,
+            _ => MapType::Planar,
+        },
+        interpolation: match im.interpolate.map(|v| v as i64) {
+            Some(2) => Interpolation::Bilinear,
+            Some(4) => Interpolation::NormalisedDistance,
+            _ => Interpolation::Nearest,
+        },
+        once: im.once,
+        filter_all: im.filter_all.map(|v| v as f32),
+        transmit_all: im.transmit_all.map(|v| v as f32),
+        gamma: im.gamma.map(|g| match g {
+            Some(g) => FileGamma::Decode(g),
+            None => FileGamma::Srgb,
+        }),
+        raw,
+    };
+    decode_image(&bytes, &im.format, ctx.gamma, options).map_err(|e| {
+        syntax(
+            ctx,
+            im.file_span,
+            format!(
+                "cannot decode image file \"{}\" as {}: {e}",
+                im.file, im.format
+            ),
+            "image file",
+        )
+    })
+}
+
 pub(super) fn build_normal(
     ctx: &BuildContext,
     n: &NormalNode,
@@ -674,6 +699,15 @@ pub(super) fn build_normal(
                     NormalPatternNode::Waves => NormalKind::Waves,
                     NormalPatternNode::Quilted => NormalKind::Quilted { c0: 1.0, c1: 1.0 },
                     NormalPatternNode::Facets => NormalKind::Facets(Facets::default()),
+                    NormalPatternNode::BumpMap(im) => {
+                        if let Some(a) = im.bump_size {
+                            normal.amount = single(a);
+                        }
+                        NormalKind::BumpMap {
+                            image: Arc::new(build_image(ctx, im, true)?),
+                            use_index: im.use_index,
+                        }
+                    }
                     NormalPatternNode::Value(v) => NormalKind::Pattern(pattern_kind(ctx, v)?),
                 };
                 // The pattern keyword resets the wave form to the pattern's own.
@@ -681,15 +715,79 @@ pub(super) fn build_normal(
                 // Quilted and the block patterns start with frequency 0 (their raw value).
                 let starts_at_zero = match &normal.kind {
                     NormalKind::Quilted { .. } => true,
-                    NormalKind::Pattern(k) => k.is_block(),
+                    NormalKind::Pattern(k) => {
+                        k.is_block() || matches!(k, PatternKind::ImagePattern { .. })
+                    }
                     _ => false,
                 };
                 if starts_at_zero {
                     normal.frequency = 0.0;
                 }
+                // A block pattern starts without normals (`Parse_Blend_List` gives none
+                // unless a list follows).
+                if matches!(&normal.kind, NormalKind::Pattern(k) if k.is_block()) {
+                    normal.map.clear();
+                }
                 if let Some(a) = amount {
                     normal.amount = single(*a);
                 }
+            }
+            NormalItem::NormalMap(entries) => {
+                // `Not_With` in `Parse_Pattern`: the block patterns take a list instead,
+                // facets has no value to index a map with.
+                let allowed = match &normal.kind {
+                    NormalKind::Pattern(k) => !k.is_block(),
+                    NormalKind::Facets(_) => false,
+                    _ => true,
+                };
+                if !allowed {
+                    return Err(syntax(
+                        ctx,
+                        item.span,
+                        "Keyword 'normal_map' cannot be used with this normal type.".into(),
+                        "not allowed here",
+                    ));
+                }
+                normal.map = entries
+                    .iter()
+                    .map(|(v, sub)| Ok((*v as f32, build_entry_normal(ctx, sub)?)))
+                    .collect::<Result<_, Box<SyntaxError>>>()?;
+            }
+            NormalItem::NormalList(list) => {
+                // `Parse_Blend_List`: entries at 0, 1, 2, ….
+                let count = match &normal.kind {
+                    NormalKind::Pattern(PatternKind::Hexagon) => 3,
+                    NormalKind::Pattern(PatternKind::Square) => 4,
+                    NormalKind::Pattern(PatternKind::Triangular | PatternKind::Cubic) => 6,
+                    _ => 2,
+                };
+                // POV-Ray fills a short list with the default texture's normal; without
+                // one it crashes in `Post_Tnormal` on the empty entry: an error here.
+                let fill = match &n.default {
+                    Some(d) => build_texture(ctx, d)?.normal,
+                    None => None,
+                };
+                if list.len() < count && fill.is_none() {
+                    return Err(syntax(
+                        ctx,
+                        item.span,
+                        format!(
+                            "this pattern needs a list of {count} normals, found {}",
+                            list.len()
+                        ),
+                        "too few normals",
+                    ));
+                }
+                let mut map = Vec::with_capacity(count);
+                for i in 0..count.max(list.len()) {
+                    let sub = match (list.get(i), &fill) {
+                        (Some(sub), _) => build_entry_normal(ctx, sub)?,
+                        (None, Some(f)) => f.clone(),
+                        (None, None) => unreachable!("a short list has a default normal"),
+                    };
+                    map.push((i as f32, sub));
+                }
+                normal.map = map;
             }
             NormalItem::BumpSize(a) => normal.amount = single(*a),
             NormalItem::NoBumpScale => normal.no_bump_scale = true,
@@ -732,8 +830,45 @@ pub(super) fn build_normal(
         }
         k => k,
     };
+    if matches!(&normal.kind, NormalKind::Pattern(PatternKind::Average)) && normal.map.is_empty() {
+        return Err(syntax(
+            ctx,
+            n.items
+                .iter()
+                .rev()
+                .find(|i| matches!(i.value, NormalItem::Pattern(..)))
+                .map(|i| i.span)
+                .unwrap_or_default(),
+            "Average must have map.".into(),
+            "no normal_map",
+        ));
+    }
+    // `Post_Tnormal`: the normals of the map share the outer `no_bump_scale`.
+    if normal.no_bump_scale {
+        for (_, sub) in &mut normal.map {
+            set_no_bump_scale(sub);
+        }
+    }
     normal.transform = normal.transform.then(&own);
     Ok(normal)
+}
+
+/// A normal of a map or list: it starts from the `#default` texture's normal, if any
+/// (`Parse_Blend_Map` and `Parse_Blend_List` copy `Default_Texture->Tnormal`).
+fn build_entry_normal(ctx: &BuildContext, n: &NormalNode) -> Result<Normal, Box<SyntaxError>> {
+    let prev = match &n.default {
+        Some(d) => build_texture(ctx, d)?.normal,
+        None => None,
+    };
+    build_normal(ctx, n, prev)
+}
+
+/// Sets `no_bump_scale` on a normal and the normals of its map.
+fn set_no_bump_scale(n: &mut Normal) {
+    n.no_bump_scale = true;
+    for (_, sub) in &mut n.map {
+        set_no_bump_scale(sub);
+    }
 }
 
 /// Adds a warp as POV-Ray's `Parse_Warp` does: to the front of the pattern's list, so the
@@ -872,6 +1007,7 @@ enum Owner {
     Pattern(PatternKind),
     Quilted,
     Facets,
+    Density,
     Other,
 }
 
@@ -900,6 +1036,12 @@ fn check_modifier(
         PatternModifier::Control1(_) => ("control1", quilted, "quilted"),
         PatternModifier::Size(_) => ("size", facets, "facets"),
         PatternModifier::Coords(_) => ("coords", facets, "facets"),
+        PatternModifier::Interpolate(_) => (
+            "interpolate",
+            matches!(owner, Owner::Density)
+                || matches!(kind, Some(PatternKind::DensityFile { .. })),
+            "density_file",
+        ),
         _ => return Ok(()),
     };
     if ok {
@@ -934,6 +1076,28 @@ fn pattern_kind(ctx: &BuildContext, node: &PatternNode) -> Result<PatternKind, B
         let mut own = Transform::IDENTITY;
         let pig = build_pigment(ctx, p, Pigment::default(), &mut own)?;
         return Ok(PatternKind::PigmentPattern(Arc::new(pig)));
+    }
+    if let PatternNode::DensityFile { file, file_span } = node {
+        let bytes = ctx.files.read(file).map_err(|e| {
+            syntax(
+                ctx,
+                *file_span,
+                format!("Cannot read media density file \"{file}\": {e}"),
+                "density file",
+            )
+        })?;
+        let data = DensityData::parse(&bytes)
+            .map_err(|e| syntax(ctx, *file_span, format!("{e}: \"{file}\""), "density file"))?;
+        return Ok(PatternKind::DensityFile {
+            data: Arc::new(data),
+            interpolation: 0,
+        });
+    }
+    if let PatternNode::ImagePattern(im) = node {
+        return Ok(PatternKind::ImagePattern {
+            image: Arc::new(build_image(ctx, im, true)?),
+            alpha: im.use_alpha,
+        });
     }
     Ok(value_kind(node))
 }
@@ -1000,7 +1164,10 @@ fn value_kind(node: &PatternNode) -> PatternKind {
             size: DVec3::new(8.0, 3.0, 4.5),
             mortar: 0.5,
         },
-        PatternNode::ImageMap(_) | PatternNode::Facets => {
+        PatternNode::ImageMap(_)
+        | PatternNode::ImagePattern(_)
+        | PatternNode::DensityFile { .. }
+        | PatternNode::Facets => {
             unreachable!("not a value pattern")
         }
     }

@@ -43,6 +43,8 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "julia",
     "magnet",
     "image_map",
+    "image_pattern",
+    "density_file",
 ];
 
 /// Image file type keywords of `image_map`.
@@ -184,6 +186,15 @@ impl<'a> Parser<'a> {
                 }
                 PatternNode::Gradient(v)
             }
+            "image_pattern" => PatternNode::ImagePattern(self.parse_image_block("image_pattern")?),
+            "density_file" => {
+                let t = self.next()?;
+                if t.kind != TokenKind::Ident("df3") {
+                    return Err(self.expected(t, "`df3` after `density_file`"));
+                }
+                let (file, file_span) = self.parse_string_spanned()?;
+                PatternNode::DensityFile { file, file_span }
+            }
             _ => PatternNode::ImageMap(self.parse_image_map()?),
         }))
     }
@@ -267,7 +278,7 @@ impl<'a> Parser<'a> {
             }
             "octaves" | "omega" | "lambda" | "frequency" | "phase" | "noise_generator"
             | "mortar" | "agate_turb" | "offset" | "control0" | "control1" | "size" | "coords"
-            | "accuracy" => {
+            | "accuracy" | "interpolate" => {
                 self.next()?;
                 let start = self.peek()?.span;
                 let v = self.parse_float()?;
@@ -291,6 +302,7 @@ impl<'a> Parser<'a> {
                     "size" => PatternModifier::Size(v),
                     "coords" => PatternModifier::Coords(v),
                     "accuracy" => PatternModifier::Accuracy(v),
+                    "interpolate" => PatternModifier::Interpolate(v.trunc()),
                     _ => {
                         if !(1.0..=3.0).contains(&v.trunc()) {
                             return Err(self.error(
@@ -377,7 +389,15 @@ impl<'a> Parser<'a> {
 
     /// `image_map { ... }` after the keyword.
     fn parse_image_map(&mut self) -> PResult<ImageMapNode> {
-        self.expect_punct('{', "after `image_map`")?;
+        self.parse_image_block("image_map")
+    }
+
+    /// `image_map { … }` or `bump_map { … }` after the keyword `keyword` (`Parse_Image`,
+    /// then `Parse_Image_Map` or `Parse_Bump_Map`).
+    fn parse_image_block(&mut self, keyword: &str) -> PResult<ImageMapNode> {
+        let bump = keyword == "bump_map";
+        let pattern = keyword == "image_pattern";
+        self.expect_punct_with('{', || format!("after `{keyword}`"))?;
         let t = *self.peek()?;
         let format = match t.kind {
             TokenKind::Ident(w) if IMAGE_FORMATS.contains(&w) => {
@@ -412,17 +432,58 @@ impl<'a> Parser<'a> {
             once: false,
             filter_all: None,
             transmit_all: None,
+            gamma: None,
+            use_index: false,
+            use_alpha: false,
+            bump_size: None,
+        };
+        // `Parse_Image`: `gamma` (and `premultiplied`) right after the file name.
+        if self.peek_ident()? == Some("gamma") {
+            self.next()?;
+            if self.peek_ident()? == Some("srgb") {
+                self.next()?;
+                node.gamma = Some(None);
+            } else {
+                let start = self.peek()?.span;
+                let g = self.parse_float()?;
+                if g <= 0.0 {
+                    return Err(self.error(
+                        start.to(self.last_span),
+                        "gamma value must be positive.",
+                        "not positive",
+                    ));
+                }
+                node.gamma = Some(Some(g));
+            }
+        }
+        let items = if pattern {
+            "an image_pattern item (map_type, interpolate, once, use_colour, use_index, use_alpha)"
+        } else if bump {
+            "a bump_map item (map_type, interpolate, once, bump_size, use_colour, use_index)"
+        } else {
+            "an image_map item (map_type, interpolate, once, filter all, transmit all)"
         };
         loop {
             let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("image_map", || {
-                    "an image_map item (map_type, interpolate, once, filter all, transmit all)"
-                        .to_string()
-                })?;
+                self.close_or_expected(keyword, || items.to_string())?;
                 return Ok(node);
             };
             match word {
+                "bump_size" if bump => {
+                    self.next()?;
+                    node.bump_size = Some(self.parse_float()?);
+                }
+                "use_index" | "use_colour" | "use_color" if bump || pattern => {
+                    self.next()?;
+                    node.use_index = word == "use_index";
+                    node.use_alpha = false;
+                }
+                "use_alpha" if pattern => {
+                    self.next()?;
+                    node.use_alpha = true;
+                    node.use_index = false;
+                }
                 "map_type" | "interpolate" => {
                     self.next()?;
                     let start = self.peek()?.span;
@@ -452,7 +513,7 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     node.once = true;
                 }
-                "filter" | "transmit" => {
+                "filter" | "transmit" if !bump && !pattern => {
                     self.next()?;
                     let a = *self.peek()?;
                     if self.peek_ident()? != Some("all") {
@@ -471,10 +532,7 @@ impl<'a> Parser<'a> {
                     }
                 }
                 _ => {
-                    return Err(self.expected(
-                        t,
-                        "an image_map item (map_type, interpolate, once, filter all, transmit all) or `}`",
-                    ));
+                    return Err(self.expected(t, &format!("{items} or `}}`")));
                 }
             }
         }
@@ -483,7 +541,16 @@ impl<'a> Parser<'a> {
     /// `normal { ... }` after the keyword.
     pub(super) fn parse_normal(&mut self) -> PResult<NormalNode> {
         self.expect_punct('{', "after `normal`")?;
-        let mut node = NormalNode::default();
+        self.parse_normal_items('}')
+    }
+
+    /// Normal items up to and with `close` (`}` for a block, `]` for a normal map entry,
+    /// which holds a normal's body without braces; POV-Ray's `Parse_Tnormal`).
+    fn parse_normal_items(&mut self, close: char) -> PResult<NormalNode> {
+        let mut node = NormalNode {
+            default: self.default_texture.clone(),
+            ..NormalNode::default()
+        };
         if let Some(Value::Normal(n)) =
             self.leading_identifier(|v| matches!(v, Value::Normal(_)))?
         {
@@ -492,7 +559,11 @@ impl<'a> Parser<'a> {
         loop {
             let t = *self.peek()?;
             let Some(word) = self.peek_ident()? else {
-                self.close_or_expected("normal", || expected(Role::NormalItem))?;
+                if close == ']' {
+                    self.expect_punct(']', "to close the normal map entry")?;
+                } else {
+                    self.close_or_expected("normal", || expected(Role::NormalItem))?;
+                }
                 return Ok(node);
             };
             let special = match word {
@@ -505,18 +576,22 @@ impl<'a> Parser<'a> {
                 "facets" => Some(NormalPatternNode::Facets),
                 _ => None,
             };
+            if word == "bump_map" {
+                self.next()?;
+                let image = self.parse_image_block("bump_map")?;
+                let item = NormalItem::Pattern(
+                    NormalPatternNode::BumpMap(image),
+                    self.parse_normal_amount()?,
+                );
+                node.items
+                    .push(Spanned::new(item, t.span.to(self.last_span)));
+                continue;
+            }
             // image_map is a pigment.
             let block = matches!(
                 word,
                 "checker" | "hexagon" | "brick" | "square" | "triangular" | "cubic"
             );
-            if word == "average" {
-                return Err(self.error(
-                    t.span,
-                    "`average` in a normal needs a normal_map, which povrs does not support yet",
-                    "not supported here yet",
-                ));
-            }
             let generic = !block && word != "image_map" && PIGMENT_PATTERNS.contains(&word);
             let item = if let Some(k) = special {
                 self.next()?;
@@ -525,14 +600,6 @@ impl<'a> Parser<'a> {
                 // Without a list of normals a block pattern is a height field of its colour
                 // index (`Parse_Blend_List` gives no map); with one it is a normal map.
                 self.next()?;
-                let n = *self.peek()?;
-                if n.kind == TokenKind::Ident("normal") {
-                    return Err(self.error(
-                        n.span,
-                        format!("a list of normals after `{word}` is a POV-Ray feature that povrs does not support yet"),
-                        "normal list",
-                    ));
-                }
                 let pattern = match word {
                     "checker" => PatternNode::Checker(Vec::new()),
                     "hexagon" => PatternNode::Hexagon(Vec::new()),
@@ -541,6 +608,38 @@ impl<'a> Parser<'a> {
                     "cubic" => PatternNode::Cubic(Vec::new()),
                     _ => PatternNode::Brick(Vec::new()),
                 };
+                let count = match word {
+                    "hexagon" => 3,
+                    "square" => 4,
+                    "triangular" | "cubic" => 6,
+                    _ => 2,
+                };
+                if self.peek_ident()? == Some("normal") {
+                    // A list of normals (`Parse_Blend_List` of `NORMAL_TYPE`): each
+                    // `normal { … }` and an optional comma, at most `count`.
+                    node.items.push(Spanned::new(
+                        NormalItem::Pattern(NormalPatternNode::Value(pattern), None),
+                        t.span.to(self.last_span),
+                    ));
+                    let start = self.peek()?.span;
+                    let mut list = Vec::new();
+                    while list.len() < count && self.peek_ident()? == Some("normal") {
+                        self.next()?;
+                        list.push(self.parse_normal()?);
+                        self.eat_punct(',')?;
+                    }
+                    node.items.push(Spanned::new(
+                        NormalItem::NormalList(list),
+                        start.to(self.last_span),
+                    ));
+                    // The bump amount may still follow the list.
+                    let s = self.peek()?.span;
+                    if let Some(a) = self.parse_normal_amount()? {
+                        node.items
+                            .push(Spanned::new(NormalItem::BumpSize(a), s.to(self.last_span)));
+                    }
+                    continue;
+                }
                 NormalItem::Pattern(
                     NormalPatternNode::Value(pattern),
                     self.parse_normal_amount()?,
@@ -553,6 +652,20 @@ impl<'a> Parser<'a> {
                     NormalPatternNode::Value(pattern),
                     self.parse_normal_amount()?,
                 )
+            } else if word == "normal_map" {
+                self.next()?;
+                let average = node
+                    .items
+                    .iter()
+                    .rev()
+                    .find_map(|i| match &i.value {
+                        NormalItem::Pattern(p, _) => {
+                            Some(*p == NormalPatternNode::Value(PatternNode::Average))
+                        }
+                        _ => None,
+                    })
+                    .unwrap_or(false);
+                NormalItem::NormalMap(self.parse_normal_map(average)?)
             } else if word == "slope_map" {
                 self.next()?;
                 NormalItem::SlopeMap(self.parse_slope_map()?)
@@ -771,6 +884,24 @@ impl<'a> Parser<'a> {
         };
         self.expect_punct('}', "to close `warp`")?;
         Ok(node)
+    }
+
+    /// `normal_map { [v NORMAL_BODY] … }` after the keyword (`Parse_Blend_Map` of
+    /// `NORMAL_TYPE`); in an `average` the weight `v` may be left out (1).
+    fn parse_normal_map(&mut self, average: bool) -> PResult<Vec<(f64, NormalNode)>> {
+        self.parse_map_entries(
+            "normal_map",
+            "a normal map entry `[value normal body]`",
+            |p| {
+                let v = if average && !p.starts_float()? {
+                    1.0
+                } else {
+                    p.parse_float()?
+                };
+                p.eat_punct(',')?;
+                Ok((v, p.parse_normal_items(']')?))
+            },
+        )
     }
 
     /// `slope_map { [v <height, slope>] … }` after the keyword (`Parse_Blend_Map` of
