@@ -621,17 +621,10 @@ impl<'a> Parser<'a> {
                         NormalItem::Pattern(NormalPatternNode::Value(pattern), None),
                         t.span.to(self.last_span),
                     ));
-                    let start = self.peek()?.span;
-                    let mut list = Vec::new();
-                    while list.len() < count && self.peek_ident()? == Some("normal") {
-                        self.next()?;
-                        list.push(self.parse_normal()?);
-                        self.eat_punct(',')?;
-                    }
-                    node.items.push(Spanned::new(
-                        NormalItem::NormalList(list),
-                        start.to(self.last_span),
-                    ));
+                    let (list, span) =
+                        self.parse_blend_list("normal", count, |p| p.parse_normal())?;
+                    node.items
+                        .push(Spanned::new(NormalItem::NormalList(list), span));
                     // The bump amount may still follow the list.
                     let s = self.peek()?.span;
                     if let Some(a) = self.parse_normal_amount()? {
@@ -922,6 +915,25 @@ impl<'a> Parser<'a> {
 
     /// The `{ [ … ] … }` of a map after its keyword `keyword` (POV-Ray's `Parse_Blend_Map`):
     /// `entry` reads what follows each `[`, its `]` included; at least one entry.
+    /// The list of a block pattern (POV-Ray `Parse_Blend_List`): up to `count` blocks
+    /// introduced by `keyword` (`pigment`, `normal`, `texture`), each read by `item` after
+    /// the keyword and followed by an optional comma; with the span they cover.
+    pub(super) fn parse_blend_list<T>(
+        &mut self,
+        keyword: &str,
+        count: usize,
+        mut item: impl FnMut(&mut Self) -> PResult<T>,
+    ) -> PResult<(Vec<T>, Span)> {
+        let start = self.peek()?.span;
+        let mut list = Vec::new();
+        while list.len() < count && self.peek_ident()? == Some(keyword) {
+            self.next()?;
+            list.push(item(self)?);
+            self.eat_punct(',')?;
+        }
+        Ok((list, start.to(self.last_span)))
+    }
+
     pub(super) fn parse_map_entries<T>(
         &mut self,
         keyword: &str,

@@ -98,17 +98,10 @@ impl<'a> Parser<'a> {
                         if count > 0 && self.peek_ident()? == Some("texture") {
                             // A list of textures (`Parse_Blend_List`); missing ones are
                             // the default texture.
-                            let start = self.peek()?.span;
-                            let mut list = Vec::new();
-                            while list.len() < count && self.peek_ident()? == Some("texture") {
-                                self.next()?;
-                                list.push(self.parse_texture()?);
-                                self.eat_punct(',')?;
-                            }
-                            tex.items.push(Spanned::new(
-                                TextureItem::TextureList(list),
-                                start.to(self.last_span),
-                            ));
+                            let (list, span) =
+                                self.parse_blend_list("texture", count, |p| p.parse_texture())?;
+                            tex.items
+                                .push(Spanned::new(TextureItem::TextureList(list), span));
                         }
                         continue;
                     } else if let Some(m) = self.parse_pattern_modifier(w)? {
@@ -259,17 +252,10 @@ impl<'a> Parser<'a> {
                                 PigmentItem::Pattern(pat),
                                 t.span.to(self.last_span),
                             ));
-                            let start = self.peek()?.span;
-                            let mut list = Vec::new();
-                            while list.len() < count && self.peek_ident()? == Some("pigment") {
-                                self.next()?;
-                                list.push(self.parse_pigment()?);
-                                self.eat_punct(',')?;
-                            }
-                            pig.items.push(Spanned::new(
-                                PigmentItem::PigmentList(list),
-                                start.to(self.last_span),
-                            ));
+                            let (list, span) =
+                                self.parse_blend_list("pigment", count, |p| p.parse_pigment())?;
+                            pig.items
+                                .push(Spanned::new(PigmentItem::PigmentList(list), span));
                             continue;
                         }
                         PigmentItem::Pattern(pat)
