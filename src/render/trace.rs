@@ -350,7 +350,7 @@ impl<'s> Tracer<'s> {
             return c;
         }
         let noise = self.scene.settings.noise_generator;
-        apply_fogs(&atmosphere.fogs, ctx.ray, depth, c, noise)
+        apply_fogs(&atmosphere.fogs, ctx.ray, depth, c, noise, false)
     }
 
     /// Surface colour at the hit of a ray (POV-Ray `ComputeTextureColour`).
@@ -811,9 +811,15 @@ impl<'s> Tracer<'s> {
                     SmallVec::from_elem(None, area.size1 * area.size2);
                 let corners = (0, 0, area.size1 - 1, area.size2 - 1);
                 let axes = (axis1, axis2);
+                // Each grid light's shadow ray is fogged on its own way to the light.
+                // (POV-Ray fogs the average once, over the distance its last grid ray
+                // left; this differs from that by a few levels.)
                 self.area_shadow(light, area, p, lc, corners, 0, axes, &mut grid, interiors)
             }
-            None => self.point_shadow(light, p, l, dist, lc, interiors),
+            None => {
+                let fog = light.media_interaction && light.media_attenuation;
+                self.point_shadow(light, p, l, dist, lc, interiors, fog)
+            }
         }
     }
 
@@ -846,7 +852,8 @@ impl<'s> Tracer<'s> {
                 None => {
                     let offset = grid_offset(area, jittered(area, u, v), axis1, axis2);
                     let (ls, d) = light_ray(light, p, offset);
-                    let c = self.point_shadow(light, p, ls, d, lc, interiors);
+                    let fog = light.media_interaction && light.media_attenuation;
+                    let c = self.point_shadow(light, p, ls, d, lc, interiors, fog);
                     grid[cell] = Some(c);
                     c
                 }
@@ -900,6 +907,7 @@ impl<'s> Tracer<'s> {
     /// `projected_through`, none unless the ray meets that object before the light, and
     /// only what lies before the object can shadow; a shadowless light is not
     /// shadowed further.
+    #[allow(clippy::too_many_arguments)]
     fn point_shadow(
         &self,
         light: &LightSource,
@@ -908,6 +916,7 @@ impl<'s> Tracer<'s> {
         dist: f64,
         lc: Vec3,
         interiors: &Interiors<'s>,
+        fog: bool,
     ) -> Vec3 {
         let mut cut = SHADOW_TOLERANCE;
         if let Some(through) = &light.projected_through {
@@ -923,7 +932,7 @@ impl<'s> Tracer<'s> {
                 return lc;
             }
         }
-        self.shadow_filter(p, l, dist, cut, lc, interiors)
+        self.shadow_filter(p, l, dist, cut, lc, interiors, fog)
     }
 
     /// Reflectivity at cosine of incidence `cos_i` (POV-Ray `ComputeReflectivity`):
@@ -1153,6 +1162,27 @@ impl<'s> Tracer<'s> {
     /// blocker's: a blocker whose interior it is inside also fades the light by the
     /// distance travelled since the previous blocker, and an interior with
     /// `caustics` brightens it by `1 + |N·L|^caustics` (POV-Ray `ComputeShadowTexture`).
+    /// The light `c` on a stretch of a shadow ray from `from` along `l` of length `depth`,
+    /// dimmed by the fogs when the stretch runs through the atmosphere or hollow objects
+    /// (`inside`); a shadow ray takes none of the fogs' colour (POV-Ray `ComputeFog` for
+    /// a shadow test ray).
+    fn shadow_fog(
+        &self,
+        c: Vec3,
+        from: DVec3,
+        l: DVec3,
+        depth: f64,
+        inside: &Interiors<'s>,
+    ) -> Vec3 {
+        let fogs = &self.scene.atmosphere.fogs;
+        if fogs.is_empty() || !inside.iter().all(|i| i.hollow) || c.max_element() < EPSILON as f32 {
+            return c;
+        }
+        let noise = self.scene.settings.noise_generator;
+        apply_fogs(fogs, &Ray::new(from, l), depth, c, noise, true)
+    }
+
+    #[allow(clippy::too_many_arguments)]
     fn shadow_filter(
         &self,
         p: DVec3,
@@ -1161,6 +1191,7 @@ impl<'s> Tracer<'s> {
         cut: f64,
         mut lc: Vec3,
         interiors: &Interiors<'s>,
+        fog: bool,
     ) -> Vec3 {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
@@ -1169,8 +1200,23 @@ impl<'s> Tracer<'s> {
         if self.aggregate.any(objects, &ray, t_min, dist - cut, opaque) {
             return Vec3::ZERO;
         }
+        // With `media_interaction` and `media_attenuation`, the fogs act on each stretch
+        // of the shadow ray through the atmosphere or hollow objects, from the point
+        // towards the light (POV-Ray `ComputeShadowMedia`, and `TraceShadowRay` for the
+        // stretch left before the light).
+        let fogged = |c: Vec3, from: DVec3, depth: f64, inside: &Interiors<'s>| {
+            if fog {
+                self.shadow_fog(c, from, l, depth, inside)
+            } else {
+                c
+            }
+        };
         if !self.any_transparent {
-            return lc;
+            return if dist > SHADOW_TOLERANCE {
+                fogged(lc, p, dist, interiors)
+            } else {
+                lc
+            };
         }
         let transparent = |i: usize| self.transparent_blocker[i];
         let mut inside = interiors.clone();
@@ -1185,7 +1231,11 @@ impl<'s> Tracer<'s> {
                 remaining - cut,
                 transparent,
             ) else {
-                return lc;
+                return if remaining > SHADOW_TOLERANCE {
+                    fogged(lc, origin, remaining, &inside)
+                } else {
+                    lc
+                };
             };
             let hit = seg.at(t);
             // The normal turned to face the shadow ray; hit from inside, the interior
@@ -1229,6 +1279,7 @@ impl<'s> Tracer<'s> {
                 f *= interior.fade(t);
             }
             lc *= f;
+            lc = fogged(lc, origin, t, &inside);
             // The shadow ray enters the blocker's interior, or leaves it if it was inside
             // (POV-Ray `ComputeShadowMedia`).
             if !remove_interior(&mut inside, &leaf.interior) {

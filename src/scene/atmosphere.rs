@@ -172,8 +172,16 @@ impl Fog {
 /// Every fog over the `depth` of `ray`, applied to the colour `c` seen at its end
 /// (POV-Ray `Trace::ComputeFog`): each fog lets through `max(exp(−depth/distance),
 /// transmit)` of the light, filtered by its colour by `filter`, and adds its colour for
-/// what it holds back. `fogs` are in scene order; POV-Ray sums them last first.
-pub fn apply_fogs(fogs: &[Fog], ray: &Ray, depth: f64, c: Vec3, noise: NoiseGenerator) -> Vec3 {
+/// what it holds back, except on a shadow ray (`shadow`), which it only dims. `fogs` are
+/// in scene order; POV-Ray sums them last first.
+pub fn apply_fogs(
+    fogs: &[Fog],
+    ray: &Ray,
+    depth: f64,
+    c: Vec3,
+    noise: NoiseGenerator,
+    shadow: bool,
+) -> Vec3 {
     let mut sum_att = Vec3::ONE;
     let mut sum_col = Vec3::ZERO;
     for fog in fogs.iter().rev() {
@@ -192,7 +200,9 @@ pub fn apply_fogs(fogs: &[Fog], ray: &Ray, depth: f64, c: Vec3, noise: NoiseGene
             scale(sum_att.y, fc.rgb.y),
             scale(sum_att.z, fc.rgb.z),
         );
-        sum_col += super::colour::scale(fc.rgb, 1.0 - att);
+        if !shadow {
+            sum_col += super::colour::scale(fc.rgb, 1.0 - att);
+        }
     }
     sum_col + sum_att * c
 }
