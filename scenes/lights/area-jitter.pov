@@ -1,5 +1,6 @@
 // Jittered area lights, drawing from POV-Ray's random sequence: a plain grid, an
-// adaptive one, a circular oriented one and one with area_illumination.
+// adaptive one, a circular oriented one and one with area_illumination. Markers without
+// diffuse, specular or phong look at no light, so they draw no numbers.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 6, -10> look_at <0, 0.5, 0> angle 55 }
@@ -17,3 +18,5 @@ blob { threshold 0.5
   sphere { <-0.4, 0, 0>, 0.9, 1 pigment { rgb <1, 0.8, 0.2> } }
   sphere { <0.4, 0, 0>, 0.9, 1 pigment { rgb <0.2, 0.8, 1> } }
   translate <0, 0.6, -2.5> }
+sphere { <-5, 7, -4>, 0.3 pigment { rgb <1, 1, 0.5> } finish { diffuse 0 ambient 1 } no_shadow }
+sphere { <0, 2.8, -1.5>, 0.3 pigment { rgb <0.5, 1, 1> } finish { diffuse 0 ambient 0.8 } no_shadow }

@@ -619,6 +619,15 @@ impl<'s> Tracer<'s> {
         // Ambient and emission: C·ambient·ambient_light·att + C·emission·att.
         let mut s =
             c * finish.ambient * scene.settings.ambient_light * att + c * finish.emission * att;
+        // No light is looked at (nor shadow-tested) for a finish without diffuse,
+        // backside diffuse, specular or phong (POV-Ray `ComputeLightedTexture`).
+        if finish.diffuse == 0.0
+            && finish.diffuse_back == 0.0
+            && finish.specular == 0.0
+            && finish.phong == 0.0
+        {
+            return s;
+        }
         // The scene's lights unless the object is in a light group without
         // `global_lights`, then its group's (POV-Ray `ComputeDiffuseLight`).
         let (group, no_global) = at.lights;
