@@ -882,18 +882,11 @@ impl<'a> Parser<'a> {
     /// `normal_map { [v NORMAL_BODY] … }` after the keyword (`Parse_Blend_Map` of
     /// `NORMAL_TYPE`); in an `average` the weight `v` may be left out (1).
     fn parse_normal_map(&mut self, average: bool) -> PResult<Vec<(f64, NormalNode)>> {
-        self.parse_map_entries(
+        self.parse_blend_map(
             "normal_map",
             "a normal map entry `[value normal body]`",
-            |p| {
-                let v = if average && !p.starts_float()? {
-                    1.0
-                } else {
-                    p.parse_float()?
-                };
-                p.eat_punct(',')?;
-                Ok((v, p.parse_normal_items(']')?))
-            },
+            average,
+            Self::parse_normal_items,
         )
     }
 
@@ -932,6 +925,27 @@ impl<'a> Parser<'a> {
             self.eat_punct(',')?;
         }
         Ok((list, start.to(self.last_span)))
+    }
+
+    /// A map of bodies (POV-Ray `Parse_Blend_Map`): `[v BODY] …` after `keyword`, each
+    /// body read by `body` up to its `]`; in an `average` the value `v` may be left out
+    /// (1). `what` names an entry in messages.
+    pub(super) fn parse_blend_map<T>(
+        &mut self,
+        keyword: &str,
+        what: &str,
+        average: bool,
+        body: fn(&mut Self, char) -> PResult<T>,
+    ) -> PResult<Vec<(f64, T)>> {
+        self.parse_map_entries(keyword, what, |p| {
+            let v = if average && !p.starts_float()? {
+                1.0
+            } else {
+                p.parse_float()?
+            };
+            p.eat_punct(',')?;
+            Ok((v, body(p, ']')?))
+        })
     }
 
     pub(super) fn parse_map_entries<T>(

@@ -129,18 +129,11 @@ impl<'a> Parser<'a> {
     /// `texture_map { [v TEXTURE_BODY] … }` after the keyword; in an `average` the
     /// weight `v` may be left out (1).
     fn parse_texture_map(&mut self, average: bool) -> PResult<Vec<(f64, TextureNode)>> {
-        self.parse_map_entries(
+        self.parse_blend_map(
             "texture_map",
             "a texture map entry `[value texture body]`",
-            |p| {
-                let v = if average && !p.starts_float()? {
-                    1.0
-                } else {
-                    p.parse_float()?
-                };
-                p.eat_punct(',')?;
-                Ok((v, p.parse_texture_items(']')?))
-            },
+            average,
+            Self::parse_texture_items,
         )
     }
 
@@ -290,18 +283,11 @@ impl<'a> Parser<'a> {
     /// `pigment_map { [v PIGMENT_BODY] … }` after the keyword; in an `average` the weight
     /// `v` may be left out (1).
     fn parse_pigment_map(&mut self, average: bool) -> PResult<Vec<(f64, PigmentNode)>> {
-        self.parse_map_entries(
+        self.parse_blend_map(
             "pigment_map",
             "a pigment map entry `[value pigment body]`",
-            |p| {
-                let v = if average && !p.starts_float()? {
-                    1.0
-                } else {
-                    p.parse_float()?
-                };
-                p.eat_punct(',')?;
-                Ok((v, p.parse_pigment_items(']')?))
-            },
+            average,
+            Self::parse_pigment_items,
         )
     }
 
