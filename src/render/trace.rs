@@ -159,12 +159,37 @@ fn layer_normal(frames: &Frames<'_>, layer: &Texture, raw: DVec3, q: DVec3) -> D
     n
 }
 
-/// `f·a + (1 − f)·b` channel by channel, each product rounded to single precision as
-/// POV-Ray's colours are (`value1 * resultcolour + value2 * c2`).
-fn blend_two(a: Vec3, b: Vec3, f: f64) -> Vec3 {
-    let g = 1.0 - f;
-    let mix = |x: f32, y: f32| (x as f64 * f) as f32 + (y as f64 * g) as f32;
-    Vec3::new(mix(a.x, b.x), mix(a.y, b.y), mix(a.z, b.z))
+/// The colour (or shadow filter) a texture pattern makes at pattern point `t` from
+/// what `entry` gives for each of its entries (POV-Ray `ComputeOneTextureColour`): the
+/// entry above the value first, then the one below, blended as `f·a + (1 − f)·b` with
+/// each product rounded to single precision (`value1 * resultcolour + value2 * c2`); or
+/// `Σ wᵢ·cᵢ / Σ wᵢ` for `average` (`ComputeAverageTextureColours`).
+fn mix_entries<'s>(
+    tp: &'s TexturePattern,
+    t: DVec3,
+    mut entry: impl FnMut(&'s Texture) -> Vec3,
+) -> Vec3 {
+    match tp.blend(t) {
+        TextureBlend::Map { cur, prev: None } => entry(cur),
+        TextureBlend::Map {
+            cur,
+            prev: Some((prev, f)),
+        } => {
+            let (a, b) = (entry(cur), entry(prev));
+            let g = 1.0 - f;
+            let mix = |x: f32, y: f32| (x as f64 * f) as f32 + (y as f64 * g) as f32;
+            Vec3::new(mix(a.x, b.x), mix(a.y, b.y), mix(a.z, b.z))
+        }
+        TextureBlend::Average(entries) => {
+            let mut sum = Vec3::ZERO;
+            let mut total = 0.0f32;
+            for (w, tex) in entries {
+                sum += entry(tex) * *w;
+                total += *w;
+            }
+            sum / total
+        }
+    }
 }
 
 impl SurfacePoint<'_, '_> {
@@ -440,26 +465,7 @@ impl<'s> Tracer<'s> {
             };
             self.texture_colour(ctx, &entry_at, tex, weight, level)
         };
-        match tp.blend(t) {
-            TextureBlend::Map { cur, prev: None } => entry(cur),
-            // The entry above is lit first, then the one below.
-            TextureBlend::Map {
-                cur,
-                prev: Some((prev, f)),
-            } => {
-                let c = entry(cur);
-                blend_two(c, entry(prev), f)
-            }
-            TextureBlend::Average(entries) => {
-                let mut sum = Vec3::ZERO;
-                let mut total = 0.0f32;
-                for (w, tex) in entries {
-                    sum += entry(tex) * *w;
-                    total += *w;
-                }
-                sum / total
-            }
-        }
+        mix_entries(tp, t, entry)
     }
 
     /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
@@ -1322,25 +1328,7 @@ impl<'s> ShadowPoint<'s> {
         if let Some(tp) = texture.pattern.as_deref() {
             let t = tp.point(q);
             let frames = push_frame(frames, tp);
-            return match tp.blend(t) {
-                TextureBlend::Map { cur, prev: None } => self.filter(cur, t, frames),
-                TextureBlend::Map {
-                    cur,
-                    prev: Some((prev, f)),
-                } => {
-                    let c = self.filter(cur, t, frames);
-                    blend_two(c, self.filter(prev, t, frames), f)
-                }
-                TextureBlend::Average(entries) => {
-                    let mut sum = Vec3::ZERO;
-                    let mut total = 0.0f32;
-                    for (w, tex) in entries {
-                        sum += self.filter(tex, t, frames) * *w;
-                        total += *w;
-                    }
-                    sum / total
-                }
-            };
+            return mix_entries(tp, t, |tex| self.filter(tex, t, frames));
         }
         let caustics = self.leaf.interior.caustics;
         let mut f = Vec3::ONE;
