@@ -671,6 +671,18 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a colour then a pigment in `checker`'s list (POV-Ray: \"No matching } in 'pigment', pigment found instead\")",
+        file: "checker-colour-then-pigment.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a comparison as a declared value without parentheses (POV-Ray wants the `;` there)",
+        file: "relation-in-declare.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a short list of normals after `brick` (POV-Ray 3.7.0.10 crashes)",
         file: "normal-list-short.pov",
         args: &[],

@@ -1080,6 +1080,19 @@ pub enum PatternNode {
 }
 
 impl PatternNode {
+    /// Whether a block pattern was given colours after its keyword (`checker rgb 1 …`).
+    pub fn has_colour_list(&self) -> bool {
+        match self {
+            PatternNode::Checker(c)
+            | PatternNode::Brick(c)
+            | PatternNode::Hexagon(c)
+            | PatternNode::Square(c)
+            | PatternNode::Triangular(c)
+            | PatternNode::Cubic(c) => !c.is_empty(),
+            _ => false,
+        }
+    }
+
     /// How many pigments, normals or textures a block pattern takes in a list (0 for a
     /// pattern that takes a map).
     pub fn list_len(&self) -> usize {

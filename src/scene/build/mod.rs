@@ -310,6 +310,25 @@ fn resolve_pigment(p: &mut Pigment, scene: NoiseGenerator, waves: u32) {
     }
 }
 
+/// The global settings a pattern without its own uses: `noise_generator` and
+/// `number_of_waves`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PatternSettings {
+    /// The scene's noise generator (default 2).
+    pub noise_generator: NoiseGenerator,
+    /// The scene's `number_of_waves`.
+    pub waves: u32,
+}
+
+impl Default for PatternSettings {
+    fn default() -> Self {
+        PatternSettings {
+            noise_generator: NoiseGenerator::default(),
+            waves: DEFAULT_WAVES,
+        }
+    }
+}
+
 /// What building an object needs besides its node.
 struct BuildContext<'a> {
     file: &'a dyn Locate,
@@ -329,6 +348,7 @@ struct BuildContext<'a> {
 pub fn function_pigment(
     node: &PigmentNode,
     sources: &dyn Locate,
+    scene: PatternSettings,
 ) -> Result<Pigment, Box<SyntaxError>> {
     let files = FileResolver::default();
     let ctx = BuildContext {
@@ -340,7 +360,9 @@ pub fn function_pigment(
         scene_lights: Default::default(),
     };
     let mut transform = Transform::IDENTITY;
-    material::build_pigment(&ctx, node, Pigment::default(), &mut transform)
+    let mut p = material::build_pigment(&ctx, node, Pigment::default(), &mut transform)?;
+    resolve_pigment(&mut p, scene.noise_generator, scene.waves);
+    Ok(p)
 }
 
 /// The pattern of a pattern function (`function { pattern { … } }`, POV-Ray's
@@ -350,6 +372,7 @@ pub fn function_pattern(
     node: &PigmentNode,
     span: Span,
     sources: &dyn Locate,
+    scene: PatternSettings,
 ) -> Result<super::texture::PatternPigment, Box<SyntaxError>> {
     let error = |span: Span, message: &str, label: &str| {
         Box::new(SyntaxError::new(sources, span, message.to_string(), label))
@@ -373,7 +396,7 @@ pub fn function_pattern(
             _ => {}
         }
     }
-    match function_pigment(node, sources)? {
+    match function_pigment(node, sources, scene)? {
         Pigment::Pattern(mut pp) => {
             // Block patterns give their raw colour index: POV-Ray sets their frequency
             // to 0 when it reads the pattern keyword.

@@ -531,11 +531,22 @@ fn height_field(ctx: &BuildContext, h: &HeightFieldNode) -> Result<HeightField, 
             height,
             function,
         } => {
-            let map =
-                crate::scene::shape::height_field::function_heights(*width, *height, |x, y| {
-                    function.eval(&[x, y, 0.0])
+            use crate::scene::shape::height_field::{function_colour_heights, function_heights};
+            let map = if function.is_vector() {
+                // A pigment function fills a 16-bit colour image (`Make_Pattern_Image`);
+                // other vector functions POV-Ray refuses.
+                function_colour_heights(*width, *height, |x, y| {
+                    match function.eval_vector(&[x, y, 0.0]) {
+                        Some((c, 5)) => Ok([c[0], c[1], c[2]]),
+                        _ => Err("a height field's function must give a number or be a pigment function, \
+                                  not a transform or spline function"
+                            .to_string()),
+                    }
                 })
-                .map_err(|e| Box::new(SyntaxError::new(ctx.file, h.file_span, e, "function")))?;
+            } else {
+                function_heights(*width, *height, |x, y| function.eval(&[x, y, 0.0]))
+            }
+            .map_err(|e| Box::new(SyntaxError::new(ctx.file, h.file_span, e, "function")))?;
             (map, *width, *height)
         }
     };

@@ -636,6 +636,29 @@ pub fn function_heights(
     Ok(out)
 }
 
+/// The heights of `height_field { function W, H { pigment { … } } }`, in the order of
+/// [`function_heights`]: POV-Ray samples the pigment into a 16-bit colour image without
+/// premultiplied alpha (`Make_Pattern_Image`), each channel stored as
+/// `unsigned short(c · 65535f)` as [`grey16_store`] does, and reads it back as a colour
+/// image of more than 8 bits, by its weighted grey.
+pub fn function_colour_heights(
+    width: usize,
+    height: usize,
+    mut f: impl FnMut(f64, f64) -> Result<[f64; 3], String>,
+) -> Result<Vec<u16>, String> {
+    let mut out = vec![0; width * height];
+    for j in 0..height {
+        let y = j as f64 / (height as f64 - 1.0);
+        let row = &mut out[(height - 1 - j) * width..(height - j) * width];
+        for (i, cell) in row.iter_mut().enumerate() {
+            let x = i as f64 / (width as f64 - 1.0);
+            let c = f(x, y)?;
+            *cell = rgb16(c.map(|v| grey16_store(v as f32)));
+        }
+    }
+    Ok(out)
+}
+
 /// A grey value stored in a 16-bit grey image as POV-Ray's `GrayImage::SetGrayValue`
 /// does, `unsigned short(gray * 65535.0f)` with no clipping: on x86-64 the float goes to
 /// a 32-bit integer by truncation (the "integer indefinite" `i32::MIN` when it is out of

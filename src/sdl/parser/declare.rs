@@ -18,7 +18,7 @@ impl<'a> Parser<'a> {
             if let TokenKind::Str(_) = t.kind {
                 return Ok(Value::Str(self.parse_string()?));
             }
-            return Ok(Value::Num(self.parse_full_expr()?));
+            return Ok(Value::Num(self.parse_expr()?));
         };
         /// What a declared name holds, as far as reading a value needs to know.
         enum Held {
@@ -47,7 +47,7 @@ impl<'a> Parser<'a> {
                 self.next()?;
                 self.used_symbol = Some((w, at));
                 self.primed = Some(n);
-                return Ok(Value::Num(self.parse_full_expr()?));
+                return Ok(Value::Num(self.parse_expr()?));
             }
             // A function or spline called starts an expression.
             Some(Held::Callable)
@@ -55,7 +55,7 @@ impl<'a> Parser<'a> {
                     .raw_after(t)
                     .is_some_and(|a| a.kind == TokenKind::Punct('(')) =>
             {
-                return Ok(Value::Num(self.parse_full_expr()?));
+                return Ok(Value::Num(self.parse_expr()?));
             }
             Some(_) => {
                 self.next()?;
@@ -63,7 +63,7 @@ impl<'a> Parser<'a> {
                 if let Value::Num(n) = v {
                     // An array element that is a number starts an expression.
                     self.primed = Some(n);
-                    return Ok(Value::Num(self.parse_full_expr()?));
+                    return Ok(Value::Num(self.parse_expr()?));
                 }
                 return Ok(v);
             }
@@ -152,7 +152,7 @@ impl<'a> Parser<'a> {
             w if is_unsupported_keyword(w) && !is_expression_word(w) => {
                 return Err(self.expected(t, "a value"));
             }
-            _ => Value::Num(self.parse_full_expr()?),
+            _ => Value::Num(self.parse_expr()?),
         })
     }
 
@@ -640,7 +640,7 @@ impl<'a> Parser<'a> {
             let par = self.parse_float()?;
             self.eat_punct(',')?;
             let at = self.peek()?.span;
-            let v = self.parse_full_expr()?;
+            let v = self.parse_expr()?;
             if v.n > 5 {
                 return Err(self.error(
                     at.to(self.last_span),

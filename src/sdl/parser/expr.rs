@@ -1,6 +1,8 @@
 //! Expression grammar, with POV-Ray's levels (`express.cpp`): a float or vector
 //! expression where the grammar expects one is a sum of terms (`Parse_Float` reads
-//! `Parse_Rel_Factor`); inside parentheses, in declarations and macro arguments the full
+//! `Parse_Rel_Factor`), and so is a declared value, a macro argument, an array element or a
+//! spline point (`Parse_RValue` reads `Parse_Unknown_Vector`, a sum too: `<a,b> <c,d>` in
+//! an initialiser is two vectors, not a comparison); inside parentheses the full
 //! expression adds comparisons, `&`, `|` and `? :`.
 
 use glam::DVec3;

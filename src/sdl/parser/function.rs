@@ -157,11 +157,13 @@ impl<'a> Parser<'a> {
                     &node,
                     span,
                     self.sources,
+                    self.pattern_settings,
                 )?))
             } else {
                 Body::Pigment(Box::new(crate::scene::build::function_pigment(
                     &node,
                     self.sources,
+                    self.pattern_settings,
                 )?))
             };
             self.expect_punct('}', "to close the function")?;

@@ -160,6 +160,9 @@ pub(super) struct Parser<'a> {
     utf8_strings: bool,
     /// Whether POV-Ray's warning about spline functions (an experimental feature) was given.
     warned_spline_function: bool,
+    /// The `noise_generator` and `number_of_waves` of the global settings read so far:
+    /// what the patterns of a function built while parsing use when they set none.
+    pub(super) pattern_settings: crate::scene::build::PatternSettings,
 }
 
 /// Words that start or modify a colour.
@@ -194,6 +197,7 @@ impl<'a> Parser<'a> {
             queried: Default::default(),
             utf8_strings: false,
             warned_spline_function: false,
+            pattern_settings: Default::default(),
         }
     }
 
@@ -545,14 +549,17 @@ impl<'a> Parser<'a> {
             .is_some_and(|e| f(&e.borrow().value))
     }
 
-    /// Whether `name` is declared as a float, vector or colour.
+    /// Whether `name` is declared as a float, vector or colour, or as an array of them (an
+    /// element `A[i]` is then read; POV-Ray's tokenizer gives the element's own kind).
     pub(super) fn is_numeric_symbol(&self, name: &str) -> bool {
-        self.symbol_is(name, |v| matches!(v, Value::Num(_)))
+        self.symbol_is(name, |v| element_is(v, |v| matches!(v, Value::Num(_))))
     }
 
-    /// Whether `name` is declared as a float.
+    /// Whether `name` is declared as a float, or as an array of floats.
     pub(super) fn is_float_symbol(&self, name: &str) -> bool {
-        self.symbol_is(name, |v| matches!(v, Value::Num(n) if n.n == 1))
+        self.symbol_is(name, |v| {
+            element_is(v, |v| matches!(v, Value::Num(n) if n.n == 1))
+        })
     }
 
     /// The raw token after `t`, the token just peeked, without carrying anything out;
@@ -752,6 +759,16 @@ impl<'a> Parser<'a> {
 }
 
 /// Words that begin an object statement.
+/// Whether `v`, or the elements of `v` when it is an array, are values that `want`
+/// accepts. An array's elements share one kind (POV-Ray 3.7 refuses an element of another
+/// kind), so its first set element answers.
+fn element_is(v: &Value, want: impl Fn(&Value) -> bool) -> bool {
+    match v {
+        Value::Array(a) => a.items.iter().flatten().next().is_some_and(want),
+        v => want(v),
+    }
+}
+
 pub(super) fn object_word(w: &str) -> bool {
     has_role(w, Role::Shape)
 }

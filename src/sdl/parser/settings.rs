@@ -79,6 +79,9 @@ impl<'a> Parser<'a> {
                             "1, 2 or 3",
                         ));
                     }
+                    self.pattern_settings.noise_generator =
+                        crate::scene::noise::NoiseGenerator::from_number(v as i64)
+                            .unwrap_or_default();
                     GlobalSetting::NoiseGenerator(v)
                 }
                 "number_of_waves" => {
@@ -93,6 +96,7 @@ impl<'a> Parser<'a> {
                         );
                         v = 1.0;
                     }
+                    self.pattern_settings.waves = v.clamp(1.0, i32::MAX as f64) as u32;
                     GlobalSetting::NumberOfWaves(v)
                 }
                 _ => {

@@ -236,11 +236,27 @@ impl<'a> Parser<'a> {
                         .unwrap_or(false);
                     PigmentItem::PigmentMap(self.parse_pigment_map(average)?)
                 }
+                TokenKind::Ident("pigment")
+                    if pig.items.last().is_some_and(
+                        |i| matches!(&i.value, PigmentItem::Pattern(p) if p.has_colour_list()),
+                    ) =>
+                {
+                    return Err(self.error(
+                        t.span,
+                        "a block pattern's list holds colours or pigments, not both: \
+                         this `pigment` follows the pattern's colours",
+                        "after colours",
+                    ));
+                }
                 TokenKind::Ident(w) => {
                     if let Some(pat) = self.parse_pigment_pattern(w)? {
                         let count = pat.list_len();
-                        if count > 0 && self.peek_ident()? == Some("pigment") {
-                            // A list of pigments instead of colours (`Parse_Blend_List`).
+                        if count > 0
+                            && !pat.has_colour_list()
+                            && self.peek_ident()? == Some("pigment")
+                        {
+                            // A list of pigments instead of colours (`Parse_Blend_List`:
+                            // the first entry decides, so colours and pigments never mix).
                             pig.items.push(Spanned::new(
                                 PigmentItem::Pattern(pat),
                                 t.span.to(self.last_span),
