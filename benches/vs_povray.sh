@@ -41,7 +41,7 @@ povrs="$root/target/release/povrs"
 work=$(mktemp -d /tmp/povrs-bench.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 cp -r scenes "$work/"
-cp benches/macro-calls.pov benches/csg-field.pov benches/layered-textures.pov "$work/"
+cp benches/macro-calls.pov benches/csg-field.pov benches/layered-textures.pov benches/mirrors-glass.pov "$work/"
 "$povrs" generate --triangles 1000000 -o "$work/mesh-1m.pov" >/dev/null
 "$povrs" generate --spheres 1000 -o "$work/spheres-1000.pov" >/dev/null
 
@@ -62,6 +62,8 @@ cases=(
     "csg-field-400|csg-field.pov|$big_w|$big_h|off"
     # 48 balls and a floor with three layers of turbulent patterns or a texture_map each.
     "layered-textures|layered-textures.pov|$big_w|$big_h|0.3"
+    # Mirrors, glass balls and a glass slab, with a 5x5 adaptive area light.
+    "mirrors-glass|mirrors-glass.pov|$big_w|$big_h|0.3"
     # Parsing: 100,000 macro calls in a #while loop, a tiny image.
     "macro-calls-100k|macro-calls.pov|160|120|off"
 )

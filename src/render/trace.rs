@@ -1234,7 +1234,8 @@ impl<'s> Tracer<'s> {
             };
         }
         let transparent = |i: usize| self.transparent_blocker[i];
-        let mut inside = interiors.clone();
+        // The interiors the ray is in, copied only once it passes a blocker.
+        let mut inside = std::borrow::Cow::Borrowed(interiors);
         let mut origin = p;
         let mut remaining = dist;
         loop {
@@ -1297,8 +1298,9 @@ impl<'s> Tracer<'s> {
             lc = fogged(lc, origin, t, &inside);
             // The shadow ray enters the blocker's interior, or leaves it if it was inside
             // (POV-Ray `ComputeShadowMedia`).
-            if !remove_interior(&mut inside, &leaf.interior) {
-                inside.push(&leaf.interior);
+            let inside_mut = inside.to_mut();
+            if !remove_interior(inside_mut, &leaf.interior) {
+                inside_mut.push(&leaf.interior);
             }
             if lc.max_element() <= 0.0 {
                 return Vec3::ZERO;
