@@ -683,6 +683,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "something other than a pigment in `bokeh`",
+        file: "bokeh-unclosed.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a short list of normals after `brick` (POV-Ray 3.7.0.10 crashes)",
         file: "normal-list-short.pov",
         args: &[],

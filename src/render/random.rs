@@ -54,6 +54,30 @@ pub fn next() -> f64 {
     sequence()[i]
 }
 
+/// A fresh stream of doubles in `[0, 1)` (POV-Ray's `GetRandomDoubleGenerator(0, 1)`:
+/// MT19937 from seed 5489, each word scaled by 2⁻³², the first number dropped).
+pub struct UniformDoubles(Mt19937);
+
+impl UniformDoubles {
+    /// The stream, at its second number.
+    pub fn new() -> UniformDoubles {
+        let mut mt = Mt19937::new(5489);
+        mt.next();
+        UniformDoubles(mt)
+    }
+
+    /// The next number.
+    pub fn next_double(&mut self) -> f64 {
+        self.0.next() as f64 / 4_294_967_296.0
+    }
+}
+
+impl Default for UniformDoubles {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 /// The 32-bit Mersenne twister MT19937.
 struct Mt19937 {
     state: [u32; 624],

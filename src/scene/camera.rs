@@ -172,7 +172,7 @@ impl Camera {
                     h_angle = h;
                     v_angle = v;
                 }
-                CameraItem::Normal(_) | CameraItem::MeshCamera(_) => {}
+                CameraItem::Normal(_) | CameraItem::MeshCamera(_) | CameraItem::Bokeh(_) => {}
                 CameraItem::Aperture(a) => aperture = a,
                 CameraItem::BlurSamples(lo, hi) => {
                     min_samples = lo;

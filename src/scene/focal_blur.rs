@@ -182,6 +182,37 @@ impl Lens {
     }
 }
 
+impl Lens {
+    /// Draws the sample positions from the shape of a `bokeh` pigment, as
+    /// `TracePixel::FocalBlurData` does: points of the 2-D Halton sequence (bases 2 and
+    /// 3) on `[−0.5, 0.5]²`, each kept when a number of a fresh Mersenne-twister stream
+    /// is at most `weight(x + 0.5, y + 0.5)` (the pigment's grey there) plus the tries so
+    /// far over `samples²` (which ends the search on a black pigment). The jitter is
+    /// `0.5 / √samples` and the confidence test runs on batches of 4.
+    pub fn use_bokeh(&mut self, weight: impl Fn(f64, f64) -> f64) {
+        let n = self.settings.samples as usize;
+        self.max_jitter = 0.5 / (n as f64).sqrt();
+        self.steps = &[];
+        let max_tries = (n as f64) * (n as f64);
+        let mut random = crate::render::random::UniformDoubles::new();
+        let mut tries = 0usize;
+        let mut index = 0usize;
+        self.grid.clear();
+        for _ in 0..n {
+            let v = loop {
+                let v = DVec2::new(-0.5 + halton(2, index), -0.5 + halton(3, index));
+                index += 1;
+                let w = weight(v.x + 0.5, v.y + 0.5) + tries as f64 / max_tries;
+                tries += 1;
+                if random.next_double() <= w {
+                    break v;
+                }
+            };
+            self.grid.push(v);
+        }
+    }
+}
+
 /// The sample positions past the standard grid: Halton points on the disc of radius 1/2
 /// (bases 2 and 3), each skipped while its cell of an odd `g × g` grid is taken or it lies
 /// outside the disc, as long as enough candidates remain.

@@ -286,6 +286,9 @@ pub enum CameraItem {
     BlurSamples(i32, i32),
     /// `focal_point <v>`
     FocalPoint(DVec3),
+    /// `bokeh { [pigment { … }] }`: the lens's shape for focal blur, the pigment read on
+    /// the unit square of the aperture (the last pigment given; none keeps the round lens).
+    Bokeh(Option<Box<PigmentNode>>),
     /// `confidence F` (ignored with a warning outside `(0, 1)`).
     Confidence(f64),
     /// `variance F` (ignored with a warning outside `[0, 1]`).

@@ -170,7 +170,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("blue", true, &[]),
     kw("blur_samples", true, &[Role::CameraItem]),
     kw("bmp", false, &[]),
-    kw("bokeh", false, &[]),
+    kw("bokeh", true, &[Role::CameraItem]),
     kw("bounded_by", true, &[Role::ObjectModifier]),
     kw("box", true, &[Role::Statement, Role::Shape]),
     kw("boxed", true, &[Role::PigmentItem, Role::NormalItem]),

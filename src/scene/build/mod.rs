@@ -110,6 +110,22 @@ pub fn build_scene_with(
                         _ => {}
                     }
                 }
+                // The last `bokeh` pigment shapes the lens (`FocalBlurData`), read where
+                // the scene is built, as POV-Ray reads it before the render.
+                let bokeh = items.iter().rev().find_map(|i| match &i.value {
+                    CameraItem::Bokeh(p) => Some(p),
+                    _ => None,
+                });
+                if let (Some(Some(node)), Some(lens)) = (bokeh, c.focal_blur.as_mut()) {
+                    let mut transform = Transform::IDENTITY;
+                    let mut pigment =
+                        material::build_pigment(&ctx, node, Pigment::default(), &mut transform)?;
+                    resolve_pigment(&mut pigment, noise_generator, number_of_waves);
+                    lens.use_bokeh(|u, v| {
+                        let c = pigment.colour_at(glam::DVec3::new(u, v, 0.0)).rgb;
+                        (0.297 * c.x as f64 + 0.589 * c.y as f64 + 0.114 * c.z as f64) as f32 as f64
+                    });
+                }
                 camera = c;
                 for w in ws {
                     match w {

@@ -146,6 +146,19 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     CameraItem::Aperture(self.parse_float()?)
                 }
+                "bokeh" => {
+                    // `bokeh { pigment { … } … }` (POV-Ray `Parse_Camera`): the last
+                    // pigment counts.
+                    self.next()?;
+                    self.expect_punct('{', "after `bokeh`")?;
+                    let mut pigment = None;
+                    while self.peek_ident()? == Some("pigment") {
+                        self.next()?;
+                        pigment = Some(Box::new(self.parse_pigment()?));
+                    }
+                    self.expect_punct('}', "to close `bokeh` (it holds a `pigment { … }`)")?;
+                    CameraItem::Bokeh(pigment)
+                }
                 "confidence" | "variance" => {
                     self.next()?;
                     let v = self.parse_float()?;
