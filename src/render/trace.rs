@@ -20,6 +20,7 @@ use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::interior::Interior;
 use crate::scene::light::{AreaLight, LightKind, LightSource};
+use crate::scene::pattern::Surface;
 use crate::scene::texture::{Finish, Texture, TextureBlend, TexturePattern};
 use crate::scene::{Object, Scene};
 
@@ -105,6 +106,10 @@ struct SurfacePoint<'c, 's> {
     lights: (Option<u32>, bool),
     /// The shadow tests of the scene's lights already made at this point.
     shadows: &'c ShadowCache,
+    /// The normal the surface's patterns see (POV-Ray's `PNormal`): the raw normal, then
+    /// each layer's perturbed normal as the layers are lit, across the entries of texture
+    /// patterns too.
+    pnormal: &'c std::cell::Cell<DVec3>,
 }
 
 /// What each of the scene's lights sends to one hit point once shadowed, kept while the
@@ -141,18 +146,36 @@ fn push_frame<'s>(mut frames: Frames<'s>, tp: &'s TexturePattern) -> Frames<'s> 
 /// `raw`: perturbed by the layer's normal pattern, taken into and back out of the space
 /// of each texture pattern it sits in (POV-Ray `Warp_Normal`, `Perturb_Normal`,
 /// `UnWarp_Normal`).
-fn layer_normal(frames: &Frames<'_>, layer: &Texture, raw: DVec3, q: DVec3) -> DVec3 {
+///
+/// With a `surface`, its patterns see it and the surface's normal becomes the perturbed
+/// one as `Perturb_Normal` leaves it, inside the texture patterns' space.
+fn layer_normal(
+    frames: &Frames<'_>,
+    layer: &Texture,
+    raw: DVec3,
+    q: DVec3,
+    surface: Option<(&std::cell::Cell<DVec3>, DVec3, DVec3)>,
+) -> DVec3 {
     if layer.normal.is_none() {
         return raw;
-    }
-    if frames[0].is_none() {
-        return layer.shading_normal(raw, q);
     }
     let mut n = raw;
     for f in frames.iter().flatten() {
         n = f.warp_normal(n);
     }
-    n = layer.shading_normal(n, q);
+    n = match surface {
+        Some((pnormal, point, direction)) => {
+            let s = Surface {
+                point,
+                normal: pnormal.get(),
+                direction,
+            };
+            let n = layer.shading_normal_on(n, q, Some(&s));
+            pnormal.set(n);
+            n
+        }
+        None => layer.shading_normal(n, q),
+    };
     for f in frames.iter().rev().flatten() {
         n = f.unwarp_normal(n);
     }
@@ -167,9 +190,10 @@ fn layer_normal(frames: &Frames<'_>, layer: &Texture, raw: DVec3, q: DVec3) -> D
 fn mix_entries<'s>(
     tp: &'s TexturePattern,
     t: DVec3,
+    surface: Option<&Surface>,
     mut entry: impl FnMut(&'s Texture) -> Vec3,
 ) -> Vec3 {
-    match tp.blend(t) {
+    match tp.blend(t, surface) {
         TextureBlend::Map { cur, prev: None } => entry(cur),
         TextureBlend::Map {
             cur,
@@ -193,6 +217,27 @@ fn mix_entries<'s>(
 }
 
 impl SurfacePoint<'_, '_> {
+    /// What the patterns evaluated here see of the surface hit by a ray along `direction`.
+    fn surface(&self, direction: DVec3) -> Surface {
+        Surface {
+            point: self.p,
+            normal: self.pnormal.get(),
+            direction,
+        }
+    }
+
+    /// The normal of `layer` at pattern point `q` (see [`layer_normal`]), its patterns on
+    /// this surface.
+    fn layer_normal(&self, layer: &Texture, q: DVec3, direction: DVec3) -> DVec3 {
+        layer_normal(
+            &self.frames,
+            layer,
+            self.raw,
+            q,
+            Some((self.pnormal, self.p, direction)),
+        )
+    }
+
     /// Where `layer`, a lower layer of the texture at this point, evaluates its patterns:
     /// inside a texture pattern, at the pattern's point like the top layer.
     fn layer_point(&self, layer: &Texture) -> DVec3 {
@@ -398,6 +443,7 @@ impl<'s> Tracer<'s> {
         }
         let double_illuminate = object.flags.double_illuminate;
         let shadows = shadow_cache(self.scene);
+        let pnormal = std::cell::Cell::new(n);
         // A blob whose components have textures blends them, each lit on its own and
         // weighted (POV-Ray `ComputeLightedTexture`: textures below `adc_bailout` are
         // skipped, the weighted colours summed in single precision).
@@ -405,7 +451,7 @@ impl<'s> Tracer<'s> {
         let surface = |texture: &Texture, q| SurfacePoint {
             p,
             q,
-            n: texture.shading_normal(n, q),
+            n: layer_normal(&[None; MAX_FRAMES], texture, n, q, Some((&pnormal, p, eye))),
             raw: n,
             depth: hit.t,
             interior: &object.interior,
@@ -414,6 +460,7 @@ impl<'s> Tracer<'s> {
             frames: [None; MAX_FRAMES],
             lights: (object.flags.light_group, object.flags.no_global_lights),
             shadows: &shadows,
+            pnormal: &pnormal,
         };
         if let Some(textures) = object.blended_textures(p) {
             let mut sum = Vec3::ZERO;
@@ -456,16 +503,17 @@ impl<'s> Tracer<'s> {
         };
         let t = tp.point(at.q);
         let frames = push_frame(at.frames, tp);
+        let eye = ctx.ray.direction;
         let entry = |tex: &'s Texture| {
+            let inner = SurfacePoint { frames, ..*at };
             let entry_at = SurfacePoint {
                 q: t,
-                n: layer_normal(&frames, tex, at.raw, t),
-                frames,
-                ..*at
+                n: inner.layer_normal(tex, t, eye),
+                ..inner
             };
             self.texture_colour(ctx, &entry_at, tex, weight, level)
         };
-        mix_entries(tp, t, entry)
+        mix_entries(tp, t, Some(&at.surface(eye)), entry)
     }
 
     /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
@@ -487,6 +535,7 @@ impl<'s> Tracer<'s> {
         let ray = Ray::new(p - eye, eye);
         let none = Interiors::new();
         let shadows = shadow_cache(self.scene);
+        let pnormal = std::cell::Cell::new(n);
         let ctx = RayCtx {
             ray: &ray,
             kind: RayKind::PRIMARY,
@@ -505,6 +554,7 @@ impl<'s> Tracer<'s> {
             frames: [None; MAX_FRAMES],
             lights: (None, false),
             shadows: &shadows,
+            pnormal: &pnormal,
         };
         self.lit_texture(ctx, &at, texture, weight, 1)
     }
@@ -539,9 +589,9 @@ impl<'s> Tracer<'s> {
                 (at.q, at.n)
             } else {
                 let q = at.layer_point(layer);
-                (q, layer_normal(&at.frames, layer, at.raw, q))
+                (q, at.layer_normal(layer, q, eye))
             };
-            let pigment = layer.pigment.colour_at(q);
+            let pigment = layer.pigment.colour_on(q, Some(&at.surface(eye)));
             let finish = &layer.finish;
             let c = pigment.rgb;
 
@@ -1320,6 +1370,16 @@ struct ShadowPoint<'s> {
 }
 
 impl<'s> ShadowPoint<'s> {
+    /// What the patterns of a shadow test see of the surface (POV-Ray
+    /// `ComputeShadowColour`: the raw normal facing the shadow ray, and that ray).
+    fn surface(&self) -> Surface {
+        Surface {
+            point: self.p,
+            normal: self.raw,
+            direction: self.l,
+        }
+    }
+
     /// How `texture` filters the light at pattern point `q` (POV-Ray
     /// `ComputeShadowTexture`): the product of its layers' filter colours, each layer with
     /// fake caustics brightening it by its own normal; a texture pattern blends the
@@ -1328,7 +1388,8 @@ impl<'s> ShadowPoint<'s> {
         if let Some(tp) = texture.pattern.as_deref() {
             let t = tp.point(q);
             let frames = push_frame(frames, tp);
-            return mix_entries(tp, t, |tex| self.filter(tex, t, frames));
+            let surface = self.surface();
+            return mix_entries(tp, t, Some(&surface), |tex| self.filter(tex, t, frames));
         }
         let caustics = self.leaf.interior.caustics;
         let mut f = Vec3::ONE;
@@ -1338,9 +1399,12 @@ impl<'s> ShadowPoint<'s> {
             } else {
                 self.leaf.pattern_point(layer, self.sub, self.p)
             };
-            f *= layer.pigment.colour_at(q).filter_colour();
+            f *= layer
+                .pigment
+                .colour_on(q, Some(&self.surface()))
+                .filter_colour();
             if caustics != 0.0 {
-                let n = layer_normal(&frames, layer, self.raw, q);
+                let n = layer_normal(&frames, layer, self.raw, q, None);
                 f = scale(f, 1.0 + n.dot(self.l).abs().powf(caustics as f64));
             }
         }

@@ -11,7 +11,7 @@ use super::pattern::cellular::{knight_offsets, pick_in_cube};
 use super::pattern::geometric::quilted_vector;
 use super::pattern::warp::Warp;
 use super::pattern::waves::{DEFAULT_WAVES, wave_sources};
-use super::pattern::{Pattern, PatternKind, Wave, cycloidal};
+use super::pattern::{Pattern, PatternKind, Surface, Wave, cycloidal};
 use super::transform::Transform;
 
 /// `facets` and its modifiers.
@@ -142,6 +142,12 @@ impl Normal {
     /// With `no_bump_scale` the normalisations of steps 1 and 4 are skipped; the result is
     /// normalised once at the end.
     pub fn perturb(&self, n0: DVec3, p: DVec3) -> DVec3 {
+        self.perturb_on(n0, p, None)
+    }
+
+    /// [`Normal::perturb`] on `surface`, if any (what a `slope` or `aoi` pattern of the
+    /// normal sees).
+    pub fn perturb_on(&self, n0: DVec3, p: DVec3, surface: Option<&Surface>) -> DVec3 {
         let m = &self.transform;
         // Into pattern space (`Warp_Normal`): the front transform, then the transforms
         // between warps.
@@ -167,9 +173,9 @@ impl Normal {
             t = turb.warp(t);
         }
         let mut n = if self.map.is_empty() {
-            self.perturbed(n, t)
+            self.perturbed(n, t, surface)
         } else {
-            self.perturbed_by_map(n, t)
+            self.perturbed_by_map(n, t, surface)
         };
         if !self.no_bump_scale {
             n = n.normalize();
@@ -188,28 +194,28 @@ impl Normal {
     /// sums in single precision, as `Do_Average_Normals`); otherwise the entry at or below
     /// the pattern value, or the linear blend `(1 − f)·n_prev + f·n_cur` of the two around
     /// it (the `normal_map` branch of `Perturb_Normal`).
-    fn perturbed_by_map(&self, n: DVec3, t: DVec3) -> DVec3 {
+    fn perturbed_by_map(&self, n: DVec3, t: DVec3, surface: Option<&Surface>) -> DVec3 {
         let NormalKind::Pattern(kind) = &self.kind else {
-            return self.perturbed(n, t);
+            return self.perturbed(n, t, surface);
         };
         if *kind == PatternKind::Average {
             let mut sum = DVec3::ZERO;
             let mut total = 0.0f32;
             for (w, sub) in &self.map {
-                sum += *w as f64 * sub.perturb(n, t);
+                sum += *w as f64 * sub.perturb_on(n, t, surface);
                 total += *w;
             }
             return sum / total as f64;
         }
-        let v = self.value_pattern(kind).value(t);
+        let v = self.value_pattern(kind).value_on(t, surface);
         let Some((prev, cur)) = crate::scene::texture::search_blend_map(&self.map, v) else {
             return n;
         };
-        let c = self.map[cur].1.perturb(n, t);
+        let c = self.map[cur].1.perturb_on(n, t, surface);
         if prev == cur {
             return c;
         }
-        let p = self.map[prev].1.perturb(n, t);
+        let p = self.map[prev].1.perturb_on(n, t, surface);
         let f = (v - self.map[prev].0 as f64) / (self.map[cur].0 as f64 - self.map[prev].0 as f64);
         (1.0 - f) * p + f * c
     }
@@ -229,7 +235,7 @@ impl Normal {
     }
 
     /// The pattern-space normal `n` perturbed at pattern point `t`.
-    fn perturbed(&self, n: DVec3, t: DVec3) -> DVec3 {
+    fn perturbed(&self, n: DVec3, t: DVec3, surface: Option<&Surface>) -> DVec3 {
         let a = self.amount;
         match &self.kind {
             NormalKind::Bumps => n + a * dnoise(t),
@@ -265,7 +271,7 @@ impl Normal {
                 amount *= 0.02 / self.delta;
                 let mut r = n;
                 for d in PYRAMID {
-                    let v = self.slope(pattern.value(t + self.delta * d));
+                    let v = self.slope(pattern.value_on(t + self.delta * d, surface));
                     r += (v * amount) * d;
                 }
                 r

@@ -9,7 +9,7 @@ use super::colour::Colour;
 use super::image_map::ImageMap;
 use super::normal::Normal;
 use super::pattern::warp::Warp;
-use super::pattern::{ColourMap, Pattern, PatternKind};
+use super::pattern::{ColourMap, Pattern, PatternKind, Surface};
 use super::transform::Transform;
 
 /// Colour of a surface as a function of position.
@@ -67,12 +67,17 @@ impl PatternPigment {
     /// The colour at world point `p`: pattern point `T = P·M⁻¹`, turbulence, then the
     /// image, the block colour `list[raw value]`, or `map(value)`.
     pub fn colour_at(&self, p: DVec3) -> Colour {
+        self.colour_on(p, None)
+    }
+
+    /// [`PatternPigment::colour_at`] on `surface`, if any (what `slope` and `aoi` see).
+    pub fn colour_on(&self, p: DVec3, surface: Option<&Surface>) -> Colour {
         let t = self.pattern_point(p);
         match &self.colours {
             PigmentColours::Image(img) => img.colour_at(t),
             PigmentColours::List(list) => {
                 let pat = &self.pattern;
-                let raw = pat.raw(t);
+                let raw = pat.raw_on(t, surface);
                 if pat.frequency == 1.0 {
                     return list[(raw as usize).min(list.len() - 1)];
                 }
@@ -80,19 +85,19 @@ impl PatternPigment {
                 // and the list acts as a colour map with entries at 0, 1, 2; at frequency 1
                 // phase is ignored (measured: `checker frequency 2` blends 0.99998 of the way
                 // to the second colour, `checker phase 0.3` renders as `checker`).
-                let v = pat.value(t);
+                let v = pat.value_on(t, surface);
                 let i = (v.floor().max(0.0) as usize).min(list.len() - 1);
                 if i + 1 >= list.len() {
                     return list[i];
                 }
                 super::pattern::blend(list[i], list[i + 1], v - i as f64)
             }
-            PigmentColours::Map(map) => map.lookup(self.pattern.value(t)),
+            PigmentColours::Map(map) => map.lookup(self.pattern.value_on(t, surface)),
             PigmentColours::Pigments(entries) if self.pattern.kind == PatternKind::Average => {
-                average_colour(entries, t)
+                average_colour(entries, t, surface)
             }
             PigmentColours::Pigments(entries) => {
-                pigment_map_colour(entries, map_value(&self.pattern, t), t)
+                pigment_map_colour(entries, map_value(&self.pattern, t, surface), t, surface)
             }
         }
     }
@@ -111,11 +116,13 @@ fn warp_point(pattern: &Pattern, transform: &Transform, warps: &[Warp], p: DVec3
 /// The value that picks among the entries of a map or list of pigments or textures at
 /// pattern point `t`: a block pattern's raw value at frequency 1 (its list entries sit at
 /// 0, 1, 2, …), else the pattern value.
-fn map_value(pattern: &Pattern, t: DVec3) -> f64 {
-    if pattern.is_block() && pattern.frequency == 1.0 {
-        pattern.raw(t)
+fn map_value(pattern: &Pattern, t: DVec3, surface: Option<&Surface>) -> f64 {
+    if (pattern.is_block() && pattern.frequency == 1.0)
+        || matches!(pattern.kind, PatternKind::MaterialMap { .. })
+    {
+        pattern.raw_on(t, surface)
     } else {
-        pattern.value(t)
+        pattern.value_on(t, surface)
     }
 }
 
@@ -155,12 +162,12 @@ impl TexturePattern {
         warp_point(&self.pattern, &self.transform, &self.warps, p)
     }
 
-    /// The entries that make the colour at pattern point `t`.
-    pub fn blend(&self, t: DVec3) -> TextureBlend<'_> {
+    /// The entries that make the colour at pattern point `t` on `surface`, if any.
+    pub fn blend(&self, t: DVec3, surface: Option<&Surface>) -> TextureBlend<'_> {
         if self.pattern.kind == PatternKind::Average {
             return TextureBlend::Average(&self.entries);
         }
-        let v = map_value(&self.pattern, t);
+        let v = map_value(&self.pattern, t, surface);
         // A texture pattern always has entries (the parser and the builder see to it).
         let (prev, cur) = search_blend_map(&self.entries, v).unwrap_or((0, 0));
         let cur_entry = &self.entries[cur];
@@ -208,11 +215,11 @@ impl TexturePattern {
 
 /// `Do_Average_Pigments`: `Σ w_i·colour_i / Σ w_i` over the map's entries (weights and
 /// sums in single precision), each pigment evaluated at the pattern point `t`.
-fn average_colour(entries: &[(f32, Pigment)], t: DVec3) -> Colour {
+fn average_colour(entries: &[(f32, Pigment)], t: DVec3, surface: Option<&Surface>) -> Colour {
     let mut sum = Colour::default();
     let mut total = 0.0f32;
     for (w, p) in entries {
-        let c = p.colour_at(t);
+        let c = p.colour_on(t, surface);
         sum.rgb += c.rgb * *w;
         sum.filter += c.filter * *w;
         sum.transmit += c.transmit * *w;
@@ -247,15 +254,20 @@ pub(crate) fn search_blend_map<T>(entries: &[(f32, T)], v: f64) -> Option<(usize
 /// `Compute_Pigment` over a map of pigments: with the entries around `v` found as
 /// `Search_Blend_Map` finds them, the pigment at or below `v`, or the blend of the two
 /// around it, each evaluated at the pattern point `t`.
-fn pigment_map_colour(entries: &[(f32, Pigment)], v: f64, t: DVec3) -> Colour {
+fn pigment_map_colour(
+    entries: &[(f32, Pigment)],
+    v: f64,
+    t: DVec3,
+    surface: Option<&Surface>,
+) -> Colour {
     let Some((prev, cur)) = search_blend_map(entries, v) else {
         return Colour::default();
     };
-    let c = entries[cur].1.colour_at(t);
+    let c = entries[cur].1.colour_on(t, surface);
     if prev == cur {
         return c;
     }
-    let pc = entries[prev].1.colour_at(t);
+    let pc = entries[prev].1.colour_on(t, surface);
     let f = (v - entries[prev].0 as f64) / (entries[cur].0 as f64 - entries[prev].0 as f64);
     super::pattern::blend(pc, c, f)
 }
@@ -270,9 +282,16 @@ impl Default for Pigment {
 impl Pigment {
     /// The pigment colour at a world point.
     pub fn colour_at(&self, p: DVec3) -> Colour {
+        self.colour_on(p, None)
+    }
+
+    /// The pigment colour at a world point of `surface`, if any (what `slope` and `aoi`
+    /// see).
+    #[inline]
+    pub fn colour_on(&self, p: DVec3, surface: Option<&Surface>) -> Colour {
         match self {
             Pigment::Solid(c) => *c,
-            Pigment::Pattern(pp) => pp.colour_at(p),
+            Pigment::Pattern(pp) => pp.colour_on(p, surface),
         }
     }
 
@@ -516,8 +535,13 @@ impl Texture {
     /// ray): `n` itself, or `n` perturbed by the texture's normal pattern (POV-Ray's
     /// `Perturb_Normal`).
     pub fn shading_normal(&self, n: DVec3, p: DVec3) -> DVec3 {
+        self.shading_normal_on(n, p, None)
+    }
+
+    /// [`Texture::shading_normal`] on `surface`, if any.
+    pub fn shading_normal_on(&self, n: DVec3, p: DVec3, surface: Option<&Surface>) -> DVec3 {
         match &self.normal {
-            Some(normal) => normal.perturb(n, p),
+            Some(normal) => normal.perturb_on(n, p, surface),
             None => n,
         }
     }

@@ -806,6 +806,9 @@ pub enum TextureItem {
     TextureList(Vec<TextureNode>),
     /// `tiles { TEXTURES tile2 TEXTURES }`: the first tiles and the second (`tile2`).
     Tiles(Box<(TextureNode, TextureNode)>),
+    /// `material_map { TYPE "file" … texture { … } … }`: the image and its textures,
+    /// picked by palette index (or red level).
+    MaterialMap(Box<(ImageMapNode, Vec<TextureNode>)>),
 }
 
 /// `pigment { ... }`
@@ -1070,6 +1073,17 @@ pub enum PatternNode {
     ImageMap(ImageMapNode),
     /// `image_pattern { ... }`
     ImagePattern(ImageMapNode),
+    /// `slope …`, prepared (unit vectors, shares, ranges).
+    Slope(crate::scene::pattern::Slope),
+    /// `aoi`
+    Aoi,
+    /// `object { OBJECT LIST }`: inside or outside the object.
+    Object {
+        /// The object.
+        object: Box<ObjectNode>,
+        /// The two colours, pigments, normals or textures (outside, inside).
+        list: BlendList,
+    },
     /// `density_file df3 "file"`
     DensityFile {
         /// File name as written.
@@ -1077,6 +1091,19 @@ pub enum PatternNode {
         /// Where the file name was written.
         file_span: Span,
     },
+}
+
+/// The list of a pattern that takes one (`Parse_Blend_List`), as written.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BlendList {
+    /// Colours.
+    Colours(Vec<ColourValue>),
+    /// `pigment { }` blocks.
+    Pigments(Vec<PigmentNode>),
+    /// `normal { }` blocks.
+    Normals(Vec<NormalNode>),
+    /// `texture { }` blocks.
+    Textures(Vec<TextureNode>),
 }
 
 impl PatternNode {

@@ -15,7 +15,7 @@ use crate::scene::normal::{Facets, Normal, NormalKind};
 use crate::scene::pattern::density::DensityData;
 use crate::scene::pattern::warp::{BlackHole, Warp};
 use crate::scene::pattern::{
-    ColourMap, Crackle, Fractal, FractalKind, MapEntry, Pattern, PatternKind, Wave,
+    ColourMap, Crackle, Fractal, FractalKind, MapEntry, ObjectPattern, Pattern, PatternKind, Wave,
 };
 use crate::scene::texture::TexturePattern;
 use crate::scene::texture::{Finish, PatternPigment, Pigment, PigmentColours, Texture};
@@ -38,11 +38,12 @@ pub(super) fn build_texture(
         Some(d) => build_texture(ctx, d)?,
         None => Texture::default(),
     };
-    if let Some(first) = t
-        .items
-        .iter()
-        .find(|i| matches!(i.value, TextureItem::Pattern(_) | TextureItem::Tiles(_)))
-    {
+    if let Some(first) = t.items.iter().find(|i| {
+        matches!(
+            i.value,
+            TextureItem::Pattern(_) | TextureItem::Tiles(_) | TextureItem::MaterialMap(_)
+        )
+    }) {
         if !t.under.is_empty() {
             return Err(syntax(
                 ctx,
@@ -86,7 +87,9 @@ pub(super) fn build_texture(
                     "no pattern",
                 ));
             }
-            TextureItem::Pattern(_) | TextureItem::Tiles(_) => unreachable!("built above"),
+            TextureItem::Pattern(_) | TextureItem::Tiles(_) | TextureItem::MaterialMap(_) => {
+                unreachable!("built above")
+            }
         }
     }
     Ok(tex)
@@ -122,6 +125,45 @@ fn build_texture_pattern(
                 node = Some((n, item.span));
                 kind = Some(pattern_kind(ctx, n)?);
                 entries = None;
+                if let PatternNode::Object { list, .. } = n {
+                    entries = Some(match list {
+                        BlendList::Textures(l) => {
+                            let mut built = Vec::with_capacity(2);
+                            for i in 0..2 {
+                                let tex = match l.get(i) {
+                                    Some(t) => build_texture(ctx, t)?,
+                                    None => default.clone(),
+                                };
+                                built.push((i as f32, tex));
+                            }
+                            built
+                        }
+                        BlendList::Colours(c) if c.is_empty() => {
+                            vec![(0.0, default.clone()), (1.0, default.clone())]
+                        }
+                        _ => {
+                            return Err(syntax(
+                                ctx,
+                                item.span,
+                                "the object pattern of a texture takes textures".into(),
+                                "not a texture list",
+                            ));
+                        }
+                    });
+                }
+            }
+            TextureItem::MaterialMap(m) => {
+                let (im, textures) = &**m;
+                let image = Arc::new(build_image(ctx, im, true)?);
+                kind = Some(PatternKind::MaterialMap {
+                    image,
+                    count: textures.len(),
+                });
+                let mut built = Vec::with_capacity(textures.len());
+                for (i, t) in textures.iter().enumerate() {
+                    built.push((i as f32, build_texture(ctx, t)?));
+                }
+                entries = Some(built);
             }
             TextureItem::Tiles(pair) => {
                 // The first tiles are the checker's second entry (POV-Ray keeps the
@@ -134,7 +176,7 @@ fn build_texture_pattern(
             }
             TextureItem::TextureMap(m) => {
                 if let Some((n, _)) = node
-                    && n.list_len() > 0
+                    && (n.list_len() > 0 || matches!(n, PatternNode::Object { .. }))
                 {
                     return Err(syntax(
                         ctx,
@@ -526,6 +568,54 @@ pub(super) fn build_pigment(
             let img = build_image(ctx, im, false)?;
             (PatternKind::Image, PigmentColours::Image(Arc::new(img)))
         }
+        PatternNode::Object { list: l, .. } => {
+            let kind = pattern_kind(ctx, node)?;
+            // `Parse_Pattern` refuses the maps with the object pattern.
+            if let Some((_, span)) = map {
+                return Err(syntax(
+                    ctx,
+                    span,
+                    "Cannot use color_map with this pattern type.".into(),
+                    "object pattern",
+                ));
+            }
+            if let Some((_, span)) = pigment_map {
+                return Err(syntax(
+                    ctx,
+                    span,
+                    "Keyword 'pigment_map' cannot be used with this pigment type.".into(),
+                    "object pattern",
+                ));
+            }
+            let colours = match (map, l) {
+                (_, BlendList::Colours(c)) => {
+                    PigmentColours::List(list(c, &[[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]))
+                }
+                (_, BlendList::Pigments(ps)) => {
+                    let mut entries = Vec::with_capacity(2);
+                    for i in 0..2 {
+                        let pig = match ps.get(i) {
+                            Some(n) => {
+                                let mut own = Transform::IDENTITY;
+                                build_pigment(ctx, n, Pigment::default(), &mut own)?
+                            }
+                            None => Pigment::default(),
+                        };
+                        entries.push((i as f32, pig));
+                    }
+                    PigmentColours::Pigments(entries)
+                }
+                (_, BlendList::Normals(_) | BlendList::Textures(_)) => {
+                    return Err(syntax(
+                        ctx,
+                        pattern_span,
+                        "the object pattern of a pigment takes colours or pigments".into(),
+                        "not a pigment list",
+                    ));
+                }
+            };
+            (kind, colours)
+        }
         PatternNode::Average if pigment_map.is_none() => {
             return Err(syntax(
                 ctx,
@@ -716,7 +806,11 @@ pub(super) fn build_normal(
                 let starts_at_zero = match &normal.kind {
                     NormalKind::Quilted { .. } => true,
                     NormalKind::Pattern(k) => {
-                        k.is_block() || matches!(k, PatternKind::ImagePattern { .. })
+                        k.is_block()
+                            || matches!(
+                                k,
+                                PatternKind::ImagePattern { .. } | PatternKind::Object(_)
+                            )
                     }
                     _ => false,
                 };
@@ -731,12 +825,43 @@ pub(super) fn build_normal(
                 if let Some(a) = amount {
                     normal.amount = single(*a);
                 }
+                // The object pattern's normals (`Parse_Blend_List` inside its braces): none
+                // makes it a height field of its inside value.
+                if let NormalPatternNode::Value(PatternNode::Object { list, .. }) = k {
+                    normal.map.clear();
+                    match list {
+                        BlendList::Normals(l) => {
+                            for (i, sub) in l.iter().enumerate() {
+                                normal.map.push((i as f32, build_entry_normal(ctx, sub)?));
+                            }
+                            if normal.map.len() == 1 {
+                                let fill = match &n.default {
+                                    Some(d) => build_texture(ctx, d)?.normal,
+                                    None => None,
+                                };
+                                normal.map.push((
+                                    1.0,
+                                    fill.unwrap_or_else(|| Normal::new(NormalKind::Bumps)),
+                                ));
+                            }
+                        }
+                        BlendList::Colours(c) if c.is_empty() => {}
+                        _ => {
+                            return Err(syntax(
+                                ctx,
+                                item.span,
+                                "the object pattern of a normal takes normals".into(),
+                                "not a normal list",
+                            ));
+                        }
+                    }
+                }
             }
             NormalItem::NormalMap(entries) => {
                 // `Not_With` in `Parse_Pattern`: the block patterns take a list instead,
                 // facets has no value to index a map with.
                 let allowed = match &normal.kind {
-                    NormalKind::Pattern(k) => !k.is_block(),
+                    NormalKind::Pattern(k) => !k.is_block() && !matches!(k, PatternKind::Object(_)),
                     NormalKind::Facets(_) => false,
                     _ => true,
                 };
@@ -792,6 +917,14 @@ pub(super) fn build_normal(
             NormalItem::BumpSize(a) => normal.amount = single(*a),
             NormalItem::NoBumpScale => normal.no_bump_scale = true,
             NormalItem::SlopeMap(m) => {
+                if matches!(&normal.kind, NormalKind::Pattern(PatternKind::Object(_))) {
+                    return Err(syntax(
+                        ctx,
+                        item.span,
+                        "Keyword 'slope_map' cannot be used with this normal type.".into(),
+                        "not allowed here",
+                    ));
+                }
                 normal.slope_map = m.iter().map(|(v, ps)| (*v as f32, *ps)).collect()
             }
             NormalItem::Modifier(m) => mods.apply(m),
@@ -1093,6 +1226,10 @@ fn pattern_kind(ctx: &BuildContext, node: &PatternNode) -> Result<PatternKind, B
             interpolation: 0,
         });
     }
+    if let PatternNode::Object { object, .. } = node {
+        let built = super::object::geometry(ctx, (**object).clone())?;
+        return Ok(PatternKind::Object(ObjectPattern(Arc::new(built))));
+    }
     if let PatternNode::ImagePattern(im) = node {
         return Ok(PatternKind::ImagePattern {
             image: Arc::new(build_image(ctx, im, true)?),
@@ -1132,6 +1269,8 @@ fn value_kind(node: &PatternNode) -> PatternKind {
         PatternNode::Ripples => PatternKind::Ripples,
         PatternNode::Waves => PatternKind::Waves,
         PatternNode::Average => PatternKind::Average,
+        PatternNode::Slope(s) => PatternKind::Slope(*s),
+        PatternNode::Aoi => PatternKind::Aoi,
         PatternNode::Function(f) => PatternKind::Function(f.clone()),
         PatternNode::PigmentPattern(_) => unreachable!("built by pattern_kind"),
         PatternNode::Mandel(n) => {
@@ -1166,6 +1305,7 @@ fn value_kind(node: &PatternNode) -> PatternKind {
         },
         PatternNode::ImageMap(_)
         | PatternNode::ImagePattern(_)
+        | PatternNode::Object { .. }
         | PatternNode::DensityFile { .. }
         | PatternNode::Facets => {
             unreachable!("not a value pattern")

@@ -12,6 +12,7 @@ pub mod density;
 pub mod fractal;
 pub mod geometric;
 pub mod noise_based;
+pub mod surface;
 pub mod warp;
 pub mod waves;
 
@@ -24,6 +25,7 @@ use super::noise::{NoiseGenerator, Turbulence, noise};
 pub use block::{brick, checker, cubic, hexagon, square, triangular};
 pub use cellular::Crackle;
 pub use fractal::{Fractal, FractalKind};
+pub use surface::{ObjectPattern, Slope, Surface};
 
 /// What a pattern computes.
 #[derive(Debug, Clone, PartialEq)]
@@ -127,6 +129,21 @@ pub enum PatternKind {
         /// `interpolate N` (default 0).
         interpolation: i32,
     },
+    /// `slope { … }`: the surface's slope against a direction (or towards a point),
+    /// optionally blended with the pattern point's altitude.
+    Slope(Slope),
+    /// `aoi`: the angle between the surface normal and the ray.
+    Aoi,
+    /// `object { OBJ … }`: 1 inside the object, 0 outside (frequency 0 by default).
+    Object(ObjectPattern),
+    /// `material_map { … }` of a texture: the number of the texture at the pattern point,
+    /// from the image's palette index or red level (`material_map` in imageutil.cpp).
+    MaterialMap {
+        /// The image, read without gamma handling.
+        image: std::sync::Arc<crate::scene::image_map::ImageMap>,
+        /// How many textures the map has.
+        count: usize,
+    },
     /// `image_pattern { … }`: the grey of the image (or its alpha) at the pattern point.
     ImagePattern {
         /// The image, read without gamma handling unless a `gamma` is given.
@@ -166,7 +183,9 @@ impl PatternKind {
     /// The default frequency: 0 for quilted (as POV-Ray's parser sets it), else 1.
     pub fn default_frequency(&self) -> f64 {
         match self {
-            PatternKind::Quilted { .. } | PatternKind::ImagePattern { .. } => 0.0,
+            PatternKind::Quilted { .. }
+            | PatternKind::ImagePattern { .. }
+            | PatternKind::Object(_) => 0.0,
             _ => 1.0,
         }
     }
@@ -281,8 +300,14 @@ impl Pattern {
         }
     }
 
-    /// The raw pattern value at pattern point `p` (already warped).
+    /// The raw pattern value at pattern point `p` (already warped), off any surface.
     pub fn raw(&self, p: DVec3) -> f64 {
+        self.raw_on(p, None)
+    }
+
+    /// The raw pattern value at pattern point `p` (already warped) on `surface`, if any
+    /// (POV-Ray's `Evaluate_TPat` with its intersection and ray).
+    pub fn raw_on(&self, p: DVec3, surface: Option<&Surface>) -> f64 {
         let generator = self.generator();
         let turb = self.turbulence.as_ref();
         match &self.kind {
@@ -326,7 +351,7 @@ impl Pattern {
             }
             PatternKind::PigmentPattern(pig) => {
                 // `Colour::greyscale`: double-precision weights, a single-precision result.
-                let c = pig.colour_at(p).rgb;
+                let c = pig.colour_on(p, surface).rgb;
                 (0.297 * c.x as f64 + 0.589 * c.y as f64 + 0.114 * c.z as f64) as f32 as f64
             }
             PatternKind::ImagePattern { image, alpha } => image_pattern(image, *alpha, p),
@@ -334,6 +359,10 @@ impl Pattern {
                 data,
                 interpolation,
             } => data.value(p, *interpolation),
+            PatternKind::Slope(s) => s.value(p, surface),
+            PatternKind::Aoi => surface::aoi(surface),
+            PatternKind::Object(o) => o.value(p),
+            PatternKind::MaterialMap { image, count } => material_number(image, *count, p),
             PatternKind::Average | PatternKind::Image => 0.0,
         }
     }
@@ -342,7 +371,12 @@ impl Pattern {
     /// `v = fmod(v·frequency + phase, 1.00001)` (made non-negative by `v −= floor(v)`), then
     /// the wave form.
     pub fn value(&self, p: DVec3) -> f64 {
-        let mut v = self.raw(p);
+        self.value_on(p, None)
+    }
+
+    /// [`Pattern::value`] on `surface`, if any.
+    pub fn value_on(&self, p: DVec3, surface: Option<&Surface>) -> f64 {
+        let mut v = self.raw_on(p, surface);
         if self.frequency != 0.0 {
             v = (v * self.frequency + self.phase) % 1.00001;
         }
@@ -358,6 +392,24 @@ impl Pattern {
             Wave::Poly(e) => v.powf(e),
         }
     }
+}
+
+/// `material_map` (imageutil.cpp): texture 0 off a `once` image; else the palette index
+/// at the point, or for an image without a palette `⌊255·red⌋`; a number above the count
+/// of textures taken modulo the count, then the last texture for any number past it.
+fn material_number(image: &crate::scene::image_map::ImageMap, count: usize, p: DVec3) -> f64 {
+    let Some((x, y)) = image.map_pos(p) else {
+        return 0.0;
+    };
+    let mut n = match image.index_at_texel(x, y) {
+        Some(i) => i as i64,
+        None => (image.colour_at_texel(x, y).rgb.x as f64 * 255.0) as i64,
+    };
+    let count = count.max(1) as i64;
+    if n > count {
+        n %= count;
+    }
+    n.clamp(0, count - 1) as f64
 }
 
 /// `image_pattern` (imageutil.cpp): 0 off a `once` image; the image's transmit with

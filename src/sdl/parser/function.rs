@@ -28,13 +28,10 @@ impl Compiler {
 /// POV-Ray's patterns that povrs does not evaluate yet: a pattern or pigment function made
 /// of one of them can be declared but not called.
 const UNSUPPORTED_PATTERNS: &[&str] = &[
-    "aoi",
     "density_file",
     "facets",
     "image_pattern",
-    "object",
     "pavement",
-    "slope",
     "tiling",
 ];
 

@@ -160,6 +160,9 @@ pub(super) struct Parser<'a> {
     utf8_strings: bool,
     /// Whether POV-Ray's warning about spline functions (an experimental feature) was given.
     warned_spline_function: bool,
+    /// Whether POV-Ray's warning about the slope pattern's altitude (an experimental
+    /// feature) was given.
+    warned_slope_altitude: bool,
 }
 
 /// Words that start or modify a colour.
@@ -194,6 +197,7 @@ impl<'a> Parser<'a> {
             queried: Default::default(),
             utf8_strings: false,
             warned_spline_function: false,
+            warned_slope_altitude: false,
         }
     }
 

@@ -45,6 +45,9 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "image_map",
     "image_pattern",
     "density_file",
+    "slope",
+    "aoi",
+    "object",
 ];
 
 /// Image file type keywords of `image_map`.
@@ -187,6 +190,9 @@ impl<'a> Parser<'a> {
                 PatternNode::Gradient(v)
             }
             "image_pattern" => PatternNode::ImagePattern(self.parse_image_block("image_pattern")?),
+            "slope" => PatternNode::Slope(self.parse_slope(keyword.span)?),
+            "aoi" => PatternNode::Aoi,
+            "object" => self.parse_object_pattern(keyword.span)?,
             "density_file" => {
                 let t = self.next()?;
                 if t.kind != TokenKind::Ident("df3") {
@@ -197,6 +203,149 @@ impl<'a> Parser<'a> {
             }
             _ => PatternNode::ImageMap(self.parse_image_map()?),
         }))
+    }
+
+    /// `slope <v>` or `slope { [point_at] <v> [, lo [, hi]] [altitude <a> [, lo [, hi]]] }`
+    /// after the keyword (the `SLOPE_TOKEN` case of POV-Ray's `Parse_Pattern`).
+    fn parse_slope(&mut self, keyword: Span) -> PResult<crate::scene::pattern::Slope> {
+        let mut point_at = false;
+        let mut direction = glam::DVec3::ZERO;
+        let mut range = [0.0; 2];
+        let mut altitude = glam::DVec3::ZERO;
+        let mut altitude_range = [0.0; 2];
+        let start = self.peek()?.span;
+        if self.peek()?.kind.is_punct('{') {
+            self.next()?;
+            if self.peek_ident()? == Some("point_at") {
+                self.next()?;
+                point_at = true;
+            }
+            direction = self.parse_vector()?;
+            range = self.parse_slope_range("Zero slope range, ignoring.")?;
+            if self.peek_ident()? == Some("altitude") {
+                let t = self.next()?;
+                if point_at {
+                    return Err(self.error(
+                        t.span,
+                        "Keyword 'altitude' cannot be used with 'point_at' in slope pattern.",
+                        "with point_at",
+                    ));
+                }
+                altitude = self.parse_vector()?;
+                altitude_range = self.parse_slope_range("Zero gradient range, ignoring.")?;
+                if !self.warned_slope_altitude {
+                    self.warned_slope_altitude = true;
+                    self.warn(
+                        t.span,
+                        "this scene uses an experimental feature of POV-Ray 3.7: the slope pattern's altitude (its design may change in later versions)",
+                    );
+                }
+            }
+            self.expect_punct('}', "to close `slope`")?;
+        } else if self.starts_vector()? {
+            direction = self.parse_vector()?;
+        }
+        crate::scene::pattern::Slope::new(point_at, direction, range, altitude, altitude_range)
+            .ok_or_else(|| {
+                self.error(
+                    keyword.to(start.to(self.last_span)),
+                    "Zero length for both slope and gradient.",
+                    "zero vectors",
+                )
+            })
+    }
+
+    /// True when the next token can start a vector expression (POV-Ray's
+    /// `CASE_EXPRESS`): a number, a sign, a parenthesis, `<`, a declared number or vector,
+    /// an axis or a vector function.
+    fn starts_vector(&mut self) -> PResult<bool> {
+        Ok(match self.peek()?.kind {
+            TokenKind::Number(_) | TokenKind::Punct('-' | '+' | '(' | '<') => true,
+            TokenKind::Ident(w) => {
+                self.is_numeric_symbol(w)
+                    || matches!(
+                        w,
+                        "x" | "y"
+                            | "z"
+                            | "t"
+                            | "u"
+                            | "v"
+                            | "vrotate"
+                            | "vaxis_rotate"
+                            | "vcross"
+                            | "vnormalize"
+                            | "vturbulence"
+                            | "min_extent"
+                            | "max_extent"
+                            | "trace"
+                    )
+            }
+            _ => false,
+        })
+    }
+
+    /// The optional `, lo [, hi]` of a slope or altitude (`Parse_Comma`, `Allow_Float`):
+    /// a range of zero width other than `0, 0` is dropped with `warning`.
+    fn parse_slope_range(&mut self, warning: &str) -> PResult<[f64; 2]> {
+        let mut out = [0.0; 2];
+        let start = self.peek()?.span;
+        for v in &mut out {
+            self.eat_punct(',')?;
+            if self.starts_float()? {
+                *v = self.parse_float()?;
+            }
+        }
+        if out[1] != 0.0 && out[1] == out[0] {
+            let span = start.to(self.last_span);
+            self.warn(span, warning);
+            out = [0.0; 2];
+        }
+        Ok(out)
+    }
+
+    /// `object { OBJECT [LIST_A [, LIST_B]] }` after the keyword (the `OBJECT_TOKEN` case
+    /// of `Parse_Pattern`): one object, then up to two colours, pigments, normals or
+    /// textures (`Parse_Blend_List`).
+    fn parse_object_pattern(&mut self, keyword: Span) -> PResult<PatternNode> {
+        self.expect_punct('{', "after `object`")?;
+        // `Parse_Object` takes a declared object by its bare name too (a copy).
+        let mut objects = Vec::new();
+        if let Some(Value::Object(o)) =
+            self.leading_identifier(|v| matches!(v, Value::Object(_)))?
+        {
+            objects.push(std::sync::Arc::unwrap_or_clone(o));
+        }
+        objects.extend(self.parse_objects()?);
+        let Ok([object]) = <[ObjectNode; 1]>::try_from(objects) else {
+            let t = *self.peek()?;
+            return Err(self.error(
+                keyword.to(t.span),
+                "object or object identifier expected.",
+                "one object",
+            ));
+        };
+        let list = match self.peek_ident()? {
+            Some("pigment") => BlendList::Pigments(
+                self.parse_blend_list("pigment", 2, |p| p.parse_pigment())?
+                    .0,
+            ),
+            Some("normal") => {
+                BlendList::Normals(self.parse_blend_list("normal", 2, |p| p.parse_normal())?.0)
+            }
+            Some("texture") => BlendList::Textures(
+                self.parse_blend_list("texture", 2, |p| p.parse_texture())?
+                    .0,
+            ),
+            _ => BlendList::Colours(self.parse_colour_list(2)?),
+        };
+        self.eat_punct(',')?;
+        self.close_or_expected("object", || {
+            "a colour, `pigment`, `normal` or `texture` of the object pattern".to_string()
+        })?;
+        Ok(PatternNode::Object {
+            object: Box::new(object),
+            list,
+        })
     }
 
     /// A pattern modifier starting with keyword `word`, or `None` if `word` is not one.
@@ -394,9 +543,11 @@ impl<'a> Parser<'a> {
 
     /// `image_map { … }` or `bump_map { … }` after the keyword `keyword` (`Parse_Image`,
     /// then `Parse_Image_Map` or `Parse_Bump_Map`).
-    fn parse_image_block(&mut self, keyword: &str) -> PResult<ImageMapNode> {
+    pub(super) fn parse_image_block(&mut self, keyword: &str) -> PResult<ImageMapNode> {
         let bump = keyword == "bump_map";
         let pattern = keyword == "image_pattern";
+        // A material map's options end where its textures begin.
+        let material = keyword == "material_map";
         self.expect_punct_with('{', || format!("after `{keyword}`"))?;
         let t = *self.peek()?;
         let format = match t.kind {
@@ -456,7 +607,9 @@ impl<'a> Parser<'a> {
                 node.gamma = Some(Some(g));
             }
         }
-        let items = if pattern {
+        let items = if material {
+            "a material_map item (map_type, interpolate, once) or `texture`"
+        } else if pattern {
             "an image_pattern item (map_type, interpolate, once, use_colour, use_index, use_alpha)"
         } else if bump {
             "a bump_map item (map_type, interpolate, once, bump_size, use_colour, use_index)"
@@ -469,6 +622,9 @@ impl<'a> Parser<'a> {
                 self.close_or_expected(keyword, || items.to_string())?;
                 return Ok(node);
             };
+            if material && word == "texture" {
+                return Ok(node);
+            }
             match word {
                 "bump_size" if bump => {
                     self.next()?;
@@ -513,7 +669,7 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     node.once = true;
                 }
-                "filter" | "transmit" if !bump && !pattern => {
+                "filter" | "transmit" if !bump && !pattern && !material => {
                     self.next()?;
                     let a = *self.peek()?;
                     if self.peek_ident()? != Some("all") {

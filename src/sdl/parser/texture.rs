@@ -86,6 +86,25 @@ impl<'a> Parser<'a> {
                     self.next()?;
                     self.parse_tiles()?
                 }
+                "material_map" => {
+                    self.next()?;
+                    let image = self.parse_image_block("material_map")?;
+                    // `Parse_Material_Map`: at least one texture, then the closing brace.
+                    let first = *self.peek()?;
+                    if self.peek_ident()? != Some("texture") {
+                        return Err(self.expected(
+                            first,
+                            "`texture` (the first material of the material_map)",
+                        ));
+                    }
+                    let mut textures = Vec::new();
+                    while self.peek_ident()? == Some("texture") {
+                        self.next()?;
+                        textures.push(self.parse_texture()?);
+                    }
+                    self.close_or_expected("material_map", || "`texture`".to_string())?;
+                    TextureItem::MaterialMap(Box::new((image, textures)))
+                }
                 w => {
                     if let Some(op) = self.parse_transform(w)? {
                         TextureItem::Transform(op)
