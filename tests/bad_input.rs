@@ -706,6 +706,48 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "`slope` with a zero direction and no altitude (POV-Ray: \"Zero length for both slope and gradient.\")",
+        file: "slope-zero.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`altitude` in a `slope` with `point_at`",
+        file: "slope-altitude-point-at.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a `slope` range of zero width (POV-Ray warns and ignores it)",
+        file: "slope-zero-range.pov",
+        args: &[],
+        fails: false,
+    },
+    Case {
+        what: "two objects in an `object` pattern",
+        file: "object-pattern-two.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a `color_map` with the `object` pattern",
+        file: "object-pattern-color-map.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a missing `material_map` image (POV-Ray: \"Cannot find image file.\")",
+        file: "material-map-missing.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a `material_map` without textures",
+        file: "material-map-no-texture.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";
