@@ -748,6 +748,12 @@ const CASES: &[Case] = &[
         args: &[],
         fails: true,
     },
+    Case {
+        what: "a pigment after a `material_map` (POV-Ray: \"No matching } in 'texture', pigment found instead\")",
+        file: "material-map-then-pigment.pov",
+        args: &[],
+        fails: true,
+    },
 ];
 
 const BEGIN: &str = "<!-- bad-input table: made by tests/bad_input.rs -->";

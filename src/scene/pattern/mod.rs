@@ -584,6 +584,31 @@ mod tests {
     }
 
     #[test]
+    fn material_numbers() {
+        use crate::scene::image_map::{ImageMap, Interpolation, MapType};
+        // Four texels in a row with palette indices 0, 2, 3 and 7.
+        let image = ImageMap {
+            width: 4,
+            height: 1,
+            texels: vec![Colour::rgb(0.0, 0.0, 0.0); 4],
+            map_type: MapType::Planar,
+            interpolation: Interpolation::Nearest,
+            once: true,
+            opaque: true,
+            indices: vec![0, 2, 3, 7],
+            has_alpha: false,
+        };
+        let at = |x: f64| material_number(&image, 3, DVec3::new(x, 0.5, 0.0));
+        assert_eq!(at(0.1), 0.0);
+        assert_eq!(at(0.3), 2.0);
+        // The count itself is the last texture; above it, modulo the count.
+        assert_eq!(at(0.6), 2.0);
+        assert_eq!(at(0.9), 1.0);
+        // Off a `once` image: the first texture.
+        assert_eq!(at(1.5), 0.0);
+    }
+
+    #[test]
     fn frequency_phase_and_waves() {
         let mut g = Pattern::new(PatternKind::Gradient(DVec3::X));
         assert!((g.value(DVec3::new(0.25, 0.0, 0.0)) - 0.25).abs() < 1e-12);

@@ -87,6 +87,13 @@ impl<'a> Parser<'a> {
                     self.parse_tiles()?
                 }
                 "material_map" => {
+                    if !tex.items.is_empty() || !tex.under.is_empty() {
+                        return Err(self.error(
+                            t.span,
+                            "a material_map must be the first thing in its texture",
+                            "after other items",
+                        ));
+                    }
                     self.next()?;
                     let image = self.parse_image_block("material_map")?;
                     // `Parse_Material_Map`: at least one texture, then the closing brace.
@@ -103,7 +110,36 @@ impl<'a> Parser<'a> {
                         textures.push(self.parse_texture()?);
                     }
                     self.close_or_expected("material_map", || "`texture`".to_string())?;
-                    TextureItem::MaterialMap(Box::new((image, textures)))
+                    tex.items.push(Spanned::new(
+                        TextureItem::MaterialMap(Box::new((image, textures))),
+                        t.span.to(self.last_span),
+                    ));
+                    // `Parse_Texture_Transform`: only transforms follow, then the end of
+                    // the texture.
+                    loop {
+                        let t = *self.peek()?;
+                        let op = match self.peek_ident()? {
+                            Some(w) => self.parse_transform(w)?,
+                            None => None,
+                        };
+                        match op {
+                            Some(op) => tex.items.push(Spanned::new(
+                                TextureItem::Transform(op),
+                                t.span.to(self.last_span),
+                            )),
+                            None if t.kind.is_punct(close) => {
+                                self.next()?;
+                                return Ok(tex);
+                            }
+                            None => {
+                                return Err(self.error(
+                                    t.span,
+                                    format!("only transforms can follow a material_map: expected a transform or `{close}`"),
+                                    "after the material_map",
+                                ));
+                            }
+                        }
+                    }
                 }
                 w => {
                     if let Some(op) = self.parse_transform(w)? {
