@@ -163,6 +163,9 @@ pub(super) struct Parser<'a> {
     /// The `noise_generator` and `number_of_waves` of the global settings read so far:
     /// what the patterns of a function built while parsing use when they set none.
     pub(super) pattern_settings: crate::scene::build::PatternSettings,
+    /// Whether POV-Ray's warning about the slope pattern's altitude (an experimental
+    /// feature) was given.
+    warned_slope_altitude: bool,
 }
 
 /// Words that start or modify a colour.
@@ -198,6 +201,7 @@ impl<'a> Parser<'a> {
             utf8_strings: false,
             warned_spline_function: false,
             pattern_settings: Default::default(),
+            warned_slope_altitude: false,
         }
     }
 
