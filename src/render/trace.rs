@@ -876,14 +876,23 @@ impl<'s> Tracer<'s> {
                     SmallVec::from_elem(None, area.size1 * area.size2);
                 let corners = (0, 0, area.size1 - 1, area.size2 - 1);
                 let axes = (axis1, axis2);
-                // Each grid light's shadow ray is fogged on its own way to the light.
-                // (POV-Ray fogs the average once, over the distance its last grid ray
-                // left; this differs from that by a few levels.)
-                self.area_shadow(light, area, p, lc, corners, 0, axes, &mut grid, interiors)
+                // The stretch of each grid light's shadow ray after its last blocker is
+                // not fogged on its own: POV-Ray fogs the average once, along the ray
+                // the grid walk left behind (`TraceShadowRay`).
+                let mut last = LastShadowRay { l, depth: dist };
+                let c = self.area_shadow(
+                    light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last,
+                );
+                let fog = light.media_interaction && light.media_attenuation;
+                if fog && last.depth > SHADOW_TOLERANCE {
+                    self.shadow_fog(c, p, last.l, last.depth, interiors)
+                } else {
+                    c
+                }
             }
             None => {
                 let fog = light.media_interaction && light.media_attenuation;
-                self.point_shadow(light, p, l, dist, lc, interiors, fog)
+                self.point_shadow(light, p, l, dist, lc, interiors, fog, None)
             }
         }
     }
@@ -905,6 +914,7 @@ impl<'s> Tracer<'s> {
         (axis1, axis2): (DVec3, DVec3),
         grid: &mut [Option<Vec3>],
         interiors: &Interiors<'s>,
+        last: &mut LastShadowRay,
     ) -> Vec3 {
         let mut sample = [Vec3::ZERO; 4];
         for (i, (u, v)) in [(u1, v1), (u2, v1), (u1, v2), (u2, v2)]
@@ -918,7 +928,17 @@ impl<'s> Tracer<'s> {
                     let offset = grid_offset(area, jittered(area, u, v), axis1, axis2);
                     let (ls, d) = light_ray(light, p, offset);
                     let fog = light.media_interaction && light.media_attenuation;
-                    let c = self.point_shadow(light, p, ls, d, lc, interiors, fog);
+                    last.depth = d;
+                    let c = self.point_shadow(
+                        light,
+                        p,
+                        ls,
+                        d,
+                        lc,
+                        interiors,
+                        fog,
+                        Some(&mut last.depth),
+                    );
                     grid[cell] = Some(c);
                     c
                 }
@@ -950,6 +970,10 @@ impl<'s> Tracer<'s> {
                     (uh, vh, u2, v2),
                 ];
                 for (i, r) in regions.into_iter().enumerate() {
+                    // POV-Ray resets the light ray before each quarter, passing the
+                    // light's centre as the offset from it: the ray aims at twice the
+                    // centre (`ComputeOneWhiteLightRay`).
+                    (last.l, last.depth) = light_ray(light, p, light.location);
                     sample[i] = self.area_shadow(
                         light,
                         area,
@@ -960,6 +984,7 @@ impl<'s> Tracer<'s> {
                         (axis1, axis2),
                         grid,
                         interiors,
+                        last,
                     );
                 }
             }
@@ -982,6 +1007,7 @@ impl<'s> Tracer<'s> {
         lc: Vec3,
         interiors: &Interiors<'s>,
         fog: bool,
+        remaining: Option<&mut f64>,
     ) -> Vec3 {
         let mut cut = SHADOW_TOLERANCE;
         if let Some(through) = &light.projected_through {
@@ -997,7 +1023,7 @@ impl<'s> Tracer<'s> {
                 return lc;
             }
         }
-        self.shadow_filter(p, l, dist, cut, lc, interiors, fog)
+        self.shadow_filter(p, l, dist, cut, lc, interiors, fog, remaining)
     }
 
     /// Reflectivity at cosine of incidence `cos_i` (POV-Ray `ComputeReflectivity`):
@@ -1257,6 +1283,7 @@ impl<'s> Tracer<'s> {
         mut lc: Vec3,
         interiors: &Interiors<'s>,
         fog: bool,
+        remaining_out: Option<&mut f64>,
     ) -> Vec3 {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
@@ -1276,12 +1303,21 @@ impl<'s> Tracer<'s> {
                 c
             }
         };
-        if !self.any_transparent {
-            return if dist > SHADOW_TOLERANCE {
-                fogged(lc, p, dist, interiors)
+        // The stretch after the last blocker: fogged here, or left to the caller (an
+        // area light's grid) with its length.
+        let mut remaining_out = remaining_out;
+        let mut last_stretch = |c: Vec3, from: DVec3, depth: f64, inside: &Interiors<'s>| {
+            if let Some(r) = remaining_out.as_deref_mut() {
+                *r = depth;
+                c
+            } else if depth > SHADOW_TOLERANCE {
+                fogged(c, from, depth, inside)
             } else {
-                lc
-            };
+                c
+            }
+        };
+        if !self.any_transparent {
+            return last_stretch(lc, p, dist, interiors);
         }
         let transparent = |i: usize| self.transparent_blocker[i];
         // The interiors the ray is in, copied only once it passes a blocker.
@@ -1297,11 +1333,7 @@ impl<'s> Tracer<'s> {
                 remaining - cut,
                 transparent,
             ) else {
-                return if remaining > SHADOW_TOLERANCE {
-                    fogged(lc, origin, remaining, &inside)
-                } else {
-                    lc
-                };
+                return last_stretch(lc, origin, remaining, &inside);
             };
             let hit = seg.at(t);
             // The normal turned to face the shadow ray; hit from inside, the interior
@@ -1449,6 +1481,14 @@ fn light_ray(light: &LightSource, p: DVec3, offset: DVec3) -> (DVec3, f64) {
         }
     }
     (l, dist)
+}
+
+/// The light ray an area light's grid walk leaves behind (POV-Ray's `lightsourceray`
+/// and `lightsourcedepth` after `TraceAreaLightShadowRay`): its direction and the depth
+/// its last stretch had left to the light.
+struct LastShadowRay {
+    l: DVec3,
+    depth: f64,
 }
 
 /// An area light's axes, turned with `orient` to face along the unit light direction
