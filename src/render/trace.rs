@@ -116,7 +116,7 @@ struct SurfacePoint<'c, 's> {
 /// point's textures are lit so that a light is shadow-tested once per point (POV-Ray's
 /// `lightColorCache`, reset in `ComputeTextureColour`; a light group's lights are not
 /// kept). It decides how many values jittered area lights draw.
-type ShadowCache = SmallVec<[std::cell::Cell<Option<Vec3>>; 8]>;
+type ShadowCache = SmallVec<[std::cell::Cell<Option<Vec3>>; 16]>;
 
 /// An empty [`ShadowCache`] for the scene's lights.
 fn shadow_cache(scene: &Scene) -> ShadowCache {
@@ -576,7 +576,7 @@ impl<'s> Tracer<'s> {
         let eye = ctx.ray.direction;
         // Per layer: the weight of its reflected ray, its normal, its reflectivity and
         // its reflection exponent (POV-Ray's `WNRX` list).
-        let mut reflections: SmallVec<[(f64, DVec3, Vec3, f32); 2]> = SmallVec::new();
+        let mut reflections: SmallVec<[(f64, DVec3, Vec3, f32); 8]> = SmallVec::new();
         let mut s = Vec3::ZERO;
         // What the layers so far let through (`filCol`) and its grey level (`trans`).
         let mut fil = Vec3::ONE;
