@@ -634,7 +634,7 @@ pub struct HeightFieldNode {
 pub enum HeightSource {
     /// `[type] "file"`.
     Image {
-        /// File type keyword (`gif`, `png`, `pgm`, `ppm`, `tga`, `jpeg`, `sys`), or the
+        /// File type keyword (`gif`, `pot`, `png`, `pgm`, `ppm`, `tga`, `jpeg`, `sys`), or the
         /// one the name's extension implies.
         format: String,
         /// File name as written.

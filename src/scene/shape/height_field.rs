@@ -559,26 +559,56 @@ impl Walk<'_> {
     }
 }
 
+/// The palette indices of a GIF's first image, with its width and height.
+fn gif_indices(bytes: &[u8]) -> Result<(Vec<u8>, usize, usize), String> {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::Indexed);
+    let mut decoder = options
+        .read_info(std::io::Cursor::new(bytes))
+        .map_err(|e| e.to_string())?;
+    let frame = decoder
+        .read_next_frame()
+        .map_err(|e| e.to_string())?
+        .ok_or("the file has no image")?;
+    let (w, h) = (frame.width as usize, frame.height as usize);
+    Ok((frame.buffer.to_vec(), w, h))
+}
+
+/// The heights of a Fractint continuous-potential file (`pot`): a GIF twice as wide as
+/// the field, whose left half holds each height's high byte as a palette index and whose
+/// right half the low byte, the palette itself unused (POV-Ray's `Gif::Read` with
+/// `IsPOTFile`, which makes a 16-bit grey image of them; `image_height_at` reads that
+/// as any 16-bit grey image).
+fn decode_pot(bytes: &[u8]) -> Result<(Vec<u16>, usize, usize), String> {
+    let (indices, w, h) = gif_indices(bytes)?;
+    if w % 2 != 0 {
+        return Err("Invalid width for POT file".into());
+    }
+    let half = w / 2;
+    let heights = indices
+        .chunks_exact(w)
+        .flat_map(|row| {
+            let (high, low) = row.split_at(half);
+            high.iter()
+                .zip(low)
+                .map(|(&hi, &lo)| grey16(u16::from(hi) << 8 | u16::from(lo)))
+        })
+        .collect();
+    Ok((heights, half, h))
+}
+
 /// The 16-bit heights of an image file by POV-Ray's rule (`image_height_at`): a palette
 /// image gives `index · 256`; a grey image `(u16)(grey · 65535)` of its `f32` grey value;
 /// a colour image of more than 8 bits its weighted grey (`0.297 r + 0.589 g + 0.114 b`)
 /// likewise; an 8-bit colour image `(r · 256 + g) · 255` (red the high byte, green the
-/// low). Returns the heights, bottom row first, with the width and height.
+/// low); a `pot` file as a 16-bit grey image ([`decode_pot`]). Returns the heights, bottom row first, with the width and height.
 pub fn decode_heights(bytes: &[u8], format: &str) -> Result<(Vec<u16>, usize, usize), String> {
     let (rows, w, h): (Vec<u16>, usize, usize) = match format {
         "gif" => {
-            let mut options = gif::DecodeOptions::new();
-            options.set_color_output(gif::ColorOutput::Indexed);
-            let mut decoder = options
-                .read_info(std::io::Cursor::new(bytes))
-                .map_err(|e| e.to_string())?;
-            let frame = decoder
-                .read_next_frame()
-                .map_err(|e| e.to_string())?
-                .ok_or("the file has no image")?;
-            let (w, h) = (frame.width as usize, frame.height as usize);
-            (frame.buffer.iter().map(|&i| i as u16 * 256).collect(), w, h)
+            let (indices, w, h) = gif_indices(bytes)?;
+            (indices.iter().map(|&i| i as u16 * 256).collect(), w, h)
         }
+        "pot" => decode_pot(bytes)?,
         "png" => decode_png(bytes)?,
         _ => {
             let fmt = match format {
@@ -846,6 +876,33 @@ mod tests {
             }
         }
         HeightField::new(h, n, n, smooth, 0.0, hierarchy)
+    }
+
+    #[test]
+    fn a_pot_file_joins_high_and_low_bytes_and_refuses_an_odd_width() {
+        let bytes = std::fs::read(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/scenes/shapes/hf/crater.pot"
+        ))
+        .unwrap();
+        let (heights, w, h) = decode_heights(&bytes, "pot").unwrap();
+        assert_eq!((w, h), (40, 30));
+        let (indices, gw, _) = gif_indices(&bytes).unwrap();
+        assert_eq!(gw, 80);
+        // Grid row 0 is the file's last row.
+        let row = &indices[29 * 80..30 * 80];
+        for x in 0..40 {
+            assert_eq!(heights[x], u16::from(row[x]) << 8 | u16::from(row[40 + x]));
+        }
+        assert!(heights.iter().any(|v| v & 0xFF != 0));
+        let mut odd = Vec::new();
+        {
+            let mut e = gif::Encoder::new(&mut odd, 3, 2, &[0; 768]).unwrap();
+            e.write_frame(&gif::Frame::from_indexed_pixels(3, 2, vec![0; 6], None))
+                .unwrap();
+        }
+        let err = decode_heights(&odd, "pot").unwrap_err();
+        assert!(err.contains("Invalid width"), "{err}");
     }
 
     #[test]

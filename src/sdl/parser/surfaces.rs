@@ -72,7 +72,9 @@ impl<'a> Parser<'a> {
         self.expect_punct('{', "after `height_field`")?;
         let t = *self.peek()?;
         let format = match t.kind {
-            TokenKind::Ident(w @ ("gif" | "png" | "pgm" | "ppm" | "tga" | "jpeg" | "sys")) => {
+            TokenKind::Ident(
+                w @ ("gif" | "pot" | "png" | "pgm" | "ppm" | "tga" | "jpeg" | "sys"),
+            ) => {
                 self.next()?;
                 Some(w.to_string())
             }
@@ -86,7 +88,7 @@ impl<'a> Parser<'a> {
             _ => {
                 return Err(self.expected(
                     t,
-                    "an image file type (gif, png, pgm, ppm, tga, jpeg, sys) and a file name",
+                    "an image file type (gif, pot, png, pgm, ppm, tga, jpeg, sys) and a file name",
                 ));
             }
         };
