@@ -251,8 +251,8 @@ pub struct Aggregate {
     /// or the nearest unbounded hit); off, like the one-object leaves, in a scene with an
     /// object whose tests depend on history ([`crate::scene::object::history_of`]).
     prune_first: bool,
-    /// Index in the BVH's primitive list → object index.
-    bounded: Vec<usize>,
+    /// Index of a leaf entry of the BVH (into its `primitive_indices`) → object index.
+    leaf_object: Vec<usize>,
     unbounded: Vec<usize>,
 }
 
@@ -282,6 +282,26 @@ fn build(prims: &[PrimitiveBounds], leaf: u32) -> Bvh2 {
     build_bvh2(prims, params, &mut Duration::default())
 }
 
+/// Object count up to which the scene's tree is built with obvhs's most thorough
+/// reinsertion passes ([`build_objects`]).
+const THOROUGH_BUILD: usize = 4096;
+
+/// The tree over the scene's object boxes `prims`, with leaves of up to `leaf` objects:
+/// up to [`THOROUGH_BUILD`] objects with obvhs's slowest preset, whose traversals visit
+/// fewer boxes (a millisecond or two to build for a few thousand objects), without its
+/// splitting of primitives (which would have an object tested twice); else as [`build`].
+fn build_objects(prims: &[PrimitiveBounds], leaf: u32) -> Bvh2 {
+    if prims.len() > THOROUGH_BUILD {
+        return build(prims, leaf);
+    }
+    let params = BvhBuildParams {
+        max_prims_per_leaf: leaf,
+        pre_split: false,
+        ..BvhBuildParams::very_slow_build()
+    };
+    build_bvh2(prims, params, &mut Duration::default())
+}
+
 impl Aggregate {
     /// Builds the BVH over `objects` (nothing to build for an empty scene).
     pub fn build(objects: &[Object]) -> Aggregate {
@@ -299,11 +319,25 @@ impl Aggregate {
         }
         let prune_first = !objects.iter().any(|o| o.history);
         let leaf = if prune_first { OBJECT_LEAF } else { LEAF };
-        let top = (!prims.is_empty()).then(|| build(&prims, leaf));
+        // A scene with an object whose tests depend on history keeps the tree, and so the
+        // order of tests, it had before the thorough build.
+        let top = (!prims.is_empty()).then(|| {
+            if prune_first {
+                build_objects(&prims, leaf)
+            } else {
+                build(&prims, leaf)
+            }
+        });
+        let leaf_object = top.as_ref().map_or_else(Vec::new, |t| {
+            t.primitive_indices
+                .iter()
+                .map(|&p| bounded[p as usize])
+                .collect()
+        });
         Aggregate {
             top,
             prune_first,
-            bounded,
+            leaf_object,
             unbounded,
         }
     }
@@ -342,7 +376,7 @@ impl Aggregate {
                 f64::INFINITY
             };
             traverse_closest(top, bvh_ray_to(ray, limit), |id| {
-                let index = self.bounded[top.primitive_indices[id] as usize];
+                let index = self.leaf_object[id];
                 match consider(index, &mut best) {
                     Some(t) => prune_distance(t),
                     None => f32::INFINITY,
@@ -362,10 +396,38 @@ impl Aggregate {
         t_max: f64,
         filter: impl Fn(usize) -> bool,
     ) -> bool {
+        self.any_hinted(objects, ray, t_min, t_max, filter, &mut None)
+    }
+
+    /// [`Aggregate::any`], testing first the object `hint` names, and leaving in it the
+    /// object found (nothing when none is). Shadow rays of one light from neighbouring
+    /// points are mostly blocked by the same object (POV-Ray's shadow cache keeps such a
+    /// last blocker per light). The answer is the same whatever the hint: a hit of the
+    /// hinted object is a hit the full search finds too, as every object's box holds its
+    /// hits. A scene with an object whose tests depend on history ignores the hint,
+    /// keeping its order of tests.
+    pub fn any_hinted(
+        &self,
+        objects: &[Object],
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        filter: impl Fn(usize) -> bool,
+        hint: &mut Option<usize>,
+    ) -> bool {
         let blocks = |index: usize| filter(index) && objects[index].any(ray, t_min, t_max);
-        if self.unbounded.iter().any(|&i| blocks(i)) {
+        let tried = hint.filter(|&h| self.prune_first && h < objects.len());
+        if tried.is_some_and(blocks) {
             return true;
         }
+        let blocks = |index: usize| Some(index) != tried && blocks(index);
+        if let Some(&i) = self.unbounded.iter().find(|&&i| blocks(i)) {
+            *hint = Some(i);
+            return true;
+        }
+        // An unblocked ray forgets the hint: the rays after it are likely unblocked too,
+        // and would test the hinted object in vain.
+        *hint = None;
         let Some(top) = self.top.as_ref() else {
             return false;
         };
@@ -375,7 +437,12 @@ impl Aggregate {
             f64::INFINITY
         };
         traverse_any(top, bvh_ray_to(ray, limit), |id| {
-            blocks(self.bounded[top.primitive_indices[id] as usize])
+            let index = self.leaf_object[id];
+            let hit = blocks(index);
+            if hit {
+                *hint = Some(index);
+            }
+            hit
         })
     }
 
@@ -384,7 +451,7 @@ impl Aggregate {
         self.top.as_ref().map_or(0, |b| {
             b.nodes.capacity() * std::mem::size_of::<Bvh2Node>()
                 + b.primitive_indices.capacity() * 4
-        }) + (self.bounded.capacity() + self.unbounded.capacity()) * 8
+        }) + (self.leaf_object.capacity() + self.unbounded.capacity()) * 8
     }
 }
 
@@ -492,6 +559,32 @@ mod tests {
         }
         assert!(stack.is_empty());
         assert_eq!(stack.pop(), None);
+    }
+
+    #[test]
+    fn a_hint_changes_no_shadow_answer() {
+        let mut objects: Vec<Object> = (0..40).map(|i| ball(i as f64 * 0.9, 0.4)).collect();
+        objects.push(Object::from_shape(Shape::Plane(
+            crate::scene::shape::Plane::new(DVec3::Y, -0.2),
+        )));
+        let agg = Aggregate::build(&objects);
+        let mut hint = None;
+        for k in 0..400 {
+            let x = k as f64 * 0.09;
+            let origin = DVec3::new(x, 3.0, -4.0 + (k % 7) as f64);
+            let ray = Ray::new(origin, DVec3::new(0.3, -1.0, 0.6).normalize());
+            let t_max = if k % 3 == 0 { 2.0 } else { 30.0 };
+            let expected = agg.any(&objects, &ray, 1e-4, t_max, |_| true);
+            // The last blocker, a stale one, or none.
+            if k % 11 == 0 {
+                hint = Some(k % objects.len());
+            }
+            let got = agg.any_hinted(&objects, &ray, 1e-4, t_max, |i| i != 5, &mut hint);
+            let filtered = agg.any(&objects, &ray, 1e-4, t_max, |i| i != 5);
+            assert_eq!(got, filtered, "ray {k}");
+            assert!(expected || !got);
+            assert_eq!(hint.is_some(), got, "ray {k}: the blocker found, or none");
+        }
     }
 
     #[test]

@@ -230,6 +230,30 @@ thread_local! {
     static RAY_DEPTH: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
 }
 
+/// Slots of [`LAST_BLOCKER`].
+const BLOCKER_SLOTS: usize = 8;
+
+thread_local! {
+    /// The object that last blocked a shadow ray of a light on this thread, as (the
+    /// light's [`light_key`], object index), in the light's [`light_slot`]: the hint of
+    /// [`Aggregate::any_hinted`]. Only a hint, so a slot shared by two lights, or left
+    /// from another scene, changes no answer.
+    static LAST_BLOCKER: std::cell::RefCell<[Option<(usize, usize)>; BLOCKER_SLOTS]> =
+        const { std::cell::RefCell::new([None; BLOCKER_SLOTS]) };
+}
+
+/// A light's key in [`LAST_BLOCKER`]: its address.
+#[inline]
+fn light_key(light: &LightSource) -> usize {
+    std::ptr::from_ref(light) as usize
+}
+
+/// A light's slot in [`LAST_BLOCKER`].
+#[inline]
+fn light_slot(light: &LightSource) -> usize {
+    light_key(light) / std::mem::size_of::<LightSource>().max(1) % BLOCKER_SLOTS
+}
+
 impl<'s> Tracer<'s> {
     /// Builds the acceleration structure for `scene`.
     pub fn new(scene: &'s Scene) -> Self {
@@ -947,7 +971,7 @@ impl<'s> Tracer<'s> {
                 return lc;
             }
         }
-        self.shadow_filter(p, l, dist, cut, lc, interiors, fog)
+        self.shadow_filter(light, p, l, dist, cut, lc, interiors, fog)
     }
 
     /// Reflectivity at cosine of incidence `cos_i` (POV-Ray `ComputeReflectivity`):
@@ -1200,6 +1224,7 @@ impl<'s> Tracer<'s> {
     #[allow(clippy::too_many_arguments)]
     fn shadow_filter(
         &self,
+        light: &LightSource,
         p: DVec3,
         l: DVec3,
         dist: f64,
@@ -1212,7 +1237,17 @@ impl<'s> Tracer<'s> {
         let ray = Ray::new(p, l);
         let t_min = MIN_ISECT_DEPTH;
         let opaque = |i: usize| self.opaque_blocker[i];
-        if self.aggregate.any(objects, &ray, t_min, dist - cut, opaque) {
+        let blocked = LAST_BLOCKER.with(|cache| {
+            let mut cache = cache.borrow_mut();
+            let slot = &mut cache[light_slot(light)];
+            let mut hint = slot.and_then(|(l, o)| (l == light_key(light)).then_some(o));
+            let blocked =
+                self.aggregate
+                    .any_hinted(objects, &ray, t_min, dist - cut, opaque, &mut hint);
+            *slot = hint.map(|o| (light_key(light), o));
+            blocked
+        });
+        if blocked {
             return Vec3::ZERO;
         }
         // With `media_interaction` and `media_attenuation`, the fogs act on each stretch
