@@ -227,6 +227,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a height field's pot file of odd width",
+        file: "odd-width-pot.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "a polygon with fewer than three points",
         file: "polygon-too-few.pov",
         args: &[],
