@@ -431,6 +431,30 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "a tiling number out of range",
+        file: "tiling-number.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a pavement pattern number out of range for its tile count",
+        file: "pavement-pattern-range.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a pavement with an unknown number of sides",
+        file: "pavement-sides.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "a pavement option in another pattern",
+        file: "pavement-option-wrong-pattern.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "`facets` in a pigment (it is a normal pattern only)",
         file: "facets-pigment.pov",
         args: &[],

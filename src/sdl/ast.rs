@@ -1045,6 +1045,10 @@ pub enum PatternNode {
     Ripples,
     /// `waves`
     Waves,
+    /// `tiling N`: the tiling's number, 1 to 27 (checked by the parser).
+    Tiling(u8),
+    /// `pavement` (its options are modifiers)
+    Pavement,
     /// `facets` (normals only)
     Facets,
     /// `average` (with a `pigment_map`)
@@ -1171,6 +1175,16 @@ pub enum PatternModifier {
     Exterior(f64, f64),
     /// `interior TYPE, FACTOR` (fractals)
     Interior(f64, f64),
+    /// `exterior TYPE` without a factor (pavement)
+    PavementExterior(f64),
+    /// `interior TYPE` without a factor (pavement)
+    PavementInterior(f64),
+    /// `number_of_sides N` (pavement)
+    NumberOfSides(f64),
+    /// `number_of_tiles N` (pavement)
+    NumberOfTiles(f64),
+    /// `pattern N` (pavement)
+    PavementPattern(f64),
     /// `exponent N` (fractals)
     Exponent(f64),
     /// `interpolate N` of a `density_file`

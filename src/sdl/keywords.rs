@@ -466,8 +466,16 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("normal_map", true, &[Role::NormalItem]),
     kw("normal_vectors", true, &[]),
     kw("now", false, &[]),
-    kw("number_of_sides", false, &[]),
-    kw("number_of_tiles", false, &[]),
+    kw(
+        "number_of_sides",
+        true,
+        &[Role::PigmentItem, Role::NormalItem],
+    ),
+    kw(
+        "number_of_tiles",
+        true,
+        &[Role::PigmentItem, Role::NormalItem],
+    ),
     kw("number_of_waves", true, &[Role::GlobalSetting]),
     kw("object", true, &[Role::Statement, Role::Shape]),
     kw(
@@ -497,8 +505,8 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("parameter", false, &[]),
     kw("parametric", true, &[Role::Statement, Role::Shape]),
     kw("pass_through", false, &[]),
-    kw("pattern", false, &[]),
-    kw("pavement", false, &[]),
+    kw("pattern", true, &[Role::PigmentItem, Role::NormalItem]),
+    kw("pavement", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("perspective", true, &[Role::CameraItem]),
     kw("pgm", true, &[]),
     kw("phase", true, &[Role::PigmentItem, Role::NormalItem]),
@@ -694,7 +702,7 @@ pub const KEYWORDS: &[Keyword] = &[
     kw("tightness", true, &[Role::LightItem]),
     kw("tile2", true, &[]),
     kw("tiles", true, &[Role::TextureItem]),
-    kw("tiling", false, &[]),
+    kw("tiling", true, &[Role::PigmentItem, Role::NormalItem]),
     kw("tolerance", true, &[]),
     kw("toroidal", true, &[]),
     kw("torus", true, &[Role::Statement, Role::Shape]),
@@ -869,7 +877,7 @@ mod tests {
 
     #[test]
     fn lookups() {
-        assert!(is_unsupported_keyword("tiling"));
+        assert!(is_unsupported_keyword("photons"));
         assert!(is_unsupported_keyword("photons"));
         assert!(!is_unsupported_keyword("sphere"));
         assert!(is_reserved("sphere") && is_reserved("photons"));

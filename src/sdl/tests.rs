@@ -360,8 +360,8 @@ fn errors_name_line_column_and_expectation() {
     let (_, c, m) = error("poly { 1, <1, 2, 3, 4> }");
     assert_eq!(c, 8);
     assert!(m.contains("order of a poly must be 2 to 35"), "{m}");
-    let (_, _, m) = error("sphere { 0, 1 pigment { tiling 1 } }");
-    assert!(m.contains("`tiling`"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { photons } }");
+    assert!(m.contains("`photons`"), "{m}");
     let (_, _, m) = error("#include \"no-such-file.inc\"");
     assert!(m.contains("cannot open include file"), "{m}");
     let (_, _, m) = error("#fopen F \"no-such-data-file.txt\" read");
@@ -705,11 +705,25 @@ fn texture_normals() {
 #[test]
 fn texture_errors_are_located() {
     // An unsupported pattern or normal is named.
-    let (_, c, m) = error("sphere { 0, 1 pigment { tiling 1 } }");
+    let (_, c, m) = error("sphere { 0, 1 pigment { photons } }");
     assert_eq!(c, 25);
-    assert!(m.contains("`tiling` is a POV-Ray keyword"), "{m}");
-    let (_, _, m) = error("sphere { 0, 1 normal { pavement } }");
-    assert!(m.contains("`pavement`"), "{m}");
+    assert!(m.contains("`photons` is a POV-Ray keyword"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 normal { photons } }");
+    assert!(m.contains("`photons`"), "{m}");
+    // Out-of-range tiling and pavement options are POV-Ray's errors, located.
+    let (_, c, m) = error("sphere { 0, 1 pigment { tiling 28 } }");
+    assert_eq!(c, 32);
+    assert!(m.contains("Tiling number must be between 1 and 27."), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { pavement number_of_sides 5 } }");
+    assert!(
+        m.contains("number_of_sides of pavement must be 3, 4 or 6."),
+        "{m}"
+    );
+    let (_, _, m) = error("sphere { 0, 1 pigment { bozo number_of_tiles 2 } }");
+    assert!(
+        m.contains("`number_of_tiles` can only be used with pavement"),
+        "{m}"
+    );
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" map_type 3 } } }");
     assert!(m.contains("map_type 3"), "{m}");
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" filter 3, 0.5 } } }");

@@ -15,7 +15,7 @@ use crate::scene::normal::{Facets, Normal, NormalKind};
 use crate::scene::pattern::density::DensityData;
 use crate::scene::pattern::warp::{BlackHole, Warp};
 use crate::scene::pattern::{
-    ColourMap, Crackle, Fractal, FractalKind, MapEntry, Pattern, PatternKind, Wave,
+    ColourMap, Crackle, Fractal, FractalKind, MapEntry, Pattern, PatternKind, Pavement, Wave,
 };
 use crate::scene::texture::TexturePattern;
 use crate::scene::texture::{Finish, PatternPigment, Pigment, PigmentColours, Texture};
@@ -185,6 +185,9 @@ fn build_texture_pattern(
     let Some(kind) = kind else {
         unreachable!("a patterned texture has a pattern")
     };
+    if let Some((_, span)) = node {
+        check_pattern(ctx, &mods, &kind, span)?;
+    }
     let entries = match (entries, node) {
         (Some(e), _) => e,
         // A block pattern without a list: the default texture in every entry.
@@ -246,6 +249,24 @@ struct Modifiers {
     exterior: Option<(f64, f64)>,
     interior: Option<(f64, f64)>,
     exponent: Option<f64>,
+    /// The options of a pavement, as written.
+    pavement: PavementOptions,
+}
+
+/// `number_of_sides`, `number_of_tiles`, `pattern`, `exterior`, `interior` of a
+/// pavement (its `form` is the crackle one's first component).
+#[derive(Default)]
+struct PavementOptions {
+    sides: Option<f64>,
+    tiles: Option<f64>,
+    pattern: Option<f64>,
+    exterior: Option<f64>,
+    interior: Option<f64>,
+}
+
+/// A float stored in one of POV-Ray's byte fields (`(unsigned char)Parse_Float()`).
+fn byte(v: f64) -> u8 {
+    (v as i32) as u8
 }
 
 impl Modifiers {
@@ -298,7 +319,28 @@ impl Modifiers {
             PatternModifier::Exterior(k, f) => self.exterior = Some((k, f)),
             PatternModifier::Interior(k, f) => self.interior = Some((k, f)),
             PatternModifier::Exponent(e) => self.exponent = Some(e),
+            PatternModifier::PavementExterior(v) => self.pavement.exterior = Some(v),
+            PatternModifier::PavementInterior(v) => self.pavement.interior = Some(v),
+            PatternModifier::NumberOfSides(v) => self.pavement.sides = Some(v),
+            PatternModifier::NumberOfTiles(v) => self.pavement.tiles = Some(v),
+            PatternModifier::PavementPattern(v) => self.pavement.pattern = Some(v),
         }
+    }
+
+    /// A pavement's options over `base`, checked as `Parse_Pattern` does at the end of
+    /// the pattern (POV-Ray's error message when they are out of range).
+    fn pavement(&self, base: Pavement) -> Result<Pavement, &'static str> {
+        let o = &self.pavement;
+        let pick = |v: Option<f64>, old: u8| v.map(byte).unwrap_or(old);
+        Pavement {
+            sides: pick(o.sides, base.sides),
+            tiles: pick(o.tiles, base.tiles),
+            pattern: pick(o.pattern, base.pattern),
+            exterior: pick(o.exterior, base.exterior),
+            interior: pick(o.interior, base.interior),
+            form: pick(self.form.map(|f| f.x), base.form),
+        }
+        .finished()
     }
 
     /// The kind with the pattern-specific modifiers applied.
@@ -332,6 +374,7 @@ impl Modifiers {
                     f.exponent = if (2..=33).contains(&e) { e } else { 2 };
                 }
             }
+            PatternKind::Pavement(pv) => *pv = self.pavement(*pv).unwrap_or(*pv),
             PatternKind::Crackle(c) => {
                 c.form = self.form.unwrap_or(c.form);
                 c.metric = self.metric.unwrap_or(c.metric);
@@ -433,6 +476,14 @@ pub(super) fn build_pigment(
                     }
                     Some(PatternNode::Quilted) => Owner::Quilted,
                     Some(PatternNode::DensityFile { .. }) => Owner::Density,
+                    Some(PatternNode::Pavement) => {
+                        Owner::Pattern(PatternKind::Pavement(Pavement::default()))
+                    }
+                    Some(
+                        PatternNode::Mandel(_)
+                        | PatternNode::Julia(..)
+                        | PatternNode::Magnet { .. },
+                    ) => Owner::Fractal,
                     _ => Owner::Other,
                 };
                 check_modifier(ctx, owner, m, item.span)?;
@@ -544,6 +595,7 @@ pub(super) fn build_pigment(
         }
         other => {
             let kind = pattern_kind(ctx, other)?;
+            check_pattern(ctx, &mods, &kind, pattern_span)?;
             let m = match map {
                 Some((entries, _)) => colour_map(entries),
                 // Chosen for the final pattern (`Post_Pigment`), after its modifiers.
@@ -816,6 +868,16 @@ pub(super) fn build_normal(
     if let Some(d) = mods.accuracy {
         normal.delta = d;
     }
+    let pattern_span = n
+        .items
+        .iter()
+        .rev()
+        .find(|i| matches!(i.value, NormalItem::Pattern(..)))
+        .map(|i| i.span)
+        .unwrap_or_default();
+    if let NormalKind::Pattern(k) = &normal.kind {
+        check_pattern(ctx, &mods, k, pattern_span)?;
+    }
     normal.kind = match std::mem::replace(&mut normal.kind, NormalKind::Bumps) {
         NormalKind::Pattern(k) => NormalKind::Pattern(mods.specialise(k)),
         NormalKind::Quilted { c0, c1 } => NormalKind::Quilted {
@@ -1008,6 +1070,7 @@ enum Owner {
     Quilted,
     Facets,
     Density,
+    Fractal,
     Other,
 }
 
@@ -1027,8 +1090,28 @@ fn check_modifier(
     let quilted =
         matches!(owner, Owner::Quilted) || matches!(kind, Some(PatternKind::Quilted { .. }));
     let facets = matches!(owner, Owner::Facets);
+    let pavement = matches!(kind, Some(PatternKind::Pavement(_)));
+    let fractal = matches!(owner, Owner::Fractal) || matches!(kind, Some(PatternKind::Fractal(_)));
+    if let PatternModifier::PavementExterior(_) | PatternModifier::PavementInterior(_) = m
+        && !pavement
+    {
+        let word = if matches!(m, PatternModifier::PavementExterior(_)) {
+            "exterior"
+        } else {
+            "interior"
+        };
+        let message = if fractal {
+            format!("a fractal pattern's `{word}` takes a type and a factor: `{word} TYPE, FACTOR`")
+        } else {
+            format!("`{word}` can only be used with mandel, julia, magnet or pavement")
+        };
+        return Err(syntax(ctx, span, message, "not for this pattern"));
+    }
     let (word, ok, owners) = match m {
-        PatternModifier::Form(_) => ("form", crackle, "crackle"),
+        PatternModifier::Form(_) => ("form", crackle || pavement, "crackle or pavement"),
+        PatternModifier::NumberOfSides(_) => ("number_of_sides", pavement, "pavement"),
+        PatternModifier::NumberOfTiles(_) => ("number_of_tiles", pavement, "pavement"),
+        PatternModifier::PavementPattern(_) => ("pattern", pavement, "pavement"),
         PatternModifier::Offset(_) => ("offset", crackle, "crackle"),
         PatternModifier::Solid => ("solid", crackle, "crackle"),
         PatternModifier::Metric(_) => ("metric", crackle || facets, "facets or crackle"),
@@ -1053,6 +1136,21 @@ fn check_modifier(
         format!("`{word}` can only be used with {owners}"),
         "not for this pattern",
     ))
+}
+
+/// POV-Ray's errors for a pavement's options out of range, at the pattern's `span`.
+fn check_pattern(
+    ctx: &BuildContext,
+    mods: &Modifiers,
+    kind: &PatternKind,
+    span: Span,
+) -> Result<(), Box<SyntaxError>> {
+    if let PatternKind::Pavement(pv) = kind
+        && let Err(message) = mods.pavement(*pv)
+    {
+        return Err(syntax(ctx, span, message.into(), "pavement options"));
+    }
+    Ok(())
 }
 
 /// The colours of POV-Ray's `Cubic_Entries`, the defaults of square, triangular and cubic.
@@ -1131,6 +1229,8 @@ fn value_kind(node: &PatternNode) -> PatternKind {
         PatternNode::Cells => PatternKind::Cells,
         PatternNode::Ripples => PatternKind::Ripples,
         PatternNode::Waves => PatternKind::Waves,
+        PatternNode::Tiling(n) => PatternKind::Tiling(*n),
+        PatternNode::Pavement => PatternKind::Pavement(Pavement::default()),
         PatternNode::Average => PatternKind::Average,
         PatternNode::Function(f) => PatternKind::Function(f.clone()),
         PatternNode::PigmentPattern(_) => unreachable!("built by pattern_kind"),

@@ -12,6 +12,8 @@ pub mod density;
 pub mod fractal;
 pub mod geometric;
 pub mod noise_based;
+pub mod pavement;
+pub mod tiling;
 pub mod warp;
 pub mod waves;
 
@@ -24,6 +26,7 @@ use super::noise::{NoiseGenerator, Turbulence, noise};
 pub use block::{brick, checker, cubic, hexagon, square, triangular};
 pub use cellular::Crackle;
 pub use fractal::{Fractal, FractalKind};
+pub use pavement::Pavement;
 
 /// What a pattern computes.
 #[derive(Debug, Clone, PartialEq)]
@@ -108,6 +111,10 @@ pub enum PatternKind {
     Ripples,
     /// `waves` as a value.
     Waves,
+    /// `tiling N`: one of the 27 tilings of the x-z plane.
+    Tiling(u8),
+    /// `pavement` and its options.
+    Pavement(Pavement),
     /// `mandel`, `julia`, `magnet`.
     Fractal(Fractal),
     /// `average`: the weighted mean of the pigments of its map (no value of its own).
@@ -318,6 +325,8 @@ impl Pattern {
             PatternKind::Cells => cellular::cells(p),
             PatternKind::Ripples => waves::ripples(p, self.waves, self.frequency, self.phase),
             PatternKind::Waves => waves::waves(p, self.waves, self.frequency, self.phase),
+            PatternKind::Tiling(n) => tiling::tiling(*n, p),
+            PatternKind::Pavement(pv) => pv.value(p),
             PatternKind::Fractal(f) => f.value(p.x, p.y),
             PatternKind::Function(f) => {
                 // A failing call (a function povrs cannot evaluate) gives 0.

@@ -35,6 +35,8 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "cells",
     "ripples",
     "waves",
+    "tiling",
+    "pavement",
     "facets",
     "average",
     "function",
@@ -117,6 +119,21 @@ impl<'a> Parser<'a> {
             "cells" => PatternNode::Cells,
             "ripples" => PatternNode::Ripples,
             "waves" => PatternNode::Waves,
+            "tiling" => {
+                // POV-Ray stores the number in a byte (`(unsigned char)Parse_Float()`),
+                // then checks it (`Parse_Pattern`).
+                let start = self.peek()?.span;
+                let n = (self.parse_float()? as i32) as u8;
+                if !(1..=27).contains(&n) {
+                    return Err(self.error(
+                        start.to(self.last_span),
+                        "Tiling number must be between 1 and 27.",
+                        "1 to 27",
+                    ));
+                }
+                PatternNode::Tiling(n)
+            }
+            "pavement" => PatternNode::Pavement,
             "facets" => PatternNode::Facets,
             "average" => PatternNode::Average,
             "pigment_pattern" => {
@@ -232,8 +249,18 @@ impl<'a> Parser<'a> {
         if word == "exterior" || word == "interior" {
             self.next()?;
             let start = self.peek()?.span;
-            let kind = self.parse_float()?.trunc();
+            let kind = self.parse_float()?;
             let span = start.to(self.last_span);
+            // A pavement's `exterior N` / `interior N` has no factor after it; a
+            // fractal's always has one.
+            if !self.peek()?.kind.is_punct(',') && !self.starts_float()? {
+                return Ok(Some(if word == "exterior" {
+                    PatternModifier::PavementExterior(kind)
+                } else {
+                    PatternModifier::PavementInterior(kind)
+                }));
+            }
+            let kind = kind.trunc();
             let max = if word == "exterior" { 8.0 } else { 6.0 };
             if !(0.0..=max).contains(&kind) {
                 return Err(self.error(
@@ -278,7 +305,7 @@ impl<'a> Parser<'a> {
             }
             "octaves" | "omega" | "lambda" | "frequency" | "phase" | "noise_generator"
             | "mortar" | "agate_turb" | "offset" | "control0" | "control1" | "size" | "coords"
-            | "accuracy" | "interpolate" => {
+            | "accuracy" | "interpolate" | "number_of_sides" | "number_of_tiles" | "pattern" => {
                 self.next()?;
                 let start = self.peek()?.span;
                 let v = self.parse_float()?;
@@ -303,6 +330,9 @@ impl<'a> Parser<'a> {
                     "coords" => PatternModifier::Coords(v),
                     "accuracy" => PatternModifier::Accuracy(v),
                     "interpolate" => PatternModifier::Interpolate(v.trunc()),
+                    "number_of_sides" => PatternModifier::NumberOfSides(v),
+                    "number_of_tiles" => PatternModifier::NumberOfTiles(v),
+                    "pattern" => PatternModifier::PavementPattern(v),
                     _ => {
                         if !(1.0..=3.0).contains(&v.trunc()) {
                             return Err(self.error(
