@@ -714,16 +714,30 @@ fn texture_errors_are_located() {
     let (_, c, m) = error("sphere { 0, 1 pigment { tiling 28 } }");
     assert_eq!(c, 32);
     assert!(m.contains("Tiling number must be between 1 and 27."), "{m}");
-    let (_, _, m) = error("sphere { 0, 1 pigment { pavement number_of_sides 5 } }");
-    assert!(
-        m.contains("number_of_sides of pavement must be 3, 4 or 6."),
-        "{m}"
-    );
-    let (_, _, m) = error("sphere { 0, 1 pigment { bozo number_of_tiles 2 } }");
-    assert!(
-        m.contains("`number_of_tiles` can only be used with pavement"),
-        "{m}"
-    );
+    for (src, message) in [
+        (
+            "sphere { 0, 1 pigment { pavement number_of_sides 5 } }",
+            "number_of_sides of pavement must be 3, 4 or 6.",
+        ),
+        (
+            "sphere { 0, 1 normal { pavement number_of_tiles 3 pattern 3 } }",
+            "max per tile:(1,1,1,3,4,12)",
+        ),
+        (
+            "sphere { 0, 1 pigment { bozo number_of_tiles 2 } }",
+            "`number_of_tiles` can only be used with pavement",
+        ),
+        (
+            "sphere { 0, 1 pigment { mandel 20 exterior 1 } }",
+            "takes a type and a factor",
+        ),
+    ] {
+        let f = SourceFile::new("t.pov", src);
+        let ast = parse_scene(&f, ParseContext::default()).unwrap();
+        let e = crate::scene::build_scene(&f, ast).unwrap_err();
+        assert!(e.message.contains(message), "{src}: {}", e.message);
+        assert_eq!(e.line, 1);
+    }
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" map_type 3 } } }");
     assert!(m.contains("map_type 3"), "{m}");
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" filter 3, 0.5 } } }");
@@ -788,7 +802,7 @@ fn uv_mapping_in_texture_and_pigment() {
 fn independent_errors_are_reported_together_without_cascades() {
     let f = SourceFile::new(
         "m.pov",
-        "sphere { 0, 1 shiny }\nsphere { <0, 1, 0>, 1 pigment { tiling 1 } }\nfoo 3;\nsphere { 0, 1 }\n",
+        "sphere { 0, 1 shiny }\nsphere { <0, 1, 0>, 1 pigment { tiling 0 } }\nfoo 3;\nsphere { 0, 1 }\n",
     );
     let e = parse_scene(&f, ParseContext::default()).unwrap_err();
     assert_eq!(e.headline().split(':').nth(1), Some("1"));

@@ -484,6 +484,11 @@ pub(super) fn build_pigment(
                         | PatternNode::Julia(..)
                         | PatternNode::Magnet { .. },
                     ) => Owner::Fractal,
+                    // Without a pattern of its own the block changes the one there.
+                    None => match &pig {
+                        Pigment::Pattern(pp) => Owner::Pattern(pp.pattern.kind.clone()),
+                        Pigment::Solid(_) => Owner::Other,
+                    },
                     _ => Owner::Other,
                 };
                 check_modifier(ctx, owner, m, item.span)?;
@@ -520,6 +525,7 @@ pub(super) fn build_pigment(
                     }
                     (_, c) => c,
                 };
+                check_pattern(ctx, &mods, &pattern.kind, pattern_span)?;
                 Pigment::Pattern(Box::new(PatternPigment {
                     pattern: mods.pattern(pattern.kind),
                     colours,

@@ -453,7 +453,7 @@ impl Pavement {
                 let index = match n {
                     0 => xv.rem_euclid(6) + 6 * (zv & 7),
                     2 => xv.rem_euclid(12) + 12 * (zv & 1),
-                    3 | 4 | 5 => xv.rem_euclid(6) + 6 * (zv - shear(xv, 24, 2)).rem_euclid(8),
+                    3..=5 => xv.rem_euclid(6) + 6 * (zv - shear(xv, 24, 2)).rem_euclid(8),
                     1 => xv.rem_euclid(6) + 6 * (zv + shear(xv, 12, 2)).rem_euclid(8),
                     _ => xv.rem_euclid(12) + 12 * zv.rem_euclid(4),
                 };
@@ -577,15 +577,14 @@ fn triangle_value(how: u16, x: f64, z: f64, interior: u8, exterior: Option<u8>, 
         }
     }
     match exterior {
-        Some(2) => {
+        Some(2)
             if ((how & 0x03 == 0x03) && (d1 <= 0.0) && (d2 <= 0.0))
                 || ((how & 0x06 == 0x06) && (d2 >= 0.0) && (d3 <= 0.0))
-                || ((how & 0x05 == 0x05) && (d1 >= 0.0) && (d3 >= 0.0))
-            {
-                let v1 = x - 0.5;
-                let v2 = z - SQRT3_2 / 3.0;
-                r = (2.0 * SQRT3 * (v1 * v1 + v2 * v2).sqrt()).min(1.0);
-            }
+                || ((how & 0x05 == 0x05) && (d1 >= 0.0) && (d3 >= 0.0)) =>
+        {
+            let v1 = x - 0.5;
+            let v2 = z - SQRT3_2 / 3.0;
+            r = (2.0 * SQRT3 * (v1 * v1 + v2 * v2).sqrt()).min(1.0);
         }
         Some(1) => {
             let e1 = 1.0 - ((SQRT3 * x - z).abs() * SQRT3);
@@ -608,9 +607,7 @@ fn triangle_value(how: u16, x: f64, z: f64, interior: u8, exterior: Option<u8>, 
     match form {
         2 => {
             let arc = |a: f64, b: f64| {
-                (2.0 * SQRT3 * ((a * a + b * b).sqrt() - SQRT3 / 3.0))
-                    .max(0.0)
-                    .min(1.0)
+                (2.0 * SQRT3 * ((a * a + b * b).sqrt() - SQRT3 / 3.0)).clamp(0.0, 1.0)
             };
             if (how & 0x120 == 0x120) && (d1 < 0.0) && (d2 < 0.0) {
                 return arc(x, z);
