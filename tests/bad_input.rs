@@ -455,6 +455,12 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "an image_map repeated zero times",
+        file: "image-map-repeat-zero.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "`facets` in a pigment (it is a normal pattern only)",
         file: "facets-pigment.pov",
         args: &[],

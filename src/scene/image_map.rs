@@ -116,6 +116,11 @@ pub struct ImageMap {
     pub indices: Vec<u16>,
     /// True when the file has an alpha channel (POV-Ray's `HasTransparency`).
     pub has_alpha: bool,
+    /// `repeat <u, v>`: how many times the image fits in the unit square (default 1, 1);
+    /// the mappings scale by `width·u`, `height·v` instead of the texel counts.
+    pub repeat: (f64, f64),
+    /// `offset <u, v>` in texels, as POV-Ray keeps it: `(−u·width, −v·height)`.
+    pub offset: (f64, f64),
 }
 
 /// Angle around y from +x towards +z as a fraction of a turn (0 at the poles and for z = 0,
@@ -150,8 +155,11 @@ impl ImageMap {
     /// `V = (0.5 + asin(ŷ)/π)·h`; cylindrical `U` as spherical, `V = fmod(y·h, h)`;
     /// torus `U` as spherical, `V = ψ/2π·h` with `ρ = √(x²+z²) − 1`,
     /// `ψ = acos(−ρ/√(ρ²+y²))`, `2π − ψ` for `y > 0`.
+    ///
+    /// `w` and `h` are the texel counts times `repeat` (`image->width`, `image->height`).
     pub fn uv(&self, p: DVec3) -> Option<(f64, f64)> {
-        let (w, h) = (self.width as f64, self.height as f64);
+        let w = self.width as f64 * self.repeat.0;
+        let h = self.height as f64 * self.repeat.1;
         let outside = |c: f64| !(0.0..=1.0).contains(&c);
         match self.map_type {
             MapType::Planar => {
@@ -201,12 +209,12 @@ impl ImageMap {
     }
 
     /// The texel-space point of pattern point `p` (`map_pos` in imageutil.cpp):
-    /// `X = wrap(U + 1e-10, w)`, `Y = wrap(−(V + 1e-10), h)` (rows run downwards), or
-    /// `None` where `once` leaves no image.
+    /// `X = wrap(U + (offset_u + 1e-10), w)`, `Y = wrap(−(V + (offset_v + 1e-10)), h)`
+    /// (rows run downwards), or `None` where `once` leaves no image.
     pub fn map_pos(&self, p: DVec3) -> Option<(f64, f64)> {
         let (u, v) = self.uv(p)?;
         let (w, h) = (self.width as f64, self.height as f64);
-        let (u, v) = (u + 1e-10, v + 1e-10);
+        let (u, v) = (u + (self.offset.0 + 1e-10), v + (self.offset.1 + 1e-10));
         if self.once && (u >= w || v >= h || u < 0.0 || v < 0.0) {
             return None;
         }
@@ -444,6 +452,8 @@ pub fn decode_image(
         map_type: options.map_type,
         interpolation: options.interpolation,
         once: options.once,
+        repeat: (1.0, 1.0),
+        offset: (0.0, 0.0),
     })
 }
 
@@ -501,6 +511,8 @@ mod tests {
             opaque: true,
             indices: Vec::new(),
             has_alpha: false,
+            repeat: (1.0, 1.0),
+            offset: (0.0, 0.0),
         }
     }
 

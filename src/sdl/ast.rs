@@ -1124,6 +1124,10 @@ pub struct ImageMapNode {
     pub use_alpha: bool,
     /// `bump_size F` inside a `bump_map`.
     pub bump_size: Option<f64>,
+    /// `repeat <u, v>` (both above 0).
+    pub repeat: Option<[f64; 2]>,
+    /// `offset <u, v>`.
+    pub offset: Option<[f64; 2]>,
 }
 
 /// A modifier of a pattern (pigment or normal).

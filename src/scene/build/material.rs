@@ -710,7 +710,7 @@ pub(super) fn build_image(
         }),
         raw,
     };
-    decode_image(&bytes, &im.format, ctx.gamma, options).map_err(|e| {
+    let mut image = decode_image(&bytes, &im.format, ctx.gamma, options).map_err(|e| {
         syntax(
             ctx,
             im.file_span,
@@ -720,7 +720,16 @@ pub(super) fn build_image(
             ),
             "image file",
         )
-    })
+    })?;
+    // `repeat` and `offset` as `Parse_Image_Map` keeps them: the offset in texels,
+    // negated.
+    if let Some([u, v]) = im.repeat {
+        image.repeat = (u, v);
+    }
+    if let Some([u, v]) = im.offset {
+        image.offset = (u * -(image.width as f64), v * -(image.height as f64));
+    }
+    Ok(image)
 }
 
 pub(super) fn build_normal(

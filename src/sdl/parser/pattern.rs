@@ -466,6 +466,8 @@ impl<'a> Parser<'a> {
             use_index: false,
             use_alpha: false,
             bump_size: None,
+            repeat: None,
+            offset: None,
         };
         // `Parse_Image`: `gamma` (and `premultiplied`) right after the file name.
         if self.peek_ident()? == Some("gamma") {
@@ -487,11 +489,11 @@ impl<'a> Parser<'a> {
             }
         }
         let items = if pattern {
-            "an image_pattern item (map_type, interpolate, once, use_colour, use_index, use_alpha)"
+            "an image_pattern item (map_type, interpolate, once, repeat, offset, use_colour, use_index, use_alpha)"
         } else if bump {
-            "a bump_map item (map_type, interpolate, once, bump_size, use_colour, use_index)"
+            "a bump_map item (map_type, interpolate, once, repeat, offset, bump_size, use_colour, use_index)"
         } else {
-            "an image_map item (map_type, interpolate, once, filter all, transmit all)"
+            "an image_map item (map_type, interpolate, once, repeat, offset, filter all, transmit all)"
         };
         loop {
             let t = *self.peek()?;
@@ -542,6 +544,24 @@ impl<'a> Parser<'a> {
                 "once" => {
                     self.next()?;
                     node.once = true;
+                }
+                "repeat" => {
+                    self.next()?;
+                    let start = self.peek()?.span;
+                    let r = self.parse_uv()?;
+                    if r.x <= 0.0 || r.y <= 0.0 {
+                        return Err(self.error(
+                            start.to(self.last_span),
+                            "Zero or Negative Image Repeat Vector.",
+                            "both above 0",
+                        ));
+                    }
+                    node.repeat = Some([r.x, r.y]);
+                }
+                "offset" => {
+                    self.next()?;
+                    let o = self.parse_uv()?;
+                    node.offset = Some([o.x, o.y]);
                 }
                 "filter" | "transmit" if !bump && !pattern => {
                     self.next()?;
