@@ -714,6 +714,13 @@ fn texture_errors_are_located() {
     let (_, c, m) = error("sphere { 0, 1 pigment { tiling 28 } }");
     assert_eq!(c, 32);
     assert!(m.contains("Tiling number must be between 1 and 27."), "{m}");
+    // POV-Ray's pattern functions have neither (its pigment functions have both).
+    let (_, c, m) = error("#declare F = function { pattern { tiling 3 } }");
+    assert_eq!(c, 35);
+    assert!(
+        m.contains("No matching } in 'pattern', tiling found"),
+        "{m}"
+    );
     for (src, message) in [
         (
             "sphere { 0, 1 pigment { pavement number_of_sides 5 } }",

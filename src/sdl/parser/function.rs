@@ -33,9 +33,7 @@ const UNSUPPORTED_PATTERNS: &[&str] = &[
     "facets",
     "image_pattern",
     "object",
-    "pavement",
     "slope",
-    "tiling",
 ];
 
 /// One-argument functions of the function language.
@@ -135,6 +133,19 @@ impl<'a> Parser<'a> {
             self.next()?;
             let start = self.peek()?.span;
             self.expect_punct('{', &format!("after `{kind}`"))?;
+            // `Parse_PatternFunction` has no tiling or pavement (a pigment function has).
+            if let TokenKind::Ident(w @ ("tiling" | "pavement")) = self.peek()?.kind
+                && kind == "pattern"
+            {
+                let t = *self.peek()?;
+                return Err(self.error(
+                    t.span,
+                    format!(
+                        "No matching }} in 'pattern', {w} found: a pattern function cannot use {w}"
+                    ),
+                    "not in a pattern function",
+                ));
+            }
             if let TokenKind::Ident(w) = self.peek()?.kind
                 && UNSUPPORTED_PATTERNS.contains(&w)
             {
