@@ -424,6 +424,8 @@ pub fn decode_image(
     // grey image: each decoded level stored back as `(u8)(grey · 255)` of its weighted grey.
     let grey_table =
         fmt == ImageFormat::Png && !img.color().has_color() && !sixteen && !img.color().has_alpha();
+    let indices = palette_indices(bytes, fmt, w * h).unwrap_or_default();
+    let indexed = !indices.is_empty();
     let texels = raw
         .iter()
         .map(|p| {
@@ -435,15 +437,24 @@ pub fn decode_image(
                     d
                 }
             };
+            // `transmit all` replaces the transmit of a palette's colours
+            // (`Parse_Image_Map`) but adds to that of the alpha channel of other images
+            // (`image_colour_at`).
+            let alpha = 1.0 - p[3];
+            let transmit = match options.transmit_all {
+                Some(t) if !indexed => (alpha as f64 + t as f64) as f32,
+                Some(t) => t,
+                None => alpha,
+            };
             Colour {
                 rgb: glam::Vec3::new(d(p[0]), d(p[1]), d(p[2])),
                 filter: options.filter_all.unwrap_or(0.0),
-                transmit: options.transmit_all.unwrap_or(1.0 - p[3]),
+                transmit,
             }
         })
         .collect::<Vec<Colour>>();
     Ok(ImageMap {
-        indices: palette_indices(bytes, fmt, w * h).unwrap_or_default(),
+        indices,
         has_alpha: img.color().has_alpha(),
         width: w,
         height: h,
