@@ -1051,6 +1051,10 @@ pub enum PatternNode {
     Ripples,
     /// `waves`
     Waves,
+    /// `tiling N`: the tiling's number, 1 to 27 (checked by the parser).
+    Tiling(u8),
+    /// `pavement` (its options are modifiers)
+    Pavement,
     /// `facets` (normals only)
     Facets,
     /// `average` (with a `pigment_map`)
@@ -1163,6 +1167,10 @@ pub struct ImageMapNode {
     pub use_alpha: bool,
     /// `bump_size F` inside a `bump_map`.
     pub bump_size: Option<f64>,
+    /// `repeat <u, v>` (both above 0).
+    pub repeat: Option<[f64; 2]>,
+    /// `offset <u, v>`.
+    pub offset: Option<[f64; 2]>,
 }
 
 /// A modifier of a pattern (pigment or normal).
@@ -1214,6 +1222,16 @@ pub enum PatternModifier {
     Exterior(f64, f64),
     /// `interior TYPE, FACTOR` (fractals)
     Interior(f64, f64),
+    /// `exterior TYPE` without a factor (pavement)
+    PavementExterior(f64),
+    /// `interior TYPE` without a factor (pavement)
+    PavementInterior(f64),
+    /// `number_of_sides N` (pavement)
+    NumberOfSides(f64),
+    /// `number_of_tiles N` (pavement)
+    NumberOfTiles(f64),
+    /// `pattern N` (pavement)
+    PavementPattern(f64),
     /// `exponent N` (fractals)
     Exponent(f64),
     /// `interpolate N` of a `density_file`

@@ -27,13 +27,7 @@ impl Compiler {
 
 /// POV-Ray's patterns that povrs does not evaluate yet: a pattern or pigment function made
 /// of one of them can be declared but not called.
-const UNSUPPORTED_PATTERNS: &[&str] = &[
-    "density_file",
-    "facets",
-    "image_pattern",
-    "pavement",
-    "tiling",
-];
+const UNSUPPORTED_PATTERNS: &[&str] = &["density_file", "facets", "image_pattern"];
 
 /// One-argument functions of the function language.
 fn unary_builtin(name: &str) -> Option<fn(f64) -> f64> {
@@ -132,6 +126,19 @@ impl<'a> Parser<'a> {
             self.next()?;
             let start = self.peek()?.span;
             self.expect_punct('{', &format!("after `{kind}`"))?;
+            // `Parse_PatternFunction` has no tiling or pavement (a pigment function has).
+            if let TokenKind::Ident(w @ ("tiling" | "pavement")) = self.peek()?.kind
+                && kind == "pattern"
+            {
+                let t = *self.peek()?;
+                return Err(self.error(
+                    t.span,
+                    format!(
+                        "No matching }} in 'pattern', {w} found: a pattern function cannot use {w}"
+                    ),
+                    "not in a pattern function",
+                ));
+            }
             if let TokenKind::Ident(w) = self.peek()?.kind
                 && UNSUPPORTED_PATTERNS.contains(&w)
             {

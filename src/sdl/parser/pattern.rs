@@ -35,6 +35,8 @@ pub(super) const PIGMENT_PATTERNS: &[&str] = &[
     "cells",
     "ripples",
     "waves",
+    "tiling",
+    "pavement",
     "facets",
     "average",
     "function",
@@ -120,6 +122,21 @@ impl<'a> Parser<'a> {
             "cells" => PatternNode::Cells,
             "ripples" => PatternNode::Ripples,
             "waves" => PatternNode::Waves,
+            "tiling" => {
+                // POV-Ray stores the number in a byte (`(unsigned char)Parse_Float()`),
+                // then checks it (`Parse_Pattern`).
+                let start = self.peek()?.span;
+                let n = (self.parse_float()? as i32) as u8;
+                if !(1..=27).contains(&n) {
+                    return Err(self.error(
+                        start.to(self.last_span),
+                        "Tiling number must be between 1 and 27.",
+                        "1 to 27",
+                    ));
+                }
+                PatternNode::Tiling(n)
+            }
+            "pavement" => PatternNode::Pavement,
             "facets" => PatternNode::Facets,
             "average" => PatternNode::Average,
             "pigment_pattern" => {
@@ -381,8 +398,18 @@ impl<'a> Parser<'a> {
         if word == "exterior" || word == "interior" {
             self.next()?;
             let start = self.peek()?.span;
-            let kind = self.parse_float()?.trunc();
+            let kind = self.parse_float()?;
             let span = start.to(self.last_span);
+            // A pavement's `exterior N` / `interior N` has no factor after it; a
+            // fractal's always has one.
+            if !self.peek()?.kind.is_punct(',') && !self.starts_float()? {
+                return Ok(Some(if word == "exterior" {
+                    PatternModifier::PavementExterior(kind)
+                } else {
+                    PatternModifier::PavementInterior(kind)
+                }));
+            }
+            let kind = kind.trunc();
             let max = if word == "exterior" { 8.0 } else { 6.0 };
             if !(0.0..=max).contains(&kind) {
                 return Err(self.error(
@@ -427,7 +454,7 @@ impl<'a> Parser<'a> {
             }
             "octaves" | "omega" | "lambda" | "frequency" | "phase" | "noise_generator"
             | "mortar" | "agate_turb" | "offset" | "control0" | "control1" | "size" | "coords"
-            | "accuracy" | "interpolate" => {
+            | "accuracy" | "interpolate" | "number_of_sides" | "number_of_tiles" | "pattern" => {
                 self.next()?;
                 let start = self.peek()?.span;
                 let v = self.parse_float()?;
@@ -452,6 +479,9 @@ impl<'a> Parser<'a> {
                     "coords" => PatternModifier::Coords(v),
                     "accuracy" => PatternModifier::Accuracy(v),
                     "interpolate" => PatternModifier::Interpolate(v.trunc()),
+                    "number_of_sides" => PatternModifier::NumberOfSides(v),
+                    "number_of_tiles" => PatternModifier::NumberOfTiles(v),
+                    "pattern" => PatternModifier::PavementPattern(v),
                     _ => {
                         if !(1.0..=3.0).contains(&v.trunc()) {
                             return Err(self.error(
@@ -587,6 +617,8 @@ impl<'a> Parser<'a> {
             use_index: false,
             use_alpha: false,
             bump_size: None,
+            repeat: None,
+            offset: None,
         };
         // `Parse_Image`: `gamma` (and `premultiplied`) right after the file name.
         if self.peek_ident()? == Some("gamma") {
@@ -608,13 +640,13 @@ impl<'a> Parser<'a> {
             }
         }
         let items = if material {
-            "a material_map item (map_type, interpolate, once) or `texture`"
+            "a material_map item (map_type, interpolate, once, repeat, offset) or `texture`"
         } else if pattern {
-            "an image_pattern item (map_type, interpolate, once, use_colour, use_index, use_alpha)"
+            "an image_pattern item (map_type, interpolate, once, repeat, offset, use_colour, use_index, use_alpha)"
         } else if bump {
-            "a bump_map item (map_type, interpolate, once, bump_size, use_colour, use_index)"
+            "a bump_map item (map_type, interpolate, once, repeat, offset, bump_size, use_colour, use_index)"
         } else {
-            "an image_map item (map_type, interpolate, once, filter all, transmit all)"
+            "an image_map item (map_type, interpolate, once, repeat, offset, filter all, transmit all)"
         };
         loop {
             let t = *self.peek()?;
@@ -668,6 +700,24 @@ impl<'a> Parser<'a> {
                 "once" => {
                     self.next()?;
                     node.once = true;
+                }
+                "repeat" => {
+                    self.next()?;
+                    let start = self.peek()?.span;
+                    let r = self.parse_uv()?;
+                    if r.x <= 0.0 || r.y <= 0.0 {
+                        return Err(self.error(
+                            start.to(self.last_span),
+                            "Zero or Negative Image Repeat Vector.",
+                            "both above 0",
+                        ));
+                    }
+                    node.repeat = Some([r.x, r.y]);
+                }
+                "offset" => {
+                    self.next()?;
+                    let o = self.parse_uv()?;
+                    node.offset = Some([o.x, o.y]);
                 }
                 "filter" | "transmit" if !bump && !pattern && !material => {
                     self.next()?;
