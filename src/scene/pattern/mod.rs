@@ -606,6 +606,8 @@ mod tests {
             opaque: true,
             indices: vec![0, 2, 3, 7],
             has_alpha: false,
+            repeat: (1.0, 1.0),
+            offset: (0.0, 0.0),
         };
         let at = |x: f64| material_number(&image, 3, DVec3::new(x, 0.5, 0.0));
         assert_eq!(at(0.1), 0.0);
