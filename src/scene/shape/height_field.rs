@@ -654,13 +654,24 @@ pub fn function_heights(
     height: usize,
     mut f: impl FnMut(f64, f64) -> Result<f64, String>,
 ) -> Result<Vec<u16>, String> {
+    sample_grid(width, height, |x, y| {
+        Ok(grey16(grey16_store(f(x, y)? as f32)))
+    })
+}
+
+/// The heights `h(x, y)` of a `width × height` image sampled at `(i/(W−1), j/(H−1))`,
+/// in the order of [`decode_heights`] (image row 0, `j = 0`, is the far edge).
+fn sample_grid(
+    width: usize,
+    height: usize,
+    mut h: impl FnMut(f64, f64) -> Result<u16, String>,
+) -> Result<Vec<u16>, String> {
     let mut out = vec![0; width * height];
     for j in 0..height {
         let y = j as f64 / (height as f64 - 1.0);
         let row = &mut out[(height - 1 - j) * width..(height - j) * width];
         for (i, cell) in row.iter_mut().enumerate() {
-            let x = i as f64 / (width as f64 - 1.0);
-            *cell = grey16(grey16_store(f(x, y)? as f32));
+            *cell = h(i as f64 / (width as f64 - 1.0), y)?;
         }
     }
     Ok(out)
@@ -676,17 +687,9 @@ pub fn function_colour_heights(
     height: usize,
     mut f: impl FnMut(f64, f64) -> Result<[f64; 3], String>,
 ) -> Result<Vec<u16>, String> {
-    let mut out = vec![0; width * height];
-    for j in 0..height {
-        let y = j as f64 / (height as f64 - 1.0);
-        let row = &mut out[(height - 1 - j) * width..(height - j) * width];
-        for (i, cell) in row.iter_mut().enumerate() {
-            let x = i as f64 / (width as f64 - 1.0);
-            let c = f(x, y)?;
-            *cell = rgb16(c.map(|v| grey16_store(v as f32)));
-        }
-    }
-    Ok(out)
+    sample_grid(width, height, |x, y| {
+        Ok(rgb16(f(x, y)?.map(|v| grey16_store(v as f32))))
+    })
 }
 
 /// A grey value stored in a 16-bit grey image as POV-Ray's `GrayImage::SetGrayValue`
