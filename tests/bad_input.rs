@@ -461,6 +461,18 @@ const CASES: &[Case] = &[
         fails: true,
     },
     Case {
+        what: "`filter N, F` on an image without a palette (POV-Ray: \"'filter' cannot be used with non color-mapped image\")",
+        file: "palette-filter-no-palette.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
+        what: "`transmit N, T` past the palette (POV-Ray: \"TRANSMIT color register value out of range.\")",
+        file: "palette-filter-out-of-range.pov",
+        args: &[],
+        fails: true,
+    },
+    Case {
         what: "an image_map repeated zero times",
         file: "image-map-repeat-zero.pov",
         args: &[],

@@ -114,6 +114,8 @@ pub struct ImageMap {
     /// The palette index of every texel (top row first) of an image POV-Ray keeps as a
     /// palette (GIF, palette PNG); empty for the others.
     pub indices: Vec<u16>,
+    /// The number of colours in the palette (0 without one).
+    pub palette_len: usize,
     /// True when the file has an alpha channel (POV-Ray's `HasTransparency`).
     pub has_alpha: bool,
     /// `repeat <u, v>`: how many times the image fits in the unit square (default 1, 1);
@@ -148,6 +150,43 @@ fn wrap(a: f64, m: f64) -> f64 {
 }
 
 impl ImageMap {
+    /// Sets the filter (or with `transmit` the transmit) of palette entry `index` on
+    /// every texel that has it (`filter N, F` / `transmit N, T`, POV-Ray's
+    /// `SetRGBFTIndexedValue`); an error, as POV-Ray's, without a palette or out of it.
+    pub fn set_palette_channel(
+        &mut self,
+        transmit: bool,
+        index: i64,
+        value: f32,
+    ) -> Result<(), String> {
+        let word = if transmit { "transmit" } else { "filter" };
+        if self.indices.is_empty() {
+            return Err(format!(
+                "`{word} N, V` needs an image with a palette (a GIF or palette PNG): this \
+                 one has none (POV-Ray: \"'{word}' cannot be used with non color-mapped image\")"
+            ));
+        }
+        if index < 0 || index as usize >= self.palette_len {
+            return Err(format!(
+                "{} color register value out of range: {index} is not in the palette's \
+                 0 to {}",
+                word.to_uppercase(),
+                self.palette_len as i64 - 1
+            ));
+        }
+        for (t, &i) in self.texels.iter_mut().zip(&self.indices) {
+            if i as i64 == index {
+                if transmit {
+                    t.transmit = value;
+                } else {
+                    t.filter = value;
+                }
+            }
+        }
+        self.opaque = !self.once && self.texels.iter().all(|t| t.is_opaque());
+        Ok(())
+    }
+
     /// Continuous texel coordinates `(U, V)` of pattern point `p` (V = 0 at the bottom), or
     /// `None` where `once` leaves the surface uncoloured.
     ///
@@ -424,7 +463,7 @@ pub fn decode_image(
     // grey image: each decoded level stored back as `(u8)(grey · 255)` of its weighted grey.
     let grey_table =
         fmt == ImageFormat::Png && !img.color().has_color() && !sixteen && !img.color().has_alpha();
-    let indices = palette_indices(bytes, fmt, w * h).unwrap_or_default();
+    let (indices, palette_len) = palette_indices(bytes, fmt, w * h).unwrap_or_default();
     let indexed = !indices.is_empty();
     let texels = raw
         .iter()
@@ -455,6 +494,7 @@ pub fn decode_image(
         .collect::<Vec<Colour>>();
     Ok(ImageMap {
         indices,
+        palette_len,
         has_alpha: img.color().has_alpha(),
         width: w,
         height: h,
@@ -469,22 +509,29 @@ pub fn decode_image(
 }
 
 /// The palette index of every pixel (top row first) of the images POV-Ray keeps as a
-/// palette: GIF and palette PNG; `None` for the others.
-fn palette_indices(bytes: &[u8], fmt: image::ImageFormat, count: usize) -> Option<Vec<u16>> {
+/// palette, GIF and palette PNG, with the palette's size; `None` for the others.
+fn palette_indices(
+    bytes: &[u8],
+    fmt: image::ImageFormat,
+    count: usize,
+) -> Option<(Vec<u16>, usize)> {
     match fmt {
         image::ImageFormat::Gif => {
             let mut options = gif::DecodeOptions::new();
             options.set_color_output(gif::ColorOutput::Indexed);
             let mut decoder = options.read_info(std::io::Cursor::new(bytes)).ok()?;
+            let global = decoder.global_palette().map_or(0, |p| p.len() / 3);
             let frame = decoder.read_next_frame().ok()??;
+            let size = frame.palette.as_ref().map_or(global, |p| p.len() / 3);
             let v: Vec<u16> = frame.buffer.iter().map(|&i| i as u16).collect();
-            (v.len() == count).then_some(v)
+            (v.len() == count).then_some((v, size))
         }
         image::ImageFormat::Png => {
             let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
             decoder.set_transformations(png::Transformations::IDENTITY);
             let mut reader = decoder.read_info().ok()?;
             let mut buf = vec![0; reader.output_buffer_size()?];
+            let size = reader.info().palette.as_ref().map_or(0, |p| p.len() / 3);
             let info = reader.next_frame(&mut buf).ok()?;
             let bits = info.bit_depth as usize;
             if info.color_type != png::ColorType::Indexed {
@@ -501,7 +548,7 @@ fn palette_indices(bytes: &[u8], fmt: image::ImageFormat, count: usize) -> Optio
                     v.push(((byte >> shift) & ((1u16 << bits) - 1) as u8) as u16);
                 }
             }
-            (v.len() == count).then_some(v)
+            (v.len() == count).then_some((v, size))
         }
         _ => None,
     }
@@ -521,6 +568,7 @@ mod tests {
             once: false,
             opaque: true,
             indices: Vec::new(),
+            palette_len: 0,
             has_alpha: false,
             repeat: (1.0, 1.0),
             offset: (0.0, 0.0),

@@ -1140,6 +1140,19 @@ impl PatternNode {
     }
 }
 
+/// `filter N, F` or `transmit N, T` in an `image_map`: one palette entry's channel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaletteOp {
+    /// `transmit` (else `filter`).
+    pub transmit: bool,
+    /// The palette index, `(int)(N + 0.01)` as POV-Ray reads it.
+    pub index: i64,
+    /// The value.
+    pub value: f64,
+    /// Where the item was written.
+    pub span: Span,
+}
+
 /// `image_map { TYPE "file" [map_type N] [interpolate N] [once] [filter all F] [transmit all T] }`
 #[derive(Debug, Clone, PartialEq)]
 pub struct ImageMapNode {
@@ -1159,6 +1172,10 @@ pub struct ImageMapNode {
     pub filter_all: Option<f64>,
     /// `transmit all T`
     pub transmit_all: Option<f64>,
+    /// `filter N, F` and `transmit N, T` on palette entries, in order, those after the
+    /// last `filter all` or `transmit all` of their channel (which override the ones
+    /// before).
+    pub palette_ops: Vec<PaletteOp>,
     /// `gamma G` or `gamma srgb` after the file name (`None` inside for `srgb`).
     pub gamma: Option<Option<f64>>,
     /// `use_index` (a bump map's heights from palette indices), else `use_colour`.

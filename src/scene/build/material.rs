@@ -812,6 +812,11 @@ pub(super) fn build_image(
             "image file",
         )
     })?;
+    for op in &im.palette_ops {
+        image
+            .set_palette_channel(op.transmit, op.index, op.value as f32)
+            .map_err(|e| syntax(ctx, op.span, e, "palette entry"))?;
+    }
     // `repeat` and `offset` as `Parse_Image_Map` keeps them: the offset in texels,
     // negated.
     if let Some([u, v]) = im.repeat {

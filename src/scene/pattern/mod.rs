@@ -605,6 +605,7 @@ mod tests {
             once: true,
             opaque: true,
             indices: vec![0, 2, 3, 7],
+            palette_len: 8,
             has_alpha: false,
             repeat: (1.0, 1.0),
             offset: (0.0, 0.0),

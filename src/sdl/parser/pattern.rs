@@ -613,6 +613,7 @@ impl<'a> Parser<'a> {
             once: false,
             filter_all: None,
             transmit_all: None,
+            palette_ops: Vec::new(),
             gamma: None,
             use_index: false,
             use_alpha: false,
@@ -721,20 +722,29 @@ impl<'a> Parser<'a> {
                 }
                 "filter" | "transmit" if !bump && !pattern && !material => {
                     self.next()?;
-                    let a = *self.peek()?;
+                    let transmit = word == "transmit";
                     if self.peek_ident()? != Some("all") {
-                        return Err(self.error(
-                            a.span,
-                            format!("only `{word} all F` is supported in image_map (not per palette index)"),
-                            "expected `all`",
-                        ));
+                        // One palette entry (`Parse_Image_Map`): its register, a comma,
+                        // the value.
+                        let index = (self.parse_float()? + 0.01) as i64;
+                        self.eat_punct(',')?;
+                        let value = self.parse_float()?;
+                        node.palette_ops.push(crate::sdl::ast::PaletteOp {
+                            transmit,
+                            index,
+                            value,
+                            span: t.span.to(self.last_span),
+                        });
+                        continue;
                     }
                     self.next()?;
                     let v = self.parse_float()?;
-                    if word == "filter" {
-                        node.filter_all = Some(v);
-                    } else {
+                    // An `all` sets every entry: the entries set before it are overridden.
+                    node.palette_ops.retain(|op| op.transmit != transmit);
+                    if transmit {
                         node.transmit_all = Some(v);
+                    } else {
+                        node.filter_all = Some(v);
                     }
                 }
                 _ => {

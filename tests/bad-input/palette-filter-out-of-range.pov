@@ -1,0 +1,4 @@
+#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 0, -3> look_at 0 }
+plane { z, 1 pigment { image_map { png "palette8.png" transmit 6, 0.5 } } }
