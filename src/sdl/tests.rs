@@ -747,8 +747,8 @@ fn texture_errors_are_located() {
     }
     let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" map_type 3 } } }");
     assert!(m.contains("map_type 3"), "{m}");
-    let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" filter 3, 0.5 } } }");
-    assert!(m.contains("filter all"), "{m}");
+    let (_, _, m) = error("sphere { 0, 1 pigment { image_map { png \"a.png\" filter 3, } } }");
+    assert!(m.contains("expected"), "{m}");
     let (_, _, m) = error("global_settings { noise_generator 4 }");
     assert!(m.contains("1, 2 or 3"), "{m}");
     let (_, _, m) = error("sphere { 0, 1 pigment { bozo color_map { } } }");
