@@ -61,6 +61,12 @@ pub fn greyscale(c: Vec3) -> f32 {
     0.297 * c.x + 0.589 * c.y + 0.114 * c.z
 }
 
+/// POV-Ray's `Colour::greyscale()` of a pattern's or image's colour: the same weights in
+/// double precision, the sum rounded to single precision.
+pub fn grey_level(c: Vec3) -> f64 {
+    (0.297 * c.x as f64 + 0.589 * c.y as f64 + 0.114 * c.z as f64) as f32 as f64
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

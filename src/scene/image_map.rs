@@ -508,6 +508,25 @@ pub fn decode_image(
     })
 }
 
+/// The palette index of every pixel (top row first) of a GIF's first image, with its
+/// width, its height and the number of colours of its palette (the frame's own, else the
+/// global one).
+pub fn gif_indices(bytes: &[u8]) -> Result<(Vec<u8>, usize, usize, usize), String> {
+    let mut options = gif::DecodeOptions::new();
+    options.set_color_output(gif::ColorOutput::Indexed);
+    let mut decoder = options
+        .read_info(std::io::Cursor::new(bytes))
+        .map_err(|e| e.to_string())?;
+    let global = decoder.global_palette().map_or(0, |p| p.len() / 3);
+    let frame = decoder
+        .read_next_frame()
+        .map_err(|e| e.to_string())?
+        .ok_or("the file has no image")?;
+    let size = frame.palette.as_ref().map_or(global, |p| p.len() / 3);
+    let (w, h) = (frame.width as usize, frame.height as usize);
+    Ok((frame.buffer.to_vec(), w, h, size))
+}
+
 /// The palette index of every pixel (top row first) of the images POV-Ray keeps as a
 /// palette, GIF and palette PNG, with the palette's size; `None` for the others.
 fn palette_indices(
@@ -517,13 +536,8 @@ fn palette_indices(
 ) -> Option<(Vec<u16>, usize)> {
     match fmt {
         image::ImageFormat::Gif => {
-            let mut options = gif::DecodeOptions::new();
-            options.set_color_output(gif::ColorOutput::Indexed);
-            let mut decoder = options.read_info(std::io::Cursor::new(bytes)).ok()?;
-            let global = decoder.global_palette().map_or(0, |p| p.len() / 3);
-            let frame = decoder.read_next_frame().ok()??;
-            let size = frame.palette.as_ref().map_or(global, |p| p.len() / 3);
-            let v: Vec<u16> = frame.buffer.iter().map(|&i| i as u16).collect();
+            let (indices, _, _, size) = gif_indices(bytes).ok()?;
+            let v: Vec<u16> = indices.into_iter().map(u16::from).collect();
             (v.len() == count).then_some((v, size))
         }
         image::ImageFormat::Png => {

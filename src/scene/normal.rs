@@ -357,9 +357,7 @@ fn bump_map(image: &ImageMap, use_index: bool, a: f64, n: DVec3, t: DVec3) -> DV
         }
     };
     let mut samples = [(0.0, None); 3];
-    let grey = |c: super::colour::Colour| {
-        (0.297 * c.rgb.x as f64 + 0.589 * c.rgb.y as f64 + 0.114 * c.rgb.z as f64) as f32 as f64
-    };
+    let grey = |c: super::colour::Colour| super::colour::grey_level(c.rgb);
     let sample = |x: f64, y: f64| {
         let c = image.colour_at_texel(x, y);
         (grey(c), image.index_at_texel(x, y))

@@ -878,7 +878,6 @@ mod tests {
     #[test]
     fn lookups() {
         assert!(is_unsupported_keyword("photons"));
-        assert!(is_unsupported_keyword("photons"));
         assert!(!is_unsupported_keyword("sphere"));
         assert!(is_reserved("sphere") && is_reserved("photons"));
         assert!(!is_reserved("Sphere"));

@@ -645,11 +645,11 @@ pub(super) fn build_pigment(
                     "object pattern",
                 ));
             }
-            let colours = match (map, l) {
-                (_, BlendList::Colours(c)) => {
+            let colours = match l {
+                BlendList::Colours(c) => {
                     PigmentColours::List(list(c, &[[0.0, 0.0, 1.0], [0.0, 1.0, 0.0]]))
                 }
-                (_, BlendList::Pigments(ps)) => {
+                BlendList::Pigments(ps) => {
                     let mut entries = Vec::with_capacity(2);
                     for i in 0..2 {
                         let pig = match ps.get(i) {
@@ -663,7 +663,7 @@ pub(super) fn build_pigment(
                     }
                     PigmentColours::Pigments(entries)
                 }
-                (_, BlendList::Normals(_) | BlendList::Textures(_)) => {
+                BlendList::Normals(_) | BlendList::Textures(_) => {
                     return Err(syntax(
                         ctx,
                         pattern_span,

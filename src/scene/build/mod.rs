@@ -122,8 +122,9 @@ pub fn build_scene_with(
                         material::build_pigment(&ctx, node, Pigment::default(), &mut transform)?;
                     resolve_pigment(&mut pigment, noise_generator, number_of_waves);
                     lens.use_bokeh(|u, v| {
-                        let c = pigment.colour_at(glam::DVec3::new(u, v, 0.0)).rgb;
-                        (0.297 * c.x as f64 + 0.589 * c.y as f64 + 0.114 * c.z as f64) as f32 as f64
+                        crate::scene::colour::grey_level(
+                            pigment.colour_at(glam::DVec3::new(u, v, 0.0)).rgb,
+                        )
                     });
                 }
                 camera = c;

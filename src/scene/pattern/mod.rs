@@ -359,9 +359,7 @@ impl Pattern {
                 if v > 1.0 { v % 1.0 } else { v }
             }
             PatternKind::PigmentPattern(pig) => {
-                // `Colour::greyscale`: double-precision weights, a single-precision result.
-                let c = pig.colour_on(p, surface).rgb;
-                (0.297 * c.x as f64 + 0.589 * c.y as f64 + 0.114 * c.z as f64) as f32 as f64
+                super::colour::grey_level(pig.colour_on(p, surface).rgb)
             }
             PatternKind::ImagePattern { image, alpha } => image_pattern(image, *alpha, p),
             PatternKind::DensityFile {
@@ -437,7 +435,7 @@ fn image_pattern(image: &crate::scene::image_map::ImageMap, alpha: bool, p: DVec
             c.rgb.x as f64
         }
     } else {
-        (0.297 * c.rgb.x as f64 + 0.589 * c.rgb.y as f64 + 0.114 * c.rgb.z as f64) as f32 as f64
+        super::colour::grey_level(c.rgb)
     };
     v.clamp(0.0, 1.0)
 }

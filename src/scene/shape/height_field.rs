@@ -6,6 +6,7 @@ use glam::DVec3;
 
 use super::{Bounds, BoxShape, Geometry};
 use crate::scene::geometry::{EPSILON, Ray};
+use crate::scene::image_map::gif_indices;
 use crate::scene::transform::Transform;
 use crate::sdl::ast::TransformOp;
 
@@ -559,28 +560,13 @@ impl Walk<'_> {
     }
 }
 
-/// The palette indices of a GIF's first image, with its width and height.
-fn gif_indices(bytes: &[u8]) -> Result<(Vec<u8>, usize, usize), String> {
-    let mut options = gif::DecodeOptions::new();
-    options.set_color_output(gif::ColorOutput::Indexed);
-    let mut decoder = options
-        .read_info(std::io::Cursor::new(bytes))
-        .map_err(|e| e.to_string())?;
-    let frame = decoder
-        .read_next_frame()
-        .map_err(|e| e.to_string())?
-        .ok_or("the file has no image")?;
-    let (w, h) = (frame.width as usize, frame.height as usize);
-    Ok((frame.buffer.to_vec(), w, h))
-}
-
 /// The heights of a Fractint continuous-potential file (`pot`): a GIF twice as wide as
 /// the field, whose left half holds each height's high byte as a palette index and whose
 /// right half the low byte, the palette itself unused (POV-Ray's `Gif::Read` with
 /// `IsPOTFile`, which makes a 16-bit grey image of them; `image_height_at` reads that
 /// as any 16-bit grey image).
 fn decode_pot(bytes: &[u8]) -> Result<(Vec<u16>, usize, usize), String> {
-    let (indices, w, h) = gif_indices(bytes)?;
+    let (indices, w, h, _) = gif_indices(bytes)?;
     if w % 2 != 0 {
         return Err("Invalid width for POT file".into());
     }
@@ -601,11 +587,12 @@ fn decode_pot(bytes: &[u8]) -> Result<(Vec<u16>, usize, usize), String> {
 /// image gives `index · 256`; a grey image `(u16)(grey · 65535)` of its `f32` grey value;
 /// a colour image of more than 8 bits its weighted grey (`0.297 r + 0.589 g + 0.114 b`)
 /// likewise; an 8-bit colour image `(r · 256 + g) · 255` (red the high byte, green the
-/// low); a `pot` file as a 16-bit grey image ([`decode_pot`]). Returns the heights, bottom row first, with the width and height.
+/// low); a `pot` file as a 16-bit grey image ([`decode_pot`]). Returns the heights,
+/// bottom row first, with the width and height.
 pub fn decode_heights(bytes: &[u8], format: &str) -> Result<(Vec<u16>, usize, usize), String> {
     let (rows, w, h): (Vec<u16>, usize, usize) = match format {
         "gif" => {
-            let (indices, w, h) = gif_indices(bytes)?;
+            let (indices, w, h, _) = gif_indices(bytes)?;
             (indices.iter().map(|&i| i as u16 * 256).collect(), w, h)
         }
         "pot" => decode_pot(bytes)?,
@@ -913,7 +900,7 @@ mod tests {
         .unwrap();
         let (heights, w, h) = decode_heights(&bytes, "pot").unwrap();
         assert_eq!((w, h), (40, 30));
-        let (indices, gw, _) = gif_indices(&bytes).unwrap();
+        let (indices, gw, _, _) = gif_indices(&bytes).unwrap();
         assert_eq!(gw, 80);
         // Grid row 0 is the file's last row.
         let row = &indices[29 * 80..30 * 80];

@@ -590,7 +590,7 @@ pub(super) fn bool_f(b: bool) -> f64 {
 
 /// True when the word can start a float expression inside a vector (a declared name or
 /// macro, a function, or a constant such as `pi` or `x`).
-fn starts_component_word(w: &str) -> bool {
+pub(super) fn starts_component_word(w: &str) -> bool {
     const CONSTANTS: &[&str] = &[
         "pi",
         "tau",

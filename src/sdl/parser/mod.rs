@@ -762,7 +762,6 @@ impl<'a> Parser<'a> {
     }
 }
 
-/// Words that begin an object statement.
 /// Whether `v`, or the elements of `v` when it is an array, are values that `want`
 /// accepts. An array's elements share one kind (POV-Ray 3.7 refuses an element of another
 /// kind), so its first set element answers.
@@ -773,6 +772,7 @@ fn element_is(v: &Value, want: impl Fn(&Value) -> bool) -> bool {
     }
 }
 
+/// Words that begin an object statement.
 pub(super) fn object_word(w: &str) -> bool {
     has_role(w, Role::Shape)
 }

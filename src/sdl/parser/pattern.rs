@@ -273,30 +273,12 @@ impl<'a> Parser<'a> {
     }
 
     /// True when the next token can start a vector expression (POV-Ray's
-    /// `CASE_EXPRESS`): a number, a sign, a parenthesis, `<`, a declared number or vector,
-    /// an axis or a vector function.
+    /// `CASE_EXPRESS`): a number, a sign, a parenthesis, `<`, or a word that starts an
+    /// expression (a declared name, a function, a constant such as `x`).
     fn starts_vector(&mut self) -> PResult<bool> {
         Ok(match self.peek()?.kind {
             TokenKind::Number(_) | TokenKind::Punct('-' | '+' | '(' | '<') => true,
-            TokenKind::Ident(w) => {
-                self.is_numeric_symbol(w)
-                    || matches!(
-                        w,
-                        "x" | "y"
-                            | "z"
-                            | "t"
-                            | "u"
-                            | "v"
-                            | "vrotate"
-                            | "vaxis_rotate"
-                            | "vcross"
-                            | "vnormalize"
-                            | "vturbulence"
-                            | "min_extent"
-                            | "max_extent"
-                            | "trace"
-                    )
-            }
+            TokenKind::Ident(w) => super::expr::starts_component_word(w),
             _ => false,
         })
     }
