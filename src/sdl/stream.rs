@@ -58,8 +58,8 @@ pub struct Bookmark {
 }
 
 /// What an open conditional directive is doing (POV-Ray's `COND_TYPE`).
-#[derive(Debug, Clone, PartialEq)]
-pub enum CondKind {
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum CondKind<'a> {
     /// `#if`/`#ifdef`/`#ifndef`/`#elseif` whose branch is being read.
     IfTrue,
     /// The `#else` branch of an `#if` is being read.
@@ -70,8 +70,8 @@ pub enum CondKind {
     For {
         /// Where the body starts.
         body: Bookmark,
-        /// The loop variable.
-        var: String,
+        /// The loop variable (its name as the scene text writes it).
+        var: &'a str,
         /// Last value.
         end: f64,
         /// Increment.
@@ -85,9 +85,9 @@ pub enum CondKind {
 
 /// An open conditional directive.
 #[derive(Debug, Clone)]
-pub struct Cond {
+pub struct Cond<'a> {
     /// Its state.
-    pub kind: CondKind,
+    pub kind: CondKind<'a>,
     /// The directive that opened it.
     pub opened_at: Span,
 }
@@ -143,7 +143,7 @@ pub struct TokenStream<'a> {
     pub sources: &'a SourceMap,
     frames: Vec<Frame<'a>>,
     /// Open conditional directives, innermost last.
-    pub conds: Vec<Cond>,
+    pub conds: Vec<Cond<'a>>,
     /// The token cache of each text, by file id (made when the text is first read).
     caches: Vec<Option<TokenCache<'a>>>,
 }
@@ -190,6 +190,17 @@ impl<'a> TokenStream<'a> {
             return Ok(*t);
         }
         self.lex_next()
+    }
+
+    /// The next token of the innermost frame if it is in the text's cache (the read
+    /// position moves past it), else `None` (the position stays).
+    #[inline]
+    pub fn cached_next(&mut self) -> Option<Token<'a>> {
+        let lexer = &mut self.frames.last_mut().expect("the scene frame").lexer;
+        let (file, pos) = (lexer.file() as usize, lexer.pos());
+        let t = *self.caches.get(file)?.as_ref()?.get(pos)?;
+        lexer.set_pos(t.span.end);
+        Some(t)
     }
 
     /// [`TokenStream::raw_next`] into `out`, so that a cached token is copied once.

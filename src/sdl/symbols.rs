@@ -143,6 +143,9 @@ pub struct SymbolTables {
     macro_lengths: u64,
     /// Bit `c` is set when a macro name starts with byte `c` (names are ASCII).
     macro_initials: u128,
+    /// Cells of closed tables that nothing else refers to, kept for new entries, so that
+    /// the locals and parameters of a macro called in a loop are not allocated each time.
+    spare_cells: Vec<SymbolRef>,
 }
 
 /// The bit of [`SymbolTables::macro_lengths`] for a name of `len` bytes.
@@ -175,6 +178,7 @@ impl Default for SymbolTables {
             macro_names: Vec::new(),
             macro_lengths: 0,
             macro_initials: 0,
+            spare_cells: Vec::new(),
         }
     }
 }
@@ -226,9 +230,13 @@ impl SymbolTables {
         self.lookup(name).is_some()
     }
 
-    /// The entry stack of `name`, made if new.
-    fn stack(&mut self, name: &str) -> (Sym, &mut SmallVec<[Entry; 1]>) {
-        let s = self.names.intern(name);
+    /// The number of `name`, given one if it has none yet.
+    pub fn intern(&mut self, name: &str) -> Sym {
+        self.names.intern(name)
+    }
+
+    /// The entry stack of name number `s`, made if new.
+    fn stack_of(&mut self, s: Sym) -> (Sym, &mut SmallVec<[Entry; 1]>) {
         if self.entries.len() <= s as usize {
             self.entries.resize_with(s as usize + 1, SmallVec::new);
         }
@@ -237,7 +245,13 @@ impl SymbolTables {
 
     /// Puts `cell` in table `table` under `name`, replacing the entry the name has there.
     fn set_in(&mut self, table: usize, name: &str, cell: SymbolRef) {
-        let (s, stack) = self.stack(name);
+        let s = self.names.intern(name);
+        self.set_sym_in(table, s, cell);
+    }
+
+    /// [`SymbolTables::set_in`] for name number `s`.
+    fn set_sym_in(&mut self, table: usize, s: Sym, cell: SymbolRef) {
+        let (s, stack) = self.stack_of(s);
         let t = table as u32;
         // Entries are kept in table order: the place of table `t` is after every
         // entry of an outer table.
@@ -261,7 +275,8 @@ impl SymbolTables {
             };
             return;
         }
-        self.set_in(0, name, cell(value, at));
+        let c = self.new_cell(value, at);
+        self.set_in(0, name, c);
     }
 
     /// Declares `name` in the global table whatever is visible (macros are global).
@@ -277,7 +292,8 @@ impl SymbolTables {
                 self.macro_initials |= initial_bit(c);
             }
         }
-        self.set_in(0, name, cell(value, at));
+        let c = self.new_cell(value, at);
+        self.set_in(0, name, c);
     }
 
     /// `#local name = value`: updates the entry of the innermost table, or adds one there.
@@ -305,12 +321,18 @@ impl SymbolTables {
             };
             return;
         }
-        self.set_in(table, name, cell(value, at));
+        let c = self.new_cell(value, at);
+        self.set_in(table, name, c);
     }
 
     /// Binds `name` in the innermost table to an existing cell (a by-reference parameter).
     pub fn bind(&mut self, name: &str, entry: SymbolRef) {
         self.set_in(self.tables.len() - 1, name, entry);
+    }
+
+    /// [`SymbolTables::bind`] for name number `s` (from [`SymbolTables::intern`]).
+    pub fn bind_sym(&mut self, s: Sym, entry: SymbolRef) {
+        self.set_sym_in(self.tables.len() - 1, s, entry);
     }
 
     /// `#undef name`: removes the innermost entry; false when there was none.
@@ -339,13 +361,34 @@ impl SymbolTables {
         let mut names = self.tables.pop().expect("open");
         for &s in &names {
             let stack = &mut self.entries[s as usize];
-            if stack.last().is_some_and(|e| e.table == t) {
-                stack.pop();
+            if stack.last().is_some_and(|e| e.table == t)
+                && let Some(e) = stack.pop()
+                && Rc::strong_count(&e.cell) == 1
+                && Rc::weak_count(&e.cell) == 0
+                && self.spare_cells.len() < SPARE_CELLS
+            {
+                // The value goes now, as it would with the cell.
+                e.cell.borrow_mut().value = Value::float(0.0);
+                self.spare_cells.push(e.cell);
             }
         }
         names.clear();
         if self.spare.len() < SPARE_TABLES {
             self.spare.push(names);
+        }
+    }
+
+    /// A new cell holding `value` (one of the spare cells when there is one).
+    pub fn new_cell(&mut self, value: Value, at: Span) -> SymbolRef {
+        match self.spare_cells.pop() {
+            Some(c) => {
+                *c.borrow_mut() = Symbol {
+                    value,
+                    declared_at: at,
+                };
+                c
+            }
+            None => cell(value, at),
         }
     }
 
@@ -357,6 +400,9 @@ impl SymbolTables {
 
 /// Most emptied tables kept for reuse.
 const SPARE_TABLES: usize = 64;
+
+/// Most spare cells kept for reuse.
+const SPARE_CELLS: usize = 256;
 
 /// A new cell.
 pub fn cell(value: Value, at: Span) -> SymbolRef {

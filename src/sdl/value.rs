@@ -71,6 +71,9 @@ pub struct MacroDef {
     pub name: Arc<str>,
     /// Parameter names, and whether each is `optional`.
     pub params: Vec<(Arc<str>, bool)>,
+    /// The parameter names' numbers in the symbol tables of the parse that read the
+    /// macro ([`crate::sdl::symbols::Sym`]), in the order of `params`.
+    pub param_syms: Vec<crate::sdl::symbols::Sym>,
     /// The source text of the body and the byte where it starts (just after `)`).
     pub body: Span,
     /// Where `#macro` was written.

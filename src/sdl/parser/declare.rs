@@ -14,6 +14,13 @@ impl<'a> Parser<'a> {
     /// any kind, or a float/vector/colour expression.
     pub(super) fn parse_rvalue(&mut self) -> PResult<Value> {
         let t = *self.peek()?;
+        if matches!(
+            t.kind,
+            TokenKind::Number(_) | TokenKind::Ident(_) | TokenKind::Punct('(' | '-' | '+' | '!')
+        ) && let Some(v) = self.try_compiled(super::compiled::Level::Sum)
+        {
+            return Ok(Value::Num(v));
+        }
         let TokenKind::Ident(w) = t.kind else {
             if let TokenKind::Str(_) = t.kind {
                 return Ok(Value::Str(self.parse_string()?));

@@ -8,7 +8,6 @@ use std::sync::Arc;
 use super::*;
 use crate::sdl::keywords::is_unsupported_directive;
 use crate::sdl::stream::{Cond, CondKind};
-use crate::sdl::symbols::cell;
 use crate::sdl::value::MacroDef;
 
 /// Where a skip over a false branch stopped.
@@ -188,6 +187,9 @@ impl<'a> Parser<'a> {
         // POV-Ray's `Parse_Cond_Param`: `( expression )`, macros called inside as
         // anywhere, and nothing read past the `)`, so that a directive after it runs only
         // once this one has been carried out.
+        if let Some(v) = self.try_compiled_cond() {
+            return Ok(v);
+        }
         let open = *self.peek()?;
         if open.kind != TokenKind::Punct('(') {
             return self.without_directives(|p| p.parse_float());
@@ -248,7 +250,7 @@ impl<'a> Parser<'a> {
         ))
     }
 
-    fn open(&mut self, kind: CondKind, at: Span) {
+    fn open(&mut self, kind: CondKind<'a>, at: Span) {
         self.stream.conds.push(Cond {
             kind,
             opened_at: at,
@@ -265,7 +267,7 @@ impl<'a> Parser<'a> {
     }
 
     /// The state of the innermost conditional opened in the current frame.
-    fn top_cond(&self, t: Token<'a>) -> PResult<CondKind> {
+    fn top_cond(&self, t: Token<'a>) -> PResult<CondKind<'a>> {
         let base = self.stream.top().cond_base;
         match self.stream.conds.last() {
             Some(c) if self.stream.conds.len() > base => Ok(c.kind.clone()),
@@ -499,7 +501,7 @@ impl<'a> Parser<'a> {
             self.open(
                 CondKind::For {
                     body,
-                    var: var.to_string(),
+                    var,
                     end,
                     step,
                 },
@@ -607,9 +609,11 @@ impl<'a> Parser<'a> {
         let Stop::End(end) = self.skip(t.span, SkipMode::ToEnd)? else {
             unreachable!("a skip to the end stops only there");
         };
+        let param_syms = params.iter().map(|(p, _)| self.symbols.intern(p)).collect();
         let def = MacroDef {
             name: name.into(),
             params,
+            param_syms,
             body: Span::in_file(file, body_start.pos, end),
             declared_at: t.span.to(id.span),
         };
@@ -621,6 +625,7 @@ impl<'a> Parser<'a> {
     /// A macro call `Name(args)`: the arguments are evaluated in the caller's scope, then
     /// the body is read from its file with a new symbol table holding the parameters.
     /// A bare identifier argument is passed by reference, as in POV-Ray.
+    #[inline(never)]
     pub(super) fn invoke_macro(&mut self, m: Arc<MacroDef>, t: Token<'a>) -> PResult<()> {
         self.count_step(t.span)?;
         if self.stream.depth() >= crate::sdl::stream::MAX_FRAMES {
@@ -672,7 +677,8 @@ impl<'a> Parser<'a> {
             } else {
                 let at = self.peek()?.span;
                 let v = self.parse_rvalue()?;
-                bound.push((i, cell(v, at.to(self.last_span))));
+                let c = self.symbols.new_cell(v, at.to(self.last_span));
+                bound.push((i, c));
             }
             i += 1;
             self.eat_punct(',')?;
@@ -705,7 +711,7 @@ impl<'a> Parser<'a> {
         );
         self.symbols.push();
         for (i, entry) in bound {
-            self.symbols.bind(&m.params[i].0, entry);
+            self.symbols.bind_sym(m.param_syms[i], entry);
         }
         Ok(())
     }
@@ -809,6 +815,15 @@ impl<'a> Parser<'a> {
 
     /// `#declare` / `#local`: `NAME [= …]`, `NAME[i]… = …`.
     fn declare(&mut self, local: bool, t: Token<'a>) -> PResult<()> {
+        if let Some((word, value)) = self.try_compiled_declare(t) {
+            // What the grammar below does with a number read up to its `;` (the value
+            // had no effect, so the entry found now is the one it would find first).
+            let target = self.symbols.lookup(word).cloned();
+            let depth = self.symbols.depth();
+            let at = t.span.to(self.last_span);
+            self.assign(local, word, target, depth, Value::Num(value), at);
+            return Ok(());
+        }
         let directive = if local { "#local" } else { "#declare" };
         let mut id = self.raw()?;
         if id.kind == TokenKind::Ident("deprecated") {
@@ -853,19 +868,34 @@ impl<'a> Parser<'a> {
         }
         let at = t.span.to(self.last_span);
         if indices.is_empty() {
-            match (local, target) {
-                (true, _) => self.symbols.local_in(depth, word, value, at),
-                (false, Some(cell)) => {
-                    *cell.borrow_mut() = crate::sdl::symbols::Symbol {
-                        value,
-                        declared_at: at,
-                    }
-                }
-                (false, None) => self.symbols.declare(word, value, at),
-            }
+            self.assign(local, word, target, depth, value, at);
             return Ok(());
         }
         self.set_array_element(word, id.span, &indices, value)
+    }
+
+    /// Gives `word` its `value` (declared at `at`): `#local` in the table that was
+    /// innermost when there were `depth` tables, `#declare` in the entry `target` found
+    /// before the value was read, or a new global one.
+    fn assign(
+        &mut self,
+        local: bool,
+        word: &str,
+        target: Option<crate::sdl::symbols::SymbolRef>,
+        depth: usize,
+        value: Value,
+        at: Span,
+    ) {
+        match (local, target) {
+            (true, _) => self.symbols.local_in(depth, word, value, at),
+            (false, Some(cell)) => {
+                *cell.borrow_mut() = crate::sdl::symbols::Symbol {
+                    value,
+                    declared_at: at,
+                }
+            }
+            (false, None) => self.symbols.declare(word, value, at),
+        }
     }
 
     /// `#declare A[i][j] = v`.

@@ -7,12 +7,16 @@
 
 use glam::DVec3;
 
+use super::compiled::Level;
 use super::*;
 
 impl<'a> Parser<'a> {
     /// A sum of terms: what POV-Ray reads for a float or vector parameter.
     pub(super) fn parse_expr(&mut self) -> PResult<Numeric> {
         let start = self.peek_span()?;
+        if let Some(v) = self.try_compiled(Level::Sum) {
+            return Ok(v);
+        }
         let v = self.parse_arith(SUM)?;
         self.check_finite(v, start)
     }
@@ -35,6 +39,10 @@ impl<'a> Parser<'a> {
     /// [`Parser::parse_full_expr`] into `out`.
     fn full_expr_into(&mut self, out: &mut Numeric) -> PResult<()> {
         let start = self.peek_span()?;
+        if let Some(v) = self.try_compiled(Level::Full) {
+            *out = v;
+            return Ok(());
+        }
         self.logical_into(out)?;
         if !self.peek()?.kind.is_punct('?') {
             if !out.v.iter().all(|c| c.is_finite()) {
@@ -208,19 +216,7 @@ impl<'a> Parser<'a> {
                         "divides by zero",
                     )
                 })?,
-                // POV-Ray: `<=`, `=`, `>=` and `!=` compare with a tolerance (`ftrue` of
-                // the difference, |d| > 1e-10); `<` and `>` exactly.
-                Infix::Compare(op) => lhs.zip(rhs, |a, b| {
-                    let differ = (a - b).abs() > 1e-10;
-                    bool_f(match op {
-                        "<" => a < b,
-                        ">" => a > b,
-                        "<=" => a <= b || !differ,
-                        ">=" => a >= b || !differ,
-                        "=" => !differ,
-                        _ => differ,
-                    })
-                }),
+                Infix::Compare(op) => lhs.zip(rhs, |a, b| compare(op, a, b)),
             };
         }
     }
@@ -568,11 +564,11 @@ impl<'a> Parser<'a> {
 }
 
 /// Binding level of the comparisons.
-const COMPARE: u8 = 1;
+pub(super) const COMPARE: u8 = 1;
 /// Binding level of `+` and `-`.
-const SUM: u8 = 2;
+pub(super) const SUM: u8 = 2;
 /// Binding level of `*` and `/`.
-const PRODUCT: u8 = 3;
+pub(super) const PRODUCT: u8 = 3;
 
 /// A binary operator of [`Parser::parse_arith`].
 #[derive(Clone, Copy)]
@@ -581,6 +577,21 @@ enum Infix {
     Arith(BinOp),
     /// `< <= = != >= >`.
     Compare(&'static str),
+}
+
+/// The comparison `op` (`<`, `>`, `<=`, `>=`, `=`, `!=`) of `a` and `b`, 1 or 0. POV-Ray:
+/// `<=`, `=`, `>=` and `!=` compare with a tolerance (`ftrue` of the difference,
+/// |d| > 1e-10); `<` and `>` exactly.
+pub(super) fn compare(op: &str, a: f64, b: f64) -> f64 {
+    let differ = (a - b).abs() > 1e-10;
+    bool_f(match op {
+        "<" => a < b,
+        ">" => a > b,
+        "<=" => a <= b || !differ,
+        ">=" => a >= b || !differ,
+        "=" => !differ,
+        _ => differ,
+    })
 }
 
 /// 1.0 for true, 0.0 for false.

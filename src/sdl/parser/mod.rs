@@ -8,6 +8,7 @@ mod bicubic;
 mod blob;
 mod camera;
 mod colour;
+mod compiled;
 mod declare;
 mod directive;
 mod expr;
@@ -69,6 +70,9 @@ pub struct ParseContext {
     pub echo_debug: bool,
     /// Which files the scene may read (include files, `file_exists`).
     pub file_access: crate::file_access::FileAccess,
+    /// Whether expressions run from programs made the first time they are read
+    /// (`parser/compiled.rs`); the values are the same either way.
+    pub compiled_expressions: bool,
 }
 
 impl Default for ParseContext {
@@ -84,6 +88,7 @@ impl Default for ParseContext {
             clock: 0.0,
             echo_debug: false,
             file_access: crate::file_access::FileAccess::default(),
+            compiled_expressions: true,
         }
     }
 }
@@ -166,6 +171,8 @@ pub(super) struct Parser<'a> {
     /// Whether POV-Ray's warning about the slope pattern's altitude (an experimental
     /// feature) was given.
     warned_slope_altitude: bool,
+    /// The programs of the expressions read so far, by place.
+    compiled: rustc_hash::FxHashMap<compiled::Place, compiled::Compiled<'a>>,
 }
 
 /// Words that start or modify a colour.
@@ -202,6 +209,7 @@ impl<'a> Parser<'a> {
             warned_spline_function: false,
             pattern_settings: Default::default(),
             warned_slope_altitude: false,
+            compiled: Default::default(),
         }
     }
 
@@ -230,9 +238,31 @@ impl<'a> Parser<'a> {
         self.peek_slow()
     }
 
-    /// [`Parser::peek`] when the token layer has to run.
+    /// [`Parser::peek`] when the token layer has to run: a token read from the text's
+    /// cache that is neither a directive, nor the end of a text, nor a name that may call
+    /// a macro, is the grammar's at once; anything else goes through [`Parser::pull`].
     #[inline(never)]
     fn peek_slow(&mut self) -> PResult<&Token<'a>> {
+        if self.peeked.is_none()
+            && let Some(t) = self.stream.cached_next()
+        {
+            let ordinary = match t.kind {
+                TokenKind::Ident(w) => !self.symbols.may_be_macro(w),
+                TokenKind::Eof | TokenKind::Punct('#') | TokenKind::Directive(_) => false,
+                _ => true,
+            };
+            self.peeked = Some(t);
+            if ordinary {
+                self.peeked_waits = false;
+                return Ok(self.peeked.as_ref().expect("read"));
+            }
+        }
+        self.peek_pull()
+    }
+
+    /// [`Parser::peek_slow`] through the token layer's loop.
+    #[inline(never)]
+    fn peek_pull(&mut self) -> PResult<&Token<'a>> {
         self.pull()?;
         let t = self.peeked.as_ref().expect("pulled");
         self.peeked_waits = !self.ok_to_declare
