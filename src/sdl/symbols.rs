@@ -254,7 +254,12 @@ impl SymbolTables {
         let (s, stack) = self.stack_of(s);
         let t = table as u32;
         // Entries are kept in table order: the place of table `t` is after every
-        // entry of an outer table.
+        // entry of an outer table (most often at the end).
+        if stack.last().is_none_or(|e| e.table < t) {
+            stack.push(Entry { table: t, cell });
+            self.tables[table].push(s);
+            return;
+        }
         let at = stack.iter().rposition(|e| e.table <= t);
         match at {
             Some(i) if stack[i].table == t => stack[i].cell = cell,
@@ -368,7 +373,11 @@ impl SymbolTables {
                 && self.spare_cells.len() < SPARE_CELLS
             {
                 // The value goes now, as it would with the cell.
-                e.cell.borrow_mut().value = Value::float(0.0);
+                let mut c = e.cell.borrow_mut();
+                if !matches!(c.value, Value::Num(_)) {
+                    c.value = Value::float(0.0);
+                }
+                drop(c);
                 self.spare_cells.push(e.cell);
             }
         }

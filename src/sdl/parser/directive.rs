@@ -42,7 +42,14 @@ pub const MAX_INCLUDE_DEPTH: usize = 32;
 impl<'a> Parser<'a> {
     /// Carries out the directive `#name` read as token `t`.
     pub(super) fn directive(&mut self, name: &'a str, t: Token<'a>) -> PResult<()> {
-        self.directive_inner(name, t).map_err(|mut e| {
+        // The directives of loop and macro bodies first, without the frame of the rest.
+        let r = match name {
+            "declare" => self.declare(false, t),
+            "local" => self.declare(true, t),
+            "end" => self.end_directive(t),
+            _ => self.directive_inner(name, t),
+        };
+        r.map_err(|mut e| {
             e.in_directive = true;
             e
         })
