@@ -66,6 +66,9 @@ pub(super) enum Compiled<'a> {
         last: Span,
         /// The name declared ([`Level::Declare`]).
         name: &'a str,
+        /// The name right after the expression, if one is there: were it a macro, its
+        /// body would go on with the expression, and the grammar must read it.
+        after: Option<&'a str>,
     },
 }
 
@@ -313,10 +316,19 @@ impl<'a> Parser<'a> {
                 self.compiled.entry(place).or_insert(c)
             }
         };
-        let Compiled::Program { ops, last, name } = compiled else {
+        let Compiled::Program {
+            ops,
+            last,
+            name,
+            after,
+        } = compiled
+        else {
             return None;
         };
         let (last, name) = (*last, *name);
+        if after.is_some_and(|w| self.symbols.may_be_macro(w)) {
+            return None;
+        }
         let (value, used) = run(ops, &self.symbols)?;
         if level == Level::Cond && value.n != 1 {
             return None;
@@ -388,9 +400,21 @@ impl<'a> Parser<'a> {
             return Compiled::No;
         }
         // A declaration ends with `;`, a condition with `)`: the program stands for them
-        // too.
+        // too. After an expression, a directive, the end of a text or a macro would let
+        // the expression go on with what they bring (a macro's body may start with an
+        // operator).
+        let mut after = None;
         let last = match level {
-            Level::Sum | Level::Full => c.last,
+            Level::Sum | Level::Full => match c.cur.kind {
+                TokenKind::Directive(_) | TokenKind::Punct('#') | TokenKind::Eof => {
+                    return Compiled::No;
+                }
+                TokenKind::Ident(w) => {
+                    after = Some(w);
+                    c.last
+                }
+                _ => c.last,
+            },
             Level::Declare if c.cur.kind.is_punct(';') => c.cur.span,
             Level::Cond if c.cur.kind.is_punct(')') => c.cur.span,
             _ => return Compiled::No,
@@ -399,6 +423,7 @@ impl<'a> Parser<'a> {
             ops: c.ops.into_boxed_slice(),
             last,
             name,
+            after,
         }
     }
 }
@@ -599,7 +624,8 @@ mod tests {
     /// vector and `B` changing kind on the last turn.
     fn scene(expr: &str) -> String {
         format!(
-            "#declare A = 2; #declare V = <1, -2, 3>; #declare B = 0.5; #declare N = 0;
+            "#macro Half(X) X / 2 #end #macro Plus1() + 1 #end
+             #declare A = 2; #declare V = <1, -2, 3>; #declare B = 0.5; #declare N = 0;
              #while (N < 3)
                #if (N = 2) #declare B = <1, 2, 3>; #end
                #declare R = {expr};
@@ -635,6 +661,10 @@ mod tests {
             "V ? 1 : 2",
             "A + N",
             "0 < A < 360",
+            "Half(A) - Half(N)",
+            "(Half(A) - Half(N)) * 2",
+            "A Plus1()",
+            "A + 1 #if (1) - 2 #end",
         ] {
             let src = scene(expr);
             let (with, without) = (outcome(&src, true), outcome(&src, false));
