@@ -52,12 +52,17 @@ const R_VALUES: [f64; 267] = [
 ];
 
 /// `RT[2k] = R[k]`, `RT[2k+1] = 0.5·R[k]` (534 entries).
+#[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
 fn r_table() -> &'static [f64; 534] {
     &R_TABLE
 }
 
 /// [`r_table`], made when the program is compiled.
-static R_TABLE: [f64; 534] = make_r_table();
+const RT: [f64; 534] = make_r_table();
+
+/// [`RT`] in one place in memory.
+#[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
+static R_TABLE: [f64; 534] = RT;
 
 const fn make_r_table() -> [f64; 534] {
     let mut t = [0.0; 534];
@@ -146,34 +151,44 @@ struct Lattice {
     z: [f64; 8],
 }
 
+/// The coefficient numbers (0 to 255; the corner's coefficients start at twice that in
+/// [`RT`]) of the eight lattice corners around the cell with lattice indices `ix`, `iy`,
+/// `iz`, in the order `Noise` sums them (x fastest, then y, then z): POV-Ray's `Hash2d`
+/// of x and y, then `Hash1dRTableIndex` with z.
 #[inline(always)]
-fn lattice(p: DVec3) -> Lattice {
+fn corner_coefficients(ix: usize, iy: usize, iz: usize) -> [usize; 8] {
     let ht = hash_table();
-    let (ax, ay, az) = (axis(p.x), axis(p.y), axis(p.z));
     // Indices are below 8192 (entries below 4096, axis indices at most 4096): masking
     // changes nothing and drops the bounds checks.
     let hash2 = |a: usize, b: usize| ht[((ht[a & 8191] as usize) ^ b) & 8191] as usize;
-    let r_idx = |h: usize, z: usize| ((ht[(h ^ z) & 8191] & 0xFF) as usize) * 2;
-    let h00 = hash2(ax.i, ay.i);
-    let h10 = hash2(ax.i + 1, ay.i);
-    let h01 = hash2(ax.i, ay.i + 1);
-    let h11 = hash2(ax.i + 1, ay.i + 1);
+    let r_idx = |h: usize, z: usize| (ht[(h ^ z) & 8191] & 0xFF) as usize;
+    let h00 = hash2(ix, iy);
+    let h10 = hash2(ix + 1, iy);
+    let h01 = hash2(ix, iy + 1);
+    let h11 = hash2(ix + 1, iy + 1);
+    let jz = iz + 1;
+    [
+        r_idx(h00, iz),
+        r_idx(h10, iz),
+        r_idx(h01, iz),
+        r_idx(h11, iz),
+        r_idx(h00, jz),
+        r_idx(h10, jz),
+        r_idx(h01, jz),
+        r_idx(h11, jz),
+    ]
+}
+
+#[inline(always)]
+#[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
+fn lattice(p: DVec3) -> Lattice {
+    let (ax, ay, az) = (axis(p.x), axis(p.y), axis(p.z));
     let txty = ax.t * ay.t;
     let sxty = ax.s * ay.t;
     let txsy = ax.t * ay.s;
     let sxsy = ax.s * ay.s;
-    let (iz, jz) = (az.i, az.i + 1);
     Lattice {
-        m: [
-            r_idx(h00, iz),
-            r_idx(h10, iz),
-            r_idx(h01, iz),
-            r_idx(h11, iz),
-            r_idx(h00, jz),
-            r_idx(h10, jz),
-            r_idx(h01, jz),
-            r_idx(h11, jz),
-        ],
+        m: corner_coefficients(ax.i, ay.i, az.i).map(|c| 2 * c),
         w: [
             txty * az.t,
             sxty * az.t,
@@ -197,12 +212,7 @@ pub fn noise(p: DVec3, generator: NoiseGenerator) -> f64 {
     if generator == NoiseGenerator::Perlin {
         return (0.5 * (1.59 * solid_noise(p) + 0.985)).clamp(0.0, 1.0);
     }
-    let rt = r_table();
-    let l = lattice(p);
-    let mut sum = term::<0>(rt, l.m[0], l.w[0], l.x[0], l.y[0], l.z[0]);
-    for k in 1..8 {
-        sum += term::<0>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
-    }
+    let sum = lattice_sum(p);
     let v = match generator {
         NoiseGenerator::Original => sum + 0.5,
         _ => (sum + 1.05242) * 0.48985582,
@@ -210,12 +220,56 @@ pub fn noise(p: DVec3, generator: NoiseGenerator) -> f64 {
     v.clamp(0.0, 1.0)
 }
 
-/// POV-Ray's vector noise `DNoise(P)`: per corner `m`, the x, y, z components use the
-/// coefficients at `m`, `m + 8` and `m + 16`. The corners are summed in the order
+/// The 8-corner lattice sum of `Noise` at `p`, before the generator's mapping.
+#[inline]
+fn lattice_sum(p: DVec3) -> f64 {
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    {
+        // SAFETY: the build enables AVX2 (this branch is compiled only then).
+        unsafe { avx2::lattice_sum(p) }
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+    {
+        lattice_sum_portable(p)
+    }
+}
+
+/// [`lattice_sum`] one corner at a time.
+#[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
+fn lattice_sum_portable(p: DVec3) -> f64 {
+    let rt = r_table();
+    let l = lattice(p);
+    let mut sum = term::<0>(rt, l.m[0], l.w[0], l.x[0], l.y[0], l.z[0]);
+    for k in 1..8 {
+        sum += term::<0>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
+    }
+    sum
+}
+
+/// The order in which `DNoise` sums the corners of [`corner_coefficients`]:
 /// (h00,iz) (h10,iz) (h11,iz) (h01,iz) (h01,iz+1) (h11,iz+1) (h10,iz+1) (h00,iz+1).
+const DNOISE_ORDER: [usize; 8] = [0, 1, 3, 2, 6, 7, 5, 4];
+
+/// POV-Ray's vector noise `DNoise(P)`: per corner `m`, the x, y, z components use the
+/// coefficients at `m`, `m + 8` and `m + 16`, the corners summed in [`DNOISE_ORDER`].
 /// Independent of the noise generator.
+#[inline]
 pub fn dnoise(p: DVec3) -> DVec3 {
-    const ORDER: [usize; 8] = [0, 1, 3, 2, 6, 7, 5, 4];
+    #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+    {
+        // SAFETY: the build enables AVX2 (this branch is compiled only then).
+        unsafe { avx2::dnoise(p) }
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+    {
+        dnoise_portable(p)
+    }
+}
+
+/// [`dnoise`] one corner and one component at a time.
+#[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
+fn dnoise_portable(p: DVec3) -> DVec3 {
+    const ORDER: [usize; 8] = DNOISE_ORDER;
     let rt = r_table();
     let l = lattice(p);
     let k = ORDER[0];
@@ -230,6 +284,225 @@ pub fn dnoise(p: DVec3) -> DVec3 {
         z += term::<16>(rt, l.m[k], l.w[k], l.x[k], l.y[k], l.z[k]);
     }
     DVec3::new(x, y, z)
+}
+
+/// `Noise` and `DNoise` with AVX2: the same products and sums as [`lattice_sum_portable`]
+/// and [`dnoise_portable`], each in its own lane (no fused multiply-add, the corners summed
+/// in the same order), so the values are the same bits.
+#[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+mod avx2 {
+    use std::arch::x86_64::*;
+
+    use glam::DVec3;
+
+    use super::{DNOISE_ORDER, RT, corner_coefficients};
+
+    /// Four doubles, aligned for one load.
+    #[derive(Clone, Copy)]
+    #[repr(C, align(32))]
+    struct Row([f64; 4]);
+
+    /// Per coefficient number `c` (`m = 2c` in [`RT`]), the rows `RT[m+1]`, `RT[m+2]`,
+    /// `RT[m+4]`, `RT[m+6]` of the x, y and z components of `DNoise` (offsets 0, 8 and 16;
+    /// the fourth lane unused).
+    static DNOISE_ROWS: [[Row; 4]; 256] = make_dnoise_rows();
+
+    /// Per coefficient number, `RT[m+1]`, `RT[m+2]`, `RT[m+4]`, `RT[m+6]` (what `Noise`
+    /// reads of a corner).
+    static NOISE_ROWS: [Row; 256] = make_noise_rows();
+
+    const fn make_dnoise_rows() -> [[Row; 4]; 256] {
+        let mut t = [[Row([0.0; 4]); 4]; 256];
+        let mut c = 0;
+        while c < 256 {
+            let m = 2 * c;
+            let mut j = 0;
+            while j < 4 {
+                // Coefficients 1, 2, 4, 6 after the corner's start.
+                let k = if j == 0 { 1 } else { 2 * j };
+                t[c][j] = Row([RT[m + k], RT[m + 8 + k], RT[m + 16 + k], 0.0]);
+                j += 1;
+            }
+            c += 1;
+        }
+        t
+    }
+
+    const fn make_noise_rows() -> [Row; 256] {
+        let mut t = [Row([0.0; 4]); 256];
+        let mut c = 0;
+        while c < 256 {
+            let m = 2 * c;
+            t[c] = Row([RT[m + 1], RT[m + 2], RT[m + 4], RT[m + 6]]);
+            c += 1;
+        }
+        t
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn load(r: &Row) -> __m256d {
+        // SAFETY: a `Row` is 32 readable, aligned bytes.
+        unsafe { _mm256_load_pd(r.0.as_ptr()) }
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn lanes(v: __m256d) -> [f64; 4] {
+        let mut a = Row([0.0; 4]);
+        // SAFETY: a `Row` is 32 writable, aligned bytes.
+        unsafe { _mm256_store_pd(a.0.as_mut_ptr(), v) };
+        a.0
+    }
+
+    /// The lattice set-up of the three axes at once, as [`super::axis`]: coefficient
+    /// numbers of the corners, then per axis (lanes x, y, z) `f`, `f − 1`, `s`, `1 − s`.
+    struct Setup {
+        c: [usize; 8],
+        f: [f64; 4],
+        f1: [f64; 4],
+        s: [f64; 4],
+        t: [f64; 4],
+    }
+
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn setup(p: DVec3) -> Setup {
+        let c = _mm256_set_pd(0.0, p.z, p.y, p.x);
+        let ge = _mm256_cmp_pd::<_CMP_GE_OQ>(c, _mm256_setzero_pd());
+        let below = _mm256_sub_pd(c, _mm256_set1_pd(1.0 - 1e-10));
+        let t = _mm256_blendv_pd(below, c, ge);
+        // Truncation, and 0x80000000 for a value out of range or NaN: x86's `(int)`.
+        let ci = _mm256_cvttpd_epi32(t);
+        let idx = _mm_and_si128(
+            _mm_add_epi32(ci, _mm_set1_epi32(10000)),
+            _mm_set1_epi32(0xFFF),
+        );
+        let f = _mm256_sub_pd(c, _mm256_cvtepi32_pd(ci));
+        let s = _mm256_mul_pd(
+            _mm256_mul_pd(f, f),
+            _mm256_sub_pd(_mm256_set1_pd(3.0), _mm256_mul_pd(_mm256_set1_pd(2.0), f)),
+        );
+        let one = _mm256_set1_pd(1.0);
+        let i = [
+            _mm_extract_epi32::<0>(idx) as usize,
+            _mm_extract_epi32::<1>(idx) as usize,
+            _mm_extract_epi32::<2>(idx) as usize,
+        ];
+        Setup {
+            c: corner_coefficients(i[0], i[1], i[2]),
+            f: lanes(f),
+            f1: lanes(_mm256_sub_pd(f, one)),
+            s: lanes(s),
+            t: lanes(_mm256_sub_pd(one, s)),
+        }
+    }
+
+    /// `w·(((a + b·x) + c·y) + d·z)` lane by lane.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn terms(
+        w: __m256d,
+        [a, b, c, d]: [__m256d; 4],
+        x: __m256d,
+        y: __m256d,
+        z: __m256d,
+    ) -> __m256d {
+        let v = _mm256_add_pd(a, _mm256_mul_pd(b, x));
+        let v = _mm256_add_pd(v, _mm256_mul_pd(c, y));
+        let v = _mm256_add_pd(v, _mm256_mul_pd(d, z));
+        _mm256_mul_pd(w, v)
+    }
+
+    /// Rows `r0..r3` turned into columns: lane `k` of column `j` is lane `j` of row `k`.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn transpose(r0: __m256d, r1: __m256d, r2: __m256d, r3: __m256d) -> [__m256d; 4] {
+        let t0 = _mm256_unpacklo_pd(r0, r1);
+        let t1 = _mm256_unpackhi_pd(r0, r1);
+        let t2 = _mm256_unpacklo_pd(r2, r3);
+        let t3 = _mm256_unpackhi_pd(r2, r3);
+        [
+            _mm256_permute2f128_pd::<0x20>(t0, t2),
+            _mm256_permute2f128_pd::<0x20>(t1, t3),
+            _mm256_permute2f128_pd::<0x31>(t0, t2),
+            _mm256_permute2f128_pd::<0x31>(t1, t3),
+        ]
+    }
+
+    /// [`super::lattice_sum_portable`]: the eight corners' terms four at a time (the z = iz
+    /// corners, then the z = iz + 1 ones), summed one by one in order.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn lattice_sum(p: DVec3) -> f64 {
+        let Setup { c, f, f1, s, t } = setup(p);
+        let [x, x1] = [f[0], f1[0]];
+        let [y, y1] = [f[1], f1[1]];
+        let xs = _mm256_set_pd(x1, x, x1, x);
+        let ys = _mm256_set_pd(y1, y1, y, y);
+        let wxy = _mm256_set_pd(s[0] * s[1], t[0] * s[1], s[0] * t[1], t[0] * t[1]);
+        let row = |k: usize| load(&NOISE_ROWS[c[k] & 255]);
+        let low = transpose(row(0), row(1), row(2), row(3));
+        let high = transpose(row(4), row(5), row(6), row(7));
+        let low = lanes(terms(
+            _mm256_mul_pd(wxy, _mm256_set1_pd(t[2])),
+            low,
+            xs,
+            ys,
+            _mm256_set1_pd(f[2]),
+        ));
+        let high = lanes(terms(
+            _mm256_mul_pd(wxy, _mm256_set1_pd(s[2])),
+            high,
+            xs,
+            ys,
+            _mm256_set1_pd(f1[2]),
+        ));
+        let mut sum = low[0];
+        sum += low[1];
+        sum += low[2];
+        sum += low[3];
+        sum += high[0];
+        sum += high[1];
+        sum += high[2];
+        sum += high[3];
+        sum
+    }
+
+    /// [`super::dnoise_portable`]: per corner, the x, y and z components in three lanes.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn dnoise(p: DVec3) -> DVec3 {
+        let Setup { c, f, f1, s, t } = setup(p);
+        let (txty, sxty, txsy, sxsy) = (t[0] * t[1], s[0] * t[1], t[0] * s[1], s[0] * s[1]);
+        let w = [
+            txty * t[2],
+            sxty * t[2],
+            txsy * t[2],
+            sxsy * t[2],
+            txty * s[2],
+            sxty * s[2],
+            txsy * s[2],
+            sxsy * s[2],
+        ];
+        let xs = [_mm256_set1_pd(f[0]), _mm256_set1_pd(f1[0])];
+        let ys = [_mm256_set1_pd(f[1]), _mm256_set1_pd(f1[1])];
+        let zs = [_mm256_set1_pd(f[2]), _mm256_set1_pd(f1[2])];
+        let corner = |k: usize| {
+            let r = &DNOISE_ROWS[c[k] & 255];
+            terms(
+                _mm256_set1_pd(w[k]),
+                [load(&r[0]), load(&r[1]), load(&r[2]), load(&r[3])],
+                xs[k & 1],
+                ys[(k >> 1) & 1],
+                zs[k >> 2],
+            )
+        };
+        let mut sum = corner(DNOISE_ORDER[0]);
+        for &k in &DNOISE_ORDER[1..] {
+            sum = _mm256_add_pd(sum, corner(k));
+        }
+        let v = lanes(sum);
+        DVec3::new(v[0], v[1], v[2])
+    }
 }
 
 const NE: usize = 2048;
@@ -461,6 +734,72 @@ mod tests {
                 (d - DVec3::from_array(*e)).abs().max_element() < 1e-9,
                 "point {i}: {d:?}"
             );
+        }
+    }
+
+    /// Points of every size and sign, from a fixed LCG, with the edge cases: lattice
+    /// points, values near cell borders, out of `int` range, infinite and NaN.
+    fn many_points() -> Vec<DVec3> {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut points = Vec::new();
+        for scale in [1e-3, 0.5, 3.0, 40.0, 1e4, 1e7, 3e9] {
+            for _ in 0..4000 {
+                let mut c = || (next() * 2.0 - 1.0) * scale;
+                points.push(DVec3::new(c(), c(), c()));
+            }
+        }
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            -1e-11,
+            1e-11,
+            0.999_999_999_99,
+            -0.999_999_999_99,
+            4095.0,
+            -10000.0,
+            2_147_483_647.5,
+            -2_147_483_648.5,
+            -2_147_483_649.5,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        for &a in &specials {
+            for &b in &specials {
+                points.push(DVec3::new(a, b, 0.25));
+                points.push(DVec3::new(0.75, a, b));
+            }
+        }
+        points
+    }
+
+    fn same_bits(a: f64, b: f64) -> bool {
+        a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+    }
+
+    #[test]
+    fn lattice_sum_is_the_portable_one_bit_for_bit() {
+        for p in many_points() {
+            let (a, b) = (lattice_sum(p), lattice_sum_portable(p));
+            assert!(same_bits(a, b), "{p:?}: {a:e} vs {b:e}");
+        }
+    }
+
+    #[test]
+    fn dnoise_is_the_portable_one_bit_for_bit() {
+        for p in many_points() {
+            let (a, b) = (dnoise(p), dnoise_portable(p));
+            for c in 0..3 {
+                assert!(same_bits(a[c], b[c]), "{p:?}: {a:?} vs {b:?}");
+            }
         }
     }
 
