@@ -194,15 +194,25 @@ impl Normal {
     /// sums in single precision, as `Do_Average_Normals`); otherwise the entry at or below
     /// the pattern value, or the linear blend `(1 − f)·n_prev + f·n_cur` of the two around
     /// it (the `normal_map` branch of `Perturb_Normal`).
+    ///
+    /// The entries are chained as POV-Ray chains them through `PNormal`: each call of
+    /// `Perturb_Normal` leaves its result there, so the patterns of an entry (a `slope`,
+    /// say) see the normal the entry before it made: in an `average`, the previous entry's;
+    /// in a map, the entry below the value sees the one above it, which is perturbed first.
     fn perturbed_by_map(&self, n: DVec3, t: DVec3, surface: Option<&Surface>) -> DVec3 {
         let NormalKind::Pattern(kind) = &self.kind else {
             return self.perturbed(n, t, surface);
         };
+        // What the next entry sees of the surface: its normal is the last entry's result.
+        let after = |r: DVec3| surface.map(|s| Surface { normal: r, ..*s });
         if *kind == PatternKind::Average {
             let mut sum = DVec3::ZERO;
             let mut total = 0.0f32;
+            let mut seen = surface.copied();
             for (w, sub) in &self.map {
-                sum += *w as f64 * sub.perturb_on(n, t, surface);
+                let r = sub.perturb_on(n, t, seen.as_ref());
+                seen = after(r);
+                sum += *w as f64 * r;
                 total += *w;
             }
             return sum / total as f64;
@@ -215,7 +225,7 @@ impl Normal {
         if prev == cur {
             return c;
         }
-        let p = self.map[prev].1.perturb_on(n, t, surface);
+        let p = self.map[prev].1.perturb_on(n, t, after(c).as_ref());
         let f = (v - self.map[prev].0 as f64) / (self.map[cur].0 as f64 - self.map[prev].0 as f64);
         (1.0 - f) * p + f * c
     }
