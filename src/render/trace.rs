@@ -120,11 +120,7 @@ type ShadowCache = SmallVec<[std::cell::Cell<Option<Vec3>>; 16]>;
 
 /// An empty [`ShadowCache`] for the scene's lights.
 fn shadow_cache(scene: &Scene) -> ShadowCache {
-    scene
-        .lights
-        .iter()
-        .map(|_| std::cell::Cell::new(None))
-        .collect()
+    SmallVec::from_elem(std::cell::Cell::new(None), scene.lights.len())
 }
 
 /// How deep texture patterns nest with their normals warped through each (POV-Ray keeps
@@ -632,8 +628,15 @@ impl<'s> Tracer<'s> {
             }
             reflections.push((reflect_weight, n, reflec, finish.reflection_exponent));
 
-            let layer_at = SurfacePoint { q, n, ..*at };
-            s += self.local_light(&layer_at, eye, c, &pigment, finish, ctx.interiors) * fil;
+            // The top layer is lit at `at` itself (no copy of the point).
+            let lower;
+            let layer_at = if k == 0 {
+                at
+            } else {
+                lower = SurfacePoint { q, n, ..*at };
+                &lower
+            };
+            s += self.local_light(layer_at, eye, c, &pigment, finish, ctx.interiors) * fil;
 
             // What shows through: the filter colour `C·f + t`, dimmed by the reflectivity
             // with `conserve_energy`.

@@ -468,9 +468,35 @@ mod avx2 {
         sum
     }
 
-    /// [`super::dnoise_portable`]: per corner, the x, y and z components in three lanes.
+    /// [`super::dnoise_portable`].
     #[target_feature(enable = "avx2")]
     pub(super) fn dnoise(p: DVec3) -> DVec3 {
+        let v = lanes(dnoise_lanes(p));
+        DVec3::new(v[0], v[1], v[2])
+    }
+
+    /// [`super::Turbulence::dturb`] with the sum kept in lanes x, y, z:
+    /// `r += ω^{i−1}·DNoise(λ^{i−1}·T)` octave by octave.
+    #[target_feature(enable = "avx2")]
+    pub(super) fn dturb(turb: &super::Turbulence, p: DVec3) -> DVec3 {
+        let mut r = dnoise_lanes(p);
+        let (mut l, mut o) = (turb.lambda, turb.omega);
+        for i in 2..=turb.octaves {
+            let v = dnoise_lanes(p * l);
+            r = _mm256_add_pd(r, _mm256_mul_pd(_mm256_set1_pd(o), v));
+            if i < turb.octaves {
+                l *= turb.lambda;
+                o *= turb.omega;
+            }
+        }
+        let v = lanes(r);
+        DVec3::new(v[0], v[1], v[2])
+    }
+
+    /// `DNoise` in lanes x, y, z: per corner, the three components at once.
+    #[inline]
+    #[target_feature(enable = "avx2")]
+    fn dnoise_lanes(p: DVec3) -> __m256d {
         let Setup { c, f, f1, s, t } = setup(p);
         let (txty, sxty, txsy, sxsy) = (t[0] * t[1], s[0] * t[1], t[0] * s[1], s[0] * s[1]);
         let w = [
@@ -500,8 +526,7 @@ mod avx2 {
         for &k in &DNOISE_ORDER[1..] {
             sum = _mm256_add_pd(sum, corner(k));
         }
-        let v = lanes(sum);
-        DVec3::new(v[0], v[1], v[2])
+        sum
     }
 }
 
@@ -638,6 +663,20 @@ impl Default for Turbulence {
 impl Turbulence {
     /// Vector turbulence `DTurb(T) = DNoise(T) + Σ_{i=2..octaves} ω^{i−1}·DNoise(λ^{i−1}·T)`.
     pub fn dturb(&self, p: DVec3) -> DVec3 {
+        #[cfg(all(target_arch = "x86_64", target_feature = "avx2"))]
+        {
+            // SAFETY: the build enables AVX2 (this branch is compiled only then).
+            unsafe { avx2::dturb(self, p) }
+        }
+        #[cfg(not(all(target_arch = "x86_64", target_feature = "avx2")))]
+        {
+            self.dturb_portable(p)
+        }
+    }
+
+    /// [`Turbulence::dturb`] on [`dnoise`]'s vectors.
+    #[cfg_attr(all(target_arch = "x86_64", target_feature = "avx2"), allow(dead_code))]
+    fn dturb_portable(&self, p: DVec3) -> DVec3 {
         let mut r = dnoise(p);
         let (mut l, mut o) = (self.lambda, self.omega);
         for i in 2..=self.octaves {
@@ -799,6 +838,31 @@ mod tests {
             let (a, b) = (dnoise(p), dnoise_portable(p));
             for c in 0..3 {
                 assert!(same_bits(a[c], b[c]), "{p:?}: {a:?} vs {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn dturb_is_the_portable_one_bit_for_bit() {
+        let turbs = [
+            Turbulence::default(),
+            Turbulence {
+                amount: DVec3::ONE,
+                octaves: 3,
+                omega: 0.7,
+                lambda: 2.3,
+            },
+            Turbulence {
+                octaves: 1,
+                ..Turbulence::default()
+            },
+        ];
+        for t in turbs {
+            for p in many_points().into_iter().step_by(7) {
+                let (a, b) = (t.dturb(p), t.dturb_portable(p));
+                for c in 0..3 {
+                    assert!(same_bits(a[c], b[c]), "{p:?}: {a:?} vs {b:?}");
+                }
             }
         }
     }
