@@ -385,7 +385,9 @@ impl Pattern {
     pub fn value_on(&self, p: DVec3, surface: Option<&Surface>) -> f64 {
         let mut v = self.raw_on(p, surface);
         if self.frequency != 0.0 {
-            v = (v * self.frequency + self.phase) % 1.00001;
+            let x = v * self.frequency + self.phase;
+            // `fmod(x, y)` is `x` itself when `|x| < y`: the usual case, without the call.
+            v = if x.abs() < 1.00001 { x } else { x % 1.00001 };
         }
         if v < 0.0 {
             v -= v.floor();
