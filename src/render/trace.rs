@@ -119,12 +119,9 @@ struct SurfacePoint<'c, 's> {
 type ShadowCache = SmallVec<[std::cell::Cell<Option<Vec3>>; 16]>;
 
 /// An empty [`ShadowCache`] for the scene's lights.
+#[inline(always)]
 fn shadow_cache(scene: &Scene) -> ShadowCache {
-    scene
-        .lights
-        .iter()
-        .map(|_| std::cell::Cell::new(None))
-        .collect()
+    ShadowCache::from_elem(std::cell::Cell::new(None), scene.lights.len())
 }
 
 /// How deep texture patterns nest with their normals warped through each (POV-Ray keeps
