@@ -17,6 +17,9 @@ use obvhs::{
 };
 
 mod chunked;
+mod slabs;
+
+pub use slabs::bounding_slab_order;
 
 use crate::scene::Object;
 use crate::scene::geometry::Ray;

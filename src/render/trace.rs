@@ -263,8 +263,11 @@ pub struct Tracer<'s> {
     /// Whether any object filters light: otherwise shadow rays need one query only.
     any_transparent: bool,
     /// The interiors of the top-level objects the camera is in (POV-Ray
-    /// `TracePixel::InitRayContainerState`).
+    /// `TracePixel::InitRayContainerState`), in [`Tracer::containing_order`].
     camera_interiors: Interiors<'s>,
+    /// The objects in the order POV-Ray's bounding tree lists them, the order in which
+    /// it fills a camera ray's list of containing interiors (`InitRayContainerStateTree`).
+    containing_order: Vec<usize>,
 }
 
 /// Hard cap on nested rays (transmitted rays included) in one trace.
@@ -313,13 +316,12 @@ impl<'s> Tracer<'s> {
             .map(|o| !o.flags.no_shadow && !o.is_opaque())
             .collect();
         let any_transparent = transparent_blocker.iter().any(|&t| t);
-        let eye = scene.camera.location;
-        let camera_interiors = scene
-            .objects
-            .iter()
-            .filter(|o| o.inside(eye))
-            .map(|o| &o.interior)
-            .collect();
+        // POV-Ray's object list holds the top-level light sources too. (A light inside a
+        // CSG is counted as well: it only matters for scenes of one or two objects.)
+        let top_level = scene.objects.len() + scene.lights.len();
+        let containing_order = crate::accel::bounding_slab_order(&scene.objects, top_level);
+        let camera_interiors =
+            containing_interiors(&scene.objects, &containing_order, scene.camera.location);
         Tracer {
             scene,
             aggregate: Aggregate::build(&scene.objects),
@@ -328,6 +330,7 @@ impl<'s> Tracer<'s> {
             transparent_blocker,
             any_transparent,
             camera_interiors,
+            containing_order,
         }
     }
 
@@ -350,14 +353,8 @@ impl<'s> Tracer<'s> {
         if !ray.moved_origin {
             return self.trace_primary(&ray.ray);
         }
-        let origin = ray.ray.origin;
-        let interiors: Interiors<'s> = self
-            .scene
-            .objects
-            .iter()
-            .filter(|o| o.inside(origin))
-            .map(|o| &o.interior)
-            .collect();
+        let interiors =
+            containing_interiors(&self.scene.objects, &self.containing_order, ray.ray.origin);
         let ctx = RayCtx {
             ray: &ray.ray,
             kind: RayKind::PRIMARY,
@@ -1574,6 +1571,17 @@ fn grid_offset(area: &AreaLight, (ju, jv): (f64, f64), axis1: DVec3, axis2: DVec
         }
     };
     along(ju, area.size1, axis1) + along(jv, area.size2, axis2)
+}
+
+/// The interiors of the objects containing `p`, taken in `order` (POV-Ray
+/// `InitRayContainerStateTree`: every object has an interior, as `Post_Process` gives one).
+fn containing_interiors<'s>(objects: &'s [Object], order: &[usize], p: DVec3) -> Interiors<'s> {
+    order
+        .iter()
+        .map(|&i| &objects[i])
+        .filter(|o| o.inside(p))
+        .map(|o| &o.interior)
+        .collect()
 }
 
 /// Removes the first occurrence of `interior` from the list (POV-Ray
