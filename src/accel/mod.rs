@@ -15,6 +15,7 @@ use obvhs::{
     faststack::FastStack,
     ray::{Ray as BvhRay, RayHit},
 };
+use smallvec::SmallVec;
 
 mod chunked;
 mod slabs;
@@ -245,6 +246,101 @@ fn bvh_ray_to(ray: &Ray, limit: f64) -> BvhRay {
     BvhRay::new(ray.origin.as_vec3a(), ray.direction.as_vec3a(), 0.0, tmax)
 }
 
+/// Objects a [`Beam`] holds at most: past that, its rays walk the tree.
+pub const BEAM_OBJECTS: usize = 24;
+
+/// The objects a bundle of rays from one point may meet (an area light's shadow rays
+/// from a surface point), found once for all of them by [`Aggregate::beam`].
+#[derive(Default)]
+pub struct Beam {
+    /// The unbounded objects, then the bounded ones.
+    objects: SmallVec<[u32; BEAM_OBJECTS]>,
+    /// How many of `objects` are unbounded.
+    unbounded: usize,
+    /// The tree's leaf box of each bounded object, in order, and whether a ray tests
+    /// that box before the object: an object whose box a ray misses is not hit (the
+    /// tree's walk would not test it). Spheres and boxes are tested straight away.
+    boxes: SmallVec<[(Aabb, bool); BEAM_OBJECTS]>,
+}
+
+/// The pyramid from `apex` over a quadrilateral: it holds every segment from the apex
+/// to a point of the quadrilateral (an area light's shadow rays from one point).
+#[derive(Debug, Clone, Copy)]
+pub struct Frustum {
+    apex: DVec3,
+    /// Unit outward normals of the four sides, then of the base, and how far from the
+    /// apex along each the pyramid reaches (0 for the sides).
+    planes: [(DVec3, f64); 5],
+    /// Rounding margin of the tests, in scene units.
+    margin: f64,
+    /// Cosine and sine of the half-angle of a cone round the axis holding the pyramid.
+    cos: f64,
+    sin: f64,
+}
+
+impl Frustum {
+    /// The pyramid from `apex` over the quadrilateral `corners` (in order round it),
+    /// whose base is at distance `length` along unit `axis` at most, and which a cone
+    /// round `axis` of half-angle cosine `cos` holds.
+    pub fn new(apex: DVec3, corners: [DVec3; 4], axis: DVec3, length: f64, cos: f64) -> Frustum {
+        let mut planes = [(DVec3::ZERO, 0.0); 5];
+        for k in 0..4 {
+            let (a, b) = (corners[k] - apex, corners[(k + 1) % 4] - apex);
+            let mut n = a.cross(b).normalize_or_zero();
+            // Outward: away from the axis.
+            if n.dot(axis) > 0.0 {
+                n = -n;
+            }
+            planes[k] = (n, 0.0);
+        }
+        planes[4] = (axis, length);
+        Frustum {
+            apex,
+            planes,
+            margin: 1e-7 * (1.0 + length),
+            cos,
+            sin: (1.0 - cos * cos).max(0.0).sqrt(),
+        }
+    }
+
+    /// Whether the ball round the box `min`–`max` may reach into the cone holding the
+    /// pyramid (a point's signed distance to the cone's side is never more than its
+    /// true distance to the cone).
+    fn cone_meets(&self, min: DVec3, max: DVec3) -> bool {
+        let axis = self.planes[4].0;
+        let v = (min + max) * 0.5 - self.apex;
+        let d2 = v.length_squared();
+        let r = (max - min).length() * 0.5 + self.margin * (1.0 + d2.sqrt());
+        let along = v.dot(axis);
+        if along < -r || along > self.planes[4].1 + r {
+            return false;
+        }
+        let perp = (d2 - along * along).max(0.0).sqrt();
+        perp * self.cos - along * self.sin <= r
+    }
+
+    /// Whether the box `min`–`max` may reach into the pyramid: false only when the box
+    /// lies wholly outside one of its faces' planes (or behind the apex).
+    fn meets(&self, min: DVec3, max: DVec3) -> bool {
+        let near = |n: DVec3| {
+            DVec3::new(
+                if n.x > 0.0 { min.x } else { max.x },
+                if n.y > 0.0 { min.y } else { max.y },
+                if n.z > 0.0 { min.z } else { max.z },
+            )
+        };
+        for &(n, reach) in &self.planes {
+            if n.dot(near(n) - self.apex) > reach + self.margin {
+                return false;
+            }
+        }
+        // Behind the apex.
+        let axis = self.planes[4].0;
+        let far = near(-axis);
+        axis.dot(far - self.apex) >= -self.margin
+    }
+}
+
 /// A BVH over the scene's bounded objects, and the list of unbounded ones (planes,
 /// inverted solids), which every ray tests, as POV-Ray keeps infinite objects out of its
 /// bounding hierarchy.
@@ -449,6 +545,155 @@ impl Aggregate {
         })
     }
 
+    /// The objects accepted by `filter` that a shadow ray inside `frustum` may meet, in
+    /// `beam`: the unbounded ones, then the bounded ones whose tree boxes reach into the
+    /// pyramid. False (and `beam` unusable) when there are more than [`BEAM_OBJECTS`] of
+    /// them, or the scene has an object whose tests depend on history: those rays walk
+    /// the tree.
+    pub fn beam(
+        &self,
+        objects: &[Object],
+        frustum: &Frustum,
+        filter: impl Fn(usize) -> bool,
+        beam: &mut Beam,
+    ) -> bool {
+        beam.objects.clear();
+        beam.boxes.clear();
+        if !self.prune_first {
+            return false;
+        }
+        for &i in &self.unbounded {
+            if filter(i) {
+                beam.objects.push(i as u32);
+            }
+        }
+        beam.unbounded = beam.objects.len();
+        let Some(top) = self.top.as_ref() else {
+            return beam.objects.len() <= BEAM_OBJECTS;
+        };
+        let mut stack: SmallVec<[u32; 64]> = SmallVec::new();
+        stack.push(0);
+        while let Some(n) = stack.pop() {
+            let node = &top.nodes[n as usize];
+            let aabb = node.aabb();
+            let (min, max) = (aabb.min.as_dvec3(), aabb.max.as_dvec3());
+            // The cheap test on every node, the pyramid's faces on the leaves only.
+            if !frustum.cone_meets(min, max) || node.is_leaf() && !frustum.meets(min, max) {
+                continue;
+            }
+            if node.is_leaf() {
+                for id in node.first_index..node.first_index + node.prim_count {
+                    let index = self.leaf_object[id as usize];
+                    if filter(index) {
+                        if beam.objects.len() == BEAM_OBJECTS {
+                            return false;
+                        }
+                        beam.objects.push(index as u32);
+                        let o = &objects[index];
+                        let cheap = o.clip.is_empty()
+                            && o.bound.is_empty()
+                            && matches!(
+                                o.kind,
+                                crate::scene::ObjectKind::Shape(
+                                    crate::scene::shape::Shape::Sphere(_)
+                                        | crate::scene::shape::Shape::Box(_)
+                                )
+                            );
+                        beam.boxes.push((*aabb, !cheap));
+                    }
+                }
+            } else {
+                stack.push(node.first_index + 1);
+                stack.push(node.first_index);
+            }
+        }
+        true
+    }
+
+    /// [`Aggregate::any_hinted`] for a ray inside the pyramid of `beam`: the same answer and
+    /// hint, testing the hinted object, then the beam's objects, instead of walking the
+    /// tree.
+    #[allow(clippy::too_many_arguments)]
+    pub fn any_in_beam(
+        &self,
+        objects: &[Object],
+        beam: &Beam,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        filter: impl Fn(usize) -> bool,
+        hint: &mut Option<usize>,
+    ) -> bool {
+        let blocks = |index: usize| filter(index) && objects[index].any(ray, t_min, t_max);
+        let tried = hint.filter(|&h| h < objects.len());
+        if tried.is_some_and(blocks) {
+            return true;
+        }
+        let (unbounded, bounded) = beam.objects.split_at(beam.unbounded);
+        for &i in unbounded {
+            let i = i as usize;
+            if Some(i) != tried && blocks(i) {
+                *hint = Some(i);
+                return true;
+            }
+        }
+        let bray = bvh_ray_to(ray, t_max);
+        for (&i, (b, pretest)) in bounded.iter().zip(&beam.boxes) {
+            let i = i as usize;
+            if Some(i) != tried
+                && filter(i)
+                && (!pretest || b.intersect_ray(&bray) < bray.tmax)
+                && objects[i].any(ray, t_min, t_max)
+            {
+                *hint = Some(i);
+                return true;
+            }
+        }
+        *hint = None;
+        false
+    }
+
+    /// [`Aggregate::closest`] for a ray inside the pyramid of `beam`, testing the beam's
+    /// objects instead of walking the tree.
+    pub fn closest_in_beam<'o>(
+        &self,
+        objects: &'o [Object],
+        beam: &Beam,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        filter: impl Fn(usize) -> bool,
+    ) -> Option<Hit<'o>> {
+        let mut best: Option<Hit<'o>> = None;
+        let mut bray = bvh_ray_to(ray, t_max);
+        for (k, &index) in beam.objects.iter().enumerate() {
+            let index = index as usize;
+            if !filter(index) {
+                continue;
+            }
+            let limit = best.map_or(t_max, |h| h.t);
+            if k >= beam.unbounded && beam.boxes[k - beam.unbounded].1 {
+                bray.tmax = if limit.is_finite() {
+                    prune_distance(limit)
+                } else {
+                    f32::INFINITY
+                };
+                if beam.boxes[k - beam.unbounded].0.intersect_ray(&bray) >= bray.tmax {
+                    continue;
+                }
+            }
+            if let Some(Isect { t, sub, object, .. }) = objects[index].nearest(ray, t_min, limit) {
+                best = Some(Hit {
+                    object: index,
+                    leaf: object,
+                    t,
+                    sub,
+                });
+            }
+        }
+        best
+    }
+
     /// Approximate heap size of the BVH in bytes.
     pub fn heap_bytes(&self) -> usize {
         self.top.as_ref().map_or(0, |b| {
@@ -587,6 +832,57 @@ mod tests {
             assert_eq!(got, filtered, "ray {k}");
             assert!(expected || !got);
             assert_eq!(hint.is_some(), got, "ray {k}: the blocker found, or none");
+        }
+    }
+
+    #[test]
+    fn a_beam_gives_the_answers_of_the_tree_for_rays_inside_its_pyramid() {
+        let mut objects: Vec<Object> = (0..60)
+            .map(|i| {
+                let (x, z) = ((i % 10) as f64 * 0.8 - 4.0, (i / 10) as f64 * 0.9 - 2.0);
+                let centre = DVec3::new(x, (i % 3) as f64 * 0.7, z);
+                Object::from_shape(Shape::Sphere(Sphere::new(centre, 0.3)))
+            })
+            .collect();
+        objects.push(Object::from_shape(Shape::Plane(
+            crate::scene::shape::Plane::new(DVec3::Y, -0.5),
+        )));
+        let agg = Aggregate::build(&objects);
+        let light = DVec3::new(1.0, 8.0, 0.5);
+        for k in 0..30 {
+            let apex = DVec3::new(-4.0 + k as f64 * 0.3, -0.4, -2.0 + (k % 5) as f64);
+            let axis = (light - apex).normalize();
+            let (u, v) = axis.any_orthonormal_pair();
+            let corners = [(1.0, 1.0), (1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0)]
+                .map(|(a, b)| light + (u * a + v * b) * 0.3 * (light - apex).length());
+            let cone = Frustum::new(apex, corners, axis, (light - apex).length() * 1.1, 0.9);
+            let mut beam = Beam::default();
+            if !agg.beam(&objects, &cone, |i| i % 7 != 3, &mut beam) {
+                continue;
+            }
+            // Rays along the axis and tilted within the pyramid.
+            for (a, b) in [
+                (0.0, 0.0),
+                (0.2, 0.0),
+                (0.0, -0.2),
+                (0.15, 0.15),
+                (-0.17, 0.1),
+            ] {
+                let ray = Ray::new(apex, (axis + u * a + v * b).normalize());
+                let filter = |i: usize| i % 7 != 3;
+                let t_max = (light - apex).length();
+                let (mut h1, mut h2) = (None, None);
+                let tree = agg.any_hinted(&objects, &ray, 1e-4, t_max, filter, &mut h1);
+                let cone = agg.any_in_beam(&objects, &beam, &ray, 1e-4, t_max, filter, &mut h2);
+                assert_eq!(tree, cone, "ray {k} {a} {b}");
+                let tree = agg
+                    .closest(&objects, &ray, 1e-4, t_max, filter)
+                    .map(|h| h.t);
+                let cone = agg
+                    .closest_in_beam(&objects, &beam, &ray, 1e-4, t_max, filter)
+                    .map(|h| h.t);
+                assert_eq!(tree, cone, "ray {k} {a} {b}");
+            }
         }
     }
 

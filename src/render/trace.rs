@@ -14,7 +14,7 @@ use super::shading::{
     specular_intensity,
 };
 use super::spectral::SpectralBand;
-use crate::accel::{Aggregate, Hit};
+use crate::accel::{Aggregate, Beam, Frustum, Hit};
 use crate::scene::atmosphere::{NO_HIT_DEPTH, apply_fogs, apply_rainbows};
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
@@ -901,8 +901,12 @@ impl<'s> Tracer<'s> {
                 // not fogged on its own: POV-Ray fogs the average once, along the ray
                 // the grid walk left behind (`TraceShadowRay`).
                 let mut last = LastShadowRay { l, depth: dist };
+                let mut beam = Beam::default();
+                let beam = self
+                    .grid_beam(light, area, p, axes, &mut beam)
+                    .then_some(&beam);
                 let c = self.area_shadow(
-                    light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last,
+                    light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last, beam,
                 );
                 let fog = light.media_interaction && light.media_attenuation;
                 if fog && last.depth > SHADOW_TOLERANCE {
@@ -913,9 +917,63 @@ impl<'s> Tracer<'s> {
             }
             None => {
                 let fog = light.media_interaction && light.media_attenuation;
-                self.point_shadow(light, p, l, dist, lc, interiors, fog, None)
+                self.point_shadow(light, p, l, dist, lc, interiors, fog, None, None)
             }
         }
+    }
+
+    /// The objects the shadow rays from `p` to the grid lights of `area` (with axes
+    /// `axes`) may meet, in `beam`: those whose boxes reach into the pyramid over the
+    /// light's rectangle, widened by the jitter's half cell. False when the rays walk
+    /// the tree instead: a cylinder or parallel light (whose rays do not run to the
+    /// grid lights), a rectangle seen at a wide angle, or too many objects.
+    fn grid_beam(
+        &self,
+        light: &LightSource,
+        area: &AreaLight,
+        p: DVec3,
+        (axis1, axis2): (DVec3, DVec3),
+        beam: &mut Beam,
+    ) -> bool {
+        if light.kind == LightKind::Cylinder
+            || light.parallel
+            || area.circular && (area.size1 < 2 || area.size2 < 2)
+        {
+            return false;
+        }
+        // How far from the centre the grid lights reach along each axis, in axis
+        // lengths (`grid_offset`; a circular light stays inside the same square).
+        let reach = |n: usize| {
+            if n < 2 {
+                0.01
+            } else if area.jitter {
+                0.5 + 0.5 / (n - 1) as f64 + 0.01
+            } else {
+                0.51
+            }
+        };
+        let (e1, e2) = (axis1 * reach(area.size1), axis2 * reach(area.size2));
+        let to_centre = light.location - p;
+        let axis = to_centre.normalize();
+        if !axis.is_finite() {
+            return false;
+        }
+        let corners = [e1 + e2, e1 - e2, -e1 - e2, e2 - e1].map(|e| light.location + e);
+        let (mut cos, mut length) = (1.0f64, 0.0f64);
+        for c in corners {
+            let w = c - p;
+            let len = w.length();
+            cos = cos.min(w.dot(axis) / len);
+            length = length.max(len);
+        }
+        // A rectangle seen at a wide angle: the pyramid holds most of the scene.
+        if cos.is_nan() || cos <= 0.2 {
+            return false;
+        }
+        let frustum = Frustum::new(p, corners, axis, length, cos - 1e-9);
+        let casts = |i: usize| self.opaque_blocker[i] || self.transparent_blocker[i];
+        self.aggregate
+            .beam(&self.scene.objects, &frustum, casts, beam)
     }
 
     /// The light through the grid region `(u1, v1)`–`(u2, v2)` of an area light (POV-Ray
@@ -936,6 +994,7 @@ impl<'s> Tracer<'s> {
         grid: &mut [Option<Vec3>],
         interiors: &Interiors<'s>,
         last: &mut LastShadowRay,
+        beam: Option<&Beam>,
     ) -> Vec3 {
         let mut sample = [Vec3::ZERO; 4];
         for (i, (u, v)) in [(u1, v1), (u2, v1), (u1, v2), (u2, v2)]
@@ -959,6 +1018,7 @@ impl<'s> Tracer<'s> {
                         interiors,
                         fog,
                         Some(&mut last.depth),
+                        beam,
                     );
                     grid[cell] = Some(c);
                     c
@@ -1006,6 +1066,7 @@ impl<'s> Tracer<'s> {
                         grid,
                         interiors,
                         last,
+                        beam,
                     );
                 }
             }
@@ -1029,6 +1090,7 @@ impl<'s> Tracer<'s> {
         interiors: &Interiors<'s>,
         fog: bool,
         remaining: Option<&mut f64>,
+        beam: Option<&Beam>,
     ) -> Vec3 {
         let mut cut = SHADOW_TOLERANCE;
         if let Some(through) = &light.projected_through {
@@ -1044,7 +1106,7 @@ impl<'s> Tracer<'s> {
                 return lc;
             }
         }
-        self.shadow_filter(light, p, l, dist, cut, lc, interiors, fog, remaining)
+        self.shadow_filter(light, p, l, dist, cut, lc, interiors, fog, remaining, beam)
     }
 
     /// Reflectivity at cosine of incidence `cos_i` (POV-Ray `ComputeReflectivity`):
@@ -1306,6 +1368,7 @@ impl<'s> Tracer<'s> {
         interiors: &Interiors<'s>,
         fog: bool,
         remaining_out: Option<&mut f64>,
+        beam: Option<&Beam>,
     ) -> Vec3 {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
@@ -1315,9 +1378,15 @@ impl<'s> Tracer<'s> {
             let mut cache = cache.borrow_mut();
             let slot = &mut cache[light_slot(light)];
             let mut hint = slot.and_then(|(l, o)| (l == light_key(light)).then_some(o));
-            let blocked =
-                self.aggregate
-                    .any_hinted(objects, &ray, t_min, dist - cut, opaque, &mut hint);
+            let t_max = dist - cut;
+            let blocked = match beam {
+                Some(beam) => self
+                    .aggregate
+                    .any_in_beam(objects, beam, &ray, t_min, t_max, opaque, &mut hint),
+                None => self
+                    .aggregate
+                    .any_hinted(objects, &ray, t_min, t_max, opaque, &mut hint),
+            };
             *slot = hint.map(|o| (light_key(light), o));
             blocked
         });
@@ -1358,13 +1427,21 @@ impl<'s> Tracer<'s> {
         let mut remaining = dist;
         loop {
             let seg = Ray::new(origin, l);
-            let Some(Hit { leaf, t, sub, .. }) = self.aggregate.closest(
-                objects,
-                &seg,
-                SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH),
-                remaining - cut,
-                transparent,
-            ) else {
+            let t_min = SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH);
+            let found = match beam {
+                Some(beam) => self.aggregate.closest_in_beam(
+                    objects,
+                    beam,
+                    &seg,
+                    t_min,
+                    remaining - cut,
+                    transparent,
+                ),
+                None => self
+                    .aggregate
+                    .closest(objects, &seg, t_min, remaining - cut, transparent),
+            };
+            let Some(Hit { leaf, t, sub, .. }) = found else {
                 return last_stretch(lc, origin, remaining, &inside);
             };
             let hit = seg.at(t);
