@@ -14,7 +14,7 @@ use super::shading::{
     specular_intensity,
 };
 use super::spectral::SpectralBand;
-use crate::accel::{Aggregate, Hit};
+use crate::accel::{Aggregate, Beam, Frustum, Hit};
 use crate::scene::atmosphere::{NO_HIT_DEPTH, apply_fogs, apply_rainbows};
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
@@ -260,8 +260,11 @@ pub struct Tracer<'s> {
     /// Whether any object filters light: otherwise shadow rays need one query only.
     any_transparent: bool,
     /// The interiors of the top-level objects the camera is in (POV-Ray
-    /// `TracePixel::InitRayContainerState`).
+    /// `TracePixel::InitRayContainerState`), in [`Tracer::containing_order`].
     camera_interiors: Interiors<'s>,
+    /// The objects in the order POV-Ray's bounding tree lists them, the order in which
+    /// it fills a camera ray's list of containing interiors (`InitRayContainerStateTree`).
+    containing_order: Vec<usize>,
 }
 
 /// Hard cap on nested rays (transmitted rays included) in one trace.
@@ -310,13 +313,12 @@ impl<'s> Tracer<'s> {
             .map(|o| !o.flags.no_shadow && !o.is_opaque())
             .collect();
         let any_transparent = transparent_blocker.iter().any(|&t| t);
-        let eye = scene.camera.location;
-        let camera_interiors = scene
-            .objects
-            .iter()
-            .filter(|o| o.inside(eye))
-            .map(|o| &o.interior)
-            .collect();
+        // POV-Ray's object list holds the top-level light sources too. (A light inside a
+        // CSG is counted as well: it only matters for scenes of one or two objects.)
+        let top_level = scene.objects.len() + scene.lights.len();
+        let containing_order = crate::accel::bounding_slab_order(&scene.objects, top_level);
+        let camera_interiors =
+            containing_interiors(&scene.objects, &containing_order, scene.camera.location);
         Tracer {
             scene,
             aggregate: Aggregate::build(&scene.objects),
@@ -325,6 +327,7 @@ impl<'s> Tracer<'s> {
             transparent_blocker,
             any_transparent,
             camera_interiors,
+            containing_order,
         }
     }
 
@@ -347,14 +350,8 @@ impl<'s> Tracer<'s> {
         if !ray.moved_origin {
             return self.trace_primary(&ray.ray);
         }
-        let origin = ray.ray.origin;
-        let interiors: Interiors<'s> = self
-            .scene
-            .objects
-            .iter()
-            .filter(|o| o.inside(origin))
-            .map(|o| &o.interior)
-            .collect();
+        let interiors =
+            containing_interiors(&self.scene.objects, &self.containing_order, ray.ray.origin);
         let ctx = RayCtx {
             ray: &ray.ray,
             kind: RayKind::PRIMARY,
@@ -908,8 +905,12 @@ impl<'s> Tracer<'s> {
                 // not fogged on its own: POV-Ray fogs the average once, along the ray
                 // the grid walk left behind (`TraceShadowRay`).
                 let mut last = LastShadowRay { l, depth: dist };
+                let mut beam = Beam::default();
+                let beam = self
+                    .grid_beam(light, area, p, axes, &mut beam)
+                    .then_some(&beam);
                 let c = self.area_shadow(
-                    light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last,
+                    light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last, beam,
                 );
                 let fog = light.media_interaction && light.media_attenuation;
                 if fog && last.depth > SHADOW_TOLERANCE {
@@ -920,9 +921,63 @@ impl<'s> Tracer<'s> {
             }
             None => {
                 let fog = light.media_interaction && light.media_attenuation;
-                self.point_shadow(light, p, l, dist, lc, interiors, fog, None)
+                self.point_shadow(light, p, l, dist, lc, interiors, fog, None, None)
             }
         }
+    }
+
+    /// The objects the shadow rays from `p` to the grid lights of `area` (with axes
+    /// `axes`) may meet, in `beam`: those whose boxes reach into the pyramid over the
+    /// light's rectangle, widened by the jitter's half cell. False when the rays walk
+    /// the tree instead: a cylinder or parallel light (whose rays do not run to the
+    /// grid lights), a rectangle seen at a wide angle, or too many objects.
+    fn grid_beam(
+        &self,
+        light: &LightSource,
+        area: &AreaLight,
+        p: DVec3,
+        (axis1, axis2): (DVec3, DVec3),
+        beam: &mut Beam,
+    ) -> bool {
+        if light.kind == LightKind::Cylinder
+            || light.parallel
+            || area.circular && (area.size1 < 2 || area.size2 < 2)
+        {
+            return false;
+        }
+        // How far from the centre the grid lights reach along each axis, in axis
+        // lengths (`grid_offset`; a circular light stays inside the same square).
+        let reach = |n: usize| {
+            if n < 2 {
+                0.01
+            } else if area.jitter {
+                0.5 + 0.5 / (n - 1) as f64 + 0.01
+            } else {
+                0.51
+            }
+        };
+        let (e1, e2) = (axis1 * reach(area.size1), axis2 * reach(area.size2));
+        let to_centre = light.location - p;
+        let axis = to_centre.normalize();
+        if !axis.is_finite() {
+            return false;
+        }
+        let corners = [e1 + e2, e1 - e2, -e1 - e2, e2 - e1].map(|e| light.location + e);
+        let (mut cos, mut length) = (1.0f64, 0.0f64);
+        for c in corners {
+            let w = c - p;
+            let len = w.length();
+            cos = cos.min(w.dot(axis) / len);
+            length = length.max(len);
+        }
+        // A rectangle seen at a wide angle: the pyramid holds most of the scene.
+        if cos.is_nan() || cos <= 0.2 {
+            return false;
+        }
+        let frustum = Frustum::new(p, corners, axis, length, cos - 1e-9);
+        let casts = |i: usize| self.opaque_blocker[i] || self.transparent_blocker[i];
+        self.aggregate
+            .beam(&self.scene.objects, &frustum, casts, beam)
     }
 
     /// The light through the grid region `(u1, v1)`–`(u2, v2)` of an area light (POV-Ray
@@ -943,6 +998,7 @@ impl<'s> Tracer<'s> {
         grid: &mut [Option<Vec3>],
         interiors: &Interiors<'s>,
         last: &mut LastShadowRay,
+        beam: Option<&Beam>,
     ) -> Vec3 {
         let mut sample = [Vec3::ZERO; 4];
         for (i, (u, v)) in [(u1, v1), (u2, v1), (u1, v2), (u2, v2)]
@@ -966,6 +1022,7 @@ impl<'s> Tracer<'s> {
                         interiors,
                         fog,
                         Some(&mut last.depth),
+                        beam,
                     );
                     grid[cell] = Some(c);
                     c
@@ -1013,6 +1070,7 @@ impl<'s> Tracer<'s> {
                         grid,
                         interiors,
                         last,
+                        beam,
                     );
                 }
             }
@@ -1036,6 +1094,7 @@ impl<'s> Tracer<'s> {
         interiors: &Interiors<'s>,
         fog: bool,
         remaining: Option<&mut f64>,
+        beam: Option<&Beam>,
     ) -> Vec3 {
         let mut cut = SHADOW_TOLERANCE;
         if let Some(through) = &light.projected_through {
@@ -1051,7 +1110,7 @@ impl<'s> Tracer<'s> {
                 return lc;
             }
         }
-        self.shadow_filter(light, p, l, dist, cut, lc, interiors, fog, remaining)
+        self.shadow_filter(light, p, l, dist, cut, lc, interiors, fog, remaining, beam)
     }
 
     /// Reflectivity at cosine of incidence `cos_i` (POV-Ray `ComputeReflectivity`):
@@ -1313,6 +1372,7 @@ impl<'s> Tracer<'s> {
         interiors: &Interiors<'s>,
         fog: bool,
         remaining_out: Option<&mut f64>,
+        beam: Option<&Beam>,
     ) -> Vec3 {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
@@ -1322,9 +1382,15 @@ impl<'s> Tracer<'s> {
             let mut cache = cache.borrow_mut();
             let slot = &mut cache[light_slot(light)];
             let mut hint = slot.and_then(|(l, o)| (l == light_key(light)).then_some(o));
-            let blocked =
-                self.aggregate
-                    .any_hinted(objects, &ray, t_min, dist - cut, opaque, &mut hint);
+            let t_max = dist - cut;
+            let blocked = match beam {
+                Some(beam) => self
+                    .aggregate
+                    .any_in_beam(objects, beam, &ray, t_min, t_max, opaque, &mut hint),
+                None => self
+                    .aggregate
+                    .any_hinted(objects, &ray, t_min, t_max, opaque, &mut hint),
+            };
             *slot = hint.map(|o| (light_key(light), o));
             blocked
         });
@@ -1365,13 +1431,21 @@ impl<'s> Tracer<'s> {
         let mut remaining = dist;
         loop {
             let seg = Ray::new(origin, l);
-            let Some(Hit { leaf, t, sub, .. }) = self.aggregate.closest(
-                objects,
-                &seg,
-                SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH),
-                remaining - cut,
-                transparent,
-            ) else {
+            let t_min = SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH);
+            let found = match beam {
+                Some(beam) => self.aggregate.closest_in_beam(
+                    objects,
+                    beam,
+                    &seg,
+                    t_min,
+                    remaining - cut,
+                    transparent,
+                ),
+                None => self
+                    .aggregate
+                    .closest(objects, &seg, t_min, remaining - cut, transparent),
+            };
+            let Some(Hit { leaf, t, sub, .. }) = found else {
                 return last_stretch(lc, origin, remaining, &inside);
             };
             let hit = seg.at(t);
@@ -1578,6 +1652,17 @@ fn grid_offset(area: &AreaLight, (ju, jv): (f64, f64), axis1: DVec3, axis2: DVec
         }
     };
     along(ju, area.size1, axis1) + along(jv, area.size2, axis2)
+}
+
+/// The interiors of the objects containing `p`, taken in `order` (POV-Ray
+/// `InitRayContainerStateTree`: every object has an interior, as `Post_Process` gives one).
+fn containing_interiors<'s>(objects: &'s [Object], order: &[usize], p: DVec3) -> Interiors<'s> {
+    order
+        .iter()
+        .map(|&i| &objects[i])
+        .filter(|o| o.inside(p))
+        .map(|o| &o.interior)
+        .collect()
 }
 
 /// Removes the first occurrence of `interior` from the list (POV-Ray
