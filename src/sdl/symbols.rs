@@ -274,10 +274,7 @@ impl SymbolTables {
     /// `#declare name = value`: updates the visible entry, or adds a global one.
     pub fn declare(&mut self, name: &str, value: Value, at: Span) {
         if let Some(e) = self.lookup(name) {
-            *e.borrow_mut() = Symbol {
-                value,
-                declared_at: at,
-            };
+            set_cell(e, value, at);
             return;
         }
         let c = self.new_cell(value, at);
@@ -320,10 +317,7 @@ impl SymbolTables {
                 .get(s as usize)
                 .and_then(|st| st.iter().rfind(|e| e.table as usize == table))
         {
-            *e.cell.borrow_mut() = Symbol {
-                value,
-                declared_at: at,
-            };
+            set_cell(&e.cell, value, at);
             return;
         }
         let c = self.new_cell(value, at);
@@ -391,10 +385,7 @@ impl SymbolTables {
     pub fn new_cell(&mut self, value: Value, at: Span) -> SymbolRef {
         match self.spare_cells.pop() {
             Some(c) => {
-                *c.borrow_mut() = Symbol {
-                    value,
-                    declared_at: at,
-                };
+                set_cell(&c, value, at);
                 c
             }
             None => cell(value, at),
@@ -412,6 +403,18 @@ const SPARE_TABLES: usize = 64;
 
 /// Most spare cells kept for reuse.
 const SPARE_CELLS: usize = 256;
+
+/// Gives the cell `c` the value `value` declared at `at`; a number replacing a number is
+/// written in place.
+#[inline]
+pub fn set_cell(c: &SymbolRef, value: Value, at: Span) {
+    let mut sym = c.borrow_mut();
+    sym.declared_at = at;
+    match (&mut sym.value, value) {
+        (Value::Num(old), Value::Num(new)) => *old = new,
+        (slot, value) => *slot = value,
+    }
+}
 
 /// A new cell.
 pub fn cell(value: Value, at: Span) -> SymbolRef {

@@ -72,6 +72,57 @@ pub(super) enum Compiled<'a> {
     },
 }
 
+/// The programs made so far, by place: a table searched by hashing, with a small
+/// direct-mapped cache in front of it for the places of a loop's body.
+#[derive(Default)]
+pub(super) struct Programs<'a> {
+    /// Every place met, and the index of what is known of it.
+    by_place: rustc_hash::FxHashMap<Place, u32>,
+    /// What is known of each place.
+    programs: Vec<Compiled<'a>>,
+    /// By slot: a place and its index (an empty table until the first look-up).
+    recent: Vec<(Place, u32)>,
+}
+
+/// Slots of [`Programs::recent`] (a power of two).
+const RECENT_SLOTS: usize = 1024;
+
+impl<'a> Programs<'a> {
+    #[inline]
+    fn slot(place: Place) -> usize {
+        (place as usize ^ (place >> 20) as usize) & (RECENT_SLOTS - 1)
+    }
+
+    /// The index of what is known of `place`, if it was met.
+    #[inline]
+    fn find(&mut self, place: Place) -> Option<usize> {
+        if let Some(&(p, i)) = self.recent.get(Self::slot(place))
+            && p == place
+        {
+            return Some(i as usize);
+        }
+        let i = *self.by_place.get(&place)?;
+        self.remember(place, i);
+        Some(i as usize)
+    }
+
+    /// Keeps `c` as what is known of `place`; its index.
+    fn insert(&mut self, place: Place, c: Compiled<'a>) -> usize {
+        let i = self.programs.len() as u32;
+        self.programs.push(c);
+        self.by_place.insert(place, i);
+        self.remember(place, i);
+        i as usize
+    }
+
+    fn remember(&mut self, place: Place, i: u32) {
+        if self.recent.is_empty() {
+            self.recent = vec![(Place::MAX, 0); RECENT_SLOTS];
+        }
+        self.recent[Self::slot(place)] = (place, i);
+    }
+}
+
 /// Deepest stack of values a program may need (and deepest nesting compiled).
 const MAX_STACK: usize = 16;
 
@@ -309,11 +360,11 @@ impl<'a> Parser<'a> {
         }
         let file = self.stream.top().lexer.file();
         let place = place(file, pos, level);
-        let compiled = match self.compiled.get(&place) {
-            Some(c) => c,
+        let index = match self.compiled.find(place) {
+            Some(i) => i,
             None => {
                 let c = self.compile(first, level);
-                self.compiled.entry(place).or_insert(c)
+                self.compiled.insert(place, c)
             }
         };
         let Compiled::Program {
@@ -321,24 +372,20 @@ impl<'a> Parser<'a> {
             last,
             name,
             after,
-        } = compiled
+        } = &self.compiled.programs[index]
         else {
             return None;
         };
-        let (last, name) = (*last, *name);
         if after.is_some_and(|w| self.symbols.may_be_macro(w)) {
             return None;
         }
-        let (value, used) = run(ops, &self.symbols)?;
+        let value = run(ops, &self.symbols, &mut self.used_symbol)?;
         if level == Level::Cond && value.n != 1 {
             return None;
         }
         self.stream.top_mut().lexer.set_pos(last.end);
-        self.last_span = last;
-        if used.is_some() {
-            self.used_symbol = used;
-        }
-        Some((value, name))
+        self.last_span = *last;
+        Some((value, *name))
     }
 
     /// Makes the program of the place the innermost text reads at, `first` being the
@@ -428,22 +475,27 @@ impl<'a> Parser<'a> {
     }
 }
 
-/// Runs a program: its value and the last name it read (with where that name was
-/// declared), or `None` when the grammar must read the text instead. Floats alone are
+/// Runs a program: its value, or `None` when the grammar must read the text instead;
+/// `used` gets the last name read and where it was declared, as the grammar leaves it
+/// (the grammar reading the text again after a failure sets it again). Floats alone are
 /// run on a stack of floats; a program that meets anything else runs again on values.
 #[inline]
-fn run<'a>(ops: &[Op<'a>], symbols: &SymbolTables) -> Option<(Numeric, Option<(&'a str, Span)>)> {
-    match run_floats(ops, symbols) {
-        Floats::Value(x, used) => Some((Numeric::float(x), used)),
+fn run<'a>(
+    ops: &[Op<'a>],
+    symbols: &SymbolTables,
+    used: &mut Option<(&'a str, Span)>,
+) -> Option<Numeric> {
+    match run_floats(ops, symbols, used) {
+        Floats::Value(x) => Some(Numeric::float(x)),
         Floats::Fails => None,
-        Floats::NotFloats => run_values(ops, symbols),
+        Floats::NotFloats => run_values(ops, symbols, used),
     }
 }
 
 /// What [`run_floats`] found.
-enum Floats<'a> {
-    /// The value, all operands being floats, and the last name read.
-    Value(f64, Option<(&'a str, Span)>),
+enum Floats {
+    /// The value, all operands being floats.
+    Value(f64),
     /// An operation fails: the grammar reads the text.
     Fails,
     /// A name holds a vector or a colour.
@@ -452,10 +504,13 @@ enum Floats<'a> {
 
 /// [`run_values`] when every name holds a plain float: each operation of [`Numeric`] on
 /// floats (all five slots equal) gives the float computed here, so the value is the same.
-fn run_floats<'a>(ops: &[Op<'a>], symbols: &SymbolTables) -> Floats<'a> {
+fn run_floats<'a>(
+    ops: &[Op<'a>],
+    symbols: &SymbolTables,
+    used: &mut Option<(&'a str, Span)>,
+) -> Floats {
     let mut stack = [0.0f64; MAX_STACK];
     let mut sp = 0usize;
-    let mut used = None;
     let truth = |a: f64| a.abs() > 1e-10;
     for op in ops {
         match *op {
@@ -473,7 +528,7 @@ fn run_floats<'a>(ops: &[Op<'a>], symbols: &SymbolTables) -> Floats<'a> {
                     Value::Num(_) => return Floats::NotFloats,
                     _ => return Floats::Fails,
                 }
-                used = Some((w, e.declared_at));
+                *used = Some((w, e.declared_at));
                 sp += 1;
             }
             Op::Arith(op) => {
@@ -522,7 +577,7 @@ fn run_floats<'a>(ops: &[Op<'a>], symbols: &SymbolTables) -> Floats<'a> {
         }
     }
     if sp == 1 {
-        Floats::Value(stack[0], used)
+        Floats::Value(stack[0])
     } else {
         Floats::Fails
     }
@@ -533,10 +588,10 @@ fn run_floats<'a>(ops: &[Op<'a>], symbols: &SymbolTables) -> Floats<'a> {
 fn run_values<'a>(
     ops: &[Op<'a>],
     symbols: &SymbolTables,
-) -> Option<(Numeric, Option<(&'a str, Span)>)> {
+    used: &mut Option<(&'a str, Span)>,
+) -> Option<Numeric> {
     let mut stack = [Numeric::float(0.0); MAX_STACK];
     let mut sp = 0usize;
-    let mut used = None;
     for op in ops {
         match *op {
             Op::Num(x) => {
@@ -549,7 +604,7 @@ fn run_values<'a>(
                     return None;
                 };
                 stack[sp] = *n;
-                used = Some((w, e.declared_at));
+                *used = Some((w, e.declared_at));
                 sp += 1;
             }
             Op::Arith(op) => {
@@ -597,7 +652,7 @@ fn run_values<'a>(
             return None;
         }
     }
-    (sp == 1).then_some((stack[0], used))
+    (sp == 1).then_some(stack[0])
 }
 
 #[cfg(test)]

@@ -681,6 +681,17 @@ impl<'a> Parser<'a> {
             if let Some(entry) = self.by_reference_argument()? {
                 self.next()?;
                 bound.push((i, entry));
+            } else if let TokenKind::Number(x) = p.kind
+                && x.is_finite()
+                && self
+                    .raw_after(p)
+                    .is_some_and(|a| matches!(a.kind, TokenKind::Punct(',' | ')')))
+            {
+                // A number alone: the value the expression would give, without reading it
+                // as one.
+                self.next()?;
+                let c = self.symbols.new_cell(Value::float(x), p.span);
+                bound.push((i, c));
             } else {
                 let at = self.peek()?.span;
                 let v = self.parse_rvalue()?;
@@ -895,12 +906,7 @@ impl<'a> Parser<'a> {
     ) {
         match (local, target) {
             (true, _) => self.symbols.local_in(depth, word, value, at),
-            (false, Some(cell)) => {
-                *cell.borrow_mut() = crate::sdl::symbols::Symbol {
-                    value,
-                    declared_at: at,
-                }
-            }
+            (false, Some(cell)) => crate::sdl::symbols::set_cell(&cell, value, at),
             (false, None) => self.symbols.declare(word, value, at),
         }
     }

@@ -172,7 +172,7 @@ pub(super) struct Parser<'a> {
     /// feature) was given.
     warned_slope_altitude: bool,
     /// The programs of the expressions read so far, by place.
-    compiled: rustc_hash::FxHashMap<compiled::Place, compiled::Compiled<'a>>,
+    compiled: compiled::Programs<'a>,
 }
 
 /// Words that start or modify a colour.
