@@ -428,7 +428,6 @@ impl<'a> Parser<'a> {
                 t
             }
         };
-        drop(read);
         let mut c = Compiler {
             parser: self,
             lexer,
@@ -488,7 +487,7 @@ fn run<'a>(
     match run_floats(ops, symbols, used) {
         Floats::Value(x) => Some(Numeric::float(x)),
         Floats::Fails => None,
-        Floats::NotFloats => run_values(ops, symbols, used),
+        Floats::Mixed => run_values(ops, symbols, used),
     }
 }
 
@@ -499,7 +498,7 @@ enum Floats {
     /// An operation fails: the grammar reads the text.
     Fails,
     /// A name holds a vector or a colour.
-    NotFloats,
+    Mixed,
 }
 
 /// [`run_values`] when every name holds a plain float: each operation of [`Numeric`] on
@@ -525,7 +524,7 @@ fn run_floats<'a>(
                 let e = e.borrow();
                 match &e.value {
                     Value::Num(n) if n.n == 1 && !n.colour => stack[sp] = n.v[0],
-                    Value::Num(_) => return Floats::NotFloats,
+                    Value::Num(_) => return Floats::Mixed,
                     _ => return Floats::Fails,
                 }
                 *used = Some((w, e.declared_at));

@@ -277,7 +277,7 @@ impl<'a> Parser<'a> {
     fn top_cond(&self, t: Token<'a>) -> PResult<CondKind<'a>> {
         let base = self.stream.top().cond_base;
         match self.stream.conds.last() {
-            Some(c) if self.stream.conds.len() > base => Ok(c.kind.clone()),
+            Some(c) if self.stream.conds.len() > base => Ok(c.kind),
             _ => {
                 let word = match t.kind {
                     TokenKind::Directive(d) => d,
@@ -414,7 +414,7 @@ impl<'a> Parser<'a> {
             } => {
                 let opened = self.stream.conds.last().expect("open").opened_at;
                 self.count_step(opened)?;
-                let current = match self.symbols.lookup(&var) {
+                let current = match self.symbols.lookup(var) {
                     Some(e) => match &e.borrow().value {
                         Value::Num(n) if n.n == 1 => Some(n.v[0]),
                         _ => None,
@@ -433,11 +433,11 @@ impl<'a> Parser<'a> {
                 let next = current + step;
                 let at = self
                     .symbols
-                    .lookup(&var)
+                    .lookup(var)
                     .expect("found")
                     .borrow()
                     .declared_at;
-                self.symbols.local(&var, Value::float(next), at);
+                self.symbols.local(var, Value::float(next), at);
                 let done = (step > 0.0 && next > end + COND_EPSILON)
                     || (step < 0.0 && next < end - COND_EPSILON);
                 if done {
