@@ -311,17 +311,17 @@ impl SymbolTables {
             return;
         }
         let table = depth - 1;
-        if let Some(s) = self.names.find(name)
-            && let Some(e) = self
-                .entries
-                .get(s as usize)
-                .and_then(|st| st.iter().rfind(|e| e.table as usize == table))
+        let s = self.names.intern(name);
+        if let Some(e) = self
+            .entries
+            .get(s as usize)
+            .and_then(|st| st.iter().rfind(|e| e.table as usize == table))
         {
             set_cell(&e.cell, value, at);
             return;
         }
         let c = self.new_cell(value, at);
-        self.set_in(table, name, c);
+        self.set_sym_in(table, s, c);
     }
 
     /// Binds `name` in the innermost table to an existing cell (a by-reference parameter).

@@ -12,7 +12,7 @@
 //! literal in it, so running it instead of reading the text has no other effect than the
 //! value and the read position.
 
-use super::expr::{COMPARE, PRODUCT, SUM, bool_f, compare};
+use super::expr::{COMPARE, Infix, PRODUCT, SUM, bool_f, compare, infix};
 use super::*;
 
 /// Which entry point of the grammar an expression is read by.
@@ -204,16 +204,12 @@ impl<'p, 'a> Compiler<'p, 'a> {
     fn arith(&mut self, min: u8) -> CResult {
         self.unary()?;
         loop {
-            let (op, level) = match self.cur.kind {
-                TokenKind::Punct('*') => (Op::Arith(BinOp::Mul), PRODUCT),
-                TokenKind::Punct('/') => (Op::Arith(BinOp::Div), PRODUCT),
-                TokenKind::Punct('+') => (Op::Arith(BinOp::Add), SUM),
-                TokenKind::Punct('-') => (Op::Arith(BinOp::Sub), SUM),
-                TokenKind::Punct('<') => (Op::Compare("<"), COMPARE),
-                TokenKind::Punct('>') => (Op::Compare(">"), COMPARE),
-                TokenKind::Punct('=') => (Op::Compare("="), COMPARE),
-                TokenKind::Op(o) => (Op::Compare(o), COMPARE),
-                _ => return Ok(()),
+            let Some((infix, level)) = infix(self.cur.kind) else {
+                return Ok(());
+            };
+            let op = match infix {
+                Infix::Arith(op) => Op::Arith(op),
+                Infix::Compare(op) => Op::Compare(op),
             };
             if level < min {
                 return Ok(());

@@ -187,16 +187,8 @@ impl<'a> Parser<'a> {
         self.unary_into(lhs)?;
         loop {
             let t = *self.peek()?;
-            let (op, level) = match t.kind {
-                TokenKind::Punct('*') => (Infix::Arith(BinOp::Mul), PRODUCT),
-                TokenKind::Punct('/') => (Infix::Arith(BinOp::Div), PRODUCT),
-                TokenKind::Punct('+') => (Infix::Arith(BinOp::Add), SUM),
-                TokenKind::Punct('-') => (Infix::Arith(BinOp::Sub), SUM),
-                TokenKind::Punct('<') => (Infix::Compare("<"), COMPARE),
-                TokenKind::Punct('>') => (Infix::Compare(">"), COMPARE),
-                TokenKind::Punct('=') => (Infix::Compare("="), COMPARE),
-                TokenKind::Op(o) => (Infix::Compare(o), COMPARE),
-                _ => return Ok(()),
+            let Some((op, level)) = infix(t.kind) else {
+                return Ok(());
             };
             if level < min {
                 return Ok(());
@@ -570,9 +562,25 @@ pub(super) const SUM: u8 = 2;
 /// Binding level of `*` and `/`.
 pub(super) const PRODUCT: u8 = 3;
 
+/// The binary operator token `kind` is, with its binding level, if it is one.
+#[inline]
+pub(super) fn infix(kind: TokenKind<'_>) -> Option<(Infix, u8)> {
+    Some(match kind {
+        TokenKind::Punct('*') => (Infix::Arith(BinOp::Mul), PRODUCT),
+        TokenKind::Punct('/') => (Infix::Arith(BinOp::Div), PRODUCT),
+        TokenKind::Punct('+') => (Infix::Arith(BinOp::Add), SUM),
+        TokenKind::Punct('-') => (Infix::Arith(BinOp::Sub), SUM),
+        TokenKind::Punct('<') => (Infix::Compare("<"), COMPARE),
+        TokenKind::Punct('>') => (Infix::Compare(">"), COMPARE),
+        TokenKind::Punct('=') => (Infix::Compare("="), COMPARE),
+        TokenKind::Op(o) => (Infix::Compare(o), COMPARE),
+        _ => return None,
+    })
+}
+
 /// A binary operator of [`Parser::parse_arith`].
 #[derive(Clone, Copy)]
-enum Infix {
+pub(super) enum Infix {
     /// `+ - * /`.
     Arith(BinOp),
     /// `< <= = != >= >`.
