@@ -181,15 +181,10 @@ impl<'a> TokenStream<'a> {
     /// end of that frame's text (the caller decides whether to leave the frame).
     #[inline]
     pub fn raw_next(&mut self) -> Result<Token<'a>, LexError> {
-        let lexer = &mut self.frames.last_mut().expect("the scene frame").lexer;
-        let (file, pos) = (lexer.file() as usize, lexer.pos());
-        if let Some(Some(cache)) = self.caches.get(file)
-            && let Some(t) = cache.get(pos)
-        {
-            lexer.set_pos(t.span.end);
-            return Ok(*t);
+        match self.cached_next() {
+            Some(t) => Ok(t),
+            None => self.lex_next(),
         }
-        self.lex_next()
     }
 
     /// The next token of the innermost frame if it is in the text's cache (the read

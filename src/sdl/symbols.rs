@@ -324,12 +324,8 @@ impl SymbolTables {
         self.set_sym_in(table, s, c);
     }
 
-    /// Binds `name` in the innermost table to an existing cell (a by-reference parameter).
-    pub fn bind(&mut self, name: &str, entry: SymbolRef) {
-        self.set_in(self.tables.len() - 1, name, entry);
-    }
-
-    /// [`SymbolTables::bind`] for name number `s` (from [`SymbolTables::intern`]).
+    /// Binds name number `s` (from [`SymbolTables::intern`]) in the innermost table to an
+    /// existing cell (a by-reference parameter).
     pub fn bind_sym(&mut self, s: Sym, entry: SymbolRef) {
         self.set_sym_in(self.tables.len() - 1, s, entry);
     }
@@ -404,16 +400,13 @@ const SPARE_TABLES: usize = 64;
 /// Most spare cells kept for reuse.
 const SPARE_CELLS: usize = 256;
 
-/// Gives the cell `c` the value `value` declared at `at`; a number replacing a number is
-/// written in place.
+/// Gives the cell `c` the value `value` declared at `at`.
 #[inline]
 pub fn set_cell(c: &SymbolRef, value: Value, at: Span) {
-    let mut sym = c.borrow_mut();
-    sym.declared_at = at;
-    match (&mut sym.value, value) {
-        (Value::Num(old), Value::Num(new)) => *old = new,
-        (slot, value) => *slot = value,
-    }
+    *c.borrow_mut() = Symbol {
+        value,
+        declared_at: at,
+    };
 }
 
 /// A new cell.
@@ -477,7 +470,8 @@ mod tests {
         s.declare("X", Value::float(1.0), Span::default());
         let e = s.lookup("X").unwrap().clone();
         s.push();
-        s.bind("P", e);
+        let p = s.intern("P");
+        s.bind_sym(p, e);
         s.declare("P", Value::float(5.0), Span::default());
         s.pop();
         assert_eq!(s.lookup("X").unwrap().borrow().value, Value::float(5.0));

@@ -12,7 +12,9 @@
 //! literal in it, so running it instead of reading the text has no other effect than the
 //! value and the read position.
 
-use super::expr::{COMPARE, Infix, PRODUCT, SUM, bool_f, compare, infix};
+use super::expr::{
+    COMPARE, Component, Infix, PRODUCT, SUM, compare, component, grey, infix, logic, not,
+};
 use super::*;
 
 /// Which entry point of the grammar an expression is read by.
@@ -35,20 +37,16 @@ pub(super) enum Op<'a> {
     Num(f64),
     /// Pushes the value of a declared name (which must still be a number).
     Load(&'a str),
-    /// `+ - * /` of the two top values.
-    Arith(BinOp),
-    /// A comparison of the two top values.
-    Compare(&'static str),
+    /// `+ - * /` or a comparison of the two top values.
+    Infix(Infix),
     /// `&` (true) or `|` (false) of the two top values.
     Logic(bool),
     /// Unary minus.
     Neg,
     /// `!`.
     Not,
-    /// `.x`, `.y`, … : component `i`.
-    Component(usize),
-    /// `.gray`.
-    Grey,
+    /// `.x`, `.y`, … or `.gray`.
+    Component(Component),
     /// `c ? a : b` of the three top values.
     Select,
 }
@@ -143,8 +141,8 @@ struct Compiler<'p, 'a> {
     last: Span,
     ops: Vec<Op<'a>>,
     depth: usize,
+    /// Values on the stack after the steps so far.
     stack: usize,
-    max_stack: usize,
 }
 
 /// Why a program cannot be made (the text is read by the grammar).
@@ -162,8 +160,7 @@ impl<'p, 'a> Compiler<'p, 'a> {
     fn emit(&mut self, op: Op<'a>, pushes: isize) -> CResult {
         self.ops.push(op);
         self.stack = (self.stack as isize + pushes) as usize;
-        self.max_stack = self.max_stack.max(self.stack);
-        if self.max_stack > MAX_STACK {
+        if self.stack > MAX_STACK {
             return Err(NotCompilable);
         }
         Ok(())
@@ -207,10 +204,6 @@ impl<'p, 'a> Compiler<'p, 'a> {
             let Some((infix, level)) = infix(self.cur.kind) else {
                 return Ok(());
             };
-            let op = match infix {
-                Infix::Arith(op) => Op::Arith(op),
-                Infix::Compare(op) => Op::Compare(op),
-            };
             if level < min {
                 return Ok(());
             }
@@ -220,7 +213,7 @@ impl<'p, 'a> Compiler<'p, 'a> {
             } else {
                 self.arith(level + 1)?;
             }
-            self.emit(op, -1)?;
+            self.emit(Op::Infix(infix), -1)?;
         }
     }
 
@@ -282,17 +275,9 @@ impl<'p, 'a> Compiler<'p, 'a> {
         }
         while self.cur.kind.is_punct('.') {
             self.advance()?;
-            let op = match self.cur.kind {
-                TokenKind::Ident("x" | "u" | "red") => Op::Component(0),
-                TokenKind::Ident("y" | "v" | "green") => Op::Component(1),
-                TokenKind::Ident("z" | "blue") => Op::Component(2),
-                TokenKind::Ident("t" | "filter") => Op::Component(3),
-                TokenKind::Ident("transmit") => Op::Component(4),
-                TokenKind::Ident("gray" | "grey") => Op::Grey,
-                _ => return Err(NotCompilable),
-            };
+            let c = component(self.cur.kind).ok_or(NotCompilable)?;
             self.advance()?;
-            self.emit(op, 0)?;
+            self.emit(Op::Component(c), 0)?;
         }
         Ok(())
     }
@@ -432,7 +417,6 @@ impl<'a> Parser<'a> {
             ops: Vec::new(),
             depth: 0,
             stack: 0,
-            max_stack: 0,
         };
         let ok = match level {
             Level::Sum | Level::Declare => c.arith(SUM),
@@ -506,7 +490,6 @@ fn run_floats<'a>(
 ) -> Floats {
     let mut stack = [0.0f64; MAX_STACK];
     let mut sp = 0usize;
-    let truth = |a: f64| a.abs() > 1e-10;
     for op in ops {
         match *op {
             Op::Num(x) => {
@@ -526,7 +509,7 @@ fn run_floats<'a>(
                 *used = Some((w, e.declared_at));
                 sp += 1;
             }
-            Op::Arith(op) => {
+            Op::Infix(Infix::Arith(op)) => {
                 sp -= 1;
                 let (a, b) = (stack[sp - 1], stack[sp]);
                 stack[sp - 1] = match op {
@@ -541,26 +524,24 @@ fn run_floats<'a>(
                     }
                 };
             }
-            Op::Compare(op) => {
+            Op::Infix(Infix::Compare(op)) => {
                 sp -= 1;
                 stack[sp - 1] = compare(op, stack[sp - 1], stack[sp]);
             }
             Op::Logic(and) => {
                 sp -= 1;
-                let (a, b) = (truth(stack[sp - 1]), truth(stack[sp]));
-                stack[sp - 1] = bool_f(if and { a && b } else { a || b });
+                stack[sp - 1] = logic(and, stack[sp - 1], stack[sp]);
             }
             Op::Neg => stack[sp - 1] = -stack[sp - 1],
-            Op::Not => stack[sp - 1] = bool_f(!truth(stack[sp - 1])),
+            Op::Not => stack[sp - 1] = not(stack[sp - 1]),
             // A float has no components.
-            Op::Component(_) => return Floats::Fails,
-            Op::Grey => {
-                let x = stack[sp - 1];
-                stack[sp - 1] = x * 0.297 + x * 0.589 + x * 0.114;
+            Op::Component(Component::Index(_)) => return Floats::Fails,
+            Op::Component(Component::Grey) => {
+                stack[sp - 1] = grey(Numeric::float(stack[sp - 1])).v[0];
             }
             Op::Select => {
                 sp -= 2;
-                stack[sp - 1] = if truth(stack[sp - 1]) {
+                stack[sp - 1] = if stack[sp - 1].abs() > 1e-10 {
                     stack[sp]
                 } else {
                     stack[sp + 1]
@@ -602,34 +583,28 @@ fn run_values<'a>(
                 *used = Some((w, e.declared_at));
                 sp += 1;
             }
-            Op::Arith(op) => {
+            Op::Infix(Infix::Arith(op)) => {
                 sp -= 1;
                 stack[sp - 1] = stack[sp - 1].binary(op, stack[sp])?;
             }
-            Op::Compare(op) => {
+            Op::Infix(Infix::Compare(op)) => {
                 sp -= 1;
                 stack[sp - 1] = stack[sp - 1].zip(stack[sp], |a, b| compare(op, a, b));
             }
             Op::Logic(and) => {
                 sp -= 1;
-                stack[sp - 1] = stack[sp - 1].zip(stack[sp], |a, b| {
-                    let (a, b) = (a.abs() > 1e-10, b.abs() > 1e-10);
-                    bool_f(if and { a && b } else { a || b })
-                });
+                stack[sp - 1] = stack[sp - 1].zip(stack[sp], |a, b| logic(and, a, b));
             }
             Op::Neg => stack[sp - 1] = stack[sp - 1].negated(),
-            Op::Not => stack[sp - 1] = stack[sp - 1].map(|a| bool_f(a.abs() <= 1e-10)),
-            Op::Component(i) => {
+            Op::Not => stack[sp - 1] = stack[sp - 1].map(not),
+            Op::Component(Component::Index(i)) => {
                 let v = stack[sp - 1];
                 if v.n == 1 {
                     return None;
                 }
                 stack[sp - 1] = Numeric::float(v.v[i]);
             }
-            Op::Grey => {
-                let v = stack[sp - 1].v;
-                stack[sp - 1] = Numeric::float(v[0] * 0.297 + v[1] * 0.589 + v[2] * 0.114);
-            }
+            Op::Component(Component::Grey) => stack[sp - 1] = grey(stack[sp - 1]),
             Op::Select => {
                 sp -= 2;
                 let c = stack[sp - 1];

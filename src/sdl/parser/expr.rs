@@ -81,10 +81,7 @@ impl<'a> Parser<'a> {
             self.next()?;
             let mut rhs = Numeric::float(0.0);
             self.relation_into(&mut rhs)?;
-            *lhs = lhs.zip(rhs, |a, b| {
-                let (a, b) = (a.abs() > 1e-10, b.abs() > 1e-10);
-                bool_f(if op == '&' { a && b } else { a || b })
-            });
+            *lhs = lhs.zip(rhs, |a, b| logic(op == '&', a, b));
         }
     }
 
@@ -253,7 +250,7 @@ impl<'a> Parser<'a> {
             TokenKind::Punct('!') => {
                 self.next()?;
                 self.unary_into(out)?;
-                *out = out.map(|a| bool_f(a.abs() <= 1e-10));
+                *out = out.map(not);
             }
             _ => self.postfix_into(out)?,
         }
@@ -276,17 +273,13 @@ impl<'a> Parser<'a> {
         while self.peek()?.kind.is_punct('.') {
             let dot = self.next()?;
             let m = self.next()?;
-            let index = match m.kind {
-                TokenKind::Ident("x" | "u" | "red") => 0,
-                TokenKind::Ident("y" | "v" | "green") => 1,
-                TokenKind::Ident("z" | "blue") => 2,
-                TokenKind::Ident("t" | "filter") => 3,
-                TokenKind::Ident("transmit") => 4,
-                TokenKind::Ident("gray" | "grey") => {
-                    *v = Numeric::float(v.v[0] * 0.297 + v.v[1] * 0.589 + v.v[2] * 0.114);
+            let index = match component(m.kind) {
+                Some(Component::Index(i)) => i,
+                Some(Component::Grey) => {
+                    *v = grey(*v);
                     continue;
                 }
-                _ => {
+                None => {
                     return Err(self.expected(
                         m,
                         "a component after `.` (x, y, z, t, u, v, red, green, blue, filter, transmit, gray)",
@@ -579,7 +572,7 @@ pub(super) fn infix(kind: TokenKind<'_>) -> Option<(Infix, u8)> {
 }
 
 /// A binary operator of [`Parser::parse_arith`].
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy)]
 pub(super) enum Infix {
     /// `+ - * /`.
     Arith(BinOp),
@@ -600,6 +593,44 @@ pub(super) fn compare(op: &str, a: f64, b: f64) -> f64 {
         "=" => !differ,
         _ => differ,
     })
+}
+
+/// `a & b` (`and`) or `a | b` of POV-Ray's truth values (|x| > 1e-10), 1 or 0.
+pub(super) fn logic(and: bool, a: f64, b: f64) -> f64 {
+    let (a, b) = (a.abs() > 1e-10, b.abs() > 1e-10);
+    bool_f(if and { a && b } else { a || b })
+}
+
+/// `!a`: 1 when `a` is false (|a| ≤ 1e-10), else 0.
+pub(super) fn not(a: f64) -> f64 {
+    bool_f(a.abs() <= 1e-10)
+}
+
+/// What a word after `.` selects.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Component {
+    /// Component `i` (`x u red` 0, `y v green` 1, `z blue` 2, `t filter` 3, `transmit` 4).
+    Index(usize),
+    /// `gray`/`grey`: the weighted grey of the first three.
+    Grey,
+}
+
+/// The component the token `kind` after `.` names, if it names one.
+pub(super) fn component(kind: TokenKind<'_>) -> Option<Component> {
+    Some(match kind {
+        TokenKind::Ident("x" | "u" | "red") => Component::Index(0),
+        TokenKind::Ident("y" | "v" | "green") => Component::Index(1),
+        TokenKind::Ident("z" | "blue") => Component::Index(2),
+        TokenKind::Ident("t" | "filter") => Component::Index(3),
+        TokenKind::Ident("transmit") => Component::Index(4),
+        TokenKind::Ident("gray" | "grey") => Component::Grey,
+        _ => return None,
+    })
+}
+
+/// `.gray` of `v`: POV-Ray's `0.297 r + 0.589 g + 0.114 b`, in that order.
+pub(super) fn grey(v: Numeric) -> Numeric {
+    Numeric::float(v.v[0] * 0.297 + v.v[1] * 0.589 + v.v[2] * 0.114)
 }
 
 /// 1.0 for true, 0.0 for false.
