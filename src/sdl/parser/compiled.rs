@@ -11,6 +11,14 @@
 //! is made only from text with no directive, macro call, string, keyword or vector
 //! literal in it, so running it instead of reading the text has no other effect than the
 //! value and the read position.
+//!
+//! A macro call in such an expression is compiled too, when its body is only `#local`
+//! declarations of numbers followed by tokens that go on with the expression: the
+//! program reads its arguments and locals into slots (a macro's frame) and goes on with
+//! the body's tokens where the call was, as the token layer would (so precedence reaches
+//! across the call, as it does in POV-Ray). Before each run the program checks that
+//! every macro it read is still the one it compiled, and counts the calls as the grammar
+//! counts them.
 
 use super::expr::{
     COMPARE, Component, Infix, PRODUCT, SUM, compare, component, grey, infix, logic, not,
@@ -49,6 +57,38 @@ pub(super) enum Op<'a> {
     Component(Component),
     /// `c ? a : b` of the three top values.
     Select,
+    /// Pops the top value into a slot (an argument passed by value, or a `#local`).
+    Store(u8),
+    /// Puts the value of a declared name into a slot (an argument passed by
+    /// reference).
+    BindRef(u8, &'a str),
+    /// Copies a slot into another (a macro's parameter passed on by reference).
+    CopySlot(u8, u8),
+    /// Pushes the value of a slot, read by the name written.
+    LoadSlot(u8, &'a str),
+}
+
+/// Where the name held by a slot counts as declared, for messages that point there.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum SlotAt<'a> {
+    /// A span of text (an argument's expression, a `#local`).
+    Text(Span),
+    /// Where the name passed by reference is declared.
+    Name(&'a str),
+    /// Where another slot counts as declared.
+    Slot(u8),
+}
+
+/// What a program that calls macros needs besides its steps.
+pub(super) struct Calls<'a> {
+    /// Each macro read, by name, and the definition it was (compared by address).
+    macros: Box<[(&'a str, *const crate::sdl::value::MacroDef)]>,
+    /// By slot: where the parameter or local name it holds counts as declared.
+    slots: Box<[SlotAt<'a>]>,
+    /// How many macro calls one run stands for.
+    count: u32,
+    /// The deepest nesting of macro bodies.
+    nesting: u32,
 }
 
 /// What is known of the expression at one place.
@@ -67,6 +107,10 @@ pub(super) enum Compiled<'a> {
         /// The name right after the expression, if one is there: were it a macro, its
         /// body would go on with the expression, and the grammar must read it.
         after: Option<&'a str>,
+        /// The byte of the innermost text where reading goes on after a run.
+        resume: usize,
+        /// The macro calls read, if any.
+        calls: Option<Box<Calls<'a>>>,
     },
 }
 
@@ -124,6 +168,12 @@ impl<'a> Programs<'a> {
 /// Deepest stack of values a program may need (and deepest nesting compiled).
 const MAX_STACK: usize = 16;
 
+/// Most slots a program may use.
+const MAX_SLOTS: usize = 16;
+
+/// Deepest nesting of macro bodies compiled.
+const MAX_NESTING: usize = 4;
+
 /// The key of a place: text, byte offset of the first token and entry point, packed
 /// ([`place`]).
 pub(super) type Place = u64;
@@ -133,16 +183,36 @@ fn place(file: u32, pos: usize, level: Level) -> Place {
     (u64::from(file) << 40) | ((pos as u64) << 2) | level as u64
 }
 
+/// A text the compiler reads: the innermost text of the parser, or a macro body.
+struct Source<'a> {
+    lexer: super::super::lexer::Lexer<'a>,
+    /// Where the body's `#end` starts (a macro body).
+    end: usize,
+    /// How many slot names were visible when the body was entered.
+    names: usize,
+}
+
 /// Reads tokens ahead of the parser to make a program.
 struct Compiler<'p, 'a> {
     parser: &'p Parser<'a>,
-    lexer: super::super::lexer::Lexer<'a>,
+    /// The parser's innermost text, then the macro bodies entered, innermost last.
+    sources: smallvec::SmallVec<[Source<'a>; 2]>,
     cur: Token<'a>,
     last: Span,
     ops: Vec<Op<'a>>,
     depth: usize,
     /// Values on the stack after the steps so far.
     stack: usize,
+    /// The parameters and locals visible, innermost last, and their slots.
+    names: Vec<(std::sync::Arc<str>, u8)>,
+    /// By slot: where its name counts as declared.
+    slots: Vec<SlotAt<'a>>,
+    /// The macros read.
+    macros: Vec<(&'a str, *const crate::sdl::value::MacroDef)>,
+    /// Macro calls read.
+    calls: u32,
+    /// Deepest nesting of bodies.
+    nesting: usize,
 }
 
 /// Why a program cannot be made (the text is read by the grammar).
@@ -151,9 +221,174 @@ struct NotCompilable;
 type CResult = Result<(), NotCompilable>;
 
 impl<'p, 'a> Compiler<'p, 'a> {
+    /// The next token of the innermost source, as it is written.
+    fn raw(&mut self) -> Result<Token<'a>, NotCompilable> {
+        let top = self.sources.last_mut().expect("a source");
+        top.lexer.next_token().map_err(|_| NotCompilable)
+    }
+
+    /// The token after the current one, as it is written, without reading it.
+    fn raw_after(&self) -> Result<Token<'a>, NotCompilable> {
+        let top = self.sources.last().expect("a source");
+        top.lexer.clone().next_token().map_err(|_| NotCompilable)
+    }
+
     fn advance(&mut self) -> CResult {
         self.last = self.cur.span;
-        self.cur = self.lexer.next_token().map_err(|_| NotCompilable)?;
+        self.cur = self.raw()?;
+        self.expand()
+    }
+
+    /// The slot of a parameter or local name visible now.
+    fn slot_of(&self, w: &str) -> Option<u8> {
+        self.names
+            .iter()
+            .rev()
+            .find(|(n, _)| &**n == w)
+            .map(|&(_, s)| s)
+    }
+
+    /// A new slot, its name counting as declared at `at`.
+    fn new_slot(&mut self, at: SlotAt<'a>) -> Result<u8, NotCompilable> {
+        if self.slots.len() >= MAX_SLOTS {
+            return Err(NotCompilable);
+        }
+        self.slots.push(at);
+        Ok((self.slots.len() - 1) as u8)
+    }
+
+    /// What the token layer does with the current token: the `#end` of a macro body
+    /// entered goes back to the text of its call, a macro's name calls it.
+    fn expand(&mut self) -> CResult {
+        loop {
+            match self.cur.kind {
+                TokenKind::Directive("end")
+                    if self.sources.len() > 1
+                        && self.cur.span.start >= self.sources.last().expect("a body").end =>
+                {
+                    let body = self.sources.pop().expect("a body");
+                    self.names.truncate(body.names);
+                    self.cur = self.raw()?;
+                }
+                TokenKind::Ident(w) if self.slot_of(w).is_none() => {
+                    let Some(m) = self.parser.macro_named(w) else {
+                        return Ok(());
+                    };
+                    self.call(w, &m)?;
+                }
+                _ => return Ok(()),
+            }
+        }
+    }
+
+    /// `Parser::invoke_macro` of macro `m`, named `w` at the current token: reads the
+    /// arguments into slots, enters the body and reads its `#local` declarations; the
+    /// current token is then the body's first other token.
+    fn call(&mut self, w: &'a str, m: &crate::sdl::value::MacroDef) -> CResult {
+        if self.sources.len() > MAX_NESTING || m.params.iter().any(|p| p.1) {
+            return Err(NotCompilable);
+        }
+        let def = m as *const crate::sdl::value::MacroDef;
+        if !self.macros.iter().any(|&(n, d)| n == w && d == def) {
+            self.macros.push((w, def));
+        }
+        self.calls += 1;
+        if !self.raw()?.kind.is_punct('(') {
+            return Err(NotCompilable);
+        }
+        self.advance()?;
+        let n = m.params.len();
+        let mut args: smallvec::SmallVec<[u8; 8]> = smallvec::SmallVec::new();
+        for i in 0..n {
+            if matches!(self.cur.kind, TokenKind::Punct(',' | ')')) {
+                return Err(NotCompilable);
+            }
+            let slot;
+            let by_ref = match self.cur.kind {
+                TokenKind::Ident(a) => {
+                    matches!(self.raw_after()?.kind, TokenKind::Punct(',' | ')')).then_some(a)
+                }
+                _ => None,
+            };
+            if let Some(a) = by_ref {
+                if let Some(s) = self.slot_of(a) {
+                    slot = self.new_slot(SlotAt::Slot(s))?;
+                    self.ops.push(Op::CopySlot(s, slot));
+                } else {
+                    let numeric = self
+                        .parser
+                        .symbols
+                        .lookup(a)
+                        .is_some_and(|e| matches!(e.borrow().value, Value::Num(_)));
+                    if !numeric {
+                        return Err(NotCompilable);
+                    }
+                    slot = self.new_slot(SlotAt::Name(a))?;
+                    self.ops.push(Op::BindRef(slot, a));
+                }
+                self.advance()?;
+            } else {
+                let at = self.cur.span;
+                self.full()?;
+                slot = self.new_slot(SlotAt::Text(at.to(self.last)))?;
+                self.emit(Op::Store(slot), -1)?;
+            }
+            args.push(slot);
+            let close = i + 1 == n;
+            if !self.cur.kind.is_punct(if close { ')' } else { ',' }) {
+                return Err(NotCompilable);
+            }
+            if !close {
+                self.advance()?;
+            }
+        }
+        if n == 0 && !self.cur.kind.is_punct(')') {
+            return Err(NotCompilable);
+        }
+        // The body, in the frame of the parameters.
+        let file = m.body.file;
+        let text = self.parser.sources.get(file).text.as_str();
+        let mut lexer = super::super::lexer::Lexer::in_file(text, file);
+        lexer.set_pos(m.body.start);
+        let names = self.names.len();
+        for ((p, _), &slot) in m.params.iter().zip(&args) {
+            self.names.push((p.clone(), slot));
+        }
+        self.sources.push(Source {
+            lexer,
+            end: m.body.end,
+            names,
+        });
+        let depth = self.sources.len();
+        self.nesting = self.nesting.max(depth - 1);
+        self.last = self.cur.span;
+        self.cur = self.raw()?;
+        // `#local NAME = expression ;` of numbers, each a new slot.
+        while self.cur.kind == TokenKind::Directive("local") {
+            let local = self.cur.span;
+            let TokenKind::Ident(name) = self.raw()?.kind else {
+                return Err(NotCompilable);
+            };
+            if name == "deprecated"
+                || self.parser.symbols.keyword(name).is_some()
+                || self.names[names..].iter().any(|(p, _)| &**p == name)
+            {
+                return Err(NotCompilable);
+            }
+            if !self.raw()?.kind.is_punct('=') {
+                return Err(NotCompilable);
+            }
+            self.advance()?;
+            self.arith(SUM)?;
+            if !self.cur.kind.is_punct(';') || self.sources.len() != depth {
+                return Err(NotCompilable);
+            }
+            let slot = self.new_slot(SlotAt::Text(local.to(self.cur.span)))?;
+            self.emit(Op::Store(slot), -1)?;
+            self.names.push((name.into(), slot));
+            self.last = self.cur.span;
+            self.cur = self.raw()?;
+        }
         Ok(())
     }
 
@@ -260,16 +495,21 @@ impl<'p, 'a> Compiler<'p, 'a> {
                 self.advance()?;
             }
             TokenKind::Ident(w) => {
-                let numeric = self
-                    .parser
-                    .symbols
-                    .lookup(w)
-                    .is_some_and(|e| matches!(e.borrow().value, Value::Num(_)));
-                if !numeric {
-                    return Err(NotCompilable);
+                if let Some(slot) = self.slot_of(w) {
+                    self.advance()?;
+                    self.emit(Op::LoadSlot(slot, w), 1)?;
+                } else {
+                    let numeric = self
+                        .parser
+                        .symbols
+                        .lookup(w)
+                        .is_some_and(|e| matches!(e.borrow().value, Value::Num(_)));
+                    if !numeric {
+                        return Err(NotCompilable);
+                    }
+                    self.advance()?;
+                    self.emit(Op::Load(w), 1)?;
                 }
-                self.advance()?;
-                self.emit(Op::Load(w), 1)?;
             }
             _ => return Err(NotCompilable),
         }
@@ -353,6 +593,8 @@ impl<'a> Parser<'a> {
             last,
             name,
             after,
+            resume,
+            calls,
         } = &self.compiled.programs[index]
         else {
             return None;
@@ -360,11 +602,33 @@ impl<'a> Parser<'a> {
         if after.is_some_and(|w| self.symbols.may_be_macro(w)) {
             return None;
         }
-        let value = run(ops, &self.symbols, &mut self.used_symbol)?;
+        let value = match calls {
+            None => run(ops, &[], &self.symbols, &mut self.used_symbol)?,
+            Some(calls) => {
+                // The macros must be the ones compiled, called where the grammar would
+                // carry out their `#local`s, within the limits the grammar checks.
+                if !self.ok_to_declare
+                    || self.steps + u64::from(calls.count) >= self.ctx.max_loop_iterations
+                    || self.stream.depth() + calls.nesting as usize
+                        >= crate::sdl::stream::MAX_FRAMES
+                    || !calls.macros.iter().all(|&(w, def)| {
+                        self.symbols.lookup(w).is_some_and(|e| {
+                            matches!(&e.borrow().value,
+                                Value::Macro(m) if std::ptr::eq(std::sync::Arc::as_ptr(m), def))
+                        })
+                    })
+                {
+                    return None;
+                }
+                let v = run(ops, &calls.slots, &self.symbols, &mut self.used_symbol)?;
+                self.steps += u64::from(calls.count);
+                v
+            }
+        };
         if level == Level::Cond && value.n != 1 {
             return None;
         }
-        self.stream.top_mut().lexer.set_pos(last.end);
+        self.stream.top_mut().lexer.set_pos(*resume);
         self.last_span = *last;
         Some((value, *name))
     }
@@ -411,18 +675,34 @@ impl<'a> Parser<'a> {
         };
         let mut c = Compiler {
             parser: self,
-            lexer,
+            sources: smallvec::smallvec![Source {
+                lexer,
+                end: usize::MAX,
+                names: 0,
+            }],
             cur: start,
             last: start.span,
             ops: Vec::new(),
             depth: 0,
             stack: 0,
+            names: Vec::new(),
+            slots: Vec::new(),
+            macros: Vec::new(),
+            calls: 0,
+            nesting: 0,
         };
-        let ok = match level {
+        // The grammar peeks the first token of a declaration's or condition's
+        // expression, which calls a macro named there.
+        let expanded = match level {
+            Level::Sum | Level::Full => Ok(()),
+            Level::Declare | Level::Cond => c.expand(),
+        };
+        let ok = expanded.and_then(|()| match level {
             Level::Sum | Level::Declare => c.arith(SUM),
             Level::Full | Level::Cond => c.full(),
-        };
-        if ok.is_err() || c.ops.is_empty() {
+        });
+        // What follows must be in the innermost text, not in a macro body.
+        if ok.is_err() || c.ops.is_empty() || c.sources.len() != 1 {
             return Compiled::No;
         }
         // A declaration ends with `;`, a condition with `)`: the program stands for them
@@ -445,11 +725,27 @@ impl<'a> Parser<'a> {
             Level::Cond if c.cur.kind.is_punct(')') => c.cur.span,
             _ => return Compiled::No,
         };
+        // The last token read may be a macro body's: reading goes on in the innermost
+        // text, at the token after the expression.
+        let resume = match level {
+            Level::Sum | Level::Full if c.calls > 0 => c.cur.span.start,
+            _ => last.end,
+        };
+        let calls = (c.calls > 0).then(|| {
+            Box::new(Calls {
+                macros: c.macros.into_boxed_slice(),
+                slots: c.slots.into_boxed_slice(),
+                count: c.calls,
+                nesting: c.nesting as u32,
+            })
+        });
         Compiled::Program {
             ops: c.ops.into_boxed_slice(),
             last,
             name,
             after,
+            resume,
+            calls,
         }
     }
 }
@@ -461,13 +757,31 @@ impl<'a> Parser<'a> {
 #[inline]
 fn run<'a>(
     ops: &[Op<'a>],
+    slots: &[SlotAt<'a>],
     symbols: &SymbolTables,
     used: &mut Option<(&'a str, Span)>,
 ) -> Option<Numeric> {
-    match run_floats(ops, symbols, used) {
+    let mut by_slot = None;
+    let v = match run_floats(ops, symbols, used, &mut by_slot) {
         Floats::Value(x) => Some(Numeric::float(x)),
         Floats::Fails => None,
-        Floats::Mixed => run_values(ops, symbols, used),
+        Floats::Mixed => run_values(ops, symbols, used, &mut by_slot),
+    }?;
+    if let Some((name, slot)) = by_slot {
+        *used = Some((name, declared_at(slots, slot, symbols)?));
+    }
+    Some(v)
+}
+
+/// Where the name a slot holds counts as declared (what the grammar's frame of the
+/// macro would say).
+fn declared_at(slots: &[SlotAt<'_>], mut slot: u8, symbols: &SymbolTables) -> Option<Span> {
+    loop {
+        match *slots.get(slot as usize)? {
+            SlotAt::Text(at) => return Some(at),
+            SlotAt::Name(w) => return Some(symbols.lookup(w)?.borrow().declared_at),
+            SlotAt::Slot(s) => slot = s,
+        }
     }
 }
 
@@ -487,11 +801,38 @@ fn run_floats<'a>(
     ops: &[Op<'a>],
     symbols: &SymbolTables,
     used: &mut Option<(&'a str, Span)>,
+    by_slot: &mut Option<(&'a str, u8)>,
 ) -> Floats {
     let mut stack = [0.0f64; MAX_STACK];
+    let mut slots = [0.0f64; MAX_SLOTS];
     let mut sp = 0usize;
     for op in ops {
         match *op {
+            Op::Store(s) => {
+                sp -= 1;
+                slots[s as usize] = stack[sp];
+                continue;
+            }
+            Op::BindRef(s, w) => {
+                let Some(e) = symbols.lookup(w) else {
+                    return Floats::Fails;
+                };
+                match &e.borrow().value {
+                    Value::Num(n) if n.n == 1 && !n.colour => slots[s as usize] = n.v[0],
+                    Value::Num(_) => return Floats::Mixed,
+                    _ => return Floats::Fails,
+                }
+                continue;
+            }
+            Op::CopySlot(from, to) => {
+                slots[to as usize] = slots[from as usize];
+                continue;
+            }
+            Op::LoadSlot(s, w) => {
+                stack[sp] = slots[s as usize];
+                sp += 1;
+                *by_slot = Some((w, s));
+            }
             Op::Num(x) => {
                 stack[sp] = x;
                 sp += 1;
@@ -507,6 +848,7 @@ fn run_floats<'a>(
                     _ => return Floats::Fails,
                 }
                 *used = Some((w, e.declared_at));
+                *by_slot = None;
                 sp += 1;
             }
             Op::Infix(Infix::Arith(op)) => {
@@ -565,11 +907,34 @@ fn run_values<'a>(
     ops: &[Op<'a>],
     symbols: &SymbolTables,
     used: &mut Option<(&'a str, Span)>,
+    by_slot: &mut Option<(&'a str, u8)>,
 ) -> Option<Numeric> {
     let mut stack = [Numeric::float(0.0); MAX_STACK];
+    let mut slots = [Numeric::float(0.0); MAX_SLOTS];
     let mut sp = 0usize;
     for op in ops {
         match *op {
+            Op::Store(s) => {
+                sp -= 1;
+                slots[s as usize] = stack[sp];
+                continue;
+            }
+            Op::BindRef(s, w) => {
+                let Value::Num(n) = &symbols.lookup(w)?.borrow().value else {
+                    return None;
+                };
+                slots[s as usize] = *n;
+                continue;
+            }
+            Op::CopySlot(from, to) => {
+                slots[to as usize] = slots[from as usize];
+                continue;
+            }
+            Op::LoadSlot(s, w) => {
+                stack[sp] = slots[s as usize];
+                sp += 1;
+                *by_slot = Some((w, s));
+            }
             Op::Num(x) => {
                 stack[sp] = Numeric::float(x);
                 sp += 1;
@@ -581,6 +946,7 @@ fn run_values<'a>(
                 };
                 stack[sp] = *n;
                 *used = Some((w, e.declared_at));
+                *by_slot = None;
                 sp += 1;
             }
             Op::Infix(Infix::Arith(op)) => {
@@ -638,9 +1004,17 @@ mod tests {
             compiled_expressions: compiled,
             ..ParseContext::default()
         };
-        match parse_scene(&f, ctx) {
+        outcome_in(&f, ctx)
+    }
+
+    /// What `#debug` wrote, or the error with the places it points at.
+    fn outcome_in(f: &SourceFile, ctx: ParseContext) -> String {
+        match parse_scene(f, ctx) {
             Ok(s) => s.debug,
-            Err(e) => format!("error {}:{} {}", e.line, e.column, e.message),
+            Err(e) => format!(
+                "error {}:{} {} {:?} {:?}",
+                e.line, e.column, e.message, e.span, e.related
+            ),
         }
     }
 
@@ -650,9 +1024,20 @@ mod tests {
     fn scene(expr: &str) -> String {
         format!(
             "#macro Half(X) X / 2 #end #macro Plus1() + 1 #end
+             #macro Add(X, Y) #local C = X + Y * 2; C #end
+             #macro Inc(X) X + 1 #end
+             #macro Twice(X) #local T = X * 2; #local T = T + 0.5; T #end
+             #macro Inner() X + 1 #end
+             #macro Outer(X) #local Y = Inner(); Y * 2 #end
+             #macro PassOn(X) Inc(X) #end
+             #macro Shadow(X) #local A = X * 10; A + 1 #end
+             #macro Param(Half) Half * 2 #end
+             #macro Opt(X, optional Y) X #end
+             #macro Deep(X) Twice(Twice(Twice(Twice(Twice(X))))) #end
              #declare A = 2; #declare V = <1, -2, 3>; #declare B = 0.5; #declare N = 0;
+             #declare S = 1;
              #while (N < 3)
-               #if (N = 2) #declare B = <1, 2, 3>; #end
+               #if (N = 2) #declare B = <1, 2, 3>; #macro Inc(X) X - 1 #end #end
                #declare R = {expr};
                #declare Q = ({expr});
                #if ({expr}) #debug \"t\" #else #debug \"f\" #end
@@ -690,6 +1075,24 @@ mod tests {
             "(Half(A) - Half(N)) * 2",
             "A Plus1()",
             "A + 1 #if (1) - 2 #end",
+            "Add(A, 1)",
+            "S + Add(N, 1) - Add(A, N)",
+            "Inc(A) * 3",
+            "-Inc(A)",
+            "Twice(Inc(A))",
+            "Outer(A)",
+            "PassOn(A) + PassOn(N + 1)",
+            "Shadow(A) + A",
+            "Param(A)",
+            "Opt(A)",
+            "Add(A)",
+            "Add(A, 1, 2)",
+            "Deep(A)",
+            "Add(V, 1)",
+            "Add(B, A)",
+            "Add(A, 1 / (A - 2))",
+            "(Add(A, 1) < 10) ? Add(1, 1) : Inc(2)",
+            "Add(A, 1) Plus1()",
         ] {
             let src = scene(expr);
             let (with, without) = (outcome(&src, true), outcome(&src, false));
@@ -697,6 +1100,49 @@ mod tests {
             if expr == "A + 1" {
                 assert!(with.starts_with("t3.00000000000000000,"), "{with}");
             }
+        }
+    }
+
+    /// A macro's value of the wrong kind points at the name's declaration, as the
+    /// grammar does, wherever the value came from.
+    #[test]
+    fn programs_point_where_the_grammar_points() {
+        for arg in ["V", "V + 0", "W", "<1, 2, 3>"] {
+            let src = format!(
+                "#macro Id(X) #local L = X; L #end #macro Id2(X) Id(X) #end
+                 #macro Id3(X) X #end
+                 #declare V = <1, 2, 3>; #declare W = V; #declare N = 0;
+                 #while (N < 3) #declare N = N + 1;
+                   #if (N = 2) sphere {{ 0, 0 + Id3({arg}) }} #end
+                   #if (N = 3) sphere {{ 0, 0 + Id2({arg}) }} #end
+                 #end"
+            );
+            let (with, without) = (outcome(&src, true), outcome(&src, false));
+            assert!(with.starts_with("error"), "{with}");
+            assert_eq!(with, without, "{arg}");
+        }
+    }
+
+    /// Macro calls count towards the limit of loop turns and calls as in the grammar.
+    #[test]
+    fn programs_count_macro_calls() {
+        let src = "#macro Add(X, Y) #local C = X + Y * 2; C #end
+                   #declare S = 0; #declare I = 0;
+                   #while (I < 100) #declare S = S + Add(I, 1) + Add(1, I); #declare I = I + 1; #end
+                   #debug str(S, 0, 0)";
+        for limit in [50, 150, 299, 300, 301, 400] {
+            let f = SourceFile::new("t.pov", src);
+            let run = |compiled| {
+                outcome_in(
+                    &f,
+                    ParseContext {
+                        compiled_expressions: compiled,
+                        max_loop_iterations: limit,
+                        ..ParseContext::default()
+                    },
+                )
+            };
+            assert_eq!(run(true), run(false), "{limit}");
         }
     }
 
@@ -709,6 +1155,9 @@ mod tests {
             Just("B".to_string()),
             Just("N".to_string()),
             Just("V.y".to_string()),
+            Just("Add(N, A)".to_string()),
+            Just("Inc(B)".to_string()),
+            Just("Twice(Half(A))".to_string()),
         ];
         leaf.prop_recursive(4, 24, 3, |inner| {
             let ops = prop::sample::select(vec![
