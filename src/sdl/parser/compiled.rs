@@ -8,9 +8,9 @@
 //! the same operands in the same order), or nothing: whenever a name no longer holds a
 //! number, an operation fails (a division by zero) or a value is not finite, the text is
 //! read by the grammar as if no program existed, which reports what is wrong. A program
-//! is made only from text with no directive, macro call, string, keyword or vector
-//! literal in it, so running it instead of reading the text has no other effect than the
-//! value and the read position.
+//! is made only from text with no directive, string, keyword or vector literal in it
+//! (macro calls aside, below), so running it instead of reading the text has no other
+//! effect than the value, the read position and the count of macro calls.
 //!
 //! A macro call in such an expression is compiled too, when its body is only `#local`
 //! declarations of numbers followed by tokens that go on with the expression: the
