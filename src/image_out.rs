@@ -110,6 +110,14 @@ impl LevelTable {
 
 /// Encodes `img` as PNG with the `sRGB` and `gAMA 0.45455` chunks POV-Ray writes.
 pub fn png_bytes(img: &RgbImage) -> Result<Vec<u8>, png::EncodingError> {
+    png_bytes_with_text(img, &[])
+}
+
+/// [`png_bytes`] with `tEXt` chunks (keyword, text) before the image data.
+pub fn png_bytes_with_text(
+    img: &RgbImage,
+    text: &[(&str, &str)],
+) -> Result<Vec<u8>, png::EncodingError> {
     let mut out = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut out, img.width(), img.height());
@@ -119,11 +127,43 @@ pub fn png_bytes(img: &RgbImage) -> Result<Vec<u8>, png::EncodingError> {
         enc.set_depth(png::BitDepth::Eight);
         enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
         enc.set_source_gamma(png::ScaledFloat::from_scaled(45455));
+        for (keyword, t) in text {
+            enc.add_text_chunk(keyword.to_string(), t.to_string())?;
+        }
         let mut w = enc.write_header()?;
         w.write_image_data(img.as_raw())?;
         w.finish()?;
     }
     Ok(out)
+}
+
+/// The rows `top..bottom` of `img`.
+pub fn rows(img: &RgbImage, top: u32, bottom: u32) -> RgbImage {
+    let row = img.width() as usize * 3;
+    let data = img.as_raw()[top as usize * row..bottom as usize * row].to_vec();
+    RgbImage::from_raw(img.width(), bottom - top, data).expect("whole rows")
+}
+
+/// Reads an 8-bit RGB PNG and its `tEXt` chunks (keyword, text).
+pub fn read_png_with_text(bytes: &[u8]) -> Result<(RgbImage, Vec<(String, String)>), String> {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::IDENTITY);
+    let mut reader = decoder.read_info().map_err(|e| e.to_string())?;
+    let info = reader.info();
+    if info.color_type != png::ColorType::Rgb || info.bit_depth != png::BitDepth::Eight {
+        return Err("not an 8-bit RGB PNG".into());
+    }
+    let text = info
+        .uncompressed_latin1_text
+        .iter()
+        .map(|t| (t.keyword.clone(), t.text.clone()))
+        .collect();
+    let (w, h) = (info.width, info.height);
+    let mut buf = vec![0; reader.output_buffer_size().ok_or("image too large")?];
+    reader.next_frame(&mut buf).map_err(|e| e.to_string())?;
+    buf.truncate(w as usize * h as usize * 3);
+    let img = RgbImage::from_raw(w, h, buf).ok_or("truncated image")?;
+    Ok((img, text))
 }
 
 /// Writes `bytes` to `path` atomically: into a temporary file beside it, then renamed.

@@ -1,11 +1,12 @@
-//! The `povrs` command: `povrs render`, `lecture`, `compare`, `check`, `suite`, `contact-sheet`, or
+//! The `povrs` command: `povrs render`, `lecture`, `compare`, `check`, `suite`, `contact-sheet`,
+//! `merge`, `generate`, or
 //! POV-Ray's own switches. Each subcommand lives in a module of `povrs::cli`.
 
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use povrs::Error;
-use povrs::cli::{check, compare, contact_sheet, pov_switches, render, suite};
+use povrs::cli::{check, compare, contact_sheet, merge, pov_switches, render, suite};
 
 /// Renders POV-Ray scene files as POV-Ray 3.7 does.
 ///
@@ -35,6 +36,9 @@ enum Command {
     Suite(suite::SuiteArgs),
     /// Compose the lecture series (POV-Ray, povrs, heat map) into one PNG.
     ContactSheet(contact_sheet::ContactSheetArgs),
+    /// Join the parts of a render written with `render --shard K/N` into the whole
+    /// image, byte for byte what one render writes.
+    Merge(merge::MergeArgs),
     /// Write a procedural test scene: a displaced sphere as a mesh2 with vertex normals.
     Generate(render::GenerateArgs),
 }
@@ -63,6 +67,7 @@ fn main() -> ExitCode {
         Command::Lecture(a) => finish(render::run_lecture(a), 1),
         Command::ContactSheet(a) => finish(contact_sheet::run(a), 1),
         Command::Generate(a) => finish(render::run_generate(a), 1),
+        Command::Merge(a) => finish(merge::run(a), 1),
         Command::Compare(a) => verdict(compare::run(a)),
         Command::Check(a) => verdict(check::run(a)),
         Command::Suite(a) => verdict(suite::run(a)),

@@ -66,6 +66,9 @@ pub struct RenderOptions {
     /// Which files a scene may read and write (POV-Ray's `povray.conf` rules; the
     /// default is Debian's shipped file, the command line reads the installed ones).
     pub file_access: crate::file_access::FileAccess,
+    /// A shard (`--shard`): only its band of rows is rendered, the rest left black, and
+    /// only the band is written, with what `povrs merge` checks.
+    pub shard: Option<crate::render::shard::Band>,
 }
 
 impl Default for RenderOptions {
@@ -84,6 +87,7 @@ impl Default for RenderOptions {
             echo_debug: false,
             system_includes: true,
             file_access: crate::file_access::FileAccess::default(),
+            shard: None,
         }
     }
 }

@@ -72,6 +72,11 @@ pub struct RenderArgs {
     /// Stop with an error when one `#while` or `#for` loop has run this many times.
     #[arg(long, value_name = "N", default_value_t = crate::sdl::parser::DEFAULT_MAX_LOOP_ITERATIONS)]
     pub max_loop_iterations: u64,
+    /// Render only the K-th of N bands of whole block rows and write it as a part for
+    /// `povrs merge` (`auto/N`: K from SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX or
+    /// PARALLEL_SEQ).
+    #[arg(long, value_name = "K/N", value_parser = crate::render::shard::Shard::parse)]
+    pub shard: Option<crate::render::shard::Shard>,
     /// Print nothing but errors (POV-Ray -V).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
@@ -200,6 +205,14 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         echo_debug: !a.quiet,
         system_includes: !a.no_system_includes,
         file_access,
+        shard: None,
+    };
+    let options = RenderOptions {
+        shard: a
+            .shard
+            .map(|s| shard_band(s, &a.scene, &options))
+            .transpose()?,
+        ..options
     };
     let output = a.output.unwrap_or_else(|| a.scene.with_extension("png"));
     let verbosity = if a.quiet {
@@ -210,6 +223,27 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         Verbosity::Normal
     };
     render_to_file(&a.scene, Some(&output), &options, verbosity)
+}
+
+/// The band of shard `s` of the render of `scene` with `options`, keyed by the scene's
+/// text and the settings that shape the image.
+fn shard_band(
+    s: crate::render::shard::Shard,
+    scene: &Path,
+    options: &RenderOptions,
+) -> Result<crate::render::shard::Band, Error> {
+    let (top, bottom) = s.rows(options.height).map_err(Error::Options)?;
+    let text = std::fs::read(scene).map_err(|e| Error::io(scene, e))?;
+    let settings = format!(
+        "{}x{} {:?} {:?}",
+        options.width, options.height, options.antialias, options.shading
+    );
+    Ok(crate::render::shard::Band {
+        shard: s,
+        top,
+        bottom,
+        key: crate::render::shard::key(&text, &settings),
+    })
 }
 
 /// Runs a POV-Ray style command line (`+Iscene.pov +W640 ...`, without the program name).
@@ -265,8 +299,17 @@ pub fn render_to_file(
     let (image, stats) = rendered?;
     let total = start.elapsed();
     if let Some(out) = output {
-        let bytes =
-            crate::image_out::png_bytes(&image).map_err(|e| Error::Encode(e.to_string()))?;
+        let bytes = match &options.shard {
+            None => crate::image_out::png_bytes(&image),
+            Some(band) => crate::image_out::png_bytes_with_text(
+                &crate::image_out::rows(&image, band.top, band.bottom),
+                &[(
+                    crate::render::shard::KEYWORD,
+                    &band.label(options.width, options.height),
+                )],
+            ),
+        }
+        .map_err(|e| Error::Encode(e.to_string()))?;
         crate::image_out::write_atomic(out, &bytes).map_err(|e| {
             Error::Options(format!("cannot write the image to {}: {e}", out.display()))
         })?;

@@ -8,6 +8,7 @@ pub mod jitter;
 pub mod random;
 pub mod sampling;
 pub mod shading;
+pub mod shard;
 pub mod spectral;
 pub mod stats;
 pub mod trace;
@@ -222,7 +223,13 @@ fn render_in_current_pool(
         .antialias
         .as_ref()
         .map(|aa| Difference::new(aa, scene.settings.gamma));
-    let work = blocks(w, h, BLOCK_SIZE);
+    let mut work = blocks(w, h, BLOCK_SIZE);
+    let random = uses_random_sequence(scene) || scene.uses_crand();
+    if let Some(shard::Band { top, bottom, .. }) = options.shard {
+        // The blocks of the band; with a random sequence, the blocks above it too, whose
+        // draws come first.
+        work.retain(|b| b.top < bottom && (random || b.top >= top));
+    }
     let one_block = |b: &sampling::Block| {
         let before = stats::thread_counts();
         let px = match (&options.antialias, &diff) {
@@ -237,8 +244,7 @@ fn render_in_current_pool(
     // rainbow jitter) is
     // rendered block after block on one thread, in POV-Ray's one-thread order (`+WT1`),
     // so that each draw gets the number POV-Ray's does, whatever the thread count.
-    let results: Vec<(Vec<Vec3>, RayCounts)> = if uses_random_sequence(scene) || scene.uses_crand()
-    {
+    let results: Vec<(Vec<Vec3>, RayCounts)> = if random {
         random::reset();
         work.iter().map(one_block).collect()
     } else {
@@ -255,7 +261,7 @@ fn render_in_current_pool(
     }
     let stats = RenderStats {
         rays,
-        pixels: u64::from(w) * u64::from(h),
+        pixels: work.iter().map(|b| u64::from(b.width * b.height)).sum(),
         primitives: scene.objects.len(),
         bvh_build,
         trace: trace_start.elapsed(),
