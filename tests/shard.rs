@@ -174,3 +174,43 @@ fn merge_refuses_wrong_or_incomplete_sets() {
         assert!(err.contains("--shard"), "{bad}: {err}");
     }
 }
+
+/// The GNU parallel recipe of `docs/shards.md`, end to end: four shards rendered by
+/// `docs/shards/parallel.sh` and merged, against a whole render, byte for byte.
+#[test]
+fn gnu_parallel_recipe_merges_to_the_whole_render() {
+    let has_parallel = Command::new("parallel")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !has_parallel {
+        if std::env::var_os("CI").is_some() {
+            panic!(
+                "GNU parallel is not installed, and CI is set: install it (apt-get install -y parallel)"
+            );
+        }
+        eprintln!(
+            "NOTICE: gnu_parallel_recipe_merges_to_the_whole_render skipped: GNU parallel is not installed"
+        );
+        return;
+    }
+    let dir = scratch("parallel");
+    fs::write(dir.join("s.pov"), scene(false)).unwrap();
+    let size = ["-W", "48", "-H", "200", "--antialias", "0.1"];
+    let mut whole = vec!["render", "s.pov", "-o", "whole.png", "-q"];
+    whole.extend(size);
+    ok(povrs(&whole, &dir));
+    let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/shards/parallel.sh");
+    let out = Command::new("bash")
+        .arg(&script)
+        .args(["s.pov", "merged.png", "4"])
+        .args(size)
+        .env("POVRS", env!("CARGO_BIN_EXE_povrs"))
+        .env("JOBS", "2")
+        .current_dir(&dir)
+        .output()
+        .expect("bash runs");
+    ok(out);
+    let merged = fs::read(dir.join("merged.png")).unwrap();
+    assert!(merged == fs::read(dir.join("whole.png")).unwrap());
+}
