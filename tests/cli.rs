@@ -1,28 +1,17 @@
 //! End-to-end tests of the `povrs` binary: the lecture command, POV-Ray style switches,
 //! errors and exit codes, atomic output, and thread-count determinism.
 
+mod common;
+
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
-fn povrs(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_povrs"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the povrs binary runs")
-}
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use common::{povrs, repo};
 
 /// A fresh scratch folder under `target/`.
 fn scratch(name: &str) -> PathBuf {
-    let d = repo().join("target").join("cli-tests").join(name);
-    let _ = fs::remove_dir_all(&d);
-    fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch_in("cli-tests", name)
 }
 
 fn pixels(path: &Path) -> Vec<u8> {

@@ -1,28 +1,18 @@
 //! Interrupted and failed renders leave no output and exit non-zero; limits give clear
 //! errors.
 
+mod common;
+
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-fn povrs(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_povrs"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the povrs binary runs")
-}
+use common::povrs;
 
 /// A fresh scratch folder under `target/`.
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("target")
-        .join("robust-tests")
-        .join(name);
-    let _ = fs::remove_dir_all(&d);
-    fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch_in("robust-tests", name)
 }
 
 /// A scene that takes many seconds at 2000×2000 with full anti-aliasing: a grid of

@@ -2,17 +2,13 @@
 //! whole render, for every N the image allows, with and without anti-aliasing, whatever
 //! the thread counts; and merge refuses a wrong or incomplete set of parts.
 
+mod common;
+
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Command, Output};
 
-fn povrs(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_povrs"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the povrs binary runs")
-}
+use common::povrs;
 
 fn ok(out: Output) -> Output {
     assert!(
@@ -25,13 +21,7 @@ fn ok(out: Output) -> Output {
 
 /// A fresh scratch folder under `target/`.
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("target")
-        .join("shard-tests")
-        .join(name);
-    let _ = fs::remove_dir_all(&d);
-    fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch_in("shard-tests", name)
 }
 
 /// A sphere on a checkered floor (edges everywhere for anti-aliasing), and optionally a
@@ -200,7 +190,7 @@ fn gnu_parallel_recipe_merges_to_the_whole_render() {
     let mut whole = vec!["render", "s.pov", "-o", "whole.png", "-q"];
     whole.extend(size);
     ok(povrs(&whole, &dir));
-    let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/shards/parallel.sh");
+    let script = common::repo().join("docs/shards/parallel.sh");
     let out = Command::new("bash")
         .arg(&script)
         .args(["s.pov", "merged.png", "4"])

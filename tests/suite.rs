@@ -4,19 +4,19 @@
 //! POV-Ray renders are what POV-Ray renders now. Without POV-Ray or its examples that last
 //! test fails when `CI` is set and is skipped with a notice otherwise.
 
+mod common;
+
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 use povrs::cli::suite::cache::PovrayStatus;
 use povrs::cli::suite::classify::Status;
 use povrs::cli::suite::table::{self, Counts, Row};
 use povrs::cli::suite::{self as suite, summary};
 
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use common::{povrs, repo};
 
 fn read(path: &Path) -> String {
     fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
@@ -26,14 +26,6 @@ fn committed_results() -> (String, Vec<Row>) {
     let text = read(&repo().join(suite::RESULTS_FILE));
     let rows = table::read_results(&text).unwrap();
     (text, rows)
-}
-
-fn povrs(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_povrs"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the povrs binary runs")
 }
 
 fn text(o: &Output) -> String {

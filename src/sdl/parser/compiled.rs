@@ -808,10 +808,10 @@ fn run_floats<'a>(
     let mut sp = 0usize;
     for op in ops {
         match *op {
-            Op::Store(s) => {
-                sp -= 1;
-                slots[s as usize] = stack[sp];
-                continue;
+            Op::Store(_) | Op::CopySlot(..) | Op::LoadSlot(..) => {
+                if !slot_step(*op, &mut stack, &mut sp, &mut slots, by_slot) {
+                    continue;
+                }
             }
             Op::BindRef(s, w) => {
                 let Some(e) = symbols.lookup(w) else {
@@ -823,15 +823,6 @@ fn run_floats<'a>(
                     _ => return Floats::Fails,
                 }
                 continue;
-            }
-            Op::CopySlot(from, to) => {
-                slots[to as usize] = slots[from as usize];
-                continue;
-            }
-            Op::LoadSlot(s, w) => {
-                stack[sp] = slots[s as usize];
-                sp += 1;
-                *by_slot = Some((w, s));
             }
             Op::Num(x) => {
                 stack[sp] = x;
@@ -901,6 +892,36 @@ fn run_floats<'a>(
     }
 }
 
+/// The steps of a macro's frame on either machine's values: whether the step pushed a
+/// value (`LoadSlot`) rather than only moved one between the stack and the slots.
+#[inline]
+fn slot_step<'a, T: Copy>(
+    op: Op<'a>,
+    stack: &mut [T],
+    sp: &mut usize,
+    slots: &mut [T],
+    by_slot: &mut Option<(&'a str, u8)>,
+) -> bool {
+    match op {
+        Op::Store(s) => {
+            *sp -= 1;
+            slots[s as usize] = stack[*sp];
+            false
+        }
+        Op::CopySlot(from, to) => {
+            slots[to as usize] = slots[from as usize];
+            false
+        }
+        Op::LoadSlot(s, w) => {
+            stack[*sp] = slots[s as usize];
+            *sp += 1;
+            *by_slot = Some((w, s));
+            true
+        }
+        _ => unreachable!("not a step of a frame"),
+    }
+}
+
 /// Runs a program on values of any size.
 #[inline(never)]
 fn run_values<'a>(
@@ -914,10 +935,10 @@ fn run_values<'a>(
     let mut sp = 0usize;
     for op in ops {
         match *op {
-            Op::Store(s) => {
-                sp -= 1;
-                slots[s as usize] = stack[sp];
-                continue;
+            Op::Store(_) | Op::CopySlot(..) | Op::LoadSlot(..) => {
+                if !slot_step(*op, &mut stack, &mut sp, &mut slots, by_slot) {
+                    continue;
+                }
             }
             Op::BindRef(s, w) => {
                 let Value::Num(n) = &symbols.lookup(w)?.borrow().value else {
@@ -925,15 +946,6 @@ fn run_values<'a>(
                 };
                 slots[s as usize] = *n;
                 continue;
-            }
-            Op::CopySlot(from, to) => {
-                slots[to as usize] = slots[from as usize];
-                continue;
-            }
-            Op::LoadSlot(s, w) => {
-                stack[sp] = slots[s as usize];
-                sp += 1;
-                *by_slot = Some((w, s));
             }
             Op::Num(x) => {
                 stack[sp] = Numeric::float(x);
