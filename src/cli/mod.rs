@@ -4,6 +4,7 @@
 pub mod check;
 pub mod compare;
 pub mod contact_sheet;
+pub mod ini;
 pub mod pov_switches;
 pub mod povray;
 pub mod progress;

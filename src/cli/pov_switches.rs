@@ -1,15 +1,22 @@
-//! POV-Ray's command-line switches (`+Iscene.pov +W640 +H480 +A0.3 -D ...`) so that povrs
-//! can stand in for `povray` in scripts. Matching is case-insensitive and tries the longest
-//! switch name first, as POV-Ray does.
+//! POV-Ray's command-line switches (`+Iscene.pov +W640 +H480 +A0.3 -D ...`) and the INI
+//! options they stand for (`Width=640`), so that povrs can stand in for `povray` in
+//! scripts. One table, [`OPTIONS`], names each option's switch and INI keys and the one
+//! handler both go through; [`super::ini`] reads INI files with it.
+//!
+//! Switch matching is case-insensitive and takes the longest switch name that starts the
+//! argument, as POV-Ray does. As POV-Ray's reference states, a switch's `+` turns a
+//! feature on and `-` off, and switches that only set a value accept either sign.
 
 use std::path::PathBuf;
 
+use super::ini;
+use crate::file_access::FileAccess;
 use crate::options::{AntialiasOptions, RenderOptions};
 
 /// What a POV-Ray style command line asks for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PovInvocation {
-    /// Scene file (`+I` or a bare file name).
+    /// Scene file (`+I`, `Input_File_Name` or a bare `.pov` file name).
     pub input: Option<PathBuf>,
     /// Output file (`+O`); `None` means beside the scene with `.png`.
     pub output: Option<PathBuf>,
@@ -24,133 +31,478 @@ pub struct PovInvocation {
     pub warnings: Vec<String>,
 }
 
-/// Switch names, longest first within a shared prefix.
-const NAMES: &[&str] = &[
-    "AM", "AG", "A", "BS", "D", "F", "GA", "GD", "GF", "GR", "GS", "GW", "H", "I", "J", "L", "MV",
-    "O", "P", "Q", "R", "UA", "V", "WT", "W", "X",
-];
-
-fn parse_num<T: std::str::FromStr>(switch: &str, value: &str) -> Result<T, String> {
-    value
-        .trim()
-        .parse()
-        .map_err(|_| format!("switch `{switch}`: `{value}` is not a valid number"))
+/// The settings as the switches and INI options given so far leave them; anti-aliasing
+/// and jitter are kept apart from [`RenderOptions`] because `-A` and `-J` keep the
+/// threshold and amount for a later `+A` or `+J`, as POV-Ray's reference describes.
+#[derive(Debug, Clone)]
+pub struct Settings {
+    /// Everything but anti-aliasing.
+    pub inv: PovInvocation,
+    antialias: bool,
+    aa: AntialiasOptions,
+    jitter: bool,
+    jitter_amount: f64,
 }
 
-/// True when `arg` looks like a POV-Ray switch or a bare scene file rather than a povrs
-/// subcommand.
-pub fn looks_like_pov_command_line(first: &str) -> bool {
-    first.starts_with('+')
-        || (first.starts_with('-') && !first.starts_with("--") && first.len() > 1 && first != "-h")
-        || first.ends_with(".pov")
-        || first.ends_with(".ini")
-}
-
-/// Parses POV-Ray style arguments (without the program name).
-pub fn parse(args: &[String]) -> Result<PovInvocation, String> {
-    let mut inv = PovInvocation {
-        input: None,
-        output: None,
-        write_file: true,
-        verbose: None,
-        options: RenderOptions::default(),
-        warnings: Vec::new(),
-    };
-    let mut aa_on = false;
-    let mut aa = AntialiasOptions::default();
-    for arg in args {
-        let (on, body) = match arg.chars().next() {
-            Some('+') => (true, &arg[1..]),
-            Some('-') => (false, &arg[1..]),
-            _ => {
-                if arg.to_ascii_lowercase().ends_with(".ini") {
-                    inv.warnings.push(format!(
-                        "INI file `{arg}` ignored: povrs reads switches only"
-                    ));
-                } else {
-                    inv.input = Some(PathBuf::from(arg));
-                }
-                continue;
-            }
-        };
-        let upper = body.to_ascii_uppercase();
-        let Some(name) = NAMES.iter().find(|n| upper.starts_with(*n)) else {
-            inv.warnings.push(format!("unknown switch `{arg}` ignored"));
-            continue;
-        };
-        let value = &body[name.len()..];
-        match *name {
-            "I" => inv.input = Some(PathBuf::from(value)),
-            "O" => {
-                if on {
-                    inv.output = Some(PathBuf::from(value));
-                } else {
-                    inv.write_file = false;
-                }
-            }
-            "W" => inv.options.width = parse_num(arg, value)?,
-            "H" => inv.options.height = parse_num(arg, value)?,
-            "A" => {
-                aa_on = on;
-                if !value.is_empty() {
-                    aa.threshold = parse_num(arg, value)?;
-                }
-            }
-            "AM" => {
-                let m: u32 = parse_num(arg, value)?;
-                if m != 1 {
-                    inv.warnings.push(format!(
-                        "`{arg}`: only anti-aliasing method 1 is implemented; using it"
-                    ));
-                }
-            }
-            "AG" => aa.gamma = parse_num(arg, value)?,
-            "R" => aa.depth = parse_num::<u32>(arg, value)?.clamp(1, 9),
-            "J" => {
-                aa.jitter = if !on {
-                    None
-                } else if value.is_empty() {
-                    Some(1.0)
-                } else {
-                    Some(parse_num::<f64>(arg, value)?.clamp(0.0, 1.0))
-                };
-            }
-            "WT" => {
-                let n: usize = parse_num(arg, value)?;
-                inv.options.threads = Some(n.max(1));
-            }
-            "L" => inv.options.library_paths.push(PathBuf::from(value)),
-            "V" => inv.verbose = Some(on),
-            "F" => {
-                inv.write_file = on;
-                let v = value.to_ascii_uppercase();
-                if on && !(v.is_empty() || v == "N" || v == "N8") {
-                    inv.warnings.push(format!(
-                        "`{arg}`: povrs writes 8-bit PNG only; writing 8-bit PNG"
-                    ));
-                }
-            }
-            "BS" => {
-                let n: u32 = parse_num(arg, value)?;
-                if n != crate::render::BLOCK_SIZE {
-                    inv.warnings.push(format!(
-                        "`{arg}`: povrs renders in blocks of {} pixels",
-                        crate::render::BLOCK_SIZE
-                    ));
-                }
-            }
-            "UA" if on => inv.warnings.push(format!(
-                "`{arg}`: alpha output is not supported yet; ignored"
-            )),
-            "MV" => inv.warnings.push(format!(
-                "`{arg}`: the language version switch is not supported yet; use #version"
-            )),
-            // Display, pause, quality, text streams, abort: no effect on the image file.
-            _ => {}
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            inv: PovInvocation {
+                input: None,
+                output: None,
+                write_file: true,
+                verbose: None,
+                options: RenderOptions::default(),
+                warnings: Vec::new(),
+            },
+            antialias: false,
+            aa: AntialiasOptions::default(),
+            jitter: true,
+            jitter_amount: 1.0,
         }
     }
-    inv.options.antialias = aa_on.then_some(aa);
-    Ok(inv)
+}
+
+impl Settings {
+    /// The invocation these settings make.
+    pub fn finish(mut self) -> PovInvocation {
+        // "If n.n <= 0 aa-jitter is set off" (POV-Ray's reference, Jitter_Amount).
+        self.aa.jitter =
+            (self.jitter && self.jitter_amount > 0.0).then_some(self.jitter_amount.min(1.0));
+        self.inv.options.antialias = self.antialias.then_some(self.aa);
+        self.inv
+    }
+}
+
+/// What one switch or INI option hands its handler.
+#[derive(Debug, Clone, Copy)]
+pub struct OptionArg<'a> {
+    /// `Some(true)` for `+X` or `Key=on`, `Some(false)` for `-X` or `Key=off`, `None`
+    /// for an INI key that only sets a value.
+    pub on: Option<bool>,
+    /// The value: what follows the switch name (`None` when nothing does), or an INI
+    /// key's value.
+    pub value: Option<&'a str>,
+    /// The switch or `Key=Value` as written, for messages.
+    pub shown: &'a str,
+}
+
+/// How an INI key's value is handed to the handler.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum KeyKind {
+    /// A boolean (`Antialias=on`): becomes [`OptionArg::on`].
+    Bool,
+    /// A number, name or path (`Width=640`): becomes [`OptionArg::value`].
+    Value,
+}
+
+/// A handler: applies one switch or INI option, or says why it cannot.
+pub type Handler = fn(&mut Settings, &OptionArg) -> Result<(), String>;
+
+/// One row of [`OPTIONS`]: a switch, an INI key, or both, and their shared handler.
+#[derive(Debug, Clone, Copy)]
+pub struct OptionRow {
+    /// The switch name without its sign (`W` for `+W640`), if there is one.
+    pub switch: Option<&'static str>,
+    /// The INI key (`Width`), if there is one; matched case-insensitively.
+    pub key: Option<&'static str>,
+    /// How the INI key's value is read.
+    pub kind: KeyKind,
+    /// What the option does.
+    pub apply: Handler,
+}
+
+const fn row(
+    switch: Option<&'static str>,
+    key: Option<&'static str>,
+    kind: KeyKind,
+    apply: Handler,
+) -> OptionRow {
+    OptionRow {
+        switch,
+        key,
+        kind,
+        apply,
+    }
+}
+
+use KeyKind::{Bool, Value};
+
+/// Every switch and INI key povrs knows, with what it does. Keys POV-Ray has but povrs
+/// does not implement are here too, so that they warn by name.
+pub const OPTIONS: &[OptionRow] = &[
+    row(Some("I"), Some("Input_File_Name"), Value, input),
+    row(Some("O"), Some("Output_File_Name"), Value, output),
+    row(Some("W"), Some("Width"), Value, width),
+    row(Some("H"), Some("Height"), Value, height),
+    row(Some("A"), Some("Antialias"), Bool, antialias),
+    row(None, Some("Antialias_Threshold"), Value, antialias),
+    row(Some("AM"), Some("Sampling_Method"), Value, sampling_method),
+    row(Some("AG"), Some("Antialias_Gamma"), Value, antialias_gamma),
+    row(Some("R"), Some("Antialias_Depth"), Value, antialias_depth),
+    row(Some("J"), Some("Jitter"), Bool, jitter),
+    row(None, Some("Jitter_Amount"), Value, jitter),
+    row(Some("WT"), Some("Work_Threads"), Value, work_threads),
+    row(Some("L"), Some("Library_Path"), Value, library_path),
+    row(Some("V"), Some("Verbose"), Bool, verbose),
+    row(Some("F"), Some("Output_to_File"), Bool, output_type),
+    row(None, Some("Output_File_Type"), Value, output_type),
+    row(None, Some("Bits_Per_Color"), Value, bits_per_color),
+    row(Some("BS"), Some("Render_Block_Size"), Value, block_size),
+    row(Some("UA"), Some("Output_Alpha"), Bool, output_alpha),
+    row(Some("MV"), Some("Version"), Value, version),
+    // Display, pause, quality, abort tests: no effect on the image file.
+    row(Some("D"), Some("Display"), Bool, no_effect),
+    row(None, Some("Video_Mode"), Value, no_effect),
+    row(None, Some("Palette"), Value, no_effect),
+    row(None, Some("Display_Gamma"), Value, no_effect),
+    row(Some("P"), Some("Pause_When_Done"), Bool, no_effect),
+    row(Some("Q"), Some("Quality"), Value, no_effect),
+    row(Some("X"), Some("Test_Abort"), Bool, no_effect),
+    row(None, Some("Test_Abort_Count"), Value, no_effect),
+    // Text streams: on the console as povrs prints them; files are not written.
+    row(Some("GA"), Some("All_Console"), Bool, text_stream),
+    row(None, Some("All_File"), Value, text_stream),
+    row(Some("GD"), Some("Debug_Console"), Bool, text_stream),
+    row(None, Some("Debug_File"), Value, text_stream),
+    row(Some("GF"), Some("Fatal_Console"), Bool, text_stream),
+    row(None, Some("Fatal_File"), Value, text_stream),
+    row(Some("GR"), Some("Render_Console"), Bool, text_stream),
+    row(None, Some("Render_File"), Value, text_stream),
+    row(Some("GS"), Some("Statistic_Console"), Bool, text_stream),
+    row(None, Some("Statistic_File"), Value, text_stream),
+    row(Some("GW"), Some("Warning_Console"), Bool, text_stream),
+    row(None, Some("Warning_File"), Value, text_stream),
+    row(Some("GP"), Some("Append_File"), Bool, no_effect),
+    // Animation.
+    row(Some("K"), Some("Clock"), Value, unsupported),
+    row(Some("KFI"), Some("Initial_Frame"), Value, unsupported),
+    row(Some("KFF"), Some("Final_Frame"), Value, unsupported),
+    row(Some("KI"), Some("Initial_Clock"), Value, unsupported),
+    row(Some("KF"), Some("Final_Clock"), Value, unsupported),
+    row(Some("SF"), Some("Subset_Start_Frame"), Value, unsupported),
+    row(Some("EF"), Some("Subset_End_Frame"), Value, unsupported),
+    row(Some("STP"), Some("Frame_Step"), Value, unsupported),
+    row(Some("KC"), Some("Cyclic_Animation"), Bool, unsupported),
+    row(Some("UF"), Some("Field_Render"), Bool, unsupported),
+    row(Some("UO"), Some("Odd_Field"), Bool, unsupported),
+    // Parts of the image, parsing and output that povrs does not implement.
+    row(Some("SR"), Some("Start_Row"), Value, unsupported),
+    row(Some("ER"), Some("End_Row"), Value, unsupported),
+    row(Some("SC"), Some("Start_Column"), Value, unsupported),
+    row(Some("EC"), Some("End_Column"), Value, unsupported),
+    row(None, Some("Declare"), Value, unsupported),
+    row(Some("HI"), Some("Include_Header"), Value, unsupported),
+    row(Some("C"), Some("Continue_Trace"), Bool, unsupported),
+    row(Some("GI"), Some("Create_Ini"), Value, unsupported),
+    row(None, Some("File_Gamma"), Value, unsupported),
+    row(None, Some("Dither"), Bool, unsupported),
+    row(None, Some("Dither_Method"), Value, unsupported),
+    row(None, Some("Compression"), Value, unsupported),
+    row(
+        Some("MI"),
+        Some("Max_Image_Buffer_Memory"),
+        Value,
+        unsupported,
+    ),
+    row(Some("SP"), Some("Preview_Start_Size"), Value, unsupported),
+    row(Some("EP"), Some("Preview_End_Size"), Value, unsupported),
+    row(Some("WL"), Some("Warning_Level"), Value, unsupported),
+    // Bounding and rendering order: povrs picks its own.
+    row(Some("MB"), Some("Bounding"), Bool, unsupported),
+    row(None, Some("Bounding_Threshold"), Value, unsupported),
+    row(Some("BM"), Some("Bounding_Method"), Value, unsupported),
+    row(None, Some("BSP_MaxDepth"), Value, unsupported),
+    row(None, Some("BSP_BaseAccessCost"), Value, unsupported),
+    row(None, Some("BSP_ChildAccessCost"), Value, unsupported),
+    row(None, Some("BSP_IsectCost"), Value, unsupported),
+    row(None, Some("BSP_MissChance"), Value, unsupported),
+    row(Some("UL"), Some("Light_Buffer"), Bool, unsupported),
+    row(Some("UV"), Some("Vista_Buffer"), Bool, unsupported),
+    row(Some("UR"), Some("Remove_Bounds"), Bool, unsupported),
+    row(Some("SU"), Some("Split_Unions"), Bool, unsupported),
+    row(Some("UD"), Some("Draw_Vistas"), Bool, unsupported),
+    row(Some("RP"), Some("Render_Pattern"), Value, unsupported),
+    row(Some("RS"), Some("Render_Block_Step"), Value, unsupported),
+    row(Some("HR"), Some("High_Reproducibility"), Bool, unsupported),
+    row(Some("RF"), Some("Radiosity_File_Name"), Value, unsupported),
+    row(Some("RFI"), Some("Radiosity_From_File"), Bool, unsupported),
+    row(Some("RFO"), Some("Radiosity_To_File"), Bool, unsupported),
+    row(
+        Some("RVP"),
+        Some("Radiosity_Vain_Pretrace"),
+        Bool,
+        unsupported,
+    ),
+    // Shell-out commands: INI files only.
+    row(None, Some("Pre_Scene_Command"), Value, shell_command),
+    row(None, Some("Pre_Frame_Command"), Value, shell_command),
+    row(None, Some("Post_Scene_Command"), Value, shell_command),
+    row(None, Some("Post_Frame_Command"), Value, shell_command),
+    row(None, Some("User_Abort_Command"), Value, shell_command),
+    row(None, Some("Fatal_Error_Command"), Value, shell_command),
+    row(None, Some("Pre_Scene_Return"), Value, shell_command),
+    row(None, Some("Pre_Frame_Return"), Value, shell_command),
+    row(None, Some("Post_Scene_Return"), Value, shell_command),
+    row(None, Some("Post_Frame_Return"), Value, shell_command),
+    row(None, Some("User_Abort_Return"), Value, shell_command),
+    row(None, Some("Fatal_Error_Return"), Value, shell_command),
+];
+
+/// The row of the longest switch name that starts `body` (the switch without its sign),
+/// ignoring case.
+pub fn find_switch(body: &str) -> Option<(&'static OptionRow, &'static str)> {
+    let upper = body.to_ascii_uppercase();
+    OPTIONS
+        .iter()
+        .filter_map(|r| r.switch.map(|s| (r, s)))
+        .filter(|(_, s)| upper.starts_with(s))
+        .max_by_key(|(_, s)| s.len())
+}
+
+/// The row of an INI key, ignoring case.
+pub fn find_key(key: &str) -> Option<&'static OptionRow> {
+    OPTIONS
+        .iter()
+        .find(|r| r.key.is_some_and(|k| k.eq_ignore_ascii_case(key)))
+}
+
+fn num<T: std::str::FromStr>(a: &OptionArg) -> Result<T, String> {
+    let v = a.value.unwrap_or("");
+    v.trim()
+        .parse()
+        .map_err(|_| format!("`{}`: `{v}` is not a valid number", a.shown))
+}
+
+/// The value, which must not be empty.
+fn text<'a>(a: &OptionArg<'a>) -> Result<&'a str, String> {
+    match a.value {
+        Some(v) if !v.is_empty() => Ok(v),
+        _ => Err(format!("`{}`: a file name or folder is needed", a.shown)),
+    }
+}
+
+fn input(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.input = Some(PathBuf::from(text(a)?));
+    Ok(())
+}
+
+fn output(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if a.on == Some(false) {
+        s.inv.write_file = false;
+    } else {
+        s.inv.output = Some(PathBuf::from(text(a)?));
+    }
+    Ok(())
+}
+
+fn width(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.options.width = num(a)?;
+    Ok(())
+}
+
+fn height(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.options.height = num(a)?;
+    Ok(())
+}
+
+/// `+A[n.n]`, `-A[n.n]`, `Antialias=bool`, `Antialias_Threshold=n.n`.
+fn antialias(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if let Some(on) = a.on {
+        s.antialias = on;
+    }
+    if a.value.is_some_and(|v| !v.is_empty()) {
+        s.aa.threshold = num(a)?;
+    }
+    Ok(())
+}
+
+fn sampling_method(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    let m: u32 = num(a)?;
+    if m != 1 {
+        s.inv.warnings.push(format!(
+            "`{}`: only anti-aliasing method 1 is implemented; using it",
+            a.shown
+        ));
+    }
+    Ok(())
+}
+
+fn antialias_gamma(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.aa.gamma = num(a)?;
+    Ok(())
+}
+
+/// "Sets aa-depth (1 <= n <= 9)": clamped to that range.
+fn antialias_depth(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.aa.depth = num::<u32>(a)?.clamp(1, 9);
+    Ok(())
+}
+
+/// `+J[n.n]`, `-J[n.n]`, `Jitter=bool`, `Jitter_Amount=n.n`.
+fn jitter(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if let Some(on) = a.on {
+        s.jitter = on;
+    }
+    if a.value.is_some_and(|v| !v.is_empty()) {
+        s.jitter_amount = num(a)?;
+    }
+    Ok(())
+}
+
+fn work_threads(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    let n: usize = num(a)?;
+    s.inv.options.threads = Some(n.max(1));
+    Ok(())
+}
+
+/// Repeatable; "if you specify the exact same path twice it is only counted once".
+fn library_path(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    let p = PathBuf::from(text(a)?);
+    if !s.inv.options.library_paths.contains(&p) {
+        s.inv.options.library_paths.push(p);
+    }
+    Ok(())
+}
+
+fn verbose(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.verbose = Some(a.on.unwrap_or(true));
+    Ok(())
+}
+
+/// `+F[x[n]]`, `-F[x[n]]`, `Output_to_File=bool`, `Output_File_Type=x`.
+fn output_type(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if let Some(on) = a.on {
+        s.inv.write_file = on;
+    }
+    let v = a.value.unwrap_or("").to_ascii_uppercase();
+    if a.on != Some(false) && !(v.is_empty() || v == "N" || v == "N8") {
+        s.inv.warnings.push(format!(
+            "`{}`: povrs writes 8-bit PNG only; writing 8-bit PNG",
+            a.shown
+        ));
+    }
+    Ok(())
+}
+
+fn bits_per_color(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    let n: u32 = num(a)?;
+    if n != 8 {
+        s.inv.warnings.push(format!(
+            "`{}`: povrs writes 8 bits per colour; writing 8",
+            a.shown
+        ));
+    }
+    Ok(())
+}
+
+fn block_size(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    let n: u32 = num(a)?;
+    if n != crate::render::BLOCK_SIZE {
+        s.inv.warnings.push(format!(
+            "`{}`: povrs renders in blocks of {} pixels",
+            a.shown,
+            crate::render::BLOCK_SIZE
+        ));
+    }
+    Ok(())
+}
+
+fn output_alpha(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if a.on == Some(true) {
+        s.inv.warnings.push(format!(
+            "`{}`: alpha output is not supported yet; ignored",
+            a.shown
+        ));
+    }
+    Ok(())
+}
+
+fn version(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.warnings.push(format!(
+        "`{}`: the language version option is not supported yet; use #version",
+        a.shown
+    ));
+    Ok(())
+}
+
+fn no_effect(_: &mut Settings, _: &OptionArg) -> Result<(), String> {
+    Ok(())
+}
+
+/// A text stream sent to a file (`+GAfile`, `All_File=file`) warns: povrs writes none.
+fn text_stream(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if a.value
+        .is_some_and(|v| !v.is_empty() && ini::boolean(v) != Some(false))
+    {
+        s.inv.warnings.push(format!(
+            "`{}`: povrs does not write text streams to files; ignored",
+            a.shown
+        ));
+    }
+    Ok(())
+}
+
+/// An option POV-Ray has and povrs does not implement; turning it off says nothing, as
+/// off is what povrs does.
+fn unsupported(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if a.on != Some(false) || a.value.is_some_and(|v| !v.is_empty()) {
+        s.inv
+            .warnings
+            .push(format!("`{}`: not supported by povrs; ignored", a.shown));
+    }
+    Ok(())
+}
+
+fn shell_command(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.warnings.push(format!(
+        "`{}`: povrs does not run shell commands; the command was not run",
+        a.shown
+    ));
+    Ok(())
+}
+
+/// True when `arg` looks like a POV-Ray switch, a bare scene file or an INI file (with or
+/// without a `[section]`) rather than a povrs subcommand.
+pub fn looks_like_pov_command_line(first: &str) -> bool {
+    let lower = first.to_ascii_lowercase();
+    first.starts_with('+')
+        || (first.starts_with('-') && !first.starts_with("--") && first.len() > 1 && first != "-h")
+        || lower.ends_with(".pov")
+        || lower.ends_with(".ini")
+        || (lower.contains(".ini[") && lower.ends_with(']'))
+}
+
+/// Applies one switch (`+W640`, `-D`).
+pub fn apply_switch(s: &mut Settings, arg: &str) -> Result<(), String> {
+    let (on, body) = match arg.chars().next() {
+        Some('+') => (true, &arg[1..]),
+        Some('-') => (false, &arg[1..]),
+        _ => return Err(format!("`{arg}` is not a switch")),
+    };
+    let Some((row, name)) = find_switch(body) else {
+        s.inv
+            .warnings
+            .push(format!("unknown switch `{arg}` ignored"));
+        return Ok(());
+    };
+    let value = &body[name.len()..];
+    let a = OptionArg {
+        on: Some(on),
+        value: (!value.is_empty()).then_some(value),
+        shown: arg,
+    };
+    (row.apply)(s, &a)
+}
+
+/// Parses POV-Ray style arguments (without the program name), reading the INI files they
+/// name; `access` decides which INI files named inside INI files may be read.
+pub fn parse(args: &[String], access: &FileAccess) -> Result<PovInvocation, String> {
+    let mut s = Settings::default();
+    for arg in args {
+        ini::apply_item(&mut s, arg, access, 0)?;
+    }
+    Ok(s.finish())
 }
 
 #[cfg(test)]
@@ -159,6 +511,10 @@ mod tests {
 
     fn args(s: &str) -> Vec<String> {
         s.split_whitespace().map(String::from).collect()
+    }
+
+    fn parse(a: &[String]) -> Result<PovInvocation, String> {
+        super::parse(a, &FileAccess::unrestricted())
     }
 
     #[test]
@@ -191,6 +547,21 @@ mod tests {
         assert_eq!((aa.threshold, aa.depth, aa.jitter), (0.2, 2, None));
         let inv = parse(&args("+A -A scene.pov")).unwrap();
         assert_eq!(inv.options.antialias, None);
+        // -A0.1 keeps the threshold for a later +A; +J0.5 then -J then +J: 0.5 again.
+        let inv = parse(&args("-A0.1 +J0.5 -J +J +A scene.pov")).unwrap();
+        let aa = inv.options.antialias.unwrap();
+        assert_eq!((aa.threshold, aa.jitter), (0.1, Some(0.5)));
+        let inv = parse(&args("+A +J0 scene.pov")).unwrap();
+        assert_eq!(inv.options.antialias.unwrap().jitter, None);
+    }
+
+    #[test]
+    fn longest_switch_name_wins() {
+        // +HI is Include_Header, not +H with "I"; +WL is Warning_Level, not +W.
+        let inv = parse(&args("+HIdefs.inc +WL2 +W10 scene.pov")).unwrap();
+        assert_eq!(inv.options.width, 10);
+        assert_eq!(inv.warnings.len(), 2, "{:?}", inv.warnings);
+        assert!(inv.warnings[0].contains("+HIdefs.inc"));
     }
 
     #[test]
@@ -201,10 +572,27 @@ mod tests {
     }
 
     #[test]
+    fn every_key_and_switch_is_listed_once() {
+        let mut keys: Vec<String> = OPTIONS
+            .iter()
+            .filter_map(|r| r.key.map(str::to_ascii_lowercase))
+            .collect();
+        let mut switches: Vec<&str> = OPTIONS.iter().filter_map(|r| r.switch).collect();
+        let (k, s) = (keys.len(), switches.len());
+        keys.sort();
+        keys.dedup();
+        switches.sort();
+        switches.dedup();
+        assert_eq!((keys.len(), switches.len()), (k, s));
+    }
+
+    #[test]
     fn detection() {
         assert!(looks_like_pov_command_line("+Ia.pov"));
         assert!(looks_like_pov_command_line("-D"));
         assert!(looks_like_pov_command_line("a.pov"));
+        assert!(looks_like_pov_command_line("a.ini"));
+        assert!(looks_like_pov_command_line("res.ini[Low]"));
         assert!(!looks_like_pov_command_line("render"));
         assert!(!looks_like_pov_command_line("--help"));
     }

@@ -212,9 +212,12 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
     render_to_file(&a.scene, Some(&output), &options, verbosity)
 }
 
-/// Runs a POV-Ray style command line (`+Iscene.pov +W640 ...`, without the program name).
+/// Runs a POV-Ray style command line (`+Iscene.pov +W640 ...`, INI files, `Key=Value`
+/// options; without the program name). INI files named inside INI files pass the
+/// installed `povray.conf` rules, as the scene's include files do.
 pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
-    let inv = pov_switches::parse(args).map_err(Error::Options)?;
+    let file_access = crate::file_access::FileAccess::load();
+    let inv = pov_switches::parse(args, &file_access).map_err(Error::Options)?;
     for w in &inv.warnings {
         eprintln!("povrs: warning: {w}");
     }
@@ -234,7 +237,7 @@ pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
         None => Verbosity::Normal,
     };
     let options = RenderOptions {
-        file_access: crate::file_access::FileAccess::load(),
+        file_access,
         echo_debug: verbosity != Verbosity::Quiet,
         ..inv.options.clone()
     };
