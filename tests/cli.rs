@@ -454,3 +454,204 @@ fn large_mesh_output_is_byte_identical_for_any_thread_count() {
     }
     assert_eq!(files[0], files[1]);
 }
+
+/// A fresh folder under /tmp (POV-Ray, with Debian's `povray.conf`, may write there).
+fn tmp_scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("povrs-cli-{name}-{}", std::process::id()));
+    let _ = fs::remove_dir_all(&d);
+    fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The settings of `+W48 +H36 +A0.1 +R2 -J -D -V +FN` as an INI file, with a `[Big]`
+/// section, next to a copy of the lecture's phong-10 scene.
+const TEST_INI: &str = "; povrs test\n\
+    Input_File_Name = scene.pov   ; the scene\n\
+    Output_File_Name=ini.png\n\
+    Width=48\n\
+    HEIGHT = 36\n\
+    Antialias=on\n\
+    Antialias_Threshold=0.1\n\
+    Antialias_Depth=2\n\
+    Jitter=off\n\
+    Display=off\n\
+    Verbose=false\n\
+    Output_File_Type=N\n\
+    \n\
+    [Big]\n\
+    Width=96\n";
+
+fn write_ini_scene(dir: &Path) {
+    fs::copy(
+        repo().join("scenes/lecture/phong-10.pov"),
+        dir.join("scene.pov"),
+    )
+    .unwrap();
+    fs::write(dir.join("test.ini"), TEST_INI).unwrap();
+}
+
+#[test]
+fn ini_files_do_what_the_same_switches_do() {
+    let dir = tmp_scratch("ini");
+    write_ini_scene(&dir);
+    let ok = |out: &Output| {
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let out = povrs(&["test.ini"], &dir);
+    ok(&out);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !stderr.contains("povrs: wrote"),
+        "Verbose=false is -V: {stderr}"
+    );
+    let out = povrs(
+        &[
+            "+Iscene.pov",
+            "+Osw.png",
+            "+W48",
+            "+H36",
+            "+A0.1",
+            "+R2",
+            "-J",
+            "-D",
+            "-V",
+            "+FN",
+        ],
+        &dir,
+    );
+    ok(&out);
+    assert_eq!(
+        fs::metadata(dir.join("ini.png")).unwrap().len(),
+        fs::metadata(dir.join("sw.png")).unwrap().len()
+    );
+    assert_eq!(pixels(&dir.join("ini.png")), pixels(&dir.join("sw.png")));
+
+    // A section; switches and `Key=Value` after the file win; several files in order.
+    fs::write(
+        dir.join("small.ini"),
+        "Width=16\nOutput_File_Name=small.png\n",
+    )
+    .unwrap();
+    ok(&povrs(&["test.ini[big]", "+Obig.png"], &dir));
+    let big = image::open(dir.join("big.png")).unwrap();
+    assert_eq!((big.width(), big.height()), (96, 36));
+    ok(&povrs(&["test.ini", "small", "Height=12"], &dir));
+    let small = image::open(dir.join("small.png")).unwrap();
+    assert_eq!((small.width(), small.height()), (16, 12));
+
+    // Unknown and unsupported keys warn by name; the render goes on.
+    fs::write(
+        dir.join("warn.ini"),
+        "test.ini\nVerbose=on\nFrobnicate=1\nPost_Scene_Command=touch ran\nOutput_File_Name=w.png\n",
+    )
+    .unwrap();
+    let out = povrs(&["warn.ini"], &dir);
+    ok(&out);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("warn.ini:3: unknown INI option `Frobnicate`"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("warn.ini:4:") && stderr.contains("not run"),
+        "{stderr}"
+    );
+    assert!(!dir.join("ran").exists());
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_ini_files_fail_with_their_place_and_write_nothing() {
+    let dir = tmp_scratch("bad-ini");
+    fs::copy(
+        repo().join("scenes/lecture/phong-10.pov"),
+        dir.join("scene.pov"),
+    )
+    .unwrap();
+    let out = povrs(&["missing.ini", "+Iscene.pov"], &dir);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing.ini"));
+    fs::write(
+        dir.join("bad.ini"),
+        "Input_File_Name=scene.pov\n\nWidth=abc\n",
+    )
+    .unwrap();
+    let out = povrs(&["bad.ini"], &dir);
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("bad.ini:3:") && stderr.contains("abc"),
+        "{stderr}"
+    );
+    fs::write(dir.join("nokey.ini"), "Input_File_Name=scene.pov\n= 3\n").unwrap();
+    let out = povrs(&["+W8", "+H8", "nokey.ini"], &dir);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("nokey.ini:2:"));
+    fs::write(
+        dir.join("nested.ini"),
+        "Input_File_Name=scene.pov\nnone_such\n",
+    )
+    .unwrap();
+    let out = povrs(&["nested.ini"], &dir);
+    assert!(!out.status.success());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains("nested.ini:2:") && stderr.contains("none_such"),
+        "{stderr}"
+    );
+    let pngs = fs::read_dir(&dir)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .path()
+                .extension()
+                .is_some_and(|x| x == "png")
+        })
+        .count();
+    assert_eq!(pngs, 0, "nothing written");
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_ini_file_renders_as_pov_ray_renders_it() {
+    let found = std::env::var_os("PATH")
+        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join("povray").is_file()));
+    if !found {
+        if std::env::var_os("CI").is_some() {
+            panic!(
+                "povray is not installed, and CI is set: install it (apt-get install -y povray)"
+            );
+        }
+        eprintln!(
+            "NOTICE: an_ini_file_renders_as_pov_ray_renders_it skipped: povray is not installed"
+        );
+        return;
+    }
+    let dir = tmp_scratch("ini-povray");
+    write_ini_scene(&dir);
+    let ours = povrs(&["test.ini[Big]", "Output_File_Name=ours.png"], &dir);
+    assert!(
+        ours.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ours.stderr)
+    );
+    let theirs = Command::new("povray")
+        .args(["test.ini[Big]", "Output_File_Name=theirs.png"])
+        .current_dir(&dir)
+        .output()
+        .expect("povray runs");
+    assert!(
+        theirs.status.success() && dir.join("theirs.png").is_file(),
+        "{}",
+        String::from_utf8_lossy(&theirs.stderr)
+    );
+    let load = |n: &str| image::open(dir.join(n)).unwrap().to_rgb8();
+    let m = povrs::compare::compare(&load("ours.png"), &load("theirs.png")).unwrap();
+    assert!(m.psnr >= 45.0 && m.within2 >= 99.0, "{m:?}");
+    let _ = fs::remove_dir_all(&dir);
+}
