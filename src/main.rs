@@ -1,5 +1,5 @@
 //! The `povrs` command: `povrs render`, `lecture`, `compare`, `check`, `suite`, `contact-sheet`, or
-//! POV-Ray's own switches. Each subcommand lives in a module of `povrs::cli`.
+//! POV-Ray's own switches and INI files. Each subcommand lives in a module of `povrs::cli`.
 
 use std::process::ExitCode;
 
@@ -9,7 +9,8 @@ use povrs::cli::{check, compare, contact_sheet, pov_switches, render, suite};
 
 /// Renders POV-Ray scene files as POV-Ray 3.7 does.
 ///
-/// POV-Ray's own switches also work: `povrs +Iscene.pov +W640 +H480 +A0.3`.
+/// POV-Ray's own switches and INI files also work: `povrs +Iscene.pov +W640 +H480 +A0.3`,
+/// `povrs settings.ini[Label] +W320`.
 #[derive(Parser, Debug)]
 #[command(name = "povrs", version, about)]
 struct Cli {

@@ -462,15 +462,16 @@ fn shell_command(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
-/// True when `arg` looks like a POV-Ray switch, a bare scene file or an INI file (with or
-/// without a `[section]`) rather than a povrs subcommand.
+/// True when `arg` looks like a POV-Ray switch, a bare scene file, an INI file (with or
+/// without a `[Label]`) or a `Key=Value` option rather than a povrs subcommand.
 pub fn looks_like_pov_command_line(first: &str) -> bool {
     let lower = first.to_ascii_lowercase();
     first.starts_with('+')
         || (first.starts_with('-') && !first.starts_with("--") && first.len() > 1 && first != "-h")
         || lower.ends_with(".pov")
         || lower.ends_with(".ini")
-        || (lower.contains(".ini[") && lower.ends_with(']'))
+        || (first.contains('[') && first.ends_with(']'))
+        || (!first.starts_with('-') && first.contains('='))
 }
 
 /// Applies one switch (`+W640`, `-D`).
@@ -593,6 +594,8 @@ mod tests {
         assert!(looks_like_pov_command_line("a.pov"));
         assert!(looks_like_pov_command_line("a.ini"));
         assert!(looks_like_pov_command_line("res.ini[Low]"));
+        assert!(looks_like_pov_command_line("res[Low]"));
+        assert!(looks_like_pov_command_line("Width=320"));
         assert!(!looks_like_pov_command_line("render"));
         assert!(!looks_like_pov_command_line("--help"));
     }
