@@ -1,6 +1,6 @@
 //! The `povrs` command: `povrs render`, `lecture`, `compare`, `check`, `suite`, `contact-sheet`,
-//! `merge`, `generate`, or
-//! POV-Ray's own switches. Each subcommand lives in a module of `povrs::cli`.
+//! `merge`, `generate`, or POV-Ray's own switches and INI files. Each subcommand lives in a
+//! module of `povrs::cli`.
 
 use std::process::ExitCode;
 
@@ -10,7 +10,8 @@ use povrs::cli::{check, compare, contact_sheet, merge, pov_switches, render, sui
 
 /// Renders POV-Ray scene files as POV-Ray 3.7 does.
 ///
-/// POV-Ray's own switches also work: `povrs +Iscene.pov +W640 +H480 +A0.3`.
+/// POV-Ray's own switches and INI files also work: `povrs +Iscene.pov +W640 +H480 +A0.3`,
+/// `povrs settings.ini[Label] +W320`.
 #[derive(Parser, Debug)]
 #[command(name = "povrs", version, about)]
 struct Cli {
