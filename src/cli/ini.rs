@@ -6,7 +6,7 @@
 //! - text after `;` is a comment; blank lines are permitted (`//` is not a comment);
 //! - a line may hold switches instead (`+W80 +H60`), several on one line;
 //! - a file name alone on a line reads that INI file there (`.ini` added when it has no
-//!   extension), "up to ten levels deep";
+//!   extension), up to ten levels deep;
 //! - `[Label]` starts a labelled section; labels are not case-sensitive and may contain
 //!   blanks. `file.ini[Label]` (on the command line or on a line) selects one.
 //!
@@ -32,7 +32,7 @@ use std::path::{Path, PathBuf};
 use super::pov_switches::{self, KeyKind, OptionArg, Settings};
 use crate::file_access::{Access, FileAccess};
 
-/// "Nesting may occur up to ten levels deep" (POV-Ray's user guide).
+/// How deep INI files may name other INI files: ten levels, as POV-Ray's user guide says.
 pub const MAX_NESTING: usize = 10;
 
 /// INI files larger than this are refused.

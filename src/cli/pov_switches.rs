@@ -66,7 +66,7 @@ impl Default for Settings {
 impl Settings {
     /// The invocation these settings make.
     pub fn finish(mut self) -> PovInvocation {
-        // "If n.n <= 0 aa-jitter is set off" (POV-Ray's reference, Jitter_Amount).
+        // An amount of 0 or less turns jitter off (POV-Ray's reference, Jitter_Amount).
         self.aa.jitter =
             (self.jitter && self.jitter_amount > 0.0).then_some(self.jitter_amount.min(1.0));
         self.inv.options.antialias = self.antialias.then_some(self.aa);
@@ -333,7 +333,7 @@ fn antialias_gamma(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
-/// "Sets aa-depth (1 <= n <= 9)": clamped to that range.
+/// The anti-aliasing depth, which POV-Ray's reference bounds to 1–9: clamped to that range.
 fn antialias_depth(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     s.aa.depth = num::<u32>(a)?.clamp(1, 9);
     Ok(())
@@ -356,7 +356,7 @@ fn work_threads(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
-/// Repeatable; "if you specify the exact same path twice it is only counted once".
+/// Repeatable; a path given twice counts once, as POV-Ray's reference says.
 fn library_path(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     let p = PathBuf::from(text(a)?);
     if !s.inv.options.library_paths.contains(&p) {
