@@ -108,6 +108,133 @@ impl LevelTable {
     }
 }
 
+/// The kinds of image file povrs writes (POV-Ray's `+F` letters).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FileKind {
+    /// PNG (`+FN`).
+    #[default]
+    Png,
+    /// Binary PPM (`+FP`).
+    Ppm,
+    /// Uncompressed Targa (`+FT`).
+    Targa,
+    /// Run-length compressed Targa (`+FC`).
+    TargaRle,
+}
+
+/// An output file format: its kind and bits per colour channel (8, or 16 for PNG and
+/// PPM; Targa is always 8).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct OutputFormat {
+    /// Which kind of file.
+    pub kind: FileKind,
+    /// Bits per colour channel.
+    pub bits: u8,
+}
+
+impl Default for OutputFormat {
+    fn default() -> Self {
+        OutputFormat {
+            kind: FileKind::Png,
+            bits: 8,
+        }
+    }
+}
+
+impl OutputFormat {
+    /// The file name extension POV-Ray gives this kind.
+    pub fn extension(self) -> &'static str {
+        match self.kind {
+            FileKind::Png => "png",
+            FileKind::Ppm => "ppm",
+            FileKind::Targa | FileKind::TargaRle => "tga",
+        }
+    }
+
+    /// Bits per channel actually written: 16 where the kind has it, else 8.
+    pub fn written_bits(self) -> u8 {
+        match self.kind {
+            FileKind::Png | FileKind::Ppm if self.bits > 8 => 16,
+            _ => 8,
+        }
+    }
+}
+
+/// Quantises one encoded channel to 16 bits: `floor(clamp(x, 0, 1)·65535 + 0.5)`.
+pub fn quantise16(x: f32) -> u16 {
+    (x.clamp(0.0, 1.0) * 65535.0 + 0.5).floor() as u16
+}
+
+/// The bytes of the image file of `fb` in `format`, each channel `Q(E(c))` as
+/// [`encode`] (16-bit formats quantise to 65535 levels instead of 255).
+pub fn file_bytes(
+    fb: &Framebuffer,
+    gamma: GammaMode,
+    format: OutputFormat,
+) -> Result<Vec<u8>, String> {
+    use image::ImageEncoder;
+    let (w, h) = (fb.width, fb.height);
+    let mut out = Vec::new();
+    if format.written_bits() == 16 {
+        let samples: Vec<u16> = fb
+            .pixels
+            .iter()
+            .flat_map(|c| [c.x, c.y, c.z])
+            .map(|x| quantise16(gamma.encode_output(x)))
+            .collect();
+        match format.kind {
+            FileKind::Png => {
+                let be: Vec<u8> = samples.iter().flat_map(|v| v.to_be_bytes()).collect();
+                let mut enc = png_encoder(&mut out, w, h);
+                enc.set_depth(png::BitDepth::Sixteen);
+                let mut wr = enc.write_header().map_err(|e| e.to_string())?;
+                wr.write_image_data(&be).map_err(|e| e.to_string())?;
+                wr.finish().map_err(|e| e.to_string())?;
+            }
+            _ => {
+                // Binary PPM with a maximum of 65535: two bytes per sample, most
+                // significant first (the image crate's encoder writes 8-bit samples only).
+                out.extend_from_slice(format!("P6\n{w} {h}\n65535\n").as_bytes());
+                out.extend(samples.iter().flat_map(|v| v.to_be_bytes()));
+            }
+        }
+        return Ok(out);
+    }
+    let img = encode(fb, gamma);
+    match format.kind {
+        FileKind::Png => return png_bytes(&img).map_err(|e| e.to_string()),
+        FileKind::Ppm => image::codecs::pnm::PnmEncoder::new(&mut out)
+            .with_subtype(image::codecs::pnm::PnmSubtype::Pixmap(
+                image::codecs::pnm::SampleEncoding::Binary,
+            ))
+            .write_image(img.as_raw(), w, h, image::ExtendedColorType::Rgb8),
+        FileKind::Targa => image::codecs::tga::TgaEncoder::new(&mut out)
+            .disable_rle()
+            .write_image(img.as_raw(), w, h, image::ExtendedColorType::Rgb8),
+        FileKind::TargaRle => image::codecs::tga::TgaEncoder::new(&mut out).write_image(
+            img.as_raw(),
+            w,
+            h,
+            image::ExtendedColorType::Rgb8,
+        ),
+    }
+    .map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// A PNG encoder of an RGB image with the `sRGB` and `gAMA 0.45455` chunks POV-Ray
+/// writes, quickly compressed.
+fn png_encoder<W: Write>(out: W, width: u32, height: u32) -> png::Encoder<'static, W> {
+    let mut enc = png::Encoder::new(out, width, height);
+    // Quick compression: large renders spent a tenth of their time in deflate.
+    enc.set_compression(png::Compression::Fast);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+    enc.set_source_gamma(png::ScaledFloat::from_scaled(45455));
+    enc
+}
+
 /// Encodes `img` as PNG with the `sRGB` and `gAMA 0.45455` chunks POV-Ray writes.
 pub fn png_bytes(img: &RgbImage) -> Result<Vec<u8>, png::EncodingError> {
     png_bytes_with_text(img, &[])
@@ -120,13 +247,7 @@ pub fn png_bytes_with_text(
 ) -> Result<Vec<u8>, png::EncodingError> {
     let mut out = Vec::new();
     {
-        let mut enc = png::Encoder::new(&mut out, img.width(), img.height());
-        // Quick compression: large renders spent a tenth of their time in deflate.
-        enc.set_compression(png::Compression::Fast);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
-        enc.set_source_gamma(png::ScaledFloat::from_scaled(45455));
+        let mut enc = png_encoder(&mut out, img.width(), img.height());
         for (keyword, t) in text {
             enc.add_text_chunk(keyword.to_string(), t.to_string())?;
         }

@@ -185,6 +185,34 @@ pub fn render_scene(
     Ok(render_scene_with(scene, options, &|_| {})?.0)
 }
 
+/// Renders a loaded scene to the bytes of its image file in `options.output_format`
+/// (only its band, with the band recorded, for a shard), with the render statistics.
+/// `progress` is as for [`render_scene_with`].
+pub fn render_scene_file_with(
+    scene: &scene::Scene,
+    options: &RenderOptions,
+    progress: &(dyn Fn(u64) + Sync),
+) -> Result<(Vec<u8>, render::stats::RenderStats), Error> {
+    options.validate()?;
+    let gamma = scene.settings.gamma;
+    let (bytes, stats) = render::in_pool(options, || {
+        let (fb, stats) = render::render_with(scene, options, progress);
+        let bytes = match &options.shard {
+            None => image_out::file_bytes(&fb, gamma, options.output_format),
+            Some(band) => image_out::png_bytes_with_text(
+                &image_out::rows(&image_out::encode(&fb, gamma), band.top, band.bottom),
+                &[(
+                    render::shard::KEYWORD,
+                    &band.label(options.width, options.height),
+                )],
+            )
+            .map_err(|e| e.to_string()),
+        };
+        (bytes, stats)
+    });
+    Ok((bytes.map_err(Error::Encode)?, stats))
+}
+
 /// Renders a loaded scene like [`render_scene`], also returning the render statistics.
 /// `progress` is called after each finished block with its pixel count (see
 /// [`render::render_with`]); it has no effect on the image.

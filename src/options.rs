@@ -69,6 +69,8 @@ pub struct RenderOptions {
     /// A shard (`--shard`): only its band of rows is rendered, the rest left black, and
     /// only the band is written, with what `povrs merge` checks.
     pub shard: Option<crate::render::shard::Band>,
+    /// The image file's format (`+F`, `--format`).
+    pub output_format: crate::image_out::OutputFormat,
 }
 
 impl Default for RenderOptions {
@@ -88,6 +90,7 @@ impl Default for RenderOptions {
             system_includes: true,
             file_access: crate::file_access::FileAccess::default(),
             shard: None,
+            output_format: Default::default(),
         }
     }
 }
@@ -113,6 +116,13 @@ impl RenderOptions {
                 "image size {}x{} is {pixels} pixels, more than the limit of {} (--max-pixels)",
                 self.width, self.height, self.max_pixels
             )));
+        }
+        if self.shard.is_some() && self.output_format != Default::default() {
+            return Err(crate::Error::Options(
+                "a shard is written as an 8-bit PNG part for `povrs merge`: leave the output \
+                 format out of a --shard render"
+                    .into(),
+            ));
         }
         if let Some(aa) = &self.antialias {
             if aa.threshold.is_nan() || aa.threshold < 0.0 {

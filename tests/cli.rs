@@ -644,3 +644,74 @@ fn an_ini_file_renders_as_pov_ray_renders_it() {
     assert!(m.psnr >= 45.0 && m.within2 >= 99.0, "{m:?}");
     let _ = fs::remove_dir_all(&dir);
 }
+
+/// `+FN16`, `+FP`, `+FP16`, `+FT` and `+FC`: each file has POV-Ray's name and POV-Ray's
+/// pixels (16-bit samples compared exactly), with the scene's gradients and an area outside
+/// 0–1 to clip.
+#[test]
+fn output_formats_have_pov_ray_names_and_pixels() {
+    let found = std::env::var_os("PATH")
+        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join("povray").is_file()));
+    if !found {
+        if std::env::var_os("CI").is_some() {
+            panic!(
+                "povray is not installed, and CI is set: install it (apt-get install -y povray)"
+            );
+        }
+        eprintln!(
+            "NOTICE: output_formats_have_pov_ray_names_and_pixels skipped: povray is not installed"
+        );
+        return;
+    }
+    let dir = tmp_scratch("formats");
+    fs::write(
+        dir.join("f.pov"),
+        "#version 3.7;
+         global_settings { assumed_gamma 1 }
+         camera { location <0, 0, -4> look_at 0 }
+         light_source { <4, 6, -6> rgb 1.6 }
+         plane { z, 2 pigment { gradient x color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.2>] } } }
+         sphere { 0, 1.2 pigment { rgb <0.9, 0.7, 0.3> } finish { phong 1 } }",
+    )
+    .unwrap();
+    for (switch, ext) in [
+        ("+FN16", "png"),
+        ("+FP", "ppm"),
+        ("+FP16", "ppm"),
+        ("+FT", "tga"),
+        ("+FC", "tga"),
+    ] {
+        for d in ["ours", "theirs"] {
+            let sub = dir.join(d);
+            let _ = fs::remove_dir_all(&sub);
+            fs::create_dir_all(&sub).unwrap();
+            fs::copy(dir.join("f.pov"), sub.join("f.pov")).unwrap();
+        }
+        let args = ["+If.pov", "+W64", "+H48", "-A", "-D", "-V", switch];
+        let ours = povrs(&args, &dir.join("ours"));
+        assert!(
+            ours.status.success(),
+            "{switch}: {}",
+            String::from_utf8_lossy(&ours.stderr)
+        );
+        let theirs = Command::new("povray")
+            .args(args)
+            .current_dir(dir.join("theirs"))
+            .output()
+            .expect("povray runs");
+        assert!(theirs.status.success(), "{switch}: POV-Ray failed");
+        let name = format!("f.{ext}");
+        let load = |d: &str| {
+            let path = dir.join(d).join(&name);
+            assert!(path.is_file(), "{switch}: {d} wrote no {name}");
+            image::open(&path).unwrap()
+        };
+        let (a, b) = (load("ours"), load("theirs"));
+        assert_eq!(a.color(), b.color(), "{switch}");
+        assert!(
+            a.to_rgb16().into_raw() == b.to_rgb16().into_raw(),
+            "{switch}: the pixels differ"
+        );
+    }
+    let _ = fs::remove_dir_all(&dir);
+}

@@ -375,24 +375,56 @@ fn output_type(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     if let Some(on) = a.on {
         s.inv.write_file = on;
     }
-    let v = a.value.unwrap_or("").to_ascii_uppercase();
-    if a.on != Some(false) && !(v.is_empty() || v == "N" || v == "N8") {
-        s.inv.warnings.push(format!(
-            "`{}`: povrs writes 8-bit PNG only; writing 8-bit PNG",
-            a.shown
-        ));
+    let v = a.value.unwrap_or("").trim().to_ascii_uppercase();
+    let Some(letter) = v.chars().next() else {
+        return Ok(());
+    };
+    use crate::image_out::FileKind;
+    let format = &mut s.inv.options.output_format;
+    match letter {
+        'N' => format.kind = FileKind::Png,
+        'P' => format.kind = FileKind::Ppm,
+        'T' => format.kind = FileKind::Targa,
+        'C' => format.kind = FileKind::TargaRle,
+        _ => {
+            s.inv.warnings.push(format!(
+                "`{}`: povrs writes PNG, PPM and Targa files (N, P, T, C); writing PNG",
+                a.shown
+            ));
+            format.kind = FileKind::Png;
+            return Ok(());
+        }
+    }
+    // `+FN16`: the bits per colour follow the letter.
+    let bits = &v[1..];
+    if !bits.is_empty() {
+        let n: u32 = bits
+            .parse()
+            .map_err(|_| format!("`{}`: `{bits}` is not a number of bits", a.shown))?;
+        set_bits(s, n, a.shown);
     }
     Ok(())
 }
 
-fn bits_per_color(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
-    let n: u32 = num(a)?;
-    if n != 8 {
+/// Sets the bits per colour channel of the output: 16 where the format has them (PNG,
+/// PPM), else 8, with a warning for other counts.
+fn set_bits(s: &mut Settings, n: u32, shown: &str) {
+    let written = match n {
+        1..=8 => 8,
+        9..=16 => 16,
+        _ => 8,
+    };
+    if n != 8 && n != 16 {
         s.inv.warnings.push(format!(
-            "`{}`: povrs writes 8 bits per colour; writing 8",
-            a.shown
+            "`{shown}`: povrs writes 8 or 16 bits per colour; writing {written}"
         ));
     }
+    s.inv.options.output_format.bits = written;
+}
+
+fn bits_per_color(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    let n: u32 = num(a)?;
+    set_bits(s, n, a.shown);
     Ok(())
 }
 

@@ -72,6 +72,11 @@ pub struct RenderArgs {
     /// Stop with an error when one `#while` or `#for` loop has run this many times.
     #[arg(long, value_name = "N", default_value_t = crate::sdl::parser::DEFAULT_MAX_LOOP_ITERATIONS)]
     pub max_loop_iterations: u64,
+    /// Output file format: `png` (8 bits), `png16`, `ppm`, `ppm16`, `tga` (uncompressed
+    /// Targa) or `tga-rle`, as POV-Ray's +FN, +FN16, +FP, +FP16, +FT and +FC; the default
+    /// output name takes its extension.
+    #[arg(long, value_name = "FORMAT", value_parser = parse_format, default_value = "png")]
+    pub format: crate::image_out::OutputFormat,
     /// Render only the K-th of N bands of whole block rows and write it as a part for
     /// `povrs merge` (`auto/N`: K from SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX or
     /// PARALLEL_SEQ).
@@ -83,6 +88,25 @@ pub struct RenderArgs {
     /// Print render statistics: times, rays, samples per pixel (POV-Ray +V).
     #[arg(short, long)]
     pub verbose: bool,
+}
+
+/// A value of `--format`.
+fn parse_format(s: &str) -> Result<crate::image_out::OutputFormat, String> {
+    use crate::image_out::{FileKind, OutputFormat};
+    let (kind, bits) = match s {
+        "png" => (FileKind::Png, 8),
+        "png16" => (FileKind::Png, 16),
+        "ppm" => (FileKind::Ppm, 8),
+        "ppm16" => (FileKind::Ppm, 16),
+        "tga" => (FileKind::Targa, 8),
+        "tga-rle" => (FileKind::TargaRle, 8),
+        _ => {
+            return Err(format!(
+                "`{s}`: expected png, png16, ppm, ppm16, tga or tga-rle"
+            ));
+        }
+    };
+    Ok(OutputFormat { kind, bits })
 }
 
 /// Values of `--shading`.
@@ -206,6 +230,7 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         system_includes: !a.no_system_includes,
         file_access,
         shard: None,
+        output_format: a.format,
     };
     let options = RenderOptions {
         shard: a
@@ -214,7 +239,9 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
             .transpose()?,
         ..options
     };
-    let output = a.output.unwrap_or_else(|| a.scene.with_extension("png"));
+    let output = a
+        .output
+        .unwrap_or_else(|| a.scene.with_extension(a.format.extension()));
     let verbosity = if a.quiet {
         Verbosity::Quiet
     } else if a.verbose {
@@ -263,7 +290,7 @@ pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
     let output = inv.write_file.then(|| {
         inv.output
             .clone()
-            .unwrap_or_else(|| input.with_extension("png"))
+            .unwrap_or_else(|| input.with_extension(inv.options.output_format.extension()))
     });
     let verbosity = match inv.verbose {
         Some(false) => Verbosity::Quiet,
@@ -297,22 +324,11 @@ pub fn render_to_file(
     let parse = start.elapsed();
     let pixels = u64::from(options.width) * u64::from(options.height);
     let progress = Progress::new(pixels, verbosity != Verbosity::Quiet);
-    let rendered = crate::render_scene_with(&loaded.scene, options, &|n| progress.advance(n));
+    let rendered = crate::render_scene_file_with(&loaded.scene, options, &|n| progress.advance(n));
     progress.finish();
-    let (image, stats) = rendered?;
+    let (bytes, stats) = rendered?;
     let total = start.elapsed();
     if let Some(out) = output {
-        let bytes = match &options.shard {
-            None => crate::image_out::png_bytes(&image),
-            Some(band) => crate::image_out::png_bytes_with_text(
-                &crate::image_out::rows(&image, band.top, band.bottom),
-                &[(
-                    crate::render::shard::KEYWORD,
-                    &band.label(options.width, options.height),
-                )],
-            ),
-        }
-        .map_err(|e| Error::Encode(e.to_string()))?;
         crate::image_out::write_atomic(out, &bytes).map_err(|e| {
             Error::Options(format!("cannot write the image to {}: {e}", out.display()))
         })?;
