@@ -420,7 +420,7 @@ mod tests {
     fn unknown_unsupported_and_shell_keys_warn_by_name() {
         let inv = run(
             "Frobnicate=3\nStart_Row=10\nPre_Scene_Command=rm -rf x\nOutput_Alpha=on\n\
-             Bits_Per_Color=16\nDeclare=A=1\nOutput_Alpha=off\nCyclic_Animation=off\n",
+             Bits_Per_Color=12\nDeclare=A=1\nOutput_Alpha=off\nCyclic_Animation=off\n",
             None,
         )
         .unwrap();
