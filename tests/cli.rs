@@ -608,17 +608,7 @@ fn bad_ini_files_fail_with_their_place_and_write_nothing() {
 
 #[test]
 fn an_ini_file_renders_as_pov_ray_renders_it() {
-    let found = std::env::var_os("PATH")
-        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join("povray").is_file()));
-    if !found {
-        if std::env::var_os("CI").is_some() {
-            panic!(
-                "povray is not installed, and CI is set: install it (apt-get install -y povray)"
-            );
-        }
-        eprintln!(
-            "NOTICE: an_ini_file_renders_as_pov_ray_renders_it skipped: povray is not installed"
-        );
+    if !common::povray_or_skip("an_ini_file_renders_as_pov_ray_renders_it") {
         return;
     }
     let dir = tmp_scratch("ini-povray");
@@ -650,17 +640,7 @@ fn an_ini_file_renders_as_pov_ray_renders_it() {
 /// 0–1 to clip.
 #[test]
 fn output_formats_have_pov_ray_names_and_pixels() {
-    let found = std::env::var_os("PATH")
-        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join("povray").is_file()));
-    if !found {
-        if std::env::var_os("CI").is_some() {
-            panic!(
-                "povray is not installed, and CI is set: install it (apt-get install -y povray)"
-            );
-        }
-        eprintln!(
-            "NOTICE: output_formats_have_pov_ray_names_and_pixels skipped: povray is not installed"
-        );
+    if !common::povray_or_skip("output_formats_have_pov_ray_names_and_pixels") {
         return;
     }
     let dir = tmp_scratch("formats");

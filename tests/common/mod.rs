@@ -27,3 +27,19 @@ pub fn scratch_in(group: &str, name: &str) -> PathBuf {
     fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// Whether `povray` is on PATH; when it is not, a test that needs it fails in CI (`CI`
+/// set) and is skipped with a notice otherwise (then this returns false).
+pub fn povray_or_skip(test: &str) -> bool {
+    let found = std::env::var_os("PATH")
+        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join("povray").is_file()));
+    if !found {
+        if std::env::var_os("CI").is_some() {
+            panic!(
+                "povray is not installed, and CI is set: install it (apt-get install -y povray)"
+            );
+        }
+        eprintln!("NOTICE: {test} skipped: povray is not installed");
+    }
+    found
+}
