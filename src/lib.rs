@@ -99,6 +99,7 @@ pub fn load_source_file_with(
         max_loop_iterations: options.max_loop_iterations,
         echo_debug: options.echo_debug,
         system_includes: options.system_includes,
+        declares: options.declares.clone(),
         ..Default::default()
     };
     let access = ctx.file_access.clone();

@@ -71,6 +71,8 @@ pub struct RenderOptions {
     pub shard: Option<crate::render::shard::Band>,
     /// The image file's format (`+F`, `--format`).
     pub output_format: crate::image_out::OutputFormat,
+    /// Floats declared before the scene is read (POV-Ray's `Declare=NAME=VALUE`).
+    pub declares: Vec<(String, f64)>,
 }
 
 impl Default for RenderOptions {
@@ -91,8 +93,33 @@ impl Default for RenderOptions {
             file_access: crate::file_access::FileAccess::default(),
             shard: None,
             output_format: Default::default(),
+            declares: Vec::new(),
         }
     }
+}
+
+/// Reads `NAME=VALUE` of POV-Ray's `Declare` option: an identifier (a letter or `_`, then
+/// letters, digits and `_`) and a float.
+pub fn parse_declare(text: &str) -> Result<(String, f64), String> {
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("`{text}`: expected NAME=VALUE"))?;
+    let name = name.trim();
+    let mut chars = name.chars();
+    let identifier = chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if !identifier {
+        return Err(format!("`{text}`: `{name}` is not an identifier"));
+    }
+    let x: f64 = value
+        .trim()
+        .parse()
+        .ok()
+        .filter(|x: &f64| x.is_finite())
+        .ok_or_else(|| format!("`{text}`: `{}` is not a float", value.trim()))?;
+    Ok((name.to_string(), x))
 }
 
 /// Default largest image, in pixels (16384 × 16384); `--max-pixels` changes it.
@@ -139,5 +166,19 @@ impl RenderOptions {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_declare;
+
+    #[test]
+    fn declares_are_an_identifier_and_a_float() {
+        assert_eq!(parse_declare("Size=0.5"), Ok(("Size".into(), 0.5)));
+        assert_eq!(parse_declare(" _n2 = -3e2 "), Ok(("_n2".into(), -300.0)));
+        for bad in ["Size", "2x=1", "a b=1", "=1", "A=", "A=x", "A=inf", "A=1=2"] {
+            assert!(parse_declare(bad).is_err(), "{bad}");
+        }
     }
 }

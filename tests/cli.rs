@@ -695,3 +695,80 @@ fn output_formats_have_pov_ray_names_and_pixels() {
     }
     let _ = fs::remove_dir_all(&dir);
 }
+
+/// `Declare=NAME=VALUE` on the command line and in an INI file gives the scene a float
+/// before it is read, as POV-Ray does (the same image), and `render --declare` too.
+#[test]
+fn declared_floats_reach_the_scene_as_in_pov_ray() {
+    let dir = tmp_scratch("declare");
+    fs::write(
+        dir.join("d.pov"),
+        "#version 3.7;
+         global_settings { assumed_gamma 1 }
+         #ifndef (Size) #declare Size = 1; #end
+         camera { location <0, 0, -4> look_at 0 }
+         light_source { <4, 6, -6> rgb 1 }
+         sphere { 0, Size pigment { rgb <1, 0.5, 0.2> * Shade } }",
+    )
+    .unwrap();
+    fs::write(dir.join("d.ini"), "Declare=Shade=0.5\n").unwrap();
+    let run = |args: &[&str]| {
+        let out = povrs(args, &dir);
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let pov = ["+Id.pov", "+W40", "+H30", "-A", "-D", "-V", "d.ini"];
+    run(&[&pov[..], &["Declare=Size=0.5", "+Oini.png"]].concat());
+    run(&[
+        "render",
+        "d.pov",
+        "-W",
+        "40",
+        "-H",
+        "30",
+        "-q",
+        "--declare",
+        "Size=0.5",
+        "--declare",
+        "Shade=0.5",
+        "-o",
+        "flag.png",
+    ]);
+    run(&[
+        "render",
+        "d.pov",
+        "-W",
+        "40",
+        "-H",
+        "30",
+        "-q",
+        "--declare",
+        "Shade=0.5",
+        "-o",
+        "big.png",
+    ]);
+    assert_eq!(pixels(&dir.join("ini.png")), pixels(&dir.join("flag.png")));
+    assert_ne!(pixels(&dir.join("ini.png")), pixels(&dir.join("big.png")));
+    let bad = povrs(
+        &["+Id.pov", "+W40", "+H30", "Declare=Size=big", "+Obad.png"],
+        &dir,
+    );
+    assert!(!bad.status.success() && !dir.join("bad.png").exists());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("`big` is not a float"));
+    if common::povray_or_skip("declared_floats_reach_the_scene_as_in_pov_ray") {
+        let theirs = Command::new("povray")
+            .args([&pov[..], &["Declare=Size=0.5", "+Otheirs.png"]].concat())
+            .current_dir(&dir)
+            .output()
+            .expect("povray runs");
+        assert!(theirs.status.success(), "POV-Ray failed");
+        assert_eq!(
+            pixels(&dir.join("ini.png")),
+            pixels(&dir.join("theirs.png"))
+        );
+    }
+    let _ = fs::remove_dir_all(&dir);
+}

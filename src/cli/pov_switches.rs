@@ -191,7 +191,7 @@ pub const OPTIONS: &[OptionRow] = &[
     row(Some("ER"), Some("End_Row"), Value, unsupported),
     row(Some("SC"), Some("Start_Column"), Value, unsupported),
     row(Some("EC"), Some("End_Column"), Value, unsupported),
-    row(None, Some("Declare"), Value, unsupported),
+    row(None, Some("Declare"), Value, declare),
     row(Some("HI"), Some("Include_Header"), Value, unsupported),
     row(Some("C"), Some("Continue_Trace"), Bool, unsupported),
     row(Some("GI"), Some("Create_Ini"), Value, unsupported),
@@ -477,6 +477,15 @@ fn text_stream(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
 
 /// An option POV-Ray has and povrs does not implement; turning it off says nothing, as
 /// off is what povrs does.
+/// `Declare=NAME=VALUE`: a float declared before the scene is read; repeatable.
+fn declare(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    let d = crate::options::parse_declare(a.value.unwrap_or(""))
+        .map_err(|e| format!("`{}`: {e}", a.shown))?;
+    s.inv.options.declares.retain(|(n, _)| *n != d.0);
+    s.inv.options.declares.push(d);
+    Ok(())
+}
+
 fn unsupported(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     if a.on != Some(false) || a.value.is_some_and(|v| !v.is_empty()) {
         s.inv

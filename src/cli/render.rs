@@ -77,6 +77,10 @@ pub struct RenderArgs {
     /// output name takes its extension.
     #[arg(long, value_name = "FORMAT", value_parser = parse_format, default_value = "png")]
     pub format: crate::image_out::OutputFormat,
+    /// Declare a float before the scene is read, as POV-Ray's `Declare=NAME=VALUE`
+    /// (repeatable).
+    #[arg(long, value_name = "NAME=VALUE", value_parser = crate::options::parse_declare)]
+    pub declare: Vec<(String, f64)>,
     /// Render only the K-th of N bands of whole block rows and write it as a part for
     /// `povrs merge` (`auto/N`: K from SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX or
     /// PARALLEL_SEQ).
@@ -231,6 +235,7 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         file_access,
         shard: None,
         output_format: a.format,
+        declares: a.declare,
     };
     let options = RenderOptions {
         shard: a

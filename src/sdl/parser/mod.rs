@@ -73,6 +73,8 @@ pub struct ParseContext {
     /// Whether expressions run from programs made the first time they are read
     /// (`parser/compiled.rs`); the values are the same either way.
     pub compiled_expressions: bool,
+    /// Floats declared before the scene is read (`Declare=NAME=VALUE`, `--declare`).
+    pub declares: Vec<(String, f64)>,
 }
 
 impl Default for ParseContext {
@@ -89,6 +91,7 @@ impl Default for ParseContext {
             echo_debug: false,
             file_access: crate::file_access::FileAccess::default(),
             compiled_expressions: true,
+            declares: Vec::new(),
         }
     }
 }
@@ -190,6 +193,9 @@ impl<'a> Parser<'a> {
             symbols: {
                 let mut s = SymbolTables::default();
                 s.lasting_text(&sources.get(0).text);
+                for (name, x) in &ctx.declares {
+                    s.declare_global(name, Value::float(*x), Span::default());
+                }
                 s
             },
             used_symbol: None,
