@@ -564,34 +564,34 @@ fn bad_ini_files_fail_with_their_place_and_write_nothing() {
     let out = povrs(&["missing.ini", "+Iscene.pov"], &dir);
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("missing.ini"));
-    fs::write(
-        dir.join("bad.ini"),
-        "Input_File_Name=scene.pov\n\nWidth=abc\n",
-    )
-    .unwrap();
-    let out = povrs(&["bad.ini"], &dir);
-    assert!(!out.status.success());
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        stderr.contains("bad.ini:3:") && stderr.contains("abc"),
-        "{stderr}"
-    );
-    fs::write(dir.join("nokey.ini"), "Input_File_Name=scene.pov\n= 3\n").unwrap();
-    let out = povrs(&["+W8", "+H8", "nokey.ini"], &dir);
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("nokey.ini:2:"));
-    fs::write(
-        dir.join("nested.ini"),
-        "Input_File_Name=scene.pov\nnone_such\n",
-    )
-    .unwrap();
-    let out = povrs(&["nested.ini"], &dir);
-    assert!(!out.status.success());
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        stderr.contains("nested.ini:2:") && stderr.contains("none_such"),
-        "{stderr}"
-    );
+    // (file, its text, the arguments, what the message must hold)
+    let cases: [(&str, &str, &[&str], &[&str]); 3] = [
+        (
+            "bad.ini",
+            "Input_File_Name=scene.pov\n\nWidth=abc\n",
+            &["bad.ini"],
+            &["bad.ini:3:", "abc"],
+        ),
+        (
+            "nokey.ini",
+            "Input_File_Name=scene.pov\n= 3\n",
+            &["+W8", "+H8", "nokey.ini"],
+            &["nokey.ini:2:"],
+        ),
+        (
+            "nested.ini",
+            "Input_File_Name=scene.pov\nnone_such\n",
+            &["nested.ini"],
+            &["nested.ini:2:", "none_such"],
+        ),
+    ];
+    for (file, text, args, says) in cases {
+        fs::write(dir.join(file), text).unwrap();
+        let out = povrs(args, &dir);
+        assert!(!out.status.success());
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(says.iter().all(|s| stderr.contains(s)), "{stderr}");
+    }
     let pngs = fs::read_dir(&dir)
         .unwrap()
         .filter(|e| {
