@@ -613,12 +613,7 @@ fn an_ini_file_renders_as_pov_ray_renders_it() {
     }
     let dir = tmp_scratch("ini-povray");
     write_ini_scene(&dir);
-    let ours = povrs(&["test.ini[Big]", "Output_File_Name=ours.png"], &dir);
-    assert!(
-        ours.status.success(),
-        "{}",
-        String::from_utf8_lossy(&ours.stderr)
-    );
+    common::ok(povrs(&["test.ini[Big]", "Output_File_Name=ours.png"], &dir));
     let theirs = Command::new("povray")
         .args(["test.ini[Big]", "Output_File_Name=theirs.png"])
         .current_dir(&dir)

@@ -6,18 +6,9 @@ mod common;
 
 use std::fs;
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Command;
 
-use common::povrs;
-
-fn ok(out: Output) -> Output {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
+use common::{ok, povrs};
 
 /// A fresh scratch folder under `target/`.
 fn scratch(name: &str) -> PathBuf {

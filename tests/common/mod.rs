@@ -43,3 +43,13 @@ pub fn povray_or_skip(test: &str) -> bool {
     }
     found
 }
+
+/// `out`, after checking the run succeeded (its standard error shown if not).
+pub fn ok(out: Output) -> Output {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
