@@ -15,6 +15,7 @@
 #![warn(missing_docs)]
 
 pub mod accel;
+pub mod animation;
 pub mod cli;
 pub mod compare;
 mod error;
@@ -100,6 +101,10 @@ pub fn load_source_file_with(
         echo_debug: options.echo_debug,
         system_includes: options.system_includes,
         declares: options.declares.clone(),
+        frame: options.frame,
+        input_file_name: Path::new(&file.name)
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned()),
         ..Default::default()
     };
     let access = ctx.file_access.clone();

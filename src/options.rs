@@ -73,6 +73,8 @@ pub struct RenderOptions {
     pub output_format: crate::image_out::OutputFormat,
     /// Floats declared before the scene is read (POV-Ray's `Declare=NAME=VALUE`).
     pub declares: Vec<(String, f64)>,
+    /// The clock and frame values the scene's parse sees (an animation's frame, or `+K`).
+    pub frame: crate::animation::FrameClock,
 }
 
 impl Default for RenderOptions {
@@ -94,6 +96,7 @@ impl Default for RenderOptions {
             shard: None,
             output_format: Default::default(),
             declares: Vec::new(),
+            frame: crate::animation::FrameClock::default(),
         }
     }
 }

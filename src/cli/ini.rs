@@ -420,7 +420,7 @@ mod tests {
     fn unknown_unsupported_and_shell_keys_warn_by_name() {
         let inv = run(
             "Frobnicate=3\nStart_Row=10\nPre_Scene_Command=rm -rf x\nOutput_Alpha=on\n\
-             Bits_Per_Color=12\nCyclic_Animation=on\nOutput_Alpha=off\nDeclare=A=1\n",
+             Bits_Per_Color=12\nField_Render=on\nOutput_Alpha=off\nDeclare=A=1\n",
             None,
         )
         .unwrap();
@@ -431,7 +431,7 @@ mod tests {
         assert!(w[2].contains("Pre_Scene_Command") && w[2].contains("was not run"));
         assert!(w[3].contains("Output_Alpha"));
         assert!(w[4].contains("Bits_Per_Color"));
-        assert!(w[5].starts_with("t.ini:6: ") && w[5].contains("Cyclic_Animation"));
+        assert!(w[5].starts_with("t.ini:6: ") && w[5].contains("Field_Render"));
         assert_eq!(inv.options.declares, vec![("A".to_string(), 1.0)]);
     }
 

@@ -27,6 +27,11 @@ pub struct PovInvocation {
     pub verbose: Option<bool>,
     /// Render options.
     pub options: RenderOptions,
+    /// The clock and frame options (`+K`, `+KFI`, `+KFF`, `+KI`, `+KF`, `+KC`, `+SF`,
+    /// `+EF`, `+STP`).
+    pub animation: crate::animation::AnimationOptions,
+    /// `+C` (`Continue_Trace`): leave an output file that already exists as it is.
+    pub continue_trace: bool,
     /// Switches that were accepted but have no effect in povrs, or were not understood.
     pub warnings: Vec<String>,
 }
@@ -53,6 +58,8 @@ impl Default for Settings {
                 write_file: true,
                 verbose: None,
                 options: RenderOptions::default(),
+                animation: Default::default(),
+                continue_trace: false,
                 warnings: Vec::new(),
             },
             antialias: false,
@@ -175,15 +182,15 @@ pub const OPTIONS: &[OptionRow] = &[
     row(None, Some("Warning_File"), Value, text_stream),
     row(Some("GP"), Some("Append_File"), Bool, no_effect),
     // Animation.
-    row(Some("K"), Some("Clock"), Value, unsupported),
-    row(Some("KFI"), Some("Initial_Frame"), Value, unsupported),
-    row(Some("KFF"), Some("Final_Frame"), Value, unsupported),
-    row(Some("KI"), Some("Initial_Clock"), Value, unsupported),
-    row(Some("KF"), Some("Final_Clock"), Value, unsupported),
-    row(Some("SF"), Some("Subset_Start_Frame"), Value, unsupported),
-    row(Some("EF"), Some("Subset_End_Frame"), Value, unsupported),
-    row(Some("STP"), Some("Frame_Step"), Value, unsupported),
-    row(Some("KC"), Some("Cyclic_Animation"), Bool, unsupported),
+    row(Some("K"), Some("Clock"), Value, clock),
+    row(Some("KFI"), Some("Initial_Frame"), Value, initial_frame),
+    row(Some("KFF"), Some("Final_Frame"), Value, final_frame),
+    row(Some("KI"), Some("Initial_Clock"), Value, initial_clock),
+    row(Some("KF"), Some("Final_Clock"), Value, final_clock),
+    row(Some("SF"), Some("Subset_Start_Frame"), Value, subset_start),
+    row(Some("EF"), Some("Subset_End_Frame"), Value, subset_end),
+    row(Some("STP"), Some("Frame_Step"), Value, frame_step),
+    row(Some("KC"), Some("Cyclic_Animation"), Bool, cyclic),
     row(Some("UF"), Some("Field_Render"), Bool, unsupported),
     row(Some("UO"), Some("Odd_Field"), Bool, unsupported),
     // Parts of the image, parsing and output that povrs does not implement.
@@ -193,7 +200,7 @@ pub const OPTIONS: &[OptionRow] = &[
     row(Some("EC"), Some("End_Column"), Value, unsupported),
     row(None, Some("Declare"), Value, declare),
     row(Some("HI"), Some("Include_Header"), Value, unsupported),
-    row(Some("C"), Some("Continue_Trace"), Bool, unsupported),
+    row(Some("C"), Some("Continue_Trace"), Bool, continue_trace),
     row(Some("GI"), Some("Create_Ini"), Value, unsupported),
     row(None, Some("File_Gamma"), Value, unsupported),
     row(None, Some("Dither"), Bool, unsupported),
@@ -455,6 +462,73 @@ fn version(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
         "`{}`: the language version option is not supported yet; use #version",
         a.shown
     ));
+    Ok(())
+}
+
+fn clock(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.clock = Some(num(a)?);
+    Ok(())
+}
+
+/// A frame number: an integer (POV-Ray's option type), written with or without a
+/// fraction that is dropped.
+fn frame_number(a: &OptionArg) -> Result<i64, String> {
+    let v = a.value.unwrap_or("").trim();
+    v.parse::<i64>()
+        .ok()
+        .or_else(|| {
+            v.parse::<f64>()
+                .ok()
+                .filter(|f| f.is_finite() && f.abs() < 1e15)
+                .map(|f| f as i64)
+        })
+        .ok_or_else(|| format!("`{}`: `{v}` is not a frame number", a.shown))
+}
+
+fn initial_frame(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.initial_frame = Some(frame_number(a)?);
+    Ok(())
+}
+
+fn final_frame(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.final_frame = Some(frame_number(a)?);
+    Ok(())
+}
+
+fn initial_clock(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.initial_clock = Some(num(a)?);
+    Ok(())
+}
+
+fn final_clock(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.final_clock = Some(num(a)?);
+    Ok(())
+}
+
+fn subset_start(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.subset_start = Some(num(a)?);
+    Ok(())
+}
+
+fn subset_end(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.subset_end = Some(num(a)?);
+    Ok(())
+}
+
+fn frame_step(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.frame_step = Some(frame_number(a)?);
+    Ok(())
+}
+
+/// `+KC`, `-KC`, `Cyclic_Animation=bool`.
+fn cyclic(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.animation.cyclic = a.on.unwrap_or(true);
+    Ok(())
+}
+
+/// `+C`, `-C`, `Continue_Trace=bool`.
+fn continue_trace(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    s.inv.continue_trace = a.on.unwrap_or(true);
     Ok(())
 }
 

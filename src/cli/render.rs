@@ -86,12 +86,77 @@ pub struct RenderArgs {
     /// PARALLEL_SEQ).
     #[arg(long, value_name = "K/N", value_parser = crate::render::shard::Shard::parse)]
     pub shard: Option<crate::render::shard::Shard>,
+    /// The `clock` of a single frame (POV-Ray +K); sets `clock_on`.
+    #[arg(long, value_name = "VALUE", allow_negative_numbers = true)]
+    pub clock: Option<f64>,
+    /// Render an animation of these frames (POV-Ray +KFI and +KFF); the output name is
+    /// numbered as POV-Ray numbers it (`-o f.png` writes f01.png, f02.png, …).
+    #[arg(long, value_name = "FIRST:LAST", value_parser = parse_frames)]
+    pub frames: Option<(i64, i64)>,
+    /// The clock at the first and the last frame (POV-Ray +KI and +KF; default 0:1).
+    #[arg(long, value_name = "START:END", value_parser = parse_clock_range, allow_hyphen_values = true)]
+    pub clock_range: Option<(f64, f64)>,
+    /// A cyclic animation (POV-Ray +KC): the last frame stops one step short of the
+    /// final clock.
+    #[arg(long)]
+    pub cyclic: bool,
+    /// Render only these frames of the animation (POV-Ray +SF and +EF): frame numbers,
+    /// or fractions of the frames between 0 and 1; either side may be empty.
+    #[arg(long, value_name = "START:END", value_parser = parse_subset)]
+    pub subset: Option<(Option<f64>, Option<f64>)>,
+    /// Render every N-th frame (POV-Ray +STP).
+    #[arg(long, value_name = "N")]
+    pub frame_step: Option<i64>,
+    /// Leave output files that already exist as they are (POV-Ray +C): a re-run of an
+    /// animation renders only the frames still missing.
+    #[arg(long = "continue")]
+    pub continue_trace: bool,
     /// Print nothing but errors (POV-Ray -V).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
     /// Print render statistics: times, rays, samples per pixel (POV-Ray +V).
     #[arg(short, long)]
     pub verbose: bool,
+}
+
+/// Two values `A:B` of `--frames`, `--clock-range` and `--subset`, each read by `one`.
+fn pair<T>(s: &str, one: impl Fn(&str) -> Result<T, String>) -> Result<(T, T), String> {
+    let (a, b) = s
+        .split_once(':')
+        .ok_or_else(|| format!("`{s}`: expected START:END"))?;
+    Ok((one(a.trim())?, one(b.trim())?))
+}
+
+/// A value of `--frames`.
+fn parse_frames(s: &str) -> Result<(i64, i64), String> {
+    pair(s, |v| {
+        v.parse()
+            .map_err(|_| format!("`{v}` is not a frame number"))
+    })
+}
+
+/// A value of `--clock-range`.
+fn parse_clock_range(s: &str) -> Result<(f64, f64), String> {
+    pair(s, |v| {
+        v.parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| format!("`{v}` is not a number"))
+    })
+}
+
+/// A value of `--subset`.
+fn parse_subset(s: &str) -> Result<(Option<f64>, Option<f64>), String> {
+    pair(s, |v| {
+        if v.is_empty() {
+            return Ok(None);
+        }
+        v.parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .map(Some)
+            .ok_or_else(|| format!("`{v}` is not a frame number or fraction"))
+    })
 }
 
 /// A value of `--format`.
@@ -225,7 +290,7 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
             ..Default::default()
         }),
         threads: a.threads,
-        library_paths: a.library_paths,
+        library_paths: a.library_paths.clone(),
         shading: a.shading.into(),
         max_pixels: a.max_pixels,
         max_file_bytes: a.max_file_size,
@@ -235,18 +300,20 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         file_access,
         shard: None,
         output_format: a.format,
-        declares: a.declare,
+        declares: a.declare.clone(),
+        frame: Default::default(),
     };
-    let options = RenderOptions {
-        shard: a
-            .shard
-            .map(|s| shard_band(s, &a.scene, &options))
-            .transpose()?,
-        ..options
+    let animation = crate::animation::AnimationOptions {
+        clock: a.clock,
+        initial_frame: a.frames.map(|f| f.0),
+        final_frame: a.frames.map(|f| f.1),
+        initial_clock: a.clock_range.map(|c| c.0),
+        final_clock: a.clock_range.map(|c| c.1),
+        cyclic: a.cyclic,
+        subset_start: a.subset.and_then(|s| s.0),
+        subset_end: a.subset.and_then(|s| s.1),
+        frame_step: a.frame_step,
     };
-    let output = a
-        .output
-        .unwrap_or_else(|| a.scene.with_extension(a.format.extension()));
     let verbosity = if a.quiet {
         Verbosity::Quiet
     } else if a.verbose {
@@ -254,7 +321,120 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
     } else {
         Verbosity::Normal
     };
-    render_to_file(&a.scene, Some(&output), &options, verbosity)
+    let run = FrameRun {
+        scene: &a.scene,
+        output: a.output.as_deref(),
+        // `-o` names the file of a still exactly; POV-Ray's naming applies otherwise.
+        literal_output: true,
+        write_file: true,
+        // The output named on povrs's own command line is the user's choice.
+        check_output: false,
+        continue_trace: a.continue_trace,
+        shard: a.shard,
+        verbosity,
+    };
+    run.render(&options, &animation)
+}
+
+/// One render of a scene, a still or an animation's frames, as a command line asks.
+struct FrameRun<'a> {
+    /// The scene file.
+    scene: &'a Path,
+    /// The output name given, if any.
+    output: Option<&'a Path>,
+    /// Whether a still's output is written under the name given as it is (`povrs render
+    /// -o`), rather than named by POV-Ray's rules.
+    literal_output: bool,
+    /// Whether to write files at all (`-F` off).
+    write_file: bool,
+    /// Whether the output files pass the write rules of `options.file_access`, as
+    /// POV-Ray checks them before each frame.
+    check_output: bool,
+    /// `+C`: leave existing output files as they are.
+    continue_trace: bool,
+    /// The shard of each frame to render.
+    shard: Option<crate::render::shard::Shard>,
+    /// How much to print.
+    verbosity: Verbosity,
+}
+
+impl FrameRun<'_> {
+    /// Renders the still or every frame of the animation that `animation` makes.
+    fn render(
+        &self,
+        options: &RenderOptions,
+        animation: &crate::animation::AnimationOptions,
+    ) -> Result<(), Error> {
+        let frames = animation.animation().map_err(Error::Options)?;
+        let Some(anim) = frames else {
+            let options = RenderOptions {
+                frame: animation.still_clock(),
+                ..options.clone()
+            };
+            return self.frame(&options, None);
+        };
+        if anim.frames.first().is_some_and(|f| f.clock.clock.is_nan()) {
+            eprintln!(
+                "povrs: warning: the initial and final frames are equal ({}), so `clock` is not a number, as in POV-Ray; give Final_Frame a larger value",
+                anim.start
+            );
+        }
+        let total = anim.frames.len();
+        for (i, f) in anim.frames.iter().enumerate() {
+            if self.verbosity != Verbosity::Quiet {
+                eprintln!(
+                    "povrs: frame {} of {total} (frame {}, clock {})",
+                    i + 1,
+                    f.number,
+                    f.clock.clock
+                );
+            }
+            let options = RenderOptions {
+                frame: f.clock,
+                ..options.clone()
+            };
+            self.frame(&options, Some((f.number, anim.digits)))?;
+        }
+        Ok(())
+    }
+
+    /// Renders one frame (`number` and digit count in an animation, `None` for a still).
+    fn frame(&self, options: &RenderOptions, number: Option<(i64, usize)>) -> Result<(), Error> {
+        let output = self.write_file.then(|| match (self.output, number) {
+            (Some(o), None) if self.literal_output => o.to_path_buf(),
+            _ => crate::animation::output_path(
+                self.output,
+                self.scene,
+                &format!(".{}", options.output_format.extension()),
+                number,
+            ),
+        });
+        if let Some(out) = &output {
+            if self.check_output {
+                options
+                    .file_access
+                    .check(out, crate::file_access::Access::Write)
+                    .map_err(|r| Error::Options(format!("the output file: {r}")))?;
+            }
+            if self.continue_trace && std::fs::metadata(out).is_ok_and(|m| m.len() > 0) {
+                if self.verbosity != Verbosity::Quiet {
+                    eprintln!(
+                        "povrs: {} already exists and continue (+C) is on; skipping",
+                        out.display()
+                    );
+                }
+                return Ok(());
+            }
+        }
+        let options = RenderOptions {
+            shard: self
+                .shard
+                .map(|s| shard_band(s, self.scene, options))
+                .transpose()?,
+            ..options.clone()
+        };
+        render_to_file(self.scene, output.as_deref(), &options, self.verbosity)
+    }
 }
 
 /// The band of shard `s` of the render of `scene` with `options`, keyed by the scene's
@@ -267,8 +447,13 @@ fn shard_band(
     let (top, bottom) = s.rows(options.height).map_err(Error::Options)?;
     let text = std::fs::read(scene).map_err(|e| Error::io(scene, e))?;
     let settings = format!(
-        "{}x{} {:?} {:?}",
-        options.width, options.height, options.antialias, options.shading
+        "{}x{} {:?} {:?} {:?} {:?}",
+        options.width,
+        options.height,
+        options.antialias,
+        options.shading,
+        options.declares,
+        options.frame
     );
     Ok(crate::render::shard::Band {
         shard: s,
@@ -280,7 +465,8 @@ fn shard_band(
 
 /// Runs a POV-Ray style command line (`+Iscene.pov +W640 ...`, INI files, `Key=Value`
 /// options; without the program name). INI files named inside INI files pass the
-/// installed `povray.conf` rules, as the scene's include files do.
+/// installed `povray.conf` rules, as the scene's include files do, and so do the output
+/// files, as POV-Ray checks them.
 pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
     let file_access = crate::file_access::FileAccess::load();
     let inv = pov_switches::parse(args, &file_access).map_err(Error::Options)?;
@@ -292,11 +478,6 @@ pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
             "no scene file given (use +Iscene.pov or name the file)".into(),
         ));
     };
-    let output = inv.write_file.then(|| {
-        inv.output
-            .clone()
-            .unwrap_or_else(|| input.with_extension(inv.options.output_format.extension()))
-    });
     let verbosity = match inv.verbose {
         Some(false) => Verbosity::Quiet,
         Some(true) => Verbosity::Verbose,
@@ -307,7 +488,17 @@ pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
         echo_debug: verbosity != Verbosity::Quiet,
         ..inv.options.clone()
     };
-    render_to_file(&input, output.as_deref(), &options, verbosity)
+    let run = FrameRun {
+        scene: &input,
+        output: inv.output.as_deref(),
+        literal_output: false,
+        write_file: inv.write_file,
+        check_output: true,
+        continue_trace: inv.continue_trace,
+        shard: None,
+        verbosity,
+    };
+    run.render(&options, &inv.animation)
 }
 
 /// Renders `scene` and writes the PNG to `output` (nothing when `None`), with a progress

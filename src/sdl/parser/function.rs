@@ -473,7 +473,7 @@ impl<'a> Parser<'a> {
             "pi" => c.emit(Op::Const(std::f64::consts::PI), 1),
             "true" | "yes" | "on" => c.emit(Op::Const(1.0), 1),
             "false" | "no" | "off" => c.emit(Op::Const(0.0), 1),
-            "clock" => c.emit(Op::Const(self.ctx.clock), 1),
+            "clock" => c.emit(Op::Const(self.ctx.frame.clock), 1),
             "min" | "max" | "select" => {
                 self.expect_punct_with('(', || format!("after `{w}`"))?;
                 let mut n = 0u8;

@@ -63,8 +63,13 @@ pub struct ParseContext {
     pub max_loop_iterations: u64,
     /// Largest include file read, in bytes.
     pub max_file_bytes: u64,
-    /// The `clock` value (`+K`).
-    pub clock: f64,
+    /// The `clock` and `clock_on` values and the frame identifiers declared before the
+    /// scene is read (`clock_delta`, `frame_number`, …): those of a still without a clock
+    /// unless an animation or `+K` sets them.
+    pub frame: crate::animation::FrameClock,
+    /// The scene file's name without its folder, declared as the string
+    /// `input_file_name` as POV-Ray declares it.
+    pub input_file_name: Option<String>,
     /// Whether `#debug` text is written to standard error as it is met (it is always
     /// kept in [`SceneFile::debug`]).
     pub echo_debug: bool,
@@ -87,7 +92,8 @@ impl Default for ParseContext {
             system_includes: true,
             max_loop_iterations: DEFAULT_MAX_LOOP_ITERATIONS,
             max_file_bytes: 1 << 30,
-            clock: 0.0,
+            frame: crate::animation::FrameClock::default(),
+            input_file_name: None,
             echo_debug: false,
             file_access: crate::file_access::FileAccess::default(),
             compiled_expressions: true,
@@ -195,6 +201,13 @@ impl<'a> Parser<'a> {
                 s.lasting_text(&sources.get(0).text);
                 for (name, x) in &ctx.declares {
                     s.declare_global(name, Value::float(*x), Span::default());
+                }
+                // After the user's, as POV-Ray appends them to the same list.
+                if let Some(f) = &ctx.input_file_name {
+                    s.declare_global("input_file_name", Value::Str(f.clone()), Span::default());
+                }
+                for (name, x) in ctx.frame.declared() {
+                    s.declare_global(name, Value::float(x), Span::default());
                 }
                 s
             },
