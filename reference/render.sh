@@ -117,17 +117,17 @@ os.replace(tmp, dst)
 PY
 }
 
-# Read the manifest: id scene width height aa min_psnr min_within2.
+# Read the manifest: id scene width height aa min_psnr min_within2 [clock].
 ids=()
-declare -A scene_of width_of height_of aa_of
+declare -A scene_of width_of height_of aa_of clock_of
 line_no=0
 while IFS= read -r line || [[ -n "$line" ]]; do
     line_no=$((line_no + 1))
     line=${line%%#*}
     read -r -a cols <<<"$line" || true
     ((${#cols[@]} == 0)) && continue
-    if ((${#cols[@]} != 7)); then
-        echo "render.sh: $manifest:$line_no: expected 7 columns, found ${#cols[@]}" >&2
+    if ((${#cols[@]} != 7 && ${#cols[@]} != 8)); then
+        echo "render.sh: $manifest:$line_no: expected 7 or 8 columns, found ${#cols[@]}" >&2
         exit 1
     fi
     id=${cols[0]}
@@ -148,6 +148,7 @@ while IFS= read -r line || [[ -n "$line" ]]; do
     width_of[$id]=${cols[2]}
     height_of[$id]=${cols[3]}
     aa_of[$id]=${cols[4]}
+    clock_of[$id]=${cols[7]:-}
 done <"$manifest"
 
 if ((${#wanted[@]} > 0)); then
@@ -179,6 +180,9 @@ for id in "${ids[@]}"; do
     # POV-Ray looks for image files in the current folder and the library paths, not
     # beside the scene: add the scene's folder as a library path.
     opts=("+I$scene" "+O$raw" "+W$w" "+H$h" "+L$(dirname "$scene")" -D -V -GA +WT1 +FN8 "${aa_opts[@]}")
+    if [[ -n ${clock_of[$id]} ]]; then
+        opts+=("+K${clock_of[$id]}")
+    fi
     printf '%-20s %-28s %4sx%-4s aa %-4s ... ' "$id" "${scene_of[$id]}" "$w" "$h" "$aa"
     if ! povray "${opts[@]}" >"$work/$id.log" 2>&1 || [[ ! -s "$raw" ]]; then
         echo "FAILED"

@@ -2,7 +2,7 @@
 //! render, at what size and anti-aliasing, and how closely povrs must match it.
 //!
 //! One implementation shared by `povrs check`, `povrs contact-sheet` and the fidelity
-//! tests. Each non-comment line has seven columns:
+//! tests. Each non-comment line has seven columns, and an optional eighth:
 //!
 //! ```text
 //! # id          scene                 width height aa   min_psnr min_within2
@@ -11,7 +11,9 @@
 //! ```
 //!
 //! `aa` is `off` or an anti-aliasing threshold (method 1, depth 3, jitter on: POV-Ray's
-//! defaults); `min_within2` is `-` for no limit. `#` starts a comment anywhere on a line.
+//! defaults); `min_within2` is `-` for no limit; the eighth column, when present, is the
+//! `clock` of the render (`+K`), so that frames of an animation have references. `#`
+//! starts a comment anywhere on a line.
 
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
@@ -38,6 +40,9 @@ pub struct Entry {
     pub min_psnr: f64,
     /// Lowest accepted percentage of pixels within 2 levels; `None` for `-`.
     pub min_within2: Option<f64>,
+    /// The optional eighth column: the `clock` of the render (POV-Ray's `+K`), for
+    /// frames of an animation; `None` when absent.
+    pub clock: Option<f64>,
 }
 
 impl Entry {
@@ -51,6 +56,11 @@ impl Entry {
                 threshold,
                 ..Default::default()
             }),
+            frame: crate::animation::AnimationOptions {
+                clock: self.clock,
+                ..Default::default()
+            }
+            .still_clock(),
             ..Default::default()
         }
     }
@@ -77,6 +87,9 @@ impl Entry {
             s.push("+R3".into());
         } else {
             s.push("-A".into());
+        }
+        if let Some(k) = self.clock {
+            s.push(format!("+K{k}"));
         }
         s
     }
@@ -118,10 +131,10 @@ pub fn parse(text: &str) -> Result<Vec<Entry>, String> {
         if cols.is_empty() {
             continue;
         }
-        if cols.len() != 7 {
+        if cols.len() != 7 && cols.len() != 8 {
             return Err(format!(
-                "manifest line {line_no}: expected 7 columns \
-                 (id scene width height aa min_psnr min_within2), found {}",
+                "manifest line {line_no}: expected 7 or 8 columns \
+                 (id scene width height aa min_psnr min_within2 [clock]), found {}",
                 cols.len()
             ));
         }
@@ -166,6 +179,7 @@ pub fn parse(text: &str) -> Result<Vec<Entry>, String> {
             aa_text: cols[4].to_string(),
             min_psnr: number("min_psnr", cols[5])?,
             min_within2,
+            clock: cols.get(7).map(|k| number("clock", k)).transpose()?,
         });
     }
     Ok(entries)

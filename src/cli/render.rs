@@ -414,7 +414,11 @@ impl FrameRun<'_> {
                 options
                     .file_access
                     .check(out, crate::file_access::Access::Write)
-                    .map_err(|r| Error::Options(format!("the output file: {r}")))?;
+                    .map_err(|r| {
+                        Error::Options(format!(
+                            "the output file: {r}; on a POV-Ray command line, permit the folder in ~/.povray/3.7/povray.conf (`read+write* = DIR` under [Permitted Paths])"
+                        ))
+                    })?;
             }
             if self.continue_trace && std::fs::metadata(out).is_ok_and(|m| m.len() > 0) {
                 if self.verbosity != Verbosity::Quiet {

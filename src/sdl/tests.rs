@@ -1089,3 +1089,51 @@ fn sky_sphere_fog_and_rainbow_declared_and_extended() {
     // Only one of each statement made it into the scene; the declarations are not.
     assert_eq!(s.items.len(), 3);
 }
+
+#[test]
+fn frame_identifiers_are_declared_before_the_scene_as_in_pov_ray() {
+    let radius = |ctx: ParseContext, expr: &str| {
+        let f = SourceFile::new("t.pov", &format!("sphere {{ 0, {expr} }}"));
+        let ast = parse_scene(&f, ctx).unwrap();
+        let Item::Object(o) = &ast.items[0].value else {
+            panic!("not an object")
+        };
+        let ShapeNode::Sphere { radius, .. } = o.shape else {
+            panic!("not a sphere")
+        };
+        radius
+    };
+    let frame = crate::animation::FrameClock {
+        clock: 0.25,
+        clock_on: true,
+        clock_delta: 0.5,
+        frame_number: 7.0,
+        initial_frame: 3.0,
+        final_frame: 9.0,
+        initial_clock: 2.0,
+        final_clock: 4.0,
+    };
+    let ctx = ParseContext {
+        frame,
+        input_file_name: Some("scene.pov".into()),
+        ..Default::default()
+    };
+    let sum = "clock + 10*clock_on + 100*clock_delta + 1000*frame_number \
+               + 1e4*initial_frame + 1e5*final_frame + 1e6*initial_clock + 1e7*final_clock";
+    assert_eq!(radius(ctx.clone(), sum), 42_937_060.25);
+    // A still: everything 0; the identifiers exist (#ifdef) and can be declared again.
+    assert_eq!(radius(ParseContext::default(), sum), 0.0);
+    let f = SourceFile::new(
+        "t.pov",
+        "#ifdef (frame_number) #declare frame_number = 5; #end\n\
+         #if (strcmp(input_file_name, \"scene.pov\") = 0) sphere { 0, frame_number } #end",
+    );
+    let ast = parse_scene(&f, ctx).unwrap();
+    let Item::Object(o) = &ast.items[0].value else {
+        panic!("not an object")
+    };
+    let ShapeNode::Sphere { radius, .. } = o.shape else {
+        panic!("not a sphere")
+    };
+    assert_eq!(radius, 5.0);
+}
