@@ -1093,7 +1093,7 @@ fn sky_sphere_fog_and_rainbow_declared_and_extended() {
 #[test]
 fn frame_identifiers_are_declared_before_the_scene_as_in_pov_ray() {
     let radius = |ctx: ParseContext, expr: &str| {
-        let f = SourceFile::new("t.pov", &format!("sphere {{ 0, {expr} }}"));
+        let f = SourceFile::new("t.pov", format!("sphere {{ 0, {expr} }}"));
         let ast = parse_scene(&f, ctx).unwrap();
         let Item::Object(o) = &ast.items[0].value else {
             panic!("not an object")
