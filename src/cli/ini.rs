@@ -210,6 +210,12 @@ pub fn apply_item(
     read_file(s, &path, label, access, depth + 1)
 }
 
+/// Reads the `povray.ini` POV-Ray reads before its command line (see
+/// [`crate::sdl::include::default_ini`]), as an INI file named on the command line.
+pub fn apply_default_ini(s: &mut Settings, path: &Path, access: &FileAccess) -> Result<(), String> {
+    read_file(s, path, None, access, 1)
+}
+
 /// Where a nested INI file is: as named when absolute, else in the current folder, then
 /// in each library path.
 fn locate(name: &str, library_paths: &[PathBuf]) -> Result<PathBuf, String> {
@@ -504,10 +510,11 @@ mod tests {
             "Height=40".into(),
         ]
         .into();
-        let inv = pov_switches::parse(&args, &FileAccess::nothing("t")).unwrap();
+        let inv = pov_switches::parse_after(&args, &FileAccess::nothing("t"), None).unwrap();
         assert_eq!((inv.options.width, inv.options.height), (20, 40));
         let e =
-            pov_switches::parse(&["missing.ini".into()], &FileAccess::unrestricted()).unwrap_err();
+            pov_switches::parse_after(&["missing.ini".into()], &FileAccess::unrestricted(), None)
+                .unwrap_err();
         assert!(e.contains("missing.ini"), "{e}");
         let _ = std::fs::remove_dir_all(&dir);
     }

@@ -34,6 +34,11 @@ pub struct PovInvocation {
     pub continue_trace: bool,
     /// Switches that were accepted but have no effect in povrs, or were not understood.
     pub warnings: Vec<String>,
+    /// The `povray.ini` read before the command line, if any.
+    pub default_ini: Option<PathBuf>,
+    /// What that file asked that povrs does not do: shown with `+V` only, as the file
+    /// applies to every run.
+    pub notes: Vec<String>,
 }
 
 /// The settings as the switches and INI options given so far leave them; anti-aliasing
@@ -61,6 +66,8 @@ impl Default for Settings {
                 animation: Default::default(),
                 continue_trace: false,
                 warnings: Vec::new(),
+                default_ini: None,
+                notes: Vec::new(),
             },
             antialias: false,
             aa: AntialiasOptions::default(),
@@ -613,8 +620,28 @@ pub fn apply_switch(s: &mut Settings, arg: &str) -> Result<(), String> {
 
 /// Parses POV-Ray style arguments (without the program name), reading the INI files they
 /// name; `access` decides which INI files named inside INI files may be read.
+///
+/// The `povray.ini` POV-Ray reads first ([`crate::sdl::include::default_ini`]: `$POVINI`,
+/// `./povray.ini`, the user's, the system's) is read before the arguments, as POV-Ray
+/// reads it, so its settings (Debian's sets `Verbose=On` and the library paths) apply
+/// unless the command line changes them.
 pub fn parse(args: &[String], access: &FileAccess) -> Result<PovInvocation, String> {
+    parse_after(args, access, crate::sdl::include::default_ini().as_deref())
+}
+
+/// Parses like [`parse`], reading `default_ini` (if any) in place of the `povray.ini`
+/// POV-Ray would read.
+pub fn parse_after(
+    args: &[String],
+    access: &FileAccess,
+    default_ini: Option<&std::path::Path>,
+) -> Result<PovInvocation, String> {
     let mut s = Settings::default();
+    if let Some(ini) = default_ini {
+        ini::apply_default_ini(&mut s, ini, access)?;
+        s.inv.notes = std::mem::take(&mut s.inv.warnings);
+        s.inv.default_ini = Some(ini.to_path_buf());
+    }
     for arg in args {
         ini::apply_item(&mut s, arg, access, 0)?;
     }
@@ -630,7 +657,7 @@ mod tests {
     }
 
     fn parse(a: &[String]) -> Result<PovInvocation, String> {
-        super::parse(a, &FileAccess::unrestricted())
+        super::parse_after(a, &FileAccess::unrestricted(), None)
     }
 
     #[test]
@@ -700,6 +727,41 @@ mod tests {
         switches.sort();
         switches.dedup();
         assert_eq!((keys.len(), switches.len()), (k, s));
+    }
+
+    #[test]
+    fn the_default_povray_ini_comes_first() {
+        let dir = std::env::temp_dir().join(format!("povrs-default-ini-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let ini = dir.join("povray.ini");
+        std::fs::write(
+            &ini,
+            "Width = 320\nHeight = 240\nVerbose=On\nBounding_Threshold = 3\nLibrary_Path=\"/usr/share/povray-3.7/include\"\n",
+        )
+        .unwrap();
+        let inv = super::parse_after(
+            &args("+W100 scene.pov"),
+            &FileAccess::unrestricted(),
+            Some(&ini),
+        )
+        .unwrap();
+        let _ = std::fs::remove_dir_all(&dir);
+        // The command line wins over the file; what the file sets otherwise stays.
+        assert_eq!((inv.options.width, inv.options.height), (100, 240));
+        assert_eq!(inv.verbose, Some(true));
+        assert_eq!(
+            inv.options.library_paths,
+            vec![PathBuf::from("/usr/share/povray-3.7/include")]
+        );
+        assert_eq!(inv.default_ini, Some(ini));
+        // The file's unsupported keys are notes, not warnings.
+        assert!(inv.warnings.is_empty(), "{:?}", inv.warnings);
+        assert_eq!(inv.notes.len(), 1);
+        assert!(
+            inv.notes[0].contains("Bounding_Threshold"),
+            "{:?}",
+            inv.notes
+        );
     }
 
     #[test]

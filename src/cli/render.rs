@@ -477,6 +477,14 @@ pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
     for w in &inv.warnings {
         eprintln!("povrs: warning: {w}");
     }
+    if inv.verbose == Some(true) {
+        if let Some(ini) = &inv.default_ini {
+            eprintln!("povrs: read {} first, as POV-Ray does", ini.display());
+        }
+        for n in &inv.notes {
+            eprintln!("povrs: note: {n}");
+        }
+    }
     let Some(input) = inv.input.clone() else {
         return Err(Error::Options(
             "no scene file given (use +Iscene.pov or name the file)".into(),
