@@ -57,7 +57,9 @@ fn main() -> ExitCode {
     }
     povrs::image_out::exit_cleanly_on_signals();
     let args: Vec<String> = std::env::args().skip(1).collect();
-    if args
+    // povrs's file-rule flags may come before a POV-Ray style command line.
+    let pov_args = render::AccessFlags::take_from(&args).map_or(Vec::new(), |(_, rest)| rest);
+    if pov_args
         .first()
         .is_some_and(|first| pov_switches::looks_like_pov_command_line(first))
     {

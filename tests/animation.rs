@@ -283,3 +283,71 @@ fn pov_ray_renders_the_same_frames_and_names() {
         }
     }
 }
+
+#[test]
+fn shell_outs_run_only_where_allowed_in_pov_rays_order() {
+    let d = orbit_folder("shellout");
+    let outside = d.join("outside-target");
+    fs::write(
+        d.join("povray.conf"),
+        "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n[Permitted Paths]\nread+write = .\n",
+    )
+    .unwrap();
+    fs::write(
+        d.join("shell.ini"),
+        format!(
+            "orbit.ini\nWidth=16\nHeight=12\n\
+             Pre_Scene_Command=touch {}\n\
+             Pre_Frame_Command=echo pre-frame %n %k %o %w %h %s >> log.txt\n\
+             Post_Frame_Command=sh -c 'echo post-frame %n; test %n -ne 2' >> log.txt\n\
+             Post_Frame_Return=s\n\
+             Post_Scene_Command=echo post-scene %n 100%% >> log.txt\n",
+            outside.display()
+        ),
+    )
+    .unwrap();
+    // Forbidden: nothing runs, each key is named once, the frames still render.
+    let out = ok(povrs(
+        &["--povray-conf", "povray.conf", "shell.ini", "-V"],
+        &d,
+    ));
+    let err = String::from_utf8_lossy(&out.stderr);
+    for key in [
+        "Pre_Scene_Command",
+        "Pre_Frame_Command",
+        "Post_Frame_Command",
+    ] {
+        assert_eq!(
+            err.matches(&format!("`{key}`: shell-outs are forbidden"))
+                .count(),
+            1,
+            "{err}"
+        );
+    }
+    assert!(!outside.exists() && !d.join("log.txt").exists());
+    // A command that was not allowed counts as failed (exit 1), as in POV-Ray, so
+    // Post_Frame_Return=s stops after the first frame.
+    assert_eq!(pngs(&d), ["orbit1.png"]);
+    // Allowed: run in POV-Ray's order, with its substitutions; the post-frame command
+    // fails at frame 2, which skips the remaining frames; post-scene still runs.
+    for f in pngs(&d) {
+        fs::remove_file(d.join(f)).unwrap();
+    }
+    ok(povrs(
+        &[
+            "--povray-conf",
+            "povray.conf",
+            "--allow-shellout",
+            "shell.ini",
+            "-V",
+        ],
+        &d,
+    ));
+    assert!(outside.exists());
+    assert_eq!(
+        fs::read_to_string(d.join("log.txt")).unwrap(),
+        "pre-frame 1 0.000000 orbit1.png 16 12 orbit.pov\npost-frame 1\n\
+         pre-frame 2 0.250000 orbit2.png 16 12 orbit.pov\npost-frame 2\npost-scene 2 100%\n"
+    );
+    assert_eq!(pngs(&d), ["orbit1.png", "orbit2.png"]);
+}

@@ -12,4 +12,5 @@ pub mod progress;
 pub mod render;
 pub mod report;
 pub mod scratch;
+pub mod shellout;
 pub mod suite;

@@ -32,6 +32,8 @@ pub struct PovInvocation {
     pub animation: crate::animation::AnimationOptions,
     /// `+C` (`Continue_Trace`): leave an output file that already exists as it is.
     pub continue_trace: bool,
+    /// The shell-out commands and their return actions (`Pre_Scene_Command`, …).
+    pub shellouts: super::shellout::Shellouts,
     /// Switches that were accepted but have no effect in povrs, or were not understood.
     pub warnings: Vec<String>,
     /// The `povray.ini` read before the command line, if any.
@@ -65,6 +67,7 @@ impl Default for Settings {
                 options: RenderOptions::default(),
                 animation: Default::default(),
                 continue_trace: false,
+                shellouts: Default::default(),
                 warnings: Vec::new(),
                 default_ini: None,
                 notes: Vec::new(),
@@ -576,11 +579,13 @@ fn unsupported(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
+/// A shell-out key (`Pre_Scene_Command=…`, `Pre_Scene_Return=…`): kept, to be run
+/// where `[Shellout Security]` allows it.
 fn shell_command(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
-    s.inv.warnings.push(format!(
-        "`{}`: povrs does not run shell commands; the command was not run",
-        a.shown
-    ));
+    let key = a.shown.split('=').next().unwrap_or("").trim();
+    if !s.inv.shellouts.set(key, a.value.unwrap_or("")) {
+        return Err(format!("`{}`: not a shell-out key", a.shown));
+    }
     Ok(())
 }
 

@@ -66,7 +66,8 @@ pub struct RenderArgs {
     /// Let the scene read and write files in this folder and below (repeatable).
     #[arg(long, value_name = "DIR")]
     pub allow_write: Vec<PathBuf>,
-    /// Let ini files run shell commands (`[Shellout Security] allowed`).
+    /// Let shell commands run (`[Shellout Security] allowed`): the shell-outs of INI
+    /// files on a POV-Ray style command line (`povrs --allow-shellout scene.ini`).
     #[arg(long)]
     pub allow_shellout: bool,
     /// Stop with an error when one `#while` or `#for` loop has run this many times.
@@ -245,36 +246,101 @@ pub enum Verbosity {
     Verbose,
 }
 
-/// The file rules of `povrs render`: the installed `povray.conf` files (Debian's shipped
-/// rules when there are none) with the command line's changes.
-fn file_access_of(a: &RenderArgs) -> Result<crate::file_access::FileAccess, Error> {
-    use crate::file_access::{FileAccess, IoRestriction};
-    let mut access = match &a.povray_conf {
-        Some(f) => {
-            let text = std::fs::read_to_string(f).map_err(|e| Error::io(f, e))?;
-            let cwd = std::env::current_dir().map_err(|e| Error::io(Path::new("."), e))?;
-            FileAccess::parse(&text, &f.display().to_string(), &cwd)
+/// The file-rule flags of `povrs render`, which POV-Ray style command lines accept too.
+#[derive(Debug, Clone, Default)]
+pub struct AccessFlags {
+    /// `--povray-conf FILE`.
+    pub povray_conf: Option<PathBuf>,
+    /// `--io-restrictions LEVEL`.
+    pub io_restrictions: Option<String>,
+    /// `--allow-read DIR`, repeatable.
+    pub allow_read: Vec<PathBuf>,
+    /// `--allow-write DIR`, repeatable.
+    pub allow_write: Vec<PathBuf>,
+    /// `--allow-shellout`.
+    pub allow_shellout: bool,
+}
+
+impl AccessFlags {
+    /// Takes the flags out of a POV-Ray style command line, leaving the rest.
+    pub fn take_from(args: &[String]) -> Result<(AccessFlags, Vec<String>), Error> {
+        let mut flags = AccessFlags::default();
+        let mut rest = Vec::new();
+        let mut it = args.iter();
+        while let Some(a) = it.next() {
+            let (name, inline) = match a.split_once('=') {
+                Some((n, v)) if a.starts_with("--") => (n, Some(v.to_string())),
+                _ => (a.as_str(), None),
+            };
+            let mut value = |what: &str| -> Result<String, Error> {
+                inline
+                    .clone()
+                    .or_else(|| it.next().cloned())
+                    .ok_or_else(|| Error::Options(format!("`{name}` needs {what}")))
+            };
+            match name {
+                "--povray-conf" => flags.povray_conf = Some(value("a file")?.into()),
+                "--io-restrictions" => {
+                    let v = value("a level")?;
+                    if crate::file_access::IoRestriction::from_name(&v).is_none() {
+                        return Err(Error::Options(format!(
+                            "`--io-restrictions {v}`: expected none, read-only or restricted"
+                        )));
+                    }
+                    flags.io_restrictions = Some(v);
+                }
+                "--allow-read" => flags.allow_read.push(value("a folder")?.into()),
+                "--allow-write" => flags.allow_write.push(value("a folder")?.into()),
+                "--allow-shellout" => flags.allow_shellout = true,
+                _ => rest.push(a.clone()),
+            }
         }
-        None => FileAccess::load(),
-    };
-    if let Some(level) = a
-        .io_restrictions
-        .as_deref()
-        .and_then(IoRestriction::from_name)
-    {
-        access.restriction = level;
-        access.origin = format!("--io-restrictions {}", level.name());
+        Ok((flags, rest))
     }
-    for d in &a.allow_read {
-        access.permit(d, false);
+
+    /// The file rules: the installed `povray.conf` files (Debian's shipped rules when
+    /// there are none), or the one named, with the flags' changes.
+    pub fn file_access(&self) -> Result<crate::file_access::FileAccess, Error> {
+        use crate::file_access::{FileAccess, IoRestriction};
+        let mut access = match &self.povray_conf {
+            Some(f) => {
+                let text = std::fs::read_to_string(f).map_err(|e| Error::io(f, e))?;
+                let cwd = std::env::current_dir().map_err(|e| Error::io(Path::new("."), e))?;
+                FileAccess::parse(&text, &f.display().to_string(), &cwd)
+            }
+            None => FileAccess::load(),
+        };
+        if let Some(level) = self
+            .io_restrictions
+            .as_deref()
+            .and_then(IoRestriction::from_name)
+        {
+            access.restriction = level;
+            access.origin = format!("--io-restrictions {}", level.name());
+        }
+        for d in &self.allow_read {
+            access.permit(d, false);
+        }
+        for d in &self.allow_write {
+            access.permit(d, true);
+        }
+        if self.allow_shellout {
+            access.shellout = true;
+        }
+        Ok(access)
     }
-    for d in &a.allow_write {
-        access.permit(d, true);
+}
+
+/// The file rules of `povrs render`.
+fn file_access_of(a: &RenderArgs) -> Result<crate::file_access::FileAccess, Error> {
+    AccessFlags {
+        povray_conf: a.povray_conf.clone(),
+        io_restrictions: a.io_restrictions.clone(),
+        allow_read: a.allow_read.clone(),
+        allow_write: a.allow_write.clone(),
+        allow_shellout: a.allow_shellout,
     }
-    if a.allow_shellout {
-        access.shellout = true;
-    }
-    Ok(access)
+    .file_access()
 }
 
 /// Runs `povrs render`.
@@ -331,6 +397,7 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         check_output: false,
         continue_trace: a.continue_trace,
         shard: a.shard,
+        shellouts: None,
         verbosity,
     };
     run.render(&options, &animation)
@@ -354,53 +421,142 @@ struct FrameRun<'a> {
     continue_trace: bool,
     /// The shard of each frame to render.
     shard: Option<crate::render::shard::Shard>,
+    /// The shell-out commands of the INI files, if any.
+    shellouts: Option<&'a super::shellout::Shellouts>,
     /// How much to print.
     verbosity: Verbosity,
 }
 
 impl FrameRun<'_> {
-    /// Renders the still or every frame of the animation that `animation` makes.
+    /// Renders the still or every frame of the animation that `animation` makes, with
+    /// the shell-outs around them.
     fn render(
         &self,
         options: &RenderOptions,
         animation: &crate::animation::AnimationOptions,
     ) -> Result<(), Error> {
-        let frames = animation.animation().map_err(Error::Options)?;
-        let Some(anim) = frames else {
+        use super::shellout::{Event, Outcome, Values};
+        let frames: Vec<(Option<(i64, usize)>, crate::animation::FrameClock)> = match animation
+            .animation()
+            .map_err(Error::Options)?
+        {
+            None => vec![(None, animation.still_clock())],
+            Some(anim) => {
+                if anim.frames.first().is_some_and(|f| f.clock.clock.is_nan()) {
+                    eprintln!(
+                        "povrs: warning: the initial and final frames are equal ({}), so `clock` is not a number, as in POV-Ray; give Final_Frame a larger value",
+                        anim.start
+                    );
+                }
+                anim.frames
+                    .iter()
+                    .map(|f| (Some((f.number, anim.digits)), f.clock))
+                    .collect()
+            }
+        };
+        let shellouts = self.shellouts.filter(|s| s.any());
+        let allowed = options.file_access.shellout;
+        let mut warned = std::collections::HashSet::new();
+        let mut warn = |w: String| {
+            if warned.insert(w.clone()) {
+                eprintln!("povrs: warning: {w}");
+            }
+        };
+        let scene_name = self
+            .scene
+            .file_name()
+            .map(|f| f.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let stop = |o: Outcome| -> Option<Result<(), Error>> {
+            match o {
+                Outcome::Quit => Some(Ok(())),
+                Outcome::Fail(m) => Some(Err(Error::Options(m))),
+                _ => None,
+            }
+        };
+        let total = frames.len();
+        let mut post_scene = true;
+        let mut last: Option<Values> = None;
+        for (i, (number, clock)) in frames.iter().enumerate() {
             let options = RenderOptions {
-                frame: animation.still_clock(),
+                frame: *clock,
                 ..options.clone()
             };
-            return self.frame(&options, None);
-        };
-        if anim.frames.first().is_some_and(|f| f.clock.clock.is_nan()) {
-            eprintln!(
-                "povrs: warning: the initial and final frames are equal ({}), so `clock` is not a number, as in POV-Ray; give Final_Frame a larger value",
-                anim.start
-            );
-        }
-        let total = anim.frames.len();
-        for (i, f) in anim.frames.iter().enumerate() {
-            if self.verbosity != Verbosity::Quiet {
+            let output = self.output_for(&options, *number);
+            let values = Values {
+                scene: scene_name.clone(),
+                output: output
+                    .as_ref()
+                    .map(|o| o.display().to_string())
+                    .unwrap_or_default(),
+                width: options.width,
+                height: options.height,
+                clock: clock.clock,
+                frame: number.map_or(0, |n| n.0),
+            };
+            last = Some(values.clone());
+            if let Some(sh) = shellouts {
+                if i == 0 {
+                    match sh.run(Event::PreScene, &values, allowed, &mut warn) {
+                        Outcome::SkipRest { post_scene: p } => {
+                            post_scene = p;
+                            break;
+                        }
+                        o => {
+                            if let Some(r) = stop(o) {
+                                return r;
+                            }
+                        }
+                    }
+                }
+                match sh.run(Event::PreFrame, &values, allowed, &mut warn) {
+                    Outcome::SkipFrame => continue,
+                    Outcome::SkipRest { .. } => break,
+                    o => {
+                        if let Some(r) = stop(o) {
+                            return r;
+                        }
+                    }
+                }
+            }
+            if self.verbosity != Verbosity::Quiet
+                && let Some((n, _)) = number
+            {
                 eprintln!(
-                    "povrs: frame {} of {total} (frame {}, clock {})",
+                    "povrs: frame {} of {total} (frame {n}, clock {})",
                     i + 1,
-                    f.number,
-                    f.clock.clock
+                    clock.clock
                 );
             }
-            let options = RenderOptions {
-                frame: f.clock,
-                ..options.clone()
-            };
-            self.frame(&options, Some((f.number, anim.digits)))?;
+            if let Err(e) = self.frame(&options, output.as_deref()) {
+                if let Some(sh) = shellouts {
+                    sh.run(Event::FatalError, &values, allowed, &mut warn);
+                }
+                return Err(e);
+            }
+            if let Some(sh) = shellouts {
+                match sh.run(Event::PostFrame, &values, allowed, &mut warn) {
+                    Outcome::SkipRest { .. } => break,
+                    o => {
+                        if let Some(r) = stop(o) {
+                            return r;
+                        }
+                    }
+                }
+            }
+        }
+        if let (Some(sh), Some(values), true) = (shellouts, &last, post_scene)
+            && let Some(r) = stop(sh.run(Event::PostScene, values, allowed, &mut warn))
+        {
+            return r;
         }
         Ok(())
     }
 
-    /// Renders one frame (`number` and digit count in an animation, `None` for a still).
-    fn frame(&self, options: &RenderOptions, number: Option<(i64, usize)>) -> Result<(), Error> {
-        let output = self.write_file.then(|| match (self.output, number) {
+    /// The output file of a frame (`number` and digit count in an animation, `None` for
+    /// a still), or `None` when no file is written.
+    fn output_for(&self, options: &RenderOptions, number: Option<(i64, usize)>) -> Option<PathBuf> {
+        self.write_file.then(|| match (self.output, number) {
             (Some(o), None) if self.literal_output => o.to_path_buf(),
             _ => crate::animation::output_path(
                 self.output,
@@ -408,17 +564,17 @@ impl FrameRun<'_> {
                 &format!(".{}", options.output_format.extension()),
                 number,
             ),
-        });
-        if let Some(out) = &output {
+        })
+    }
+
+    /// Renders one frame into `output`.
+    fn frame(&self, options: &RenderOptions, output: Option<&Path>) -> Result<(), Error> {
+        if let Some(out) = output {
             if self.check_output {
                 options
                     .file_access
                     .check(out, crate::file_access::Access::Write)
-                    .map_err(|r| {
-                        Error::Options(format!(
-                            "the output file: {r}; on a POV-Ray command line, permit the folder in ~/.povray/3.7/povray.conf (`read+write* = DIR` under [Permitted Paths])"
-                        ))
-                    })?;
+                    .map_err(|r| Error::Options(format!("the output file: {r}")))?;
             }
             if self.continue_trace && std::fs::metadata(out).is_ok_and(|m| m.len() > 0) {
                 if self.verbosity != Verbosity::Quiet {
@@ -437,7 +593,7 @@ impl FrameRun<'_> {
                 .transpose()?,
             ..options.clone()
         };
-        render_to_file(self.scene, output.as_deref(), &options, self.verbosity)
+        render_to_file(self.scene, output, &options, self.verbosity)
     }
 }
 
@@ -471,9 +627,14 @@ fn shard_band(
 /// options; without the program name). INI files named inside INI files pass the
 /// installed `povray.conf` rules, as the scene's include files do, and so do the output
 /// files, as POV-Ray checks them.
+///
+/// povrs's own file-rule flags (`--allow-write DIR`, `--allow-read DIR`,
+/// `--allow-shellout`, `--io-restrictions LEVEL`, `--povray-conf FILE`) may stand
+/// anywhere among the arguments.
 pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
-    let file_access = crate::file_access::FileAccess::load();
-    let inv = pov_switches::parse(args, &file_access).map_err(Error::Options)?;
+    let (flags, args) = AccessFlags::take_from(args)?;
+    let file_access = flags.file_access()?;
+    let inv = pov_switches::parse(&args, &file_access).map_err(Error::Options)?;
     for w in &inv.warnings {
         eprintln!("povrs: warning: {w}");
     }
@@ -508,6 +669,7 @@ pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
         check_output: true,
         continue_trace: inv.continue_trace,
         shard: None,
+        shellouts: Some(&inv.shellouts),
         verbosity,
     };
     run.render(&options, &inv.animation)
