@@ -287,6 +287,7 @@ pub fn apply_text(
             continue;
         }
         let before = s.inv.warnings.len();
+        s.place = Some(at.trim_end_matches(':').to_string());
         let result = if line.starts_with('+') || line.starts_with('-') {
             tokens(line)
                 .iter()
@@ -299,6 +300,7 @@ pub fn apply_text(
         for w in &mut s.inv.warnings[before..] {
             *w = format!("{at} {w}");
         }
+        s.place = None;
         result.map_err(|e| format!("{at} {e}"))?;
     }
     Ok(())

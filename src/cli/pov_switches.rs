@@ -54,6 +54,8 @@ pub struct Settings {
     aa: AntialiasOptions,
     jitter: bool,
     jitter_amount: f64,
+    /// Where the option being applied was read (`file.ini:4`), when from an INI file.
+    pub place: Option<String>,
 }
 
 impl Default for Settings {
@@ -76,6 +78,7 @@ impl Default for Settings {
             aa: AntialiasOptions::default(),
             jitter: true,
             jitter_amount: 1.0,
+            place: None,
         }
     }
 }
@@ -583,7 +586,11 @@ fn unsupported(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
 /// where `[Shellout Security]` allows it.
 fn shell_command(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     let key = a.shown.split('=').next().unwrap_or("").trim();
-    if !s.inv.shellouts.set(key, a.value.unwrap_or("")) {
+    if !s
+        .inv
+        .shellouts
+        .set(key, a.value.unwrap_or(""), s.place.as_deref())
+    {
         return Err(format!("`{}`: not a shell-out key", a.shown));
     }
     Ok(())

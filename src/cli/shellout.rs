@@ -128,6 +128,8 @@ pub struct Shellout {
     pub action: Action,
     /// `-` or `!` before the action: success and failure swap.
     pub negate: bool,
+    /// Where the command was set (`file.ini:4`), for messages.
+    pub place: Option<String>,
 }
 
 /// The commands of every event, as the INI keys set them.
@@ -175,7 +177,7 @@ pub struct Values {
 impl Shellouts {
     /// Sets `key` (a `*_Command` or `*_Return` key) to `value`; false when the key is
     /// not one of them.
-    pub fn set(&mut self, key: &str, value: &str) -> bool {
+    pub fn set(&mut self, key: &str, value: &str, place: Option<&str>) -> bool {
         let Some((event, ret)) = Event::of_key(key) else {
             return false;
         };
@@ -199,6 +201,7 @@ impl Shellouts {
             };
         } else {
             slot.command = value.to_string();
+            slot.place = place.map(str::to_string);
         }
         true
     }
@@ -248,7 +251,10 @@ impl Shellouts {
         };
         let status = if !allowed {
             warn(format!(
-                "`{}`: shell-outs are forbidden ([Shellout Security] of povray.conf); `{command}` was not run (allow with --allow-shellout, or `allowed` in povray.conf)",
+                "{}`{}`: shell-outs are forbidden ([Shellout Security] of povray.conf); `{command}` was not run (allow with --allow-shellout, or `allowed` in povray.conf)",
+                sh.place
+                    .as_ref()
+                    .map_or(String::new(), |p| format!("{p}: ")),
                 event.key()
             ));
             1
@@ -417,9 +423,9 @@ mod tests {
     #[test]
     fn return_keys_read_letters_and_negation() {
         let mut s = Shellouts::default();
-        assert!(s.set("Post_Frame_Return", "!s"));
-        assert!(s.set("post_frame_command", "true"));
-        assert!(!s.set("Width", "3"));
+        assert!(s.set("Post_Frame_Return", "!s", None));
+        assert!(s.set("post_frame_command", "true", None));
+        assert!(!s.set("Width", "3", None));
         let sh = s.commands[Event::PostFrame.index()].clone().unwrap();
         assert_eq!(
             (sh.action, sh.negate, sh.command.as_str()),
@@ -433,12 +439,12 @@ mod tests {
         let warnings = std::cell::RefCell::new(Vec::new());
         let mut warn = |w: String| warnings.borrow_mut().push(w);
         let mut s = Shellouts::default();
-        s.set("Pre_Frame_Command", "exit 3");
-        s.set("Pre_Frame_Return", "s");
-        s.set("Post_Frame_Command", "exit 0");
-        s.set("Post_Frame_Return", "a");
-        s.set("Pre_Scene_Command", "exit 1");
-        s.set("Pre_Scene_Return", "q");
+        s.set("Pre_Frame_Command", "exit 3", None);
+        s.set("Pre_Frame_Return", "s", None);
+        s.set("Post_Frame_Command", "exit 0", None);
+        s.set("Post_Frame_Return", "a", None);
+        s.set("Pre_Scene_Command", "exit 1", None);
+        s.set("Pre_Scene_Return", "q", None);
         let v = values();
         assert_eq!(
             s.run(Event::PreFrame, &v, true, &mut warn),
@@ -461,13 +467,13 @@ mod tests {
                 .any(|w| w.contains("`Pre_Frame_Command`: shell-outs are forbidden"))
         );
         // Negated: a failing command succeeds.
-        s.set("Post_Frame_Command", "exit 2");
-        s.set("Post_Frame_Return", "-a");
+        s.set("Post_Frame_Command", "exit 2", None);
+        s.set("Post_Frame_Return", "-a", None);
         assert_eq!(
             s.run(Event::PostFrame, &v, true, &mut warn),
             Outcome::Continue
         );
-        s.set("Post_Frame_Return", "f");
+        s.set("Post_Frame_Return", "f", None);
         assert!(matches!(
             s.run(Event::PostFrame, &v, true, &mut warn),
             Outcome::Fail(_)
