@@ -69,6 +69,10 @@ pub struct RenderOptions {
     /// A shard (`--shard`): only its band of rows is rendered, the rest left black, and
     /// only the band is written, with what `povrs merge` checks.
     pub shard: Option<crate::render::shard::Band>,
+    /// A partial render (`+SR +ER +SC +EC`, `--rows`, `--columns`): only this rectangle
+    /// is rendered, in its own render blocks, and the rest of the full-size image is left
+    /// black, as POV-Ray 3.7 writes it. `None` renders the whole image.
+    pub region: Option<crate::render::region::Region>,
     /// The image file's format (`+F`, `--format`).
     pub output_format: crate::image_out::OutputFormat,
     /// Floats declared before the scene is read (POV-Ray's `Declare=NAME=VALUE`).
@@ -92,6 +96,7 @@ impl Default for RenderOptions {
             system_includes: true,
             file_access: crate::file_access::FileAccess::default(),
             shard: None,
+            region: None,
             output_format: Default::default(),
             declares: Vec::new(),
         }
@@ -129,6 +134,17 @@ pub const MAX_PIXELS: u64 = 1 << 28;
 pub const MAX_FILE_BYTES: u64 = 1 << 30;
 
 impl RenderOptions {
+    /// The pixels rendered: the [`region`](Self::region)'s rectangle, or the whole image;
+    /// an error when the region does not fit the image.
+    pub fn area(&self) -> Result<crate::render::region::Area, crate::Error> {
+        match &self.region {
+            None => Ok(crate::render::region::Area::whole(self.width, self.height)),
+            Some(r) => r
+                .area(self.width, self.height)
+                .map_err(|e| crate::Error::Options(format!("partial render: {e}"))),
+        }
+    }
+
     /// Checks that the options describe a renderable image.
     pub fn validate(&self) -> Result<(), crate::Error> {
         if self.width == 0 || self.height == 0 {
@@ -150,6 +166,17 @@ impl RenderOptions {
                  format out of a --shard render"
                     .into(),
             ));
+        }
+        if let Some(region) = &self.region {
+            self.area()?;
+            if self.shard.is_some() && !region.is_whole() {
+                return Err(crate::Error::Options(
+                    "a shard is a band of the whole image's render blocks and a partial \
+                     render has blocks of its own: use --shard or --rows/--columns \
+                     (+SR +ER +SC +EC), not both"
+                        .into(),
+                ));
+            }
         }
         if let Some(aa) = &self.antialias {
             if aa.threshold.is_nan() || aa.threshold < 0.0 {

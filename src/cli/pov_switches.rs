@@ -187,10 +187,10 @@ pub const OPTIONS: &[OptionRow] = &[
     row(Some("UF"), Some("Field_Render"), Bool, unsupported),
     row(Some("UO"), Some("Odd_Field"), Bool, unsupported),
     // Parts of the image, parsing and output that povrs does not implement.
-    row(Some("SR"), Some("Start_Row"), Value, unsupported),
-    row(Some("ER"), Some("End_Row"), Value, unsupported),
-    row(Some("SC"), Some("Start_Column"), Value, unsupported),
-    row(Some("EC"), Some("End_Column"), Value, unsupported),
+    row(Some("SR"), Some("Start_Row"), Value, start_row),
+    row(Some("ER"), Some("End_Row"), Value, end_row),
+    row(Some("SC"), Some("Start_Column"), Value, start_column),
+    row(Some("EC"), Some("End_Column"), Value, end_column),
     row(None, Some("Declare"), Value, declare),
     row(Some("HI"), Some("Include_Header"), Value, unsupported),
     row(Some("C"), Some("Continue_Trace"), Bool, unsupported),
@@ -458,6 +458,38 @@ fn version(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
+/// One bound of a partial render (`+SR0.25`, `End_Column=100`): a float, read when the
+/// render starts as a fraction of the image or a pixel number
+/// ([`crate::render::region`]).
+fn region_bound(
+    s: &mut Settings,
+    a: &OptionArg,
+    bound: fn(&mut crate::render::region::Region) -> &mut Option<f64>,
+) -> Result<(), String> {
+    let v: f64 = num(a)?;
+    if !v.is_finite() {
+        return Err(format!("`{}`: `{v}` is not a finite number", a.shown));
+    }
+    *bound(s.inv.options.region.get_or_insert_with(Default::default)) = Some(v);
+    Ok(())
+}
+
+fn start_row(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    region_bound(s, a, |r| &mut r.start_row)
+}
+
+fn end_row(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    region_bound(s, a, |r| &mut r.end_row)
+}
+
+fn start_column(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    region_bound(s, a, |r| &mut r.start_column)
+}
+
+fn end_column(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    region_bound(s, a, |r| &mut r.end_column)
+}
+
 fn no_effect(_: &mut Settings, _: &OptionArg) -> Result<(), String> {
     Ok(())
 }
@@ -626,6 +658,41 @@ mod tests {
         switches.sort();
         switches.dedup();
         assert_eq!((keys.len(), switches.len()), (k, s));
+    }
+
+    #[test]
+    fn partial_render_bounds() {
+        use crate::render::region::{Area, Region};
+        let inv = parse(&args("+SR0.25 -ER0.5 +sc10 +EC100 +W160 +H120 scene.pov")).unwrap();
+        let r = inv.options.region.unwrap();
+        assert_eq!(
+            r,
+            Region {
+                start_row: Some(0.25),
+                end_row: Some(0.5),
+                start_column: Some(10.0),
+                end_column: Some(100.0),
+            }
+        );
+        // The size given after the bounds counts: fractions are read at render time.
+        assert_eq!(
+            inv.options.area().unwrap(),
+            Area {
+                left: 9,
+                top: 30,
+                right: 100,
+                bottom: 60
+            }
+        );
+        assert!(inv.warnings.is_empty(), "{:?}", inv.warnings);
+        assert_eq!(parse(&args("scene.pov")).unwrap().options.region, None);
+        for bad in ["+SR", "+ERx", "+SCnan", "+EC1e999"] {
+            assert!(parse(&args(bad)).unwrap_err().contains(bad), "{bad}");
+        }
+        // Outside the image: refused when the options are checked.
+        let inv = parse(&args("+SR121 +H120 scene.pov")).unwrap();
+        let e = inv.options.validate().unwrap_err().to_string();
+        assert!(e.contains("start row 121"), "{e}");
     }
 
     #[test]

@@ -86,6 +86,15 @@ pub struct RenderArgs {
     /// PARALLEL_SEQ).
     #[arg(long, value_name = "K/N", value_parser = crate::render::shard::Shard::parse)]
     pub shard: Option<crate::render::shard::Shard>,
+    /// Render only these rows, as POV-Ray's +SR/+ER: `START:END`, each a fraction of the
+    /// height from 0 to 1 or a row number from 1 (either may be left out: `0.5:`); an
+    /// end of 1 is the last row. The image keeps its full size, black outside.
+    #[arg(long, value_name = "START:END", value_parser = crate::render::region::parse_range)]
+    pub rows: Option<(Option<f64>, Option<f64>)>,
+    /// Render only these columns, as POV-Ray's +SC/+EC: `START:END`, each a fraction of
+    /// the width from 0 to 1 or a column number from 1, as for --rows.
+    #[arg(long, value_name = "START:END", value_parser = crate::render::region::parse_range)]
+    pub columns: Option<(Option<f64>, Option<f64>)>,
     /// Print nothing but errors (POV-Ray -V).
     #[arg(short, long, conflicts_with = "verbose")]
     pub quiet: bool,
@@ -234,6 +243,16 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         system_includes: !a.no_system_includes,
         file_access,
         shard: None,
+        region: (a.rows.is_some() || a.columns.is_some()).then(|| {
+            let ((start_row, end_row), (start_column, end_column)) =
+                (a.rows.unwrap_or_default(), a.columns.unwrap_or_default());
+            crate::render::region::Region {
+                start_row,
+                end_row,
+                start_column,
+                end_column,
+            }
+        }),
         output_format: a.format,
         declares: a.declare,
     };
@@ -327,7 +346,14 @@ pub fn render_to_file(
         eprintln!("{}", w.snippet());
     }
     let parse = start.elapsed();
-    let pixels = u64::from(options.width) * u64::from(options.height);
+    let area = options.area()?;
+    if area.is_empty() {
+        eprintln!(
+            "povrs: warning: the partial render's start is after its end: nothing is \
+             rendered and the image is all black, as in POV-Ray"
+        );
+    }
+    let pixels = u64::from(area.width()) * u64::from(area.height());
     let progress = Progress::new(pixels, verbosity != Verbosity::Quiet);
     let rendered = crate::render_scene_file_with(&loaded.scene, options, &|n| progress.advance(n));
     progress.finish();

@@ -6,6 +6,7 @@
 pub mod gouraud;
 pub mod jitter;
 pub mod random;
+pub mod region;
 pub mod sampling;
 pub mod shading;
 pub mod shard;
@@ -20,7 +21,7 @@ use rayon::prelude::*;
 
 use crate::options::{RenderOptions, Shading};
 use crate::scene::Scene;
-use sampling::{Difference, blocks, render_block_aa, render_block_plain};
+use sampling::{Difference, render_block_aa, render_block_plain};
 use stats::{RayCounts, RenderStats};
 use trace::Tracer;
 
@@ -223,7 +224,11 @@ fn render_in_current_pool(
         .antialias
         .as_ref()
         .map(|aa| Difference::new(aa, scene.settings.gamma));
-    let mut work = blocks(w, h, BLOCK_SIZE);
+    // A partial render's rectangle has blocks of its own, from its corner; the whole
+    // image's are the blocks of the rectangle that covers it. (`validate` refuses a
+    // region that does not fit, and a region with a shard.)
+    let area = options.area().unwrap_or_else(|_| region::Area::whole(w, h));
+    let mut work = area.blocks(BLOCK_SIZE);
     let random = uses_random_sequence(scene) || scene.uses_crand();
     if let Some(shard::Band { top, bottom, .. }) = options.shard {
         // The blocks of the band; with a random sequence, the blocks above it too, whose
