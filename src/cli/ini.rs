@@ -345,12 +345,15 @@ mod tests {
             "Antialias=on\nAntialias_Threshold=0.1\nAntialias_Depth=4\nAntialias_Gamma=1.0\n\
              Jitter=yes\nJitter_Amount=0.5\nWork_Threads=3\nVerbose=off\nOutput_to_File=false\n\
              Display=on\nPause_When_Done=true\nSampling_Method=1\nRender_Block_Size=32\n\
-             Output_File_Type=N\n",
+             Output_File_Type=N\nStart_Row=0.25\nEnd_Row=0.5\nStart_Column=10\nEnd_Column=100\n",
             None,
         )
         .unwrap();
         let mut s = Settings::default();
-        for a in "+A0.1 +R4 +AG1.0 +J0.5 +WT3 -V -F +D +P +AM1 +BS32 +FN".split(' ') {
+        for a in
+            "+A0.1 +R4 +AG1.0 +J0.5 +WT3 -V -F +D +P +AM1 +BS32 +FN +SR0.25 +ER0.5 +SC10 +EC100"
+                .split(' ')
+        {
             pov_switches::apply_switch(&mut s, a).unwrap();
         }
         let sw = s.finish();
@@ -368,6 +371,7 @@ mod tests {
                 gamma: 1.0
             })
         );
+        assert_eq!(ini.options.region.unwrap().end_column, Some(100.0));
         assert!(ini.warnings.is_empty(), "{:?}", ini.warnings);
     }
 
@@ -419,7 +423,7 @@ mod tests {
     #[test]
     fn unknown_unsupported_and_shell_keys_warn_by_name() {
         let inv = run(
-            "Frobnicate=3\nStart_Row=10\nPre_Scene_Command=rm -rf x\nOutput_Alpha=on\n\
+            "Frobnicate=3\nVista_Buffer=on\nPre_Scene_Command=rm -rf x\nOutput_Alpha=on\n\
              Bits_Per_Color=12\nCyclic_Animation=on\nOutput_Alpha=off\nDeclare=A=1\n",
             None,
         )
@@ -427,7 +431,7 @@ mod tests {
         let w = &inv.warnings;
         assert_eq!(w.len(), 6, "{w:?}");
         assert!(w[0].starts_with("t.ini:1: ") && w[0].contains("`Frobnicate`"));
-        assert!(w[1].contains("Start_Row=10") && w[1].contains("not supported"));
+        assert!(w[1].contains("Vista_Buffer=on") && w[1].contains("not supported"));
         assert!(w[2].contains("Pre_Scene_Command") && w[2].contains("was not run"));
         assert!(w[3].contains("Output_Alpha"));
         assert!(w[4].contains("Bits_Per_Color"));
