@@ -139,9 +139,10 @@ fn partial_renders_match_pov_ray_with_and_without_anti_aliasing() {
 
 /// Jittered area lights draw from POV-Ray's random sequence, which runs through the
 /// region's blocks only (POV-Ray on one thread; povrs at any thread count). In one
-/// region the sequence reaches a sample of the adaptive area light where povrs decides
-/// its subdivision otherwise than POV-Ray (the same region without `adaptive` is
-/// identical), and the draws after it differ: that case is held to its figures.
+/// region the pixels part from POV-Ray's partway through the first block and stay apart,
+/// as when a sample draws a different count of numbers (without the scene's `adaptive`
+/// light the region is identical; the cause is not found): that case is held to its
+/// measured figures.
 #[test]
 fn partial_renders_match_pov_ray_with_a_random_sequence() {
     matches_pov_ray(
