@@ -186,11 +186,12 @@ pub const OPTIONS: &[OptionRow] = &[
     row(Some("KC"), Some("Cyclic_Animation"), Bool, unsupported),
     row(Some("UF"), Some("Field_Render"), Bool, unsupported),
     row(Some("UO"), Some("Odd_Field"), Bool, unsupported),
-    // Parts of the image, parsing and output that povrs does not implement.
+    // A partial render: one rectangle of the full-size image.
     row(Some("SR"), Some("Start_Row"), Value, start_row),
     row(Some("ER"), Some("End_Row"), Value, end_row),
     row(Some("SC"), Some("Start_Column"), Value, start_column),
     row(Some("EC"), Some("End_Column"), Value, end_column),
+    // Parsing and output options povrs does not implement (and Declare, which it does).
     row(None, Some("Declare"), Value, declare),
     row(Some("HI"), Some("Include_Header"), Value, unsupported),
     row(Some("C"), Some("Continue_Trace"), Bool, unsupported),
