@@ -7,7 +7,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use common::{povrs, repo};
+use common::{ok, povrs, repo};
 
 /// A fresh scratch folder under `target/`.
 fn scratch(name: &str) -> PathBuf {
@@ -764,6 +764,29 @@ fn declared_floats_reach_the_scene_as_in_pov_ray() {
             pixels(&dir.join("ini.png")),
             pixels(&dir.join("theirs.png"))
         );
+    }
+    let _ = fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn output_dash_writes_the_image_to_standard_output() {
+    let dir = tmp_scratch("stdout");
+    fs::copy(
+        repo().join("scenes/lecture/phong-10.pov"),
+        dir.join("scene.pov"),
+    )
+    .unwrap();
+    ok(povrs(
+        &["+Iscene.pov", "+Ofile.png", "+W32", "+H24", "-V"],
+        &dir,
+    ));
+    // `+O-` and `-O-` both mean standard output, as in POV-Ray; no file is written.
+    for switch in ["+O-", "-O-"] {
+        let out = povrs(&["+Iscene.pov", switch, "+W32", "+H24", "-V"], &dir);
+        let out = ok(out);
+        let png = image::load_from_memory(&out.stdout).unwrap().to_rgb8();
+        assert_eq!(png.as_raw(), &pixels(&dir.join("file.png")), "{switch}");
+        assert!(!dir.join("-.png").exists() && !dir.join("-").exists());
     }
     let _ = fs::remove_dir_all(&dir);
 }

@@ -308,8 +308,13 @@ fn input(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
+/// `+Ofile`; `+O-` and `-O-` (or `stdout`) write the image to standard output, as in
+/// POV-Ray; `-O` alone writes no file.
 fn output(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
-    if a.on == Some(false) {
+    if matches!(a.value, Some("-" | "stdout")) {
+        s.inv.output = Some(PathBuf::from("-"));
+        s.inv.write_file = true;
+    } else if a.on == Some(false) {
         s.inv.write_file = false;
     } else {
         s.inv.output = Some(PathBuf::from(text(a)?));

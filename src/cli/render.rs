@@ -576,6 +576,7 @@ impl FrameRun<'_> {
     /// a still), or `None` when no file is written.
     fn output_for(&self, options: &RenderOptions, number: Option<(i64, usize)>) -> Option<PathBuf> {
         self.write_file.then(|| match (self.output, number) {
+            (Some(o), _) if is_stdout(o) => o.to_path_buf(),
             (Some(o), None) if self.literal_output => o.to_path_buf(),
             _ => crate::animation::output_path(
                 self.output,
@@ -588,7 +589,7 @@ impl FrameRun<'_> {
 
     /// Renders one frame into `output`.
     fn frame(&self, options: &RenderOptions, output: Option<&Path>) -> Result<(), Error> {
-        if let Some(out) = output {
+        if let Some(out) = output.filter(|o| !is_stdout(o)) {
             if self.check_output {
                 options
                     .file_access
@@ -614,6 +615,11 @@ impl FrameRun<'_> {
         };
         render_to_file(self.scene, output, &options, self.verbosity)
     }
+}
+
+/// Whether an output name means standard output (`-`, as `+O-` gives it).
+fn is_stdout(p: &Path) -> bool {
+    p.as_os_str() == "-"
 }
 
 /// The band of shard `s` of the render of `scene` with `options`, keyed by the scene's
@@ -725,9 +731,20 @@ pub fn render_to_file(
     let (bytes, stats) = rendered?;
     let total = start.elapsed();
     if let Some(out) = output {
-        crate::image_out::write_atomic(out, &bytes).map_err(|e| {
-            Error::Options(format!("cannot write the image to {}: {e}", out.display()))
-        })?;
+        if is_stdout(out) {
+            use std::io::Write;
+            let mut stdout = std::io::stdout().lock();
+            stdout
+                .write_all(&bytes)
+                .and_then(|()| stdout.flush())
+                .map_err(|e| {
+                    Error::Options(format!("cannot write the image to standard output: {e}"))
+                })?;
+        } else {
+            crate::image_out::write_atomic(out, &bytes).map_err(|e| {
+                Error::Options(format!("cannot write the image to {}: {e}", out.display()))
+            })?;
+        }
         if verbosity != Verbosity::Quiet {
             eprintln!(
                 "povrs: wrote {} ({}x{}, parse {:.3}s, render {:.3}s)",
