@@ -6,6 +6,7 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+use glam::Vec3;
 use image::RgbImage;
 use rayon::prelude::*;
 
@@ -120,16 +121,25 @@ pub enum FileKind {
     Targa,
     /// Run-length compressed Targa (`+FC`).
     TargaRle,
+    /// OpenEXR (`+FE`): linear half-float RGB(A), ZIP compressed.
+    Exr,
+    /// Radiance HDR (`+FH`): linear RGBE, run-length compressed.
+    Hdr,
 }
 
-/// An output file format: its kind and bits per colour channel (8, or 16 for PNG and
-/// PPM; Targa is always 8).
+/// An output file format: its kind, bits per colour channel (8, or 16 for PNG and PPM;
+/// Targa is always 8; OpenEXR and HDR have their own encodings) and whether an alpha
+/// channel is written (`+UA`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct OutputFormat {
     /// Which kind of file.
     pub kind: FileKind,
     /// Bits per colour channel.
     pub bits: u8,
+    /// Whether the image has an alpha channel (`+UA`, `Output_Alpha`): the background
+    /// is transparent where the scene makes it so. PNG, Targa and OpenEXR store it;
+    /// PPM and HDR get the colours composited on black.
+    pub alpha: bool,
 }
 
 impl Default for OutputFormat {
@@ -137,6 +147,7 @@ impl Default for OutputFormat {
         OutputFormat {
             kind: FileKind::Png,
             bits: 8,
+            alpha: false,
         }
     }
 }
@@ -148,15 +159,71 @@ impl OutputFormat {
             FileKind::Png => "png",
             FileKind::Ppm => "ppm",
             FileKind::Targa | FileKind::TargaRle => "tga",
+            FileKind::Exr => "exr",
+            FileKind::Hdr => "hdr",
         }
     }
 
-    /// Bits per channel actually written: 16 where the kind has it, else 8.
+    /// Bits per channel actually written: 16 where the kind has it, else 8 (OpenEXR
+    /// writes 16-bit floats, HDR an 8-bit mantissa per channel and a shared exponent,
+    /// whatever the bits asked for).
     pub fn written_bits(self) -> u8 {
         match self.kind {
             FileKind::Png | FileKind::Ppm if self.bits > 8 => 16,
+            FileKind::Exr => 16,
             _ => 8,
         }
+    }
+
+    /// POV-Ray's warning when an alpha channel is asked of a kind of file without one
+    /// (the colours are then written composited on black).
+    pub fn ignored_alpha(self) -> Option<String> {
+        (self.alpha && !self.kind_has_alpha()).then(|| {
+            "alpha channel output is not supported with this output file type (PPM, HDR): \
+             the colours are written composited on black"
+                .to_string()
+        })
+    }
+
+    /// Whether this kind of file stores an alpha channel (POV-Ray's file type table:
+    /// PNG, Targa and OpenEXR do; PPM and HDR do not).
+    pub fn kind_has_alpha(self) -> bool {
+        matches!(
+            self.kind,
+            FileKind::Png | FileKind::Targa | FileKind::TargaRle | FileKind::Exr
+        )
+    }
+}
+
+/// The stored colour and alpha of a pixel with an alpha channel as POV-Ray encodes them
+/// for a file with straight (not premultiplied) alpha, PNG and Targa: `alpha = 1 − t`,
+/// raised to the grey level of a colour brighter than it (so that highlights on
+/// transparent surfaces survive clipping), then the colour divided by it (by 1e-6
+/// where it is 0). (POV-Ray `GetEncodedRGBAValue` from its premultiplied container.)
+pub fn unpremultiply(c: Vec3, transmit: f32) -> (Vec3, f32) {
+    let mut alpha = 1.0 - transmit;
+    let bright = crate::scene::colour::grey_level(c) as f32;
+    if bright > alpha {
+        alpha = bright.min(1.0);
+    }
+    let divisor = if alpha == 0.0 { 1.0e-6 } else { alpha };
+    (c / divisor, alpha)
+}
+
+/// A working-space channel as linear light, for the floating-point formats (OpenEXR,
+/// HDR): POV-Ray transcodes from the working gamma to a neutral one, so a linear working
+/// space (the 3.7 default) and the legacy mode write the values unchanged.
+pub fn linear(gamma: GammaMode, x: f32) -> f32 {
+    use crate::scene::settings::WorkingGamma;
+    match gamma {
+        GammaMode::Legacy => x,
+        GammaMode::Assumed36(WorkingGamma::Power(g))
+        | GammaMode::Assumed37(WorkingGamma::Power(g))
+            if (g - 1.0).abs() <= 0.01 =>
+        {
+            x
+        }
+        _ => gamma.decode(x),
     }
 }
 
@@ -175,6 +242,14 @@ pub fn file_bytes(
     use image::ImageEncoder;
     let (w, h) = (fb.width, fb.height);
     let mut out = Vec::new();
+    match format.kind {
+        FileKind::Exr => return exr_bytes(fb, gamma, format.alpha),
+        FileKind::Hdr => return Ok(hdr_bytes(fb, gamma)),
+        _ => {}
+    }
+    if format.alpha && !fb.transmit.is_empty() && format.kind_has_alpha() {
+        return straight_alpha_bytes(fb, gamma, format);
+    }
     if format.written_bits() == 16 {
         let samples: Vec<u16> = fb
             .pixels
@@ -211,7 +286,8 @@ pub fn file_bytes(
         FileKind::Targa => image::codecs::tga::TgaEncoder::new(&mut out)
             .disable_rle()
             .write_image(img.as_raw(), w, h, image::ExtendedColorType::Rgb8),
-        FileKind::TargaRle => image::codecs::tga::TgaEncoder::new(&mut out).write_image(
+        // Run-length Targa (OpenEXR and HDR were written above).
+        _ => image::codecs::tga::TgaEncoder::new(&mut out).write_image(
             img.as_raw(),
             w,
             h,
@@ -220,6 +296,246 @@ pub fn file_bytes(
     }
     .map_err(|e| e.to_string())?;
     Ok(out)
+}
+
+/// The bytes of a PNG (8 or 16 bits) or Targa (8 bits) file with straight alpha: each
+/// pixel's colour and alpha from [`unpremultiply`], the colour then `Q(E(c))`, the alpha
+/// quantised linearly.
+fn straight_alpha_bytes(
+    fb: &Framebuffer,
+    gamma: GammaMode,
+    format: OutputFormat,
+) -> Result<Vec<u8>, String> {
+    use image::ImageEncoder;
+    let (w, h) = (fb.width, fb.height);
+    let pixels = fb.pixels.iter().zip(&fb.transmit);
+    let mut out = Vec::new();
+    if format.kind == FileKind::Png && format.written_bits() == 16 {
+        let mut be = Vec::with_capacity(fb.pixels.len() * 8);
+        for (c, t) in pixels {
+            let (c, a) = unpremultiply(*c, *t);
+            for v in [c.x, c.y, c.z].map(|x| quantise16(gamma.encode_output(x))) {
+                be.extend_from_slice(&v.to_be_bytes());
+            }
+            be.extend_from_slice(&quantise16(a).to_be_bytes());
+        }
+        let mut enc = png_encoder(&mut out, w, h);
+        enc.set_color(png::ColorType::Rgba);
+        enc.set_depth(png::BitDepth::Sixteen);
+        let mut wr = enc.write_header().map_err(|e| e.to_string())?;
+        wr.write_image_data(&be).map_err(|e| e.to_string())?;
+        wr.finish().map_err(|e| e.to_string())?;
+        return Ok(out);
+    }
+    let table = LevelTable::new(gamma);
+    let mut rgba = Vec::with_capacity(fb.pixels.len() * 4);
+    for (c, t) in pixels {
+        let (c, a) = unpremultiply(*c, *t);
+        rgba.extend_from_slice(&[
+            table.level(c.x),
+            table.level(c.y),
+            table.level(c.z),
+            quantise(a),
+        ]);
+    }
+    match format.kind {
+        FileKind::Png => {
+            let mut enc = png_encoder(&mut out, w, h);
+            enc.set_color(png::ColorType::Rgba);
+            let mut wr = enc.write_header().map_err(|e| e.to_string())?;
+            wr.write_image_data(&rgba).map_err(|e| e.to_string())?;
+            wr.finish().map_err(|e| e.to_string())?;
+            return Ok(out);
+        }
+        FileKind::Targa => image::codecs::tga::TgaEncoder::new(&mut out)
+            .disable_rle()
+            .write_image(&rgba, w, h, image::ExtendedColorType::Rgba8),
+        _ => image::codecs::tga::TgaEncoder::new(&mut out).write_image(
+            &rgba,
+            w,
+            h,
+            image::ExtendedColorType::Rgba8,
+        ),
+    }
+    .map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// The bytes of an OpenEXR file as POV-Ray writes it: half-float R, G, B (and A with an
+/// alpha channel, the colours then premultiplied by it, as OpenEXR has them), linear
+/// values ([`linear`]) unclipped, scan lines top to bottom, ZIP compression in blocks
+/// of 16 lines.
+pub fn exr_bytes(fb: &Framebuffer, gamma: GammaMode, alpha: bool) -> Result<Vec<u8>, String> {
+    use exr::prelude::*;
+    let (w, h) = (fb.width as usize, fb.height as usize);
+    let lin = |i: usize, k: usize| -> f16 {
+        let c = fb.pixels[i];
+        f16::from_f32(linear(gamma, [c.x, c.y, c.z][k]))
+    };
+    let at = |p: Vec2<usize>| p.y() * w + p.x();
+    let mut out = std::io::Cursor::new(Vec::new());
+    let encoding = Encoding {
+        compression: Compression::ZIP16,
+        blocks: Blocks::ScanLines,
+        line_order: LineOrder::Increasing,
+    };
+    let written = if alpha && !fb.transmit.is_empty() {
+        let channels = SpecificChannels::rgba(|p: Vec2<usize>| {
+            let i = at(p);
+            (
+                lin(i, 0),
+                lin(i, 1),
+                lin(i, 2),
+                f16::from_f32(1.0 - fb.transmit[i]),
+            )
+        });
+        Image::from_encoded_channels((w, h), encoding, channels)
+            .write()
+            .non_parallel()
+            .to_buffered(&mut out)
+    } else {
+        let channels = SpecificChannels::rgb(|p: Vec2<usize>| {
+            let i = at(p);
+            (lin(i, 0), lin(i, 1), lin(i, 2))
+        });
+        Image::from_encoded_channels((w, h), encoding, channels)
+            .write()
+            .non_parallel()
+            .to_buffered(&mut out)
+    };
+    written.map_err(|e| e.to_string())?;
+    Ok(out.into_inner())
+}
+
+/// One pixel's RGBE as POV-Ray's Radiance writer makes it: black below 1e-32, else the
+/// mantissas `c·m·256/d` (truncated, `d` the largest channel and `m` its `frexp`
+/// mantissa) and the exponent plus 128.
+pub fn rgbe(c: Vec3) -> [u8; 4] {
+    let d = c.x.max(c.y).max(c.z);
+    if d <= 1.0e-32 {
+        return [0; 4];
+    }
+    let (m, e) = frexp(d);
+    let scale = (f64::from(m) * 256.0 / f64::from(d)) as f32;
+    let byte = |x: f32| (x * scale).clamp(0.0, 255.0) as u8;
+    [
+        byte(c.x),
+        byte(c.y),
+        byte(c.z),
+        (e as f32 + 128.0).clamp(0.0, 255.0) as u8,
+    ]
+}
+
+/// `x = m·2^e` with `0.5 ≤ |m| < 1` for a positive finite normal or subnormal `x`.
+fn frexp(x: f32) -> (f32, i32) {
+    if x == 0.0 || !x.is_finite() {
+        return (x, 0);
+    }
+    let bits = x.to_bits();
+    let exp = ((bits >> 23) & 0xff) as i32;
+    if exp == 0 {
+        // Subnormal: scale into the normal range first.
+        let (m, e) = frexp(x * 2f32.powi(64));
+        return (m, e - 64);
+    }
+    let m = f32::from_bits((bits & 0x807f_ffff) | (126 << 23));
+    (m, exp - 126)
+}
+
+/// The bytes of a Radiance HDR file as POV-Ray writes it: the `#?RADIANCE` header with
+/// the software and `FORMAT=32-bit_rle_rgbe`, `-Y h +X w`, then each row as RGBE
+/// ([`rgbe`]) of the linear colours ([`linear`]; with an alpha channel, composited on
+/// black), run-length encoded channel by channel for widths 8 to 32767 and flat otherwise.
+pub fn hdr_bytes(fb: &Framebuffer, gamma: GammaMode) -> Vec<u8> {
+    let (w, h) = (fb.width as usize, fb.height as usize);
+    let mut out = Vec::new();
+    out.extend_from_slice(b"#?RADIANCE\n");
+    out.extend_from_slice(format!("SOFTWARE=povrs {}\n", env!("CARGO_PKG_VERSION")).as_bytes());
+    out.extend_from_slice(b"FORMAT=32-bit_rle_rgbe\n\n");
+    out.extend_from_slice(format!("-Y {h} +X {w}\n").as_bytes());
+    for row in fb.pixels.chunks(w.max(1)).take(h) {
+        let line: Vec<[u8; 4]> = row
+            .iter()
+            .map(|c| {
+                rgbe(Vec3::new(
+                    linear(gamma, c.x),
+                    linear(gamma, c.y),
+                    linear(gamma, c.z),
+                ))
+            })
+            .collect();
+        if !(8..=0x7fff).contains(&w) {
+            for p in &line {
+                out.extend_from_slice(p);
+            }
+            continue;
+        }
+        out.extend_from_slice(&[2, 2, (w >> 8) as u8, (w & 255) as u8]);
+        for k in 0..4 {
+            let channel: Vec<u8> = line.iter().map(|p| p[k]).collect();
+            rle_channel(&channel, &mut out);
+        }
+    }
+    out
+}
+
+/// Shortest run POV-Ray's HDR writer encodes as a run.
+const MIN_RUN: usize = 4;
+
+/// One channel of an HDR scan line, run-length encoded as POV-Ray's writer does it:
+/// runs of at least [`MIN_RUN`] equal bytes (up to 127) as `128 + n, byte`; before a run,
+/// a short stretch of 2 or 3 equal bytes as a short run; the rest as literal stretches
+/// of up to 128 bytes (`n, bytes…`).
+fn rle_channel(s: &[u8], out: &mut Vec<u8>) {
+    let w = s.len();
+    let mut col = 0;
+    let mut cnt = 1;
+    while col < w {
+        let mut beg = col;
+        while beg < w {
+            cnt = 1;
+            while cnt < 127 && beg + cnt < w && s[beg + cnt] == s[beg] {
+                cnt += 1;
+            }
+            if cnt >= MIN_RUN {
+                break;
+            }
+            beg += cnt;
+        }
+        if beg - col > 1 && beg - col < MIN_RUN {
+            let mut c2 = col + 1;
+            loop {
+                let equal = s[c2] == s[col];
+                c2 += 1;
+                if !equal {
+                    break;
+                }
+                if c2 == beg {
+                    out.push((128 + beg - col) as u8);
+                    out.push(s[col]);
+                    col = beg;
+                    break;
+                }
+            }
+        }
+        while col < beg {
+            let n = (beg - col).min(128);
+            out.push(n as u8);
+            out.extend_from_slice(&s[col..col + n]);
+            col += n;
+        }
+        if cnt >= MIN_RUN {
+            out.push((128 + cnt) as u8);
+            out.push(s[beg]);
+            col = beg + cnt;
+        } else {
+            cnt = 0;
+        }
+        if cnt == 0 {
+            // No run found: everything up to the end was written literally.
+            col = col.max(beg);
+        }
+    }
 }
 
 /// A PNG encoder of an RGB image with the `sRGB` and `gAMA 0.45455` chunks POV-Ray

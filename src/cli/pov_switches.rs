@@ -11,6 +11,7 @@ use std::path::PathBuf;
 
 use super::ini;
 use crate::file_access::FileAccess;
+use crate::image_out::FileKind;
 use crate::options::{AntialiasOptions, RenderOptions};
 
 /// What a POV-Ray style command line asks for.
@@ -70,6 +71,20 @@ impl Settings {
         self.aa.jitter =
             (self.jitter && self.jitter_amount > 0.0).then_some(self.jitter_amount.min(1.0));
         self.inv.options.antialias = self.antialias.then_some(self.aa);
+        let format = self.inv.options.output_format;
+        if self.inv.write_file {
+            self.inv.warnings.extend(format.ignored_alpha());
+        }
+        if matches!(format.kind, FileKind::Exr | FileKind::Hdr) && format.bits != 8 {
+            self.inv.warnings.push(format!(
+                "{} files have their own encoding; the bits per colour are ignored",
+                if format.kind == FileKind::Exr {
+                    "OpenEXR"
+                } else {
+                    "HDR"
+                }
+            ));
+        }
         self.inv
     }
 }
@@ -386,9 +401,12 @@ fn output_type(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
         'P' => format.kind = FileKind::Ppm,
         'T' => format.kind = FileKind::Targa,
         'C' => format.kind = FileKind::TargaRle,
+        'E' => format.kind = FileKind::Exr,
+        'H' => format.kind = FileKind::Hdr,
         _ => {
             s.inv.warnings.push(format!(
-                "`{}`: povrs writes PNG, PPM and Targa files (N, P, T, C); writing PNG",
+                "`{}`: povrs writes PNG, PPM, Targa, OpenEXR and HDR files (N, P, T, C, E, \
+                 H); writing PNG",
                 a.shown
             ));
             format.kind = FileKind::Png;
@@ -440,12 +458,10 @@ fn block_size(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
+/// `+UA`, `-UA`, `Output_Alpha=bool`: an alpha channel in the image file.
 fn output_alpha(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
-    if a.on == Some(true) {
-        s.inv.warnings.push(format!(
-            "`{}`: alpha output is not supported yet; ignored",
-            a.shown
-        ));
+    if let Some(on) = a.on {
+        s.inv.options.output_format.alpha = on;
     }
     Ok(())
 }

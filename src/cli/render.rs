@@ -73,10 +73,14 @@ pub struct RenderArgs {
     #[arg(long, value_name = "N", default_value_t = crate::sdl::parser::DEFAULT_MAX_LOOP_ITERATIONS)]
     pub max_loop_iterations: u64,
     /// Output file format: `png` (8 bits), `png16`, `ppm`, `ppm16`, `tga` (uncompressed
-    /// Targa) or `tga-rle`, as POV-Ray's +FN, +FN16, +FP, +FP16, +FT and +FC; the default
-    /// output name takes its extension.
+    /// Targa), `tga-rle`, `exr` (OpenEXR) or `hdr` (Radiance), as POV-Ray's +FN, +FN16,
+    /// +FP, +FP16, +FT, +FC, +FE and +FH; the default output name takes its extension.
     #[arg(long, value_name = "FORMAT", value_parser = parse_format, default_value = "png")]
     pub format: crate::image_out::OutputFormat,
+    /// Write an alpha channel, as POV-Ray's +UA: the background is transparent where
+    /// the scene leaves it so (PNG, Targa and OpenEXR; PPM and HDR have none).
+    #[arg(long)]
+    pub alpha: bool,
     /// Declare a float before the scene is read, as POV-Ray's `Declare=NAME=VALUE`
     /// (repeatable).
     #[arg(long, value_name = "NAME=VALUE", value_parser = crate::options::parse_declare)]
@@ -104,13 +108,19 @@ fn parse_format(s: &str) -> Result<crate::image_out::OutputFormat, String> {
         "ppm16" => (FileKind::Ppm, 16),
         "tga" => (FileKind::Targa, 8),
         "tga-rle" => (FileKind::TargaRle, 8),
+        "exr" => (FileKind::Exr, 8),
+        "hdr" => (FileKind::Hdr, 8),
         _ => {
             return Err(format!(
-                "`{s}`: expected png, png16, ppm, ppm16, tga or tga-rle"
+                "`{s}`: expected png, png16, ppm, ppm16, tga, tga-rle, exr or hdr"
             ));
         }
     };
-    Ok(OutputFormat { kind, bits })
+    Ok(OutputFormat {
+        kind,
+        bits,
+        alpha: false,
+    })
 }
 
 /// Values of `--shading`.
@@ -234,9 +244,17 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         system_includes: !a.no_system_includes,
         file_access,
         shard: None,
-        output_format: a.format,
+        output_format: crate::image_out::OutputFormat {
+            alpha: a.alpha,
+            ..a.format
+        },
         declares: a.declare,
     };
+    if let Some(w) = options.output_format.ignored_alpha() {
+        if !a.quiet {
+            eprintln!("povrs: warning: {w}");
+        }
+    }
     let options = RenderOptions {
         shard: a
             .shard

@@ -34,8 +34,12 @@ pub struct Framebuffer {
     pub width: u32,
     /// Height in pixels.
     pub height: u32,
-    /// `width × height` colours.
+    /// `width × height` colours; with an alpha channel premultiplied by it (POV-Ray's
+    /// associated alpha: the background behind is taken as black).
     pub pixels: Vec<Vec3>,
+    /// `width × height` transmits (1 − alpha) when rendered with an alpha channel
+    /// (`+UA`), else empty.
+    pub transmit: Vec<f32>,
 }
 
 /// Whether tracing `scene` draws from POV-Ray's random sequence: a jittered area light
@@ -80,23 +84,35 @@ pub fn in_pool<R: Send>(options: &RenderOptions, f: impl FnOnce() -> R + Send) -
     }
 }
 
+/// The transmit of the colour a camera ray just returned: the traced one with an alpha
+/// channel, else 0 (without one every traced colour is opaque).
+fn traced_transmit(tracer: &Tracer) -> f32 {
+    if tracer.alpha() {
+        trace::last_transmit()
+    } else {
+        0.0
+    }
+}
+
 /// The colour and transmit of the sample at trace coordinates `(sx, sy)` (POV-Ray
 /// `TracePixel::operator()`): the camera ray's colour, transparent black where the
 /// projection sends no ray, and with focal blur the mean of lens samples.
 fn camera_sample(tracer: &Tracer, sx: f64, sy: f64, width: f64, height: f64) -> Vec4 {
     let camera = &tracer.scene().camera;
     if let Some(lens) = &camera.focal_blur {
-        return focal_blur_sample(tracer, lens, sx, sy, width, height).extend(0.0);
+        return focal_blur_sample(tracer, lens, sx, sy, width, height);
     }
     if let Some(mesh) = &camera.mesh {
         // POV-Ray averages the rays a mesh camera traces for the pixel (the colours in
         // single precision); without any, the sample is transparent black.
         let mut sum = Vec3::ZERO;
+        let mut transmit = 0.0f32;
         let mut traced = 0u32;
         for n in 0..mesh.rays as usize {
             if let Some(ray) = camera.mesh_ray(sx + 0.5, sy - 0.5, width, height, n) {
                 stats::count_primary();
                 sum += tracer.trace_camera_ray(&ray);
+                transmit += traced_transmit(tracer);
                 traced += 1;
             }
         }
@@ -108,14 +124,15 @@ fn camera_sample(tracer: &Tracer, sx: f64, sy: f64, width: f64, height: f64) -> 
                 (f64::from(sum.x) / n) as f32,
                 (f64::from(sum.y) / n) as f32,
                 (f64::from(sum.z) / n) as f32,
-                0.0,
+                (f64::from(transmit) / n) as f32,
             )
         };
     }
     match camera.camera_ray(sx, sy, width, height, None) {
         Some(ray) => {
             stats::count_primary();
-            tracer.trace_camera_ray(&ray).extend(0.0)
+            let c = tracer.trace_camera_ray(&ray);
+            c.extend(traced_transmit(tracer))
         }
         None => Vec4::new(0.0, 0.0, 0.0, 1.0),
     }
@@ -128,7 +145,8 @@ const SUB_PIXEL_GRID_SIZE: i32 = 16;
 /// batches (a hexagonal grid's rings, else 4), each at a jittered sub-pixel position
 /// chosen from the noise hash table by the sample position, until the colour variance
 /// passes the confidence test (after the minimum) or the maximum is reached. A lens
-/// sample that sends no ray counts as transparent black.
+/// sample that sends no ray counts as transparent black. The transmit is the mean of
+/// the samples' transmits.
 fn focal_blur_sample(
     tracer: &Tracer,
     lens: &crate::scene::focal_blur::Lens,
@@ -136,7 +154,7 @@ fn focal_blur_sample(
     y: f64,
     width: f64,
     height: f64,
-) -> Vec3 {
+) -> Vec4 {
     let camera = &tracer.scene().camera;
     let ht = jitter::hash_table();
     let pseudo_random = |v: i32| i32::from(ht[(v & 0x0fff) as usize]);
@@ -174,7 +192,7 @@ fn focal_blur_sample(
                     stats::count_primary();
                     let c = tracer.trace_camera_ray(&ray);
                     colour += c;
-                    [c.x, c.y, c.z, 0.0]
+                    [c.x, c.y, c.z, traced_transmit(tracer)]
                 }
                 None => [0.0, 0.0, 0.0, 1.0],
             };
@@ -197,10 +215,11 @@ fn focal_blur_sample(
         }
     }
     let n = nr as f64;
-    Vec3::new(
+    Vec4::new(
         (f64::from(colour.x) / n) as f32,
         (f64::from(colour.y) / n) as f32,
         (f64::from(colour.z) / n) as f32,
+        (f64::from(s1[3]) / n) as f32,
     )
 }
 
@@ -210,10 +229,12 @@ fn render_in_current_pool(
     progress: &(dyn Fn(u64) + Sync),
 ) -> (Framebuffer, RenderStats) {
     let build_start = Instant::now();
+    let alpha = options.output_format.alpha;
     let tracer = match options.shading {
         Shading::Pov => Tracer::new(scene),
         Shading::Gouraud => Tracer::new(scene).with_gouraud(),
-    };
+    }
+    .with_alpha(alpha);
     let bvh_build = build_start.elapsed();
     let trace_start = Instant::now();
     let (w, h) = (options.width, options.height);
@@ -244,19 +265,29 @@ fn render_in_current_pool(
     // rainbow jitter) is
     // rendered block after block on one thread, in POV-Ray's one-thread order (`+WT1`),
     // so that each draw gets the number POV-Ray's does, whatever the thread count.
-    let results: Vec<(Vec<Vec3>, RayCounts)> = if random {
+    let results: Vec<(Vec<Vec4>, RayCounts)> = if random {
         random::reset();
         work.iter().map(one_block).collect()
     } else {
         work.par_iter().map(one_block).collect()
     };
     let mut pixels = vec![Vec3::ZERO; (w * h) as usize];
+    let mut transmit = if alpha {
+        vec![0.0; (w * h) as usize]
+    } else {
+        Vec::new()
+    };
     let mut rays = RayCounts::default();
     for (b, (px, counts)) in work.iter().zip(results) {
         rays += counts;
         for (row, chunk) in px.chunks(b.width as usize).enumerate() {
             let start = ((b.top as usize + row) * w as usize) + b.left as usize;
-            pixels[start..start + chunk.len()].copy_from_slice(chunk);
+            for (i, c) in chunk.iter().enumerate() {
+                pixels[start + i] = c.truncate();
+                if alpha {
+                    transmit[start + i] = c.w;
+                }
+            }
         }
     }
     let stats = RenderStats {
@@ -270,6 +301,7 @@ fn render_in_current_pool(
         width: w,
         height: h,
         pixels,
+        transmit,
     };
     (fb, stats)
 }

@@ -2,7 +2,7 @@
 //! (non-adaptive supersampling of the pixels whose colour differs from a neighbour's),
 //! reproduced block by block so the output matches POV-Ray's sample for sample.
 
-use glam::{Vec3, Vec4};
+use glam::Vec4;
 
 use super::jitter::jitter;
 use crate::options::AntialiasOptions;
@@ -79,18 +79,20 @@ impl Difference {
     }
 }
 
-/// Renders one block without anti-aliasing: the centre sample of each pixel, row-major.
-pub fn render_block_plain(block: Block, sample: &impl Fn(f64, f64) -> Vec4) -> Vec<Vec3> {
+/// Renders one block without anti-aliasing: the centre sample (colour and transmit) of
+/// each pixel, row-major.
+pub fn render_block_plain(block: Block, sample: &impl Fn(f64, f64) -> Vec4) -> Vec<Vec4> {
     let mut out = Vec::with_capacity((block.width * block.height) as usize);
     for y in block.top..block.top + block.height {
         for x in block.left..block.left + block.width {
-            out.push(sample(x as f64, y as f64).truncate());
+            out.push(sample(x as f64, y as f64));
         }
     }
     out
 }
 
-/// Renders one block with anti-aliasing method 1, returning its pixels row-major.
+/// Renders one block with anti-aliasing method 1, returning its pixels (colour and
+/// transmit) row-major.
 ///
 /// The block gets a frame of extra centre samples — the row above it and the column to its
 /// left, never refined and not shared with neighbouring blocks. Pixels are visited
@@ -103,7 +105,7 @@ pub fn render_block_aa(
     aa: &AntialiasOptions,
     diff: &Difference,
     sample: &impl Fn(f64, f64) -> Vec4,
-) -> Vec<Vec3> {
+) -> Vec<Vec4> {
     let bw = block.width as usize + 1;
     let bh = block.height as usize + 1;
     // Buffer index (i, j): column left-1+i, row top-1+j.
@@ -153,11 +155,7 @@ pub fn render_block_aa(
     }
     let mut out = Vec::with_capacity((block.width * block.height) as usize);
     for j in 1..bh {
-        out.extend(
-            colour[j * bw + 1..(j + 1) * bw]
-                .iter()
-                .map(|c| c.truncate()),
-        );
+        out.extend_from_slice(&colour[j * bw + 1..(j + 1) * bw]);
     }
     out
 }
@@ -196,6 +194,7 @@ fn supersample(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Vec3;
 
     #[test]
     fn blocks_cover_the_image_once() {
@@ -253,8 +252,8 @@ mod tests {
         let px = render_block_aa(b, &aa, &diff, &sample);
         // Pixel 1: samples at 1-1/3, 1, 1+1/3 (all < 1.5) -> black.
         // Pixel 2: centre white counted twice, 3 columns at 5/3, 2, 7/3 all white -> white.
-        assert_eq!(px[1], Vec3::ZERO);
-        assert_eq!(px[2], Vec3::ONE);
+        assert_eq!(px[1].truncate(), Vec3::ZERO);
+        assert_eq!(px[2].truncate(), Vec3::ONE);
         let b = Block {
             left: 0,
             top: 0,

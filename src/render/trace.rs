@@ -5,7 +5,7 @@
 //! `ComputeReflection`, `ComputeRefraction`, `ComputeSky`, `ComputeRainbow`,
 //! `ComputeFog` in trace.cpp).
 
-use glam::{DVec3, Vec3};
+use glam::{DVec3, Vec3, Vec4};
 use smallvec::SmallVec;
 
 use super::gouraud::GouraudTable;
@@ -15,7 +15,9 @@ use super::shading::{
 };
 use super::spectral::SpectralBand;
 use crate::accel::{Aggregate, Beam, Frustum, Hit};
-use crate::scene::atmosphere::{NO_HIT_DEPTH, apply_fogs, apply_rainbows};
+use crate::scene::atmosphere::{
+    NO_HIT_DEPTH, apply_fogs, apply_rainbows, background_layer, fog_terms,
+};
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
 use crate::scene::interior::Interior;
@@ -183,13 +185,14 @@ fn layer_normal(
 /// what `entry` gives for each of its entries (POV-Ray `ComputeOneTextureColour`): the
 /// entry above the value first, then the one below, blended as `f·a + (1 − f)·b` with
 /// each product rounded to single precision (`value1 * resultcolour + value2 * c2`); or
-/// `Σ wᵢ·cᵢ / Σ wᵢ` for `average` (`ComputeAverageTextureColours`).
+/// `Σ wᵢ·cᵢ / Σ wᵢ` for `average` (`ComputeAverageTextureColours`). The fourth channel
+/// (a transmit) is blended as the colour.
 fn mix_entries<'s>(
     tp: &'s TexturePattern,
     t: DVec3,
     surface: Option<&Surface>,
-    mut entry: impl FnMut(&'s Texture) -> Vec3,
-) -> Vec3 {
+    mut entry: impl FnMut(&'s Texture) -> Vec4,
+) -> Vec4 {
     match tp.blend(t, surface) {
         TextureBlend::Map { cur, prev: None } => entry(cur),
         TextureBlend::Map {
@@ -199,10 +202,10 @@ fn mix_entries<'s>(
             let (a, b) = (entry(cur), entry(prev));
             let g = 1.0 - f;
             let mix = |x: f32, y: f32| (x as f64 * f) as f32 + (y as f64 * g) as f32;
-            Vec3::new(mix(a.x, b.x), mix(a.y, b.y), mix(a.z, b.z))
+            Vec4::new(mix(a.x, b.x), mix(a.y, b.y), mix(a.z, b.z), mix(a.w, b.w))
         }
         TextureBlend::Average(entries) => {
-            let mut sum = Vec3::ZERO;
+            let mut sum = Vec4::ZERO;
             let mut total = 0.0f32;
             for (w, tex) in entries {
                 sum += entry(tex) * *w;
@@ -265,6 +268,29 @@ pub struct Tracer<'s> {
     /// The objects in the order POV-Ray's bounding tree lists them, the order in which
     /// it fills a camera ray's list of containing interiors (`InitRayContainerStateTree`).
     containing_order: Vec<usize>,
+    /// Whether an alpha channel is written (`+UA`): rays that are not reflected see the
+    /// background as given, transparency included.
+    alpha: bool,
+}
+
+thread_local! {
+    /// The transmit (1 − alpha) of the colour the last traced ray returned on this
+    /// thread: POV-Ray carries it as a fifth channel of the colour. Set by every
+    /// [`Tracer::trace`]; read after a refracted ray and by the camera sample.
+    static TRANSMIT: std::cell::Cell<f32> = const { std::cell::Cell::new(0.0) };
+}
+
+/// Records the transmit of the colour being returned (see [`TRANSMIT`]).
+#[inline]
+fn set_transmit(t: f32) {
+    TRANSMIT.set(t);
+}
+
+/// The transmit (1 − alpha) of the colour the last ray traced on this thread returned:
+/// 0 for an opaque colour, 1 where only the transparent background was seen.
+#[inline]
+pub fn last_transmit() -> f32 {
+    TRANSMIT.get()
 }
 
 /// Hard cap on nested rays (transmitted rays included) in one trace.
@@ -328,7 +354,16 @@ impl<'s> Tracer<'s> {
             any_transparent,
             camera_interiors,
             containing_order,
+            alpha: false,
         }
+    }
+
+    /// Traces for an image with an alpha channel (`+UA`): rays that are not reflected
+    /// see the scene's [`Scene::background_alpha`], and each ray's transmit is kept
+    /// (see [`last_transmit`]).
+    pub fn with_alpha(mut self, alpha: bool) -> Self {
+        self.alpha = alpha;
+        self
     }
 
     /// Switches meshes to Gouraud shading: each vertex is lit once, and hits interpolate
@@ -336,6 +371,11 @@ impl<'s> Tracer<'s> {
     pub fn with_gouraud(mut self) -> Self {
         self.gouraud = Some(GouraudTable::build(&self));
         self
+    }
+
+    /// Whether rays are traced for an alpha channel (see [`Tracer::with_alpha`]).
+    pub fn alpha(&self) -> bool {
+        self.alpha
     }
 
     /// The scene being traced.
@@ -384,10 +424,12 @@ impl<'s> Tracer<'s> {
         let weight = weight as f32 as f64;
         let settings = &self.scene.settings;
         if level >= settings.max_trace_level || weight < settings.adc_bailout {
+            set_transmit(0.0);
             return Vec3::ZERO;
         }
         let depth = RAY_DEPTH.get();
         if depth >= MAX_RAY_DEPTH {
+            set_transmit(0.0);
             return Vec3::ZERO;
         }
         RAY_DEPTH.set(depth + 1);
@@ -411,14 +453,7 @@ impl<'s> Tracer<'s> {
             });
         let atmosphere = &self.scene.atmosphere;
         let (c, depth) = match hit {
-            None => {
-                let bg = self.scene.background.rgb;
-                let c = match &atmosphere.sky_sphere {
-                    Some(sky) => sky.colour(ctx.ray.direction, bg),
-                    None => bg,
-                };
-                (c, NO_HIT_DEPTH)
-            }
+            None => (self.sky(ctx), NO_HIT_DEPTH),
             Some(hit) => (self.shade(ctx, &hit, weight, level), hit.t),
         };
         // Rainbows, then fogs, along the ray's length when it runs through the
@@ -438,7 +473,46 @@ impl<'s> Tracer<'s> {
             return c;
         }
         let noise = self.scene.settings.noise_generator;
+        if self.alpha {
+            // The fogs let through as much of the transmit as of the grey light.
+            let (sum_col, sum_att) = fog_terms(&atmosphere.fogs, ctx.ray, depth, noise, false);
+            set_transmit(last_transmit() * crate::scene::colour::grey_level(sum_att) as f32);
+            return sum_col + sum_att * c;
+        }
         apply_fogs(&atmosphere.fogs, ctx.ray, depth, c, noise, false)
+    }
+
+    /// The colour of a ray that hits nothing (POV-Ray `Trace::ComputeSky`): the sky
+    /// sphere over the background. With an alpha channel, a ray that is not reflected
+    /// sees the background as given, with its transmit (and, before 3.7, only
+    /// transparent black); a reflected one its colour, opaque.
+    fn sky(&self, ctx: RayCtx<'_, 's>) -> Vec3 {
+        let scene = self.scene;
+        let sky = scene.atmosphere.sky_sphere.as_ref();
+        let d = ctx.ray.direction;
+        if self.alpha && !ctx.kind.reflection {
+            if scene.settings.gamma.pre_37() {
+                set_transmit(1.0);
+                return Vec3::ZERO;
+            }
+            let bg = &scene.background_alpha;
+            let (c, t) = match sky {
+                Some(sky) => sky.colour_alpha(d, bg),
+                None => background_layer(Vec3::ZERO, Vec3::ONE, bg),
+            };
+            set_transmit(t);
+            return c;
+        }
+        set_transmit(0.0);
+        let bg = if self.alpha {
+            scene.background_alpha.rgb
+        } else {
+            scene.background.rgb
+        };
+        match sky {
+            Some(sky) => sky.colour(d, bg),
+            None => bg,
+        }
     }
 
     /// Surface colour at the hit of a ray (POV-Ray `ComputeTextureColour`).
@@ -482,13 +556,16 @@ impl<'s> Tracer<'s> {
         };
         if let Some(textures) = object.blended_textures(p) {
             let mut sum = Vec3::ZERO;
+            let mut transmit = 0.0f32;
             for (w, texture, q) in textures {
                 if (w as f64) < self.scene.settings.adc_bailout {
                     continue;
                 }
                 let at = surface(texture, q);
                 sum += self.texture_colour(ctx, &at, texture, weight, level) * w;
+                transmit += w * last_transmit();
             }
+            set_transmit(transmit);
             return sum;
         }
         let texture = match (&object.interior_texture, from_inside) {
@@ -499,6 +576,7 @@ impl<'s> Tracer<'s> {
         if let Some(colours) = self.gouraud.as_ref().and_then(|g| g.colours(hit.object))
             && let Some(shape) = object.shape()
         {
+            set_transmit(0.0);
             return colours.at(shape, hit.sub, p);
         }
         let at = surface(texture, q);
@@ -531,7 +609,11 @@ impl<'s> Tracer<'s> {
             };
             self.texture_colour(ctx, &entry_at, tex, weight, level)
         };
-        mix_entries(tp, t, Some(&at.surface(eye)), entry)
+        let mixed = mix_entries(tp, t, Some(&at.surface(eye)), |tex| {
+            entry(tex).extend(last_transmit())
+        });
+        set_transmit(mixed.w);
+        mixed.truncate()
     }
 
     /// Colour of a surface point `p` with texture `texture`, unit normal `n` (already
@@ -646,6 +728,9 @@ impl<'s> Tracer<'s> {
         }
 
         let mut tir = false;
+        // The transmit of the point: what shows through of the refracted ray's
+        // transmit, none after total internal reflection.
+        let mut transmit = 0.0f32;
         if trans > adc {
             let w = weight * fil.abs().max_element() as f64;
             let (seen, total) = self.refraction(ctx, at, &texture.finish, w, level);
@@ -656,6 +741,11 @@ impl<'s> Tracer<'s> {
             }
             // After total internal reflection the light is not filtered.
             s += if tir { att * seen } else { att * seen * fil };
+            if !tir {
+                // `grey(att)·t` in single precision, times `trans` in double.
+                let grey = crate::scene::colour::grey_level(att) as f32;
+                transmit = (f64::from(grey * last_transmit()) * trans) as f32;
+            }
         }
 
         // The reflections; after total internal reflection those along the top layer's
@@ -680,6 +770,7 @@ impl<'s> Tracer<'s> {
                 reflec * seen
             };
         }
+        set_transmit(transmit);
         s
     }
 
@@ -1536,7 +1627,10 @@ impl<'s> ShadowPoint<'s> {
             let t = tp.point(q);
             let frames = push_frame(frames, tp);
             let surface = self.surface();
-            return mix_entries(tp, t, Some(&surface), |tex| self.filter(tex, t, frames));
+            return mix_entries(tp, t, Some(&surface), |tex| {
+                self.filter(tex, t, frames).extend(0.0)
+            })
+            .truncate();
         }
         let caustics = self.leaf.interior.caustics;
         let mut f = Vec3::ONE;

@@ -51,6 +51,24 @@ impl SkySphere {
         col + background * through
     }
 
+    /// The sky along unit direction `d` when an alpha channel is written (3.7 rules):
+    /// as [`SkySphere::colour`], the background a last layer with its own filter and
+    /// transmit; also the transmit of the result, `min(1, |grey(Π (C·f + t))|)` over
+    /// every layer and the background (POV-Ray `Trace::ComputeSky`).
+    pub fn colour_alpha(&self, d: DVec3, background: &Colour) -> (Vec3, f32) {
+        let p = self.transform.inverse_point(d);
+        let mut col = Vec3::ZERO;
+        let mut through = Vec3::ONE;
+        for pigment in self.pigments.iter().rev() {
+            let c = pigment.colour_at(p);
+            let opacity = (1.0 - c.filter as f64 - c.transmit as f64) as f32;
+            col += c.rgb * opacity * through * self.emission;
+            through *= c.filter_colour();
+        }
+        let (col, transmit) = background_layer(col, through, background);
+        (col, transmit)
+    }
+
     /// The sky at pattern point `p` by the pre-3.7 rules (`Trace::ComputeSky`, language
     /// version < 3.7): each layer adds its colour times its opacity times what the
     /// layers above let through, `|f| + |t|` of the product of their colours; the
@@ -182,6 +200,20 @@ pub fn apply_fogs(
     noise: NoiseGenerator,
     shadow: bool,
 ) -> Vec3 {
+    let (sum_col, sum_att) = fog_terms(fogs, ray, depth, noise, shadow);
+    sum_col + sum_att * c
+}
+
+/// What the fogs add to a ray of length `depth` and what they let through of the light
+/// behind, per channel, as [`apply_fogs`] combines them (`sum_col + sum_att·c`); the
+/// transmit of the ray is scaled by the grey level of the second (POV-Ray `ComputeFog`).
+pub fn fog_terms(
+    fogs: &[Fog],
+    ray: &Ray,
+    depth: f64,
+    noise: NoiseGenerator,
+    shadow: bool,
+) -> (Vec3, Vec3) {
     let mut sum_att = Vec3::ONE;
     let mut sum_col = Vec3::ZERO;
     for fog in fogs.iter().rev() {
@@ -204,7 +236,18 @@ pub fn apply_fogs(
             sum_col += super::colour::scale(fc.rgb, 1.0 - att);
         }
     }
-    sum_col + sum_att * c
+    (sum_col, sum_att)
+}
+
+/// The background as the last layer of the sky with an alpha channel: `col` so far plus
+/// the background's colour times its opacity and what the layers above let through
+/// (`through`), and the transmit left, `min(1, |grey(through·(C·f + t))|)`.
+pub fn background_layer(col: Vec3, through: Vec3, background: &Colour) -> (Vec3, f32) {
+    let opacity = (1.0 - background.filter as f64 - background.transmit as f64) as f32;
+    let col = col + background.rgb * opacity * through;
+    let through = through * background.filter_colour();
+    let transmit = super::colour::grey_level(through).abs().min(1.0) as f32;
+    (col, transmit)
 }
 
 /// `rainbow { }`, with POV-Ray's derived values (`Parse_Rainbow`).

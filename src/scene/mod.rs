@@ -46,6 +46,9 @@ pub struct Scene {
     pub objects: Vec<Object>,
     /// Colour of rays that hit nothing, as POV-Ray stores it for this gamma mode.
     pub background: Colour,
+    /// Colour of rays that hit nothing when an alpha channel is written (`+UA`): the
+    /// `background` as given, filter and transmit kept, or transparent black without one.
+    pub background_alpha: Colour,
     /// The sky sphere, fogs and rainbows.
     pub atmosphere: atmosphere::Atmosphere,
     /// Scene-wide settings.

@@ -64,6 +64,7 @@ pub fn build_scene_with(
     let mut lights = Vec::new();
     let mut objects = Vec::new();
     let mut background = ColourValue::default();
+    let mut background_given = false;
     let mut atmosphere = super::atmosphere::Atmosphere::default();
     let mut assumed_gamma: Option<f64> = None;
     let mut settings = GlobalSettings::default();
@@ -155,7 +156,10 @@ pub fn build_scene_with(
                 object::build_object(&ctx, o, item.span, &mut objects, &mut warnings)?;
                 lights.append(&mut ctx.scene_lights.borrow_mut());
             }
-            Item::Background(c) => background = c,
+            Item::Background(c) => {
+                background = c;
+                background_given = true;
+            }
             Item::SkySphere(node) => {
                 if atmosphere.sky_sphere.is_some() {
                     // POV-Ray: "Only one sky-sphere allowed (last one will be used)."
@@ -228,6 +232,13 @@ pub fn build_scene_with(
 
     // Background: in 3.7 mode the colour is composited on black (rgb·(1 − transmit));
     // earlier modes drop filter and transmit.
+    // With an alpha channel POV-Ray keeps the colour as given (filter and transmit
+    // included); without a `background` it is transparent black.
+    let background_alpha = if background_given {
+        Colour::from_channels(background.0)
+    } else {
+        Colour::from_channels([0.0, 0.0, 0.0, 0.0, 1.0])
+    };
     let mut bg = Colour::from_channels(background.0);
     if !settings.gamma.pre_37() {
         bg.rgb *= 1.0 - bg.transmit;
@@ -242,6 +253,7 @@ pub fn build_scene_with(
             light_groups: ctx.light_groups.take(),
             objects,
             background: bg,
+            background_alpha,
             atmosphere,
             settings,
         },
