@@ -212,11 +212,12 @@ pub fn unpremultiply(c: Vec3, transmit: f32) -> (Vec3, f32) {
 
 /// A working-space channel as linear light, for the floating-point formats (OpenEXR,
 /// HDR): POV-Ray transcodes from the working gamma to a neutral one, so a linear working
-/// space (the 3.7 default) and the legacy mode write the values unchanged.
+/// space (the 3.7 default) writes the values unchanged. In the legacy mode POV-Ray takes
+/// the display gamma as the working one, sRGB by default (`Display_Gamma` is not read).
 pub fn linear(gamma: GammaMode, x: f32) -> f32 {
     use crate::scene::settings::WorkingGamma;
     match gamma {
-        GammaMode::Legacy => x,
+        GammaMode::Legacy => crate::scene::settings::srgb_decode(x),
         GammaMode::Assumed36(WorkingGamma::Power(g))
         | GammaMode::Assumed37(WorkingGamma::Power(g))
             if (g - 1.0).abs() <= 0.01 =>

@@ -691,6 +691,172 @@ fn output_formats_have_pov_ray_names_and_pixels() {
     let _ = fs::remove_dir_all(&dir);
 }
 
+/// The samples of an OpenEXR file: per channel (sorted by name) its name and the bits of
+/// its half-float samples, and the file's compression.
+fn exr_samples(path: &Path) -> (Vec<(String, Vec<u16>)>, String) {
+    use exr::prelude::*;
+    let image = read_all_flat_layers_from_file(path).expect("a readable OpenEXR file");
+    let layer = &image.layer_data[0];
+    let channels = layer
+        .channel_data
+        .list
+        .iter()
+        .map(|c| {
+            let bits = match &c.sample_data {
+                FlatSamples::F16(v) => v.iter().map(|h| h.to_bits()).collect(),
+                other => panic!("{}: not half floats: {other:?}", path.display()),
+            };
+            (c.name.to_string(), bits)
+        })
+        .collect();
+    (channels, format!("{:?}", layer.encoding.compression))
+}
+
+/// The pixel data of a Radiance HDR file: what follows its `-Y h +X w` line.
+fn hdr_data(path: &Path) -> Vec<u8> {
+    let bytes = fs::read(path).unwrap();
+    let at = bytes
+        .windows(3)
+        .position(|w| w == b"-Y ")
+        .expect("a resolution line");
+    let end = at + bytes[at..].iter().position(|&b| b == b'\n').unwrap() + 1;
+    bytes[end..].to_vec()
+}
+
+/// `+UA` (alpha channel) in PNG (8 and 16 bits) and Targa, with and without
+/// anti-aliasing, `+FE` (OpenEXR, with and without alpha), `+FH` (Radiance HDR) and
+/// `+FP +UA`: every sample as POV-Ray writes it, on a scene without a background
+/// (transparent), with transmitting, filtering and refracting surfaces, a reflection
+/// and a colour brighter than 1, and on one with a partly transparent background, a
+/// sky sphere and a fog.
+#[test]
+fn alpha_exr_and_hdr_output_match_pov_ray() {
+    if !common::povray_or_skip("alpha_exr_and_hdr_output_match_pov_ray") {
+        return;
+    }
+    let dir = tmp_scratch("alpha");
+    let scenes = [
+        "#version 3.7;
+         global_settings { assumed_gamma 1.0 }
+         camera { location <0, 1, -4> look_at <0, 0.5, 0> }
+         light_source { <3, 5, -4> rgb 1 }
+         plane { y, -0.5 pigment { checker rgb 1 rgb <0.2, 0.3, 0.8> } finish { reflection 0.3 } }
+         sphere { <-1, 0.5, 0>, 0.7 pigment { rgbt <1, 0.3, 0.2, 0.6> } }
+         sphere { <0.8, 0.5, 0.5>, 0.7 pigment { rgbf <0.2, 1, 0.3, 0.7> }
+                  interior { ior 1.3 } finish { phong 1 } }
+         sphere { <0.2, 1.6, 0.5>, 0.4 pigment { rgb <2, 2, 0.5> } }",
+        "#version 3.7;
+         global_settings { assumed_gamma 1.0 }
+         camera { location <0, 1, -4> look_at <0, 0.5, 0> }
+         light_source { <3, 5, -4> rgb 1 }
+         background { rgbt <0.3, 0.5, 0.9, 0.4> }
+         sky_sphere { pigment { gradient y color_map { [0 rgbt <1, 0.5, 0.2, 0.5>] [1 rgbt <0.2, 0.3, 1, 0.3>] } } }
+         sphere { <-1, 0.5, 0>, 0.7 pigment { rgbt <1, 0.3, 0.2, 0.6> } }
+         sphere { <0.8, 0.5, 0.5>, 0.7 pigment { rgbf <0.2, 1, 0.3, 0.7> }
+                  interior { ior 1.3 } finish { phong 1 reflection 0.2 } }
+         fog { distance 8 rgbt <0.5, 0.5, 0.5, 0.2> }",
+        // Working gamma 2.2 (OpenEXR and HDR decode it), texture patterns of
+        // transparent entries, a trace level limit.
+        "#version 3.7;
+         global_settings { assumed_gamma 2.2 max_trace_level 3 }
+         camera { location <0, 1, -4> look_at <0, 0.5, 0> }
+         light_source { <3, 5, -4> rgb 1 }
+         box { -1, 1 texture { checker texture { pigment { rgbt <1, 0, 0, 0.8> } }
+                 texture { pigment { rgbf <0, 1, 0, 0.5> } finish { reflection 0.5 } } scale 0.5 }
+               rotate <20, 30, 0> }
+         sphere { <1.5, 0.5, 1>, 0.7 texture { gradient x
+                  texture_map { [0 pigment { rgbt <1, 1, 0, 1> }] [1 pigment { rgb 1 }] } } }
+         sphere { <-1.5, 0.5, 1>, 0.5 pigment { rgbt 0.9 } interior { ior 1.5 } }",
+        // No #version: the pre-3.7 rules, where the background with an alpha channel is
+        // transparent black whatever its colour and the sky sphere.
+        "camera { location <0, 1, -4> look_at <0, 0.5, 0> }
+         light_source { <3, 5, -4> rgb 1 }
+         background { rgbt <0.3, 0.5, 0.9, 0.5> }
+         sky_sphere { pigment { rgbt <1, 0.5, 0.2, 0.3> } }
+         sphere { <-1, 0.5, 0>, 0.7 pigment { rgbt <1, 0.3, 0.2, 0.6> } }
+         sphere { <0.8, 0.5, 0.5>, 0.7 pigment { rgbf <0.2, 1, 0.3, 0.7> } finish { reflection 0.4 } }
+         plane { y, -1 pigment { rgb 1 } finish { reflection 0.5 } }",
+    ];
+    let runs: [(&[&str], &str); 10] = [
+        (&["+UA"], "png"),
+        (&["+UA", "+A0.3"], "png"),
+        (&["+UA", "+FN16"], "png"),
+        (&["+UA", "+FT"], "tga"),
+        (&["+UA", "+FC", "+A0.3"], "tga"),
+        (&["+FE"], "exr"),
+        (&["+FE", "+UA", "+A0.3"], "exr"),
+        (&["+FH"], "hdr"),
+        (&["+FH", "+UA"], "hdr"),
+        (&["+FP", "+UA"], "ppm"),
+    ];
+    for (n, scene) in scenes.iter().enumerate() {
+        for (switches, ext) in runs {
+            let what = format!("scene {n} {switches:?}");
+            for d in ["ours", "theirs"] {
+                let sub = dir.join(d);
+                let _ = fs::remove_dir_all(&sub);
+                fs::create_dir_all(&sub).unwrap();
+                fs::write(sub.join("a.pov"), scene).unwrap();
+            }
+            let args = [&["+Ia.pov", "+W80", "+H60", "-D", "-V"], switches].concat();
+            let ours = povrs(&args, &dir.join("ours"));
+            assert!(
+                ours.status.success(),
+                "{what}: {}",
+                String::from_utf8_lossy(&ours.stderr)
+            );
+            let theirs = Command::new("povray")
+                .args(&args)
+                .current_dir(dir.join("theirs"))
+                .output()
+                .expect("povray runs");
+            assert!(theirs.status.success(), "{what}: POV-Ray failed");
+            let name = format!("a.{ext}");
+            let path = |d: &str| {
+                let p = dir.join(d).join(&name);
+                assert!(p.is_file(), "{what}: {d} wrote no {name}");
+                p
+            };
+            match ext {
+                "exr" => {
+                    let (a, b) = (exr_samples(&path("ours")), exr_samples(&path("theirs")));
+                    assert_eq!(a.1, b.1, "{what}: compression");
+                    let names = |x: &[(String, Vec<u16>)]| -> Vec<String> {
+                        x.iter().map(|c| c.0.clone()).collect()
+                    };
+                    assert_eq!(names(&a.0), names(&b.0), "{what}: channels");
+                    for ((name, x), (_, y)) in a.0.iter().zip(&b.0) {
+                        let first = x.iter().zip(y).position(|(p, q)| p != q);
+                        assert!(
+                            first.is_none(),
+                            "{what}: channel {name} differs first at sample {first:?}: \
+                             {:?} against {:?}",
+                            first.map(|i| exr::prelude::f16::from_bits(x[i])),
+                            first.map(|i| exr::prelude::f16::from_bits(y[i]))
+                        );
+                    }
+                }
+                "hdr" => assert!(
+                    hdr_data(&path("ours")) == hdr_data(&path("theirs")),
+                    "{what}: the pixel data differ"
+                ),
+                _ => {
+                    let (a, b) = (
+                        image::open(path("ours")).unwrap(),
+                        image::open(path("theirs")).unwrap(),
+                    );
+                    assert_eq!(a.color(), b.color(), "{what}");
+                    assert!(
+                        a.to_rgba16().into_raw() == b.to_rgba16().into_raw(),
+                        "{what}: the pixels differ"
+                    );
+                }
+            }
+        }
+    }
+    let _ = fs::remove_dir_all(&dir);
+}
+
 /// `Declare=NAME=VALUE` on the command line and in an INI file gives the scene a float
 /// before it is read, as POV-Ray does (the same image), and `render --declare` too.
 #[test]

@@ -744,6 +744,9 @@ impl<'s> Tracer<'s> {
             if !tir {
                 // `grey(att)·t` in single precision, times `trans` in double.
                 let grey = crate::scene::colour::grey_level(att) as f32;
+                // POV-Ray's `trans` here is the grey level of `filCol` with the weights
+                // in double precision.
+                let trans = crate::scene::colour::grey_level(fil).abs().min(1.0);
                 transmit = (f64::from(grey * last_transmit()) * trans) as f32;
             }
         }
