@@ -741,6 +741,87 @@ mod tests {
     }
 
     #[test]
+    fn unpremultiply_divides_by_alpha_and_keeps_bright_colours() {
+        let (c, a) = unpremultiply(Vec3::new(0.2, 0.1, 0.0), 0.5);
+        assert_eq!(a, 0.5);
+        assert_eq!(c, Vec3::new(0.4, 0.2, 0.0));
+        // Brighter (grey level 2) than its alpha (0.25): alpha raised to 1.
+        let (c, a) = unpremultiply(Vec3::splat(2.0), 0.75);
+        assert_eq!((c, a), (Vec3::splat(2.0), 1.0));
+        // Fully transparent black stays black.
+        let (c, a) = unpremultiply(Vec3::ZERO, 1.0);
+        assert_eq!((c, a), (Vec3::ZERO, 0.0));
+    }
+
+    #[test]
+    fn rgbe_truncates_mantissas_of_the_largest_channel() {
+        assert_eq!(rgbe(Vec3::ZERO), [0; 4]);
+        // 1.0 = 0.5·2^1: mantissas 128, exponent 129.
+        assert_eq!(rgbe(Vec3::new(1.0, 0.5, 0.25)), [128, 64, 32, 129]);
+        assert_eq!(rgbe(Vec3::new(0.3, 0.0, 0.0))[3], 127);
+        assert_eq!(frexp(0.75), (0.75, 0));
+        assert_eq!(frexp(6.0), (0.75, 3));
+        assert_eq!(frexp(f32::MIN_POSITIVE / 4.0), (0.5, -127));
+    }
+
+    #[test]
+    fn hdr_runs_and_literals() {
+        let mut out = Vec::new();
+        // A literal stretch, then a run of 5.
+        rle_channel(&[1, 2, 3, 7, 7, 7, 7, 7], &mut out);
+        assert_eq!(out, [3, 1, 2, 3, 133, 7]);
+        out.clear();
+        // Two equal bytes before a run: a short run.
+        rle_channel(&[4, 4, 9, 9, 9, 9], &mut out);
+        assert_eq!(out, [130, 4, 132, 9]);
+        out.clear();
+        rle_channel(&[5; 200], &mut out);
+        assert_eq!(out, [255, 5, 201, 5]);
+        let fb = Framebuffer {
+            width: 2,
+            height: 1,
+            pixels: vec![Vec3::ONE, Vec3::ZERO],
+            transmit: Vec::new(),
+        };
+        let bytes = hdr_bytes(&fb, GammaMode::Legacy);
+        assert!(bytes.starts_with(b"#?RADIANCE\n"));
+        // Narrower than 8 pixels: flat RGBE.
+        assert!(bytes.ends_with(b"-Y 1 +X 2\n\x80\x80\x80\x81\0\0\0\0"));
+    }
+
+    #[test]
+    fn formats_name_their_files_and_bits() {
+        let f = |kind, bits| OutputFormat {
+            kind,
+            bits,
+            alpha: true,
+        };
+        assert_eq!(f(FileKind::Exr, 8).extension(), "exr");
+        assert_eq!(f(FileKind::Hdr, 16).extension(), "hdr");
+        assert_eq!(f(FileKind::Hdr, 16).written_bits(), 8);
+        assert!(f(FileKind::Hdr, 8).ignored_alpha().is_some());
+        assert!(f(FileKind::Ppm, 8).ignored_alpha().is_some());
+        assert!(f(FileKind::Targa, 8).ignored_alpha().is_none());
+    }
+
+    #[test]
+    fn alpha_png_is_rgba() {
+        let fb = Framebuffer {
+            width: 2,
+            height: 1,
+            pixels: vec![Vec3::new(0.5, 0.25, 0.0), Vec3::ZERO],
+            transmit: vec![0.5, 1.0],
+        };
+        let format = OutputFormat {
+            alpha: true,
+            ..Default::default()
+        };
+        let bytes = file_bytes(&fb, GammaMode::Legacy, format).unwrap();
+        let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
+        assert_eq!(img.as_raw(), &[255, 128, 0, 128, 0, 0, 0, 0]);
+    }
+
+    #[test]
     fn quantise_rounds_and_clips() {
         assert_eq!(quantise(-0.2), 0);
         assert_eq!(quantise(0.5), 128);

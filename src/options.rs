@@ -146,8 +146,8 @@ impl RenderOptions {
         }
         if self.shard.is_some() && self.output_format != Default::default() {
             return Err(crate::Error::Options(
-                "a shard is written as an 8-bit PNG part for `povrs merge`: leave the output \
-                 format out of a --shard render"
+                "a shard is written as an 8-bit RGB PNG part for `povrs merge`: leave the output \
+                 format and the alpha channel (--alpha) out of a --shard render"
                     .into(),
             ));
         }

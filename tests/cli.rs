@@ -723,6 +723,64 @@ fn hdr_data(path: &Path) -> Vec<u8> {
     bytes[end..].to_vec()
 }
 
+/// `povrs render --alpha` writes an RGBA PNG whose background is transparent, `--format
+/// exr` and `--format hdr` name their files `.exr` and `.hdr`, and a shard refuses an
+/// alpha channel (its part is an RGB PNG).
+#[test]
+fn render_alpha_and_float_formats() {
+    let dir = tmp_scratch("render-alpha");
+    fs::write(
+        dir.join("s.pov"),
+        "#version 3.7;
+         global_settings { assumed_gamma 1 }
+         camera { location <0, 0, -4> look_at 0 }
+         light_source { <4, 6, -6> rgb 1 }
+         sphere { 0, 1 pigment { rgbt <1, 0.5, 0.2, 0.5> } }",
+    )
+    .unwrap();
+    let size = ["-W", "32", "-H", "24", "-q"];
+    common::ok(povrs(
+        &[&["render", "s.pov", "--alpha"], &size[..]].concat(),
+        &dir,
+    ));
+    let img = image::open(dir.join("s.png")).unwrap().to_rgba8();
+    assert_eq!(
+        img.get_pixel(0, 0).0,
+        [0, 0, 0, 0],
+        "transparent background"
+    );
+    let centre = img.get_pixel(16, 12).0;
+    assert!(
+        centre[3] > 0 && centre[3] < 255,
+        "half transparent: {centre:?}"
+    );
+    for format in ["exr", "hdr"] {
+        let args = [
+            &["render", "s.pov", "--alpha", "--format", format],
+            &size[..],
+        ]
+        .concat();
+        let out = povrs(&args, &dir);
+        let out = common::ok(out);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(dir.join(format!("s.{format}")).is_file(), "{format}");
+        // `-q` prints nothing, not even that HDR drops the alpha channel.
+        assert!(stderr.is_empty(), "{stderr}");
+    }
+    let (channels, _) = exr_samples(&dir.join("s.exr"));
+    let names: Vec<&str> = channels.iter().map(|c| c.0.as_str()).collect();
+    assert_eq!(names, ["A", "B", "G", "R"]);
+    let out = povrs(
+        &[
+            "render", "s.pov", "--alpha", "--shard", "1/2", "-W", "32", "-H", "64", "-q",
+        ],
+        &dir,
+    );
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--alpha"));
+    let _ = fs::remove_dir_all(&dir);
+}
+
 /// `+UA` (alpha channel) in PNG (8 and 16 bits) and Targa, with and without
 /// anti-aliasing, `+FE` (OpenEXR, with and without alpha), `+FH` (Radiance HDR) and
 /// `+FP +UA`: every sample as POV-Ray writes it, on a scene without a background

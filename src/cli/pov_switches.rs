@@ -614,6 +614,30 @@ mod tests {
     }
 
     #[test]
+    fn alpha_and_float_formats() {
+        use crate::image_out::FileKind;
+        let inv = parse(&args("+UA +FE scene.pov")).unwrap();
+        let f = inv.options.output_format;
+        assert_eq!((f.kind, f.alpha), (FileKind::Exr, true));
+        assert!(inv.warnings.is_empty(), "{:?}", inv.warnings);
+        let inv = parse(&args("Output_Alpha=on Output_File_Type=H scene.pov")).unwrap();
+        let f = inv.options.output_format;
+        assert_eq!(
+            (f.kind, f.alpha, f.extension()),
+            (FileKind::Hdr, true, "hdr")
+        );
+        // HDR has no alpha channel: POV-Ray warns and writes the colours.
+        assert_eq!(inv.warnings.len(), 1, "{:?}", inv.warnings);
+        assert!(inv.warnings[0].contains("alpha"));
+        let inv = parse(&args("+UA -UA +FP scene.pov")).unwrap();
+        assert!(!inv.options.output_format.alpha);
+        assert!(inv.warnings.is_empty(), "{:?}", inv.warnings);
+        // The bits per colour do not apply to OpenEXR.
+        let inv = parse(&args("+FE16 scene.pov")).unwrap();
+        assert_eq!(inv.warnings.len(), 1, "{:?}", inv.warnings);
+    }
+
+    #[test]
     fn longest_switch_name_wins() {
         // +HI is Include_Header, not +H with "I"; +WL is Warning_Level, not +W.
         let inv = parse(&args("+HIdefs.inc +WL2 +W10 scene.pov")).unwrap();
