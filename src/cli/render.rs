@@ -250,10 +250,10 @@ pub fn run(a: RenderArgs) -> Result<(), Error> {
         },
         declares: a.declare,
     };
-    if let Some(w) = options.output_format.ignored_alpha() {
-        if !a.quiet {
-            eprintln!("povrs: warning: {w}");
-        }
+    if let Some(w) = options.output_format.ignored_alpha()
+        && !a.quiet
+    {
+        eprintln!("povrs: warning: {w}");
     }
     let options = RenderOptions {
         shard: a
