@@ -425,13 +425,14 @@ mod tests {
         )
         .unwrap();
         let w = &inv.warnings;
-        assert_eq!(w.len(), 6, "{w:?}");
+        assert_eq!(w.len(), 5, "{w:?}");
         assert!(w[0].starts_with("t.ini:1: ") && w[0].contains("`Frobnicate`"));
         assert!(w[1].contains("Start_Row=10") && w[1].contains("not supported"));
         assert!(w[2].contains("Pre_Scene_Command") && w[2].contains("was not run"));
-        assert!(w[3].contains("Output_Alpha"));
-        assert!(w[4].contains("Bits_Per_Color"));
-        assert!(w[5].starts_with("t.ini:6: ") && w[5].contains("Cyclic_Animation"));
+        assert!(w[3].contains("Bits_Per_Color"));
+        assert!(w[4].starts_with("t.ini:6: ") && w[4].contains("Cyclic_Animation"));
+        // `Output_Alpha` is supported: on, then off again.
+        assert!(!inv.options.output_format.alpha);
         assert_eq!(inv.options.declares, vec![("A".to_string(), 1.0)]);
     }
 
