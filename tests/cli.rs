@@ -785,8 +785,9 @@ fn render_alpha_and_float_formats() {
 /// anti-aliasing, `+FE` (OpenEXR, with and without alpha), `+FH` (Radiance HDR) and
 /// `+FP +UA`: every sample as POV-Ray writes it, on a scene without a background
 /// (transparent), with transmitting, filtering and refracting surfaces, a reflection
-/// and a colour brighter than 1, and on one with a partly transparent background, a
-/// sky sphere and a fog.
+/// and a colour brighter than 1, and on ones with a partly transparent background, a
+/// sky sphere and a fog; working gamma 2.2, texture patterns and a trace level limit; no
+/// `#version` (the pre-3.7 rules); a rainbow and dispersion.
 #[test]
 fn alpha_exr_and_hdr_output_match_pov_ray() {
     if !common::povray_or_skip("alpha_exr_and_hdr_output_match_pov_ray") {
@@ -834,6 +835,18 @@ fn alpha_exr_and_hdr_output_match_pov_ray() {
          sphere { <-1, 0.5, 0>, 0.7 pigment { rgbt <1, 0.3, 0.2, 0.6> } }
          sphere { <0.8, 0.5, 0.5>, 0.7 pigment { rgbf <0.2, 1, 0.3, 0.7> } finish { reflection 0.4 } }
          plane { y, -1 pigment { rgb 1 } finish { reflection 0.5 } }",
+        // A rainbow of transmitting colours over a transparent background, a dispersing
+        // sphere (its bands' mean is opaque).
+        "#version 3.7;
+         global_settings { assumed_gamma 1.0 }
+         camera { location <0, 1, -4> look_at <0, 1, 0> }
+         light_source { <3, 5, -4> rgb 1 }
+         background { rgbt <0.3, 0.4, 0.5, 0.5> }
+         rainbow { angle 42.5 width 5 distance 1.0e7 direction <-0.2, -0.2, 1>
+                   color_map { [0 rgbt <1, 0, 0, 0.5>] [0.5 rgbt <0, 1, 0, 0.5>]
+                               [1 rgbt <0, 0, 1, 0.5>] } }
+         sphere { <0.8, 0.5, -0.5>, 0.8 pigment { rgbf <1, 1, 1, 0.9> }
+                  interior { ior 1.5 dispersion 1.1 dispersion_samples 7 } }",
     ];
     let runs: [(&[&str], &str); 10] = [
         (&["+UA"], "png"),

@@ -16,7 +16,7 @@ use super::shading::{
 use super::spectral::SpectralBand;
 use crate::accel::{Aggregate, Beam, Frustum, Hit};
 use crate::scene::atmosphere::{
-    NO_HIT_DEPTH, apply_fogs, apply_rainbows, background_layer, fog_terms,
+    NO_HIT_DEPTH, apply_fogs, background_layer, fog_terms, rainbows_with_transmit,
 };
 use crate::scene::colour::{greyscale, scale};
 use crate::scene::geometry::{EPSILON, MIN_ISECT_DEPTH, Ray, SHADOW_TOLERANCE};
@@ -467,7 +467,12 @@ impl<'s> Tracer<'s> {
         let c = if atmosphere.rainbows.is_empty() {
             c
         } else {
-            apply_rainbows(&atmosphere.rainbows, d, depth, c, super::random::next)
+            let (c, transmit) =
+                rainbows_with_transmit(&atmosphere.rainbows, d, depth, c, super::random::next);
+            if self.alpha {
+                set_transmit(last_transmit() * transmit);
+            }
+            c
         };
         if atmosphere.fogs.is_empty() {
             return c;
@@ -1387,6 +1392,8 @@ impl<'s> Tracer<'s> {
         }
         let n = bands as f64;
         let avg = |c: f32| (c as f64 / n) as f32;
+        // The bands' mean is a colour without transmit (POV-Ray builds it from RGB).
+        set_transmit(0.0);
         (Vec3::new(avg(sum.x), avg(sum.y), avg(sum.z)), false)
     }
 

@@ -286,9 +286,23 @@ pub fn apply_rainbows(
     d: DVec3,
     depth: f64,
     c: Vec3,
-    mut jitter: impl FnMut() -> f64,
+    jitter: impl FnMut() -> f64,
 ) -> Vec3 {
+    rainbows_with_transmit(rainbows, d, depth, c, jitter).0
+}
+
+/// [`apply_rainbows`], with the factor the rainbows scale the ray's transmit by: the
+/// product of `k·t` over the bows the ray falls in (`k` the attenuation, `t` the
+/// colour's transmit), 1 when it falls in none (POV-Ray `ComputeRainbow`).
+pub fn rainbows_with_transmit(
+    rainbows: &[Rainbow],
+    d: DVec3,
+    depth: f64,
+    c: Vec3,
+    mut jitter: impl FnMut() -> f64,
+) -> (Vec3, f32) {
     let mut sum = Vec3::ZERO;
+    let mut transmit = 1.0f32;
     let mut n = 0u32;
     for r in rainbows.iter().rev() {
         let Some(map) = &r.map else { continue };
@@ -317,12 +331,13 @@ pub fn apply_rainbows(
             add(sum.y, c.y, cr.rgb.y),
             add(sum.z, c.z, cr.rgb.z),
         );
+        transmit = (f64::from(transmit) * (k * t)) as f32;
         n += 1;
     }
     if n == 0 {
-        return c;
+        return (c, 1.0);
     }
-    sum * (1.0 / n as f32)
+    (sum * (1.0 / n as f32), transmit)
 }
 
 /// Where unit direction `d` falls in rainbow `r`: its angle from the bow's up vector
