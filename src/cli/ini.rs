@@ -437,14 +437,15 @@ mod tests {
         )
         .unwrap();
         let w = &inv.warnings;
-        assert_eq!(w.len(), 5, "{w:?}");
+        assert_eq!(w.len(), 4, "{w:?}");
         assert!(w[0].starts_with("t.ini:1: ") && w[0].contains("`Frobnicate`"));
         assert!(w[1].contains("Vista_Buffer=on") && w[1].contains("not supported"));
-        assert!(w[2].contains("Output_Alpha"));
-        assert!(w[3].contains("Bits_Per_Color"));
-        assert!(w[4].starts_with("t.ini:6: ") && w[4].contains("Field_Render"));
+        assert!(w[2].contains("Bits_Per_Color"));
+        assert!(w[3].starts_with("t.ini:6: ") && w[3].contains("Field_Render"));
         // Shell-outs are kept, to be run (or refused by name) when the render starts.
         assert_eq!(inv.shellouts.keys(), ["Pre_Scene_Command"]);
+        // `Output_Alpha` is supported: on, then off again.
+        assert!(!inv.options.output_format.alpha);
         assert_eq!(inv.options.declares, vec![("A".to_string(), 1.0)]);
     }
 
