@@ -114,29 +114,32 @@ fn subsets_steps_and_continue_as_pov_ray() {
     assert_eq!(pngs(&e), ["f01.png", "f05.png"]);
 }
 
+/// Renders orbit.pov's four cyclic frames with `povrs render` as `r1.png` … in `d`,
+/// with `extra` arguments.
+fn render_frames(d: &Path, extra: &[&str]) {
+    let mut args = vec![
+        "render",
+        "orbit.pov",
+        "-o",
+        "r.png",
+        "-W",
+        "64",
+        "-H",
+        "48",
+        "--frames",
+        "1:4",
+        "--cyclic",
+        "-q",
+    ];
+    args.extend_from_slice(extra);
+    ok(povrs(&args, d));
+}
+
 #[test]
 fn render_subcommand_frames_equal_the_ini_frames() {
     let d = orbit_folder("subcommand");
     ok(povrs(&["orbit.ini", "+W64", "+H48", "-V"], &d));
-    ok(povrs(
-        &[
-            "render",
-            "orbit.pov",
-            "-o",
-            "r.png",
-            "-W",
-            "64",
-            "-H",
-            "48",
-            "--frames",
-            "1:4",
-            "--cyclic",
-            "--clock-range",
-            "0:1",
-            "-q",
-        ],
-        &d,
-    ));
+    render_frames(&d, &["--clock-range", "0:1"]);
     for f in 1..=4 {
         assert_eq!(
             fs::read(d.join(format!("orbit{f}.png"))).unwrap(),
@@ -147,31 +150,13 @@ fn render_subcommand_frames_equal_the_ini_frames() {
     // A subset and a continue on the subcommand too.
     fs::remove_file(d.join("r3.png")).unwrap();
     fs::write(d.join("r2.png"), b"kept").unwrap();
-    ok(povrs(
-        &[
-            "render",
-            "orbit.pov",
-            "-o",
-            "r.png",
-            "-W",
-            "64",
-            "-H",
-            "48",
-            "--frames",
-            "1:4",
-            "--cyclic",
-            "--subset",
-            "2:3",
-            "--continue",
-            "-q",
-        ],
-        &d,
-    ));
+    render_frames(&d, &["--subset", "2:3", "--continue"]);
     assert_eq!(fs::read(d.join("r2.png")).unwrap(), b"kept");
     assert_eq!(
         fs::read(d.join("orbit3.png")).unwrap(),
         fs::read(d.join("r3.png")).unwrap()
     );
+    assert!(!d.join("r1.png").exists() || fs::read(d.join("r1.png")).unwrap() != b"kept");
 }
 
 #[test]

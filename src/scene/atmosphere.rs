@@ -40,6 +40,14 @@ impl SkySphere {
         if self.legacy {
             return self.legacy_colour(p, background);
         }
+        let (col, through) = self.layers(p);
+        col + background * through
+    }
+
+    /// The layers at sky point `p`, from the top down: the colour they add (each its
+    /// colour times its opacity, times the light its upper layers let through, times the
+    /// emission) and the light they let through (`Π (C·f + t)`).
+    fn layers(&self, p: DVec3) -> (Vec3, Vec3) {
         let mut col = Vec3::ZERO;
         let mut through = Vec3::ONE;
         for pigment in self.pigments.iter().rev() {
@@ -48,7 +56,7 @@ impl SkySphere {
             col += c.rgb * opacity * through * self.emission;
             through *= c.filter_colour();
         }
-        col + background * through
+        (col, through)
     }
 
     /// The sky along unit direction `d` when an alpha channel is written (3.7 rules):
@@ -56,17 +64,8 @@ impl SkySphere {
     /// transmit; also the transmit of the result, `min(1, |grey(Π (C·f + t))|)` over
     /// every layer and the background (POV-Ray `Trace::ComputeSky`).
     pub fn colour_alpha(&self, d: DVec3, background: &Colour) -> (Vec3, f32) {
-        let p = self.transform.inverse_point(d);
-        let mut col = Vec3::ZERO;
-        let mut through = Vec3::ONE;
-        for pigment in self.pigments.iter().rev() {
-            let c = pigment.colour_at(p);
-            let opacity = (1.0 - c.filter as f64 - c.transmit as f64) as f32;
-            col += c.rgb * opacity * through * self.emission;
-            through *= c.filter_colour();
-        }
-        let (col, transmit) = background_layer(col, through, background);
-        (col, transmit)
+        let (col, through) = self.layers(self.transform.inverse_point(d));
+        background_layer(col, through, background)
     }
 
     /// The sky at pattern point `p` by the pre-3.7 rules (`Trace::ComputeSky`, language
