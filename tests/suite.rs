@@ -168,8 +168,10 @@ impl Fixture {
         write("anim/anim.pov", head);
         write(
             "anim/anim.ini",
-            "Input_File_Name=anim.pov\nInitial_Frame=1\nFinal_Frame=10\n",
+            "Input_File_Name=anim.pov\nInitial_Frame=1\nFinal_Frame=10\nAntialias=On\n",
         );
+        write("anim/none.pov", head);
+        write("anim/none.ini", "Final_Frame=5\nSubset_Start_Frame=9\n");
         let black = root.join("black.png");
         image::RgbImage::new(suite::WIDTH, suite::HEIGHT)
             .save(&black)
@@ -243,8 +245,20 @@ fn suite_runs_classifies_caches_and_gates() {
     fs::create_dir_all(f.root.join("project")).unwrap();
     let o = f.suite(&[]);
     assert!(o.status.success(), "{}", text(&o));
-    // Six stills, one POV-Ray render each; the animation is left out.
-    assert_eq!(f.calls(), 6, "{}", text(&o));
+    // Six stills and three frames of the animation, one POV-Ray render each; the
+    // animation whose subset leaves no frame is left out.
+    assert_eq!(f.calls(), 9, "{}", text(&o));
+    // Each frame: the ini first, the suite's switches after it, the frame last.
+    let calls = read(&f.calls);
+    for n in [1, 5, 10] {
+        assert!(
+            calls
+                .lines()
+                .any(|l| l.starts_with("anim.ini -D -A +W160 +H120 ")
+                    && l.ends_with(&format!(" +SF{n} +EF{n}"))),
+            "{calls}"
+        );
+    }
     let results = read(&f.root.join("out/results.tsv"));
     let rows: BTreeMap<String, Row> = table::read_results(&results)
         .unwrap()
@@ -288,16 +302,25 @@ fn suite_runs_classifies_caches_and_gates() {
         "{}",
         broken.reason
     );
-    assert_eq!(get("anim/anim.pov").status, Status::Animation);
-    assert_eq!(get("anim/anim.pov").reason, "frames 1 to 10 in anim.ini");
+    for n in [1, 5, 10] {
+        let frame = get(&format!("anim/anim.pov@frame{n}"));
+        assert_eq!(frame.status, Status::Rendered, "{results}");
+        assert_eq!(frame.psnr, Some(f64::INFINITY), "{results}");
+    }
+    assert!(!rows.contains_key("anim/anim.pov"), "{results}");
+    assert_eq!(get("anim/none.pov").status, Status::Animation);
+    assert_eq!(
+        get("anim/none.pov").reason,
+        "frames 1 to 5 in none.ini: the subset leaves no frame to render"
+    );
     assert_eq!(
         Counts::of(&rows.values().cloned().collect::<Vec<_>>()),
         Counts {
-            scenes: 4,
-            rendered: 2,
-            psnr30: 1,
-            psnr40: 1,
-            identical: 1
+            scenes: 7,
+            rendered: 5,
+            psnr30: 4,
+            psnr40: 4,
+            identical: 4
         }
     );
     // The renderers ran in copies: the examples are as they were.
@@ -306,7 +329,10 @@ fn suite_runs_classifies_caches_and_gates() {
     }
     let summary = read(&f.root.join("out/summary.txt"));
     assert!(
-        summary.starts_with("Of the 4 example scenes POV-Ray renders, povrs renders 2"),
+        summary.starts_with(
+            "Of the 7 example scenes POV-Ray renders (4 stills and 3 frames of 1 animation), \
+             povrs renders 5"
+        ),
         "{summary}"
     );
     assert!(summary.contains("`media` keyword"), "{summary}");
@@ -314,8 +340,8 @@ fn suite_runs_classifies_caches_and_gates() {
     assert!(page.contains("<table id=\"summary\">") && page.contains("<table id=\"causes\">"));
     assert_eq!(
         page.matches("<img ").count(),
-        2 * 3 + 2,
-        "two compared, two POV-Ray only"
+        5 * 3 + 2,
+        "five compared, two POV-Ray only"
     );
     for img in [
         "a_black.pov.pov-ray.png",
@@ -328,17 +354,17 @@ fn suite_runs_classifies_caches_and_gates() {
     // Second run: everything from the cache, the timeout too (same limit).
     let o = f.suite(&["-q"]);
     assert!(o.status.success(), "{}", text(&o));
-    assert_eq!(f.calls(), 6, "the cache answers: {}", text(&o));
+    assert_eq!(f.calls(), 9, "the cache answers: {}", text(&o));
     // A new file beside two scenes makes them stale, and only them.
     fs::write(f.examples.join("a/extra.inc"), "// new").unwrap();
     let o = f.suite(&["-q"]);
     assert!(o.status.success(), "{}", text(&o));
-    assert_eq!(f.calls(), 8, "{}", text(&o));
+    assert_eq!(f.calls(), 11, "{}", text(&o));
     // So does another POV-Ray include folder.
     fs::write(f.root.join("include/new.inc"), "// new").unwrap();
     let o = f.suite(&["-q", "--only", "a/black"]);
     assert!(o.status.success(), "{}", text(&o));
-    assert_eq!(f.calls(), 9, "{}", text(&o));
+    assert_eq!(f.calls(), 12, "{}", text(&o));
     let o = f.suite(&["-q", "--only", "a/black", "--only", "no/such"]);
     assert_eq!(
         o.status.code(),
@@ -349,14 +375,14 @@ fn suite_runs_classifies_caches_and_gates() {
 
     // The floor gates the exit status.
     let floor = f.root.join("floor.txt");
-    fs::write(&floor, "rendered 2\npsnr30 1\npsnr40 1\nidentical 1\n").unwrap();
+    fs::write(&floor, "rendered 5\npsnr30 4\npsnr40 4\nidentical 4\n").unwrap();
     let o = f.suite(&["-q", "--floor", floor.to_str().unwrap()]);
     assert!(o.status.success(), "{}", text(&o));
-    fs::write(&floor, "rendered 3\npsnr30 1\npsnr40 1\nidentical 1\n").unwrap();
+    fs::write(&floor, "rendered 6\npsnr30 4\npsnr40 4\nidentical 4\n").unwrap();
     let o = f.suite(&["-q", "--floor", floor.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1), "{}", text(&o));
     assert!(
-        text(&o).contains("rendered: 2, below the floor of 3"),
+        text(&o).contains("rendered: 5, below the floor of 6"),
         "{}",
         text(&o)
     );
@@ -366,6 +392,7 @@ fn suite_runs_classifies_caches_and_gates() {
     assert!(o.status.success(), "{}", text(&o));
     let committed = f.root.join("project/reference/suite");
     assert!(committed.join("a/black.png").is_file() && !committed.join("c/slow.png").exists());
+    assert!(committed.join("anim/anim@frame5.png").is_file());
     let o = f.suite(&[
         "-q",
         "--check-reference",
@@ -429,7 +456,11 @@ fn suite_runs_classifies_caches_and_gates() {
     let o = f.suite(&["--readme"]);
     assert!(o.status.success(), "{}", text(&o));
     let new = read(&readme);
-    assert!(new.contains("| 4 | 2 (50.0 %) | 1 | 1 | 1 |"), "{new}");
+    assert!(new.contains("| 7 | 5 (71.4 %) | 4 | 4 | 4 |"), "{new}");
+    assert!(
+        new.contains("The 7 scenes are 4 stills and 3 frames of 1 animation"),
+        "{new}"
+    );
     assert!(new.contains("`media` keyword"), "{new}");
     assert!(!new.contains("\nold\n"));
 }
@@ -458,9 +489,10 @@ fn installed_examples_match_the_committed_references() {
         );
         return;
     };
-    // The committed renders cover exactly the stills of the installed examples.
+    // The committed renders cover exactly the stills and frames of the installed examples.
     let found = suite::scenes::find(&examples).unwrap();
-    let stills: Vec<&str> = found.scenes.iter().map(|s| s.name.as_str()).collect();
+    let renders = found.renders();
+    let stills: Vec<&str> = renders.iter().map(|s| s.name.as_str()).collect();
     let refs = table::read_references(&read(&repo().join(suite::REFERENCE_DIR).join("povray.tsv")))
         .unwrap();
     let listed: Vec<&str> = refs.iter().map(|r| r.scene.as_str()).collect();
@@ -489,6 +521,8 @@ fn installed_examples_match_the_committed_references() {
             "advanced/cliche/",
             "--only",
             "textures/patterns/agate.pov",
+            "--only",
+            "animations/clockd/",
             "--check-reference",
             "--no-report",
         ],
@@ -500,5 +534,5 @@ fn installed_examples_match_the_committed_references() {
         "{}",
         text(&o)
     );
-    assert!(text(&o).contains("povrs suite: 4 scenes"), "{}", text(&o));
+    assert!(text(&o).contains("povrs suite: 7 scenes"), "{}", text(&o));
 }

@@ -1,10 +1,21 @@
 //! `povrs suite`: POV-Ray's own example scenes as a scoreboard. Every still of the
-//! examples folder is rendered by POV-Ray (cached, or taken from the committed renders in
-//! `reference/suite/`) and by povrs, each in its own process with a time limit, at 160×120
-//! without anti-aliasing; the two images are compared with the metrics of `povrs check`,
-//! and every scene gets a status and, when povrs stops, the reason. The run writes a
-//! results table, a one-glance summary with the histogram of what stops povrs, and the HTML
-//! report of `povrs check`.
+//! examples folder, and the first, middle and last frame of every animation (see
+//! [`scenes`] for the rule), is rendered by POV-Ray (cached, or taken from the committed
+//! renders in `reference/suite/`) and by povrs, each in its own process with a time limit,
+//! at 160×120 without anti-aliasing; the two images are compared with the metrics of
+//! `povrs check`, and every scene gets a status and, when povrs stops, the reason. The run
+//! writes a results table, a one-glance summary with the histogram of what stops povrs, and
+//! the HTML report of `povrs check`.
+//!
+//! A frame is rendered as POV-Ray runs the animation's ini, by both renderers with the same
+//! POV-Ray command line: `ANIMATION.ini <the suite's switches> +I<scene> +O<png> +SFN
+//! +EFN`. The suite's switches come after the ini, so that its size, anti-aliasing (off),
+//! threads, format and output win over the ini's `Width`, `Antialias=On`,
+//! `Output_File_Type` and `Output_File_Name`, as for a still; the ini's other keys
+//! (`Declare`, clocks, `Cyclic_Animation`) hold for both. `+SFN +EFN` leave only frame N,
+//! with the clock the whole animation gives it. An animation whose scene reads its earlier
+//! frames' images (`desk.pov`) renders its frames from the first up to N, into the working
+//! folder under the scene's name, as POV-Ray's run of the whole animation leaves them.
 //!
 //! Each renderer runs with the scene's folder as its working folder and as a `+L` library
 //! folder, beside the standard include folder. The folder is a fresh copy under `/tmp`
@@ -246,9 +257,92 @@ struct Plan {
     povrs_exe: PathBuf,
 }
 
-/// The committed render of `scene` in `dir`.
+/// The committed render of `scene` in `dir`: the scene's path with `.png` for a still
+/// (`a/b.pov` → `a/b.png`), with `@frameN.png` for a frame (`a/b.pov@frame10` →
+/// `a/b@frame10.png`).
 pub fn reference_png(dir: &Path, scene: &str) -> PathBuf {
-    dir.join(Path::new(scene).with_extension("png"))
+    match scenes::split_frame_name(scene) {
+        (path, Some(n)) => {
+            let stem = Path::new(path).with_extension("");
+            dir.join(format!(
+                "{}{}{n}.png",
+                stem.to_string_lossy(),
+                scenes::FRAME_MARK
+            ))
+        }
+        (path, None) => dir.join(Path::new(path).with_extension("png")),
+    }
+}
+
+/// The switches of a frame's command line that come before the suite's (the ini that
+/// drives the animation) and after them (`+SFN +EFN`; `+SF` the animation's first frame
+/// when the frame shows earlier ones), for POV-Ray and povrs alike; none for a still.
+pub fn frame_switches(scene: &Scene) -> (Vec<String>, Vec<String>) {
+    match &scene.frame {
+        Some(f) => (
+            vec![f.ini.clone()],
+            vec![format!("+SF{}", f.first), format!("+EF{}", f.number)],
+        ),
+        None => (vec![], vec![]),
+    }
+}
+
+/// Where a render's image is found.
+enum Written {
+    /// At this path.
+    At(PathBuf),
+    /// The one PNG in this folder.
+    OnlyPngIn(PathBuf),
+}
+
+impl Written {
+    /// The image's path, if there is one.
+    fn path(&self) -> Option<PathBuf> {
+        match self {
+            Written::At(p) => Some(p.clone()),
+            Written::OnlyPngIn(dir) => {
+                let pngs: Vec<PathBuf> = std::fs::read_dir(dir)
+                    .ok()?
+                    .flatten()
+                    .map(|e| e.path())
+                    .filter(|p| p.extension().is_some_and(|x| x == "png"))
+                    .collect();
+                match pngs.as_slice() {
+                    [one] => Some(one.clone()),
+                    _ => None,
+                }
+            }
+        }
+    }
+}
+
+/// The `+O` of a render of `scene` in `work` meant for `out`, and where its image will
+/// be: `out` itself for a still. A frame goes to a fresh folder beside `out` (`out`
+/// without its extension), where the renderer numbers it; a frame rendered after the
+/// earlier ones goes into `work` under the scene's own name, where the scene reads the
+/// earlier frames' images, and is found under the name POV-Ray numbers it with.
+fn output_target(scene: &Scene, out: &Path, work: &Path) -> std::io::Result<(PathBuf, Written)> {
+    match &scene.frame {
+        None => Ok((out.to_path_buf(), Written::At(out.to_path_buf()))),
+        Some(f) if f.chained() => {
+            let target = work.join(Path::new(&scene.file_name()).with_extension("png"));
+            let image = crate::animation::output_path(
+                Some(&target),
+                &scene.path,
+                ".png",
+                Some((f.number, f.digits)),
+            );
+            Ok((target, Written::At(image)))
+        }
+        Some(_) => {
+            let dir = out.with_extension("");
+            std::fs::create_dir_all(&dir)?;
+            Ok((
+                dir.join(out.file_name().unwrap_or_default()),
+                Written::OnlyPngIn(dir),
+            ))
+        }
+    }
 }
 
 /// Renders `scene` with POV-Ray in `work` (a copy of its folder) into `out`.
@@ -259,14 +353,32 @@ fn render_povray(
     work: &Path,
     out: &Path,
 ) -> (Record, Option<Vec<u8>>) {
+    let (before, after) = frame_switches(scene);
+    let (target, written) = match output_target(scene, out, work) {
+        Ok(t) => t,
+        Err(e) => {
+            let message = format!("cannot make the output folder: {e}");
+            return (
+                Record {
+                    status: PovrayStatus::Failed,
+                    seconds: 0.0,
+                    limit: plan.timeout,
+                    message,
+                },
+                None,
+            );
+        }
+    };
     let mut cmd = Command::new(povray);
     cmd.current_dir(work)
+        .args(before)
         .args(POVRAY_SWITCHES)
         .arg("-V")
         .arg(format!("+L{}", work.display()))
         .arg(format!("+L{}", plan.include.display()))
         .arg(format!("+I{}", scene.file_name()))
-        .arg(format!("+O{}", out.display()));
+        .arg(format!("+O{}", target.display()))
+        .args(after);
     let limit = Duration::from_secs_f64(plan.timeout);
     let o = process::run(&mut cmd, limit, work.parent().unwrap_or(work));
     let seconds = o.wall.as_secs_f64();
@@ -276,22 +388,25 @@ fn render_povray(
         limit: plan.timeout,
         message,
     };
+    let written = written.path().unwrap_or(target);
     match o.exit {
         process::Exit::TimedOut => (record(PovrayStatus::Timeout, String::new()), None),
-        process::Exit::Code(0) => match std::fs::read(out).map(|b| cache::strip_png_metadata(&b)) {
-            Ok(Ok(bytes)) => (record(PovrayStatus::Rendered, String::new()), Some(bytes)),
-            Ok(Err(e)) => (
-                record(PovrayStatus::Failed, format!("unreadable image: {e}")),
-                None,
-            ),
-            Err(_) => (
-                record(
-                    PovrayStatus::Failed,
-                    format!("no image: {}", classify::povray_failure(&o.output)),
+        process::Exit::Code(0) => {
+            match std::fs::read(&written).map(|b| cache::strip_png_metadata(&b)) {
+                Ok(Ok(bytes)) => (record(PovrayStatus::Rendered, String::new()), Some(bytes)),
+                Ok(Err(e)) => (
+                    record(PovrayStatus::Failed, format!("unreadable image: {e}")),
+                    None,
                 ),
-                None,
-            ),
-        },
+                Err(_) => (
+                    record(
+                        PovrayStatus::Failed,
+                        format!("no image: {}", classify::povray_failure(&o.output)),
+                    ),
+                    None,
+                ),
+            }
+        }
         process::Exit::NotStarted(e) => (
             record(PovrayStatus::Failed, format!("cannot run POV-Ray: {e}")),
             None,
@@ -370,23 +485,55 @@ fn povray_for(plan: &Plan, scene: &Scene, key: u64, work: &Path) -> PovrayRun {
     }
 }
 
-/// Renders `scene` with povrs (this very binary, `povrs render`) in `work`.
+/// Renders `scene` with povrs (this very binary) in `work`: a still with `povrs render`,
+/// a frame with POV-Ray's own command line (the ini, POV-Ray's switches, `+SFN +EFN`).
 fn povrs_for(plan: &Plan, scene: &Scene, work: &Path, reference: Option<&RgbImage>) -> PovrsRun {
     let out = work.parent().unwrap_or(work).join("povrs.png");
     let mut cmd = Command::new(&plan.povrs_exe);
-    cmd.current_dir(work)
-        .arg("render")
-        .arg(scene.file_name())
-        .arg("-o")
-        .arg(&out)
-        .args(["-W", &WIDTH.to_string(), "-H", &HEIGHT.to_string()])
-        .args(["--threads", "1", "-q"])
-        .arg("-L")
-        .arg(work)
-        .arg("-L")
-        .arg(&plan.include);
+    cmd.current_dir(work);
+    let mut written = Written::At(out.clone());
+    if scene.frame.is_some() {
+        let (before, after) = frame_switches(scene);
+        let target = match output_target(scene, &out, work) {
+            Ok((target, w)) => {
+                written = w;
+                target
+            }
+            Err(e) => {
+                return PovrsRun {
+                    verdict: Verdict {
+                        status: Status::RenderError,
+                        reason: "cannot make the output folder".into(),
+                        message: e.to_string(),
+                    },
+                    seconds: 0.0,
+                    image: None,
+                };
+            }
+        };
+        cmd.args(before)
+            .args(POVRAY_SWITCHES)
+            .arg("-V")
+            .arg(format!("+L{}", work.display()))
+            .arg(format!("+L{}", plan.include.display()))
+            .arg(format!("+I{}", scene.file_name()))
+            .arg(format!("+O{}", target.display()))
+            .args(after);
+    } else {
+        cmd.arg("render")
+            .arg(scene.file_name())
+            .arg("-o")
+            .arg(&out)
+            .args(["-W", &WIDTH.to_string(), "-H", &HEIGHT.to_string()])
+            .args(["--threads", "1", "-q"])
+            .arg("-L")
+            .arg(work)
+            .arg("-L")
+            .arg(&plan.include);
+    }
     let limit = Duration::from_secs_f64(plan.timeout);
     let mut o = process::run(&mut cmd, limit, work.parent().unwrap_or(work));
+    let out = written.path().unwrap_or(out);
     // Messages name the scene's folder as the examples do, not this run's copy of it.
     let copy = work.display().to_string();
     o.output = o
@@ -636,6 +783,7 @@ fn write_committed(
             format!("povray: {banner}"),
             format!("size: {SIZE_TEXT}"),
             format!("switches: {} +L<scene folder> +L<include folder>", POVRAY_SWITCHES.join(" ")),
+            "frames: SCENE@frameN is frame N of an animation, rendered as <ini> <switches> +SFN +EFN".into(),
             format!("examples: {}", examples.display()),
             format!("date: {}", today()),
         ],
@@ -789,6 +937,14 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
         run_readme(&args.root)?;
         return Ok(true);
     }
+    if args.refresh_reference && !args.only.is_empty() {
+        // The committed renders cover the whole suite; a part of it would replace them.
+        return Err(Error::Options(
+            "--refresh-reference rewrites the whole suite's committed renders: it cannot be \
+             used with --only"
+                .into(),
+        ));
+    }
     if args.results.is_some() && !args.only.is_empty() {
         // The committed results table covers the whole suite; a part of it would replace it.
         return Err(Error::Options(
@@ -799,23 +955,29 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
     let found = scenes::find(&args.dir).map_err(Error::Options)?;
     let chosen =
         |name: &str| args.only.is_empty() || args.only.iter().any(|o| name.contains(o.as_str()));
+    // The stills and the frames sampled of the animations; the animations left out.
     let stills: Vec<Scene> = found
-        .scenes
-        .iter()
+        .renders()
+        .into_iter()
         .filter(|s| chosen(&s.name))
-        .cloned()
         .collect();
     let animations: Vec<scenes::Animation> = found
-        .animations
-        .iter()
+        .left_out()
+        .into_iter()
         .filter(|a| chosen(&a.scene.name))
         .cloned()
         .collect();
+    let frames = stills.iter().filter(|s| s.frame.is_some()).count();
+    let animated = found
+        .animations
+        .iter()
+        .filter(|a| !a.frames.is_empty() && chosen(&a.scene.name))
+        .count();
     for o in &args.only {
         let all = found
-            .scenes
-            .iter()
-            .chain(found.animations.iter().map(|a| &a.scene));
+            .renders()
+            .into_iter()
+            .chain(found.animations.iter().map(|a| a.scene.clone()));
         if !all.clone().any(|s| s.name.contains(o.as_str())) {
             return Err(Error::Options(format!(
                 "--only {o}: no scene of {} has that in its name",
@@ -868,6 +1030,11 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
             .entry(s.dir().to_path_buf())
             .or_insert_with(|| cache::folder_digest(s.dir()));
         let bytes = std::fs::read(&s.path).map_err(|e| Error::io(&s.path, e))?;
+        // A frame's key adds the ini before the switches and the frame after them.
+        let switches = match &s.frame {
+            Some(f) => format!("{} | {switches} | +SF{} +EF{}", f.ini, f.first, f.number),
+            None => switches.clone(),
+        };
         keys.push(cache::key(
             &banner,
             &switches,
@@ -905,7 +1072,7 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
         .clamp(1, stills.len());
     match &plan.source {
         Source::Live { povray, cache } => println!(
-            "povrs suite: {} scenes of {} ({} animations left out), {jobs} at a time; POV-Ray: {} ({}), cache {}",
+            "povrs suite: {} scenes of {} ({frames} frames of {animated} animations among them, {} animations left out), {jobs} at a time; POV-Ray: {} ({}), cache {}",
             stills.len(),
             args.dir.display(),
             animations.len(),
@@ -914,7 +1081,7 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
             cache.dir.display()
         ),
         Source::Committed { dir, .. } => println!(
-            "povrs suite: {} scenes of {} ({} animations left out), {jobs} at a time; POV-Ray: the committed renders in {} ({})",
+            "povrs suite: {} scenes of {} ({frames} frames of {animated} animations among them, {} animations left out), {jobs} at a time; POV-Ray: the committed renders in {} ({})",
             stills.len(),
             args.dir.display(),
             animations.len(),
@@ -1103,4 +1270,81 @@ pub fn run(args: SuiteArgs) -> Result<bool, Error> {
         println!("report: {}", index.display());
     }
     Ok(ok)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenes::FrameOf;
+
+    fn frame(name: &str, number: i64, first: i64) -> Scene {
+        Scene {
+            name: scenes::frame_name(name, number),
+            path: PathBuf::from("/ex").join(name),
+            frame: Some(FrameOf {
+                ini: "a.ini".into(),
+                number,
+                first,
+                digits: 2,
+            }),
+        }
+    }
+
+    #[test]
+    fn committed_renders_of_frames_are_named_by_frame() {
+        let dir = Path::new("/r");
+        assert_eq!(reference_png(dir, "a/b.pov"), Path::new("/r/a/b.png"));
+        assert_eq!(
+            reference_png(dir, "a/b.pov@frame10"),
+            Path::new("/r/a/b@frame10.png")
+        );
+    }
+
+    #[test]
+    fn frames_run_with_the_ini_first_and_the_frame_last() {
+        let still = Scene {
+            name: "a/b.pov".into(),
+            path: PathBuf::from("/ex/a/b.pov"),
+            frame: None,
+        };
+        assert_eq!(frame_switches(&still), (vec![], vec![]));
+        assert_eq!(
+            frame_switches(&frame("a/b.pov", 10, 10)),
+            (vec!["a.ini".into()], vec!["+SF10".into(), "+EF10".into()])
+        );
+        // A frame that shows earlier ones is rendered after them.
+        assert_eq!(
+            frame_switches(&frame("a/b.pov", 4, 1)).1,
+            vec!["+SF1", "+EF4"]
+        );
+    }
+
+    #[test]
+    fn frame_outputs_are_found_where_the_renderers_write_them() {
+        let base = std::env::temp_dir().join(format!("povrs-suite-out-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&base);
+        let work = base.join("scene");
+        std::fs::create_dir_all(&work).unwrap();
+        let out = base.join("pov-ray.png");
+        let still = Scene {
+            name: "a/b.pov".into(),
+            path: PathBuf::from("/ex/a/b.pov"),
+            frame: None,
+        };
+        let (target, w) = output_target(&still, &out, &work).unwrap();
+        assert_eq!((target.clone(), w.path()), (out.clone(), Some(out.clone())));
+        // A frame: its own folder, and the one PNG written there.
+        let (target, w) = output_target(&frame("a/b.pov", 10, 10), &out, &work).unwrap();
+        assert_eq!(target, base.join("pov-ray/pov-ray.png"));
+        assert_eq!(w.path(), None, "nothing written yet");
+        std::fs::write(base.join("pov-ray/pov-ray10.png"), b"").unwrap();
+        assert_eq!(w.path(), Some(base.join("pov-ray/pov-ray10.png")));
+        std::fs::write(base.join("pov-ray/pov-ray11.png"), b"").unwrap();
+        assert_eq!(w.path(), None, "two images: neither");
+        // A chained frame: in the working folder, under the scene's numbered name.
+        let (target, w) = output_target(&frame("a/b.pov", 4, 1), &out, &work).unwrap();
+        assert_eq!(target, work.join("b.png"));
+        assert_eq!(w.path(), Some(work.join("b04.png")));
+        let _ = std::fs::remove_dir_all(&base);
+    }
 }

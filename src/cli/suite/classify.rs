@@ -20,7 +20,8 @@ pub enum Status {
     PovrayFailed,
     /// POV-Ray ran out of time on the scene: not counted.
     PovrayTimeout,
-    /// An animation, left out of the suite.
+    /// An animation left out of the suite, as its ini leaves no frame to render (the
+    /// frames of the others are scenes of their own).
     Animation,
 }
 

@@ -86,6 +86,46 @@ fn plural(n: usize, thing: &str) -> String {
     }
 }
 
+/// How the counted rows divide: `(stills, frames, animations)`, the frames being the rows
+/// named `SCENE@frameN` and the animations the scenes they are frames of.
+pub fn kinds(rows: &[Row]) -> (usize, usize, usize) {
+    let mut animations = std::collections::BTreeSet::new();
+    let mut frames = 0;
+    let mut stills = 0;
+    for r in rows.iter().filter(|r| r.status.counts()) {
+        match super::scenes::split_frame_name(&r.scene) {
+            (scene, Some(_)) => {
+                frames += 1;
+                animations.insert(scene);
+            }
+            (_, None) => stills += 1,
+        }
+    }
+    (stills, frames, animations.len())
+}
+
+/// ` (N stills and M frames of K animations)`, or nothing when no frame counts.
+fn kinds_text(rows: &[Row]) -> String {
+    match kinds(rows) {
+        (_, 0, _) => String::new(),
+        (stills, frames, animations) => format!(
+            " ({} and {} of {})",
+            plural(stills, "still"),
+            plural(frames, "frame"),
+            plural(animations, "animation")
+        ),
+    }
+}
+
+/// `N animations with no frame to render, ` or nothing when there are none.
+fn left_out_animations(animations: &[&Row]) -> String {
+    match animations.len() {
+        0 => String::new(),
+        1 => "1 animation with no frame to render, ".into(),
+        n => format!("{n} animations with no frame to render, "),
+    }
+}
+
 /// The rows of one status.
 fn with_status(rows: &[Row], s: Status) -> Vec<&Row> {
     rows.iter().filter(|r| r.status == s).collect()
@@ -100,9 +140,10 @@ pub fn text(rows: &[Row]) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "Of the {} example scenes POV-Ray renders, povrs renders {} ({}): {} at ≥ 30 dB, {} at \
-         ≥ 40 dB, {} identical.",
+        "Of the {} example scenes POV-Ray renders{}, povrs renders {} ({}): {} at ≥ 30 dB, {} \
+         at ≥ 40 dB, {} identical.",
         c.scenes,
+        kinds_text(rows),
         c.rendered,
         percent(c.rendered, c.scenes),
         c.psnr30,
@@ -111,8 +152,8 @@ pub fn text(rows: &[Row]) -> String {
     );
     let _ = writeln!(
         s,
-        "Left out: {}, {} POV-Ray fails on, {} it runs out of time on.",
-        plural(animations.len(), "animation"),
+        "Left out: {}{} POV-Ray fails on, {} it runs out of time on.",
+        left_out_animations(&animations),
         plural(failed.len(), "scene"),
         timed_out.len()
     );
@@ -192,6 +233,17 @@ pub fn readme_block(results: &str, path: &str, rows: &[Row]) -> String {
         c.psnr40,
         c.identical
     );
+    if let (stills, frames @ 1.., animations) = kinds(rows) {
+        let _ = writeln!(
+            s,
+            "The {} scenes are {} and {} of {} (the first, middle and last frame of each, \
+             named `SCENE@frameN`).\n",
+            c.scenes,
+            plural(stills, "still"),
+            plural(frames, "frame"),
+            plural(animations, "animation")
+        );
+    }
     let list = |v: &[&Row]| {
         v.iter()
             .map(|r| format!("`{}`", r.scene))
@@ -200,9 +252,19 @@ pub fn readme_block(results: &str, path: &str, rows: &[Row]) -> String {
     };
     let _ = writeln!(
         s,
-        "Left out of the count: {}; {} POV-Ray fails on{}{}; {} it runs out of time on{}{}. \
+        "Left out of the count: {}{} POV-Ray fails on{}{}; {} it runs out of time on{}{}. \
          POV-Ray took {:.0} s for the suite, summed over the scenes.",
-        plural(animations.len(), "animation"),
+        match animations.len() {
+            0 => String::new(),
+            1 => format!(
+                "1 animation with no frame to render ({}); ",
+                list(&animations)
+            ),
+            n => format!(
+                "{n} animations with no frame to render ({}); ",
+                list(&animations)
+            ),
+        },
         plural(failed.len(), "scene"),
         if failed.is_empty() { "" } else { " (" },
         if failed.is_empty() {
@@ -336,6 +398,54 @@ mod tests {
             first_bar.contains("`#include` directive") && first_bar.contains(" 3 "),
             "{t}"
         );
+    }
+
+    #[test]
+    fn frames_count_as_scenes_and_are_told_apart() {
+        let mut rows = sample();
+        let rendered = |name: &str| Row {
+            psnr: Some(f64::INFINITY),
+            max_diff: Some(0),
+            ..row(name, Status::Rendered, "")
+        };
+        rows.push(rendered("k.pov@frame1"));
+        rows.push(rendered("k.pov@frame10"));
+        rows.push(row("l/m.pov@frame3", Status::ParseError, "x"));
+        rows.push(row("l/m.pov@frame4", Status::PovrayFailed, "y"));
+        assert_eq!(kinds(&rows), (8, 3, 2));
+        assert_eq!(kinds(&sample()), (8, 0, 0));
+        let t = text(&rows);
+        assert!(
+            t.starts_with(
+                "Of the 11 example scenes POV-Ray renders (8 stills and 3 frames of 2 \
+                 animations), povrs renders 3 (27.3 %)"
+            ),
+            "{t}"
+        );
+        assert!(
+            t.contains(
+                "Left out: 1 animation with no frame to render, 2 scenes POV-Ray fails on, 0 it \
+                 runs out of time on."
+            ),
+            "{t}"
+        );
+        let block = readme_block("", "r.tsv", &rows);
+        assert!(
+            block.contains("The 11 scenes are 8 stills and 3 frames of 2 animations"),
+            "{block}"
+        );
+        assert!(
+            block.contains("Left out of the count: 1 animation with no frame to render (`h.pov`); 2 scenes POV-Ray fails on (`g.pov`, `l/m.pov@frame4`)"),
+            "{block}"
+        );
+        // Without frames or left-out animations, neither is mentioned.
+        let stills: Vec<Row> = sample()
+            .into_iter()
+            .filter(|r| r.status != Status::Animation)
+            .collect();
+        let t = text(&stills);
+        assert!(t.contains("Left out: 1 scene POV-Ray fails on"), "{t}");
+        assert!(!readme_block("", "r.tsv", &stills).contains("stills"));
     }
 
     #[test]

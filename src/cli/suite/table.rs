@@ -10,12 +10,13 @@ use super::classify::Status;
 /// One scene's line of the results table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
-    /// The scene, relative to the examples folder.
+    /// The scene, relative to the examples folder; for a frame of an animation, followed
+    /// by `@frame` and its number.
     pub scene: String,
     /// Where it ended.
     pub status: Status,
     /// Why it stopped (see [`super::classify::Verdict::reason`]); for scenes POV-Ray
-    /// fails on, POV-Ray's reason; for animations, why they are one.
+    /// fails on, POV-Ray's reason; for animations left out, why.
     pub reason: String,
     /// PSNR of povrs's image against POV-Ray's, in dB (infinite when identical).
     pub psnr: Option<f64>,
