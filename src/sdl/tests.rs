@@ -1137,3 +1137,25 @@ fn frame_identifiers_are_declared_before_the_scene_as_in_pov_ray() {
     };
     assert_eq!(radius, 5.0);
 }
+
+#[test]
+fn a_comma_may_end_a_vector_as_in_pov_ray() {
+    assert_eq!(vector("<1, 2, 3,>"), DVec3::new(1.0, 2.0, 3.0));
+    assert_eq!(pigment_colour("rgb <0.2, 0.1, 0.5,>")[..3], [0.2, 0.1, 0.5]);
+    // The first two components are needed.
+    assert!(error("sphere { <1,>, 1 }").2.contains("expected"));
+}
+
+#[test]
+fn an_array_element_value_is_stored_before_the_next_directive_runs() {
+    // Without a `;` after `D[I]`, the `#local I = I + 1;` that follows must not run
+    // while the element is read (POV-Ray reads exactly as many indices as the array has).
+    let src = "#declare D = array[2] {\"a\", \"b\"}\n#declare N = array[2]\n#declare I = 0;\n\
+               #while (I < 2)\n  #declare N[I] = D[I]\n  #declare I = I + 1;\n#end\n\
+               #if (strcmp(N[1], \"b\") = 0) sphere { 0, 2 } #end";
+    let o = sphere(src);
+    let ShapeNode::Sphere { radius, .. } = o.shape else {
+        panic!("not a sphere")
+    };
+    assert_eq!(radius, 2.0);
+}

@@ -270,7 +270,9 @@ impl<'a> Parser<'a> {
             return Ok(Some(entry.borrow().value.clone()));
         }
         let mut indices = Vec::new();
-        while self.peek()?.kind.is_punct('[') && indices.len() < rank {
+        // No look past the last index: a directive after it must not run before the
+        // element is used (`#local A[i] = B[j]` followed by `#local j = j + 1;`).
+        while indices.len() < rank && self.peek()?.kind.is_punct('[') {
             self.next()?;
             let at = self.peek()?.span;
             let i = self.parse_float()?;

@@ -332,6 +332,11 @@ impl<'a> Parser<'a> {
             }
             n += 1;
             if self.eat_punct(',')? {
+                // A comma after the second, third or fourth component may end the
+                // vector (`<0.2, 0.1, 0.5,>`), as POV-Ray's optional commas let it.
+                if (2..=4).contains(&n) && self.peek()?.kind.is_punct('>') {
+                    break;
+                }
                 continue;
             }
             let starts_component = match self.peek()?.kind {
