@@ -176,52 +176,24 @@ impl Found {
 pub struct IniAnimation {
     /// The scene it names (`Input_File_Name` or `+I`), as written.
     pub input: Option<String>,
-    /// `Initial_Frame` / `+KFI`.
-    pub initial_frame: Option<i64>,
-    /// `Final_Frame` / `+KFF`.
-    pub final_frame: Option<i64>,
-    /// `Initial_Clock` / `+KI`.
-    pub initial_clock: Option<f64>,
-    /// `Final_Clock` / `+KF`.
-    pub final_clock: Option<f64>,
-    /// `Cyclic_Animation` / `+KC` (`-KC` turns it off).
-    pub cyclic: bool,
-    /// `Subset_Start_Frame` / `+SF`.
-    pub subset_start: Option<f64>,
-    /// `Subset_End_Frame` / `+EF`.
-    pub subset_end: Option<f64>,
-    /// `Frame_Step` / `+STP`.
-    pub frame_step: Option<i64>,
+    /// The frame and clock keys (`Initial_Frame` / `+KFI`, …; `Cyclic_Animation` / `+KC`
+    /// with `-KC` turning it off); `clock` stays unset.
+    pub options: AnimationOptions,
 }
 
 impl IniAnimation {
     /// The frame range when it has more than one frame; `None` for a still.
     pub fn frames(&self) -> Option<(i64, i64)> {
-        let last = self.final_frame?;
-        let first = self.initial_frame.unwrap_or(1);
+        let last = self.options.final_frame?;
+        let first = self.options.initial_frame.unwrap_or(1);
         (last > first).then_some((first, last))
-    }
-
-    /// The animation options it gives, as POV-Ray's front end takes them.
-    pub fn options(&self) -> AnimationOptions {
-        AnimationOptions {
-            clock: None,
-            initial_frame: self.initial_frame,
-            final_frame: self.final_frame,
-            initial_clock: self.initial_clock,
-            final_clock: self.final_clock,
-            cyclic: self.cyclic,
-            subset_start: self.subset_start,
-            subset_end: self.subset_end,
-            frame_step: self.frame_step,
-        }
     }
 
     /// The frames the suite renders of the animation, with their clocks: the first, the
     /// middle and the last of those POV-Ray renders (see the module's rule); and the
     /// digits of the frame numbers in file names.
     pub fn sampled_frames(&self) -> Result<(Vec<(i64, f64)>, usize), String> {
-        let Some(a) = self.options().animation()? else {
+        let Some(a) = self.options.animation()? else {
             return Ok((vec![], 1));
         };
         let frames = sample(a.frames.len())
@@ -299,14 +271,30 @@ pub fn read_ini(text: &str) -> IniAnimation {
                 "input_file_name" if !value.is_empty() => {
                     ini.input = Some(value.trim_matches('"').to_string());
                 }
-                "initial_frame" => ini.initial_frame = ini_number(value).or(ini.initial_frame),
-                "final_frame" => ini.final_frame = ini_number(value).or(ini.final_frame),
-                "initial_clock" => ini.initial_clock = ini_float(value).or(ini.initial_clock),
-                "final_clock" => ini.final_clock = ini_float(value).or(ini.final_clock),
-                "cyclic_animation" => ini.cyclic = ini_bool(value).unwrap_or(ini.cyclic),
-                "subset_start_frame" => ini.subset_start = ini_float(value).or(ini.subset_start),
-                "subset_end_frame" => ini.subset_end = ini_float(value).or(ini.subset_end),
-                "frame_step" => ini.frame_step = ini_number(value).or(ini.frame_step),
+                "initial_frame" => {
+                    ini.options.initial_frame = ini_number(value).or(ini.options.initial_frame)
+                }
+                "final_frame" => {
+                    ini.options.final_frame = ini_number(value).or(ini.options.final_frame)
+                }
+                "initial_clock" => {
+                    ini.options.initial_clock = ini_float(value).or(ini.options.initial_clock)
+                }
+                "final_clock" => {
+                    ini.options.final_clock = ini_float(value).or(ini.options.final_clock)
+                }
+                "cyclic_animation" => {
+                    ini.options.cyclic = ini_bool(value).unwrap_or(ini.options.cyclic)
+                }
+                "subset_start_frame" => {
+                    ini.options.subset_start = ini_float(value).or(ini.options.subset_start)
+                }
+                "subset_end_frame" => {
+                    ini.options.subset_end = ini_float(value).or(ini.options.subset_end)
+                }
+                "frame_step" => {
+                    ini.options.frame_step = ini_number(value).or(ini.options.frame_step)
+                }
                 _ => {}
             }
             continue;
@@ -319,21 +307,21 @@ pub fn read_ini(text: &str) -> IniAnimation {
             let upper = body.to_ascii_uppercase();
             // Longest names first: `KFI` and `KFF` before `KF`, `STP` before `SF`.
             if let Some(v) = upper.strip_prefix("KFI") {
-                ini.initial_frame = ini_number(v).or(ini.initial_frame);
+                ini.options.initial_frame = ini_number(v).or(ini.options.initial_frame);
             } else if let Some(v) = upper.strip_prefix("KFF") {
-                ini.final_frame = ini_number(v).or(ini.final_frame);
+                ini.options.final_frame = ini_number(v).or(ini.options.final_frame);
             } else if let Some(v) = upper.strip_prefix("KI") {
-                ini.initial_clock = ini_float(v).or(ini.initial_clock);
+                ini.options.initial_clock = ini_float(v).or(ini.options.initial_clock);
             } else if let Some(v) = upper.strip_prefix("KF") {
-                ini.final_clock = ini_float(v).or(ini.final_clock);
+                ini.options.final_clock = ini_float(v).or(ini.options.final_clock);
             } else if upper == "KC" {
-                ini.cyclic = on;
+                ini.options.cyclic = on;
             } else if let Some(v) = upper.strip_prefix("STP") {
-                ini.frame_step = ini_number(v).or(ini.frame_step);
+                ini.options.frame_step = ini_number(v).or(ini.options.frame_step);
             } else if let Some(v) = upper.strip_prefix("SF") {
-                ini.subset_start = ini_float(v).or(ini.subset_start);
+                ini.options.subset_start = ini_float(v).or(ini.options.subset_start);
             } else if let Some(v) = upper.strip_prefix("EF") {
-                ini.subset_end = ini_float(v).or(ini.subset_end);
+                ini.options.subset_end = ini_float(v).or(ini.options.subset_end);
             } else if upper.starts_with('I') && body.len() > 1 {
                 ini.input = Some(body[1..].trim_matches('"').to_string());
             }
@@ -434,7 +422,7 @@ pub fn find(root: &Path) -> Result<Found, String> {
                         .map(|b| String::from_utf8_lossy(&b).into_owned())
                         .unwrap_or_default();
                     let chained_from = reads_own_frames(&text, &stem(&scene.file_name()))
-                        .then(|| ini.options().animation().ok().flatten())
+                        .then(|| ini.options.animation().ok().flatten())
                         .flatten()
                         .map(|a| a.start);
                     found.animations.push(Animation {
@@ -509,26 +497,39 @@ mod tests {
              Frame_Step=3\n",
         );
         assert_eq!(
-            (ini.initial_clock, ini.final_clock, ini.cyclic),
+            (
+                ini.options.initial_clock,
+                ini.options.final_clock,
+                ini.options.cyclic
+            ),
             (Some(0.0), Some(1.0), true)
         );
-        assert_eq!((ini.subset_start, ini.subset_end), (Some(2.0), Some(0.5)));
-        assert_eq!(ini.frame_step, Some(3));
+        assert_eq!(
+            (ini.options.subset_start, ini.options.subset_end),
+            (Some(2.0), Some(0.5))
+        );
+        assert_eq!(ini.options.frame_step, Some(3));
         // Switches: +KF is Final_Clock, +KFF Final_Frame, +KI Initial_Clock; -KC turns
         // cyclic off; +STP before +SF.
         let ini = read_ini("+kf0.1666 +kff20 +kc declare=fp=0\n");
-        assert_eq!(ini.final_clock, Some(0.1666));
-        assert_eq!(ini.final_frame, Some(20));
-        assert!(ini.cyclic);
+        assert_eq!(ini.options.final_clock, Some(0.1666));
+        assert_eq!(ini.options.final_frame, Some(20));
+        assert!(ini.options.cyclic);
         let ini = read_ini("+KI2 +KFI3 +KFF9 +KC -KC +STP2 +SF4 +EF8");
-        assert_eq!(ini.initial_clock, Some(2.0));
-        assert_eq!((ini.initial_frame, ini.final_frame), (Some(3), Some(9)));
-        assert!(!ini.cyclic);
-        assert_eq!(ini.frame_step, Some(2));
-        assert_eq!((ini.subset_start, ini.subset_end), (Some(4.0), Some(8.0)));
-        assert!(!read_ini("Cyclic_Animation=off").cyclic);
-        assert!(read_ini("Cyclic_Animation=true").cyclic);
-        assert_eq!(read_ini("Final_Clock=abc").final_clock, None);
+        assert_eq!(ini.options.initial_clock, Some(2.0));
+        assert_eq!(
+            (ini.options.initial_frame, ini.options.final_frame),
+            (Some(3), Some(9))
+        );
+        assert!(!ini.options.cyclic);
+        assert_eq!(ini.options.frame_step, Some(2));
+        assert_eq!(
+            (ini.options.subset_start, ini.options.subset_end),
+            (Some(4.0), Some(8.0))
+        );
+        assert!(!read_ini("Cyclic_Animation=off").options.cyclic);
+        assert!(read_ini("Cyclic_Animation=true").options.cyclic);
+        assert_eq!(read_ini("Final_Clock=abc").options.final_clock, None);
     }
 
     #[test]
