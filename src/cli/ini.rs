@@ -298,7 +298,10 @@ pub fn apply_text(
             apply_item(s, unquote(line), access, depth)
         };
         for w in &mut s.inv.warnings[before..] {
-            *w = format!("{at} {w}");
+            *w = match w.strip_prefix(pov_switches::NOTE) {
+                Some(note) => format!("{}{at} {note}", pov_switches::NOTE),
+                None => format!("{at} {w}"),
+            };
         }
         s.place = None;
         result.map_err(|e| format!("{at} {e}"))?;
@@ -380,7 +383,13 @@ mod tests {
             })
         );
         assert_eq!(ini.options.region.unwrap().end_column, Some(100.0));
-        assert!(ini.warnings.is_empty(), "{:?}", ini.warnings);
+        // `Display=on` and `Pause_When_Done` are accepted with a note, located.
+        assert_eq!(ini.warnings.len(), 2, "{:?}", ini.warnings);
+        assert!(
+            ini.warnings[0].starts_with("note: t.ini:10: `Display=on`"),
+            "{:?}",
+            ini.warnings
+        );
     }
 
     #[test]

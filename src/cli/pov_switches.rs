@@ -187,11 +187,11 @@ pub const OPTIONS: &[OptionRow] = &[
     row(Some("UA"), Some("Output_Alpha"), Bool, output_alpha),
     row(Some("MV"), Some("Version"), Value, version),
     // Display, pause, quality, abort tests: no effect on the image file.
-    row(Some("D"), Some("Display"), Bool, no_effect),
+    row(Some("D"), Some("Display"), Bool, display),
     row(None, Some("Video_Mode"), Value, no_effect),
     row(None, Some("Palette"), Value, no_effect),
     row(None, Some("Display_Gamma"), Value, no_effect),
-    row(Some("P"), Some("Pause_When_Done"), Bool, no_effect),
+    row(Some("P"), Some("Pause_When_Done"), Bool, pause),
     row(Some("Q"), Some("Quality"), Value, no_effect),
     row(Some("X"), Some("Test_Abort"), Bool, no_effect),
     row(None, Some("Test_Abort_Count"), Value, no_effect),
@@ -599,6 +599,32 @@ fn end_column(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     region_bound(s, a, |r| &mut r.end_column)
 }
 
+/// `+D` (`Display=on`): accepted, with a note that povrs opens no preview window.
+fn display(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if a.on != Some(false) {
+        s.inv.warnings.push(format!(
+            "{NOTE}`{}`: povrs shows no preview window; the image goes to the output file",
+            a.shown
+        ));
+    }
+    Ok(())
+}
+
+/// `+P` (`Pause_When_Done=on`): accepted, with a note that povrs does not wait.
+fn pause(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    if a.on != Some(false) {
+        s.inv.warnings.push(format!(
+            "{NOTE}`{}`: povrs has no preview window to keep open, so it does not pause",
+            a.shown
+        ));
+    }
+    Ok(())
+}
+
+/// Marks an entry of [`PovInvocation::warnings`] that is a note: an option accepted
+/// without effect, printed as `povrs: note: …`.
+pub const NOTE: &str = "note: ";
+
 fn no_effect(_: &mut Settings, _: &OptionArg) -> Result<(), String> {
     Ok(())
 }
@@ -786,6 +812,15 @@ mod tests {
         // The bits per colour do not apply to OpenEXR.
         let inv = parse(&args("+FE16 scene.pov")).unwrap();
         assert_eq!(inv.warnings.len(), 1, "{:?}", inv.warnings);
+    }
+
+    #[test]
+    fn display_and_pause_are_accepted_with_a_note() {
+        let inv = parse(&args("+D +P scene.pov")).unwrap();
+        assert_eq!(inv.warnings.len(), 2, "{:?}", inv.warnings);
+        assert!(inv.warnings.iter().all(|w| w.starts_with(NOTE)));
+        assert!(inv.warnings[0].contains("`+D`") && inv.warnings[1].contains("`+P`"));
+        assert!(parse(&args("-D -P scene.pov")).unwrap().warnings.is_empty());
     }
 
     #[test]

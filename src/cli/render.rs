@@ -679,13 +679,17 @@ pub fn run_pov_style(args: &[String]) -> Result<(), Error> {
     let file_access = flags.file_access()?;
     let inv = pov_switches::parse(&args, &file_access).map_err(Error::Options)?;
     for w in &inv.warnings {
-        eprintln!("povrs: warning: {w}");
+        match w.strip_prefix(pov_switches::NOTE) {
+            Some(note) => eprintln!("povrs: note: {note}"),
+            None => eprintln!("povrs: warning: {w}"),
+        }
     }
     if inv.verbose == Some(true) {
         if let Some(ini) = &inv.default_ini {
             eprintln!("povrs: read {} first, as POV-Ray does", ini.display());
         }
         for n in &inv.notes {
+            let n = n.strip_prefix(pov_switches::NOTE).unwrap_or(n);
             eprintln!("povrs: note: {n}");
         }
     }
