@@ -261,11 +261,7 @@ pub fn file_bytes(
         match format.kind {
             FileKind::Png => {
                 let be: Vec<u8> = samples.iter().flat_map(|v| v.to_be_bytes()).collect();
-                let mut enc = png_encoder(&mut out, w, h);
-                enc.set_depth(png::BitDepth::Sixteen);
-                let mut wr = enc.write_header().map_err(|e| e.to_string())?;
-                wr.write_image_data(&be).map_err(|e| e.to_string())?;
-                wr.finish().map_err(|e| e.to_string())?;
+                return png_file(w, h, png::ColorType::Rgb, png::BitDepth::Sixteen, &be);
             }
             _ => {
                 // Binary PPM with a maximum of 65535: two bytes per sample, most
@@ -284,18 +280,59 @@ pub fn file_bytes(
                 image::codecs::pnm::SampleEncoding::Binary,
             ))
             .write_image(img.as_raw(), w, h, image::ExtendedColorType::Rgb8),
-        FileKind::Targa => image::codecs::tga::TgaEncoder::new(&mut out)
-            .disable_rle()
-            .write_image(img.as_raw(), w, h, image::ExtendedColorType::Rgb8),
-        // Run-length Targa (OpenEXR and HDR were written above).
-        _ => image::codecs::tga::TgaEncoder::new(&mut out).write_image(
-            img.as_raw(),
-            w,
-            h,
-            image::ExtendedColorType::Rgb8,
-        ),
+        // Targa, run-length or not (OpenEXR and HDR were written above).
+        _ => {
+            return targa_file(
+                format.kind,
+                w,
+                h,
+                image::ExtendedColorType::Rgb8,
+                img.as_raw(),
+            );
+        }
     }
     .map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// A PNG file of `data` (rows of samples, 16-bit ones most significant byte first) with
+/// POV-Ray's chunks ([`png_encoder`]).
+fn png_file(
+    w: u32,
+    h: u32,
+    colour: png::ColorType,
+    depth: png::BitDepth,
+    data: &[u8],
+) -> Result<Vec<u8>, String> {
+    let mut out = Vec::new();
+    let mut enc = png_encoder(&mut out, w, h);
+    enc.set_color(colour);
+    enc.set_depth(depth);
+    let mut wr = enc.write_header().map_err(|e| e.to_string())?;
+    wr.write_image_data(data).map_err(|e| e.to_string())?;
+    wr.finish().map_err(|e| e.to_string())?;
+    Ok(out)
+}
+
+/// A Targa file of 8-bit `data`: uncompressed for [`FileKind::Targa`], run-length
+/// encoded otherwise.
+fn targa_file(
+    kind: FileKind,
+    w: u32,
+    h: u32,
+    colour: image::ExtendedColorType,
+    data: &[u8],
+) -> Result<Vec<u8>, String> {
+    use image::ImageEncoder;
+    let mut out = Vec::new();
+    let enc = image::codecs::tga::TgaEncoder::new(&mut out);
+    let enc = if kind == FileKind::Targa {
+        enc.disable_rle()
+    } else {
+        enc
+    };
+    enc.write_image(data, w, h, colour)
+        .map_err(|e| e.to_string())?;
     Ok(out)
 }
 
@@ -307,10 +344,8 @@ fn straight_alpha_bytes(
     gamma: GammaMode,
     format: OutputFormat,
 ) -> Result<Vec<u8>, String> {
-    use image::ImageEncoder;
     let (w, h) = (fb.width, fb.height);
     let pixels = fb.pixels.iter().zip(&fb.transmit);
-    let mut out = Vec::new();
     if format.kind == FileKind::Png && format.written_bits() == 16 {
         let mut be = Vec::with_capacity(fb.pixels.len() * 8);
         for (c, t) in pixels {
@@ -320,13 +355,7 @@ fn straight_alpha_bytes(
             }
             be.extend_from_slice(&quantise16(a).to_be_bytes());
         }
-        let mut enc = png_encoder(&mut out, w, h);
-        enc.set_color(png::ColorType::Rgba);
-        enc.set_depth(png::BitDepth::Sixteen);
-        let mut wr = enc.write_header().map_err(|e| e.to_string())?;
-        wr.write_image_data(&be).map_err(|e| e.to_string())?;
-        wr.finish().map_err(|e| e.to_string())?;
-        return Ok(out);
+        return png_file(w, h, png::ColorType::Rgba, png::BitDepth::Sixteen, &be);
     }
     let table = LevelTable::new(gamma);
     let mut rgba = Vec::with_capacity(fb.pixels.len() * 4);
@@ -340,26 +369,9 @@ fn straight_alpha_bytes(
         ]);
     }
     match format.kind {
-        FileKind::Png => {
-            let mut enc = png_encoder(&mut out, w, h);
-            enc.set_color(png::ColorType::Rgba);
-            let mut wr = enc.write_header().map_err(|e| e.to_string())?;
-            wr.write_image_data(&rgba).map_err(|e| e.to_string())?;
-            wr.finish().map_err(|e| e.to_string())?;
-            return Ok(out);
-        }
-        FileKind::Targa => image::codecs::tga::TgaEncoder::new(&mut out)
-            .disable_rle()
-            .write_image(&rgba, w, h, image::ExtendedColorType::Rgba8),
-        _ => image::codecs::tga::TgaEncoder::new(&mut out).write_image(
-            &rgba,
-            w,
-            h,
-            image::ExtendedColorType::Rgba8,
-        ),
+        FileKind::Png => png_file(w, h, png::ColorType::Rgba, png::BitDepth::Eight, &rgba),
+        _ => targa_file(format.kind, w, h, image::ExtendedColorType::Rgba8, &rgba),
     }
-    .map_err(|e| e.to_string())?;
-    Ok(out)
 }
 
 /// The bytes of an OpenEXR file as POV-Ray writes it: half-float R, G, B (and A with an

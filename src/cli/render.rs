@@ -504,13 +504,6 @@ impl FrameRun<'_> {
             .file_name()
             .map(|f| f.to_string_lossy().into_owned())
             .unwrap_or_default();
-        let stop = |o: Outcome| -> Option<Result<(), Error>> {
-            match o {
-                Outcome::Quit => Some(Ok(())),
-                Outcome::Fail(m) => Some(Err(Error::Options(m))),
-                _ => None,
-            }
-        };
         let total = frames.len();
         let mut post_scene = true;
         let mut last: Option<Values> = None;
@@ -539,21 +532,15 @@ impl FrameRun<'_> {
                             post_scene = p;
                             break;
                         }
-                        o => {
-                            if let Some(r) = stop(o) {
-                                return r;
-                            }
-                        }
+                        o if o.ends_run() => return o.result().map_err(Error::Options),
+                        _ => {}
                     }
                 }
                 match sh.run(Event::PreFrame, &values, allowed, &mut warn) {
                     Outcome::SkipFrame => continue,
                     Outcome::SkipRest { .. } => break,
-                    o => {
-                        if let Some(r) = stop(o) {
-                            return r;
-                        }
-                    }
+                    o if o.ends_run() => return o.result().map_err(Error::Options),
+                    _ => {}
                 }
             }
             if self.verbosity != Verbosity::Quiet
@@ -574,20 +561,19 @@ impl FrameRun<'_> {
             if let Some(sh) = shellouts {
                 match sh.run(Event::PostFrame, &values, allowed, &mut warn) {
                     Outcome::SkipRest { .. } => break,
-                    o => {
-                        if let Some(r) = stop(o) {
-                            return r;
-                        }
-                    }
+                    o if o.ends_run() => return o.result().map_err(Error::Options),
+                    _ => {}
                 }
             }
         }
-        if let (Some(sh), Some(values), true) = (shellouts, &last, post_scene)
-            && let Some(r) = stop(sh.run(Event::PostScene, values, allowed, &mut warn))
-        {
-            return r;
+        match (shellouts, &last, post_scene) {
+            // After the last frame, only a quit or a failure matters.
+            (Some(sh), Some(values), true) => sh
+                .run(Event::PostScene, values, allowed, &mut warn)
+                .result()
+                .map_err(Error::Options),
+            _ => Ok(()),
         }
-        Ok(())
     }
 
     /// The output file of a frame (`number` and digit count in an animation, `None` for

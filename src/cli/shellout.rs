@@ -85,8 +85,9 @@ impl Event {
             .map(|e| (e, ret))
     }
 
+    /// The event's place in [`Event::ALL`] and [`Shellouts::commands`].
     fn index(self) -> usize {
-        Event::ALL.iter().position(|e| *e == self).unwrap_or(0)
+        self as usize
     }
 
     fn phase(self) -> &'static str {
@@ -155,6 +156,21 @@ pub enum Outcome {
     Quit,
     /// Stop with a failure (`u` or `f`), after that event's command; the message says why.
     Fail(String),
+}
+
+impl Outcome {
+    /// Whether the run stops here (quit or failure), with [`Outcome::result`].
+    pub fn ends_run(&self) -> bool {
+        matches!(self, Outcome::Quit | Outcome::Fail(_))
+    }
+
+    /// The run's result when it stops here: success for a quit, the message of a failure.
+    pub fn result(self) -> Result<(), String> {
+        match self {
+            Outcome::Fail(m) => Err(m),
+            _ => Ok(()),
+        }
+    }
 }
 
 /// The values `%` substitutes.
@@ -274,7 +290,7 @@ impl Shellouts {
             }
         };
         let failed = (status != 0) != sh.negate;
-        if !failed || sh.action == Action::Ignore {
+        if !failed {
             return Outcome::Continue;
         }
         let why = |what: &str| {

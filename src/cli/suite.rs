@@ -345,6 +345,21 @@ fn output_target(scene: &Scene, out: &Path, work: &Path) -> std::io::Result<(Pat
     }
 }
 
+/// POV-Ray's command line for `scene` in `work`, written to `target`, which POV-Ray and
+/// povrs (for a frame) are both given: a frame's ini first, the suite's switches, the
+/// folders, the scene and output, then the frame's subset.
+fn pov_command_line(cmd: &mut Command, plan: &Plan, scene: &Scene, work: &Path, target: &Path) {
+    let (before, after) = frame_switches(scene);
+    cmd.args(before)
+        .args(POVRAY_SWITCHES)
+        .arg("-V")
+        .arg(format!("+L{}", work.display()))
+        .arg(format!("+L{}", plan.include.display()))
+        .arg(format!("+I{}", scene.file_name()))
+        .arg(format!("+O{}", target.display()))
+        .args(after);
+}
+
 /// Renders `scene` with POV-Ray in `work` (a copy of its folder) into `out`.
 fn render_povray(
     plan: &Plan,
@@ -353,7 +368,6 @@ fn render_povray(
     work: &Path,
     out: &Path,
 ) -> (Record, Option<Vec<u8>>) {
-    let (before, after) = frame_switches(scene);
     let (target, written) = match output_target(scene, out, work) {
         Ok(t) => t,
         Err(e) => {
@@ -370,15 +384,8 @@ fn render_povray(
         }
     };
     let mut cmd = Command::new(povray);
-    cmd.current_dir(work)
-        .args(before)
-        .args(POVRAY_SWITCHES)
-        .arg("-V")
-        .arg(format!("+L{}", work.display()))
-        .arg(format!("+L{}", plan.include.display()))
-        .arg(format!("+I{}", scene.file_name()))
-        .arg(format!("+O{}", target.display()))
-        .args(after);
+    cmd.current_dir(work);
+    pov_command_line(&mut cmd, plan, scene, work, &target);
     let limit = Duration::from_secs_f64(plan.timeout);
     let o = process::run(&mut cmd, limit, work.parent().unwrap_or(work));
     let seconds = o.wall.as_secs_f64();
@@ -493,7 +500,6 @@ fn povrs_for(plan: &Plan, scene: &Scene, work: &Path, reference: Option<&RgbImag
     cmd.current_dir(work);
     let mut written = Written::At(out.clone());
     if scene.frame.is_some() {
-        let (before, after) = frame_switches(scene);
         let target = match output_target(scene, &out, work) {
             Ok((target, w)) => {
                 written = w;
@@ -511,14 +517,7 @@ fn povrs_for(plan: &Plan, scene: &Scene, work: &Path, reference: Option<&RgbImag
                 };
             }
         };
-        cmd.args(before)
-            .args(POVRAY_SWITCHES)
-            .arg("-V")
-            .arg(format!("+L{}", work.display()))
-            .arg(format!("+L{}", plan.include.display()))
-            .arg(format!("+I{}", scene.file_name()))
-            .arg(format!("+O{}", target.display()))
-            .args(after);
+        pov_command_line(&mut cmd, plan, scene, work, &target);
     } else {
         cmd.arg("render")
             .arg(scene.file_name())

@@ -227,107 +227,40 @@ pub fn reads_own_frames(text: &str, stem: &str) -> bool {
     })
 }
 
-/// An integer as POV-Ray's ini reader accepts one (`27`, ` 33`, `4.0`).
-fn ini_number(s: &str) -> Option<i64> {
-    let s = s.trim().trim_matches('"');
-    s.parse::<i64>()
-        .ok()
-        .or_else(|| s.parse::<f64>().ok().map(|f| f as i64))
-}
-
-/// A float as POV-Ray's ini reader accepts one (`1`, `.5`, ` 0.1666`).
-fn ini_float(s: &str) -> Option<f64> {
-    s.trim()
-        .trim_matches('"')
-        .parse::<f64>()
-        .ok()
-        .filter(|f| f.is_finite())
-}
-
-/// A boolean as POV-Ray's ini reader accepts one (`on`, `Off`, `true`, `1`, `yes`);
-/// empty is true, as for a bare switch.
-fn ini_bool(s: &str) -> Option<bool> {
-    match s.trim().trim_matches('"').to_ascii_lowercase().as_str() {
-        "" | "on" | "true" | "yes" | "1" => Some(true),
-        "off" | "false" | "no" | "0" => Some(false),
-        _ => None,
-    }
-}
-
-/// Reads the animation settings of an ini file: `Key=Value` lines (case-insensitive keys,
-/// `;` starts a comment) and `+`/`-` switches, several to a line; a later setting wins.
+/// Reads the animation settings of an ini file through povrs's own INI keys and switches
+/// ([`crate::cli::pov_switches::OPTIONS`]): `Key=Value` lines and `+`/`-` switches,
+/// several to a line, on every line (sections included); a later setting wins. A value
+/// the option cannot take, an unknown key and a line naming another ini file are passed
+/// over, so that one odd line does not hide the rest.
 pub fn read_ini(text: &str) -> IniAnimation {
-    let mut ini = IniAnimation::default();
+    use crate::cli::{ini, pov_switches};
+    let mut s = pov_switches::Settings::default();
     for line in text.lines() {
-        let line = line.split(';').next().unwrap_or("").trim();
+        let line = ini::strip_comment(line).trim();
         if line.is_empty() || line.starts_with('[') {
             continue;
         }
-        if !line.starts_with(['+', '-'])
-            && let Some((key, value)) = line.split_once('=')
-        {
-            let value = value.trim();
-            match key.trim().to_ascii_lowercase().as_str() {
-                "input_file_name" if !value.is_empty() => {
-                    ini.input = Some(value.trim_matches('"').to_string());
-                }
-                "initial_frame" => {
-                    ini.options.initial_frame = ini_number(value).or(ini.options.initial_frame)
-                }
-                "final_frame" => {
-                    ini.options.final_frame = ini_number(value).or(ini.options.final_frame)
-                }
-                "initial_clock" => {
-                    ini.options.initial_clock = ini_float(value).or(ini.options.initial_clock)
-                }
-                "final_clock" => {
-                    ini.options.final_clock = ini_float(value).or(ini.options.final_clock)
-                }
-                "cyclic_animation" => {
-                    ini.options.cyclic = ini_bool(value).unwrap_or(ini.options.cyclic)
-                }
-                "subset_start_frame" => {
-                    ini.options.subset_start = ini_float(value).or(ini.options.subset_start)
-                }
-                "subset_end_frame" => {
-                    ini.options.subset_end = ini_float(value).or(ini.options.subset_end)
-                }
-                "frame_step" => {
-                    ini.options.frame_step = ini_number(value).or(ini.options.frame_step)
-                }
-                _ => {}
-            }
+        if !line.starts_with(['+', '-']) && line.contains('=') {
+            let _ = ini::apply_key_value(&mut s, line);
             continue;
         }
-        for switch in line.split_whitespace() {
-            let on = switch.starts_with('+');
-            let Some(body) = switch.strip_prefix(['+', '-']) else {
-                continue;
+        for item in ini::tokens(line) {
+            let _ = if item.starts_with(['+', '-']) {
+                pov_switches::apply_switch(&mut s, &item)
+            } else if item.contains('=') {
+                ini::apply_key_value(&mut s, &item)
+            } else {
+                Ok(())
             };
-            let upper = body.to_ascii_uppercase();
-            // Longest names first: `KFI` and `KFF` before `KF`, `STP` before `SF`.
-            if let Some(v) = upper.strip_prefix("KFI") {
-                ini.options.initial_frame = ini_number(v).or(ini.options.initial_frame);
-            } else if let Some(v) = upper.strip_prefix("KFF") {
-                ini.options.final_frame = ini_number(v).or(ini.options.final_frame);
-            } else if let Some(v) = upper.strip_prefix("KI") {
-                ini.options.initial_clock = ini_float(v).or(ini.options.initial_clock);
-            } else if let Some(v) = upper.strip_prefix("KF") {
-                ini.options.final_clock = ini_float(v).or(ini.options.final_clock);
-            } else if upper == "KC" {
-                ini.options.cyclic = on;
-            } else if let Some(v) = upper.strip_prefix("STP") {
-                ini.options.frame_step = ini_number(v).or(ini.options.frame_step);
-            } else if let Some(v) = upper.strip_prefix("SF") {
-                ini.options.subset_start = ini_float(v).or(ini.options.subset_start);
-            } else if let Some(v) = upper.strip_prefix("EF") {
-                ini.options.subset_end = ini_float(v).or(ini.options.subset_end);
-            } else if upper.starts_with('I') && body.len() > 1 {
-                ini.input = Some(body[1..].trim_matches('"').to_string());
-            }
         }
     }
-    ini
+    IniAnimation {
+        input: s.inv.input.map(|p| p.to_string_lossy().into_owned()),
+        options: AnimationOptions {
+            clock: None,
+            ..s.inv.animation
+        },
+    }
 }
 
 /// The file stem of a name, lower-case (`Reflect.POV` → `reflect`).
