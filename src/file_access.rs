@@ -290,6 +290,17 @@ impl FileAccess {
         });
     }
 
+    /// Permits reading the files directly in `dir` (not the folders below it), as
+    /// POV-Ray permits reading the folder its output goes to.
+    pub fn permit_files_in(&mut self, dir: &Path) {
+        let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("/"));
+        self.paths.push(PermittedPath {
+            dir: resolve(dir, &cwd),
+            recursive: false,
+            write: false,
+        });
+    }
+
     /// Follows the link `dir/name` out of a folder installed with POV-Ray (its include
     /// folder holds its fonts as links into a system font folder on Debian): when `dir`
     /// may be read and `dir/name` is a symbolic link, the folder the link leads into may be

@@ -185,4 +185,174 @@ fn permitted_files_are_read() {
     );
     let (ok, stderr, _) = t.render(&s);
     assert!(ok, "{stderr}");
+    // Debian's rule for the current folder (`read+write* = .`): a scene writes there and
+    // reads back what it wrote.
+    fs::write(
+        t.root.join("povray.conf"),
+        "[File I/O Security]\nrestricted\n[Permitted Paths]\nread+write* = .\n",
+    )
+    .unwrap();
+    let s = t.scene(
+        "notes.pov",
+        "#fopen F \"notes.txt\" write\n#write (F, \"#declare R = 1;\")\n#fclose F\n\
+         #fopen G \"notes.txt\" read\n#fclose G\nsphere { 0, 1 }",
+    );
+    let (ok, stderr, image) = t.render(&s);
+    assert!(ok && image, "{stderr}");
+    assert_eq!(
+        fs::read_to_string(t.root.join("notes.txt")).unwrap(),
+        "#declare R = 1;"
+    );
+}
+
+#[test]
+fn fonts_height_fields_and_density_files_are_checked() {
+    let t = Tree::new("kinds");
+    // Any bytes will do: the rule refuses the file before anything reads it.
+    fs::write(t.root.join("outside/font.ttf"), b"not a font").unwrap();
+    fs::copy(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/patterns/blob8.df3"),
+        t.root.join("outside/cloud.df3"),
+    )
+    .unwrap();
+    let cases = [
+        (
+            "font.pov",
+            "text { ttf \"../outside/font.ttf\" \"A\" 1, 0 }",
+            "a font outside",
+        ),
+        (
+            "height.pov",
+            "height_field { png \"../outside/map.png\" }",
+            "a height field outside",
+        ),
+        (
+            "density.pov",
+            "box { 0, 1 pigment { density_file df3 \"../outside/cloud.df3\" } }",
+            "a density file outside",
+        ),
+    ];
+    for (name, body, what) in cases {
+        let s = t.scene(name, body);
+        refused(&t, &s, what);
+    }
+}
+
+/// Runs povrs's POV-Ray-style command line from the tree's `scene/` folder with the
+/// tree's rules; (success, standard error).
+fn pov_style(t: &Tree, args: &[&str]) -> (bool, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_povrs"))
+        .args(["--povray-conf"])
+        .arg(t.root.join("povray.conf"))
+        .args(args)
+        .args(["+W8", "+H6", "-D", "-GA"])
+        .current_dir(t.root.join("scene"))
+        .output()
+        .unwrap();
+    (
+        o.status.success(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn output_files_ini_includes_and_the_output_folder_follow_the_rules() {
+    let t = Tree::new("outputs");
+    // Writable: the folder `out/` (given as a folder POV-Ray permits).
+    fs::create_dir_all(t.root.join("out")).unwrap();
+    fs::write(
+        t.root.join("povray.conf"),
+        format!(
+            "[File I/O Security]\nrestricted\n[Shellout Security]\nforbidden\n[Permitted Paths]\nread+write = {}\n",
+            t.root.join("out").display()
+        ),
+    )
+    .unwrap();
+    t.scene("ball.pov", "sphere { 0, 1 pigment { rgb 1 } }");
+    let outside = t.root.join("outside");
+
+    // A still whose output an INI file sends outside: refused, nothing written.
+    fs::write(
+        t.root.join("scene/away.ini"),
+        format!(
+            "Input_File_Name=ball.pov\nOutput_File_Name={}/stolen.png\n",
+            outside.display()
+        ),
+    )
+    .unwrap();
+    let (ok, stderr) = pov_style(&t, &["away.ini"]);
+    assert!(!ok && stderr.contains("is not permitted"), "{stderr}");
+    assert!(!outside.join("stolen.png").exists());
+
+    // An animation's frames sent outside: refused before the first frame.
+    let (ok, stderr) = pov_style(
+        &t,
+        &[
+            "+Iball.pov",
+            &format!("+O{}/frame", outside.display()),
+            "+KFI1",
+            "+KFF2",
+        ],
+    );
+    assert!(!ok && stderr.contains("is not permitted"), "{stderr}");
+    assert!(fs::read_dir(&outside).unwrap().all(|e| {
+        let n = e.unwrap().file_name();
+        !n.to_string_lossy().starts_with("frame")
+    }));
+
+    // An INI file that includes one outside: refused, the included file is not read.
+    fs::write(
+        t.root.join("outside/secret.ini"),
+        "Output_File_Name=../outside/leak.png\n",
+    )
+    .unwrap();
+    fs::write(
+        t.root.join("scene/chain.ini"),
+        "Input_File_Name=ball.pov\nInclude_INI=../outside/secret.ini\n",
+    )
+    .unwrap();
+    let (ok, stderr) = pov_style(&t, &["chain.ini", "+O../out/chain.png"]);
+    assert!(!ok && stderr.contains("is not permitted"), "{stderr}");
+    assert!(!outside.join("leak.png").exists() && !t.root.join("out/chain.png").exists());
+
+    // The folder of an output named on povrs's own command line (the user's choice, not
+    // checked) is readable: a scene may include what sits beside its image, though no
+    // rule names that folder.
+    let elsewhere = t.root.join("elsewhere");
+    fs::create_dir_all(&elsewhere).unwrap();
+    fs::write(elsewhere.join("made.inc"), "#declare Made = 0.5;\n").unwrap();
+    let s = t.scene(
+        "reads-output.pov",
+        "#include \"../elsewhere/made.inc\"\nsphere { 0, Made pigment { rgb 1 } }",
+    );
+    let run = |out: &Path| {
+        let o = Command::new(env!("CARGO_BIN_EXE_povrs"))
+            .arg("render")
+            .arg(&s)
+            .arg("-o")
+            .arg(out)
+            .args([
+                "-W",
+                "8",
+                "-H",
+                "6",
+                "-q",
+                "--no-system-includes",
+                "--povray-conf",
+            ])
+            .arg(t.root.join("povray.conf"))
+            .current_dir(&t.root)
+            .output()
+            .unwrap();
+        (
+            o.status.success(),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        )
+    };
+    let (ok, stderr) = run(&elsewhere.join("read.png"));
+    assert!(ok && elsewhere.join("read.png").exists(), "{stderr}");
+    // With the image elsewhere, the same include is refused.
+    let (ok, stderr) = run(&t.root.join("out/read.png"));
+    assert!(!ok && stderr.contains("is not permitted"), "{stderr}");
+    assert!(!t.root.join("out/read.png").exists());
 }

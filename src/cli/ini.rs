@@ -181,13 +181,28 @@ pub fn apply_item(
     if item.starts_with('+') || (item.starts_with('-') && item.len() > 1) {
         return pov_switches::apply_switch(s, item);
     }
+    if let Some((key, value)) = item.split_once('=') {
+        // `Include_Ini=file` reads an INI file where it stands, as a line naming it does.
+        if key.trim().eq_ignore_ascii_case("Include_Ini") {
+            return apply_ini_file(s, unquote(value), access, depth);
+        }
+        return apply_key_value(s, item);
+    }
     if item.to_ascii_lowercase().ends_with(".pov") {
         s.inv.input = Some(PathBuf::from(item));
         return Ok(());
     }
-    if item.contains('=') {
-        return apply_key_value(s, item);
-    }
+    apply_ini_file(s, item, access, depth)
+}
+
+/// Reads the INI file `item` (with an optional `[Label]`) named on a command line
+/// (`depth` 0) or in an INI file at nesting level `depth`.
+fn apply_ini_file(
+    s: &mut Settings,
+    item: &str,
+    access: &FileAccess,
+    depth: usize,
+) -> Result<(), String> {
     let (name, label) = split_section(item);
     let name = name.trim();
     if name.is_empty() {
@@ -293,7 +308,8 @@ pub fn apply_text(
                 .iter()
                 .try_for_each(|t| apply_item(s, t, access, depth))
         } else if line.contains('=') {
-            apply_key_value(s, line)
+            // `Key=Value` (an `Include_Ini` among them, which reads a file).
+            apply_item(s, line, access, depth)
         } else {
             apply_item(s, unquote(line), access, depth)
         };
@@ -492,6 +508,15 @@ mod tests {
         assert_eq!(inv.options.width, 90);
         let inv = go(&format!("{lib}size.ini\nWidth=7\n")).unwrap();
         assert_eq!(inv.options.width, 7);
+        // `Include_Ini=` reads the file where it stands, section included.
+        let inv = go(&format!(
+            "{lib}Width=3\nInclude_Ini=\"size[Big]\"\nHeight=4\n"
+        ))
+        .unwrap();
+        assert_eq!((inv.options.width, inv.options.height), (90, 4));
+        // A value ending in `.pov` is an option's value, not a scene named on its own.
+        let inv = go("Input_File_Name=ball.pov\n").unwrap();
+        assert_eq!(inv.input.as_deref(), Some(std::path::Path::new("ball.pov")));
         // An error inside the nested file names both places.
         let e = go(&format!("{lib}inner\n")).unwrap_err();
         assert!(

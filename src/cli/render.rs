@@ -610,7 +610,18 @@ impl FrameRun<'_> {
                 return Ok(());
             }
         }
+        // The folder the image goes to is readable (a frame may read what an earlier one
+        // wrote beside it).
+        let mut file_access = options.file_access.clone();
+        if let Some(dir) = output.filter(|o| !is_stdout(o)).and_then(Path::parent) {
+            file_access.permit_files_in(if dir.as_os_str().is_empty() {
+                Path::new(".")
+            } else {
+                dir
+            });
+        }
         let options = RenderOptions {
+            file_access,
             shard: self
                 .shard
                 .map(|s| shard_band(s, self.scene, options))
