@@ -642,8 +642,6 @@ fn text_stream(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
-/// An option POV-Ray has and povrs does not implement; turning it off says nothing, as
-/// off is what povrs does.
 /// `Declare=NAME=VALUE`: a float declared before the scene is read; repeatable.
 fn declare(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     let d = crate::options::parse_declare(a.value.unwrap_or(""))
@@ -653,6 +651,8 @@ fn declare(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     Ok(())
 }
 
+/// An option POV-Ray has and povrs does not implement; turning it off says nothing, as
+/// off is what povrs does.
 fn unsupported(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
     if a.on != Some(false) || a.value.is_some_and(|v| !v.is_empty()) {
         s.inv
