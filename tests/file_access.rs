@@ -60,13 +60,17 @@ impl Tree {
 
     /// Runs povrs on a scene from the tree's root; (success, standard error, image made).
     fn render(&self, scene: &Path) -> (bool, String, bool) {
-        let out = self.root.join("out.png");
-        let _ = fs::remove_file(&out);
+        self.render_to(scene, &self.root.join("out.png"))
+    }
+
+    /// [`Tree::render`], the image written to `out`.
+    fn render_to(&self, scene: &Path, out: &Path) -> (bool, String, bool) {
+        let _ = fs::remove_file(out);
         let o = Command::new(env!("CARGO_BIN_EXE_povrs"))
             .arg("render")
             .arg(scene)
             .arg("-o")
-            .arg(&out)
+            .arg(out)
             .args([
                 "-W",
                 "8",
@@ -325,34 +329,12 @@ fn output_files_ini_includes_and_the_output_folder_follow_the_rules() {
         "reads-output.pov",
         "#include \"../elsewhere/made.inc\"\nsphere { 0, Made pigment { rgb 1 } }",
     );
-    let run = |out: &Path| {
-        let o = Command::new(env!("CARGO_BIN_EXE_povrs"))
-            .arg("render")
-            .arg(&s)
-            .arg("-o")
-            .arg(out)
-            .args([
-                "-W",
-                "8",
-                "-H",
-                "6",
-                "-q",
-                "--no-system-includes",
-                "--povray-conf",
-            ])
-            .arg(t.root.join("povray.conf"))
-            .current_dir(&t.root)
-            .output()
-            .unwrap();
-        (
-            o.status.success(),
-            String::from_utf8_lossy(&o.stderr).into_owned(),
-        )
-    };
-    let (ok, stderr) = run(&elsewhere.join("read.png"));
-    assert!(ok && elsewhere.join("read.png").exists(), "{stderr}");
+    let (ok, stderr, image) = t.render_to(&s, &elsewhere.join("read.png"));
+    assert!(ok && image, "{stderr}");
     // With the image elsewhere, the same include is refused.
-    let (ok, stderr) = run(&t.root.join("out/read.png"));
-    assert!(!ok && stderr.contains("is not permitted"), "{stderr}");
-    assert!(!t.root.join("out/read.png").exists());
+    let (ok, stderr, image) = t.render_to(&s, &t.root.join("out/read.png"));
+    assert!(
+        !ok && !image && stderr.contains("is not permitted"),
+        "{stderr}"
+    );
 }
