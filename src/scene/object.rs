@@ -135,7 +135,7 @@ fn filter_reversed<'a>(list: &mut Isects<'a>, start: usize, keep: impl Fn(&Isect
 
 /// The span of `ray` in CSG child `c` ([`Geometry::span`]), when its shape gives one and
 /// neither clipping nor bounding objects change what it reports or holds.
-#[inline]
+#[inline(always)]
 fn child_span(c: &Object, ray: &Ray) -> Option<(f64, f64)> {
     match &c.kind {
         ObjectKind::Shape(s) if c.clip.is_empty() && c.bound.is_empty() => s.span(ray),
