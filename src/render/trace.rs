@@ -120,10 +120,17 @@ struct SurfacePoint<'c, 's> {
 /// kept). It decides how many values jittered area lights draw.
 type ShadowCache = SmallVec<[std::cell::Cell<Option<Vec3>>; 16]>;
 
-/// An empty [`ShadowCache`] for the scene's lights.
-#[inline(always)]
-fn shadow_cache(scene: &Scene) -> ShadowCache {
-    ShadowCache::from_elem(std::cell::Cell::new(None), scene.lights.len())
+/// An empty [`ShadowCache`] for the scene's lights. A macro, not a function: the cache is
+/// filled where it lives, not built and then copied out of a call.
+macro_rules! shadow_cache {
+    ($scene:expr) => {{
+        let mut cache = ShadowCache::new();
+        cache.extend(std::iter::repeat_n(
+            std::cell::Cell::new(None),
+            $scene.lights.len(),
+        ));
+        cache
+    }};
 }
 
 /// How deep texture patterns nest with their normals warped through each (POV-Ray keeps
@@ -539,7 +546,7 @@ impl<'s> Tracer<'s> {
             n = -n;
         }
         let double_illuminate = object.flags.double_illuminate;
-        let shadows = shadow_cache(self.scene);
+        let shadows = shadow_cache!(self.scene);
         let pnormal = std::cell::Cell::new(n);
         // A blob whose components have textures blends them, each lit on its own and
         // weighted (POV-Ray `ComputeLightedTexture`: textures below `adc_bailout` are
@@ -639,7 +646,7 @@ impl<'s> Tracer<'s> {
     ) -> Vec3 {
         let ray = Ray::new(p - eye, eye);
         let none = Interiors::new();
-        let shadows = shadow_cache(self.scene);
+        let shadows = shadow_cache!(self.scene);
         let pnormal = std::cell::Cell::new(n);
         let ctx = RayCtx {
             ray: &ray,
@@ -759,7 +766,7 @@ impl<'s> Tracer<'s> {
         // The reflections; after total internal reflection those along the top layer's
         // normal were traced already. Every reflection is traced with the top layer's
         // finish, as POV-Ray does.
-        for (reflect_weight, n, reflec, exponent) in reflections {
+        for &(reflect_weight, n, reflec, exponent) in &reflections {
             let same_normal = (n - at.n).abs().max_element() <= EPSILON;
             if (tir && same_normal) || reflec == Vec3::ZERO {
                 continue;
