@@ -557,19 +557,56 @@ impl Aggregate {
         filter: impl Fn(usize) -> bool,
         beam: &mut Beam,
     ) -> bool {
-        beam.objects.clear();
-        beam.boxes.clear();
+        self.beams(
+            objects,
+            frustum,
+            filter,
+            |_| false,
+            [beam, &mut Beam::default()],
+        )
+    }
+
+    /// [`Aggregate::beam`] in two parts from one walk of the tree: the objects `first`
+    /// accepts in `beams[0]`, the others `second` accepts in `beams[1]`, each in the
+    /// order `beam` would list them (so that a query over one part, with a filter
+    /// accepting only its objects, meets them in the same order), and at most
+    /// [`BEAM_OBJECTS`] in both.
+    pub fn beams(
+        &self,
+        objects: &[Object],
+        frustum: &Frustum,
+        first: impl Fn(usize) -> bool,
+        second: impl Fn(usize) -> bool,
+        beams: [&mut Beam; 2],
+    ) -> bool {
+        let [a, b] = beams;
+        for beam in [&mut *a, &mut *b] {
+            beam.objects.clear();
+            beam.boxes.clear();
+        }
         if !self.prune_first {
             return false;
         }
+        let part = |i: usize| {
+            if first(i) {
+                Some(0)
+            } else if second(i) {
+                Some(1)
+            } else {
+                None
+            }
+        };
         for &i in &self.unbounded {
-            if filter(i) {
-                beam.objects.push(i as u32);
+            match part(i) {
+                Some(0) => a.objects.push(i as u32),
+                Some(_) => b.objects.push(i as u32),
+                None => {}
             }
         }
-        beam.unbounded = beam.objects.len();
+        a.unbounded = a.objects.len();
+        b.unbounded = b.objects.len();
         let Some(top) = self.top.as_ref() else {
-            return beam.objects.len() <= BEAM_OBJECTS;
+            return a.objects.len() + b.objects.len() <= BEAM_OBJECTS;
         };
         let mut stack: SmallVec<[u32; 64]> = SmallVec::new();
         stack.push(0);
@@ -584,23 +621,25 @@ impl Aggregate {
             if node.is_leaf() {
                 for id in node.first_index..node.first_index + node.prim_count {
                     let index = self.leaf_object[id as usize];
-                    if filter(index) {
-                        if beam.objects.len() == BEAM_OBJECTS {
-                            return false;
-                        }
-                        beam.objects.push(index as u32);
-                        let o = &objects[index];
-                        let cheap = o.clip.is_empty()
-                            && o.bound.is_empty()
-                            && matches!(
-                                o.kind,
-                                crate::scene::ObjectKind::Shape(
-                                    crate::scene::shape::Shape::Sphere(_)
-                                        | crate::scene::shape::Shape::Box(_)
-                                )
-                            );
-                        beam.boxes.push((*aabb, !cheap));
+                    let Some(k) = part(index) else {
+                        continue;
+                    };
+                    if a.objects.len() + b.objects.len() == BEAM_OBJECTS {
+                        return false;
                     }
+                    let beam = if k == 0 { &mut *a } else { &mut *b };
+                    beam.objects.push(index as u32);
+                    let o = &objects[index];
+                    let cheap = o.clip.is_empty()
+                        && o.bound.is_empty()
+                        && matches!(
+                            o.kind,
+                            crate::scene::ObjectKind::Shape(
+                                crate::scene::shape::Shape::Sphere(_)
+                                    | crate::scene::shape::Shape::Box(_)
+                            )
+                        );
+                    beam.boxes.push((*aabb, !cheap));
                 }
             } else {
                 stack.push(node.first_index + 1);

@@ -325,6 +325,28 @@ fn light_slot(light: &LightSource) -> usize {
     light_key(light) / std::mem::size_of::<LightSource>().max(1) % BLOCKER_SLOTS
 }
 
+/// Runs `f` on the last blocker [`LAST_BLOCKER`] holds for `light` (none when its slot
+/// holds another light's), and keeps what `f` leaves in it.
+#[inline]
+fn with_last_blocker<R>(light: &LightSource, f: impl FnOnce(&mut Option<usize>) -> R) -> R {
+    LAST_BLOCKER.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        let slot = &mut cache[light_slot(light)];
+        let mut hint = slot.and_then(|(l, o)| (l == light_key(light)).then_some(o));
+        let r = f(&mut hint);
+        *slot = hint.map(|o| (light_key(light), o));
+        r
+    })
+}
+
+/// What the shadow rays of one area light's grid walk from one point share: the objects
+/// they may meet, opaque then filtering ([`Aggregate::beams`], none when they walk the
+/// tree), and the light's last blocker, passed from ray to ray.
+struct GridRays<'b> {
+    beam: Option<&'b [Beam; 2]>,
+    hint: Option<usize>,
+}
+
 impl<'s> Tracer<'s> {
     /// Builds the acceleration structure for `scene`.
     pub fn new(scene: &'s Scene) -> Self {
@@ -1004,13 +1026,22 @@ impl<'s> Tracer<'s> {
                 // not fogged on its own: POV-Ray fogs the average once, along the ray
                 // the grid walk left behind (`TraceShadowRay`).
                 let mut last = LastShadowRay { l, depth: dist };
-                let mut beam = Beam::default();
+                let mut beams = [Beam::default(), Beam::default()];
                 let beam = self
-                    .grid_beam(light, area, p, axes, &mut beam)
-                    .then_some(&beam);
+                    .grid_beam(light, area, p, axes, &mut beams)
+                    .then_some(&beams);
+                // The grid's rays read and leave the light's last blocker in turn, as
+                // each would through `LAST_BLOCKER`: it is taken once for the walk and
+                // put back after it.
+                let mut rays = GridRays {
+                    beam,
+                    hint: with_last_blocker(light, |hint| *hint),
+                };
                 let c = self.area_shadow(
-                    light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last, beam,
+                    light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last,
+                    &mut rays,
                 );
+                with_last_blocker(light, |hint| *hint = rays.hint);
                 let fog = light.media_interaction && light.media_attenuation;
                 if fog && last.depth > SHADOW_TOLERANCE {
                     self.shadow_fog(c, p, last.l, last.depth, interiors)
@@ -1026,17 +1057,18 @@ impl<'s> Tracer<'s> {
     }
 
     /// The objects the shadow rays from `p` to the grid lights of `area` (with axes
-    /// `axes`) may meet, in `beam`: those whose boxes reach into the pyramid over the
-    /// light's rectangle, widened by the jitter's half cell. False when the rays walk
-    /// the tree instead: a cylinder or parallel light (whose rays do not run to the
-    /// grid lights), a rectangle seen at a wide angle, or too many objects.
+    /// `axes`) may meet, in `beams`, the opaque blockers then the filtering ones: those
+    /// whose boxes reach into the pyramid over the light's rectangle, widened by the
+    /// jitter's half cell. False when the rays walk the tree instead: a cylinder or
+    /// parallel light (whose rays do not run to the grid lights), a rectangle seen at a
+    /// wide angle, or too many objects.
     fn grid_beam(
         &self,
         light: &LightSource,
         area: &AreaLight,
         p: DVec3,
         (axis1, axis2): (DVec3, DVec3),
-        beam: &mut Beam,
+        beams: &mut [Beam; 2],
     ) -> bool {
         if light.kind == LightKind::Cylinder
             || light.parallel
@@ -1074,9 +1106,11 @@ impl<'s> Tracer<'s> {
             return false;
         }
         let frustum = Frustum::new(p, corners, axis, length, cos - 1e-9);
-        let casts = |i: usize| self.opaque_blocker[i] || self.transparent_blocker[i];
+        let opaque = |i: usize| self.opaque_blocker[i];
+        let transparent = |i: usize| self.transparent_blocker[i];
+        let [a, b] = beams;
         self.aggregate
-            .beam(&self.scene.objects, &frustum, casts, beam)
+            .beams(&self.scene.objects, &frustum, opaque, transparent, [a, b])
     }
 
     /// The light through the grid region `(u1, v1)`–`(u2, v2)` of an area light (POV-Ray
@@ -1097,7 +1131,7 @@ impl<'s> Tracer<'s> {
         grid: &mut [Option<Vec3>],
         interiors: &Interiors<'s>,
         last: &mut LastShadowRay,
-        beam: Option<&Beam>,
+        rays: &mut GridRays<'_>,
     ) -> Vec3 {
         let mut sample = [Vec3::ZERO; 4];
         for (i, (u, v)) in [(u1, v1), (u2, v1), (u1, v2), (u2, v2)]
@@ -1121,7 +1155,7 @@ impl<'s> Tracer<'s> {
                         interiors,
                         fog,
                         Some(&mut last.depth),
-                        beam,
+                        Some(&mut *rays),
                     );
                     grid[cell] = Some(c);
                     c
@@ -1169,7 +1203,7 @@ impl<'s> Tracer<'s> {
                         grid,
                         interiors,
                         last,
-                        beam,
+                        rays,
                     );
                 }
             }
@@ -1193,7 +1227,7 @@ impl<'s> Tracer<'s> {
         interiors: &Interiors<'s>,
         fog: bool,
         remaining: Option<&mut f64>,
-        beam: Option<&Beam>,
+        rays: Option<&mut GridRays<'_>>,
     ) -> Vec3 {
         let mut cut = SHADOW_TOLERANCE;
         if let Some(through) = &light.projected_through {
@@ -1209,7 +1243,7 @@ impl<'s> Tracer<'s> {
                 return lc;
             }
         }
-        self.shadow_filter(light, p, l, dist, cut, lc, interiors, fog, remaining, beam)
+        self.shadow_filter(light, p, l, dist, cut, lc, interiors, fog, remaining, rays)
     }
 
     /// Reflectivity at cosine of incidence `cos_i` (POV-Ray `ComputeReflectivity`):
@@ -1473,28 +1507,25 @@ impl<'s> Tracer<'s> {
         interiors: &Interiors<'s>,
         fog: bool,
         remaining_out: Option<&mut f64>,
-        beam: Option<&Beam>,
+        rays: Option<&mut GridRays<'_>>,
     ) -> Vec3 {
         let objects = &self.scene.objects;
         let ray = Ray::new(p, l);
         let t_min = MIN_ISECT_DEPTH;
         let opaque = |i: usize| self.opaque_blocker[i];
-        let blocked = LAST_BLOCKER.with(|cache| {
-            let mut cache = cache.borrow_mut();
-            let slot = &mut cache[light_slot(light)];
-            let mut hint = slot.and_then(|(l, o)| (l == light_key(light)).then_some(o));
-            let t_max = dist - cut;
-            let blocked = match beam {
-                Some(beam) => self
-                    .aggregate
-                    .any_in_beam(objects, beam, &ray, t_min, t_max, opaque, &mut hint),
-                None => self
-                    .aggregate
-                    .any_hinted(objects, &ray, t_min, t_max, opaque, &mut hint),
-            };
-            *slot = hint.map(|o| (light_key(light), o));
-            blocked
-        });
+        let t_max = dist - cut;
+        let any = |beam: Option<&[Beam; 2]>, hint: &mut Option<usize>| match beam {
+            Some([beam, _]) => self
+                .aggregate
+                .any_in_beam(objects, beam, &ray, t_min, t_max, opaque, hint),
+            None => self
+                .aggregate
+                .any_hinted(objects, &ray, t_min, t_max, opaque, hint),
+        };
+        let (blocked, beam) = match rays {
+            Some(rays) => (any(rays.beam, &mut rays.hint), rays.beam),
+            None => (with_last_blocker(light, |hint| any(None, hint)), None),
+        };
         if blocked {
             return Vec3::ZERO;
         }
@@ -1534,7 +1565,7 @@ impl<'s> Tracer<'s> {
             let seg = Ray::new(origin, l);
             let t_min = SHADOW_TOLERANCE.max(MIN_ISECT_DEPTH);
             let found = match beam {
-                Some(beam) => self.aggregate.closest_in_beam(
+                Some([_, beam]) => self.aggregate.closest_in_beam(
                     objects,
                     beam,
                     &seg,
