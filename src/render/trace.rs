@@ -1190,8 +1190,11 @@ impl<'s> Tracer<'s> {
                 for (i, r) in regions.into_iter().enumerate() {
                     // POV-Ray resets the light ray before each quarter, passing the
                     // light's centre as the offset from it: the ray aims at twice the
-                    // centre (`ComputeOneWhiteLightRay`).
-                    (last.l, last.depth) = light_ray(light, p, light.location);
+                    // centre (`ComputeOneWhiteLightRay`). Only the fog of the walk's
+                    // average reads it.
+                    if light.media_interaction && light.media_attenuation {
+                        (last.l, last.depth) = light_ray(light, p, light.location);
+                    }
                     sample[i] = self.area_shadow(
                         light,
                         area,
