@@ -759,7 +759,8 @@ impl<'s> Tracer<'s> {
         // The reflections; after total internal reflection those along the top layer's
         // normal were traced already. Every reflection is traced with the top layer's
         // finish, as POV-Ray does.
-        for (reflect_weight, n, reflec, exponent) in reflections {
+        // By reference: moving the list into the loop would copy its inline buffer.
+        for &(reflect_weight, n, reflec, exponent) in &reflections {
             let same_normal = (n - at.n).abs().max_element() <= EPSILON;
             if (tir && same_normal) || reflec == Vec3::ZERO {
                 continue;
