@@ -157,11 +157,15 @@ struct Lattice {
 /// of x and y, then `Hash1dRTableIndex` with z.
 #[inline(always)]
 fn corner_coefficients(ix: usize, iy: usize, iz: usize) -> [usize; 8] {
+    debug_assert!(ix < 4096 && iy < 4096 && iz < 4096);
     let ht = hash_table();
-    // Indices are below 8192 (entries below 4096, axis indices at most 4096): masking
-    // changes nothing and drops the bounds checks.
-    let hash2 = |a: usize, b: usize| ht[((ht[a & 8191] as usize) ^ b) & 8191] as usize;
-    let r_idx = |h: usize, z: usize| (ht[(h ^ z) & 8191] & 0xFF) as usize;
+    // Every index is below 8192: the table's entries are below 4096, the axis indices
+    // below 4096 (4096 after the `+ 1`), and the exclusive or of two numbers below 4096
+    // and at most 4096 is below 8192.
+    // SAFETY: `i` is below 8192, the length of the table (see above).
+    let at = |i: usize| unsafe { *ht.get_unchecked(i) } as usize;
+    let hash2 = |a: usize, b: usize| at(at(a) ^ b);
+    let r_idx = |h: usize, z: usize| at(h ^ z) & 0xFF;
     let h00 = hash2(ix, iy);
     let h10 = hash2(ix + 1, iy);
     let h01 = hash2(ix, iy + 1);
