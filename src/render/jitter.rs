@@ -49,7 +49,8 @@ pub fn hash_table() -> &'static [u16; 8192] {
 /// [`hash_table`], made when the program is compiled.
 static HASH_TABLE: [u16; 8192] = make_hash_table();
 
-const fn make_hash_table() -> [u16; 8192] {
+/// [`hash_table`]'s entries, computed (at compile time where a table is made from them).
+pub(crate) const fn make_hash_table() -> [u16; 8192] {
     let mut t = [0u16; 8192];
     let mut i = 0;
     while i < 4096 {

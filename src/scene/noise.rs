@@ -157,15 +157,23 @@ struct Lattice {
 /// of x and y, then `Hash1dRTableIndex` with z.
 #[inline(always)]
 fn corner_coefficients(ix: usize, iy: usize, iz: usize) -> [usize; 8] {
+    corners::<0xFF>(ix, iy, iz, hash_table())
+}
+
+/// [`corner_coefficients`] with the last look-up, `Hash1dRTableIndex`'s, made in `last`
+/// and masked with `MASK` (the hash table itself and `0xFF`, or a table derived from its
+/// entries).
+#[inline(always)]
+fn corners<const MASK: usize>(ix: usize, iy: usize, iz: usize, last: &[u16; 8192]) -> [usize; 8] {
     debug_assert!(ix < 4096 && iy < 4096 && iz < 4096);
     let ht = hash_table();
     // Every index is below 8192: the table's entries are below 4096, the axis indices
     // below 4096 (4096 after the `+ 1`), and the exclusive or of two numbers below 4096
     // and at most 4096 is below 8192.
-    // SAFETY: `i` is below 8192, the length of the table (see above).
-    let at = |i: usize| unsafe { *ht.get_unchecked(i) } as usize;
-    let hash2 = |a: usize, b: usize| at(at(a) ^ b);
-    let r_idx = |h: usize, z: usize| at(h ^ z) & 0xFF;
+    // SAFETY: `i` is below 8192, the length of both tables (see above).
+    let at = |t: &[u16; 8192], i: usize| unsafe { *t.get_unchecked(i) } as usize;
+    let hash2 = |a: usize, b: usize| at(ht, at(ht, a) ^ b);
+    let r_idx = |h: usize, z: usize| at(last, h ^ z) & MASK;
     let h00 = hash2(ix, iy);
     let h10 = hash2(ix + 1, iy);
     let h01 = hash2(ix, iy + 1);
@@ -299,7 +307,7 @@ mod avx2 {
 
     use glam::DVec3;
 
-    use super::{DNOISE_ORDER, RT, corner_coefficients};
+    use super::{DNOISE_ORDER, RT, corners};
 
     /// Four doubles, aligned for one load.
     #[derive(Clone, Copy)]
@@ -332,6 +340,52 @@ mod avx2 {
         t
     }
 
+    /// Per hash table index, 16 times the coefficient number `Hash1dRTableIndex` reads
+    /// there (`(entry & 0xFF)·16`): twice that is the byte offset of the corner's row in
+    /// [`NOISE_ROWS`], eight times in [`DNOISE_ROWS`], both x86 address scales, so no
+    /// shift is needed per corner.
+    static ROW_OFFSETS: [u16; 8192] = make_row_offsets();
+
+    const fn make_row_offsets() -> [u16; 8192] {
+        let ht = crate::render::jitter::make_hash_table();
+        let mut t = [0u16; 8192];
+        let mut i = 0;
+        while i < 8192 {
+            t[i] = (ht[i] & 0xFF) * 16;
+            i += 1;
+        }
+        t
+    }
+
+    /// The row of [`NOISE_ROWS`] at `offset` from [`ROW_OFFSETS`].
+    #[inline(always)]
+    fn noise_row(offset: usize) -> &'static Row {
+        debug_assert!(offset < 4096 && offset.is_multiple_of(16));
+        // SAFETY: `offset` is 16 times a coefficient number below 256, so `2·offset` is
+        // the byte offset of that number's row, inside the table.
+        unsafe {
+            &*NOISE_ROWS
+                .as_ptr()
+                .cast::<u8>()
+                .add(2 * offset)
+                .cast::<Row>()
+        }
+    }
+
+    /// The rows of [`DNOISE_ROWS`] at `offset` from [`ROW_OFFSETS`].
+    #[inline(always)]
+    fn dnoise_rows(offset: usize) -> &'static [Row; 4] {
+        debug_assert!(offset < 4096 && offset.is_multiple_of(16));
+        // SAFETY: as in `noise_row`, `8·offset` is the byte offset of the number's rows.
+        unsafe {
+            &*DNOISE_ROWS
+                .as_ptr()
+                .cast::<u8>()
+                .add(8 * offset)
+                .cast::<[Row; 4]>()
+        }
+    }
+
     const fn make_noise_rows() -> [Row; 256] {
         let mut t = [Row([0.0; 4]); 256];
         let mut c = 0;
@@ -359,8 +413,9 @@ mod avx2 {
         a.0
     }
 
-    /// The lattice set-up of the three axes at once, as [`super::axis`]: coefficient
-    /// numbers of the corners, then per axis (lanes x, y, z) `f`, `f − 1`, `s`, `1 − s`.
+    /// The lattice set-up of the three axes at once, as [`super::axis`]: the corners' row
+    /// offsets (see [`ROW_OFFSETS`]), then per axis (lanes x, y, z) `f`, `f − 1`, `s`,
+    /// `1 − s`.
     struct Setup {
         c: [usize; 8],
         f: [f64; 4],
@@ -394,7 +449,7 @@ mod avx2 {
             _mm_extract_epi32::<2>(idx) as usize,
         ];
         Setup {
-            c: corner_coefficients(i[0], i[1], i[2]),
+            c: corners::<0xFFFF>(i[0], i[1], i[2], &ROW_OFFSETS),
             f: lanes(f),
             f1: lanes(_mm256_sub_pd(f, one)),
             s: lanes(s),
@@ -444,7 +499,7 @@ mod avx2 {
         let xs = _mm256_set_pd(x1, x, x1, x);
         let ys = _mm256_set_pd(y1, y1, y, y);
         let wxy = _mm256_set_pd(s[0] * s[1], t[0] * s[1], s[0] * t[1], t[0] * t[1]);
-        let row = |k: usize| load(&NOISE_ROWS[c[k] & 255]);
+        let row = |k: usize| load(noise_row(c[k]));
         let low = transpose(row(0), row(1), row(2), row(3));
         let high = transpose(row(4), row(5), row(6), row(7));
         let low = lanes(terms(
@@ -517,7 +572,7 @@ mod avx2 {
         let ys = [_mm256_set1_pd(f[1]), _mm256_set1_pd(f1[1])];
         let zs = [_mm256_set1_pd(f[2]), _mm256_set1_pd(f1[2])];
         let corner = |k: usize| {
-            let r = &DNOISE_ROWS[c[k] & 255];
+            let r = dnoise_rows(c[k]);
             terms(
                 _mm256_set1_pd(w[k]),
                 [load(&r[0]), load(&r[1]), load(&r[2]), load(&r[3])],
