@@ -357,33 +357,17 @@ mod avx2 {
         t
     }
 
-    /// The row of [`NOISE_ROWS`] at `offset` from [`ROW_OFFSETS`].
+    /// The entry of `table` at `offset` from [`ROW_OFFSETS`]: entries are `16·SCALE`
+    /// bytes ([`NOISE_ROWS`]: 2, [`DNOISE_ROWS`]: 8), so `SCALE·offset` is the entry's
+    /// byte offset, one of x86's address scales.
     #[inline(always)]
-    fn noise_row(offset: usize) -> &'static Row {
+    fn entry<T, const SCALE: usize>(table: &'static [T; 256], offset: usize) -> &'static T {
         debug_assert!(offset < 4096 && offset.is_multiple_of(16));
-        // SAFETY: `offset` is 16 times a coefficient number below 256, so `2·offset` is
-        // the byte offset of that number's row, inside the table.
-        unsafe {
-            &*NOISE_ROWS
-                .as_ptr()
-                .cast::<u8>()
-                .add(2 * offset)
-                .cast::<Row>()
-        }
-    }
-
-    /// The rows of [`DNOISE_ROWS`] at `offset` from [`ROW_OFFSETS`].
-    #[inline(always)]
-    fn dnoise_rows(offset: usize) -> &'static [Row; 4] {
-        debug_assert!(offset < 4096 && offset.is_multiple_of(16));
-        // SAFETY: as in `noise_row`, `8·offset` is the byte offset of the number's rows.
-        unsafe {
-            &*DNOISE_ROWS
-                .as_ptr()
-                .cast::<u8>()
-                .add(8 * offset)
-                .cast::<[Row; 4]>()
-        }
+        debug_assert_eq!(std::mem::size_of::<T>(), 16 * SCALE);
+        // SAFETY: `offset` is 16 times a coefficient number below 256 and an entry is
+        // `16·SCALE` bytes, so `SCALE·offset` is the byte offset of that number's entry,
+        // inside the table.
+        unsafe { &*table.as_ptr().cast::<u8>().add(SCALE * offset).cast::<T>() }
     }
 
     const fn make_noise_rows() -> [Row; 256] {
@@ -499,7 +483,7 @@ mod avx2 {
         let xs = _mm256_set_pd(x1, x, x1, x);
         let ys = _mm256_set_pd(y1, y1, y, y);
         let wxy = _mm256_set_pd(s[0] * s[1], t[0] * s[1], s[0] * t[1], t[0] * t[1]);
-        let row = |k: usize| load(noise_row(c[k]));
+        let row = |k: usize| load(entry::<_, 2>(&NOISE_ROWS, c[k]));
         let low = transpose(row(0), row(1), row(2), row(3));
         let high = transpose(row(4), row(5), row(6), row(7));
         let low = lanes(terms(
@@ -572,7 +556,7 @@ mod avx2 {
         let ys = [_mm256_set1_pd(f[1]), _mm256_set1_pd(f1[1])];
         let zs = [_mm256_set1_pd(f[2]), _mm256_set1_pd(f1[2])];
         let corner = |k: usize| {
-            let r = dnoise_rows(c[k]);
+            let r = entry::<_, 8>(&DNOISE_ROWS, c[k]);
             terms(
                 _mm256_set1_pd(w[k]),
                 [load(&r[0]), load(&r[1]), load(&r[2]), load(&r[3])],
