@@ -282,22 +282,22 @@ impl FileAccess {
 
     /// Permits a folder (and the folders below it) for reading, or reading and writing.
     pub fn permit(&mut self, dir: &Path, write: bool) {
-        let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("/"));
-        self.paths.push(PermittedPath {
-            dir: resolve(dir, &cwd),
-            recursive: true,
-            write,
-        });
+        self.push_path(dir, true, write);
     }
 
     /// Permits reading the files directly in `dir` (not the folders below it), as
     /// POV-Ray permits reading the folder its output goes to.
     pub fn permit_files_in(&mut self, dir: &Path) {
+        self.push_path(dir, false, false);
+    }
+
+    /// Adds `dir`, resolved against the current folder, to the permitted paths.
+    fn push_path(&mut self, dir: &Path, recursive: bool, write: bool) {
         let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("/"));
         self.paths.push(PermittedPath {
             dir: resolve(dir, &cwd),
-            recursive: false,
-            write: false,
+            recursive,
+            write,
         });
     }
 
@@ -411,6 +411,13 @@ mod tests {
         let _ = std::fs::remove_dir_all(&d);
         std::fs::create_dir_all(&d).unwrap();
         d.canonicalize().unwrap()
+    }
+
+    #[test]
+    fn an_empty_folder_is_the_current_one() {
+        let cwd = std::env::current_dir().unwrap();
+        assert_eq!(resolve(Path::new(""), &cwd), resolve(Path::new("."), &cwd));
+        assert_eq!(resolve(Path::new(""), &cwd), cwd.canonicalize().unwrap());
     }
 
     #[test]

@@ -126,11 +126,7 @@ pub fn load_source_file_with(
 fn readable_access(options: &RenderOptions, scene_dir: Option<&Path>) -> file_access::FileAccess {
     let mut access = options.file_access.clone();
     if let Some(d) = scene_dir {
-        let d = if d.as_os_str().is_empty() {
-            Path::new(".")
-        } else {
-            d
-        };
+        // An empty folder (a scene named without one) resolves to the current folder.
         access.permit(d, false);
     }
     for l in &options.library_paths {

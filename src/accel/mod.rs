@@ -250,7 +250,7 @@ fn bvh_ray_to(ray: &Ray, limit: f64) -> BvhRay {
 pub const BEAM_OBJECTS: usize = 24;
 
 /// The objects a bundle of rays from one point may meet (an area light's shadow rays
-/// from a surface point), found once for all of them by [`Aggregate::beam`].
+/// from a surface point), found once for all of them by [`Aggregate::beams`].
 #[derive(Default)]
 pub struct Beam {
     /// The unbounded objects, then the bounded ones.
@@ -545,32 +545,14 @@ impl Aggregate {
         })
     }
 
-    /// The objects accepted by `filter` that a shadow ray inside `frustum` may meet, in
-    /// `beam`: the unbounded ones, then the bounded ones whose tree boxes reach into the
-    /// pyramid. False (and `beam` unusable) when there are more than [`BEAM_OBJECTS`] of
-    /// them, or the scene has an object whose tests depend on history: those rays walk
-    /// the tree.
-    pub fn beam(
-        &self,
-        objects: &[Object],
-        frustum: &Frustum,
-        filter: impl Fn(usize) -> bool,
-        beam: &mut Beam,
-    ) -> bool {
-        self.beams(
-            objects,
-            frustum,
-            filter,
-            |_| false,
-            [beam, &mut Beam::default()],
-        )
-    }
-
-    /// [`Aggregate::beam`] in two parts from one walk of the tree: the objects `first`
-    /// accepts in `beams[0]`, the others `second` accepts in `beams[1]`, each in the
-    /// order `beam` would list them (so that a query over one part, with a filter
-    /// accepting only its objects, meets them in the same order), and at most
-    /// [`BEAM_OBJECTS`] in both.
+    /// The objects that a shadow ray inside `frustum` may meet, in two parts from one
+    /// walk of the tree: those `first` accepts in `beams[0]`, the others `second` accepts
+    /// in `beams[1]`. Each part lists the unbounded objects, then the bounded ones whose
+    /// tree boxes reach into the pyramid, in the tree's order (so that a query over one
+    /// part, with a filter accepting only its objects, meets them as a walk of the tree
+    /// would). False (and the parts unusable) when there are more than [`BEAM_OBJECTS`]
+    /// in both, or the scene has an object whose tests depend on history: those rays
+    /// walk the tree.
     pub fn beams(
         &self,
         objects: &[Object],
@@ -896,7 +878,14 @@ mod tests {
                 .map(|(a, b)| light + (u * a + v * b) * 0.3 * (light - apex).length());
             let cone = Frustum::new(apex, corners, axis, (light - apex).length() * 1.1, 0.9);
             let mut beam = Beam::default();
-            if !agg.beam(&objects, &cone, |i| i % 7 != 3, &mut beam) {
+            let one = |i: usize| i % 7 != 3;
+            if !agg.beams(
+                &objects,
+                &cone,
+                one,
+                |_| false,
+                [&mut beam, &mut Beam::default()],
+            ) {
                 continue;
             }
             // Rays along the axis and tilted within the pyramid.

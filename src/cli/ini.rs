@@ -307,11 +307,15 @@ pub fn apply_text(
             tokens(line)
                 .iter()
                 .try_for_each(|t| apply_item(s, t, access, depth))
-        } else if line.contains('=') {
-            // `Key=Value` (an `Include_Ini` among them, which reads a file).
-            apply_item(s, line, access, depth)
         } else {
-            apply_item(s, unquote(line), access, depth)
+            // A `Key=Value` (an `Include_Ini` among them, which reads a file), or the
+            // name of a file, which may be quoted.
+            let item = if line.contains('=') {
+                line
+            } else {
+                unquote(line)
+            };
+            apply_item(s, item, access, depth)
         };
         for w in &mut s.inv.warnings[before..] {
             *w = match w.strip_prefix(pov_switches::NOTE) {

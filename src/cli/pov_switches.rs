@@ -601,22 +601,26 @@ fn end_column(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
 
 /// `+D` (`Display=on`): accepted, with a note that povrs opens no preview window.
 fn display(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
-    if a.on != Some(false) {
-        s.inv.warnings.push(format!(
-            "{NOTE}`{}`: povrs shows no preview window; the image goes to the output file",
-            a.shown
-        ));
-    }
-    Ok(())
+    note_when_on(
+        s,
+        a,
+        "povrs shows no preview window; the image goes to the output file",
+    )
 }
 
 /// `+P` (`Pause_When_Done=on`): accepted, with a note that povrs does not wait.
 fn pause(s: &mut Settings, a: &OptionArg) -> Result<(), String> {
+    note_when_on(
+        s,
+        a,
+        "povrs has no preview window to keep open, so it does not pause",
+    )
+}
+
+/// A [`NOTE`] naming the option as given, unless it is turned off.
+fn note_when_on(s: &mut Settings, a: &OptionArg, why: &str) -> Result<(), String> {
     if a.on != Some(false) {
-        s.inv.warnings.push(format!(
-            "{NOTE}`{}`: povrs has no preview window to keep open, so it does not pause",
-            a.shown
-        ));
+        s.inv.warnings.push(format!("{NOTE}`{}`: {why}", a.shown));
     }
     Ok(())
 }

@@ -614,11 +614,7 @@ impl FrameRun<'_> {
         // wrote beside it).
         let mut file_access = options.file_access.clone();
         if let Some(dir) = output.filter(|o| !is_stdout(o)).and_then(Path::parent) {
-            file_access.permit_files_in(if dir.as_os_str().is_empty() {
-                Path::new(".")
-            } else {
-                dir
-            });
+            file_access.permit_files_in(dir);
         }
         let options = RenderOptions {
             file_access,

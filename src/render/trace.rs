@@ -346,6 +346,13 @@ fn with_last_blocker<R>(light: &LightSource, f: impl FnOnce(&mut Option<usize>) 
     })
 }
 
+/// Whether fog and media attenuate `light` along its shadow rays (`media_interaction`
+/// and `media_attenuation` both on).
+#[inline]
+fn fogs_shadows(light: &LightSource) -> bool {
+    light.media_interaction && light.media_attenuation
+}
+
 /// What the shadow rays of one area light's grid walk from one point share: the objects
 /// they may meet, opaque then filtering ([`Aggregate::beams`], none when they walk the
 /// tree), and the light's last blocker, passed from ray to ray.
@@ -1050,7 +1057,7 @@ impl<'s> Tracer<'s> {
                     &mut rays,
                 );
                 with_last_blocker(light, |hint| *hint = rays.hint);
-                let fog = light.media_interaction && light.media_attenuation;
+                let fog = fogs_shadows(light);
                 if fog && last.depth > SHADOW_TOLERANCE {
                     self.shadow_fog(c, p, last.l, last.depth, interiors)
                 } else {
@@ -1058,7 +1065,7 @@ impl<'s> Tracer<'s> {
                 }
             }
             None => {
-                let fog = light.media_interaction && light.media_attenuation;
+                let fog = fogs_shadows(light);
                 self.point_shadow(light, p, l, dist, lc, interiors, fog, None, None)
             }
         }
@@ -1152,7 +1159,7 @@ impl<'s> Tracer<'s> {
                 None => {
                     let offset = grid_offset(area, jittered(area, u, v), axis1, axis2);
                     let (ls, d) = light_ray(light, p, offset);
-                    let fog = light.media_interaction && light.media_attenuation;
+                    let fog = fogs_shadows(light);
                     last.depth = d;
                     let c = self.point_shadow(
                         light,
@@ -1200,7 +1207,7 @@ impl<'s> Tracer<'s> {
                     // light's centre as the offset from it: the ray aims at twice the
                     // centre (`ComputeOneWhiteLightRay`). Only the fog of the walk's
                     // average reads it.
-                    if light.media_interaction && light.media_attenuation {
+                    if fogs_shadows(light) {
                         (last.l, last.depth) = light_ray(light, p, light.location);
                     }
                     sample[i] = self.area_shadow(

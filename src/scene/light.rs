@@ -115,6 +115,7 @@ impl LightSource {
     /// The attenuation of the light reaching `origin` along unit `direction` (towards
     /// the light) from distance `dist`: the spotlight's cone or the cylinder's radius,
     /// then the distance fading (POV-Ray `Attenuate_Light` in point.cpp).
+    #[inline]
     pub fn attenuation(&self, origin: DVec3, direction: DVec3, dist: f64) -> f64 {
         let mut a = 1.0;
         match self.kind {

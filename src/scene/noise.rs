@@ -152,19 +152,30 @@ struct Lattice {
 }
 
 /// The coefficient numbers (0 to 255; the corner's coefficients start at twice that in
-/// [`RT`]) of the eight lattice corners around the cell with lattice indices `ix`, `iy`,
-/// `iz`, in the order `Noise` sums them (x fastest, then y, then z): POV-Ray's `Hash2d`
-/// of x and y, then `Hash1dRTableIndex` with z.
+/// [`RT`]) of the eight lattice corners around the cell of the axes `x`, `y`, `z`, in
+/// the order `Noise` sums them (x fastest, then y, then z): POV-Ray's `Hash2d` of x and
+/// y, then `Hash1dRTableIndex` with z.
 #[inline(always)]
-fn corner_coefficients(ix: usize, iy: usize, iz: usize) -> [usize; 8] {
-    corners::<0xFF>(ix, iy, iz, hash_table())
+fn corner_coefficients(x: &Axis, y: &Axis, z: &Axis) -> [usize; 8] {
+    // SAFETY: an `Axis`'s lattice index is masked with 0xFFF where `axis` makes it, and
+    // the hash table's entries are below 4096.
+    unsafe { corners::<0xFF>(x.i, y.i, z.i, hash_table()) }
 }
 
 /// [`corner_coefficients`] with the last look-up, `Hash1dRTableIndex`'s, made in `last`
 /// and masked with `MASK` (the hash table itself and `0xFF`, or a table derived from its
 /// entries).
+///
+/// # Safety
+/// `ix`, `iy` and `iz` must be below 4096 (the lattice indices are masked with 0xFFF
+/// where they are made), and `last`'s entries below 4096: the look-ups are unchecked.
 #[inline(always)]
-fn corners<const MASK: usize>(ix: usize, iy: usize, iz: usize, last: &[u16; 8192]) -> [usize; 8] {
+unsafe fn corners<const MASK: usize>(
+    ix: usize,
+    iy: usize,
+    iz: usize,
+    last: &[u16; 8192],
+) -> [usize; 8] {
     debug_assert!(ix < 4096 && iy < 4096 && iz < 4096);
     let ht = hash_table();
     // Every index is below 8192: the table's entries are below 4096, the axis indices
@@ -200,7 +211,7 @@ fn lattice(p: DVec3) -> Lattice {
     let txsy = ax.t * ay.s;
     let sxsy = ax.s * ay.s;
     Lattice {
-        m: corner_coefficients(ax.i, ay.i, az.i).map(|c| 2 * c),
+        m: corner_coefficients(&ax, &ay, &az).map(|c| 2 * c),
         w: [
             txty * az.t,
             sxty * az.t,
@@ -360,8 +371,12 @@ mod avx2 {
     /// The entry of `table` at `offset` from [`ROW_OFFSETS`]: entries are `16·SCALE`
     /// bytes ([`NOISE_ROWS`]: 2, [`DNOISE_ROWS`]: 8), so `SCALE·offset` is the entry's
     /// byte offset, one of x86's address scales.
+    ///
+    /// # Safety
+    /// `offset` must be one of [`ROW_OFFSETS`]' entries (16 times a number below 256), and
+    /// `T` `16·SCALE` bytes: the look-up is unchecked.
     #[inline(always)]
-    fn entry<T, const SCALE: usize>(table: &'static [T; 256], offset: usize) -> &'static T {
+    unsafe fn entry<T, const SCALE: usize>(table: &'static [T; 256], offset: usize) -> &'static T {
         debug_assert!(offset < 4096 && offset.is_multiple_of(16));
         debug_assert_eq!(std::mem::size_of::<T>(), 16 * SCALE);
         // SAFETY: `offset` is 16 times a coefficient number below 256 and an entry is
@@ -433,7 +448,9 @@ mod avx2 {
             _mm_extract_epi32::<2>(idx) as usize,
         ];
         Setup {
-            c: corners::<0xFFFF>(i[0], i[1], i[2], &ROW_OFFSETS),
+            // SAFETY: the indices are masked with 0xFFF above, and the offsets are at
+            // most 255·16.
+            c: unsafe { corners::<0xFFFF>(i[0], i[1], i[2], &ROW_OFFSETS) },
             f: lanes(f),
             f1: lanes(_mm256_sub_pd(f, one)),
             s: lanes(s),
@@ -483,7 +500,7 @@ mod avx2 {
         let xs = _mm256_set_pd(x1, x, x1, x);
         let ys = _mm256_set_pd(y1, y1, y, y);
         let wxy = _mm256_set_pd(s[0] * s[1], t[0] * s[1], s[0] * t[1], t[0] * t[1]);
-        let row = |k: usize| load(entry::<_, 2>(&NOISE_ROWS, c[k]));
+        let row = |k: usize| load(unsafe { entry::<_, 2>(&NOISE_ROWS, c[k]) });
         let low = transpose(row(0), row(1), row(2), row(3));
         let high = transpose(row(4), row(5), row(6), row(7));
         let low = lanes(terms(
@@ -556,7 +573,8 @@ mod avx2 {
         let ys = [_mm256_set1_pd(f[1]), _mm256_set1_pd(f1[1])];
         let zs = [_mm256_set1_pd(f[2]), _mm256_set1_pd(f1[2])];
         let corner = |k: usize| {
-            let r = entry::<_, 8>(&DNOISE_ROWS, c[k]);
+            // SAFETY: `c` holds offsets from `ROW_OFFSETS`; a `[Row; 4]` is 128 bytes.
+            let r = unsafe { entry::<_, 8>(&DNOISE_ROWS, c[k]) };
             terms(
                 _mm256_set1_pd(w[k]),
                 [load(&r[0]), load(&r[1]), load(&r[2]), load(&r[3])],
