@@ -18,7 +18,10 @@ use obvhs::{
 use smallvec::SmallVec;
 
 mod chunked;
+mod direction_grid;
 mod slabs;
+
+use direction_grid::DirectionGrid;
 
 pub use slabs::bounding_slab_order;
 
@@ -352,7 +355,13 @@ pub struct Aggregate {
     prune_first: bool,
     /// Index of a leaf entry of the BVH (into its `primitive_indices`) → object index.
     leaf_object: Vec<usize>,
+    /// Index of a leaf entry → its object's single-precision box (the tree's leaf box).
+    leaf_boxes: Vec<Aabb>,
     unbounded: Vec<usize>,
+    /// The objects as the eye sees them ([`Aggregate::with_direction_grids`]).
+    eye: Option<DirectionGrid>,
+    /// The objects as each point light sees them.
+    lights: Vec<DirectionGrid>,
 }
 
 /// Primitive count above which the quicker build preset is used (its BVH traces a little
@@ -380,6 +389,16 @@ fn build(prims: &[PrimitiveBounds], leaf: u32) -> Bvh2 {
     };
     build_bvh2(prims, params, &mut Duration::default())
 }
+
+/// Bounded objects from which the lights' direction grids are built: below, the tree's
+/// walk is as short as a cell's look-up.
+const GRID_OBJECTS: usize = 16;
+/// Bounded objects from which the eye's direction grid is built. An eye ray mostly stops
+/// at its first box, and a shallow tree finds that box for less than the cell's look-up
+/// costs. (Measured: 400 objects, 4 % fewer instructions; 48, 0.7 % more.)
+const EYE_GRID_OBJECTS: usize = 64;
+/// Point lights that get a direction grid at most (the first ones in scene order).
+pub const MAX_LIGHT_GRIDS: usize = 8;
 
 /// Object count up to which the scene's tree is built with obvhs's most thorough
 /// reinsertion passes ([`build_objects`]).
@@ -433,12 +452,49 @@ impl Aggregate {
                 .map(|&p| bounded[p as usize])
                 .collect()
         });
+        let leaf_boxes = top.as_ref().map_or_else(Vec::new, |t| {
+            t.primitive_indices
+                .iter()
+                .map(|&p| prims[p as usize].0)
+                .collect()
+        });
         Aggregate {
             top,
             prune_first,
             leaf_object,
+            leaf_boxes,
             unbounded,
+            eye: None,
+            lights: Vec::new(),
         }
+    }
+
+    /// Adds the direction grids of the eye `eye` and of the point lights `lights` (up to
+    /// [`MAX_LIGHT_GRIDS`]): rays from the eye, and shadow rays towards those lights, then
+    /// test the objects of their direction's cell instead of walking the tree. Nothing
+    /// changes in a scene with an object whose tests depend on history, whose order of
+    /// tests is the tree's.
+    pub fn with_direction_grids(mut self, eye: Option<DVec3>, lights: &[DVec3]) -> Aggregate {
+        if !self.prune_first || self.leaf_boxes.len() < GRID_OBJECTS {
+            return self;
+        }
+        if self.leaf_boxes.len() >= EYE_GRID_OBJECTS {
+            self.eye = eye.and_then(|o| DirectionGrid::build(o, &self.leaf_boxes));
+        }
+        let mut seen: Vec<DVec3> = Vec::new();
+        for &l in lights {
+            if seen.len() == MAX_LIGHT_GRIDS {
+                break;
+            }
+            if seen.contains(&l) {
+                continue;
+            }
+            seen.push(l);
+            if let Some(g) = DirectionGrid::build(l, &self.leaf_boxes) {
+                self.lights.push(g);
+            }
+        }
+        self
     }
 
     /// Nearest hit with distance in `(t_min, t_max)` among objects accepted by `filter`.
@@ -468,7 +524,14 @@ impl Aggregate {
         for &index in &self.unbounded {
             consider(index, &mut best);
         }
-        if let Some(top) = self.top.as_ref() {
+        if let Some((grid, cell)) = self
+            .eye
+            .as_ref()
+            .filter(|g| g.origin == ray.origin)
+            .and_then(|g| Some((g, g.cell(ray.direction)?)))
+        {
+            self.closest_in_cell(grid, cell, ray, t_max, consider, &mut best);
+        } else if let Some(top) = self.top.as_ref() {
             let limit = if self.prune_first {
                 best.map_or(t_max, |h| h.t)
             } else {
@@ -483,6 +546,52 @@ impl Aggregate {
             });
         }
         best
+    }
+
+    /// The rest of [`Aggregate::closest`] for a ray from the eye, whose direction falls in
+    /// `cell` of the eye's grid: the objects holding the eye, then those of the cell,
+    /// nearest box first, up to the first box beyond the best hit. Kept out of line:
+    /// the tree's walk, which most rays take, stays as compact as it was.
+    #[inline(never)]
+    fn closest_in_cell<'o>(
+        &self,
+        grid: &DirectionGrid,
+        cell: &[direction_grid::Entry],
+        ray: &Ray,
+        t_max: f64,
+        consider: impl Fn(usize, &mut Option<Hit<'o>>) -> Option<f64>,
+        best: &mut Option<Hit<'o>>,
+    ) {
+        let mut bray = bvh_ray_to(ray, best.map_or(t_max, |h| h.t));
+        // One box test for the rays that miss every bounded object.
+        if self
+            .top
+            .as_ref()
+            .is_none_or(|t| t.nodes[0].aabb().intersect_ray(&bray) >= bray.tmax)
+        {
+            return;
+        }
+        let scale = ray.direction.length() * (1.0 + 1e-9);
+        let mut test = |id: usize, best: &mut Option<Hit<'o>>| {
+            let limit = best.map_or(t_max, |h| h.t);
+            bray.tmax = if limit.is_finite() {
+                prune_distance(limit)
+            } else {
+                f32::INFINITY
+            };
+            if self.leaf_boxes[id].intersect_ray(&bray) < bray.tmax {
+                consider(self.leaf_object[id], best);
+            }
+        };
+        for &id in &grid.around {
+            test(id as usize, best);
+        }
+        for e in cell {
+            if e.near > best.map_or(t_max, |h| h.t) * scale {
+                break;
+            }
+            test(e.leaf as usize, best);
+        }
     }
 
     /// True when any object accepted by `filter` is hit with distance in `(t_min, t_max)`;
@@ -543,6 +652,79 @@ impl Aggregate {
             }
             hit
         })
+    }
+
+    /// [`Aggregate::any_hinted`] for a shadow ray from a point towards the point light at
+    /// `light`, `dist` away: the same answer and hint. With a direction grid round the
+    /// light, the ray tests the objects of its cell that lie nearer the light than the
+    /// point, instead of walking the tree.
+    #[allow(clippy::too_many_arguments)]
+    pub fn any_toward(
+        &self,
+        objects: &[Object],
+        light: DVec3,
+        dist: f64,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        filter: impl Fn(usize) -> bool,
+        hint: &mut Option<usize>,
+    ) -> bool {
+        let Some(grid) = self
+            .lights
+            .iter()
+            .find(|g| g.origin == light)
+            .filter(|g| dist <= g.reach)
+        else {
+            return self.any_hinted(objects, ray, t_min, t_max, filter, hint);
+        };
+        let blocks = |index: usize| filter(index) && objects[index].any(ray, t_min, t_max);
+        let tried = hint.filter(|&h| h < objects.len());
+        if tried.is_some_and(blocks) {
+            return true;
+        }
+        let blocks = |index: usize| Some(index) != tried && blocks(index);
+        if let Some(&i) = self.unbounded.iter().find(|&&i| blocks(i)) {
+            *hint = Some(i);
+            return true;
+        }
+        *hint = None;
+        let bray = bvh_ray_to(ray, t_max);
+        // A ray that misses the tree's root box meets no bounded object: one box test,
+        // as the walk of the tree would do.
+        let Some(top) = self
+            .top
+            .as_ref()
+            .filter(|t| t.nodes[0].aabb().intersect_ray(&bray) < bray.tmax)
+        else {
+            return false;
+        };
+        let Some(cell) = grid.cell(-ray.direction) else {
+            return traverse_any(top, bray, |id| {
+                let index = self.leaf_object[id];
+                let hit = blocks(index);
+                if hit {
+                    *hint = Some(index);
+                }
+                hit
+            });
+        };
+        let boxed = |id: usize| self.leaf_boxes[id].intersect_ray(&bray) < bray.tmax;
+        // Boxes farther from the light than the point (rounding allowed for) hold no hit
+        // before it.
+        let beyond = dist * (1.0 + 1e-9);
+        let found = grid
+            .around
+            .iter()
+            .map(|&id| id as usize)
+            .chain(
+                cell.iter()
+                    .take_while(|e| e.near <= beyond)
+                    .map(|e| e.leaf as usize),
+            )
+            .find(|&id| boxed(id) && blocks(self.leaf_object[id]));
+        *hint = found.map(|id| self.leaf_object[id]);
+        found.is_some()
     }
 
     /// The objects that a shadow ray inside `frustum` may meet, in two parts from one
@@ -721,6 +903,13 @@ impl Aggregate {
             b.nodes.capacity() * std::mem::size_of::<Bvh2Node>()
                 + b.primitive_indices.capacity() * 4
         }) + (self.leaf_object.capacity() + self.unbounded.capacity()) * 8
+            + self.leaf_boxes.capacity() * std::mem::size_of::<Aabb>()
+            + self
+                .eye
+                .iter()
+                .chain(&self.lights)
+                .map(DirectionGrid::heap_bytes)
+                .sum::<usize>()
     }
 }
 
@@ -794,6 +983,96 @@ mod tests {
         let ray = Ray::new(DVec3::ZERO, DVec3::Z);
         let hit = agg.closest(&objects, &ray, 1e-4, f64::INFINITY, |_| true);
         assert!(hit.is_some_and(|h| (h.t - 1.0).abs() < 1e-6), "{hit:?}");
+    }
+
+    /// Balls scattered in a cube, and one whose box, not itself, holds the point `eye`.
+    fn scattered_balls(n: usize, eye: DVec3) -> Vec<Object> {
+        let mut s = 3u64;
+        let mut next = move || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut objects: Vec<Object> = (0..n)
+            .map(|k| {
+                let c = DVec3::new(next(), next(), next()) * 20.0 - 10.0;
+                let r = 0.2 + next();
+                // Balls, and boxes, whose nearest hits are their boxes' nearest points.
+                Object::from_shape(if k % 2 == 0 {
+                    Shape::Sphere(Sphere::new(c, r))
+                } else {
+                    Shape::Box(crate::scene::shape::BoxShape::new(c - r, c + r))
+                })
+            })
+            .collect();
+        let corner = eye + DVec3::splat(0.45);
+        objects.push(Object::from_shape(Shape::Sphere(Sphere::new(corner, 0.5))));
+        objects
+    }
+
+    #[test]
+    fn rays_from_the_eye_find_what_the_tree_finds() {
+        let eye = DVec3::new(0.5, 1.0, -2.0);
+        let objects = scattered_balls(1500, eye);
+        let tree = Aggregate::build(&objects);
+        let grid = Aggregate::build(&objects).with_direction_grids(Some(eye), &[]);
+        assert!(grid.eye.as_ref().is_some_and(|g| !g.around.is_empty()));
+        for k in 0..4000 {
+            let a = k as f64 * 0.618;
+            let d = DVec3::new(
+                a.cos() * (k as f64 * 0.37).sin(),
+                (k as f64 * 0.37).cos(),
+                a.sin(),
+            );
+            let ray = Ray::new(eye, d.normalize());
+            let expect = tree
+                .closest(&objects, &ray, 1e-4, f64::INFINITY, |i| !i.is_multiple_of(7))
+                .map(|h| (h.object, h.t));
+            let got = grid
+                .closest(&objects, &ray, 1e-4, f64::INFINITY, |i| !i.is_multiple_of(7))
+                .map(|h| (h.object, h.t));
+            assert_eq!(got, expect, "ray {k}");
+            // A limit short of the hit.
+            let limit = expect.map_or(5.0, |(_, t)| t * 0.9);
+            assert!(
+                grid.closest(&objects, &ray, 1e-4, limit, |_| true)
+                    .is_none_or(|h| h.t < limit)
+            );
+        }
+    }
+
+    #[test]
+    fn shadow_rays_towards_a_light_find_what_the_tree_finds() {
+        let light = DVec3::new(-1.0, 2.0, 0.5);
+        let objects = scattered_balls(301, light);
+        let tree = Aggregate::build(&objects);
+        let grid = Aggregate::build(&objects).with_direction_grids(None, &[light]);
+        assert!(grid.lights.len() == 1 && !grid.lights[0].around.is_empty());
+        let (mut blocked, mut hint_tree, mut hint_grid) = (0, None, None);
+        for k in 0..4000 {
+            let f = k as f64;
+            let p = DVec3::new((f * 0.31).sin(), (f * 0.17).cos(), (f * 0.07).sin()) * 12.0;
+            let dist = (light - p).length();
+            let ray = Ray::new(p, (light - p) * (1.0 / dist));
+            let t_max = dist - 1e-3;
+            let filter = |i: usize| !i.is_multiple_of(5);
+            let expect = tree.any_hinted(&objects, &ray, 1e-4, t_max, filter, &mut hint_tree);
+            let got = grid.any_toward(
+                &objects,
+                light,
+                dist,
+                &ray,
+                1e-4,
+                t_max,
+                filter,
+                &mut hint_grid,
+            );
+            assert_eq!(got, expect, "ray {k}");
+            blocked += usize::from(got);
+        }
+        // Both answers occur.
+        assert!(blocked > 400 && blocked < 3600, "{blocked}");
     }
 
     #[test]

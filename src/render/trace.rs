@@ -346,6 +346,28 @@ fn with_last_blocker<R>(light: &LightSource, f: impl FnOnce(&mut Option<usize>) 
     })
 }
 
+/// Whether the shadow rays of `light` all end at its location (a point light or
+/// spotlight without an area, not parallel), so that a direction grid round it serves
+/// them.
+fn ends_at_location(light: &LightSource) -> bool {
+    light.area.is_none()
+        && !light.parallel
+        && light.kind != LightKind::Cylinder
+        && !light.shadowless
+}
+
+/// The locations of the scene's lights whose shadow rays a direction grid serves, in
+/// scene order, then the light groups'.
+fn grid_lights(scene: &Scene) -> Vec<DVec3> {
+    scene
+        .lights
+        .iter()
+        .chain(scene.light_groups.iter().flatten())
+        .filter(|l| ends_at_location(l))
+        .map(|l| l.location)
+        .collect()
+}
+
 /// Whether fog and media attenuate `light` along its shadow rays (`media_interaction`
 /// and `media_attenuation` both on).
 #[inline]
@@ -383,7 +405,8 @@ impl<'s> Tracer<'s> {
             containing_interiors(&scene.objects, &containing_order, scene.camera.location);
         Tracer {
             scene,
-            aggregate: Aggregate::build(&scene.objects),
+            aggregate: Aggregate::build(&scene.objects)
+                .with_direction_grids(Some(scene.camera.location), &grid_lights(scene)),
             gouraud: None,
             opaque_blocker,
             transparent_blocker,
@@ -1513,6 +1536,38 @@ impl<'s> Tracer<'s> {
         apply_fogs(fogs, &Ray::new(from, l), depth, c, noise, true)
     }
 
+    /// Whether an opaque object blocks the shadow ray `ray` towards `light`, `dist` away,
+    /// between `t_min` and `t_max`, without a beam ([`Aggregate::any_hinted`], or
+    /// [`Aggregate::any_toward`] for a light whose rays all end at its location). Out of
+    /// line, so that the area lights' beam walk round it stays compact.
+    fn opaque_between(
+        &self,
+        light: &LightSource,
+        dist: f64,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        hint: &mut Option<usize>,
+    ) -> bool {
+        let objects = &self.scene.objects;
+        let opaque = |i: usize| self.opaque_blocker[i];
+        if ends_at_location(light) {
+            self.aggregate.any_toward(
+                objects,
+                light.location,
+                dist,
+                ray,
+                t_min,
+                t_max,
+                opaque,
+                hint,
+            )
+        } else {
+            self.aggregate
+                .any_hinted(objects, ray, t_min, t_max, opaque, hint)
+        }
+    }
+
     #[allow(clippy::too_many_arguments)]
     fn shadow_filter(
         &self,
@@ -1536,9 +1591,7 @@ impl<'s> Tracer<'s> {
             Some([beam, _]) => self
                 .aggregate
                 .any_in_beam(objects, beam, &ray, t_min, t_max, opaque, hint),
-            None => self
-                .aggregate
-                .any_hinted(objects, &ray, t_min, t_max, opaque, hint),
+            None => self.opaque_between(light, dist, &ray, t_min, t_max, hint),
         };
         let (blocked, beam) = match rays {
             Some(rays) => (any(rays.beam, &mut rays.hint), rays.beam),
