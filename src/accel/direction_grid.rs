@@ -27,16 +27,17 @@ const ROUNDING: f64 = f64::EPSILON;
 /// Cells per face side: about four for each square root of the object count, within
 /// these bounds.
 const MIN_RES: usize = 8;
-const MAX_RES: usize = 128;
-/// Entries a grid may hold (16 bytes each); a finer grid that would hold more is made
+const MAX_RES: usize = 64;
+/// Entries a grid may hold (8 bytes each); a finer grid that would hold more is made
 /// coarser, and a grid that would hold more even at [`MIN_RES`] is not built.
 const MAX_ENTRIES: usize = 1 << 21;
 
 /// One object of a cell: the distance from the grid's point to its box, and its leaf
-/// (index into the tree's `primitive_indices`).
+/// (index into the tree's `primitive_indices`): 8 bytes.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Entry {
-    pub near: f64,
+    /// The distance, rounded down to single precision.
+    pub near: f32,
     pub leaf: u32,
 }
 
@@ -123,8 +124,13 @@ impl DirectionGrid {
                 continue;
             }
             nearest = nearest.min(near);
+            let down = near as f32;
             let entry = Entry {
-                near,
+                near: if f64::from(down) > near {
+                    down.next_down()
+                } else {
+                    down
+                },
                 leaf: leaf as u32,
             };
             for face in 0..6 {

@@ -587,7 +587,7 @@ impl Aggregate {
             test(id as usize, best);
         }
         for e in cell {
-            if e.near > best.map_or(t_max, |h| h.t) * scale {
+            if f64::from(e.near) > best.map_or(t_max, |h| h.t) * scale {
                 break;
             }
             test(e.leaf as usize, best);
@@ -719,7 +719,7 @@ impl Aggregate {
             .map(|&id| id as usize)
             .chain(
                 cell.iter()
-                    .take_while(|e| e.near <= beyond)
+                    .take_while(|e| f64::from(e.near) <= beyond)
                     .map(|e| e.leaf as usize),
             )
             .find(|&id| boxed(id) && blocks(self.leaf_object[id]));
@@ -1027,10 +1027,14 @@ mod tests {
             );
             let ray = Ray::new(eye, d.normalize());
             let expect = tree
-                .closest(&objects, &ray, 1e-4, f64::INFINITY, |i| !i.is_multiple_of(7))
+                .closest(&objects, &ray, 1e-4, f64::INFINITY, |i| {
+                    !i.is_multiple_of(7)
+                })
                 .map(|h| (h.object, h.t));
             let got = grid
-                .closest(&objects, &ray, 1e-4, f64::INFINITY, |i| !i.is_multiple_of(7))
+                .closest(&objects, &ray, 1e-4, f64::INFINITY, |i| {
+                    !i.is_multiple_of(7)
+                })
                 .map(|h| (h.object, h.t));
             assert_eq!(got, expect, "ray {k}");
             // A limit short of the hit.
