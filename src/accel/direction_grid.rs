@@ -28,6 +28,9 @@ const ROUNDING: f64 = f64::EPSILON;
 /// these bounds.
 const MIN_RES: usize = 8;
 const MAX_RES: usize = 64;
+/// Objects a cell lists at most: past that, a ray would test more boxes in the list than
+/// a walk of the tree does, and the cell's rays walk the tree.
+const CROWDED: usize = 64;
 /// Entries a grid may hold (8 bytes each); a finer grid that would hold more is made
 /// coarser, and a grid that would hold more even at [`MIN_RES`] is not built.
 const MAX_ENTRIES: usize = 1 << 21;
@@ -49,6 +52,8 @@ pub(crate) struct DirectionGrid {
     /// Where each cell's entries start in `entries`, and the end (6 · res² + 1 values).
     starts: Vec<u32>,
     entries: Vec<Entry>,
+    /// Per cell: whether more than [`CROWDED`] objects share it.
+    crowded: Vec<bool>,
     /// Leaves whose boxes hold the point or come within rounding of it: every ray tests
     /// them first.
     pub around: Vec<u32>,
@@ -179,6 +184,14 @@ impl DirectionGrid {
         for (c, _) in &pairs {
             starts[*c as usize + 1] += 1;
         }
+        // A crowded cell keeps no list: its rays walk the tree.
+        let crowded: Vec<bool> = starts[1..].iter().map(|&n| n as usize > CROWDED).collect();
+        pairs.retain(|(c, _)| !crowded[*c as usize]);
+        for (c, &full) in crowded.iter().enumerate() {
+            if full {
+                starts[c + 1] = 0;
+            }
+        }
         for c in 0..cells {
             starts[c + 1] += starts[c];
         }
@@ -201,13 +214,15 @@ impl DirectionGrid {
             res,
             starts,
             entries,
+            crowded,
             around,
             reach,
         })
     }
 
     /// The entries of the cell of direction `d` (from the grid's point), nearest first;
-    /// `None` for a zero or not-a-number direction.
+    /// `None` for a zero or not-a-number direction, or a crowded cell (whose rays walk
+    /// the tree).
     #[inline(always)]
     pub fn cell(&self, d: DVec3) -> Option<&[Entry]> {
         let (face, u, v) = face_of(d)?;
@@ -216,6 +231,9 @@ impl DirectionGrid {
         let iu = ((u + 1.0) * half).floor().clamp(0.0, top) as usize;
         let iv = ((v + 1.0) * half).floor().clamp(0.0, top) as usize;
         let c = (face * self.res + iu) * self.res + iv;
+        if self.crowded[c] {
+            return None;
+        }
         let (s, e) = (self.starts[c] as usize, self.starts[c + 1] as usize);
         Some(&self.entries[s..e])
     }
@@ -223,6 +241,7 @@ impl DirectionGrid {
     /// Approximate heap size in bytes.
     pub fn heap_bytes(&self) -> usize {
         self.starts.capacity() * 4
+            + self.crowded.capacity()
             + self.entries.capacity() * std::mem::size_of::<Entry>()
             + self.around.capacity() * 4
     }
@@ -296,6 +315,17 @@ mod tests {
         assert!(grid.cell(-DVec3::X).unwrap().is_empty());
         assert!(grid.cell(DVec3::ZERO).is_none());
         assert!(grid.cell(DVec3::new(f64::NAN, 0.0, 1.0)).is_none());
+    }
+
+    #[test]
+    fn a_crowded_cell_sends_its_rays_to_the_tree() {
+        // A row of boxes straight ahead along x, more than a cell lists.
+        let boxes: Vec<Aabb> = (0..=CROWDED)
+            .map(|k| cube(DVec3::X * (2.0 + k as f64), 0.1))
+            .collect();
+        let grid = DirectionGrid::build(DVec3::ZERO, &boxes).unwrap();
+        assert!(grid.cell(DVec3::X).is_none());
+        assert!(grid.cell(-DVec3::X).is_some_and(|c| c.is_empty()));
     }
 
     #[test]
