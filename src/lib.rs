@@ -28,6 +28,8 @@ pub mod procedural;
 pub mod render;
 pub mod scene;
 pub mod sdl;
+#[cfg(test)]
+mod test_rng;
 pub mod vm;
 
 use std::path::Path;

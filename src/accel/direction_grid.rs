@@ -277,13 +277,7 @@ mod tests {
     fn every_box_a_ray_meets_is_in_its_cell() {
         // Boxes all round the point, some straddling the faces' planes and edges.
         let mut boxes = Vec::new();
-        let mut s = 7u64;
-        let mut next = || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::test_rng::uniform(7);
         for _ in 0..300 {
             let c = DVec3::new(next() - 0.5, next() - 0.5, next() - 0.5) * 20.0;
             boxes.push(cube(c, 0.1 + next() * 2.0));

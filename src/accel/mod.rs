@@ -607,6 +607,32 @@ impl Aggregate {
         self.any_hinted(objects, ray, t_min, t_max, filter, &mut None)
     }
 
+    /// The start of a shadow query: whether the hinted object `tried` blocks (the hint
+    /// is kept), or else an unbounded object (the hint then names it). An unblocked ray
+    /// forgets the hint: the rays after it are likely unblocked too, and would test the
+    /// hinted object in vain.
+    #[inline(always)]
+    fn hinted_or_unbounded(
+        &self,
+        tried: Option<usize>,
+        blocks: impl Fn(usize) -> bool,
+        hint: &mut Option<usize>,
+    ) -> bool {
+        if tried.is_some_and(&blocks) {
+            return true;
+        }
+        if let Some(&i) = self
+            .unbounded
+            .iter()
+            .find(|&&i| Some(i) != tried && blocks(i))
+        {
+            *hint = Some(i);
+            return true;
+        }
+        *hint = None;
+        false
+    }
+
     /// [`Aggregate::any`], testing first the object `hint` names, and leaving in it the
     /// object found (nothing when none is). Shadow rays of one light from neighbouring
     /// points are mostly blocked by the same object (POV-Ray's shadow cache keeps such a
@@ -625,17 +651,10 @@ impl Aggregate {
     ) -> bool {
         let blocks = |index: usize| filter(index) && objects[index].any(ray, t_min, t_max);
         let tried = hint.filter(|&h| self.prune_first && h < objects.len());
-        if tried.is_some_and(blocks) {
+        if self.hinted_or_unbounded(tried, blocks, hint) {
             return true;
         }
         let blocks = |index: usize| Some(index) != tried && blocks(index);
-        if let Some(&i) = self.unbounded.iter().find(|&&i| blocks(i)) {
-            *hint = Some(i);
-            return true;
-        }
-        // An unblocked ray forgets the hint: the rays after it are likely unblocked too,
-        // and would test the hinted object in vain.
-        *hint = None;
         let Some(top) = self.top.as_ref() else {
             return false;
         };
@@ -644,7 +663,19 @@ impl Aggregate {
         } else {
             f64::INFINITY
         };
-        traverse_any(top, bvh_ray_to(ray, limit), |id| {
+        self.walk_for_blocker(top, bvh_ray_to(ray, limit), blocks, hint)
+    }
+
+    /// Walks the tree for an object `blocks` accepts, leaving it in `hint`.
+    #[inline(always)]
+    fn walk_for_blocker(
+        &self,
+        top: &Bvh2,
+        ray: BvhRay,
+        blocks: impl Fn(usize) -> bool,
+        hint: &mut Option<usize>,
+    ) -> bool {
+        traverse_any(top, ray, |id| {
             let index = self.leaf_object[id];
             let hit = blocks(index);
             if hit {
@@ -680,15 +711,10 @@ impl Aggregate {
         };
         let blocks = |index: usize| filter(index) && objects[index].any(ray, t_min, t_max);
         let tried = hint.filter(|&h| h < objects.len());
-        if tried.is_some_and(blocks) {
+        if self.hinted_or_unbounded(tried, blocks, hint) {
             return true;
         }
         let blocks = |index: usize| Some(index) != tried && blocks(index);
-        if let Some(&i) = self.unbounded.iter().find(|&&i| blocks(i)) {
-            *hint = Some(i);
-            return true;
-        }
-        *hint = None;
         let bray = bvh_ray_to(ray, t_max);
         // A ray that misses the tree's root box meets no bounded object: one box test,
         // as the walk of the tree would do.
@@ -700,14 +726,7 @@ impl Aggregate {
             return false;
         };
         let Some(cell) = grid.cell(-ray.direction) else {
-            return traverse_any(top, bray, |id| {
-                let index = self.leaf_object[id];
-                let hit = blocks(index);
-                if hit {
-                    *hint = Some(index);
-                }
-                hit
-            });
+            return self.walk_for_blocker(top, bray, blocks, hint);
         };
         let boxed = |id: usize| self.leaf_boxes[id].intersect_ray(&bray) < bray.tmax;
         // Boxes farther from the light than the point (rounding allowed for) hold no hit
@@ -987,13 +1006,7 @@ mod tests {
 
     /// Balls scattered in a cube, and one whose box, not itself, holds the point `eye`.
     fn scattered_balls(n: usize, eye: DVec3) -> Vec<Object> {
-        let mut s = 3u64;
-        let mut next = move || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::test_rng::uniform(3);
         let mut objects: Vec<Object> = (0..n)
             .map(|k| {
                 let c = DVec3::new(next(), next(), next()) * 20.0 - 10.0;

@@ -840,13 +840,7 @@ mod tests {
     /// Points of every size and sign, from a fixed LCG, with the edge cases: lattice
     /// points, values near cell borders, out of `int` range, infinite and NaN.
     fn many_points() -> Vec<DVec3> {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::test_rng::uniform(0x2545_f491_4f6c_dd1d);
         let mut points = Vec::new();
         for scale in [1e-3, 0.5, 3.0, 40.0, 1e4, 1e7, 3e9] {
             for _ in 0..4000 {

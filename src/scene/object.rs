@@ -661,13 +661,7 @@ mod tests {
         let objects = &loaded.scene.objects;
         assert_eq!(objects.len(), 5);
         // A fixed sequence of rays from around the objects, through and along them.
-        let mut seed = 12345u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = crate::test_rng::uniform(12345);
         let mut hits = 0;
         for n in 0..20000 {
             let origin = DVec3::new(next() * 6.0 - 3.0, next() * 3.0 - 0.5, next() * 6.0 - 3.0);
