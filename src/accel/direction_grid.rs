@@ -24,9 +24,10 @@ use obvhs::aabb::Aabb;
 const SLACK: f64 = 1e-7;
 /// Machine epsilon of f64, the relative rounding of a ray's direction.
 const ROUNDING: f64 = f64::EPSILON;
-/// Cells per face side: about four for each square root of the object count, within
-/// these bounds.
+/// Fewest cells per face side. A grid has about four cells a side for each square root
+/// of the object count, within [`MIN_RES`] and [`MAX_RES`].
 const MIN_RES: usize = 8;
+/// Most cells per face side (a grid then takes 6 · 64² · 5 bytes besides its entries).
 const MAX_RES: usize = 64;
 /// Objects a cell lists at most: past that, a ray would test more boxes in the list than
 /// a walk of the tree does, and the cell's rays walk the tree.
@@ -41,6 +42,7 @@ const MAX_ENTRIES: usize = 1 << 21;
 pub(crate) struct Entry {
     /// The distance, rounded down to single precision.
     pub near: f32,
+    /// The object's leaf in the tree.
     pub leaf: u32,
 }
 
@@ -48,9 +50,11 @@ pub(crate) struct Entry {
 pub(crate) struct DirectionGrid {
     /// The point every ray of the grid goes through.
     pub origin: DVec3,
+    /// Cells per face side.
     res: usize,
     /// Where each cell's entries start in `entries`, and the end (6 · res² + 1 values).
     starts: Vec<u32>,
+    /// Every cell's objects, cell after cell, each cell's nearest first.
     entries: Vec<Entry>,
     /// Per cell: whether more than [`CROWDED`] objects share it.
     crowded: Vec<bool>,
