@@ -169,6 +169,17 @@ pub(crate) fn prune_distance(t: f64) -> f32 {
     (t * (1.0 + 1e-4) + 1e-4) as f32
 }
 
+/// The single-precision box limit of a ray searched up to `limit` ([`prune_distance`],
+/// infinity for no limit).
+#[inline]
+fn box_limit(limit: f64) -> f32 {
+    if limit.is_finite() {
+        prune_distance(limit)
+    } else {
+        f32::INFINITY
+    }
+}
+
 /// The nearest hit of a ray.
 #[derive(Debug, Clone, Copy)]
 pub struct Hit<'a> {
@@ -241,11 +252,7 @@ pub(crate) fn bvh_ray(ray: &Ray) -> BvhRay {
 /// The obvhs ray of `ray`, which prunes boxes beyond `limit` (see [`prune_distance`]).
 #[inline]
 fn bvh_ray_to(ray: &Ray, limit: f64) -> BvhRay {
-    let tmax = if limit.is_finite() {
-        prune_distance(limit)
-    } else {
-        f32::INFINITY
-    };
+    let tmax = box_limit(limit);
     BvhRay::new(ray.origin.as_vec3a(), ray.direction.as_vec3a(), 0.0, tmax)
 }
 
@@ -398,7 +405,7 @@ const GRID_OBJECTS: usize = 16;
 /// costs. (Measured: 400 objects, 4 % fewer instructions; 48, 0.7 % more.)
 const EYE_GRID_OBJECTS: usize = 64;
 /// Point lights that get a direction grid at most (the first ones in scene order).
-pub const MAX_LIGHT_GRIDS: usize = 8;
+const MAX_LIGHT_GRIDS: usize = 8;
 
 /// Object count up to which the scene's tree is built with obvhs's most thorough
 /// reinsertion passes ([`build_objects`]).
@@ -563,22 +570,12 @@ impl Aggregate {
         best: &mut Option<Hit<'o>>,
     ) {
         let mut bray = bvh_ray_to(ray, best.map_or(t_max, |h| h.t));
-        // One box test for the rays that miss every bounded object.
-        if self
-            .top
-            .as_ref()
-            .is_none_or(|t| t.nodes[0].aabb().intersect_ray(&bray) >= bray.tmax)
-        {
+        if self.reached_tree(&bray).is_none() {
             return;
         }
         let scale = ray.direction.length() * (1.0 + 1e-9);
         let mut test = |id: usize, best: &mut Option<Hit<'o>>| {
-            let limit = best.map_or(t_max, |h| h.t);
-            bray.tmax = if limit.is_finite() {
-                prune_distance(limit)
-            } else {
-                f32::INFINITY
-            };
+            bray.tmax = box_limit(best.map_or(t_max, |h| h.t));
             if self.leaf_boxes[id].intersect_ray(&bray) < bray.tmax {
                 consider(self.leaf_object[id], best);
             }
@@ -605,6 +602,15 @@ impl Aggregate {
         filter: impl Fn(usize) -> bool,
     ) -> bool {
         self.any_hinted(objects, ray, t_min, t_max, filter, &mut None)
+    }
+
+    /// The tree, when `bray` reaches its root box: a ray that misses it meets no bounded
+    /// object (one box test, as the walk of the tree would do).
+    #[inline(always)]
+    fn reached_tree(&self, bray: &BvhRay) -> Option<&Bvh2> {
+        self.top
+            .as_ref()
+            .filter(|t| t.nodes[0].aabb().intersect_ray(bray) < bray.tmax)
     }
 
     /// The start of a shadow query: whether the hinted object `tried` blocks (the hint
@@ -716,13 +722,7 @@ impl Aggregate {
         }
         let blocks = |index: usize| Some(index) != tried && blocks(index);
         let bray = bvh_ray_to(ray, t_max);
-        // A ray that misses the tree's root box meets no bounded object: one box test,
-        // as the walk of the tree would do.
-        let Some(top) = self
-            .top
-            .as_ref()
-            .filter(|t| t.nodes[0].aabb().intersect_ray(&bray) < bray.tmax)
-        else {
+        let Some(top) = self.reached_tree(&bray) else {
             return false;
         };
         let Some(cell) = grid.cell(-ray.direction) else {
@@ -895,11 +895,7 @@ impl Aggregate {
             }
             let limit = best.map_or(t_max, |h| h.t);
             if k >= beam.unbounded && beam.boxes[k - beam.unbounded].1 {
-                bray.tmax = if limit.is_finite() {
-                    prune_distance(limit)
-                } else {
-                    f32::INFINITY
-                };
+                bray.tmax = box_limit(limit);
                 if beam.boxes[k - beam.unbounded].0.intersect_ray(&bray) >= bray.tmax {
                     continue;
                 }

@@ -1538,8 +1538,8 @@ impl<'s> Tracer<'s> {
 
     /// Whether an opaque object blocks the shadow ray `ray` towards `light`, `dist` away,
     /// between `t_min` and `t_max`, without a beam ([`Aggregate::any_hinted`], or
-    /// [`Aggregate::any_toward`] for a light whose rays all end at its location). Out of
-    /// line, so that the area lights' beam walk round it stays compact.
+    /// [`Aggregate::any_toward`] for a light whose rays all end at its location: an area
+    /// light's rays, even where a point light sits at its centre, do not).
     fn opaque_between(
         &self,
         light: &LightSource,
