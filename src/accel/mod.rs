@@ -273,6 +273,13 @@ pub struct Beam {
     boxes: SmallVec<[(Aabb, bool); BEAM_OBJECTS]>,
 }
 
+impl Beam {
+    /// Whether the beam holds no object at all.
+    pub fn is_empty(&self) -> bool {
+        self.objects.is_empty()
+    }
+}
+
 /// The pyramid from `apex` over a quadrilateral: it holds every segment from the apex
 /// to a point of the quadrilateral (an area light's shadow rays from one point).
 #[derive(Debug, Clone, Copy)]

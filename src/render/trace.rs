@@ -1624,7 +1624,9 @@ impl<'s> Tracer<'s> {
                 c
             }
         };
-        if !self.any_transparent {
+        // No filtering object in the scene, or none in the beam of an area light's rays:
+        // the search below would find nothing.
+        if !self.any_transparent || beam.is_some_and(|[_, filtering]| filtering.is_empty()) {
             return last_stretch(lc, p, dist, interiors);
         }
         let transparent = |i: usize| self.transparent_blocker[i];
