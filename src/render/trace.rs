@@ -117,20 +117,28 @@ struct SurfacePoint<'c, 's> {
 /// What each of the scene's lights sends to one hit point once shadowed, kept while the
 /// point's textures are lit so that a light is shadow-tested once per point (POV-Ray's
 /// `lightColorCache`, reset in `ComputeTextureColour`; a light group's lights are not
-/// kept). It decides how many values jittered area lights draw.
-type ShadowCache = SmallVec<[std::cell::Cell<Option<Vec3>>; 16]>;
+/// kept). It decides how many values jittered area lights draw. One slot per light.
+type ShadowCache = [std::cell::Cell<Option<Vec3>>];
 
-/// An empty [`ShadowCache`] for the scene's lights. A macro, not a function: the cache is
-/// filled where it lives, not built and then copied out of a call.
+/// How many lights' shadows a hit point keeps on the stack; a scene with more keeps them
+/// on the heap.
+const STACK_SHADOWS: usize = 16;
+
+/// An empty [`ShadowCache`] for the scene's lights, as a slice named `$name`. A macro:
+/// the slots live in the caller's frame (on the stack for up to [`STACK_SHADOWS`]
+/// lights), filled where they are, not built and copied out of a call.
 macro_rules! shadow_cache {
-    ($scene:expr) => {{
-        let mut cache = ShadowCache::new();
-        cache.extend(std::iter::repeat_n(
-            std::cell::Cell::new(None),
-            $scene.lights.len(),
-        ));
-        cache
-    }};
+    ($name:ident, $scene:expr) => {
+        let lights = $scene.lights.len();
+        let stack: [std::cell::Cell<Option<Vec3>>; STACK_SHADOWS] = Default::default();
+        let heap: Vec<std::cell::Cell<Option<Vec3>>>;
+        let $name: &ShadowCache = if lights <= STACK_SHADOWS {
+            &stack[..lights]
+        } else {
+            heap = vec![std::cell::Cell::new(None); lights];
+            &heap
+        };
+    };
 }
 
 /// How deep texture patterns nest with their normals warped through each (POV-Ray keeps
@@ -598,7 +606,7 @@ impl<'s> Tracer<'s> {
             n = -n;
         }
         let double_illuminate = object.flags.double_illuminate;
-        let shadows = shadow_cache!(self.scene);
+        shadow_cache!(shadows, self.scene);
         let pnormal = std::cell::Cell::new(n);
         // A blob whose components have textures blends them, each lit on its own and
         // weighted (POV-Ray `ComputeLightedTexture`: textures below `adc_bailout` are
@@ -615,7 +623,7 @@ impl<'s> Tracer<'s> {
             hit: Some((object, hit.sub)),
             frames: [None; MAX_FRAMES],
             lights: (object.flags.light_group, object.flags.no_global_lights),
-            shadows: &shadows,
+            shadows,
             pnormal: &pnormal,
         };
         if let Some(textures) = object.blended_textures(p) {
@@ -698,7 +706,7 @@ impl<'s> Tracer<'s> {
     ) -> Vec3 {
         let ray = Ray::new(p - eye, eye);
         let none = Interiors::new();
-        let shadows = shadow_cache!(self.scene);
+        shadow_cache!(shadows, self.scene);
         let pnormal = std::cell::Cell::new(n);
         let ctx = RayCtx {
             ray: &ray,
@@ -717,7 +725,7 @@ impl<'s> Tracer<'s> {
             hit: None,
             frames: [None; MAX_FRAMES],
             lights: (None, false),
-            shadows: &shadows,
+            shadows,
             pnormal: &pnormal,
         };
         self.lit_texture(ctx, &at, texture, weight, 1)
