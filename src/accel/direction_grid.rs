@@ -52,6 +52,9 @@ pub(crate) struct DirectionGrid {
     pub origin: DVec3,
     /// Cells per face side.
     res: usize,
+    /// Half the cells per side, and the last cell's number, as the look-up scales by them.
+    half: f64,
+    top: f64,
     /// Where each cell's entries start in `entries`, and the end (6 · res² + 1 values).
     starts: Vec<u32>,
     /// Every cell's objects, cell after cell, each cell's nearest first.
@@ -216,6 +219,8 @@ impl DirectionGrid {
         Some(DirectionGrid {
             origin,
             res,
+            half: res as f64 * 0.5,
+            top: (res - 1) as f64,
             starts,
             entries,
             crowded,
@@ -230,10 +235,11 @@ impl DirectionGrid {
     #[inline(always)]
     pub fn cell(&self, d: DVec3) -> Option<&[Entry]> {
         let (face, u, v) = face_of(d)?;
-        let half = self.res as f64 * 0.5;
-        let top = (self.res - 1) as f64;
-        let iu = ((u + 1.0) * half).floor().clamp(0.0, top) as usize;
-        let iv = ((v + 1.0) * half).floor().clamp(0.0, top) as usize;
+        let (half, top) = (self.half, self.top);
+        // Whole numbers from 0 to `top` (below 2³¹): through `i32`, whose conversion
+        // is one instruction, where `usize`'s is several.
+        let iu = ((u + 1.0) * half).floor().clamp(0.0, top) as i32 as usize;
+        let iv = ((v + 1.0) * half).floor().clamp(0.0, top) as i32 as usize;
         let c = (face * self.res + iu) * self.res + iv;
         if self.crowded[c] {
             return None;
