@@ -285,6 +285,8 @@ impl Beam {
 #[derive(Debug, Clone, Copy)]
 pub struct Frustum {
     apex: DVec3,
+    /// The quadrilateral's corners.
+    corners: [DVec3; 4],
     /// Unit outward normals of the four sides, then of the base, and how far from the
     /// apex along each the pyramid reaches (0 for the sides).
     planes: [(DVec3, f64); 5],
@@ -313,6 +315,7 @@ impl Frustum {
         planes[4] = (axis, length);
         Frustum {
             apex,
+            corners,
             planes,
             margin: 1e-7 * (1.0 + length),
             cos,
@@ -334,6 +337,46 @@ impl Frustum {
         }
         let perp = (d2 - along * along).max(0.0).sqrt();
         perp * self.cos - along * self.sin <= r
+    }
+
+    /// Whether no segment from the apex to a point of the quadrilateral meets the plane
+    /// `N·P + D = 0` (`normal`, `d`, as [`crate::scene::shape::Plane`] keeps them) at a
+    /// distance from the apex of 1e-6 or more. The quadrilateral lies wholly on one side
+    /// of the plane, clear of it; a segment from an apex on that side stays there (the
+    /// side is convex), and one from an apex on the other side crosses the plane within
+    /// `s·L / m` of the apex, where `s` is the apex's distance to the plane, `m` the
+    /// corners' least and `L` the longest edge from the apex, held below 1e-6: far below
+    /// the least distance at which a shadow ray accepts a hit (`MIN_ISECT_DEPTH`, 1e-4).
+    pub fn clear_of_plane(&self, normal: DVec3, d: f64) -> bool {
+        let (mut lo, mut hi, mut longest) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+        for c in self.corners {
+            let s = normal.dot(c) + d;
+            lo = lo.min(s);
+            hi = hi.max(s);
+            longest = longest.max((c - self.apex).length());
+        }
+        // The apex's side as the plane's own test computes it: `N·O + D`.
+        let s0 = normal.dot(self.apex) + d;
+        let (s0, least) = if lo > 0.0 {
+            (s0, lo)
+        } else if hi < 0.0 {
+            (-s0, -hi)
+        } else {
+            return false;
+        };
+        let scale = 1.0 + longest + self.apex.abs().max_element() + d.abs();
+        if !(least > 1e-9 * scale) {
+            return false;
+        }
+        s0 >= 0.0 || -s0 * (longest + self.margin) <= 1e-6 * least
+    }
+
+    /// Whether the ball of centre `c` and radius `r` may reach into the pyramid: false
+    /// only when it lies wholly outside one of its faces' planes.
+    pub fn meets_ball(&self, c: DVec3, r: f64) -> bool {
+        self.planes
+            .iter()
+            .all(|&(n, reach)| n.dot(c - self.apex) <= reach + r + self.margin)
     }
 
     /// Whether the box `min`–`max` may reach into the pyramid: false only when the box
@@ -755,8 +798,10 @@ impl Aggregate {
 
     /// The objects that a shadow ray inside `frustum` may meet, in two parts from one
     /// walk of the tree: those `first` accepts in `beams[0]`, the others `second` accepts
-    /// in `beams[1]`. Each part lists the unbounded objects, then the bounded ones whose
-    /// tree boxes reach into the pyramid, in the tree's order (so that a query over one
+    /// in `beams[1]`. Each part lists the unbounded objects but the planes no segment of
+    /// the pyramid meets ([`Frustum::clear_of_plane`]), then the bounded ones whose tree
+    /// boxes reach into the pyramid, but the balls that lie outside it, in the tree's
+    /// order (so that a query over one
     /// part, with a filter accepting only its objects, meets them as a walk of the tree
     /// would). False (and the parts unusable) when there are more than [`BEAM_OBJECTS`]
     /// in both, or the scene has an object whose tests depend on history: those rays
@@ -787,6 +832,17 @@ impl Aggregate {
             }
         };
         for &i in &self.unbounded {
+            // A plane the pyramid's rays cannot meet is left out.
+            let o = &objects[i];
+            if o.clip.is_empty()
+                && o.bound.is_empty()
+                && let crate::scene::ObjectKind::Shape(crate::scene::shape::Shape::Plane(plane)) =
+                    &o.kind
+                && plane.transform.is_none()
+                && frustum.clear_of_plane(plane.normal, plane.distance)
+            {
+                continue;
+            }
             match part(i) {
                 Some(0) => a.objects.push(i as u32),
                 Some(_) => b.objects.push(i as u32),
@@ -814,12 +870,23 @@ impl Aggregate {
                     let Some(k) = part(index) else {
                         continue;
                     };
+                    let o = &objects[index];
+                    // A ball outside the pyramid, however near its box comes.
+                    if o.clip.is_empty()
+                        && o.bound.is_empty()
+                        && let crate::scene::ObjectKind::Shape(crate::scene::shape::Shape::Sphere(
+                            ball,
+                        )) = &o.kind
+                        && ball.transform.is_none()
+                        && !frustum.meets_ball(ball.center, ball.radius)
+                    {
+                        continue;
+                    }
                     if a.objects.len() + b.objects.len() == BEAM_OBJECTS {
                         return false;
                     }
                     let beam = if k == 0 { &mut *a } else { &mut *b };
                     beam.objects.push(index as u32);
-                    let o = &objects[index];
                     let cheap = o.clip.is_empty()
                         && o.bound.is_empty()
                         && matches!(
@@ -1211,6 +1278,72 @@ mod tests {
                 assert_eq!(tree, cone, "ray {k} {a} {b}");
             }
         }
+    }
+
+    #[test]
+    fn planes_and_balls_a_pyramid_clears_meet_none_of_its_rays() {
+        use crate::scene::geometry::MIN_ISECT_DEPTH;
+        use crate::scene::shape::{Geometry, Plane};
+        let mut next = crate::test_rng::uniform(17);
+        let mut pick = |lo: f64, hi: f64| lo + (hi - lo) * next();
+        let mut flip = crate::test_rng::uniform(18);
+        let (mut planes_cleared, mut balls_cleared) = (0, 0);
+        for case in 0..400 {
+            let n = DVec3::new(pick(-0.4, 0.4), 1.0, pick(-0.4, 0.4)).normalize();
+            let plane = Plane::new(n, pick(-2.0, 2.0));
+            // An apex on the plane as a hit point is (rounded), just off it on either
+            // side, or well above it.
+            let foot = DVec3::new(pick(-5.0, 5.0), 0.0, pick(-5.0, 5.0));
+            let on = foot - n * (n.dot(foot) + plane.distance);
+            let apex = on + n * [0.0, 1e-12, -1e-12, -1e-3, pick(0.0, 3.0)][case % 5];
+            let centre = apex + DVec3::new(pick(-6.0, 6.0), pick(-2.0, 9.0), pick(-6.0, 6.0));
+            let axis = (centre - apex).normalize();
+            let (u, v) = axis.any_orthonormal_pair();
+            let size = pick(0.1, 2.0);
+            let corners = [(1.0, 1.0), (1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0)]
+                .map(|(a, b)| centre + (u * a + v * b) * size);
+            let length = corners
+                .iter()
+                .map(|c| (*c - apex).length())
+                .fold(0.0, f64::max);
+            let cos = corners
+                .iter()
+                .map(|c| (*c - apex).normalize().dot(axis))
+                .fold(1.0, f64::min);
+            let frustum = Frustum::new(apex, corners, axis, length, cos - 1e-9);
+            let ball = Sphere::new(
+                apex + DVec3::new(pick(-4.0, 4.0), pick(-1.0, 6.0), pick(-4.0, 4.0)),
+                pick(0.05, 1.0),
+            );
+            let plane_clear = frustum.clear_of_plane(plane.normal, plane.distance);
+            let ball_clear = !frustum.meets_ball(ball.center, ball.radius);
+            planes_cleared += usize::from(plane_clear);
+            balls_cleared += usize::from(ball_clear);
+            // Rays to points of the quadrilateral, its corners and edges included.
+            for _ in 0..60 {
+                let (a, b) = (pick(-1.0, 1.0).clamp(-1.0, 1.0), pick(-1.0, 1.0));
+                let (a, b) = if flip() < 0.2 {
+                    (a.signum(), b)
+                } else {
+                    (a, b)
+                };
+                let target = centre + (u * a + v * b) * size;
+                let d = target - apex;
+                let ray = Ray::new(apex, d * (1.0 / d.length()));
+                // Shadow rays stop short of the light (`SHADOW_TOLERANCE`).
+                let far = d.length() - 1e-3;
+                if plane_clear {
+                    assert!(!plane.any(&ray, MIN_ISECT_DEPTH, far), "case {case}: plane");
+                }
+                if ball_clear {
+                    assert!(!ball.any(&ray, MIN_ISECT_DEPTH, far), "case {case}: ball");
+                }
+            }
+        }
+        // The tests above are not vacuous: most planes below the lights, and many balls,
+        // are left out.
+        assert!(planes_cleared > 150, "{planes_cleared} planes cleared");
+        assert!(balls_cleared > 100, "{balls_cleared} balls cleared");
     }
 
     #[test]

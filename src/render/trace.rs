@@ -389,6 +389,10 @@ fn fogs_shadows(light: &LightSource) -> bool {
 struct GridRays<'b> {
     beam: Option<&'b [Beam; 2]>,
     hint: Option<usize>,
+    /// Whether the beam holds nothing and nothing else acts on the rays (no fog, no
+    /// `projected_through`): every grid light then sends its colour unchanged, and no
+    /// ray is traced.
+    clear: bool,
 }
 
 impl<'s> Tracer<'s> {
@@ -1079,16 +1083,20 @@ impl<'s> Tracer<'s> {
                 // The grid's rays read and leave the light's last blocker in turn, as
                 // each would through `LAST_BLOCKER`: it is taken once for the walk and
                 // put back after it.
+                let fog = fogs_shadows(light);
+                let clear = beam.is_some_and(|[a, b]| a.is_empty() && b.is_empty())
+                    && !fog
+                    && light.projected_through.is_none();
                 let mut rays = GridRays {
                     beam,
                     hint: with_last_blocker(light, |hint| *hint),
+                    clear,
                 };
                 let c = self.area_shadow(
                     light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last,
                     &mut rays,
                 );
                 with_last_blocker(light, |hint| *hint = rays.hint);
-                let fog = fogs_shadows(light);
                 if fog && last.depth > SHADOW_TOLERANCE {
                     self.shadow_fog(c, p, last.l, last.depth, interiors)
                 } else {
@@ -1189,6 +1197,12 @@ impl<'s> Tracer<'s> {
                 Some(c) => c,
                 None => {
                     let offset = grid_offset(area, jittered(area, u, v), axis1, axis2);
+                    if rays.clear {
+                        // What `point_shadow` gives a ray that meets nothing, unfogged.
+                        grid[cell] = Some(lc);
+                        sample[i] = lc;
+                        continue;
+                    }
                     let (ls, d) = light_ray(light, p, offset);
                     let fog = fogs_shadows(light);
                     last.depth = d;
