@@ -1068,8 +1068,16 @@ impl<'s> Tracer<'s> {
         match &light.area {
             Some(area) => {
                 let (axis1, axis2) = area_axes(area, l, DVec3::Z);
-                let mut grid: SmallVec<[Option<Vec3>; 64]> =
-                    SmallVec::from_elem(None, area.size1 * area.size2);
+                // Up to 64 grid lights on the stack, filled where they are.
+                let cells = area.size1 * area.size2;
+                let mut stack = [None; 64];
+                let mut heap;
+                let grid: &mut [Option<Vec3>] = if cells <= stack.len() {
+                    &mut stack[..cells]
+                } else {
+                    heap = vec![None; cells];
+                    &mut heap
+                };
                 let corners = (0, 0, area.size1 - 1, area.size2 - 1);
                 let axes = (axis1, axis2);
                 // The stretch of each grid light's shadow ray after its last blocker is
@@ -1093,8 +1101,7 @@ impl<'s> Tracer<'s> {
                     clear,
                 };
                 let c = self.area_shadow(
-                    light, area, p, lc, corners, 0, axes, &mut grid, interiors, &mut last,
-                    &mut rays,
+                    light, area, p, lc, corners, 0, axes, grid, interiors, &mut last, &mut rays,
                 );
                 with_last_blocker(light, |hint| *hint = rays.hint);
                 if fog && last.depth > SHADOW_TOLERANCE {
