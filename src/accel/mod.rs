@@ -365,7 +365,7 @@ impl Frustum {
             return false;
         };
         let scale = 1.0 + longest + self.apex.abs().max_element() + d.abs();
-        if !(least > 1e-9 * scale) {
+        if least.is_nan() || least <= 1e-9 * scale {
             return false;
         }
         s0 >= 0.0 || -s0 * (longest + self.margin) <= 1e-6 * least
