@@ -801,9 +801,8 @@ impl Aggregate {
     /// in `beams[1]`. Each part lists the unbounded objects but the planes no segment of
     /// the pyramid meets ([`Frustum::clear_of_plane`]), then the bounded ones whose tree
     /// boxes reach into the pyramid, but the balls that lie outside it, in the tree's
-    /// order (so that a query over one
-    /// part, with a filter accepting only its objects, meets them as a walk of the tree
-    /// would). False (and the parts unusable) when there are more than [`BEAM_OBJECTS`]
+    /// order (so that a query over one part, with a filter accepting only its objects,
+    /// meets them as a walk of the tree would). False (and the parts unusable) when there are more than [`BEAM_OBJECTS`]
     /// in both, or the scene has an object whose tests depend on history: those rays
     /// walk the tree.
     pub fn beams(

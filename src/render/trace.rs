@@ -1088,13 +1088,13 @@ impl<'s> Tracer<'s> {
                 let beam = self
                     .grid_beam(light, area, p, axes, &mut beams)
                     .then_some(&beams);
-                // The grid's rays read and leave the light's last blocker in turn, as
-                // each would through `LAST_BLOCKER`: it is taken once for the walk and
-                // put back after it.
                 let fog = fogs_shadows(light);
                 let clear = beam.is_some_and(|[a, b]| a.is_empty() && b.is_empty())
                     && !fog
                     && light.projected_through.is_none();
+                // The grid's rays read and leave the light's last blocker in turn, as
+                // each would through `LAST_BLOCKER`: it is taken once for the walk and
+                // put back after it.
                 let mut rays = GridRays {
                     beam,
                     hint: with_last_blocker(light, |hint| *hint),
@@ -1203,13 +1203,15 @@ impl<'s> Tracer<'s> {
             sample[i] = match grid[cell] {
                 Some(c) => c,
                 None => {
-                    let offset = grid_offset(area, jittered(area, u, v), axis1, axis2);
+                    // The jitter's numbers are drawn whether the ray is traced or not.
+                    let at = jittered(area, u, v);
                     if rays.clear {
                         // What `point_shadow` gives a ray that meets nothing, unfogged.
                         grid[cell] = Some(lc);
                         sample[i] = lc;
                         continue;
                     }
+                    let offset = grid_offset(area, at, axis1, axis2);
                     let (ls, d) = light_ray(light, p, offset);
                     let fog = fogs_shadows(light);
                     last.depth = d;
