@@ -26,7 +26,7 @@ use direction_grid::DirectionGrid;
 pub use slabs::bounding_slab_order;
 
 use crate::scene::Object;
-use crate::scene::geometry::Ray;
+use crate::scene::geometry::{Pyramid, Ray};
 use crate::scene::object::Isect;
 use crate::scene::shape::Mesh;
 
@@ -280,18 +280,13 @@ impl Beam {
     }
 }
 
-/// The pyramid from `apex` over a quadrilateral: it holds every segment from the apex
-/// to a point of the quadrilateral (an area light's shadow rays from one point).
+/// The pyramid from an apex over a quadrilateral ([`Pyramid`]: it holds every segment
+/// from the apex to a point of the quadrilateral, an area light's shadow rays from one
+/// point), and a cone round its axis that holds it.
 #[derive(Debug, Clone, Copy)]
 pub struct Frustum {
-    apex: DVec3,
-    /// The quadrilateral's corners.
-    corners: [DVec3; 4],
-    /// Unit outward normals of the four sides, then of the base, and how far from the
-    /// apex along each the pyramid reaches (0 for the sides).
-    planes: [(DVec3, f64); 5],
-    /// Rounding margin of the tests, in scene units.
-    margin: f64,
+    /// The pyramid, the planes of its faces and the tests' rounding margin.
+    pub pyramid: Pyramid,
     /// Cosine and sine of the half-angle of a cone round the axis holding the pyramid.
     cos: f64,
     sin: f64,
@@ -302,7 +297,7 @@ impl Frustum {
     /// whose base is at distance `length` along unit `axis` at most, and which a cone
     /// round `axis` of half-angle cosine `cos` holds.
     pub fn new(apex: DVec3, corners: [DVec3; 4], axis: DVec3, length: f64, cos: f64) -> Frustum {
-        let mut planes = [(DVec3::ZERO, 0.0); 5];
+        let mut faces = [(DVec3::ZERO, 0.0); 5];
         for k in 0..4 {
             let (a, b) = (corners[k] - apex, corners[(k + 1) % 4] - apex);
             let mut n = a.cross(b).normalize_or_zero();
@@ -310,14 +305,16 @@ impl Frustum {
             if n.dot(axis) > 0.0 {
                 n = -n;
             }
-            planes[k] = (n, 0.0);
+            faces[k] = (n, 0.0);
         }
-        planes[4] = (axis, length);
+        faces[4] = (axis, length);
         Frustum {
-            apex,
-            corners,
-            planes,
-            margin: 1e-7 * (1.0 + length),
+            pyramid: Pyramid {
+                apex,
+                corners,
+                faces,
+                margin: 1e-7 * (1.0 + length),
+            },
             cos,
             sin: (1.0 - cos * cos).max(0.0).sqrt(),
         }
@@ -327,56 +324,16 @@ impl Frustum {
     /// pyramid (a point's signed distance to the cone's side is never more than its
     /// true distance to the cone).
     fn cone_meets(&self, min: DVec3, max: DVec3) -> bool {
-        let axis = self.planes[4].0;
-        let v = (min + max) * 0.5 - self.apex;
+        let axis = self.pyramid.faces[4].0;
+        let v = (min + max) * 0.5 - self.pyramid.apex;
         let d2 = v.length_squared();
-        let r = (max - min).length() * 0.5 + self.margin * (1.0 + d2.sqrt());
+        let r = (max - min).length() * 0.5 + self.pyramid.margin * (1.0 + d2.sqrt());
         let along = v.dot(axis);
-        if along < -r || along > self.planes[4].1 + r {
+        if along < -r || along > self.pyramid.faces[4].1 + r {
             return false;
         }
         let perp = (d2 - along * along).max(0.0).sqrt();
         perp * self.cos - along * self.sin <= r
-    }
-
-    /// Whether no segment from the apex to a point of the quadrilateral meets the plane
-    /// `N·P + D = 0` (`normal`, `d`, as [`crate::scene::shape::Plane`] keeps them) at a
-    /// distance from the apex of 1e-6 or more. The quadrilateral lies wholly on one side
-    /// of the plane, clear of it; a segment from an apex on that side stays there (the
-    /// side is convex), and one from an apex on the other side crosses the plane within
-    /// `s·L / m` of the apex, where `s` is the apex's distance to the plane, `m` the
-    /// corners' least and `L` the longest edge from the apex, held below 1e-6: far below
-    /// the least distance at which a shadow ray accepts a hit (`MIN_ISECT_DEPTH`, 1e-4).
-    pub fn clear_of_plane(&self, normal: DVec3, d: f64) -> bool {
-        let (mut lo, mut hi, mut longest) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
-        for c in self.corners {
-            let s = normal.dot(c) + d;
-            lo = lo.min(s);
-            hi = hi.max(s);
-            longest = longest.max((c - self.apex).length());
-        }
-        // The apex's side as the plane's own test computes it: `N·O + D`.
-        let s0 = normal.dot(self.apex) + d;
-        let (s0, least) = if lo > 0.0 {
-            (s0, lo)
-        } else if hi < 0.0 {
-            (-s0, -hi)
-        } else {
-            return false;
-        };
-        let scale = 1.0 + longest + self.apex.abs().max_element() + d.abs();
-        if least.is_nan() || least <= 1e-9 * scale {
-            return false;
-        }
-        s0 >= 0.0 || -s0 * (longest + self.margin) <= 1e-6 * least
-    }
-
-    /// Whether the ball of centre `c` and radius `r` may reach into the pyramid: false
-    /// only when it lies wholly outside one of its faces' planes.
-    pub fn meets_ball(&self, c: DVec3, r: f64) -> bool {
-        self.planes
-            .iter()
-            .all(|&(n, reach)| n.dot(c - self.apex) <= reach + r + self.margin)
     }
 
     /// Whether the box `min`–`max` may reach into the pyramid: false only when the box
@@ -389,15 +346,15 @@ impl Frustum {
                 if n.z > 0.0 { min.z } else { max.z },
             )
         };
-        for &(n, reach) in &self.planes {
-            if n.dot(near(n) - self.apex) > reach + self.margin {
+        for &(n, reach) in &self.pyramid.faces {
+            if n.dot(near(n) - self.pyramid.apex) > reach + self.pyramid.margin {
                 return false;
             }
         }
         // Behind the apex.
-        let axis = self.planes[4].0;
+        let axis = self.pyramid.faces[4].0;
         let far = near(-axis);
-        axis.dot(far - self.apex) >= -self.margin
+        axis.dot(far - self.pyramid.apex) >= -self.pyramid.margin
     }
 }
 
@@ -798,13 +755,13 @@ impl Aggregate {
 
     /// The objects that a shadow ray inside `frustum` may meet, in two parts from one
     /// walk of the tree: those `first` accepts in `beams[0]`, the others `second` accepts
-    /// in `beams[1]`. Each part lists the unbounded objects but the planes no segment of
-    /// the pyramid meets ([`Frustum::clear_of_plane`]), then the bounded ones whose tree
-    /// boxes reach into the pyramid, but the balls that lie outside it, in the tree's
-    /// order (so that a query over one part, with a filter accepting only its objects,
-    /// meets them as a walk of the tree would). False (and the parts unusable) when there are more than [`BEAM_OBJECTS`]
-    /// in both, or the scene has an object whose tests depend on history: those rays
-    /// walk the tree.
+    /// in `beams[1]`. Each part lists the unbounded objects, then the bounded ones whose
+    /// tree boxes reach into the pyramid, in the tree's order (so that a query over one
+    /// part, with a filter accepting only its objects, meets them as a walk of the tree
+    /// would), but not those that say no segment of the pyramid meets them
+    /// ([`Object::misses_pyramid`]). False (and the parts unusable) when there are more
+    /// than [`BEAM_OBJECTS`] in both, or the scene has an object whose tests depend on
+    /// history: those rays walk the tree.
     pub fn beams(
         &self,
         objects: &[Object],
@@ -831,15 +788,7 @@ impl Aggregate {
             }
         };
         for &i in &self.unbounded {
-            // A plane the pyramid's rays cannot meet is left out.
-            let o = &objects[i];
-            if o.clip.is_empty()
-                && o.bound.is_empty()
-                && let crate::scene::ObjectKind::Shape(crate::scene::shape::Shape::Plane(plane)) =
-                    &o.kind
-                && plane.transform.is_none()
-                && frustum.clear_of_plane(plane.normal, plane.distance)
-            {
+            if objects[i].misses_pyramid(&frustum.pyramid) {
                 continue;
             }
             match part(i) {
@@ -870,15 +819,8 @@ impl Aggregate {
                         continue;
                     };
                     let o = &objects[index];
-                    // A ball outside the pyramid, however near its box comes.
-                    if o.clip.is_empty()
-                        && o.bound.is_empty()
-                        && let crate::scene::ObjectKind::Shape(crate::scene::shape::Shape::Sphere(
-                            ball,
-                        )) = &o.kind
-                        && ball.transform.is_none()
-                        && !frustum.meets_ball(ball.center, ball.radius)
-                    {
+                    // However near its box comes.
+                    if o.misses_pyramid(&frustum.pyramid) {
                         continue;
                     }
                     if a.objects.len() + b.objects.len() == BEAM_OBJECTS {
@@ -1314,8 +1256,8 @@ mod tests {
                 apex + DVec3::new(pick(-4.0, 4.0), pick(-1.0, 6.0), pick(-4.0, 4.0)),
                 pick(0.05, 1.0),
             );
-            let plane_clear = frustum.clear_of_plane(plane.normal, plane.distance);
-            let ball_clear = !frustum.meets_ball(ball.center, ball.radius);
+            let plane_clear = plane.misses_pyramid(&frustum.pyramid);
+            let ball_clear = ball.misses_pyramid(&frustum.pyramid);
             planes_cleared += usize::from(plane_clear);
             balls_cleared += usize::from(ball_clear);
             // Rays to points of the quadrilateral, its corners and edges included.

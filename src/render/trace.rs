@@ -124,20 +124,34 @@ type ShadowCache = [std::cell::Cell<Option<Vec3>>];
 /// on the heap.
 const STACK_SHADOWS: usize = 16;
 
-/// An empty [`ShadowCache`] for the scene's lights, as a slice named `$name`. A macro:
-/// the slots live in the caller's frame (on the stack for up to [`STACK_SHADOWS`]
-/// lights), filled where they are, not built and copied out of a call.
+/// `let $name: &mut [T]` of `$len` copies of the constant `$init`: on the stack, in the
+/// caller's frame, for up to `$cap`, else on the heap. A macro, not a function: the
+/// slots are filled where they live, not built and copied out of a call.
+macro_rules! scratch_slice {
+    ($name:ident, $len:expr, $init:expr, $cap:expr) => {
+        let len = $len;
+        let mut stack = [const { $init }; $cap];
+        let mut heap;
+        let $name = if len <= $cap {
+            &mut stack[..len]
+        } else {
+            heap = vec![$init; len];
+            &mut heap[..]
+        };
+    };
+}
+
+/// An empty [`ShadowCache`] for the scene's lights, as a slice named `$name`, on the
+/// stack for up to [`STACK_SHADOWS`] lights ([`scratch_slice`]).
 macro_rules! shadow_cache {
     ($name:ident, $scene:expr) => {
-        let lights = $scene.lights.len();
-        let stack: [std::cell::Cell<Option<Vec3>>; STACK_SHADOWS] = Default::default();
-        let heap: Vec<std::cell::Cell<Option<Vec3>>>;
-        let $name: &ShadowCache = if lights <= STACK_SHADOWS {
-            &stack[..lights]
-        } else {
-            heap = vec![std::cell::Cell::new(None); lights];
-            &heap
-        };
+        scratch_slice!(
+            $name,
+            $scene.lights.len(),
+            std::cell::Cell::new(None),
+            STACK_SHADOWS
+        );
+        let $name: &ShadowCache = $name;
     };
 }
 
@@ -1068,16 +1082,8 @@ impl<'s> Tracer<'s> {
         match &light.area {
             Some(area) => {
                 let (axis1, axis2) = area_axes(area, l, DVec3::Z);
-                // Up to 64 grid lights on the stack, filled where they are.
-                let cells = area.size1 * area.size2;
-                let mut stack = [None; 64];
-                let mut heap;
-                let grid: &mut [Option<Vec3>] = if cells <= stack.len() {
-                    &mut stack[..cells]
-                } else {
-                    heap = vec![None; cells];
-                    &mut heap
-                };
+                // Up to 64 grid lights on the stack.
+                scratch_slice!(grid, area.size1 * area.size2, None::<Vec3>, 64);
                 let corners = (0, 0, area.size1 - 1, area.size2 - 1);
                 let axes = (axis1, axis2);
                 // The stretch of each grid light's shadow ray after its last blocker is

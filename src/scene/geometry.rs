@@ -23,6 +23,21 @@ impl Ray {
     }
 }
 
+/// The segments from an apex to the points of a quadrilateral (an area light's shadow
+/// rays from one point), with the planes that bound them.
+#[derive(Debug, Clone, Copy)]
+pub struct Pyramid {
+    /// Where every segment starts.
+    pub apex: DVec3,
+    /// The quadrilateral's corners, in order round it.
+    pub corners: [DVec3; 4],
+    /// Unit outward normals of the four sides, then of the base, and how far from the
+    /// apex along each the pyramid reaches (0 for the sides).
+    pub faces: [(DVec3, f64); 5],
+    /// Rounding margin of the tests against it, in scene units.
+    pub margin: f64,
+}
+
 /// POV-Ray's "is zero" tolerance.
 pub const EPSILON: f64 = 1e-10;
 /// Smallest distance a shape's own intersector accepts (`DEPTH_TOLERANCE`).

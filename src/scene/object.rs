@@ -4,7 +4,7 @@
 use glam::DVec3;
 use smallvec::SmallVec;
 
-use super::geometry::Ray;
+use super::geometry::{Pyramid, Ray};
 use super::interior::Interior;
 use super::shape::{Bounds, Geometry, Shape};
 use super::texture::Texture;
@@ -329,6 +329,12 @@ impl Object {
     #[inline]
     fn in_clip(&self, p: DVec3) -> bool {
         self.clip.iter().all(|c| c.inside(p))
+    }
+
+    /// Whether no segment of `pyramid` meets the object ([`Geometry::misses_pyramid`]):
+    /// a shape that says so, whatever clips or bounds it, as those only take hits away.
+    pub fn misses_pyramid(&self, pyramid: &Pyramid) -> bool {
+        self.shape().is_some_and(|s| s.misses_pyramid(pyramid))
     }
 
     /// Whether world point `p` is inside the object (POV-Ray `Inside_Object`: inside

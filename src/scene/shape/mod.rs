@@ -8,7 +8,7 @@
 
 use glam::DVec3;
 
-use super::geometry::Ray;
+use super::geometry::{Pyramid, Ray};
 use super::transform::Transform;
 use crate::sdl::ast::TransformOp;
 
@@ -113,6 +113,14 @@ pub trait Geometry {
         None
     }
 
+    /// Whether no segment of `pyramid` meets the surface at a distance from its apex of
+    /// 1e-6 or more, far below the least at which a shadow ray accepts a hit
+    /// (`MIN_ISECT_DEPTH`): none of an area light's shadow rays from the apex can hit the
+    /// shape. False when the shape does not say.
+    fn misses_pyramid(&self, _pyramid: &Pyramid) -> bool {
+        false
+    }
+
     /// Applies one transform statement `op` (whose matrix is `t`) by POV-Ray's rule for
     /// this shape: a sphere stays a sphere under a move or a uniform scale, a box keeps its
     /// corners under a move or a scale, anything else keeps a matrix.
@@ -173,6 +181,9 @@ macro_rules! shapes {
             }
             fn bounds(&self) -> Option<Bounds> {
                 match self { $(Shape::$variant(s) => s.bounds(),)* }
+            }
+            fn misses_pyramid(&self, pyramid: &Pyramid) -> bool {
+                match self { $(Shape::$variant(s) => s.misses_pyramid(pyramid),)* }
             }
             fn transform(&mut self, t: &Transform, op: &TransformOp) {
                 match self { $(Shape::$variant(s) => s.transform(t, op),)* }
@@ -265,6 +276,9 @@ impl<T: Geometry + ?Sized> Geometry for Box<T> {
     }
     fn bounds(&self) -> Option<Bounds> {
         (**self).bounds()
+    }
+    fn misses_pyramid(&self, pyramid: &Pyramid) -> bool {
+        (**self).misses_pyramid(pyramid)
     }
     fn transform(&mut self, t: &Transform, op: &TransformOp) {
         (**self).transform(t, op)

@@ -5,7 +5,7 @@
 use glam::DVec3;
 
 use super::{Bounds, Geometry, compose};
-use crate::scene::geometry::{DEPTH_TOLERANCE, EPSILON, MAX_DISTANCE, Ray};
+use crate::scene::geometry::{DEPTH_TOLERANCE, EPSILON, MAX_DISTANCE, Pyramid, Ray};
 use crate::scene::transform::Transform;
 use crate::sdl::ast::TransformOp;
 
@@ -77,6 +77,40 @@ impl Geometry for Plane {
         } else {
             (t - pad, f64::INFINITY)
         })
+    }
+
+    /// The quadrilateral lies wholly on one side of the plane, clear of it; a segment
+    /// from an apex on that side stays there (the side is convex), and one from an apex
+    /// on the other side crosses the plane within `s·L / m` of the apex, where `s` is
+    /// the apex's distance to the plane, `m` the corners' least and `L` the longest edge
+    /// from the apex, held below 1e-6. Only a plane without a matrix says.
+    fn misses_pyramid(&self, pyramid: &Pyramid) -> bool {
+        if self.transform.is_some() {
+            return false;
+        }
+        let (normal, d) = (self.normal, self.distance);
+        let apex = pyramid.apex;
+        let (mut lo, mut hi, mut longest) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
+        for c in pyramid.corners {
+            let s = normal.dot(c) + d;
+            lo = lo.min(s);
+            hi = hi.max(s);
+            longest = longest.max((c - apex).length());
+        }
+        // The apex's side as the intersection test computes it: `N·O + D`.
+        let s0 = normal.dot(apex) + d;
+        let (s0, least) = if lo > 0.0 {
+            (s0, lo)
+        } else if hi < 0.0 {
+            (-s0, -hi)
+        } else {
+            return false;
+        };
+        let scale = 1.0 + longest + apex.abs().max_element() + d.abs();
+        if least.is_nan() || least <= 1e-9 * scale {
+            return false;
+        }
+        s0 >= 0.0 || -s0 * (longest + pyramid.margin) <= 1e-6 * least
     }
 
     /// `N·P + D < ε`.

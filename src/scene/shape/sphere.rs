@@ -3,7 +3,7 @@
 use glam::DVec3;
 
 use super::{Bounds, Geometry};
-use crate::scene::geometry::{DEPTH_TOLERANCE, EPSILON, MAX_DISTANCE, Ray};
+use crate::scene::geometry::{DEPTH_TOLERANCE, EPSILON, MAX_DISTANCE, Pyramid, Ray};
 use crate::scene::transform::Transform;
 use crate::sdl::ast::TransformOp;
 
@@ -124,6 +124,15 @@ impl Geometry for Sphere {
         }
         let h = h2.sqrt() + super::SPAN_MARGIN * (1.0 + tca.abs());
         Some((tca - h, tca + h))
+    }
+
+    /// The ball lies wholly outside one of the pyramid's faces. Only a plain sphere
+    /// says.
+    fn misses_pyramid(&self, pyramid: &Pyramid) -> bool {
+        self.transform.is_none()
+            && pyramid.faces.iter().any(|&(n, reach)| {
+                n.dot(self.center - pyramid.apex) > reach + self.radius + pyramid.margin
+            })
     }
 
     /// `|C − P|² < r²` (in the sphere's own space for an ellipsoid).
